@@ -1,0 +1,195 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+    This file is part of libcurvature, which links to OpenFOAM.  It is free
+    software: you can redistribute it and/or modify it under the terms of the
+    GNU General Public License as published by the Free Software Foundation,
+    either version 3 of the License, or (at your option) any later version.
+
+Application
+    surfaceCurvature
+
+Group
+    grpSurfaceUtilities
+
+Description
+    Nodal curvature of a surface file (any format OpenFOAM reads: STL, OBJ,
+    VTK, ...), its polygons kept as they are: mean, Gauss, principal and
+    total curvature, and the p-norm constraint value of the thesis.
+
+    The fluid is taken to lie on the side the file's normals point to, as
+    for an STL of a body with outward normals used by snappyHexMesh in an
+    external flow: a sphere then has H = +1/R.  -flipNormals takes the
+    normals as pointing out of the fluid, as an OpenFOAM patch's do.
+
+Usage
+    \b surfaceCurvature [OPTION] \<surface file\>
+
+    Options:
+      - \par -scheme \<name\>
+        Area scheme (barycentric voronoi correctedVoronoi GAC SGAC),
+        default SGAC
+
+      - \par -p \<value\>
+        p-norm exponent, > 0, default 3
+
+      - \par -aggregate \<faces|points\>
+        What the p-norm runs over, default faces
+
+      - \par -includeBoundary
+        Boundary points of an open surface enter the constraint value
+
+      - \par -flipNormals
+        The file's normals point out of the fluid
+
+      - \par -csv \<file\>
+        One row per point: x,y,z,H,K,k1,k2,totalCurvature
+
+      - \par -vtk \<file\>
+        The surface with point and face fields (.vtp, ParaView)
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "MeshedSurfaces.H"
+#include "curvatureConstraint.H"
+#include "areaScheme.H"
+#include "curvatureOutput.H"
+#include "surfaceTopology.H"
+#include "pointSynchroniser.H"
+
+using namespace Foam;
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Nodal curvature of a surface file and the p-norm constraint value"
+    );
+    argList::noParallel();
+    argList::noBanner();
+    argList::noFunctionObjects();
+    argList::addArgument("surface", "The surface file (STL, OBJ, VTK, ...)");
+    string schemes;
+    for (const word& name : areaScheme::names())
+    {
+        schemes += ' ' + name;
+    }
+    argList::addOption
+    (
+        "scheme",
+        "name",
+        "Area scheme:" + schemes + " (default SGAC)"
+    );
+    argList::addOption("p", "value", "p-norm exponent > 0 (default 3)");
+    argList::addOption
+    (
+        "aggregate",
+        "faces|points",
+        "What the p-norm runs over (default faces)"
+    );
+    argList::addBoolOption
+    (
+        "includeBoundary",
+        "Boundary points enter the constraint value"
+    );
+    argList::addBoolOption
+    (
+        "flipNormals",
+        "The file's normals point out of the fluid"
+    );
+    argList::addOption("csv", "file", "Write the nodal curvature as csv");
+    argList::addOption("vtk", "file", "Write the surface with fields (.vtp)");
+
+    argList args(argc, argv);
+
+    const fileName surfaceFile(args.get<fileName>(1));
+
+    if (!isFile(surfaceFile))
+    {
+        FatalErrorInFunction
+            << "No surface file " << surfaceFile << exit(FatalError);
+    }
+
+    // The options as the dictionary the library reads, so that bad values
+    // get the same checks and messages as in a controlDict
+    dictionary options;
+    options.name() = "surfaceCurvature-options";
+    options.add("scheme", args.getOrDefault<word>("scheme", "SGAC"));
+    options.add("p", args.getOrDefault<scalar>("p", 3));
+    options.add("aggregate", args.getOrDefault<word>("aggregate", "faces"));
+    options.add("includeBoundary", args.found("includeBoundary"));
+
+    curvatureConstraint constraint(options);
+
+    const meshedSurface surface(surfaceFile);
+    const pointField& points = surface.points();
+    const faceList& faces = surface.surfFaces();
+
+    if (faces.empty())
+    {
+        FatalErrorInFunction
+            << "The surface " << surfaceFile << " has no faces"
+            << exit(FatalError);
+    }
+
+    label nNonFinite = 0;
+    label firstNonFinite = -1;
+    forAll(points, pointi)
+    {
+        const point& p = points[pointi];
+        if
+        (
+            !std::isfinite(p.x())
+         || !std::isfinite(p.y())
+         || !std::isfinite(p.z())
+        )
+        {
+            if (!nNonFinite++)
+            {
+                firstNonFinite = pointi;
+            }
+        }
+    }
+    if (nNonFinite)
+    {
+        FatalErrorInFunction
+            << "The surface " << surfaceFile << " has " << nNonFinite
+            << " points with non-finite coordinates (the first is point "
+            << firstNonFinite << ')' << exit(FatalError);
+    }
+
+    const surfaceTopology topology(faces, points.size());
+    const pointSynchroniser serial(points.size());
+
+    constraint.evaluate
+    (
+        topology,
+        points,
+        serial,
+        !args.found("flipNormals")
+    );
+
+    curvatureOutput::printSummary(Info, topology, constraint);
+
+    fileName outputFile;
+    if (args.readIfPresent("csv", outputFile))
+    {
+        curvatureOutput::writeCsv(outputFile, points, constraint.pointFields());
+        Info<< "Wrote " << outputFile << nl;
+    }
+    if (args.readIfPresent("vtk", outputFile))
+    {
+        curvatureOutput::writeVtk(outputFile, points, faces, constraint);
+        Info<< "Wrote " << outputFile.lessExt() << ".vtp" << nl;
+    }
+
+    return 0;
+}
+
+// ************************************************************************* //

@@ -1,0 +1,66 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+    This file is part of libcurvature, which links to OpenFOAM.  It is free
+    software: you can redistribute it and/or modify it under the terms of the
+    GNU General Public License as published by the Free Software Foundation,
+    either version 3 of the License, or (at your option) any later version.
+
+Namespace
+    Foam::curvatureKernels
+
+Description
+    Gauss curvature from the angle defect (thesis section 3.2):
+        K = (2 pi - sum_j theta_j)/A_M                        (eq. 3.7)
+    with theta_j the interior angles at the node of its triangles, weighted
+    by their fan weights, which for a quadrilateral is the two-triangulation
+    average of eq. 4.15-4.16.  At a point on the surface's boundary the
+    defect is taken against pi (Gauss-Bonnet with a straight boundary), so
+    a flat open surface has K = 0 there too; such points are flagged.
+
+SourceFiles
+    angleDefect.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef curvatureKernels_angleDefect_H
+#define curvatureKernels_angleDefect_H
+
+#include "surfaceTopology.H"
+#include "triangleGeometry.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace curvatureKernels
+{
+
+//- Add every valid triangle's weighted angles to its points' angle sums
+//  (zeroed first), eq. 3.2
+void accumulateAngles
+(
+    const surfaceTopology& topology,
+    const triangleGeometry& geometry,
+    scalarField& angleSum
+);
+
+//- Eq. 3.7 at one point, A_M > 0 given
+scalar gaussCurvature
+(
+    const scalar angleSum,
+    const scalar area,
+    const bool onBoundary
+);
+
+} // End namespace curvatureKernels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

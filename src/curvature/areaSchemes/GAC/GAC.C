@@ -1,0 +1,74 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "GAC.H"
+#include "addToRunTimeSelectionTable.H"
+#include "mathematicalConstants.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace areaSchemes
+{
+    defineTypeNameAndDebug(GAC, 0);
+    addToRunTimeSelectionTable(areaScheme, GAC, dictionary);
+}
+}
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::areaSchemes::GAC::GAC(const dictionary& coeffs)
+:
+    areaScheme(coeffs)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::vertexShares Foam::areaSchemes::GAC::geometryAdaptiveShares
+(
+    const triangleShape& shape
+)
+{
+    // The thesis's naming: C the largest angle, a, b, c opposite A, B, C
+    const label C = shape.largestAngle();
+    const label A = (C + 1) % 3;
+    const label B = (C + 2) % 3;
+
+    const scalar a2 = shape.sqrEdge[A];
+    const scalar b2 = shape.sqrEdge[B];
+    const scalar c2 = shape.sqrEdge[C];
+
+    const scalar deltaC = shape.angle[C] - 0.5*constant::mathematical::pi;
+    const scalar cos2 = sqr(::cos(deltaC));
+
+    // Eq. 2.62
+    const scalar pA = a2/(c2 - b2*cos2) + (a2 + c2 - b2)/(64*a2*cos2);
+    // Eq. 2.63
+    const scalar pB = b2/(c2 - a2*cos2) + (b2 + c2 - a2)/(64*b2*cos2);
+    // Eq. 2.64
+    const scalar pC = c2/((a2 + b2)*cos2) - (a2 + b2 - c2)/(64*c2*cos2);
+
+    // Eq. 2.51
+    vertexShares share;
+    share[A] = 0.25*pA;
+    share[B] = 0.25*pB;
+    share[C] = 0.5*pC;
+    return share;
+}
+
+
+Foam::vertexShares Foam::areaSchemes::GAC::shares
+(
+    const triangleShape& shape
+) const
+{
+    return isObtuse(shape) ? geometryAdaptiveShares(shape) : voronoiShares(shape);
+}
+
+// ************************************************************************* //

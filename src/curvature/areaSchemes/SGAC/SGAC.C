@@ -1,0 +1,96 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "SGAC.H"
+#include "addToRunTimeSelectionTable.H"
+#include "mathematicalConstants.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace areaSchemes
+{
+    defineTypeNameAndDebug(SGAC, 0);
+    addToRunTimeSelectionTable(areaScheme, SGAC, dictionary);
+}
+}
+
+#include "GAC.H"
+#include "correctedVoronoi.H"
+#include "unitConversion.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::areaSchemes::SGAC::SGAC(const dictionary& coeffs)
+:
+    areaScheme(coeffs),
+    steepness_(coeffs.getOrDefault<scalar>("steepness", 2)),
+    threshold_(coeffs.getOrDefault<scalar>("threshold", 90)),
+    lowerAngle_(88),
+    upperAngle_(92)
+{
+    const Pair<scalar> band
+    (
+        coeffs.getOrDefault<Pair<scalar>>("band", Pair<scalar>(88, 92))
+    );
+    lowerAngle_ = band.first();
+    upperAngle_ = band.second();
+
+    if (steepness_ <= 0)
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "steepness " << steepness_ << " must be > 0"
+            << exit(FatalIOError);
+    }
+    if (!(lowerAngle_ <= threshold_ && threshold_ <= upperAngle_))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "band (" << lowerAngle_ << ' ' << upperAngle_
+            << ") must contain threshold " << threshold_
+            << exit(FatalIOError);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::areaSchemes::SGAC::blendWeight(const scalar angleDeg) const
+{
+    return 1/(1 + ::exp(-steepness_*(angleDeg - threshold_)));
+}
+
+
+Foam::vertexShares Foam::areaSchemes::SGAC::shares
+(
+    const triangleShape& shape
+) const
+{
+    const scalar theta = radToDeg(shape.angle[shape.largestAngle()]);
+
+    if (theta < lowerAngle_)
+    {
+        return correctedVoronoi::correctedShares(shape);
+    }
+    if (theta > upperAngle_)
+    {
+        return GAC::geometryAdaptiveShares(shape);
+    }
+
+    const scalar t = blendWeight(theta);
+    const vertexShares corrected(correctedVoronoi::correctedShares(shape));
+    const vertexShares adaptive(GAC::geometryAdaptiveShares(shape));
+
+    vertexShares share;
+    for (label i = 0; i < 3; ++i)
+    {
+        share[i] = (1 - t)*corrected[i] + t*adaptive[i];
+    }
+    return share;
+}
+
+// ************************************************************************* //

@@ -1,0 +1,72 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "areaScheme.H"
+#include "mathematicalConstants.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(areaScheme, 0);
+    defineRunTimeSelectionTable(areaScheme, dictionary);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::vertexShares Foam::areaScheme::voronoiShares(const triangleShape& shape)
+{
+    vertexShares share;
+    for (label i = 0; i < 3; ++i)
+    {
+        const label j = (i + 1) % 3;
+        const label k = (i + 2) % 3;
+
+        // Eq. 2.41: edge ij lies opposite vertex k, edge ik opposite j
+        share[i] =
+            0.125
+           *(shape.sqrEdge[k]*shape.cot[k] + shape.sqrEdge[j]*shape.cot[j])
+           /shape.area;
+    }
+    return share;
+}
+
+
+bool Foam::areaScheme::isObtuse(const triangleShape& shape)
+{
+    return
+        shape.angle[shape.largestAngle()]
+      > 0.5*constant::mathematical::pi;
+}
+
+
+void Foam::areaScheme::shares
+(
+    const triangleGeometry& geometry,
+    List<vertexShares>& triangleShares
+) const
+{
+    const List<triangleShape>& shapes = geometry.shapes();
+    const boolList& valid = geometry.valid();
+
+    triangleShares.setSize(shapes.size());
+
+    forAll(shapes, trii)
+    {
+        if (valid[trii])
+        {
+            triangleShares[trii] = shares(shapes[trii]);
+        }
+        else
+        {
+            triangleShares[trii] = Zero;
+        }
+    }
+}
+
+// ************************************************************************* //

@@ -1,0 +1,138 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+    This file is part of libcurvature, which links to OpenFOAM.  It is free
+    software: you can redistribute it and/or modify it under the terms of the
+    GNU General Public License as published by the Free Software Foundation,
+    either version 3 of the License, or (at your option) any later version.
+
+Class
+    Foam::areaScheme
+
+Description
+    Abstract base of the vertex-centred finite volume definitions (VCFV,
+    thesis sections 2.3 and 2.5.2): how a triangle's area A is shared among
+    its three vertices.  A scheme gives the fractions A_i/A; the node's area
+    A_M is the weighted sum of its triangles' parts (eq. 2.11) and its normal
+    N_M the sum of the parts N_i = (A_i/A) N of the triangles' area vectors
+    (eqs. 2.13, 2.16).
+
+    Selected by name through a run-time selection table:
+    \table
+        Name             | Definition                         | Equations
+        barycentric      | A/3 to each vertex                 | 2.10
+        voronoi          | signed cotangent Voronoi area      | 2.39-2.41
+        correctedVoronoi | obtuse: 1/2 to the obtuse vertex   | 2.17
+        GAC              | obtuse: geometry-adaptive portions | 2.51, 2.62-2.64
+        SGAC             | sigmoid blend of the two near 90 deg | 2.5.2
+    \endtable
+
+    A scheme's optional coefficients are read from the sub-dictionary
+    \<scheme\>Coeffs (only SGAC has any).
+
+SourceFiles
+    areaScheme.C
+    areaSchemeNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef areaScheme_H
+#define areaScheme_H
+
+#include "triangleGeometry.H"
+#include "dictionary.H"
+#include "runTimeSelectionTables.H"
+#include "autoPtr.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+//- Fractions of a triangle's area given to its vertices 0, 1, 2
+typedef FixedList<scalar, 3> vertexShares;
+
+/*---------------------------------------------------------------------------*\
+                         Class areaScheme Declaration
+\*---------------------------------------------------------------------------*/
+
+class areaScheme
+{
+public:
+
+    //- Runtime type information
+    TypeName("areaScheme");
+
+
+    // Declare run-time constructor selection table
+
+        declareRunTimeSelectionTable
+        (
+            autoPtr,
+            areaScheme,
+            dictionary,
+            (const dictionary& coeffs),
+            (coeffs)
+        );
+
+
+    // Constructors
+
+        explicit areaScheme(const dictionary&) {}
+
+
+    // Selectors
+
+        //- The scheme of this name, with its coefficients from
+        //  dict.subOrEmptyDict(name + "Coeffs"); an unknown name is a
+        //  FatalIOError on dict that lists the valid names
+        static autoPtr<areaScheme> New
+        (
+            const word& schemeName,
+            const dictionary& dict
+        );
+
+        //- The names of all schemes
+        static wordList names();
+
+
+    //- Destructor
+    virtual ~areaScheme() = default;
+
+
+    // Member Functions
+
+        //- Fractions A_i/A of the area of one triangle
+        virtual vertexShares shares(const triangleShape& shape) const = 0;
+
+        //- Fractions of every triangle (invalid ones get zero)
+        void shares
+        (
+            const triangleGeometry& geometry,
+            List<vertexShares>& triangleShares
+        ) const;
+
+
+    // The literature's partitions, shared by the schemes
+
+        //- Signed Voronoi part of each vertex, eq. 2.41:
+        //  A_i = 1/8 (|r_ij|^2 cot(k) + |r_ik|^2 cot(j))
+        static vertexShares voronoiShares(const triangleShape& shape);
+
+        //- True if the largest angle is above 90 degrees
+        static bool isObtuse(const triangleShape& shape);
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

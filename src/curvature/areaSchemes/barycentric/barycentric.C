@@ -1,0 +1,42 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "barycentric.H"
+#include "addToRunTimeSelectionTable.H"
+#include "mathematicalConstants.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace areaSchemes
+{
+    defineTypeNameAndDebug(barycentric, 0);
+    addToRunTimeSelectionTable(areaScheme, barycentric, dictionary);
+}
+}
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::areaSchemes::barycentric::barycentric(const dictionary& coeffs)
+:
+    areaScheme(coeffs)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::vertexShares Foam::areaSchemes::barycentric::shares
+(
+    const triangleShape&
+) const
+{
+    // Eq. 2.10
+    return vertexShares(1.0/3.0);
+}
+
+// ************************************************************************* //

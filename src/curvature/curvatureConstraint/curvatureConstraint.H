@@ -1,0 +1,189 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+    This file is part of libcurvature, which links to OpenFOAM.  It is free
+    software: you can redistribute it and/or modify it under the terms of the
+    GNU General Public License as published by the Free Software Foundation,
+    either version 3 of the License, or (at your option) any later version.
+
+Class
+    Foam::curvatureConstraint
+
+Description
+    From the points of a surface to the single constraint value of the
+    thesis, and every field on the way: nodal curvature by an estimator,
+    face values by interpolation, area normalisation (eq. 6.1) and the
+    p-norm aggregate (eqs. 5.14, 6.2) of the total curvature k1^2 + k2^2.
+    The patchCurvature function object, the utilities and the tests all go
+    through this class.
+
+    The aggregate runs over
+    - faces:  the area-normalised face total curvature (eq. 6.1), faces
+              with at least one included point;
+    - points: the nodal total curvature of the included points, each point
+              counted once over processors.
+    A point is included unless it carries an excluding flag
+    (curvatureFlags); boundary points of an open surface are included only
+    with includeBoundary.
+
+Usage
+    \verbatim
+    estimator       cotangent;  // optional
+    scheme          SGAC;
+    p               3;
+    aggregate       faces;
+    includeBoundary no;
+    \endverbatim
+
+    \table
+        Property        | Description                         | Required | Default
+        estimator       | curvature estimator                 | no  | cotangent
+        scheme          | area scheme of the cotangent estimator | no | SGAC
+        p               | p-norm exponent, > 0                | no  | 3
+        aggregate       | faces or points                     | no  | faces
+        includeBoundary | boundary points enter the constraint | no | no
+    \endtable
+
+SourceFiles
+    curvatureConstraint.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef curvatureConstraint_H
+#define curvatureConstraint_H
+
+#include "curvatureEstimator.H"
+#include "Enum.H"
+#include "FixedList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                     Class curvatureConstraint Declaration
+\*---------------------------------------------------------------------------*/
+
+class curvatureConstraint
+{
+public:
+
+    // Public Data Types
+
+        enum class aggregateType { faces, points };
+
+        static const Enum<aggregateType> aggregateTypeNames;
+
+        //- Minimum, maximum and mean of a quantity
+        typedef FixedList<scalar, 3> statistics;
+
+
+private:
+
+    // Private Data
+
+        autoPtr<curvatureEstimator> estimator_;
+
+        scalar p_;
+
+        aggregateType aggregate_;
+
+        bool includeBoundary_;
+
+
+    // Results of the last evaluate()
+
+        curvatureFields pointFields_;
+
+        //- Face values of each quantity (curvatureFields::quantityNames)
+        List<scalarField> faceFields_;
+
+        //- Eq. 6.1 of the face total curvature
+        scalarField normalisedTotalCurvature_;
+
+        scalarField faceAreas_;
+
+        boolList faceIncluded_;
+
+        //- Points counted here and not excluded
+        boolList pointIncluded_;
+
+        scalar value_;
+
+        //- Number of points with each flag, over all processors
+        labelList flagCounts_;
+
+        label nIncludedPoints_;
+        label nIncludedFaces_;
+
+
+public:
+
+    // Constructors
+
+        //- From the entries of the table above; a bad entry is a
+        //  FatalIOError on dict
+        explicit curvatureConstraint(const dictionary& dict);
+
+
+    // Member Functions
+
+        //- The dictionary keywords read here and by the estimator
+        wordList keywords() const;
+
+        const curvatureEstimator& estimator() const { return *estimator_; }
+        scalar p() const { return p_; }
+        aggregateType aggregate() const { return aggregate_; }
+        bool includeBoundary() const { return includeBoundary_; }
+
+        //- Compute every field and the constraint value
+        void evaluate
+        (
+            const surfaceTopology& topology,
+            const pointField& points,
+            const pointSynchroniser& synchroniser,
+            const bool normalsIntoFluid
+        );
+
+
+    // Results of the last evaluate()
+
+        //- The constraint value f_p (eq. 6.2); never NaN
+        scalar value() const { return value_; }
+
+        const curvatureFields& pointFields() const { return pointFields_; }
+
+        //- Face values of a quantity (H, K, k1, k2, totalCurvature)
+        const scalarField& faceField(const word& quantity) const;
+
+        const scalarField& normalisedTotalCurvature() const
+        {
+            return normalisedTotalCurvature_;
+        }
+
+        const boolList& faceIncluded() const { return faceIncluded_; }
+        const boolList& pointIncluded() const { return pointIncluded_; }
+
+        const labelList& flagCounts() const { return flagCounts_; }
+        label nIncludedPoints() const { return nIncludedPoints_; }
+        label nIncludedFaces() const { return nIncludedFaces_; }
+
+        //- Min, max, mean of a nodal quantity over the included points of
+        //  all processors (zeros where there is none)
+        statistics pointStatistics(const word& quantity) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

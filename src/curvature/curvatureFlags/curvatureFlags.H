@@ -1,0 +1,96 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+    This file is part of libcurvature, which links to OpenFOAM.  It is free
+    software: you can redistribute it and/or modify it under the terms of the
+    GNU General Public License as published by the Free Software Foundation,
+    either version 3 of the License, or (at your option) any later version.
+
+Namespace
+    Foam::curvatureFlags
+
+Description
+    Bits that mark a point whose curvature is not an ordinary interior
+    estimate.  A point may carry several.
+
+    \table
+        Flag            | Meaning                                | Excluded
+        boundary        | on an edge used by one face only       | option
+        nonManifold     | on an edge used by more than two faces | yes
+        isolated        | used by no valid triangle              | yes
+        degenerate      | touches a zero-area or invalid face    | yes
+        nonFinite       | its coordinates are NaN or infinite    | yes
+        nonPositiveArea | its finite-volume area A_M <= 0        | yes
+        lowValence      | three or fewer neighbours              | no
+        umbilicClamped  | H^2 < K: principal curvatures clamped  | no
+    \endtable
+
+    "Excluded" means the point does not enter the constraint value (and its
+    curvature is set to zero where it cannot be computed); boundary points
+    enter only when asked for.  Flags never stop a run: they are counted and
+    reported.
+
+SourceFiles
+    curvatureFlags.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef curvatureFlags_H
+#define curvatureFlags_H
+
+#include "label.H"
+#include "labelList.H"
+#include "wordList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace curvatureFlags
+{
+
+enum flag : label
+{
+    boundary        = 1 << 0,
+    nonManifold     = 1 << 1,
+    isolated        = 1 << 2,
+    degenerate      = 1 << 3,
+    nonFinite       = 1 << 4,
+    nonPositiveArea = 1 << 5,
+    lowValence      = 1 << 6,
+    umbilicClamped  = 1 << 7
+};
+
+//- Number of distinct flags
+constexpr label nFlags = 8;
+
+//- Points with these flags never enter the constraint value
+constexpr label alwaysExcluded =
+    nonManifold | isolated | degenerate | nonFinite | nonPositiveArea;
+
+//- Points with these flags have no curvature (reported as zero)
+constexpr label noCurvature = isolated | nonFinite | nonPositiveArea;
+
+//- The flags' names, in bit order
+const wordList& names();
+
+//- Number of points carrying each flag, in bit order
+labelList count(const labelUList& pointFlags);
+
+//- The mask of flags that keep a point out of the constraint value
+inline label excludedMask(const bool includeBoundary)
+{
+    return includeBoundary ? alwaysExcluded : (alwaysExcluded | boundary);
+}
+
+} // End namespace curvatureFlags
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

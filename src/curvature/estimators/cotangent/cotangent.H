@@ -1,0 +1,141 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+    This file is part of libcurvature, which links to OpenFOAM.  It is free
+    software: you can redistribute it and/or modify it under the terms of the
+    GNU General Public License as published by the Free Software Foundation,
+    either version 3 of the License, or (at your option) any later version.
+
+Class
+    Foam::curvatureEstimators::cotangent
+
+Description
+    The thesis's estimator: nodal mean curvature from the cotangent
+    Laplace-Beltrami of the position (eqs. 2.35-2.38), Gauss curvature from
+    the angle defect (eq. 3.7), both over the vertex-centred finite volumes
+    of an area scheme (areaScheme), principal and total curvature from them
+    (eqs. 5.5, 5.7).  Polygons enter through the fan average of
+    surfaceTopology (ch. 4 for quadrilaterals).
+
+    After estimate() the intermediate quantities stay available: triangle
+    geometry and parts, and the per-point sums (area, normal, Laplacian,
+    angle sum) completed over processors.
+
+Usage
+    \verbatim
+    estimator   cotangent;
+    scheme      SGAC;
+    \endverbatim
+
+    \table
+        Property   | Description                            | Required | Default
+        estimator  | cotangent                              | no       | cotangent
+        scheme     | area scheme: barycentric voronoi correctedVoronoi GAC SGAC | no | SGAC
+        \<scheme\>Coeffs | the scheme's coefficients (SGAC)   | no       |
+    \endtable
+
+SourceFiles
+    cotangent.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef curvatureEstimators_cotangent_H
+#define curvatureEstimators_cotangent_H
+
+#include "curvatureEstimator.H"
+#include "areaScheme.H"
+#include "triangleGeometry.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace curvatureEstimators
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class cotangent Declaration
+\*---------------------------------------------------------------------------*/
+
+class cotangent
+:
+    public curvatureEstimator
+{
+    // Private Data
+
+        word schemeName_;
+
+        autoPtr<areaScheme> scheme_;
+
+
+    // Intermediate quantities of the last estimate()
+
+        triangleGeometry geometry_;
+
+        List<vertexShares> shares_;
+
+        //- A_M (eq. 2.11)
+        scalarField area_;
+
+        //- N_M, not normalised (eq. 2.13)
+        vectorField normalSum_;
+
+        //- Integrated Laplace-Beltrami of the position (eq. 2.37)
+        vectorField laplacian_;
+
+        //- Weighted interior angles (eq. 3.2)
+        scalarField angleSum_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("cotangent");
+
+
+    // Constructors
+
+        explicit cotangent(const dictionary& dict);
+
+
+    // Member Functions
+
+        virtual wordList keywords() const;
+
+        virtual string description() const;
+
+        virtual void estimate
+        (
+            const surfaceTopology& topology,
+            const pointField& points,
+            const pointSynchroniser& synchroniser,
+            const bool normalsIntoFluid,
+            curvatureFields& result
+        );
+
+
+    // Access to the intermediate quantities
+
+        const areaScheme& scheme() const { return *scheme_; }
+        const triangleGeometry& geometry() const { return geometry_; }
+        const List<vertexShares>& shares() const { return shares_; }
+        const scalarField& area() const { return area_; }
+        const vectorField& normalSum() const { return normalSum_; }
+        const vectorField& laplacian() const { return laplacian_; }
+        const scalarField& angleSum() const { return angleSum_; }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace curvatureEstimators
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,49 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "pNormAggregate.H"
+#include "PstreamReduceOps.H"
+
+// * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
+
+Foam::scalar Foam::curvatureKernels::pNorm
+(
+    const scalarUList& values,
+    const boolUList& included,
+    const scalar p
+)
+{
+    scalar largest = 0;
+    forAll(values, i)
+    {
+        if (included[i])
+        {
+            largest = max(largest, mag(values[i]));
+        }
+    }
+    reduce(largest, maxOp<scalar>());
+
+    if (largest <= 0)
+    {
+        return 0;
+    }
+
+    scalar sum = 0;
+    forAll(values, i)
+    {
+        if (included[i])
+        {
+            sum += ::pow(mag(values[i])/largest, p);
+        }
+    }
+    reduce(sum, sumOp<scalar>());
+
+    // Eq. 5.14
+    return largest*::pow(sum, 1/p);
+}
+
+// ************************************************************************* //

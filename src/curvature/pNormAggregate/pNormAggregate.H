@@ -1,0 +1,56 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+    This file is part of libcurvature, which links to OpenFOAM.  It is free
+    software: you can redistribute it and/or modify it under the terms of the
+    GNU General Public License as published by the Free Software Foundation,
+    either version 3 of the License, or (at your option) any later version.
+
+Namespace
+    Foam::curvatureKernels
+
+Description
+    The p-norm aggregate of the thesis, the single constraint value:
+        f_p(x) = (sum_i |x_i|^p)^(1/p)                       (eq. 5.14)
+    (eqs. 6.2-6.3 with p = 3), over the entries marked included, summed over
+    all processors.  It is evaluated as m (sum (|x_i|/m)^p)^(1/p) with
+    m = max |x_i|, which is the same number without overflow for large p.
+    Non-finite entries never reach it: the estimators flag and exclude them.
+
+SourceFiles
+    pNormAggregate.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef curvatureKernels_pNormAggregate_H
+#define curvatureKernels_pNormAggregate_H
+
+#include "scalarField.H"
+#include "boolList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace curvatureKernels
+{
+
+//- Eq. 5.14 over the included entries of all processors (p > 0)
+scalar pNorm
+(
+    const scalarUList& values,
+    const boolUList& included,
+    const scalar p
+);
+
+} // End namespace curvatureKernels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,23 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "pointSynchroniser.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::pointSynchroniser::pointSynchroniser(const label nPoints)
+:
+    counted_(nPoints, true)
+{}
+
+
+Foam::pointSynchroniser::pointSynchroniser(const boolList& counted)
+:
+    counted_(counted)
+{}
+
+// ************************************************************************* //

@@ -1,0 +1,91 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+    This file is part of libcurvature, which links to OpenFOAM.  It is free
+    software: you can redistribute it and/or modify it under the terms of the
+    GNU General Public License as published by the Free Software Foundation,
+    either version 3 of the License, or (at your option) any later version.
+
+Class
+    Foam::pointSynchroniser
+
+Description
+    How per-point sums are completed across processors.  Every estimator
+    accumulates its point quantities from the local faces only; a point on a
+    processor boundary then needs the sums of all processors that share it.
+    This base class is the serial case (nothing to add) and tells which
+    points a processor counts in global sums (all of them).  The patch
+    version (patchPointSynchroniser) does it for points shared by processors.
+
+SourceFiles
+    pointSynchroniser.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef pointSynchroniser_H
+#define pointSynchroniser_H
+
+#include "scalarField.H"
+#include "vectorField.H"
+#include "labelList.H"
+#include "boolList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                      Class pointSynchroniser Declaration
+\*---------------------------------------------------------------------------*/
+
+class pointSynchroniser
+{
+    // Private Data
+
+        //- Points this processor counts in global sums
+        boolList counted_;
+
+
+public:
+
+    // Constructors
+
+        //- Serial: every one of nPoints points is counted here
+        explicit pointSynchroniser(const label nPoints);
+
+        //- With the points this processor counts
+        explicit pointSynchroniser(const boolList& counted);
+
+
+    //- Destructor
+    virtual ~pointSynchroniser() = default;
+
+
+    // Member Functions
+
+        //- Add the contributions of the other processors sharing a point
+        virtual void sum(scalarField& values) const {}
+        virtual void sum(vectorField& values) const {}
+
+        //- Bitwise-or the flags of the other processors sharing a point
+        virtual void combineFlags(labelList& flags) const {}
+
+        //- True where this processor counts the point in global sums,
+        //  so that a shared point is counted once
+        const boolList& counted() const { return counted_; }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,36 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "principalCurvatures.H"
+#include "curvatureFlags.H"
+
+// * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
+
+void Foam::curvatureKernels::principalCurvatures(curvatureFields& fields)
+{
+    forAll(fields.H, pointi)
+    {
+        const scalar H = fields.H[pointi];
+        const scalar discriminant = sqr(H) - fields.K[pointi];
+
+        if (discriminant < 0)
+        {
+            fields.flags[pointi] |= curvatureFlags::umbilicClamped;
+        }
+        const scalar root = ::sqrt(max(discriminant, scalar(0)));
+
+        // Eq. 5.5
+        fields.k1[pointi] = H + root;
+        fields.k2[pointi] = H - root;
+
+        // Eq. 5.7
+        fields.totalCurvature[pointi] =
+            sqr(fields.k1[pointi]) + sqr(fields.k2[pointi]);
+    }
+}
+
+// ************************************************************************* //
