@@ -24,6 +24,15 @@ void Foam::surfaceTopology::addFanTriangles
     const face& f = faces_[facei];
     const label n = f.size();
 
+    if (n == 3 && f[0] != f[1] && f[1] != f[2] && f[0] != f[2])
+    {
+        // Its only fan: itself
+        triangles.append(triFace(f[0], f[1], f[2]));
+        weights.append(1);
+        triangleFace.append(facei);
+        return;
+    }
+
     // Distinct fan triangles of this face, with the number of fans using each
     DynamicList<triFace> fanTriangles(n*(n - 2));
     DynamicList<label> nFans(n*(n - 2));

@@ -1,0 +1,16 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The C++ unit tests of the kernels (tests/unit), run through pytest."""
+
+import shutil
+import subprocess
+
+
+def test_kernels_on_hand_worked_cases():
+    """Every check of Test-curvatureKernels passes (tolerance 1e-12 there:
+    the expected values are exact fractions or closed forms)."""
+    exe = shutil.which("Test-curvatureKernels")
+    assert exe, "Test-curvatureKernels is not built: run ./Allwmake"
+    run = subprocess.run([exe], capture_output=True, text=True, timeout=120)
+    failures = [l for l in run.stdout.splitlines() if l.startswith("FAIL")]
+    assert run.returncode == 0 and not failures, "\n".join(failures) or run.stderr
+    assert " passed, 0 failed" in run.stdout

@@ -1,0 +1,331 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+Application
+    Test-curvatureKernels
+
+Description
+    Unit tests of the kernels on cases worked by hand from the thesis's
+    equations: each area scheme's parts on single triangles (equilateral,
+    right, obtuse at 100 and 120 degrees), the fan average of quadrilaterals
+    and pentagons, and eqs. 2.38 and 3.7 on a regular tetrahedron.
+
+    Prints one line per check and closes with "N passed, M failed"; exits
+    non-zero if any check failed.  Tolerance 1e-12 (relative to 1): the
+    expected values are exact fractions or closed forms, so only round-off
+    separates them from the kernels'.
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "areaScheme.H"
+#include "surfaceTopology.H"
+#include "triangleGeometry.H"
+#include "curvatureConstraint.H"
+#include "curvatureFlags.H"
+#include "pointSynchroniser.H"
+#include "mathematicalConstants.H"
+#include "unitConversion.H"
+
+using namespace Foam;
+using constant::mathematical::pi;
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+static label nPassed = 0;
+static label nFailed = 0;
+
+static void check
+(
+    const string& what,
+    const scalar expected,
+    const scalar actual,
+    const scalar tolerance = 1e-12
+)
+{
+    const bool ok = mag(expected - actual) <= tolerance*max(1, mag(expected));
+    (ok ? nPassed : nFailed)++;
+    Info<< (ok ? "PASS " : "FAIL ") << what.c_str()
+        << ": expected " << expected << ", got " << actual << nl;
+}
+
+
+static void checkShares
+(
+    const word& schemeName,
+    const string& triangleName,
+    const triangleShape& shape,
+    const vertexShares& expected
+)
+{
+    const autoPtr<areaScheme> scheme(areaScheme::New(schemeName, dictionary()));
+    const vertexShares actual(scheme->shares(shape));
+    for (label i = 0; i < 3; ++i)
+    {
+        check
+        (
+            schemeName + ", " + triangleName + ", vertex " + Foam::name(i),
+            expected[i],
+            actual[i]
+        );
+    }
+}
+
+
+//- Isosceles triangle with unit legs and the angle apexDeg at vertex 2
+static triangleShape isosceles(const scalar apexDeg)
+{
+    const scalar half = 0.5*degToRad(apexDeg);
+    return triangleShape::of
+    (
+        point(::sin(half), ::cos(half), 0),
+        point(-::sin(half), ::cos(half), 0),
+        point(0, 0, 0)
+    );
+}
+
+
+int main(int argc, char *argv[])
+{
+    argList::noParallel();
+    argList::noBanner();
+    argList args(argc, argv);
+
+    // Equilateral: every scheme gives A/3 (eqs. 2.10, 2.41)
+    {
+        const triangleShape shape = triangleShape::of
+        (
+            point(0, 0, 0), point(1, 0, 0), point(0.5, ::sqrt(3.0)/2, 0)
+        );
+        for (const word& scheme : areaScheme::names())
+        {
+            checkShares(scheme, "equilateral", shape, vertexShares(1.0/3));
+        }
+        check("equilateral, area", ::sqrt(3.0)/4, shape.area);
+        check("equilateral, cot", 1/::sqrt(3.0), shape.cot[0]);
+    }
+
+    // Right angle at vertex 2, unit legs: Voronoi gives A/2 to the right
+    // angle and A/4 to the others (eq. 2.41 with cot 45 = 1, cot 90 = 0).
+    // GAC formulas at dC = 0, c^2 = a^2 + b^2: p_A = p_B = 1 + 1/32,
+    // p_C = 1 (eqs. 2.62-2.64); SGAC at theta = 90 blends with t = 1/2.
+    {
+        const triangleShape shape = isosceles(90);
+        checkShares("barycentric", "right", shape, vertexShares(1.0/3));
+        checkShares("voronoi", "right", shape, vertexShares({0.25, 0.25, 0.5}));
+        checkShares
+        (
+            "correctedVoronoi", "right", shape, vertexShares({0.25, 0.25, 0.5})
+        );
+        checkShares("GAC", "right", shape, vertexShares({0.25, 0.25, 0.5}));
+        const scalar blended = 0.5*(0.25 + 0.25*(1 + 1.0/32));
+        checkShares
+        (
+            "SGAC", "right", shape, vertexShares({blended, blended, 0.5})
+        );
+    }
+
+    // Obtuse, 120 degrees at vertex 2 between unit edges: a = b = 1,
+    // c^2 = 3, dC = 30 deg, cos^2 dC = 3/4, cot 30 = sqrt 3, cot 120 =
+    // -1/sqrt 3.  Voronoi: A_C = 1/8 (cot 30 + cot 30) = A, A_A = A_B = 0.
+    // GAC: p_A = p_B = 4/9 + 1/16, p_C = 2 + 1/144; parts sum to 1.2569 A.
+    {
+        const triangleShape shape = isosceles(120);
+        checkShares("voronoi", "obtuse 120", shape, vertexShares({0, 0, 1}));
+        checkShares
+        (
+            "correctedVoronoi", "obtuse 120", shape,
+            vertexShares({0.25, 0.25, 0.5})
+        );
+        const scalar pA = 4.0/9 + 1.0/16;
+        const scalar pC = 2 + 1.0/144;
+        const vertexShares gac({0.25*pA, 0.25*pA, 0.5*pC});
+        checkShares("GAC", "obtuse 120", shape, gac);
+        checkShares("SGAC", "obtuse 120", shape, gac);
+    }
+
+    // Obtuse, 100 degrees at vertex 2 between unit edges: cot 40, cot 100
+    // and c^2 = 2 - 2 cos 100 in eq. 2.41; in eqs. 2.62-2.64
+    // cos^2 dC = cos^2 10 deg (values evaluated separately in Python)
+    {
+        const triangleShape shape = isosceles(100);
+        const scalar voronoiA = 0.19746542181734927;
+        checkShares
+        (
+            "voronoi", "obtuse 100", shape,
+            vertexShares({voronoiA, voronoiA, 1 - 2*voronoiA})
+        );
+        checkShares
+        (
+            "correctedVoronoi", "obtuse 100", shape,
+            vertexShares({0.25, 0.25, 0.5})
+        );
+        const vertexShares gac
+        ({
+            0.19094899074622504, 0.19094899074622504, 0.6062610003630113
+        });
+        checkShares("GAC", "obtuse 100", shape, gac);
+        checkShares("SGAC", "obtuse 100", shape, gac);
+    }
+
+    // SGAC inside its band: theta = 89 deg, t = 1/(1 + e^2), blending
+    // Voronoi parts (acute) with the GAC formulas
+    {
+        const triangleShape shape = isosceles(89);
+        const vertexShares voronoi(areaScheme::voronoiShares(shape));
+        const autoPtr<areaScheme> gacScheme
+        (
+            areaScheme::New("GAC", dictionary())
+        );
+        const autoPtr<areaScheme> sgac(areaScheme::New("SGAC", dictionary()));
+        // GAC of an acute triangle is Voronoi; its formulas come from 120
+        // and 100 deg above, so only the blend weight is checked here
+        const scalar t = 1/(1 + ::exp(2.0));
+        const vertexShares blended(sgac->shares(shape));
+        check("GAC, acute 89 = voronoi", voronoi[2], gacScheme->shares(shape)[2]);
+        check
+        (
+            "SGAC, 89: blend weight from the apex part",
+            t,
+            (blended[2] - voronoi[2])
+           /(
+                0.5*(  // eq. 2.64 at 89 deg, a = b = 1
+                    (2 - 2*::cos(degToRad(89)))/(2*sqr(::cos(degToRad(-1))))
+                  - (2 - (2 - 2*::cos(degToRad(89))))
+                   /(64*(2 - 2*::cos(degToRad(89)))*sqr(::cos(degToRad(-1))))
+                )
+              - voronoi[2]
+            ),
+            1e-10
+        );
+    }
+
+    // Unit square: four corner triangles of weight 1/2 (ch. 4); Voronoi
+    // area of each corner = 1/2 (1/8 + 1/8 + 1/4) = 1/4, angle = 90 deg
+    {
+        const faceList faces({face({0, 1, 2, 3})});
+        const pointField points
+        ({
+            point(0, 0, 0), point(1, 0, 0), point(1, 1, 0), point(0, 1, 0)
+        });
+        const surfaceTopology topology(faces, points.size());
+        check("square: fan triangles", 4, topology.triangles().size());
+        check("square: weight", 0.5, topology.triangleWeights()[0]);
+
+        dictionary dict;
+        dict.add("scheme", "voronoi");
+        dict.add("includeBoundary", true);
+        curvatureConstraint constraint(dict);
+        constraint.evaluate(topology, points, pointSynchroniser(4), false);
+        check("square: corner area", 0.25, constraint.pointFields().area[0]);
+        check
+        (
+            "square: boundary K = (pi - pi/2)/A",
+            (pi - 0.5*pi)/0.25,
+            constraint.pointFields().K[0]
+        );
+        check
+        (
+            "square: corners flagged boundary",
+            4,
+            constraint.flagCounts()[0]
+        );
+    }
+
+    // Regular pentagon: each apex's fan has two ears and one middle
+    // triangle; an ear is in two fans (weight 2/5), a middle one in one
+    // (1/5); weights sum to n - 2 = 3 and weighted areas to the pentagon's
+    {
+        pointField points(5);
+        forAll(points, i)
+        {
+            const scalar angle = 2*pi*i/5;
+            points[i] = point(::cos(angle), ::sin(angle), 0);
+        }
+        const faceList faces({face({0, 1, 2, 3, 4})});
+        const surfaceTopology topology(faces, points.size());
+        triangleGeometry geometry;
+        geometry.update(topology, points);
+
+        check("pentagon: fan triangles", 10, topology.triangles().size());
+        scalar weightSum = 0;
+        scalar area = 0;
+        forAll(topology.triangles(), trii)
+        {
+            weightSum += topology.triangleWeights()[trii];
+            area +=
+                topology.triangleWeights()[trii]*geometry.shapes()[trii].area;
+        }
+        check("pentagon: weights sum", 3, weightSum);
+        check
+        (
+            "pentagon: weighted area",
+            faces[0].mag(points),
+            area
+        );
+    }
+
+    // Regular tetrahedron, vertices (+-1, +-1, +-1) with an even number of
+    // minus signs: edge 2 sqrt 2, face area 2 sqrt 3 = A_M (every scheme).
+    // Eq. 3.7: K = (2 pi - 3 pi/3)/A_M = pi/(2 sqrt 3).  Eq. 2.37: the
+    // Laplacian is cot 60 (sum r_j - 3 r_i) = -(4/sqrt 3) r_i, |r_i| =
+    // sqrt 3, so eq. 2.38 gives H = 4/(2 A_M) = 1/sqrt 3, positive seen from
+    // outside with outward normals taken as pointing into the fluid.
+    {
+        const pointField points
+        ({
+            point(1, 1, 1), point(-1, -1, 1), point(-1, 1, -1), point(1, -1, -1)
+        });
+        const faceList faces
+        ({
+            face({0, 1, 3}), face({0, 2, 1}), face({0, 3, 2}), face({1, 2, 3})
+        });
+        const surfaceTopology topology(faces, points.size());
+
+        for (const word& scheme : areaScheme::names())
+        {
+            dictionary dict;
+            dict.add("scheme", scheme);
+            curvatureConstraint constraint(dict);
+            constraint.evaluate(topology, points, pointSynchroniser(4), true);
+            const curvatureFields& fields = constraint.pointFields();
+            check(scheme + ": tetrahedron A_M", 2*::sqrt(3.0), fields.area[1]);
+            check
+            (
+                scheme + ": tetrahedron K", pi/(2*::sqrt(3.0)), fields.K[1]
+            );
+            check(scheme + ": tetrahedron H", 1/::sqrt(3.0), fields.H[2]);
+            // Eq. 5.14 over points: (4 kappa^p)^(1/p), kappa = 2 H^2 when
+            // clamped (H^2 < K here)
+            check
+            (
+                scheme + ": tetrahedron umbilicClamped",
+                4,
+                constraint.flagCounts()[7]
+            );
+        }
+
+        // The same surface with flipped normals: H changes sign only
+        dictionary dict;
+        dict.add("aggregate", "points");
+        dict.add("p", 2);
+        curvatureConstraint constraint(dict);
+        constraint.evaluate(topology, points, pointSynchroniser(4), false);
+        check("tetrahedron, patch convention H", -1/::sqrt(3.0),
+            constraint.pointFields().H[0]);
+        check
+        (
+            "tetrahedron, p-norm over points, p = 2",
+            ::sqrt(4*sqr(2*sqr(1/::sqrt(3.0)))),
+            constraint.value()
+        );
+    }
+
+    Info<< nl << nPassed << " passed, " << nFailed << " failed" << nl;
+    return nFailed ? 1 : 0;
+}
+
+// ************************************************************************* //
