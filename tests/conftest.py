@@ -16,6 +16,7 @@ import re
 import shutil
 import subprocess
 import sys
+import tempfile
 
 import numpy as np
 import pytest
@@ -64,25 +65,26 @@ def run_surface_curvature(surface_path, *options, csv=True, cwd=None):
     arrays keyed by the csv header (x, y, z, H, K, k1, k2, totalCurvature),
     one entry per point in file order, or None if no csv was written (for
     example on a failed run).  With csv=False no -csv option is passed.
+    The csv goes to a private temporary directory (never next to the
+    surface, which may be a committed mesh), which is also the working
+    directory unless `cwd` is given.
     """
     exe = utility_path()
-    surface_path = os.fspath(surface_path)
-    args = [exe, surface_path] + [str(o) for o in options]
-    csv_path = None
-    if csv:
-        base = os.path.splitext(surface_path)[0]
-        tag = re.sub(r"[^A-Za-z0-9]+", "_", "_".join(str(o) for o in options))
-        csv_path = f"{base}.{tag or 'default'}.csv"
-        if os.path.exists(csv_path):
-            os.remove(csv_path)
-        args += ["-csv", csv_path]
-    proc = subprocess.run(args, stdout=subprocess.PIPE,
-                          stderr=subprocess.STDOUT, text=True,
-                          errors="replace", timeout=TIMEOUT,
-                          cwd=cwd or os.path.dirname(surface_path) or None)
-    table = None
-    if csv_path and os.path.exists(csv_path) and proc.returncode == 0:
-        table = read_csv(csv_path)
+    surface_path = os.path.abspath(os.fspath(surface_path))
+    with tempfile.TemporaryDirectory(prefix="surfaceCurvature.") as work:
+        args = [exe, surface_path] + [str(o) for o in options]
+        csv_path = os.path.join(work, "curvature.csv") if csv else None
+        if csv_path:
+            args += ["-csv", csv_path]
+        cwd = os.path.abspath(cwd or work)
+        env = dict(os.environ, PWD=cwd)   # else OpenFOAM warns "PWD is not cwd"
+        proc = subprocess.run(args, stdout=subprocess.PIPE,
+                              stderr=subprocess.STDOUT, text=True,
+                              errors="replace", timeout=TIMEOUT, cwd=cwd,
+                              env=env)
+        table = None
+        if csv_path and os.path.exists(csv_path) and proc.returncode == 0:
+            table = read_csv(csv_path)
     return proc.returncode, proc.stdout, table
 
 

@@ -55,6 +55,7 @@ Usage
 
 #include "argList.H"
 #include "MeshedSurfaces.H"
+#include "sigFpe.H"
 #include "curvatureConstraint.H"
 #include "areaScheme.H"
 #include "curvatureOutput.H"
@@ -127,7 +128,18 @@ int main(int argc, char *argv[])
 
     curvatureConstraint constraint(options);
 
+    // OpenFOAM's readers raise SIGFPE on "nan" when trapping is on; read
+    // without it so that the check below reports such points instead
+    const bool trapping = sigFpe::active();
+    if (trapping)
+    {
+        sigFpe::unset();
+    }
     const meshedSurface surface(surfaceFile);
+    if (trapping)
+    {
+        sigFpe::set();
+    }
     const pointField& points = surface.points();
     const faceList& faces = surface.surfFaces();
 

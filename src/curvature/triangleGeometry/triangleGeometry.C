@@ -30,7 +30,10 @@ Foam::triangleShape Foam::triangleShape::of
         const scalar cosine = toNext & toPrev;
 
         shape.sqrEdge[(i + 2) % 3] = magSqr(toNext);
-        shape.cot[i] = cosine/twiceArea;
+        // No division by zero: solvers trap floating-point exceptions, and
+        // a zero-area triangle is marked invalid and skipped anyway
+        shape.cot[i] =
+            std::isgreater(twiceArea, scalar(0)) ? cosine/twiceArea : 0;
         shape.angle[i] = ::atan2(twiceArea, cosine);
     }
 

@@ -1,0 +1,226 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Bad input and hard-but-valid geometry through surfaceCurvature.
+
+Bad input must end with a non-zero exit code (returncode > 0: an exit, not a
+signal; a negative returncode is a crash), a message saying what is wrong,
+and no core dump.  Hard geometry must run (exit 0) with finite csv values,
+a finite constraint value and the expected flag counts.
+"""
+
+import os
+
+import numpy as np
+import pytest
+
+import surfaces
+from conftest import (SCHEMES, constraint_value, flagged_counts, write_obj)
+
+
+def assert_clean_failure(rc, out, *phrases):
+    """Exit code > 0 (not a signal), no stack trace, message contains one
+    of `phrases` (case-insensitive)."""
+    assert rc > 0, f"returncode {rc} (negative = killed by signal):\n{out}"
+    assert "sigHandler" not in out and "printStack" not in out, out
+    assert any(p.lower() in out.lower() for p in phrases), out
+
+
+def write_text(path, text):
+    with open(path, "w") as f:
+        f.write(text)
+    return str(path)
+
+
+def star(tmp_dir):
+    return write_obj(surfaces.uv_star(6, 0.1), tmp_dir / "star.obj")
+
+
+def test_missing_file(surface_curvature, tmp_dir):
+    rc, out, _ = surface_curvature(tmp_dir / "missing.obj")
+    assert_clean_failure(rc, out, "missing.obj")
+    assert not os.path.exists(tmp_dir / "core")
+
+
+def test_garbage_obj(surface_curvature, tmp_dir):
+    """Text that is no OBJ: read as an empty surface -> 'no faces'."""
+    path = write_text(tmp_dir / "garbage.obj", "this is not a surface\n")
+    rc, out, _ = surface_curvature(path)
+    assert_clean_failure(rc, out, "no faces", "garbage")
+
+
+def test_garbage_stl(surface_curvature, tmp_dir):
+    """Random bytes with an .stl name: the STL reader's error, exit 1."""
+    rng = np.random.default_rng(1)
+    path = tmp_dir / "garbage.stl"
+    path.write_bytes(rng.integers(0, 256, 300, dtype=np.uint8).tobytes())
+    rc, out, _ = surface_curvature(path)
+    assert_clean_failure(rc, out, "error")
+
+
+def test_unknown_extension(surface_curvature, tmp_dir):
+    """A readable file of an unknown format: message lists the valid types."""
+    path = write_text(tmp_dir / "surface.xyz", "v 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                      "f 1 2 3\n")
+    rc, out, _ = surface_curvature(path)
+    assert_clean_failure(rc, out, "xyz", "extension")
+
+
+def test_directory_as_input(surface_curvature, tmp_dir):
+    """A directory with a surface's name is not readable as a surface."""
+    os.mkdir(tmp_dir / "dir.obj")
+    rc, out, _ = surface_curvature(tmp_dir / "dir.obj")
+    assert_clean_failure(rc, out, "dir.obj")
+
+
+def test_unknown_scheme(surface_curvature, tmp_dir):
+    """The message names the bad scheme and lists all valid ones."""
+    rc, out, _ = surface_curvature(star(tmp_dir), "-scheme", "cotan")
+    assert_clean_failure(rc, out, "cotan")
+    for scheme in SCHEMES:
+        assert scheme in out, out
+
+
+@pytest.mark.parametrize("p", ["0", "-1", "-0.5"])
+def test_p_not_positive(surface_curvature, tmp_dir, p):
+    rc, out, _ = surface_curvature(star(tmp_dir), "-p", p)
+    assert_clean_failure(rc, out, "p")
+    assert "Constraint value" not in out
+
+
+def test_p_not_a_number(surface_curvature, tmp_dir):
+    rc, out, _ = surface_curvature(star(tmp_dir), "-p", "three")
+    assert_clean_failure(rc, out, "three", "read")
+
+
+def test_bad_aggregate(surface_curvature, tmp_dir):
+    rc, out, _ = surface_curvature(star(tmp_dir), "-aggregate", "edges")
+    assert_clean_failure(rc, out, "edges")
+
+
+@pytest.mark.parametrize("text", ["", "v 0 0 0\nv 1 0 0\nv 0 1 0\n"],
+                         ids=["emptyFile", "pointsNoFaces"])
+def test_empty_surface(surface_curvature, tmp_dir, text):
+    rc, out, _ = surface_curvature(write_text(tmp_dir / "empty.obj", text))
+    assert_clean_failure(rc, out, "no faces", "empty")
+
+
+@pytest.mark.parametrize("token", ["nan", "inf"])
+def test_non_finite_coordinates(surface_curvature, tmp_dir, token):
+    """An OBJ with a 'nan'/'inf' coordinate: clean exit > 0 with a message.
+
+    The utility checks for non-finite points itself (message 'non-finite
+    coordinates'); OpenFOAM's reader may refuse first, also acceptable, but
+    a floating-point-exception signal is not.
+    """
+    path = write_text(tmp_dir / "nan.obj", f"v 0 0 0\nv 1 0 {token}\n"
+                      "v 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n")
+    rc, out, _ = surface_curvature(path)
+    assert_clean_failure(rc, out, "non-finite", token, "error")
+
+
+# ---------------------------------------------------------------------------
+# Hard but valid geometry
+# ---------------------------------------------------------------------------
+
+def check_valid_run(run, path, scheme="SGAC"):
+    """Run; assert exit 0, finite csv and constraint; return flag counts."""
+    rc, out, csv = run(path, "-scheme", scheme)
+    assert rc == 0, out
+    for name, values in csv.items():
+        assert np.all(np.isfinite(values)), (name, out)
+    assert np.isfinite(constraint_value(out)), out
+    return flagged_counts(out), csv, out
+
+
+@pytest.mark.parametrize("scheme", SCHEMES)
+def test_zero_area_face(surface_curvature, tmp_dir, scheme):
+    """A sliver (a, m, b) with m the midpoint of the boundary edge a-b: its
+    3 points are 'degenerate'; m, in no other face, has A_M = 0 and is
+    'nonPositiveArea'; the constraint value is that of the mesh without it
+    (degenerate points are excluded)."""
+    mesh = surfaces.saddle(4)
+    a, b = mesh.faces[0][0], mesh.faces[0][1]
+    points = np.vstack([mesh.points, 0.5 * (mesh.points[a] + mesh.points[b])])
+    sliver = surfaces.Mesh(points, mesh.faces + [[a, len(points) - 1, b]])
+    flags, csv, out = check_valid_run(
+        surface_curvature, write_obj(sliver, tmp_dir / "z.obj"), scheme)
+    assert flags["degenerate"] == 3
+    assert flags["nonPositiveArea"] == 1
+    assert csv["H"][-1] == 0 and csv["K"][-1] == 0
+    _, _, ref_out = check_valid_run(
+        surface_curvature, write_obj(mesh, tmp_dir / "ref.obj"), scheme)
+    assert constraint_value(out) == pytest.approx(constraint_value(ref_out),
+                                                  rel=1e-12)
+
+
+def test_non_manifold_edge(surface_curvature, tmp_dir):
+    """A third face on an interior edge of a saddle: the edge's 2 points are
+    'nonManifold'; boundary counts as in Python (edges with one face)."""
+    mesh = surfaces.saddle(4)
+    e0, e1 = mesh.faces[4][0], mesh.faces[4][1]
+    points = np.vstack([mesh.points, [0.0, 0.0, 1.0]])
+    nm = surfaces.Mesh(points, mesh.faces + [[e0, e1, len(points) - 1]])
+    assert nm.edge_face_counts()[tuple(sorted((e0, e1)))] == 3
+    flags, _, _ = check_valid_run(surface_curvature,
+                                  write_obj(nm, tmp_dir / "nm.obj"))
+    assert flags["nonManifold"] == 2
+    assert flags["boundary"] == int(nm.boundary_points().sum())
+
+
+def test_duplicate_point_unused(surface_curvature, tmp_dir):
+    """A copy of point 0 used by no face: 1 'isolated' point, H = K = 0
+    there, the rest as without it."""
+    mesh = surfaces.icosphere(2)
+    dup = surfaces.Mesh(np.vstack([mesh.points, mesh.points[:1]]), mesh.faces)
+    flags, csv, _ = check_valid_run(surface_curvature,
+                                    write_obj(dup, tmp_dir / "d.obj"))
+    assert flags["isolated"] == 1 and flags["boundary"] == 0
+    assert csv["H"][-1] == 0 and csv["K"][-1] == 0
+    assert np.all(csv["H"][:-1] > 0.9)
+
+
+def test_duplicate_point_used(surface_curvature, tmp_dir):
+    """One face uses a copy of point 0 (same coordinates): the surface is
+    cut there, so both copies and the face's 2 other points are on boundary
+    edges (4 boundary points, as Python counts)."""
+    mesh = surfaces.icosphere(2)
+    faces = [list(f) for f in mesh.faces]
+    n = len(mesh.points)
+    for f in faces:
+        if 0 in f:
+            f[f.index(0)] = n
+            break
+    dup = surfaces.Mesh(np.vstack([mesh.points, mesh.points[:1]]), faces)
+    flags, _, _ = check_valid_run(surface_curvature,
+                                  write_obj(dup, tmp_dir / "d2.obj"))
+    assert flags["boundary"] == int(dup.boundary_points().sum()) == 4
+
+
+@pytest.mark.parametrize("include", [False, True])
+def test_open_surface(surface_curvature, tmp_dir, include):
+    """Open saddle 6x6: 20 boundary points flagged; -includeBoundary changes
+    the constraint value (the boundary then enters it)."""
+    mesh = surfaces.saddle(6)
+    path = write_obj(mesh, tmp_dir / "open.obj")
+    flags, _, out = check_valid_run(surface_curvature, path)
+    assert flags["boundary"] == int(mesh.boundary_points().sum()) == 20
+    if include:
+        rc, out_b, _ = surface_curvature(path, "-scheme", "SGAC",
+                                         "-includeBoundary")
+        assert rc == 0, out_b
+        value = constraint_value(out_b)
+        assert np.isfinite(value) and value != constraint_value(out)
+
+
+@pytest.mark.parametrize("scheme", SCHEMES)
+def test_valence_three(surface_curvature, tmp_dir, scheme):
+    """Regular tetrahedron: every point has 3 neighbours -> 4 'lowValence'
+    points, values finite; by symmetry all four points have the same H > 0
+    and K = (2 pi - 3 pi/3) / A_M > 0."""
+    tet = surfaces.Mesh([[1, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]],
+                        [[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 3, 2]])
+    flags, csv, _ = check_valid_run(surface_curvature,
+                                    write_obj(tet, tmp_dir / "tet.obj"),
+                                    scheme)
+    assert flags["lowValence"] == 4
+    assert np.all(csv["H"] > 0) and np.all(csv["K"] > 0)
+    assert np.ptp(csv["H"]) < 1e-12 * abs(csv["H"][0])
