@@ -1,0 +1,189 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+    This file is part of libcurvature, which links to OpenFOAM.  It is free
+    software: you can redistribute it and/or modify it under the terms of the
+    GNU General Public License as published by the Free Software Foundation,
+    either version 3 of the License, or (at your option) any later version.
+
+Application
+    patchCurvature
+
+Group
+    grpPostProcessingUtilities
+
+Description
+    Discrete curvature of wall patches and the p-norm constraint value, at
+    the times selected by the usual time options, in serial or parallel.
+    It runs the patchCurvature function object
+    (Foam::functionObjects::patchCurvature) at each time: the fields of
+    that function object are written into the time directories and its
+    rows to postProcessing/patchCurvature/\<time\>/patchCurvature.dat.
+
+    A time whose mesh has another topology (a new polyMesh in the time
+    directory) rebuilds the patch addressing; moved points are read and
+    used at every time.
+
+Usage
+    \b patchCurvature [OPTION]
+
+    Options:
+      - \par -patches \<list\>
+        Patches: names, regular expressions, groups, e.g. '(wall ".*Body")',
+        default all wall patches
+
+      - \par -scheme \<name\>
+        Area scheme (barycentric voronoi correctedVoronoi GAC SGAC),
+        default SGAC
+
+      - \par -p \<value\>
+        p-norm exponent, > 0, default 3
+
+      - \par -aggregate \<faces|points\>
+        What the p-norm runs over, default faces
+
+      - \par -includeBoundary
+        Boundary points of the selected surface enter the constraint value
+
+      - \par -noWriteFields
+        Do not write the fields
+
+      - \par -writeVtk
+        Also write the surface with fields as VTK polydata
+
+      - \par -time, -latestTime, -noZero, -region, -parallel
+        As for every OpenFOAM utility
+
+\*---------------------------------------------------------------------------*/
+
+#include "fvCFD.H"
+#include "timeSelector.H"
+#include "patchCurvature.H"
+
+using namespace Foam;
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Curvature of wall patches and the p-norm constraint value,"
+        " by the patchCurvature function object"
+    );
+    argList::noFunctionObjects();
+    timeSelector::addOptions();
+    #include "addRegionOption.H"
+
+    argList::addOption
+    (
+        "patches",
+        "list",
+        "Patches (names, regular expressions, groups),"
+        " e.g. '(wall \".*Body\")'"
+        " (default all wall patches)"
+    );
+    argList::addOption
+    (
+        "scheme",
+        "name",
+        "Area scheme: barycentric voronoi correctedVoronoi GAC SGAC"
+        " (default SGAC)"
+    );
+    argList::addOption("p", "value", "p-norm exponent > 0 (default 3)");
+    argList::addOption
+    (
+        "aggregate",
+        "faces|points",
+        "What the p-norm runs over (default faces)"
+    );
+    argList::addBoolOption
+    (
+        "includeBoundary",
+        "Boundary points enter the constraint value"
+    );
+    argList::addBoolOption("noWriteFields", "Do not write the fields");
+    argList::addBoolOption
+    (
+        "writeVtk",
+        "Also write the surface with fields (.vtp)"
+    );
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+
+    instantList timeDirs = timeSelector::select0(runTime, args);
+
+    #include "createNamedMesh.H"
+
+    // The options as the function object's dictionary, so that bad values
+    // get the same checks and messages as in a controlDict
+    dictionary dict;
+    dict.name() = "patchCurvature-options";
+    dict.add("type", functionObjects::patchCurvature::typeName);
+    if (args.found("patches"))
+    {
+        dict.add("patches", args.getList<wordRe>("patches"));
+    }
+    for (const word& option : {"scheme", "aggregate"})
+    {
+        if (args.found(option))
+        {
+            dict.add(option, args.get<word>(option));
+        }
+    }
+    if (args.found("p"))
+    {
+        dict.add("p", args.get<scalar>("p"));
+    }
+    dict.add("includeBoundary", args.found("includeBoundary"));
+    dict.add("writeFields", !args.found("noWriteFields"));
+    dict.add("writeVtk", args.found("writeVtk"));
+    if (regionName != polyMesh::defaultRegion)
+    {
+        dict.add("region", regionName);
+    }
+
+    autoPtr<functionObjects::patchCurvature> curvature;
+
+    forAll(timeDirs, timei)
+    {
+        runTime.setTime(timeDirs[timei], timei);
+
+        Info<< "Time = " << runTime.timeName() << endl;
+
+        const polyMesh::readUpdateState state = mesh.readUpdate();
+
+        if
+        (
+            !curvature.valid()
+         || state == polyMesh::TOPO_CHANGE
+         || state == polyMesh::TOPO_PATCH_CHANGE
+        )
+        {
+            curvature.reset
+            (
+                new functionObjects::patchCurvature
+                (
+                    functionObjects::patchCurvature::typeName,
+                    runTime,
+                    dict
+                )
+            );
+        }
+
+        curvature->execute();
+        curvature->write();
+
+        Info<< endl;
+    }
+
+    Info<< "End\n" << endl;
+
+    return 0;
+}
+
+// ************************************************************************* //

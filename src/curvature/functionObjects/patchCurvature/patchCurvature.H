@@ -1,0 +1,291 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+    This file is part of libcurvature, which links to OpenFOAM.  It is free
+    software: you can redistribute it and/or modify it under the terms of the
+    GNU General Public License as published by the Free Software Foundation,
+    either version 3 of the License, or (at your option) any later version.
+
+Class
+    Foam::functionObjects::patchCurvature
+
+Group
+    grpFieldFunctionObjects
+
+Description
+    Discrete curvature of wall patches and the p-norm curvature constraint
+    value of the thesis, during a run (serial or decomposed, on a moving
+    mesh) or afterwards (postProcess, the patchCurvature utility).
+
+    The selected patches form one surface: a point shared by two selected
+    patches uses the faces of both.  The curvature itself is computed by
+    Foam::curvatureConstraint (see there for the estimator, the schemes and
+    the aggregate); this function object only gathers the patch, passes it
+    on and writes the results.
+
+    Sign: the normals are the patch normals (out of the fluid); H > 0 where
+    the wall is convex seen from the fluid (a sphere in an external flow:
+    H = +1/R).
+
+    Points on the edge of the selected surface (a wall meeting an inlet)
+    carry the flag 'boundary'; they enter the constraint value only with
+    includeBoundary.  Geometry trouble during a run (degenerate faces,
+    non-finite points, ...) never stops the run: the points are flagged,
+    excluded and counted, and a warning is printed the first time.
+
+    At every execution:
+    - the log line with the constraint value,
+    - a row of postProcessing/\<name\>/\<startTime\>/patchCurvature.dat:
+      time, constraint value, min/max/mean over the included points of H,
+      K, k1, k2 and totalCurvature, the numbers of included points and
+      faces, and the number of points carrying each flag,
+    - the function object results (for other function objects and
+      scripts): constraint, min(H), max(H), mean(H), ... ,
+      nIncludedPoints, nIncludedFaces.
+
+    At write times (writeFields yes), in the time directory:
+    \table
+        Field                    | Type              | Contents
+        curvatureH               | volScalarField    | face mean curvature [1/m]
+        curvatureK               | volScalarField    | face Gauss curvature [1/m^2]
+        curvatureK1, curvatureK2 | volScalarField    | face principal curvatures
+        totalCurvature           | volScalarField    | face k1^2 + k2^2 [1/m^2]
+        normalisedTotalCurvature | volScalarField    | eq. 6.1 of the face values
+        curvatureFlags           | volScalarField    | bitwise or of the face's point flags
+        curvatureIncluded        | volScalarField    | 1 where the face enters the constraint
+        pointCurvatureH, ...     | pointScalarField  | the nodal values (H K K1 K2)
+        pointTotalCurvature      | pointScalarField  | nodal k1^2 + k2^2
+        pointCurvatureFlags      | pointScalarField  | nodal curvatureFlags bits
+    \endtable
+    The volume fields are zero in the cells and on the other patches: the
+    values are those on the selected patches (calculated patch type), as
+    foamToVTK and ParaView show them.  The point fields are zero on the
+    points not on the selected patches.  With writeVtk, the surface with
+    point and face fields is also written as
+    postProcessing/\<name\>/\<time\>/patchCurvature.vtp
+    (patchCurvature_processorN.vtp for each processor of a parallel run).
+
+Usage
+    Example of function object specification:
+    \verbatim
+    curvature
+    {
+        type            patchCurvature;
+        libs            (curvature);
+        patches         (wall ".*Body");
+        scheme          SGAC;
+        p               3;
+        aggregate       faces;
+        writeFields     yes;
+        executeControl  timeStep;
+        writeControl    writeTime;
+    }
+    \endverbatim
+
+    Where the entries comprise:
+    \table
+        Property        | Description                          | Required | Default
+        type            | type name: patchCurvature            | yes |
+        libs            | (curvature)                          | yes |
+        patches         | patch names, regular expressions, groups | no | all wall patches
+        estimator       | curvature estimator                  | no  | cotangent
+        scheme          | area scheme (barycentric voronoi correctedVoronoi GAC SGAC) | no | SGAC
+        p               | p-norm exponent, > 0                 | no  | 3
+        aggregate       | faces or points                      | no  | faces
+        includeBoundary | boundary points enter the constraint | no  | no
+        writeFields     | write the fields at write times      | no  | yes
+        writeVtk        | also write the surface as .vtp       | no  | no
+    \endtable
+    and the usual function object entries (log, executeControl,
+    executeInterval, writeControl, writeInterval, timeStart, timeEnd,
+    region, enabled, writePrecision, writeToFile, useUserTime).
+
+    An entry that is not one of these, a patches entry that matches no
+    patch, an unknown scheme or aggregate, or p <= 0 is a FatalIOError at
+    construction, listing the valid choices.
+
+    With the template etc/caseDicts/postProcessing/patchCurvature:
+    \verbatim
+    functions
+    {
+        #includeFunc patchCurvature(patches=(wall))
+    }
+    \endverbatim
+    or postProcess -func 'patchCurvature(patches=(wall))'.
+
+See also
+    Foam::curvatureConstraint
+    Foam::patchPointSynchroniser
+    Foam::functionObjects::fvMeshFunctionObject
+    Foam::functionObjects::writeFile
+
+SourceFiles
+    patchCurvature.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef functionObjects_patchCurvature_H
+#define functionObjects_patchCurvature_H
+
+#include "fvMeshFunctionObject.H"
+#include "writeFile.H"
+#include "curvatureConstraint.H"
+#include "surfaceTopology.H"
+#include "patchPointSynchroniser.H"
+#include "autoPtr.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class patchCurvature Declaration
+\*---------------------------------------------------------------------------*/
+
+class patchCurvature
+:
+    public fvMeshFunctionObject,
+    public writeFile
+{
+    // Private Data
+
+        //- The settings, kept to select the patches again after a
+        //  topology change
+        dictionary dict_;
+
+        //- The selected patches
+        labelList patchIDs_;
+
+        //- Write the fields at write times
+        bool writeFields_;
+
+        //- Also write the surface as VTK polydata
+        bool writeVtk_;
+
+        autoPtr<curvatureConstraint> constraint_;
+
+
+    // Patch addressing, built on first use and after topology changes
+
+        //- Mesh face of each face of the surface
+        labelList faceLabels_;
+
+        autoPtr<surfaceTopology> topology_;
+
+        autoPtr<patchPointSynchroniser> synchroniser_;
+
+        //- A warning about excluded points has been given
+        bool warned_;
+
+        //- Number of evaluations so far
+        label nEvaluations_;
+
+
+    // Private Member Functions
+
+        //- The entries of every function object
+        static const wordList& functionObjectKeywords();
+
+        //- The entries of this one (with those of the constraint)
+        wordList ownKeywords() const;
+
+        //- The patches selected by the patches entry
+        labelList selectPatches(const dictionary& dict) const;
+
+        //- Build the surface, its topology and the synchroniser
+        void buildTopology();
+
+        //- Write the file header
+        void writeFileHeader(Ostream& os);
+
+        //- Warn the first time excluded points appear
+        void checkFlags();
+
+        //- The field names of the quantities
+        static word fieldName(const word& quantity);
+
+        //- The name with its first letter in upper case
+        static word capitalise(const word& name);
+
+        //- Write the face values on the selected patches as a volScalarField
+        void writeFaceField
+        (
+            const word& name,
+            const dimensionSet& dims,
+            const scalarField& faceValues
+        ) const;
+
+        //- Write the nodal values as a pointScalarField
+        void writePointField
+        (
+            const word& name,
+            const dimensionSet& dims,
+            const scalarField& pointValues
+        ) const;
+
+        //- No copy construct
+        patchCurvature(const patchCurvature&) = delete;
+
+        //- No copy assignment
+        void operator=(const patchCurvature&) = delete;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("patchCurvature");
+
+
+    // Constructors
+
+        //- Construct from Time and dictionary
+        patchCurvature
+        (
+            const word& name,
+            const Time& runTime,
+            const dictionary& dict
+        );
+
+
+    //- Destructor
+    virtual ~patchCurvature() = default;
+
+
+    // Member Functions
+
+        //- Read the settings; bad entries are a FatalIOError
+        virtual bool read(const dictionary& dict);
+
+        //- Evaluate the curvature and the constraint value
+        virtual bool execute();
+
+        //- Write the fields
+        virtual bool write();
+
+        //- Rebuild the patch addressing on the next execution
+        virtual void updateMesh(const mapPolyMesh& mpm);
+
+        //- Nothing to do: the geometry is recomputed at every execution
+        virtual void movePoints(const polyMesh& mesh);
+
+        //- The constraint evaluator with the results of the last execution
+        const curvatureConstraint& constraint() const { return *constraint_; }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace functionObjects
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,167 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "patchPointSynchroniser.H"
+#include "surfaceTopology.H"
+#include "syncTools.H"
+#include "globalIndex.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::boolList Foam::patchPointSynchroniser::countedPoints
+(
+    const polyMesh& mesh,
+    const labelList& meshPoints
+)
+{
+    // Smallest global point index over the copies on the surface
+    const globalIndex globalPoints(mesh.nPoints());
+
+    labelList owner(meshPoints.size());
+    forAll(meshPoints, pointi)
+    {
+        owner[pointi] = globalPoints.toGlobal(meshPoints[pointi]);
+    }
+    const labelList ownId(owner);
+
+    syncTools::syncPointList
+    (
+        mesh, meshPoints, owner, minEqOp<label>(), labelMax
+    );
+
+    boolList counted(meshPoints.size());
+    forAll(counted, pointi)
+    {
+        counted[pointi] = (owner[pointi] == ownId[pointi]);
+    }
+    return counted;
+}
+
+
+Foam::labelList Foam::patchPointSynchroniser::meshEdges
+(
+    const surfaceTopology& topology
+) const
+{
+    const edgeList& edges = topology.edges();
+    const edgeList& allEdges = mesh_.edges();
+    const labelListList& pointEdges = mesh_.pointEdges();
+
+    labelList result(edges.size(), -1);
+    forAll(edges, edgei)
+    {
+        const label pointA = meshPoints_[edges[edgei].first()];
+        const label pointB = meshPoints_[edges[edgei].second()];
+        for (const label meshEdgei : pointEdges[pointA])
+        {
+            if (allEdges[meshEdgei].otherVertex(pointA) == pointB)
+            {
+                result[edgei] = meshEdgei;
+                break;
+            }
+        }
+        if (result[edgei] < 0)
+        {
+            // Cannot happen for faces of the mesh
+            FatalErrorInFunction
+                << "No mesh edge between mesh points " << pointA
+                << " and " << pointB << exit(FatalError);
+        }
+    }
+    return result;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::patchPointSynchroniser::patchPointSynchroniser
+(
+    const polyMesh& mesh,
+    const labelList& meshPoints
+)
+:
+    pointSynchroniser(countedPoints(mesh, meshPoints)),
+    mesh_(mesh),
+    meshPoints_(meshPoints)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::patchPointSynchroniser::sum(scalarField& values) const
+{
+    syncTools::syncPointList
+    (
+        mesh_, meshPoints_, values, plusEqOp<scalar>(), scalar(0)
+    );
+}
+
+
+void Foam::patchPointSynchroniser::sum(vectorField& values) const
+{
+    syncTools::syncPointList
+    (
+        mesh_, meshPoints_, values, plusEqOp<vector>(), vector::zero
+    );
+}
+
+
+void Foam::patchPointSynchroniser::combineFlags(labelList& flags) const
+{
+    syncTools::syncPointList
+    (
+        mesh_, meshPoints_, flags, bitOrEqOp<label>(), label(0)
+    );
+}
+
+
+void Foam::patchPointSynchroniser::syncTopology
+(
+    surfaceTopology& topology
+) const
+{
+    const labelList edgeLabels(meshEdges(topology));
+    const edgeList& edges = topology.edges();
+
+    // Faces on each edge, over all processors
+    labelList edgeFaceCount(topology.edgeFaceCount());
+    syncTools::syncEdgeList
+    (
+        mesh_, edgeLabels, edgeFaceCount, plusEqOp<label>(), label(0)
+    );
+
+    // One copy of each edge counts it: the smallest global edge index
+    const globalIndex globalEdges(mesh_.nEdges());
+    labelList owner(edges.size());
+    forAll(edgeLabels, edgei)
+    {
+        owner[edgei] = globalEdges.toGlobal(edgeLabels[edgei]);
+    }
+    const labelList ownId(owner);
+    syncTools::syncEdgeList
+    (
+        mesh_, edgeLabels, owner, minEqOp<label>(), labelMax
+    );
+
+    labelList valence(topology.nPoints(), Zero);
+    forAll(edges, edgei)
+    {
+        if (owner[edgei] == ownId[edgei])
+        {
+            ++valence[edges[edgei].first()];
+            ++valence[edges[edgei].second()];
+        }
+    }
+    syncTools::syncPointList
+    (
+        mesh_, meshPoints_, valence, plusEqOp<label>(), label(0)
+    );
+
+    topology.setGlobalCounts(edgeFaceCount, valence);
+}
+
+// ************************************************************************* //
