@@ -62,6 +62,7 @@ Usage
 #include "fvCFD.H"
 #include "timeSelector.H"
 #include "patchCurvature.H"
+#include "curvatureOptions.H"
 
 using namespace Foam;
 
@@ -86,25 +87,7 @@ int main(int argc, char *argv[])
         " e.g. '(wall \".*Body\")'"
         " (default all wall patches)"
     );
-    argList::addOption
-    (
-        "scheme",
-        "name",
-        "Area scheme: barycentric voronoi correctedVoronoi GAC SGAC"
-        " (default SGAC)"
-    );
-    argList::addOption("p", "value", "p-norm exponent > 0 (default 3)");
-    argList::addOption
-    (
-        "aggregate",
-        "faces|points",
-        "What the p-norm runs over (default faces)"
-    );
-    argList::addBoolOption
-    (
-        "includeBoundary",
-        "Boundary points enter the constraint value"
-    );
+    curvatureOptions::addOptions();
     argList::addBoolOption("noWriteFields", "Do not write the fields");
     argList::addBoolOption
     (
@@ -128,18 +111,7 @@ int main(int argc, char *argv[])
     {
         dict.add("patches", args.getList<wordRe>("patches"));
     }
-    for (const word& option : {"scheme", "aggregate"})
-    {
-        if (args.found(option))
-        {
-            dict.add(option, args.get<word>(option));
-        }
-    }
-    if (args.found("p"))
-    {
-        dict.add("p", args.get<scalar>("p"));
-    }
-    dict.add("includeBoundary", args.found("includeBoundary"));
+    curvatureOptions::addEntries(args, dict);
     dict.add("writeFields", !args.found("noWriteFields"));
     dict.add("writeVtk", args.found("writeVtk"));
     if (regionName != polyMesh::defaultRegion)

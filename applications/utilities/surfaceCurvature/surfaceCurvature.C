@@ -57,7 +57,7 @@ Usage
 #include "MeshedSurfaces.H"
 #include "sigFpe.H"
 #include "curvatureConstraint.H"
-#include "areaScheme.H"
+#include "curvatureOptions.H"
 #include "curvatureOutput.H"
 #include "surfaceTopology.H"
 #include "pointSynchroniser.H"
@@ -76,29 +76,7 @@ int main(int argc, char *argv[])
     argList::noBanner();
     argList::noFunctionObjects();
     argList::addArgument("surface", "The surface file (STL, OBJ, VTK, ...)");
-    string schemes;
-    for (const word& name : areaScheme::names())
-    {
-        schemes += ' ' + name;
-    }
-    argList::addOption
-    (
-        "scheme",
-        "name",
-        "Area scheme:" + schemes + " (default SGAC)"
-    );
-    argList::addOption("p", "value", "p-norm exponent > 0 (default 3)");
-    argList::addOption
-    (
-        "aggregate",
-        "faces|points",
-        "What the p-norm runs over (default faces)"
-    );
-    argList::addBoolOption
-    (
-        "includeBoundary",
-        "Boundary points enter the constraint value"
-    );
+    curvatureOptions::addOptions();
     argList::addBoolOption
     (
         "flipNormals",
@@ -121,10 +99,7 @@ int main(int argc, char *argv[])
     // get the same checks and messages as in a controlDict
     dictionary options;
     options.name() = "surfaceCurvature-options";
-    options.add("scheme", args.getOrDefault<word>("scheme", "SGAC"));
-    options.add("p", args.getOrDefault<scalar>("p", 3));
-    options.add("aggregate", args.getOrDefault<word>("aggregate", "faces"));
-    options.add("includeBoundary", args.found("includeBoundary"));
+    curvatureOptions::addEntries(args, options);
 
     curvatureConstraint constraint(options);
 
