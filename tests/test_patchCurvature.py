@@ -536,6 +536,26 @@ def test_misspelt_entry(tmp_path, env):
         assert word in out, (word, out[-2000:])
 
 
+def test_misspelt_scheme_coefficient(tmp_path, env):
+    """A misspelt entry of SGACCoeffs stops with the valid entries."""
+    functions = """
+    curvature
+    {
+        type            patchCurvature;
+        libs            ("libcurvature.so");
+        patches         (originalPatch);
+        scheme          SGAC;
+        SGACCoeffs      { steepnes 4; }
+    }
+"""
+    case = extruded_case(tmp_path, "sphere", surfaces.icosphere(1), env,
+                         functions)
+    code, out = run(["postProcess"], case, env, check=False)
+    assert code != 0
+    for word in ("steepnes", "steepness", "threshold", "band"):
+        assert word in out, (word, out[-2000:])
+
+
 def test_moving_points_and_time_options(tmp_path, env):
     """Points of a later time directory are read (the topology is kept, the
     geometry recomputed), and -time / -latestTime / -noZero select the

@@ -22,6 +22,7 @@ Description
 
 #include "argList.H"
 #include "areaScheme.H"
+#include "GAC.H"
 #include "surfaceTopology.H"
 #include "triangleGeometry.H"
 #include "curvatureConstraint.H"
@@ -200,6 +201,41 @@ int main(int argc, char *argv[])
               - voronoi[2]
             ),
             1e-10
+        );
+    }
+
+    // SGACCoeffs: steepness 4 and a wider band make t = 1/(1 + e^4) at
+    // 89 deg; at 86 deg (inside (85 95), outside the default band) the
+    // parts are no longer correctedVoronoi's
+    {
+        dictionary coeffs;
+        coeffs.add("steepness", 4);
+        coeffs.add("band", Pair<scalar>(85, 95));
+        dictionary dict;
+        dict.add("SGACCoeffs", coeffs);
+        const autoPtr<areaScheme> sgac(areaScheme::New("SGAC", dict));
+        const autoPtr<areaScheme> gacScheme(areaScheme::New("GAC", dict));
+
+        const triangleShape shape = isosceles(89);
+        const vertexShares voronoi(areaScheme::voronoiShares(shape));
+        const vertexShares adaptive(areaSchemes::GAC::geometryAdaptiveShares(shape));
+        const vertexShares blended(sgac->shares(shape));
+        check
+        (
+            "SGAC steepness 4, 89: blend weight",
+            1/(1 + ::exp(4.0)),
+            (blended[2] - voronoi[2])/(adaptive[2] - voronoi[2]),
+            1e-10
+        );
+
+        const triangleShape wide = isosceles(86);
+        const scalar t = 1/(1 + ::exp(16.0));
+        check
+        (
+            "SGAC band (85 95), 86: blended",
+            (1 - t)*areaScheme::voronoiShares(wide)[2]
+          + t*areaSchemes::GAC::geometryAdaptiveShares(wide)[2],
+            sgac->shares(wide)[2]
         );
     }
 

@@ -34,6 +34,18 @@ Foam::areaSchemes::SGAC::SGAC(const dictionary& coeffs)
     lowerAngle_(88),
     upperAngle_(92)
 {
+    const wordList valid({"steepness", "threshold", "band"});
+    for (const entry& e : coeffs)
+    {
+        if (!valid.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "Unknown entry " << e.keyword() << " in " << coeffs.name()
+                << nl << "Valid entries: " << flatOutput(valid)
+                << exit(FatalIOError);
+        }
+    }
+
     const Pair<scalar> band
     (
         coeffs.getOrDefault<Pair<scalar>>("band", Pair<scalar>(88, 92))
