@@ -131,7 +131,7 @@ int main(int argc, char *argv[])
 
         if
         (
-            !curvature.valid()
+            !curvature
          || state == polyMesh::TOPO_CHANGE
          || state == polyMesh::TOPO_PATCH_CHANGE
         )

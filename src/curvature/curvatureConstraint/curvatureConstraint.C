@@ -88,8 +88,13 @@ void Foam::curvatureConstraint::evaluate
         }
     }
     flagCounts_ = curvatureFlags::count(countedFlags);
+    // The one version-specific call of the library (renamed in v2206)
+#if OPENFOAM >= 2206
+    Pstream::listCombineReduce(flagCounts_, plusEqOp<label>());
+#else
     Pstream::listCombineGather(flagCounts_, plusEqOp<label>());
     Pstream::listCombineScatter(flagCounts_);
+#endif
     nIncludedPoints_ = returnReduce(label(std::count(pointIncluded_.cbegin(), pointIncluded_.cend(), true)), sumOp<label>());
 
     // Face values of every quantity

@@ -423,7 +423,7 @@ bool Foam::functionObjects::patchCurvature::read(const dictionary& dict)
 
 bool Foam::functionObjects::patchCurvature::execute()
 {
-    if (!topology_.valid())
+    if (!topology_)
     {
         buildTopology();
     }
@@ -488,7 +488,7 @@ bool Foam::functionObjects::patchCurvature::execute()
 
 bool Foam::functionObjects::patchCurvature::write()
 {
-    if (!nEvaluations_ || !topology_.valid())
+    if (!nEvaluations_ || !topology_)
     {
         // Nothing evaluated since the last read or topology change
         execute();
