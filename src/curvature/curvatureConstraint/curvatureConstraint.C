@@ -103,16 +103,12 @@ void Foam::curvatureConstraint::evaluate
     faceFields_.setSize(names.size());
     forAll(names, quantityi)
     {
-        pointToFace
+        faceFields_[quantityi] = pointToFace
         (
-            faces,
-            pointFields_.quantity(names[quantityi]),
-            flags,
-            excluded,
-            faceFields_[quantityi],
-            faceIncluded_
+            faces, pointFields_.quantity(names[quantityi]), flags, excluded
         );
     }
+    faceIncluded_ = includedFaces(faces, flags, excluded);
     nIncludedFaces_ = returnReduce(label(std::count(faceIncluded_.cbegin(), faceIncluded_.cend(), true)), sumOp<label>());
 
     faceAreas_.setSize(faces.size());

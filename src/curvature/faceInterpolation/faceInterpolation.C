@@ -9,18 +9,39 @@ License
 
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
 
-void Foam::curvatureKernels::pointToFace
+Foam::boolList Foam::curvatureKernels::includedFaces
+(
+    const UList<face>& faces,
+    const labelUList& pointFlags,
+    const label excludedMask
+)
+{
+    boolList included(faces.size(), false);
+    forAll(faces, facei)
+    {
+        for (const label pointi : faces[facei])
+        {
+            if (!(pointFlags[pointi] & excludedMask))
+            {
+                included[facei] = true;
+                break;
+            }
+        }
+    }
+    return included;
+}
+
+
+Foam::tmp<Foam::scalarField> Foam::curvatureKernels::pointToFace
 (
     const UList<face>& faces,
     const scalarUList& pointValues,
     const labelUList& pointFlags,
-    const label excludedMask,
-    scalarField& faceValues,
-    boolList& faceIncluded
+    const label excludedMask
 )
 {
-    faceValues.setSize(faces.size());
-    faceIncluded.setSize(faces.size());
+    auto tfaceValues = tmp<scalarField>::New(faces.size(), Zero);
+    scalarField& faceValues = tfaceValues.ref();
 
     forAll(faces, facei)
     {
@@ -34,9 +55,12 @@ void Foam::curvatureKernels::pointToFace
                 ++n;
             }
         }
-        faceValues[facei] = n ? sum/n : 0;
-        faceIncluded[facei] = (n > 0);
+        if (n)
+        {
+            faceValues[facei] = sum/n;
+        }
     }
+    return tfaceValues;
 }
 
 

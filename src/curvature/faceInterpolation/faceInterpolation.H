@@ -40,16 +40,22 @@ namespace Foam
 namespace curvatureKernels
 {
 
-//- Mean of the included points' values on each face; faceIncluded
-//  tells which faces had at least one
-void pointToFace
+//- True for the faces with at least one point without excluded flags
+boolList includedFaces
+(
+    const UList<face>& faces,
+    const labelUList& pointFlags,
+    const label excludedMask
+);
+
+//- Mean over each face of the values of its points without excluded
+//  flags (zero on a face with none)
+tmp<scalarField> pointToFace
 (
     const UList<face>& faces,
     const scalarUList& pointValues,
     const labelUList& pointFlags,
-    const label excludedMask,
-    scalarField& faceValues,
-    boolList& faceIncluded
+    const label excludedMask
 );
 
 //- Eq. 6.1, totalArea being sum(S_f) over the whole surface

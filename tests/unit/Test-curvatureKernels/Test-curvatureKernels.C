@@ -267,7 +267,7 @@ int main(int argc, char *argv[])
         (
             "square: corners flagged boundary",
             4,
-            constraint.flagCounts()[0]
+            constraint.flagCounts()[curvatureFlags::names().find("boundary")]
         );
     }
 
@@ -340,7 +340,8 @@ int main(int argc, char *argv[])
             (
                 scheme + ": tetrahedron umbilicClamped",
                 4,
-                constraint.flagCounts()[7]
+                constraint.flagCounts()
+                [curvatureFlags::names().find("umbilicClamped")]
             );
         }
 
