@@ -10,7 +10,7 @@ License
 #include "faceInterpolation.H"
 #include "pNormAggregate.H"
 #include "PstreamReduceOps.H"
-#include <algorithm>
+#include "BitOps.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -95,7 +95,7 @@ void Foam::curvatureConstraint::evaluate
     Pstream::listCombineGather(flagCounts_, plusEqOp<label>());
     Pstream::listCombineScatter(flagCounts_);
 #endif
-    nIncludedPoints_ = returnReduce(label(std::count(pointIncluded_.cbegin(), pointIncluded_.cend(), true)), sumOp<label>());
+    nIncludedPoints_ = returnReduce(label(BitOps::count(pointIncluded_)), sumOp<label>());
 
     // Face values of every quantity
     const faceList& faces = topology.faces();
@@ -109,7 +109,7 @@ void Foam::curvatureConstraint::evaluate
         );
     }
     faceIncluded_ = includedFaces(faces, flags, excluded);
-    nIncludedFaces_ = returnReduce(label(std::count(faceIncluded_.cbegin(), faceIncluded_.cend(), true)), sumOp<label>());
+    nIncludedFaces_ = returnReduce(label(BitOps::count(faceIncluded_)), sumOp<label>());
 
     faceAreas_.setSize(faces.size());
     forAll(faces, facei)

@@ -68,7 +68,10 @@ Foam::vertexShares Foam::areaSchemes::GAC::shares
     const triangleShape& shape
 ) const
 {
-    return isObtuse(shape) ? geometryAdaptiveShares(shape) : voronoiShares(shape);
+    return
+        isObtuse(shape)
+      ? geometryAdaptiveShares(shape)
+      : voronoiShares(shape);
 }
 
 // ************************************************************************* //

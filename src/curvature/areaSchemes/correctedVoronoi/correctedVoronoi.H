@@ -41,7 +41,8 @@ namespace Foam
 namespace areaSchemes
 {
 
-/*---------------------------------------------------------------------------*                          Class correctedVoronoi Declaration
+/*---------------------------------------------------------------------------*\
+                          Class correctedVoronoi Declaration
 \*---------------------------------------------------------------------------*/
 
 class correctedVoronoi
