@@ -601,6 +601,31 @@ def test_moving_points_and_time_options(tmp_path, env):
         assert [r["Time"] for r in rows] == times, options
 
 
+def test_topology_change_between_times(tmp_path, env):
+    """A time directory with a mesh of another topology (here a finer torus
+    in 1/polyMesh) makes the utility rebuild the patch addressing: each time
+    gives the numbers of surfaceCurvature on its own surface, and the number
+    of included points follows the mesh (tolerance 1e-10 as elsewhere)."""
+    coarse = surfaces.torus_quads(16, 10)
+    fine = surfaces.torus_quads(24, 14)
+    case = extruded_case(tmp_path, "coarse", coarse, env)
+    fine_case = extruded_case(tmp_path, "fine", fine, env)
+    shutil.copytree(os.path.join(fine_case, "constant", "polyMesh"),
+                    os.path.join(case, "1", "polyMesh"))
+
+    run(["patchCurvature", "-patches", "(originalPatch)"], case, env)
+    rows, _ = read_dat(dat_file(case))
+    assert [r["Time"] for r in rows] == [0, 1]
+    assert rows[0]["nIncludedPoints"] == len(coarse.points)
+    assert rows[1]["nIncludedPoints"] == len(fine.points)
+    coarse_value, _ = surface_curvature(case, env)
+    fine_value, _ = surface_curvature(fine_case, env)
+    assert rows[0]["constraint"] == pytest.approx(coarse_value, rel=1e-10)
+    assert rows[1]["constraint"] == pytest.approx(fine_value, rel=1e-10)
+    assert len(read_patch_field(os.path.join(case, "1", "curvatureH"))) \
+        == len(fine.faces)
+
+
 def write_flow_fields(case):
     """U, p, transportProperties and PISO settings for icoFoam."""
     patches = {"originalPatch": ("noSlip", "zeroGradient"),

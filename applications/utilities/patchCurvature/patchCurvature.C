@@ -24,8 +24,8 @@ Description
     rows to postProcessing/patchCurvature/\<time\>/patchCurvature.dat.
 
     A time whose mesh has another topology (a new polyMesh in the time
-    directory) rebuilds the patch addressing; moved points are read and
-    used at every time.
+    directory) rebuilds the patch addressing, and the rows go on in the same
+    file; moved points are read and used at every time.
 
 Usage
     \b patchCurvature [OPTION]
@@ -129,12 +129,7 @@ int main(int argc, char *argv[])
 
         const polyMesh::readUpdateState state = mesh.readUpdate();
 
-        if
-        (
-            !curvature
-         || state == polyMesh::TOPO_CHANGE
-         || state == polyMesh::TOPO_PATCH_CHANGE
-        )
+        if (!curvature)
         {
             curvature.reset
             (
@@ -145,6 +140,15 @@ int main(int argc, char *argv[])
                     dict
                 )
             );
+        }
+        else if
+        (
+            state == polyMesh::TOPO_CHANGE
+         || state == polyMesh::TOPO_PATCH_CHANGE
+        )
+        {
+            // The same .dat file goes on
+            curvature->topologyChanged();
         }
 
         curvature->execute();

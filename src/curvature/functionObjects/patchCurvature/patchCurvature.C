@@ -573,12 +573,18 @@ bool Foam::functionObjects::patchCurvature::write()
 }
 
 
-void Foam::functionObjects::patchCurvature::updateMesh(const mapPolyMesh&)
+void Foam::functionObjects::patchCurvature::topologyChanged()
 {
     // Patches may have been added or removed
     patchIDs_ = selectPatches(dict_);
     topology_.clear();
     synchroniser_.clear();
+}
+
+
+void Foam::functionObjects::patchCurvature::updateMesh(const mapPolyMesh&)
+{
+    topologyChanged();
 }
 
 

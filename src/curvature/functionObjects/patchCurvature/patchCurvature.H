@@ -268,7 +268,11 @@ public:
         //- Write the fields
         virtual bool write();
 
-        //- Rebuild the patch addressing on the next execution
+        //- The mesh topology changed: select the patches again and
+        //  rebuild the patch addressing on the next execution
+        void topologyChanged();
+
+        //- topologyChanged()
         virtual void updateMesh(const mapPolyMesh& mpm);
 
         //- Nothing to do: the geometry is recomputed at every execution
