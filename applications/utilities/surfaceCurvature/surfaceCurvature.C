@@ -59,6 +59,7 @@ Usage
 #include "curvatureConstraint.H"
 #include "curvatureOptions.H"
 #include "curvatureOutput.H"
+#include "curvatureFlags.H"
 #include "surfaceTopology.H"
 #include "pointSynchroniser.H"
 
@@ -125,32 +126,6 @@ int main(int argc, char *argv[])
             << exit(FatalError);
     }
 
-    label nNonFinite = 0;
-    label firstNonFinite = -1;
-    forAll(points, pointi)
-    {
-        const point& p = points[pointi];
-        if
-        (
-            !std::isfinite(p.x())
-         || !std::isfinite(p.y())
-         || !std::isfinite(p.z())
-        )
-        {
-            if (!nNonFinite++)
-            {
-                firstNonFinite = pointi;
-            }
-        }
-    }
-    if (nNonFinite)
-    {
-        FatalErrorInFunction
-            << "The surface " << surfaceFile << " has " << nNonFinite
-            << " points with non-finite coordinates (the first is point "
-            << firstNonFinite << ')' << exit(FatalError);
-    }
-
     const surfaceTopology topology(faces, points.size());
     const pointSynchroniser serial(points.size());
 
@@ -161,6 +136,24 @@ int main(int argc, char *argv[])
         serial,
         !args.found("flipNormals")
     );
+
+    // A surface file with NaN or infinite coordinates is bad input here,
+    // not geometry to flag as in a running solver
+    const label nNonFinite = constraint.flagCounts()
+        [curvatureFlags::names().find("nonFinite")];
+    if (nNonFinite)
+    {
+        const labelList& flags = constraint.pointFields().flags;
+        label first = 0;
+        while (!(flags[first] & curvatureFlags::nonFinite))
+        {
+            ++first;
+        }
+        FatalErrorInFunction
+            << "The surface " << surfaceFile << " has " << nNonFinite
+            << " points with non-finite coordinates (the first is point "
+            << first << ')' << exit(FatalError);
+    }
 
     curvatureOutput::printSummary(Info, topology, constraint);
 
