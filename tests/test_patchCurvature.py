@@ -44,12 +44,14 @@ TIMEOUT = 120
 PARALLEL_RTOL = 1e-10
 
 QUANTITIES = ("H", "K", "k1", "k2", "totalCurvature")
-FACE_FIELDS = ("curvatureH", "curvatureK", "curvatureK1", "curvatureK2",
-               "totalCurvature", "normalisedTotalCurvature",
-               "curvatureFlags", "curvatureIncluded")
-POINT_FIELDS = ("pointCurvatureH", "pointCurvatureK", "pointCurvatureK1",
-                "pointCurvatureK2", "pointTotalCurvature",
-                "pointCurvatureFlags")
+#: Fields of the patchCurvature utility (its function object's name
+#: scopes them: <name>:<quantity>)
+FACE_FIELDS = tuple("patchCurvature:" + q for q in (
+    "H", "K", "k1", "k2", "totalCurvature", "normalisedTotalCurvature",
+    "flags", "included"))
+POINT_FIELDS = tuple("patchCurvature:" + q for q in (
+    "pointH", "pointK", "pointK1", "pointK2", "pointTotalCurvature",
+    "pointFlags"))
 
 FOAM_HEADER = ("FoamFile {{ version 2.0; format ascii; class dictionary; "
                "object {}; }}\n")
@@ -324,9 +326,7 @@ def test_utility_matches_surfaceCurvature(tmp_path, env, surface):
     points = read_points(case)
     key = {tuple(np.round(p, 9)): i for i, p in enumerate(points)}
     index = np.array([key[tuple(np.round(p, 9))] for p in csv[:, :3]])
-    for column, field in enumerate(("pointCurvatureH", "pointCurvatureK",
-                                    "pointCurvatureK1", "pointCurvatureK2",
-                                    "pointTotalCurvature"), start=3):
+    for column, field in enumerate(POINT_FIELDS[:5], start=3):
         values = read_internal_field(os.path.join(case, "0", field),
                                      len(points))
         assert rel_diff(values[index], csv[:, column]) <= 1e-12, field
@@ -367,7 +367,8 @@ def test_parallel_matches_serial(tmp_path, env, surface, n):
     # Every processor has faces of the patch (else the test is weak)
     for proc in range(n):
         size = len(read_patch_field(
-            os.path.join(case, f"processor{proc}", "0", "curvatureH")))
+            os.path.join(case, f"processor{proc}", "0",
+                         "patchCurvature:H")))
         assert size > 0
     parallel_rows, parallel_names = read_dat(dat_file(case))
     assert parallel_names == names
@@ -436,7 +437,7 @@ manualCoeffs { dataFile "cellDecomposition"; }
     run(mpirun(2) + ["patchCurvature", "-patches", "(originalPatch sides)",
                      "-parallel"], case, env)
     assert len(read_patch_field(os.path.join(
-        case, "processor1", "0", "curvatureH"))) == 0
+        case, "processor1", "0", "patchCurvature:H"))) == 0
     rows, names = read_dat(dat_file(case))
     assert_rows_agree(serial_rows[0], rows[0], names)
 
@@ -456,7 +457,8 @@ def test_postProcess_func_template(tmp_path, env):
     rows, _ = read_dat(dat_file(case))
     assert rows[0]["constraint"] == pytest.approx(
         reference[0]["constraint"], rel=1e-14)
-    assert os.path.isfile(os.path.join(case, "0", "curvatureH"))
+    assert os.path.isfile(os.path.join(
+        case, "0", "patchCurvature(patches=(originalPatch)):H"))
 
 
 def test_controlDict_function_and_results(tmp_path, env):
@@ -590,7 +592,7 @@ def test_moving_points_and_time_options(tmp_path, env):
     assert rows[1]["constraint"] == pytest.approx(value1, rel=1e-10)
     assert rows[1]["max(H)"] == pytest.approx(rows[0]["max(H)"] / 2,
                                               rel=1e-10)
-    assert os.path.isfile(os.path.join(case, "1", "curvatureH"))
+    assert os.path.isfile(os.path.join(case, "1", "patchCurvature:H"))
 
     for options, times in ((["-latestTime"], [1]), (["-time", "0"], [0]),
                            (["-noZero"], [1])):
@@ -622,7 +624,7 @@ def test_topology_change_between_times(tmp_path, env):
     fine_value, _ = surface_curvature(fine_case, env)
     assert rows[0]["constraint"] == pytest.approx(coarse_value, rel=1e-10)
     assert rows[1]["constraint"] == pytest.approx(fine_value, rel=1e-10)
-    assert len(read_patch_field(os.path.join(case, "1", "curvatureH"))) \
+    assert len(read_patch_field(os.path.join(case, "1", "patchCurvature:H"))) \
         == len(fine.faces)
 
 
@@ -696,7 +698,8 @@ def test_in_solver(tmp_path, env, n):
     value, _ = surface_curvature(case, env)
     assert rows[-1]["constraint"] == pytest.approx(value, rel=1e-10)
     time_dir = os.path.join(case, "processor0" if n > 1 else "", "0.002")
-    assert os.path.isfile(os.path.join(time_dir, "curvatureH"))
+    assert os.path.isfile(os.path.join(
+        time_dir, "patchCurvature(patches=(originalPatch)):H"))
     with open(os.path.join(time_dir, "uniform", "functionObjects",
                            "functionObjectProperties")) as f:
         properties = f.read()
@@ -736,7 +739,7 @@ def test_tutorial_movingSphere(tmp_path, env):
     assert max(values) > 2 * min(values)
     assert "largest relative difference" in out
     assert os.path.getsize(os.path.join(case, "constraintHistory.png")) > 1000
-    assert os.path.isfile(os.path.join(case, "0.25", "curvatureH"))
+    assert os.path.isfile(os.path.join(case, "0.25", "curvature:H"))
 
 
 def test_tutorial_bumpChannel(tmp_path, env):
@@ -749,11 +752,11 @@ def test_tutorial_bumpChannel(tmp_path, env):
     rows, _ = read_dat(dat_file(case, "curvature"))
     assert len(rows) == 6
     assert len({r["constraint"] for r in rows}) == 1
-    assert "curvatureK1  median" in out
+    assert "curvature:k1 median" in out
     for picture in ("constraintHistory.png", "curvatureK1_bump.png"):
         assert os.path.getsize(os.path.join(case, picture)) > 1000
     for time in ("3", "6"):
-        assert os.path.isfile(os.path.join(case, time, "curvatureK1"))
+        assert os.path.isfile(os.path.join(case, time, "curvature:k1"))
         assert os.path.isfile(os.path.join(case, "postProcessing",
                                            "curvature", time,
                                            "patchCurvature.vtp"))

@@ -3,7 +3,7 @@
 """Pictures of the patchCurvature results of an OpenFOAM case.
 
     curvaturePlots.py field   CASE TIME PATCH FIELD OUTPUT.png
-        the face field FIELD (e.g. curvatureH) on the patch PATCH at TIME,
+        the face field FIELD (e.g. patchCurvature:H) on the patch PATCH at TIME,
         read from the case's ascii polyMesh and field files
     curvaturePlots.py history DATFILE OUTPUT.png [COLUMN ...]
         the columns (default: constraint) of a patchCurvature.dat over time

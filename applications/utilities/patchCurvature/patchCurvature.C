@@ -20,8 +20,9 @@ Description
     the times selected by the usual time options, in serial or parallel.
     It runs the patchCurvature function object
     (Foam::functionObjects::patchCurvature) at each time: the fields of
-    that function object are written into the time directories and its
-    rows to postProcessing/patchCurvature/\<time\>/patchCurvature.dat.
+    that function object (named patchCurvature:H, patchCurvature:pointH,
+    ...) are written into the time directories and its rows to
+    postProcessing/patchCurvature/\<time\>/patchCurvature.dat.
 
     A time whose mesh has another topology (a new polyMesh in the time
     directory) rebuilds the patch addressing, and the rows go on in the same
@@ -35,18 +36,9 @@ Usage
         Patches: names, regular expressions, groups, e.g. '(wall ".*Body")',
         default all wall patches
 
-      - \par -scheme \<name\>
-        Area scheme (barycentric voronoi correctedVoronoi GAC SGAC),
-        default SGAC
-
-      - \par -p \<value\>
-        p-norm exponent, > 0, default 3
-
-      - \par -aggregate \<faces|points\>
-        What the p-norm runs over, default faces
-
-      - \par -includeBoundary
-        Boundary points of the selected surface enter the constraint value
+      - \par -scheme, -p, -aggregate, -includeBoundary, -fields
+        The options every libcurvature utility shares (curvatureOptions.H);
+        -fields selects the fields (curvatureQuantity.H)
 
       - \par -noWriteFields
         Do not write the fields

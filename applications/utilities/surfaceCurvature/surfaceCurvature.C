@@ -29,24 +29,16 @@ Usage
     \b surfaceCurvature [OPTION] \<surface file\>
 
     Options:
-      - \par -scheme \<name\>
-        Area scheme (barycentric voronoi correctedVoronoi GAC SGAC),
-        default SGAC
-
-      - \par -p \<value\>
-        p-norm exponent, > 0, default 3
-
-      - \par -aggregate \<faces|points\>
-        What the p-norm runs over, default faces
-
-      - \par -includeBoundary
-        Boundary points of an open surface enter the constraint value
+      - \par -scheme, -p, -aggregate, -includeBoundary, -fields
+        The options every libcurvature utility shares (curvatureOptions.H);
+        -fields selects the csv columns and VTK arrays (curvatureQuantity.H)
 
       - \par -flipNormals
         The file's normals point out of the fluid
 
       - \par -csv \<file\>
-        One row per point: x,y,z,H,K,k1,k2,totalCurvature
+        One row per point: x,y,z and the selected point quantities
+        (default H,K,k1,k2,totalCurvature,flags)
 
       - \par -vtk \<file\>
         The surface with point and face fields (.vtp, ParaView)
@@ -103,6 +95,10 @@ int main(int argc, char *argv[])
     curvatureOptions::addEntries(args, options);
 
     curvatureConstraint constraint(options);
+    const curvatureQuantity::selection quantities
+    (
+        curvatureQuantity::select(options, "fields")
+    );
 
     // OpenFOAM's readers raise SIGFPE on "nan" when trapping is on; read
     // without it so that the check below reports such points instead
@@ -160,12 +156,15 @@ int main(int argc, char *argv[])
     fileName outputFile;
     if (args.readIfPresent("csv", outputFile))
     {
-        curvatureOutput::writeCsv(outputFile, points, constraint.pointFields());
+        curvatureOutput::writeCsv(outputFile, points, constraint, quantities);
         Info<< "Wrote " << outputFile << nl;
     }
     if (args.readIfPresent("vtk", outputFile))
     {
-        curvatureOutput::writeVtk(outputFile, points, faces, constraint);
+        curvatureOutput::writeVtk
+        (
+            outputFile, points, faces, constraint, quantities
+        );
         Info<< "Wrote " << outputFile.lessExt() << ".vtp" << nl;
     }
 

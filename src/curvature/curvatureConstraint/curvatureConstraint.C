@@ -33,6 +33,7 @@ Foam::curvatureConstraint::curvatureConstraint(const dictionary& dict)
         aggregateTypeNames.getOrDefault("aggregate", dict, aggregateType::faces)
     ),
     includeBoundary_(dict.getOrDefault<bool>("includeBoundary", false)),
+    topology_(nullptr),
     value_(0),
     flagCounts_(curvatureFlags::nFlags, Zero),
     nIncludedPoints_(0),
@@ -68,10 +69,12 @@ void Foam::curvatureConstraint::evaluate
 {
     using namespace curvatureKernels;
 
+    topology_ = &topology;
     estimator_->estimate
     (
         topology, points, synchroniser, normalsIntoFluid, pointFields_
     );
+    synchroniser.useCountedCopyFlags(pointFields_.flags);
 
     const labelList& flags = pointFields_.flags;
     const label excluded = curvatureFlags::excludedMask(includeBoundary_);
@@ -97,16 +100,16 @@ void Foam::curvatureConstraint::evaluate
 #endif
     nIncludedPoints_ = returnReduce(label(BitOps::count(pointIncluded_)), sumOp<label>());
 
-    // Face values of every quantity
     const faceList& faces = topology.faces();
-    const wordList& names = curvatureFields::quantityNames();
-    faceFields_.setSize(names.size());
-    forAll(names, quantityi)
+    faceFlags_.setSize(faces.size());
+    forAll(faces, facei)
     {
-        faceFields_[quantityi] = pointToFace
-        (
-            faces, pointFields_.quantity(names[quantityi]), flags, excluded
-        );
+        label faceFlags = 0;
+        for (const label pointi : faces[facei])
+        {
+            faceFlags |= flags[pointi];
+        }
+        faceFlags_[facei] = faceFlags;
     }
     faceIncluded_ = includedFaces(faces, flags, excluded);
     nIncludedFaces_ = returnReduce(label(BitOps::count(faceIncluded_)), sumOp<label>());
@@ -119,8 +122,10 @@ void Foam::curvatureConstraint::evaluate
     }
     const scalar totalArea = gSum(faceAreas_);
 
-    normalisedTotalCurvature_ =
-        areaNormalise(faceField("totalCurvature"), faceAreas_, totalArea);
+    normalisedTotalCurvature_ = areaNormalise
+    (
+        faceValues(pointFields_.totalCurvature), faceAreas_, totalArea
+    );
 
     value_ =
         aggregate_ == aggregateType::faces
@@ -136,26 +141,24 @@ void Foam::curvatureConstraint::evaluate
 }
 
 
-const Foam::scalarField& Foam::curvatureConstraint::faceField
+Foam::tmp<Foam::scalarField> Foam::curvatureConstraint::faceValues
 (
-    const word& quantity
+    const scalarUList& pointValues
 ) const
 {
-    const label quantityi = curvatureFields::quantityNames().find(quantity);
-    if (quantityi < 0)
-    {
-        // Lists the valid names
-        pointFields_.quantity(quantity);
-    }
-    return faceFields_[quantityi];
+    return curvatureKernels::pointToFace
+    (
+        topology_->faces(),
+        pointValues,
+        pointFields_.flags,
+        curvatureFlags::excludedMask(includeBoundary_)
+    );
 }
 
 
 Foam::curvatureConstraint::statistics
-Foam::curvatureConstraint::pointStatistics(const word& quantity) const
+Foam::curvatureConstraint::pointStatistics(const scalarUList& values) const
 {
-    const scalarField& values = pointFields_.quantity(quantity);
-
     scalar minValue = GREAT;
     scalar maxValue = -GREAT;
     scalar sum = 0;

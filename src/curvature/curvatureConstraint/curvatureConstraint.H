@@ -27,7 +27,12 @@ Description
               counted once over processors.
     A point is included unless it carries an excluding flag
     (curvatureFlags); boundary points of an open surface are included only
-    with includeBoundary.
+    with includeBoundary.  The flags of a point shared by processors are
+    those its counting copy decided (pointSynchroniser::counted), so every
+    copy and every decomposition agree.
+
+    The outputs (nodal and face quantities) are listed, with their
+    accessors, in the one table of curvatureQuantity.
 
 Usage
     \verbatim
@@ -97,13 +102,16 @@ private:
 
     // Results of the last evaluate()
 
-        curvatureFields pointFields_;
+        //- The topology of the last evaluate(), which the caller keeps
+        const surfaceTopology* topology_;
 
-        //- Face values of each quantity (curvatureFields::quantityNames)
-        List<scalarField> faceFields_;
+        curvatureFields pointFields_;
 
         //- Eq. 6.1 of the face total curvature
         scalarField normalisedTotalCurvature_;
+
+        //- Bitwise or of the flags of each face's points
+        labelList faceFlags_;
 
         scalarField faceAreas_;
 
@@ -157,14 +165,16 @@ public:
 
         const curvatureFields& pointFields() const { return pointFields_; }
 
-        //- Face values of a quantity (H, K, k1, k2, totalCurvature)
-        const scalarField& faceField(const word& quantity) const;
+        //- Face values of nodal values: the mean over each face's
+        //  included points (section 6.2; zero where there is none)
+        tmp<scalarField> faceValues(const scalarUList& pointValues) const;
 
         const scalarField& normalisedTotalCurvature() const
         {
             return normalisedTotalCurvature_;
         }
 
+        const labelList& faceFlags() const { return faceFlags_; }
         const boolList& faceIncluded() const { return faceIncluded_; }
         const boolList& pointIncluded() const { return pointIncluded_; }
 
@@ -172,9 +182,9 @@ public:
         label nIncludedPoints() const { return nIncludedPoints_; }
         label nIncludedFaces() const { return nIncludedFaces_; }
 
-        //- Min, max, mean of a nodal quantity over the included points of
+        //- Min, max, mean of nodal values over the included points of
         //  all processors (zeros where there is none)
-        statistics pointStatistics(const word& quantity) const;
+        statistics pointStatistics(const scalarUList& values) const;
 };
 
 

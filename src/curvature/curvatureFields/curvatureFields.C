@@ -6,8 +6,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "curvatureFields.H"
-#include "wordList.H"
-#include "error.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -32,31 +30,5 @@ void Foam::curvatureFields::resize(const label n)
     flags = 0;
 }
 
-
-const Foam::wordList& Foam::curvatureFields::quantityNames()
-{
-    static const wordList names({"H", "K", "k1", "k2", "totalCurvature"});
-    return names;
-}
-
-
-const Foam::scalarField& Foam::curvatureFields::quantity
-(
-    const word& name
-) const
-{
-    if (name == "H") return H;
-    if (name == "K") return K;
-    if (name == "k1") return k1;
-    if (name == "k2") return k2;
-    if (name == "totalCurvature") return totalCurvature;
-
-    FatalErrorInFunction
-        << "Unknown curvature quantity " << name << nl
-        << "Valid quantities: " << quantityNames()
-        << exit(FatalError);
-
-    return H;
-}
 
 // ************************************************************************* //

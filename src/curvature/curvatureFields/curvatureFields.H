@@ -29,6 +29,7 @@ Description
     obstacle in an external flow: H = +1/R; the inside of a pipe of radius
     R: H = -1/(2R)).  K, totalCurvature and the flags do not depend on it.
     Points flagged with curvatureFlags::noCurvature have all values zero.
+    The outputs made of these are listed in curvatureQuantity.
 
 SourceFiles
     curvatureFields.C
@@ -79,13 +80,6 @@ public:
 
         //- Number of points
         label size() const { return H.size(); }
-
-        //- The quantity of this name (H, K, k1, k2, totalCurvature);
-        //  FatalError listing the valid names otherwise
-        const scalarField& quantity(const word& name) const;
-
-        //- The names accepted by quantity(), in output order
-        static const wordList& quantityNames();
 };
 
 

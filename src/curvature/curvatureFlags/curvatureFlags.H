@@ -25,7 +25,7 @@ Description
         nonFinite       | its coordinates are NaN or infinite    | yes
         nonPositiveArea | its finite-volume area A_M <= 0        | yes
         lowValence      | three or fewer neighbours              | no
-        umbilicClamped  | H^2 < K: principal curvatures clamped  | no
+        umbilicClamped  | K > H^2 beyond the estimate's accuracy: k1 = k2 = H | no
     \endtable
 
     "Excluded" means the point does not enter the constraint value (and its

@@ -7,21 +7,36 @@ License
 
 #include "curvatureOptions.H"
 #include "areaScheme.H"
+#include "curvatureQuantity.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+//- The words separated by spaces, for option help
+static string spaced(const UList<word>& words)
+{
+    string result;
+    for (const word& w : words)
+    {
+        result += (result.empty() ? "" : " ") + w;
+    }
+    return result;
+}
+
+} // End namespace Foam
+
 
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
 
 void Foam::curvatureOptions::addOptions()
 {
-    string schemes;
-    for (const word& name : areaScheme::names())
-    {
-        schemes += ' ' + name;
-    }
     argList::addOption
     (
         "scheme",
         "name",
-        "Area scheme:" + schemes + " (default SGAC)"
+        "Area scheme: " + spaced(areaScheme::names()) + " (default SGAC)"
     );
     argList::addOption("p", "value", "p-norm exponent > 0 (default 3)");
     argList::addOption
@@ -35,6 +50,20 @@ void Foam::curvatureOptions::addOptions()
         "includeBoundary",
         "Boundary points enter the constraint value"
     );
+
+    wordList defaults;
+    for (const curvatureQuantity& q : curvatureQuantity::defaults())
+    {
+        defaults.append(q.name);
+    }
+    argList::addOption
+    (
+        "fields",
+        "list",
+        "Output quantities, e.g. '(pointH pointNormal)': "
+      + spaced(curvatureQuantity::names())
+      + " (default " + spaced(defaults) + ')'
+    );
 }
 
 
@@ -44,7 +73,7 @@ void Foam::curvatureOptions::addEntries
     dictionary& dict
 )
 {
-    for (const word& option : {"scheme", "aggregate"})
+    for (const char* option : {"scheme", "aggregate"})
     {
         if (args.found(option))
         {
@@ -56,6 +85,10 @@ void Foam::curvatureOptions::addEntries
         dict.add("p", args.get<scalar>("p"));
     }
     dict.add("includeBoundary", args.found("includeBoundary"));
+    if (args.found("fields"))
+    {
+        dict.add("fields", args.getList<word>("fields"));
+    }
 }
 
 // ************************************************************************* //

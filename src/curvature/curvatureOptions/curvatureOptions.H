@@ -23,7 +23,9 @@ Description
         -p \<value\>       | p
         -aggregate \<faces\|points\> | aggregate
         -includeBoundary | includeBoundary
+        -fields \<list\>  | fields (curvatureQuantity names)
     \endtable
+    The utilities' headers refer here instead of repeating the list.
     Options not given leave the entry out, so the library's defaults apply.
 
 SourceFiles

@@ -10,6 +10,41 @@ License
 #include "OFstream.H"
 #include "foamVtkSurfaceWriter.H"
 #include "IOmanip.H"
+#include <sstream>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+//- The selected quantities at points (or faces) as VTK arrays
+static void writeVtkArrays
+(
+    vtk::surfaceWriter& writer,
+    const curvatureConstraint& constraint,
+    const curvatureQuantity::selection& quantities,
+    const bool onPoints
+)
+{
+    for (const curvatureQuantity& q : quantities)
+    {
+        if (q.onPoints() != onPoints)
+        {
+            continue;
+        }
+        if (q.isVector())
+        {
+            writer.write(q.shortName, q.vectorValues(constraint)());
+        }
+        else
+        {
+            writer.write(q.shortName, q.scalarValues(constraint)());
+        }
+    }
+}
+
+} // End namespace Foam
+
 
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
 
@@ -17,7 +52,8 @@ void Foam::curvatureOutput::writeCsv
 (
     const fileName& file,
     const pointField& points,
-    const curvatureFields& fields
+    const curvatureConstraint& constraint,
+    const curvatureQuantity::selection& quantities
 )
 {
     OFstream os(file);
@@ -26,12 +62,32 @@ void Foam::curvatureOutput::writeCsv
         FatalErrorInFunction
             << "Cannot open " << file << " for writing" << exit(FatalError);
     }
-    os.precision(16);
+    os.precision(17);
+
+    const curvatureQuantity::selection pointQuantities
+    (
+        curvatureQuantity::at(curvatureQuantity::location::point, quantities)
+    );
 
     os  << "x,y,z";
-    for (const word& name : curvatureFields::quantityNames())
+    PtrList<scalarField> scalarColumns(pointQuantities.size());
+    PtrList<vectorField> vectorColumns(pointQuantities.size());
+    forAll(pointQuantities, i)
     {
-        os  << ',' << name;
+        const curvatureQuantity& q = pointQuantities[i];
+        if (q.isVector())
+        {
+            vectorColumns.set(i, q.vectorValues(constraint).ptr());
+            for (const char* component : {"_x", "_y", "_z"})
+            {
+                os  << ',' << q.shortName << component;
+            }
+        }
+        else
+        {
+            scalarColumns.set(i, q.scalarValues(constraint).ptr());
+            os  << ',' << q.shortName;
+        }
     }
     os  << nl;
 
@@ -39,9 +95,17 @@ void Foam::curvatureOutput::writeCsv
     {
         const point& p = points[pointi];
         os  << p.x() << ',' << p.y() << ',' << p.z();
-        for (const word& name : curvatureFields::quantityNames())
+        forAll(pointQuantities, i)
         {
-            os  << ',' << fields.quantity(name)[pointi];
+            if (vectorColumns.set(i))
+            {
+                const vector& v = vectorColumns[i][pointi];
+                os  << ',' << v.x() << ',' << v.y() << ',' << v.z();
+            }
+            else
+            {
+                os  << ',' << scalarColumns[i][pointi];
+            }
         }
         os  << nl;
     }
@@ -53,12 +117,10 @@ void Foam::curvatureOutput::writeVtk
     const fileName& file,
     const pointField& points,
     const faceList& faces,
-    const curvatureConstraint& constraint
+    const curvatureConstraint& constraint,
+    const curvatureQuantity::selection& quantities
 )
 {
-    const curvatureFields& fields = constraint.pointFields();
-    const wordList& names = curvatureFields::quantityNames();
-
     vtk::surfaceWriter writer
     (
         points,
@@ -69,32 +131,27 @@ void Foam::curvatureOutput::writeVtk
     );
     writer.writeGeometry();
 
-    writer.beginCellData(names.size() + 2);
-    for (const word& name : names)
-    {
-        writer.write(name, constraint.faceField(name));
-    }
-    writer.write
+    const curvatureQuantity::selection pointQuantities
     (
-        "normalisedTotalCurvature",
-        constraint.normalisedTotalCurvature()
+        curvatureQuantity::at(curvatureQuantity::location::point, quantities)
     );
-    labelList faceIncluded(faces.size());
-    forAll(faceIncluded, facei)
-    {
-        faceIncluded[facei] = constraint.faceIncluded()[facei];
-    }
-    writer.write("included", faceIncluded);
 
-    writer.beginPointData(names.size() + 2);
-    for (const word& name : names)
-    {
-        writer.write(name, fields.quantity(name));
-    }
-    writer.write("area", fields.area);
-    writer.write("flags", fields.flags);
+    // VTK wants the cell data first
+    writer.beginCellData(quantities.size() - pointQuantities.size());
+    writeVtkArrays(writer, constraint, quantities, false);
+    writer.beginPointData(pointQuantities.size());
+    writeVtkArrays(writer, constraint, quantities, true);
 
     writer.close();
+}
+
+
+Foam::string Foam::curvatureOutput::exact(const scalar value)
+{
+    std::ostringstream os;
+    os.precision(17);
+    os  << value;
+    return os.str();
 }
 
 
@@ -116,18 +173,18 @@ void Foam::curvatureOutput::printSummary
 
     os  << setw(16) << "quantity" << setw(16) << "min"
         << setw(16) << "max" << setw(16) << "mean" << nl;
-    for (const word& name : curvatureFields::quantityNames())
+    for (const curvatureQuantity& q : curvatureQuantity::statisticsQuantities())
     {
         const curvatureConstraint::statistics s =
-            constraint.pointStatistics(name);
-        os  << setw(16) << name << setw(16) << s[0]
+            constraint.pointStatistics(q.scalarValues(constraint)());
+        os  << setw(16) << q.shortName << setw(16) << s[0]
             << setw(16) << s[1] << setw(16) << s[2] << nl;
     }
 
     os  << nl << "Constraint value (p-norm, p = " << constraint.p()
         << ", over "
         << curvatureConstraint::aggregateTypeNames[constraint.aggregate()]
-        << "): " << setprecision(12) << constraint.value() << nl;
+        << "): " << exact(constraint.value()).c_str() << nl;
 
     os  << nl << "Flagged points:";
     const labelList& counts = constraint.flagCounts();

@@ -14,12 +14,13 @@ Namespace
 
 Description
     Files of a curvature evaluation, shared by the utilities and the
-    function object:
-    - csv: one row per point, in point order, header
-      x,y,z,H,K,k1,k2,totalCurvature
-    - VTK (.vtp): the surface with point fields (H, K, k1, k2,
-      totalCurvature, area, flags) and face fields (the same quantities
-      interpolated, normalisedTotalCurvature, included), for ParaView
+    function object; what they hold is a selection of the table of
+    curvatureQuantity, under the quantities' labels:
+    - csv: one row per point, in point order, header x,y,z then the
+      selected point quantities (default H,K,k1,k2,totalCurvature,flags;
+      a vector takes three columns label_x,label_y,label_z)
+    - VTK (.vtp): the surface with the selected point quantities as point
+      data and face quantities as cell data, for ParaView
     - the summary table printed by the utilities
 
 SourceFiles
@@ -31,6 +32,7 @@ SourceFiles
 #define curvatureOutput_H
 
 #include "curvatureConstraint.H"
+#include "curvatureQuantity.H"
 #include "surfaceTopology.H"
 #include "pointField.H"
 #include "fileName.H"
@@ -42,22 +44,28 @@ namespace Foam
 namespace curvatureOutput
 {
 
-//- Write the nodal curvature as csv
+//- Write the selected point quantities as csv
 void writeCsv
 (
     const fileName& file,
     const pointField& points,
-    const curvatureFields& fields
+    const curvatureConstraint& constraint,
+    const curvatureQuantity::selection& quantities
 );
 
-//- Write the surface with point and face fields as VTK polydata (serial)
+//- Write the surface with the selected quantities as VTK polydata
 void writeVtk
 (
     const fileName& file,
     const pointField& points,
     const faceList& faces,
-    const curvatureConstraint& constraint
+    const curvatureConstraint& constraint,
+    const curvatureQuantity::selection& quantities
 );
+
+//- A value with all 17 significant digits, so that finite differences
+//  can be taken from printed values
+string exact(const scalar value);
 
 //- Print the counts, min/max/mean of each quantity, the constraint value
 //  and the flag counts

@@ -20,4 +20,19 @@ Foam::pointSynchroniser::pointSynchroniser(const boolList& counted)
     counted_(counted)
 {}
 
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::pointSynchroniser::useCountedCopyFlags(labelList& flags) const
+{
+    forAll(flags, pointi)
+    {
+        if (!counted_[pointi])
+        {
+            flags[pointi] = 0;
+        }
+    }
+    combineFlags(flags);
+}
+
 // ************************************************************************* //

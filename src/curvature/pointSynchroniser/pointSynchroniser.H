@@ -77,6 +77,12 @@ public:
         //- True where this processor counts the point in global sums,
         //  so that a shared point is counted once
         const boolList& counted() const { return counted_; }
+
+        //- Give every copy of a point the flags of the copy that counts
+        //  it.  Flags decided from completed sums can still differ between
+        //  copies by round-off; this makes one decision per point, the
+        //  same in every decomposition.
+        void useCountedCopyFlags(labelList& flags) const;
 };
 
 

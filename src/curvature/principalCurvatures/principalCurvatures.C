@@ -17,7 +17,12 @@ void Foam::curvatureKernels::principalCurvatures(curvatureFields& fields)
         const scalar H = fields.H[pointi];
         const scalar discriminant = sqr(H) - fields.K[pointi];
 
-        if (discriminant < 0)
+        const scalar excess = -discriminant*fields.area[pointi];
+        if
+        (
+            excess
+          > umbilicTolerance*sqr(H)*fields.area[pointi] + umbilicAngleRoundOff
+        )
         {
             fields.flags[pointi] |= curvatureFlags::umbilicClamped;
         }

@@ -16,9 +16,16 @@ Description
     Principal and total curvature from H and K (thesis section 5.2):
         k1 = H + sqrt(H^2 - K),  k2 = H - sqrt(H^2 - K)      (eq. 5.5)
         kappa = k1^2 + k2^2                                  (eq. 5.7)
-    Where H^2 < K (possible for discrete estimates near umbilics) the root
-    is taken as zero, k1 = k2 = H, and the point is flagged
-    curvatureFlags::umbilicClamped.
+    Where H^2 < K (discrete estimates near umbilics) the root is taken as
+    zero: k1 = k2 = H and the total curvature is 2 H^2 instead of the
+    4 H^2 - 2 K of the formula, a relative change of (K - H^2)/H^2.  On a
+    sphere that is discretisation error, not round-off: measured 0.4-0.6 %
+    at every point of a 642-point icosphere and 7-8 % on a 42-point one
+    (SGAC).  So the point is flagged curvatureFlags::umbilicClamped only
+    where the clamp changes the total curvature by more than
+    umbilicTolerance (10 %), or where K A_M exceeds H^2 A_M by more than
+    round-off of the angle sum at a flat point (H = 0); a point so flagged
+    has H and K that disagree beyond the estimate's accuracy.
 
 SourceFiles
     principalCurvatures.C
@@ -36,6 +43,13 @@ namespace Foam
 {
 namespace curvatureKernels
 {
+
+//- Largest relative change of the total curvature by the clamp that is
+//  not flagged
+constexpr scalar umbilicTolerance = 0.1;
+
+//- Angle-sum round-off [rad] below which (K - H^2) A_M is not flagged
+constexpr scalar umbilicAngleRoundOff = 1e-10;
 
 //- Fill k1, k2 and totalCurvature of every point from its H and K;
 //  set the umbilicClamped flag where the root was clamped

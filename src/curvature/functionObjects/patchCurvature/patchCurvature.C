@@ -18,7 +18,6 @@ License
 #include "processorPolyPatch.H"
 #include "addToRunTimeSelectionTable.H"
 #include "OStringStream.H"
-#include <cctype>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -54,9 +53,38 @@ Foam::functionObjects::patchCurvature::functionObjectKeywords()
 
 Foam::wordList Foam::functionObjects::patchCurvature::ownKeywords() const
 {
-    wordList names({"patches", "writeFields", "writeVtk"});
+    wordList names({"patches", "fields", "result", "writeFields", "writeVtk"});
     names.append(constraint_->keywords());
     return names;
+}
+
+
+bool Foam::functionObjects::patchCurvature::fieldsArePatches
+(
+    const dictionary& dict
+)
+{
+    if (dict.found("patches") || !dict.found("fields"))
+    {
+        return false;
+    }
+    if (dict.found("field"))
+    {
+        // #includeFunc patchCurvature(wall) adds field and fields
+        return true;
+    }
+
+    // #includeFunc patchCurvature(floor,bump) adds fields only: they are
+    // patches unless every one is an output quantity
+    const wordList quantities(curvatureQuantity::names());
+    for (const wordRe& name : dict.get<wordRes>("fields"))
+    {
+        if (name.isPattern() || !quantities.found(name))
+        {
+            return true;
+        }
+    }
+    return false;
 }
 
 
@@ -69,19 +97,42 @@ Foam::labelList Foam::functionObjects::patchCurvature::selectPatches
 
     labelHashSet selected;
 
+    const bool positional = fieldsArePatches(dict);
+    const word keyword(positional ? "fields" : "patches");
+
     wordRes patchNames;
-    if (dict.readIfPresent("patches", patchNames))
+    if (dict.readIfPresent(keyword, patchNames))
     {
-        for (const wordRe& name : patchNames)
+        if (patchNames.empty())
+        {
+            FatalIOErrorInFunction(dict)
+                << "The " << keyword << " entry of " << type() << ' '
+                << name() << " selects no patch" << nl
+                << "Valid patch names: " << flatOutput(pbm.names()) << nl
+                << "Valid patch groups: "
+                << flatOutput(pbm.groupPatchIDs().sortedToc()) << nl
+                << exit(FatalIOError);
+        }
+        for (const wordRe& patchName : patchNames)
         {
             const labelHashSet matched
             (
-                pbm.patchSet(wordRes(one(), name), false, true)
+                pbm.patchSet(wordRes(one(), patchName), false, true)
             );
             if (matched.empty())
             {
                 FatalIOErrorInFunction(dict)
-                    << "No patch matches " << name << " in the patches entry"
+                    << "No patch matches " << patchName << " in the "
+                    << keyword << " entry of " << type() << ' ' << name();
+                if (positional)
+                {
+                    FatalIOError
+                        << " (read as patches, the positional form of"
+                        << " #includeFunc, since not all of its words are"
+                        << " output quantities: "
+                        << flatOutput(curvatureQuantity::names()) << ')';
+                }
+                FatalIOError
                     << nl << "Valid patch names: "
                     << flatOutput(pbm.names()) << nl
                     << "Valid patch groups: "
@@ -112,13 +163,37 @@ Foam::labelList Foam::functionObjects::patchCurvature::selectPatches
 
     // Never the processor patches
     DynamicList<label> patchIDs(selected.size());
+    label nFaces = 0;
     for (const label patchi : selected.sortedToc())
     {
         if (!isA<processorPolyPatch>(pbm[patchi]))
         {
             patchIDs.append(patchi);
+            nFaces += pbm[patchi].size();
         }
     }
+
+    if (returnReduce(nFaces, sumOp<label>()) == 0)
+    {
+        wordList names(patchIDs.size());
+        forAll(patchIDs, i)
+        {
+            names[i] = pbm[patchIDs[i]].name();
+        }
+        FatalIOErrorInFunction(dict)
+            << "The patches selected by " << type() << ' ' << name()
+            << ' ' << flatOutput(names) << " have no face" << nl
+            << "Patches with faces: ";
+        for (label patchi = 0; patchi < pbm.nNonProcessor(); ++patchi)
+        {
+            if (returnReduce(pbm[patchi].size(), sumOp<label>()))
+            {
+                FatalIOError << pbm[patchi].name() << ' ';
+            }
+        }
+        FatalIOError << nl << exit(FatalIOError);
+    }
+
     return labelList(std::move(patchIDs));
 }
 
@@ -190,11 +265,11 @@ void Foam::functionObjects::patchCurvature::writeFileHeader(Ostream& os)
     );
     writeCommented(os, "Time");
     writeTabbed(os, "constraint");
-    for (const word& quantity : curvatureFields::quantityNames())
+    for (const curvatureQuantity& q : curvatureQuantity::statisticsQuantities())
     {
-        writeTabbed(os, "min(" + quantity + ')');
-        writeTabbed(os, "max(" + quantity + ')');
-        writeTabbed(os, "mean(" + quantity + ')');
+        writeTabbed(os, "min(" + q.shortName + ')');
+        writeTabbed(os, "max(" + q.shortName + ')');
+        writeTabbed(os, "mean(" + q.shortName + ')');
     }
     writeTabbed(os, "nIncludedPoints");
     writeTabbed(os, "nIncludedFaces");
@@ -245,102 +320,135 @@ void Foam::functionObjects::patchCurvature::checkFlags()
 
 Foam::word Foam::functionObjects::patchCurvature::fieldName
 (
-    const word& quantity
-)
-{
-    if (quantity == "totalCurvature")
-    {
-        return quantity;
-    }
-    return "curvature" + capitalise(quantity);
-}
-
-
-Foam::word Foam::functionObjects::patchCurvature::capitalise
-(
-    const word& name
-)
-{
-    word result(name);
-    if (!result.empty())
-    {
-        result[0] = std::toupper(result[0]);
-    }
-    return result;
-}
-
-
-void Foam::functionObjects::patchCurvature::writeFaceField
-(
-    const word& name,
-    const dimensionSet& dims,
-    const scalarField& faceValues
+    const curvatureQuantity& q
 ) const
 {
-    volScalarField field
-    (
-        IOobject
-        (
-            name,
-            time_.timeName(),
-            mesh_,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
-        mesh_,
-        dimensionedScalar(dims, Zero),
-        calculatedFvPatchScalarField::typeName
-    );
+    return resultName_ + ':' + q.name;
+}
 
-    volScalarField::Boundary& bf = field.boundaryFieldRef();
+
+template<class Type>
+void Foam::functionObjects::patchCurvature::storeFaceField
+(
+    const curvatureQuantity& q,
+    const Field<Type>& faceValues
+)
+{
+    typedef GeometricField<Type, fvPatchField, volMesh> fieldType;
+
+    const word name(fieldName(q));
+    fieldType* fieldPtr = mesh_.getObjectPtr<fieldType>(name);
+    if (!fieldPtr)
+    {
+        fieldPtr = new fieldType
+        (
+            IOobject
+            (
+                name,
+                time_.timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE
+            ),
+            mesh_,
+            dimensioned<Type>(q.dimensions(), Zero),
+            calculatedFvPatchField<Type>::typeName
+        );
+        mesh_.objectRegistry::store(fieldPtr);
+    }
+
+    typename fieldType::Boundary& bf = fieldPtr->boundaryFieldRef();
     label facei = 0;
     for (const label patchi : patchIDs_)
     {
-        scalarField& values = bf[patchi];
+        Field<Type>& values = bf[patchi];
         forAll(values, i)
         {
             values[i] = faceValues[facei++];
         }
     }
-
-    Log << "    writing field " << name << endl;
-    field.write();
 }
 
 
-void Foam::functionObjects::patchCurvature::writePointField
+template<class Type>
+void Foam::functionObjects::patchCurvature::storePointField
 (
-    const word& name,
-    const dimensionSet& dims,
-    const scalarField& pointValues
-) const
+    const curvatureQuantity& q,
+    const Field<Type>& pointValues
+)
 {
-    pointScalarField field
-    (
-        IOobject
-        (
-            name,
-            time_.timeName(),
-            mesh_,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        ),
-        pointMesh::New(mesh_),
-        dimensionedScalar(dims, Zero),
-        calculatedPointPatchScalarField::typeName
-    );
+    typedef GeometricField<Type, pointPatchField, pointMesh> fieldType;
 
-    scalarField& values = field.primitiveFieldRef();
+    const word name(fieldName(q));
+    fieldType* fieldPtr = mesh_.getObjectPtr<fieldType>(name);
+    if (!fieldPtr)
+    {
+        fieldPtr = new fieldType
+        (
+            IOobject
+            (
+                name,
+                time_.timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE
+            ),
+            pointMesh::New(mesh_),
+            dimensioned<Type>(q.dimensions(), Zero),
+            calculatedPointPatchField<Type>::typeName
+        );
+        mesh_.objectRegistry::store(fieldPtr);
+    }
+
+    Field<Type>& values = fieldPtr->primitiveFieldRef();
     const labelList& meshPoints = synchroniser_->meshPoints();
     forAll(meshPoints, pointi)
     {
         values[meshPoints[pointi]] = pointValues[pointi];
     }
+}
 
-    Log << "    writing field " << name << endl;
-    field.write();
+
+template<class Type>
+void Foam::functionObjects::patchCurvature::storeField
+(
+    const curvatureQuantity& q,
+    const Field<Type>& values
+)
+{
+    if (q.onPoints())
+    {
+        storePointField(q, values);
+    }
+    else
+    {
+        storeFaceField(q, values);
+    }
+}
+
+
+void Foam::functionObjects::patchCurvature::storeFields()
+{
+    for (const curvatureQuantity& q : fields_)
+    {
+        if (q.isVector())
+        {
+            storeField(q, q.vectorValues(*constraint_)());
+        }
+        else
+        {
+            storeField(q, q.scalarValues(*constraint_)());
+        }
+    }
+}
+
+
+void Foam::functionObjects::patchCurvature::clearFields()
+{
+    for (const curvatureQuantity& q : curvatureQuantity::table())
+    {
+        clearObject(fieldName(q));
+    }
 }
 
 
@@ -357,6 +465,8 @@ Foam::functionObjects::patchCurvature::patchCurvature
     writeFile(mesh_, name, typeName, dict),
     dict_(),
     patchIDs_(),
+    fields_(),
+    resultName_(name),
     writeFields_(true),
     writeVtk_(false),
     constraint_(),
@@ -375,6 +485,14 @@ Foam::functionObjects::patchCurvature::patchCurvature
 }
 
 
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
+
+Foam::functionObjects::patchCurvature::~patchCurvature()
+{
+    clearFields();
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 bool Foam::functionObjects::patchCurvature::read(const dictionary& dict)
@@ -389,6 +507,8 @@ bool Foam::functionObjects::patchCurvature::read(const dictionary& dict)
     const wordList own(ownKeywords());
     wordHashSet valid(own);
     valid.insert(functionObjectKeywords());
+    // The positional form of #includeFunc adds 'field' to 'fields'
+    valid.insert("field");
     for (const entry& e : dict)
     {
         if (!valid.found(e.keyword()))
@@ -414,6 +534,14 @@ bool Foam::functionObjects::patchCurvature::read(const dictionary& dict)
         synchroniser_.clear();
     }
 
+    // Fields of an earlier selection or name must not linger
+    clearFields();
+    fields_ =
+        fieldsArePatches(dict)
+      ? curvatureQuantity::defaults()
+      : curvatureQuantity::select(dict, "fields");
+    resultName_ = dict.getOrDefault<word>("result", name());
+
     writeFields_ = dict.getOrDefault<bool>("writeFields", true);
     writeVtk_ = dict.getOrDefault<bool>("writeVtk", false);
 
@@ -434,33 +562,37 @@ bool Foam::functionObjects::patchCurvature::execute()
     ++nEvaluations_;
 
     checkFlags();
+    storeFields();
 
     const curvatureConstraint& c = *constraint_;
 
     Log << type() << ' ' << name() << " execute:" << nl
-        << "    constraint value = " << c.value()
+        << "    constraint value = " << curvatureOutput::exact(c.value()).c_str()
         << "  (p = " << c.p() << ", "
         << curvatureConstraint::aggregateTypeNames[c.aggregate()] << ", "
         << c.nIncludedPoints() << " points, " << c.nIncludedFaces()
         << " faces included)" << endl;
 
     // Collective: every processor computes them
-    const wordList& quantities = curvatureFields::quantityNames();
+    const curvatureQuantity::selection quantities
+    (
+        curvatureQuantity::statisticsQuantities()
+    );
     List<curvatureConstraint::statistics> stats(quantities.size());
-    forAll(quantities, quantityi)
+    forAll(quantities, i)
     {
-        stats[quantityi] = c.pointStatistics(quantities[quantityi]);
+        stats[i] = c.pointStatistics(quantities[i].scalarValues(c)());
     }
 
     setResult("constraint", c.value());
     setResult("nIncludedPoints", c.nIncludedPoints());
     setResult("nIncludedFaces", c.nIncludedFaces());
-    forAll(quantities, quantityi)
+    forAll(quantities, i)
     {
-        const word& q = quantities[quantityi];
-        setResult("min(" + q + ')', stats[quantityi][0]);
-        setResult("max(" + q + ')', stats[quantityi][1]);
-        setResult("mean(" + q + ')', stats[quantityi][2]);
+        const word& shortName = quantities[i].shortName;
+        setResult("min(" + shortName + ')', stats[i][0]);
+        setResult("max(" + shortName + ')', stats[i][1]);
+        setResult("mean(" + shortName + ')', stats[i][2]);
     }
 
     if (writeToFile())
@@ -494,62 +626,13 @@ bool Foam::functionObjects::patchCurvature::write()
         execute();
     }
 
-    const curvatureConstraint& c = *constraint_;
-    const curvatureFields& pointFields = c.pointFields();
-
     if (writeFields_)
     {
         Log << type() << ' ' << name() << " write:" << nl;
-
-        const dimensionSet perLength(dimless/dimLength);
-        const dimensionSet perArea(dimless/sqr(dimLength));
-
-        for (const word& quantity : curvatureFields::quantityNames())
+        for (const curvatureQuantity& q : fields_)
         {
-            const dimensionSet& dims =
-                (quantity == "K" || quantity == "totalCurvature")
-              ? perArea
-              : perLength;
-
-            writeFaceField(fieldName(quantity), dims, c.faceField(quantity));
-            writePointField
-            (
-                "point" + capitalise(fieldName(quantity)),
-                dims,
-                pointFields.quantity(quantity)
-            );
+            writeObject(fieldName(q));
         }
-
-        writeFaceField
-        (
-            "normalisedTotalCurvature",
-            perArea,
-            c.normalisedTotalCurvature()
-        );
-
-        // Face flags: every flag of the face's points
-        const faceList& faces = topology_->faces();
-        scalarField faceFlags(faces.size(), Zero);
-        scalarField faceIncluded(faces.size(), Zero);
-        forAll(faces, facei)
-        {
-            label flags = 0;
-            for (const label pointi : faces[facei])
-            {
-                flags |= pointFields.flags[pointi];
-            }
-            faceFlags[facei] = flags;
-            faceIncluded[facei] = c.faceIncluded()[facei] ? 1 : 0;
-        }
-        writeFaceField("curvatureFlags", dimless, faceFlags);
-        writeFaceField("curvatureIncluded", dimless, faceIncluded);
-
-        scalarField pointFlags(pointFields.flags.size());
-        forAll(pointFlags, pointi)
-        {
-            pointFlags[pointi] = pointFields.flags[pointi];
-        }
-        writePointField("pointCurvatureFlags", dimless, pointFlags);
     }
 
     if (writeVtk_)
@@ -565,7 +648,10 @@ bool Foam::functionObjects::patchCurvature::write()
         mkDir(file.path());
 
         const pointField points(mesh_.points(), synchroniser_->meshPoints());
-        curvatureOutput::writeVtk(file, points, topology_->faces(), c);
+        curvatureOutput::writeVtk
+        (
+            file, points, topology_->faces(), *constraint_, fields_
+        );
         Log << "    writing " << file.name() << ".vtp" << endl;
     }
 
@@ -575,10 +661,11 @@ bool Foam::functionObjects::patchCurvature::write()
 
 void Foam::functionObjects::patchCurvature::topologyChanged()
 {
-    // Patches may have been added or removed
+    // Patches may have been added or removed, the fields' sizes changed
     patchIDs_ = selectPatches(dict_);
     topology_.clear();
     synchroniser_.clear();
+    clearFields();
 }
 
 

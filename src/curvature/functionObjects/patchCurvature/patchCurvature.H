@@ -133,6 +133,7 @@ SourceFiles
 #include "fvMeshFunctionObject.H"
 #include "writeFile.H"
 #include "curvatureConstraint.H"
+#include "curvatureQuantity.H"
 #include "surfaceTopology.H"
 #include "patchPointSynchroniser.H"
 #include "autoPtr.H"
@@ -161,6 +162,12 @@ class patchCurvature
 
         //- The selected patches
         labelList patchIDs_;
+
+        //- The quantities kept as fields in the registry
+        curvatureQuantity::selection fields_;
+
+        //- First part of the field names: \<result\>:\<quantity\>
+        word resultName_;
 
         //- Write the fields at write times
         bool writeFields_;
@@ -195,7 +202,12 @@ class patchCurvature
         //- The entries of this one (with those of the constraint)
         wordList ownKeywords() const;
 
-        //- The patches selected by the patches entry
+        //- True where the 'fields' entry names patches (the positional
+        //  form of #includeFunc) rather than output quantities
+        static bool fieldsArePatches(const dictionary& dict);
+
+        //- The patches selected by the patches entry (or the positional
+        //  form); no face on them is a FatalIOError
         labelList selectPatches(const dictionary& dict) const;
 
         //- Build the surface, its topology and the synchroniser
@@ -207,27 +219,33 @@ class patchCurvature
         //- Warn the first time excluded points appear
         void checkFlags();
 
-        //- The field names of the quantities
-        static word fieldName(const word& quantity);
+        //- The name of a quantity's field in the registry
+        word fieldName(const curvatureQuantity& q) const;
 
-        //- The name with its first letter in upper case
-        static word capitalise(const word& name);
-
-        //- Write the face values on the selected patches as a volScalarField
-        void writeFaceField
+        //- Face values into a volField on the selected patches
+        template<class Type>
+        void storeFaceField
         (
-            const word& name,
-            const dimensionSet& dims,
-            const scalarField& faceValues
-        ) const;
+            const curvatureQuantity& q,
+            const Field<Type>& faceValues
+        );
 
-        //- Write the nodal values as a pointScalarField
-        void writePointField
+        //- Nodal values into a pointField
+        template<class Type>
+        void storePointField
         (
-            const word& name,
-            const dimensionSet& dims,
-            const scalarField& pointValues
-        ) const;
+            const curvatureQuantity& q,
+            const Field<Type>& pointValues
+        );
+
+        template<class Type>
+        void storeField(const curvatureQuantity& q, const Field<Type>& values);
+
+        //- The selected quantities of the last evaluation into the registry
+        void storeFields();
+
+        //- Remove every field of this function object from the registry
+        void clearFields();
 
         //- No copy construct
         patchCurvature(const patchCurvature&) = delete;
@@ -253,8 +271,8 @@ public:
         );
 
 
-    //- Destructor
-    virtual ~patchCurvature() = default;
+    //- Destructor: the fields leave the registry
+    virtual ~patchCurvature();
 
 
     // Member Functions

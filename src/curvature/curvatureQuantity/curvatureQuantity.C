@@ -1,0 +1,292 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "curvatureQuantity.H"
+#include "curvatureConstraint.H"
+#include "HashSet.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+template<class Int>
+static tmp<scalarField> asScalars(const UList<Int>& values)
+{
+    auto tresult = tmp<scalarField>::New(values.size());
+    scalarField& result = tresult.ref();
+    forAll(values, i)
+    {
+        result[i] = scalar(values[i]);
+    }
+    return tresult;
+}
+
+static tmp<scalarField> view(const scalarField& values)
+{
+    return tmp<scalarField>(values);
+}
+
+//- The quantities of the table (or of a selection) for which the
+//  predicate holds, in order
+template<class Predicate, class Quantities>
+static curvatureQuantity::selection selectIf
+(
+    const Predicate& wanted,
+    const Quantities& quantities
+)
+{
+    curvatureQuantity::selection result(quantities.size());
+    label n = 0;
+    for (const curvatureQuantity& q : quantities)
+    {
+        if (wanted(q))
+        {
+            result.set(n++, &q);
+        }
+    }
+    result.resize(n);
+    return result;
+}
+
+} // End namespace Foam
+
+
+// * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
+
+const Foam::UList<Foam::curvatureQuantity>& Foam::curvatureQuantity::table()
+{
+    typedef curvatureConstraint C;
+    const location face = location::face;
+    const location point = location::point;
+    // Powers of length of the dimensions
+    const label perLength = -1;
+    const label perArea = -2;
+    const label dimless = 0;
+    const label area = 2;
+
+    static const List<curvatureQuantity> quantities
+    ({
+        {
+            "H", "H", face, perLength, true, false,
+            "mean curvature, mean of the face's included points",
+            [](const C& c) { return c.faceValues(c.pointFields().H); },
+            nullptr
+        },
+        {
+            "K", "K", face, perArea, true, false, "Gauss curvature",
+            [](const C& c) { return c.faceValues(c.pointFields().K); },
+            nullptr
+        },
+        {
+            "k1", "k1", face, perLength, true, false,
+            "larger principal curvature",
+            [](const C& c) { return c.faceValues(c.pointFields().k1); },
+            nullptr
+        },
+        {
+            "k2", "k2", face, perLength, true, false,
+            "smaller principal curvature",
+            [](const C& c) { return c.faceValues(c.pointFields().k2); },
+            nullptr
+        },
+        {
+            "totalCurvature", "totalCurvature", face, perArea, true, false,
+            "k1^2 + k2^2",
+            [](const C& c)
+            {
+                return c.faceValues(c.pointFields().totalCurvature);
+            },
+            nullptr
+        },
+        {
+            "normalisedTotalCurvature", "normalisedTotalCurvature", face,
+            perArea, true, false,
+            "total curvature times S_f/sum(S_f) (eq. 6.1)",
+            [](const C& c) { return view(c.normalisedTotalCurvature()); },
+            nullptr
+        },
+        {
+            "flags", "flags", face, dimless, true, false,
+            "bitwise or of the flags of the face's points",
+            [](const C& c) { return asScalars(c.faceFlags()); },
+            nullptr
+        },
+        {
+            "included", "included", face, dimless, true, false,
+            "1 where the face enters the constraint value",
+            [](const C& c) { return asScalars(c.faceIncluded()); },
+            nullptr
+        },
+        {
+            "pointH", "H", point, perLength, true, true,
+            "nodal mean curvature (eq. 2.38)",
+            [](const C& c) { return view(c.pointFields().H); },
+            nullptr
+        },
+        {
+            "pointK", "K", point, perArea, true, true,
+            "nodal Gauss curvature (eq. 3.7)",
+            [](const C& c) { return view(c.pointFields().K); },
+            nullptr
+        },
+        {
+            "pointK1", "k1", point, perLength, true, true,
+            "nodal larger principal curvature (eq. 5.5)",
+            [](const C& c) { return view(c.pointFields().k1); },
+            nullptr
+        },
+        {
+            "pointK2", "k2", point, perLength, true, true,
+            "nodal smaller principal curvature (eq. 5.5)",
+            [](const C& c) { return view(c.pointFields().k2); },
+            nullptr
+        },
+        {
+            "pointTotalCurvature", "totalCurvature", point, perArea, true,
+            true, "nodal k1^2 + k2^2 (eq. 5.7)",
+            [](const C& c) { return view(c.pointFields().totalCurvature); },
+            nullptr
+        },
+        {
+            "pointFlags", "flags", point, dimless, true, false,
+            "nodal curvatureFlags bits",
+            [](const C& c) { return asScalars(c.pointFields().flags); },
+            nullptr
+        },
+        {
+            "pointIncluded", "included", point, dimless, false, false,
+            "1 where the point enters the constraint value",
+            [](const C& c) { return asScalars(c.pointIncluded()); },
+            nullptr
+        },
+        {
+            "pointArea", "area", point, area, false, false,
+            "finite-volume area A_M of the point",
+            [](const C& c) { return view(c.pointFields().area); },
+            nullptr
+        },
+        {
+            "pointNormal", "normal", point, dimless, false, false,
+            "unit node normal, out of the fluid",
+            nullptr,
+            [](const C& c)
+            {
+                return tmp<vectorField>(c.pointFields().normal);
+            }
+        },
+    });
+
+    return quantities;
+}
+
+
+Foam::wordList Foam::curvatureQuantity::names()
+{
+    const UList<curvatureQuantity>& quantities = table();
+    wordList result(quantities.size());
+    forAll(quantities, i)
+    {
+        result[i] = quantities[i].name;
+    }
+    return result;
+}
+
+
+Foam::curvatureQuantity::selection Foam::curvatureQuantity::defaults()
+{
+    return selectIf
+    (
+        [](const curvatureQuantity& q) { return q.writtenByDefault; },
+        table()
+    );
+}
+
+
+Foam::curvatureQuantity::selection Foam::curvatureQuantity::at
+(
+    const location where,
+    const selection& quantities
+)
+{
+    return selectIf
+    (
+        [where](const curvatureQuantity& q) { return q.where == where; },
+        quantities
+    );
+}
+
+
+Foam::curvatureQuantity::selection
+Foam::curvatureQuantity::statisticsQuantities()
+{
+    return selectIf
+    (
+        [](const curvatureQuantity& q) { return q.statistics; },
+        table()
+    );
+}
+
+
+bool Foam::curvatureQuantity::select
+(
+    const wordList& names,
+    selection& result,
+    word& badName
+)
+{
+    const wordList valid(curvatureQuantity::names());
+    for (const word& name : names)
+    {
+        if (!valid.found(name))
+        {
+            badName = name;
+            return false;
+        }
+    }
+
+    const wordHashSet wanted(names);
+    result = selectIf
+    (
+        [&wanted](const curvatureQuantity& q) { return wanted.found(q.name); },
+        table()
+    );
+    return true;
+}
+
+
+Foam::curvatureQuantity::selection Foam::curvatureQuantity::select
+(
+    const dictionary& dict,
+    const word& keyword
+)
+{
+    wordList names;
+    if (!dict.readIfPresent(keyword, names))
+    {
+        return defaults();
+    }
+
+    selection result;
+    word badName;
+    if (!select(names, result, badName))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Unknown quantity " << badName << " in the " << keyword
+            << " entry" << nl << "Valid quantities:" << nl;
+        for (const curvatureQuantity& q : table())
+        {
+            FatalIOError
+                << "    " << q.name << ": " << q.description
+                << (q.writtenByDefault ? " (default)" : "") << nl;
+        }
+        FatalIOError << exit(FatalIOError);
+    }
+    return result;
+}
+
+// ************************************************************************* //
