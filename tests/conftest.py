@@ -129,3 +129,10 @@ def session_dir(tmp_path_factory):
 def tmp_dir(tmp_path):
     """A fresh temporary directory per test (alias of tmp_path)."""
     return tmp_path
+
+
+@pytest.fixture(scope="session")
+def env():
+    """The environment of etc/bashrc for OpenFOAM commands (foamcase)."""
+    import foamcase
+    return foamcase.foam_environment()

@@ -24,7 +24,6 @@ not on PATH) after ./Allwmake.
 import os
 import re
 import shutil
-import subprocess
 import sys
 
 import numpy as np
@@ -36,12 +35,11 @@ if TESTS_DIR not in sys.path:
     sys.path.insert(0, TESTS_DIR)
 
 import surfaces  # noqa: E402
-
-#: Seconds any one command may take
-TIMEOUT = 120
-
-#: Agreement required between serial and parallel results
-PARALLEL_RTOL = 1e-10
+from foamcase import (  # noqa: E402
+    FOAM_HEADER, PARALLEL_RTOL, assert_rows_agree, dat_file, decompose,
+    extruded_case, make_case, mpirun, read_boundary, read_dat,
+    read_internal_field, read_label_list, read_patch_field, read_points,
+    rel_diff, run, surface_curvature, write_dict, write_flow_fields)
 
 QUANTITIES = ("H", "K", "k1", "k2", "totalCurvature")
 #: Fields of the patchCurvature utility (its function object's name
@@ -52,251 +50,6 @@ FACE_FIELDS = tuple("patchCurvature:" + q for q in (
 POINT_FIELDS = tuple("patchCurvature:" + q for q in (
     "pointH", "pointK", "pointK1", "pointK2", "pointTotalCurvature",
     "pointFlags"))
-
-FOAM_HEADER = ("FoamFile {{ version 2.0; format ascii; class dictionary; "
-               "object {}; }}\n")
-
-
-# ----------------------------------------------------------------------------
-# Environment and commands
-# ----------------------------------------------------------------------------
-
-@pytest.fixture(scope="module")
-def env():
-    """The environment of etc/bashrc, with the etc/caseDicts templates of
-    the repository found by #includeFunc and postProcess -func."""
-    if shutil.which("patchCurvature") and os.environ.get("WM_PROJECT_DIR"):
-        result = dict(os.environ)
-    else:
-        out = subprocess.run(
-            ["bash", "-c",
-             f"source '{REPO_DIR}/etc/bashrc' >/dev/null 2>&1; env -0"],
-            check=True, capture_output=True, timeout=TIMEOUT).stdout
-        result = dict(item.split("=", 1)
-                      for item in out.decode().split("\0") if "=" in item)
-    # OpenFOAM searches $WM_PROJECT_SITE/etc/caseDicts/postProcessing
-    result.setdefault("WM_PROJECT_SITE", REPO_DIR)
-    for exe in ("patchCurvature", "surfaceCurvature", "extrudeMesh"):
-        assert shutil.which(exe, path=result["PATH"]), (
-            f"{exe} is not on PATH: run ./Allwmake after source etc/bashrc")
-    return result
-
-
-def run(args, cwd, env, check=True):
-    """Run a command; return (returncode, stdout + stderr)."""
-    proc = subprocess.run(args, cwd=cwd, env=env, capture_output=True,
-                          text=True, timeout=TIMEOUT)
-    output = proc.stdout + proc.stderr
-    if check and proc.returncode != 0:
-        raise AssertionError(f"{' '.join(args)} failed "
-                             f"({proc.returncode}):\n{output[-3000:]}")
-    return proc.returncode, output
-
-
-def mpirun(n):
-    """The mpirun prefix for n processes (oversubscribed)."""
-    return ["mpirun", "-np", str(n), "--oversubscribe"]
-
-
-# ----------------------------------------------------------------------------
-# Cases
-# ----------------------------------------------------------------------------
-
-def write_dict(path, name, body):
-    """Write an OpenFOAM dictionary file."""
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    with open(path, "w") as f:
-        f.write(FOAM_HEADER.format(name) + body + "\n")
-
-
-def make_case(root, name, mesh, functions="", layers=1):
-    """A one-layer case extruded from the mesh; its patch originalPatch is
-    the surface.  The OBJ is kept in the case directory as surface.obj."""
-    case = os.path.join(str(root), name)
-    os.makedirs(os.path.join(case, "constant"))
-    os.makedirs(os.path.join(case, "0"))
-    mesh.write_obj(os.path.join(case, "surface.obj"))
-    write_dict(os.path.join(case, "system", "controlDict"), "controlDict", f"""
-application     icoFoam;
-startFrom       startTime;
-startTime       0;
-stopAt          endTime;
-endTime         1;
-deltaT          1;
-writeControl    timeStep;
-writeInterval   1;
-writeFormat     ascii;
-writePrecision  17;
-timePrecision   6;
-runTimeModifiable false;
-functions
-{{
-{functions}
-}}
-""")
-    write_dict(os.path.join(case, "system", "fvSchemes"), "fvSchemes", """
-ddtSchemes { default Euler; }
-gradSchemes { default Gauss linear; }
-divSchemes { default none; }
-laplacianSchemes { default Gauss linear corrected; }
-interpolationSchemes { default linear; }
-snGradSchemes { default corrected; }
-""")
-    write_dict(os.path.join(case, "system", "fvSolution"), "fvSolution", "")
-    write_dict(os.path.join(case, "system", "extrudeMeshDict"),
-               "extrudeMeshDict", f"""
-constructFrom   surface;
-surface         "surface.obj";
-flipNormals     false;
-extrudeModel    linearNormal;
-nLayers         {layers};
-expansionRatio  1.0;
-linearNormalCoeffs {{ thickness 0.02; }}
-mergeFaces      false;
-mergeTol        0;
-""")
-    return case
-
-
-def extruded_case(root, name, mesh, env, functions=""):
-    """make_case, then extrudeMesh."""
-    case = make_case(root, name, mesh, functions)
-    run(["extrudeMesh"], case, env)
-    return case
-
-
-def decompose(case, n, env):
-    """decomposePar with the simple method into n pieces along x."""
-    write_dict(os.path.join(case, "system", "decomposeParDict"),
-               "decomposeParDict", f"""
-numberOfSubdomains {n};
-method          simple;
-simpleCoeffs {{ n ({n} 1 1); delta 0.001; }}
-""")
-    run(["decomposePar", "-force"], case, env)
-
-
-# ----------------------------------------------------------------------------
-# Reading results
-# ----------------------------------------------------------------------------
-
-def read_dat(path):
-    """The rows of a patchCurvature.dat as a list of dicts (column name ->
-    float), and the header column names."""
-    names = None
-    rows = []
-    with open(path) as f:
-        for line in f:
-            if line.startswith("# Time"):
-                names = [c.strip() for c in line[1:].split("\t")
-                         if c.strip()]
-            elif line.strip() and not line.startswith("#"):
-                values = [float(v) for v in line.split()]
-                rows.append(dict(zip(names, values)))
-    assert names is not None, f"no header in {path}"
-    return rows, names
-
-
-def dat_file(case, name="patchCurvature"):
-    """The .dat file of the function object of this name (v1912 names a
-    function object of #includeFunc or -func with its arguments:
-    patchCurvature(patches=(wall)))."""
-    found = [d for d in os.listdir(os.path.join(case, "postProcessing"))
-             if d == name or d.startswith(name + "(")]
-    assert len(found) == 1, found
-    base = os.path.join(case, "postProcessing", found[0])
-    times = sorted(os.listdir(base), key=float)
-    return os.path.join(base, times[0], "patchCurvature.dat")
-
-
-_LIST = re.compile(r"nonuniform\s+(?:List<scalar>\s*)?(\d+)\s*\((.*?)\)",
-                   re.S)
-_UNIFORM = re.compile(r"uniform\s+([-+0-9.eE]+)")
-
-
-def _parse_values(text, size=None):
-    """The first scalar list of the text, or its uniform value repeated."""
-    match = _LIST.search(text)
-    if match:
-        values = np.array(match.group(2).split(), dtype=float)
-        assert len(values) == int(match.group(1))
-        return values
-    match = _UNIFORM.search(text)
-    assert match, text[:200]
-    return np.full(1 if size is None else size, float(match.group(1)))
-
-
-def _block(text, keyword):
-    """The text of the brace block after keyword."""
-    start = re.search(r"\b" + re.escape(keyword) + r"\s*\{", text)
-    assert start, f"no {keyword} block"
-    depth, i = 0, start.end() - 1
-    for j in range(i, len(text)):
-        depth += {"{": 1, "}": -1}.get(text[j], 0)
-        if depth == 0:
-            return text[i + 1:j]
-    raise AssertionError(f"unclosed {keyword} block")
-
-
-def read_patch_field(path, patch="originalPatch", size=None):
-    """The values of a volScalarField on a patch."""
-    with open(path) as f:
-        text = f.read()
-    block = _block(_block(text, "boundaryField"), patch)
-    return _parse_values(block, size)
-
-
-def read_internal_field(path, size=None):
-    """The internal values of a (point) field."""
-    with open(path) as f:
-        text = f.read()
-    text = text[text.index("internalField"):]
-    head = text[:text.index(";")]
-    if "nonuniform" not in head:
-        return _parse_values(head, size)
-    return _parse_values(text, size)
-
-
-def read_points(case):
-    """The mesh points of a case."""
-    with open(os.path.join(case, "constant", "polyMesh", "points")) as f:
-        text = f.read()
-    body = text[text.index("(", text.index("FoamFile") + 80):]
-    numbers = re.findall(r"\(([^()]*)\)", body)
-    return np.array([n.split() for n in numbers], dtype=float)
-
-
-def surface_curvature(case, env, *options):
-    """surfaceCurvature on the case's OBJ: (constraint value, csv rows)."""
-    csv = os.path.join(case, "surface.csv")
-    _, out = run(["surfaceCurvature", "surface.obj", "-csv", csv, *options],
-                 case, env)
-    value = float(re.search(r"Constraint value[^:]*:\s*(\S+)", out).group(1))
-    data = np.loadtxt(csv, delimiter=",", skiprows=1)
-    return value, data
-
-
-def rel_diff(a, b):
-    """Largest relative difference, relative to the largest magnitude."""
-    a, b = np.asarray(a, float), np.asarray(b, float)
-    scale = max(np.max(np.abs(a)), np.max(np.abs(b)), 1e-300)
-    return np.max(np.abs(a - b)) / scale
-
-
-def assert_rows_agree(serial, parallel, names):
-    """Rows of the .dat file agree to PARALLEL_RTOL; a mean is compared
-    relative to the range of its quantity (a mean near zero is a sum of
-    cancelling terms)."""
-    for column in names[1:]:
-        a, b = serial[column], parallel[column]
-        scale = max(abs(a), abs(b), 1e-300)
-        match = re.fullmatch(r"mean\((\w+)\)", column)
-        if match:
-            q = match.group(1)
-            scale = max(scale, abs(serial[f"min({q})"]),
-                        abs(serial[f"max({q})"]))
-        assert abs(a - b) <= PARALLEL_RTOL * scale, (column, a, b)
-
 
 # ----------------------------------------------------------------------------
 # Tests
@@ -383,22 +136,10 @@ def test_parallel_matches_serial(tmp_path, env, surface, n):
         assert rel_diff(values, serial_points[f]) <= PARALLEL_RTOL, f
 
 
-def read_label_list(path):
-    """A labelList file of polyMesh (owner)."""
-    with open(path) as f:
-        text = f.read()
-    body = text[text.index("}", text.index("FoamFile")) + 1:]
-    match = re.search(r"(\d+)\s*\((.*?)\)", body, re.S)
-    return np.array(match.group(2).split(), dtype=int)
 
 
-def read_boundary(case):
-    """Patch name -> (nFaces, startFace) of constant/polyMesh/boundary."""
-    with open(os.path.join(case, "constant", "polyMesh", "boundary")) as f:
-        text = f.read()
-    return {m.group(1): (int(m.group(2)), int(m.group(3))) for m in
-            re.finditer(r"(\w+)\s*\{[^}]*?nFaces\s+(\d+);[^}]*?"
-                        r"startFace\s+(\d+);", text)}
+
+
 
 
 def test_processor_without_patch_faces(tmp_path, env):
@@ -468,7 +209,7 @@ def test_controlDict_function_and_results(tmp_path, env):
     curvature
     {
         type            patchCurvature;
-        libs            ("libcurvature.so");
+        libs            (curvature);
         patches         (originalPatch);
         scheme          SGAC;
         p               3;
@@ -525,7 +266,7 @@ def test_misspelt_entry(tmp_path, env):
     curvature
     {
         type            patchCurvature;
-        libs            ("libcurvature.so");
+        libs            (curvature);
         patches         (originalPatch);
         sheme           GAC;
     }
@@ -544,7 +285,7 @@ def test_misspelt_scheme_coefficient(tmp_path, env):
     curvature
     {
         type            patchCurvature;
-        libs            ("libcurvature.so");
+        libs            (curvature);
         patches         (originalPatch);
         scheme          SGAC;
         SGACCoeffs      { steepnes 4; }
@@ -628,42 +369,7 @@ def test_topology_change_between_times(tmp_path, env):
         == len(fine.faces)
 
 
-def write_flow_fields(case):
-    """U, p, transportProperties and PISO settings for icoFoam."""
-    patches = {"originalPatch": ("noSlip", "zeroGradient"),
-               "sides": ("noSlip", "zeroGradient"),
-               "otherSide": ("fixedValue; value uniform (1 0 0)",
-                             "fixedValue; value uniform 0")}
-    for field, cls, dims, internal, column in (
-            ("U", "volVectorField", "[0 1 -1 0 0 0 0]", "(0 0 0)", 0),
-            ("p", "volScalarField", "[0 2 -2 0 0 0 0]", "0", 1)):
-        bcs = "\n".join(f"    {name} {{ type {types[column]}; }}"
-                        for name, types in patches.items())
-        with open(os.path.join(case, "0", field), "w") as f:
-            f.write(FOAM_HEADER.format(field).replace(
-                "class dictionary", f"class {cls}")
-                + f"dimensions {dims};\ninternalField uniform {internal};\n"
-                f"boundaryField\n{{\n{bcs}\n}}\n")
-    write_dict(os.path.join(case, "constant", "transportProperties"),
-               "transportProperties", "nu [0 2 -1 0 0 0 0] 0.01;")
-    write_dict(os.path.join(case, "system", "fvSolution"), "fvSolution", """
-solvers
-{
-    p { solver PCG; preconditioner DIC; tolerance 1e-6; relTol 0.05; }
-    pFinal { $p; relTol 0; }
-    U { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-6;
-        relTol 0; }
-}
-PISO { nCorrectors 2; nNonOrthogonalCorrectors 0; pRefCell 0; pRefValue 0; }
-""")
-    write_dict(os.path.join(case, "system", "fvSchemes"), "fvSchemes", """
-ddtSchemes { default Euler; }
-gradSchemes { default Gauss linear; }
-divSchemes { default none; div(phi,U) Gauss upwind; }
-laplacianSchemes { default Gauss linear corrected; }
-interpolationSchemes { default linear; }
-snGradSchemes { default corrected; }
-""")
+
 
 
 @pytest.mark.parametrize("n", [1, 2])

@@ -327,20 +327,19 @@ Foam::word Foam::functionObjects::patchCurvature::fieldName
 }
 
 
-template<class Type>
-void Foam::functionObjects::patchCurvature::storeFaceField
+template<class FieldType, class MeshType>
+FieldType& Foam::functionObjects::patchCurvature::registeredField
 (
     const curvatureQuantity& q,
-    const Field<Type>& faceValues
+    const MeshType& fieldMesh,
+    const word& patchFieldType
 )
 {
-    typedef GeometricField<Type, fvPatchField, volMesh> fieldType;
-
     const word name(fieldName(q));
-    fieldType* fieldPtr = mesh_.getObjectPtr<fieldType>(name);
+    FieldType* fieldPtr = mesh_.getObjectPtr<FieldType>(name);
     if (!fieldPtr)
     {
-        fieldPtr = new fieldType
+        fieldPtr = new FieldType
         (
             IOobject
             (
@@ -350,14 +349,33 @@ void Foam::functionObjects::patchCurvature::storeFaceField
                 IOobject::NO_READ,
                 IOobject::NO_WRITE
             ),
-            mesh_,
-            dimensioned<Type>(q.dimensions(), Zero),
-            calculatedFvPatchField<Type>::typeName
+            fieldMesh,
+            dimensioned<typename FieldType::value_type>
+            (
+                q.dimensions(), Zero
+            ),
+            patchFieldType
         );
         mesh_.objectRegistry::store(fieldPtr);
     }
+    return *fieldPtr;
+}
 
-    typename fieldType::Boundary& bf = fieldPtr->boundaryFieldRef();
+
+template<class Type>
+void Foam::functionObjects::patchCurvature::storeFaceField
+(
+    const curvatureQuantity& q,
+    const Field<Type>& faceValues
+)
+{
+    typedef GeometricField<Type, fvPatchField, volMesh> fieldType;
+
+    typename fieldType::Boundary& bf = registeredField<fieldType>
+    (
+        q, mesh_, calculatedFvPatchField<Type>::typeName
+    ).boundaryFieldRef();
+
     label facei = 0;
     for (const label patchi : patchIDs_)
     {
@@ -379,28 +397,11 @@ void Foam::functionObjects::patchCurvature::storePointField
 {
     typedef GeometricField<Type, pointPatchField, pointMesh> fieldType;
 
-    const word name(fieldName(q));
-    fieldType* fieldPtr = mesh_.getObjectPtr<fieldType>(name);
-    if (!fieldPtr)
-    {
-        fieldPtr = new fieldType
-        (
-            IOobject
-            (
-                name,
-                time_.timeName(),
-                mesh_,
-                IOobject::NO_READ,
-                IOobject::NO_WRITE
-            ),
-            pointMesh::New(mesh_),
-            dimensioned<Type>(q.dimensions(), Zero),
-            calculatedPointPatchField<Type>::typeName
-        );
-        mesh_.objectRegistry::store(fieldPtr);
-    }
+    Field<Type>& values = registeredField<fieldType>
+    (
+        q, pointMesh::New(mesh_), calculatedPointPatchField<Type>::typeName
+    ).primitiveFieldRef();
 
-    Field<Type>& values = fieldPtr->primitiveFieldRef();
     const labelList& meshPoints = synchroniser_->meshPoints();
     forAll(meshPoints, pointi)
     {

@@ -46,25 +46,37 @@ Description
       scripts): constraint, min(H), max(H), mean(H), ... ,
       nIncludedPoints, nIncludedFaces.
 
-    At write times (writeFields yes), in the time directory:
+    Fields: at every execution the selected quantities (entry fields,
+    see Foam::curvatureQuantity for the table) are stored in the mesh's
+    object registry, where other function objects (fieldMinMax, coded,
+    surfaceFieldValue, ...) find them during the run, and at write times
+    (writeFields yes) written into the time directory.  Each is named
+        \<result\>:\<quantity\>
+    with result defaulting to the function object's name (OpenFOAM's
+    scopedName convention), so any number of instances coexist: the
+    instance 'curvature' writes curvature:H, curvature:pointH, ...
     \table
-        Field                    | Type              | Contents
-        curvatureH               | volScalarField    | face mean curvature [1/m]
-        curvatureK               | volScalarField    | face Gauss curvature [1/m^2]
-        curvatureK1, curvatureK2 | volScalarField    | face principal curvatures
+        Quantity                 | Field type        | Contents
+        H, K                     | volScalarField    | face mean [1/m] and Gauss [1/m^2] curvature
+        k1, k2                   | volScalarField    | face principal curvatures [1/m]
         totalCurvature           | volScalarField    | face k1^2 + k2^2 [1/m^2]
         normalisedTotalCurvature | volScalarField    | eq. 6.1 of the face values
-        curvatureFlags           | volScalarField    | bitwise or of the face's point flags
-        curvatureIncluded        | volScalarField    | 1 where the face enters the constraint
-        pointCurvatureH, ...     | pointScalarField  | the nodal values (H K K1 K2)
+        flags                    | volScalarField    | bitwise or of the face's point flags
+        included                 | volScalarField    | 1 where the face enters the constraint
+        pointH, pointK           | pointScalarField  | nodal H, K
+        pointK1, pointK2         | pointScalarField  | nodal principal curvatures
         pointTotalCurvature      | pointScalarField  | nodal k1^2 + k2^2
-        pointCurvatureFlags      | pointScalarField  | nodal curvatureFlags bits
+        pointFlags               | pointScalarField  | nodal curvatureFlags bits
+        pointIncluded (off)      | pointScalarField  | 1 where the point enters the constraint
+        pointArea (off)          | pointScalarField  | finite-volume area A_M [m^2]
+        pointNormal (off)        | pointVectorField  | unit node normal, out of the fluid
     \endtable
-    The volume fields are zero in the cells and on the other patches: the
-    values are those on the selected patches (calculated patch type), as
-    foamToVTK and ParaView show them.  The point fields are zero on the
-    points not on the selected patches.  With writeVtk, the surface with
-    point and face fields is also written as
+    (off: not in the default selection.)  The volume fields are zero in
+    the cells and on the other patches: the values are those on the
+    selected patches (calculated patch type), as foamToVTK and ParaView
+    show them.  The point fields are zero on the points not on the
+    selected patches.  With writeVtk, the surface with the selected
+    quantities is also written as
     postProcessing/\<name\>/\<time\>/patchCurvature.vtp
     (patchCurvature_processorN.vtp for each processor of a parallel run).
 
@@ -91,6 +103,8 @@ Usage
         type            | type name: patchCurvature            | yes |
         libs            | (curvature)                          | yes |
         patches         | patch names, regular expressions, groups | no | all wall patches
+        fields          | output quantities (curvatureQuantity) | no | H K k1 k2 totalCurvature normalisedTotalCurvature flags included pointH pointK pointK1 pointK2 pointTotalCurvature pointFlags
+        result          | first part of the field names        | no  | the function object's name
         estimator       | curvature estimator                  | no  | cotangent
         scheme          | area scheme (barycentric voronoi correctedVoronoi GAC SGAC) | no | SGAC
         p               | p-norm exponent, > 0                 | no  | 3
@@ -103,18 +117,29 @@ Usage
     executeInterval, writeControl, writeInterval, timeStart, timeEnd,
     region, enabled, writePrecision, writeToFile, useUserTime).
 
-    An entry that is not one of these, a patches entry that matches no
-    patch, an unknown scheme or aggregate, or p <= 0 is a FatalIOError at
-    construction, listing the valid choices.
+    An entry that is not one of these, a patches entry that is empty or
+    matches no patch, patches without a face, an unknown quantity, scheme
+    or aggregate, or p <= 0 is a FatalIOError at construction, listing the
+    valid choices.
 
-    With the template etc/caseDicts/postProcessing/patchCurvature:
+    With the template etc/caseDicts/postProcessing/patchCurvature, in
+    controlDict:
     \verbatim
     functions
     {
-        #includeFunc patchCurvature(patches=(wall))
+        #includeFunc patchCurvature                      // every wall
+        #includeFunc patchCurvature(floor)               // one patch
+        #includeFunc patchCurvature(floor,bump)          // several
+        #includeFunc patchCurvature(patches=(wall),p=4)  // a group
     }
     \endverbatim
-    or postProcess -func 'patchCurvature(patches=(wall))'.
+    v1912 reads an #includeFunc argument up to the first blank or quote,
+    so lists are written without blanks, and regular expressions need the
+    dictionary form above or postProcess:
+    postProcess -func 'patchCurvature(patches=(wall "b.*"))'.  Positional
+    arguments (which v1912 passes as the entries field and fields) are the
+    patches; a 'fields' entry whose words are all quantities selects the
+    outputs.
 
 See also
     Foam::curvatureConstraint
@@ -221,6 +246,15 @@ class patchCurvature
 
         //- The name of a quantity's field in the registry
         word fieldName(const curvatureQuantity& q) const;
+
+        //- The quantity's field in the registry, made on first use
+        template<class FieldType, class MeshType>
+        FieldType& registeredField
+        (
+            const curvatureQuantity& q,
+            const MeshType& fieldMesh,
+            const word& patchFieldType
+        );
 
         //- Face values into a volField on the selected patches
         template<class Type>

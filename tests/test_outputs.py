@@ -1,0 +1,336 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""What the patchCurvature function object and the utilities write.
+
+Checked here:
+- two instances in one case write their own fields (scoped by the
+  instance name, or by its ``result`` entry) with the numbers each would
+  give alone, and another function object (fieldMinMax) reads them from
+  the registry during the run;
+- every form of the case dictionaries that the README and the template
+  show runs in v1912: ``#includeFunc`` in controlDict and
+  ``postProcess -func``, plain, positional (the patches), keyword, group,
+  regular expression, named arguments;
+- empty selections are errors naming the entry;
+- a ``fields`` selection writes exactly those quantities, vectors
+  included, and the same table selects the csv columns of surfaceCurvature;
+- the flags mean something: an exact sphere has no umbilicClamped point,
+  a 12-point icosahedron has 12, and serial and parallel count the same;
+- the build of the project's own code has no warning.
+"""
+
+import os
+import re
+import shutil
+
+import numpy as np
+import pytest
+
+from foamcase import (
+    REPO_DIR, assert_rows_agree, dat_file, decompose, extruded_case,
+    mpirun, read_boundary, read_dat, read_internal_field, read_patch_field,
+    read_points, run, write_dict)
+import surfaces
+
+#: The patches of tutorials/bumpChannel and their numbers of faces
+BUMP_WALLS = ("floor", "bump", "top")
+
+
+@pytest.fixture(scope="module")
+def channel(tmp_path_factory, env):
+    """tutorials/bumpChannel meshed (blockMesh), no flow: walls floor, bump
+    (a piece of a cylinder) and top; inlet, outlet; symmetry sides."""
+    case = os.path.join(str(tmp_path_factory.mktemp("outputs")), "channel")
+    shutil.copytree(os.path.join(REPO_DIR, "tutorials", "bumpChannel"), case)
+    os.makedirs(os.path.join(case, "0"))
+    run(["blockMesh"], case, env)
+    return case
+
+
+def fresh_copy(case, tmp_path, functions):
+    """A copy of the case whose controlDict has these functions."""
+    copy = os.path.join(str(tmp_path), os.path.basename(case))
+    shutil.copytree(case, copy)
+    control = os.path.join(copy, "system", "controlDict")
+    with open(control) as f:
+        text = f.read()
+    start = text.index("functions")
+    with open(control, "w") as f:
+        f.write(text[:start] + "functions\n{\n" + functions + "\n}\n")
+    return copy
+
+
+def utility_reference(case, env, patches, *options):
+    """The last .dat row of the patchCurvature utility on these patches."""
+    work = os.path.join(case, "reference")
+    if os.path.exists(work):
+        shutil.rmtree(work)
+    shutil.copytree(case, work,
+                    ignore=shutil.ignore_patterns("reference",
+                                                  "postProcessing"))
+    run(["patchCurvature", "-patches", "(" + " ".join(patches) + ")",
+         *options], work, env)
+    rows, _ = read_dat(dat_file(work))
+    return rows[-1], work
+
+
+def test_two_instances_separate_fields(channel, tmp_path, env):
+    """Two instances (other patches, another scheme) write separate fields
+    with the values each gives alone; fieldMinMax reads one of them from
+    the registry; the log prints the constraint with 17 digits."""
+    functions = """
+    floorCurvature
+    {
+        type patchCurvature; libs (curvature);
+        patches (floor bump);
+    }
+    topCurvature
+    {
+        type patchCurvature; libs (curvature);
+        patches (top); scheme voronoi; result top;
+    }
+    minMax
+    {
+        type fieldMinMax; libs (fieldFunctionObjects);
+        fields (floorCurvature:H);
+    }
+"""
+    case = fresh_copy(channel, tmp_path, functions)
+    _, out = run(["postProcess"], case, env)
+
+    boundary = read_boundary(case)
+    for instance, prefix, patches, options in (
+            ("floorCurvature", "floorCurvature", ("floor", "bump"), []),
+            ("topCurvature", "top", ("top",), ["-scheme", "voronoi"])):
+        row = read_dat(dat_file(case, instance))[0][-1]
+        reference, work = utility_reference(case, env, patches, *options)
+        assert row["constraint"] == pytest.approx(reference["constraint"],
+                                                  rel=1e-10)
+        for patch in patches:
+            nFaces = boundary[patch][0]
+            mine = read_patch_field(
+                os.path.join(case, "0", f"{prefix}:H"), patch, nFaces)
+            alone = read_patch_field(
+                os.path.join(work, "0", "patchCurvature:H"), patch, nFaces)
+            assert len(mine) == nFaces
+            np.testing.assert_allclose(mine, alone, rtol=0, atol=1e-12)
+        for other in BUMP_WALLS:
+            if other not in patches:
+                # Zero off the instance's own patches
+                assert np.all(read_patch_field(
+                    os.path.join(case, "0", f"{prefix}:H"), other) == 0)
+
+    # fieldMinMax found the field of the first instance in the registry
+    minmax = open(dat_file(case, "minMax").replace(
+        "patchCurvature.dat", "fieldMinMax.dat")).read()
+    maximum = float(re.search(r"floorCurvature:H\s+\S+\s+\([^)]*\)\s+(\S+)",
+                              minmax).group(1))
+    bump = read_patch_field(os.path.join(case, "0", "floorCurvature:H"),
+                            "bump")
+    assert maximum == pytest.approx(bump.max(), rel=1e-10)
+
+    digits = re.findall(r"constraint value = (\S+)", out)
+    assert len(digits) == 2
+    assert all(len(re.sub(r"e.*|[-.]", "", d).lstrip("0")) >= 15
+               for d in digits), digits
+
+
+# Each form, the patches it selects, and where its fields go
+FORMS = [
+    ("patchCurvature", BUMP_WALLS, "patchCurvature"),
+    ("patchCurvature(floor)", ("floor",), "patchCurvature(floor)"),
+    ("patchCurvature(floor,bump)", ("floor", "bump"),
+     "patchCurvature(floor,bump)"),
+    ("patchCurvature(patches=(wall),p=4)", BUMP_WALLS,
+     "patchCurvature(patches=(wall),p=4)"),
+    ("patchCurvature(patches=(bump),p=4,result=bumpCurvature)", ("bump",),
+     "bumpCurvature"),
+    ("patchCurvature(floor,result=floor)", ("floor",), "floor"),
+]
+
+
+@pytest.mark.parametrize("how", ["includeFunc", "postProcess"])
+@pytest.mark.parametrize("form, patches, prefix", FORMS,
+                         ids=[f[0] for f in FORMS])
+def test_case_dictionary_forms(channel, tmp_path, env, how, form, patches,
+                               prefix):
+    """The forms of the README and the template run, select the patches
+    they say, and give the utility's numbers."""
+    if how == "includeFunc":
+        case = fresh_copy(channel, tmp_path, f"    #includeFunc {form}\n")
+        run(["postProcess"], case, env)
+    else:
+        case = fresh_copy(channel, tmp_path, "")
+        run(["postProcess", "-func", form], case, env)
+    row = read_dat(dat_file(case))[0][-1]
+    boundary = read_boundary(case)
+    assert row["nIncludedFaces"] <= sum(boundary[p][0] for p in patches)
+    options = ["-p", "4"] if "p=4" in form else []
+    reference, _ = utility_reference(case, env, patches, *options)
+    assert row["constraint"] == pytest.approx(reference["constraint"],
+                                              rel=1e-10)
+    assert row["nIncludedFaces"] == reference["nIncludedFaces"]
+    assert os.path.isfile(os.path.join(case, "0", f"{prefix}:pointH"))
+
+
+REGEX_FORM = 'patchCurvature(patches=(wall "b.*"))'
+
+
+def test_regular_expression_in_postProcess(channel, tmp_path, env):
+    """A regular expression reaches the patches through postProcess -func
+    (in controlDict, v1912's #includeFunc cannot read a quoted word: the
+    README shows the keyword form there)."""
+    case = fresh_copy(channel, tmp_path, "")
+    run(["postProcess", "-func", REGEX_FORM], case, env)
+    row = read_dat(dat_file(case))[0][-1]
+    reference, _ = utility_reference(case, env, BUMP_WALLS)
+    assert row["constraint"] == pytest.approx(reference["constraint"],
+                                              rel=1e-10)
+
+
+@pytest.mark.parametrize("entry, words", [
+    ("patches ();", ["patches", "selects no patch", "floor"]),
+    ("patches (inlet); fields (H noSuchQuantity);",
+     ["noSuchQuantity", "pointNormal", "normalisedTotalCurvature"]),
+])
+def test_bad_entries(channel, tmp_path, env, entry, words):
+    """Empty selections and unknown quantities stop at construction with a
+    FatalIOError naming the entry and the valid choices."""
+    functions = f"""
+    curvature {{ type patchCurvature; libs (curvature); {entry} }}
+"""
+    case = fresh_copy(channel, tmp_path, functions)
+    code, out = run(["postProcess"], case, env, check=False)
+    assert code != 0
+    assert "FOAM FATAL IO ERROR" in out
+    for word in words:
+        assert word in out, (word, out[-2000:])
+
+
+def test_selection_without_faces(tmp_path, env):
+    """Patches that exist but have no face are an error naming them."""
+    case = extruded_case(tmp_path, "torus", surfaces.torus_quads(12, 8),
+                         env)
+    code, out = run(["patchCurvature", "-patches", "(sides)"], case, env,
+                    check=False)
+    assert code != 0
+    assert "have no face" in out and "sides" in out
+    assert "originalPatch" in out  # the patches that do have faces
+
+
+def test_fields_selection_vectors(tmp_path, env):
+    """-fields writes exactly the selected quantities; the node normals
+    are a pointVectorField of unit vectors along the sphere's radius, and
+    the voronoi areas A_M add up to the surface's area (they partition
+    it), to round-off."""
+    mesh = surfaces.icosphere(2)
+    case = extruded_case(tmp_path, "sphere", mesh, env)
+    run(["patchCurvature", "-patches", "(originalPatch)", "-scheme",
+         "voronoi", "-fields", "(pointNormal pointArea H)"], case, env)
+    written = sorted(f for f in os.listdir(os.path.join(case, "0"))
+                     if f.startswith("patchCurvature:"))
+    assert written == ["patchCurvature:H", "patchCurvature:pointArea",
+                       "patchCurvature:pointNormal"]
+
+    points = read_points(case)
+    with open(os.path.join(case, "0", "patchCurvature:pointNormal")) as f:
+        text = f.read()
+    assert "class       pointVectorField" in text or \
+        "pointVectorField" in text.split("}", 1)[0]
+    body = text[text.index("internalField"):]
+    body = body[body.index("(", body.index("nonuniform")) + 1:]
+    normals = np.array([v.split() for v in
+                        re.findall(r"\(([^()]*)\)", body)[:len(points)]],
+                       dtype=float)
+    onSurface = np.linalg.norm(normals, axis=1) > 0
+    assert onSurface.sum() == len(mesh.points)
+    n = normals[onSurface]
+    radial = points[onSurface] / np.linalg.norm(points[onSurface], axis=1,
+                                                 keepdims=True)
+    np.testing.assert_allclose(np.linalg.norm(n, axis=1), 1, atol=1e-12)
+    assert np.all(np.abs(np.sum(n * radial, axis=1)) > 0.999)
+
+    areas = read_internal_field(os.path.join(case, "0",
+                                             "patchCurvature:pointArea"),
+                                len(points))
+    tri = mesh.points[np.array(mesh.faces)]
+    total = 0.5 * np.linalg.norm(np.cross(tri[:, 1] - tri[:, 0],
+                                          tri[:, 2] - tri[:, 0]), axis=1)
+    assert areas.sum() == pytest.approx(total.sum(), rel=1e-12)
+
+
+def test_surfaceCurvature_fields(tmp_path, surface_curvature):
+    """The csv columns follow -fields; a vector takes three columns."""
+    path = os.path.join(str(tmp_path), "sphere.obj")
+    surfaces.icosphere(2).write_obj(path)
+    code, out, csv = surface_curvature(path, "-fields",
+                                       "(pointK pointNormal)")
+    assert code == 0, out
+    assert list(csv) == ["x", "y", "z", "K", "normal_x", "normal_y",
+                         "normal_z"]
+    normal = np.stack([csv["normal_" + c] for c in "xyz"], axis=1)
+    np.testing.assert_allclose(np.linalg.norm(normal, axis=1), 1,
+                               atol=1e-12)
+    code, out, _ = surface_curvature(path, "-fields", "(pointK bad)")
+    assert code != 0 and "bad" in out and "pointNormal" in out
+
+
+@pytest.mark.parametrize("level, flagged", [(0, 12), (1, 0), (3, 0)])
+def test_umbilic_flag(tmp_path, surface_curvature, level, flagged):
+    """On points exactly on a sphere H^2 < K everywhere by discretisation
+    (0.4-8 %, not round-off): not flagged.  On the 12-point icosahedron the
+    clamp changes the total curvature by 31 %: every point is flagged."""
+    path = os.path.join(str(tmp_path), "sphere.obj")
+    surfaces.icosphere(level).write_obj(path)
+    code, out, csv = surface_curvature(path)
+    assert code == 0, out
+    counts = dict(re.findall(r"(\w+) (\d+)",
+                             re.search(r"Flagged points:(.*)", out).group(1)))
+    assert int(counts["umbilicClamped"]) == flagged
+    assert np.count_nonzero(csv["flags"].astype(int) & (1 << 7)) == flagged
+
+
+def test_flags_serial_equals_parallel(tmp_path, env):
+    """Every .dat column of serial and mpirun -np 2 agree (flag counts
+    exactly) on a sphere, where H^2 - K is near zero at every point."""
+    case = extruded_case(tmp_path, "sphere", surfaces.icosphere(3), env)
+    run(["patchCurvature", "-patches", "(originalPatch)"], case, env)
+    serial, names = read_dat(dat_file(case))
+    shutil.rmtree(os.path.join(case, "postProcessing"))
+    decompose(case, 2, env)
+    run(mpirun(2) + ["patchCurvature", "-patches", "(originalPatch)",
+                     "-parallel"], case, env)
+    parallel, _ = read_dat(dat_file(case))
+    assert_rows_agree(serial[0], parallel[0], names)
+    for column in names:
+        if column.startswith("n"):
+            assert serial[0][column] == parallel[0][column], column
+    assert serial[0]["n(umbilicClamped)"] == 0
+
+
+def test_build_is_warning_free():
+    """The log of the build that bin/test made has no compiler warning
+    (run bin/test, or './Allwmake > tests/output/log.Allwmake 2>&1')."""
+    log = os.path.join(REPO_DIR, "tests", "output", "log.Allwmake")
+    if not os.path.exists(log):
+        pytest.skip("no build log: the build was not made by bin/test")
+    with open(log) as f:
+        warnings = [line for line in f if "warning:" in line]
+    assert not warnings, "".join(warnings[:10])
+
+
+def test_documented_forms_are_tested():
+    """Every #includeFunc and -func form that the template and the README
+    show is one that test_case_dictionary_forms runs."""
+    tested = {form for form, _, _ in FORMS}
+    shown = []
+    for path in (os.path.join(REPO_DIR, "etc", "caseDicts", "postProcessing",
+                              "curvature", "patchCurvature"),
+                 os.path.join(REPO_DIR, "README.md")):
+        with open(path) as f:
+            text = f.read()
+        shown += re.findall(r"#includeFunc\s+([^\s`]+)", text)
+        shown += re.findall(r"-func\s+'([^']*)'", text)
+    assert shown
+    untested = [form for form in shown
+                if form not in tested and form != REGEX_FORM]
+    assert not untested, untested
