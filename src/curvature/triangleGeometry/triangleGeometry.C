@@ -7,40 +7,6 @@ License
 
 #include "triangleGeometry.H"
 
-// * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
-
-Foam::triangleShape Foam::triangleShape::of
-(
-    const point& a,
-    const point& b,
-    const point& c
-)
-{
-    const FixedList<point, 3> corners({a, b, c});
-
-    triangleShape shape;
-    const scalar twiceArea = mag((b - a) ^ (c - a));
-    shape.area = 0.5*twiceArea;
-
-    for (label i = 0; i < 3; ++i)
-    {
-        const point& here = corners[i];
-        const vector toNext = corners[(i + 1) % 3] - here;
-        const vector toPrev = corners[(i + 2) % 3] - here;
-        const scalar cosine = toNext & toPrev;
-
-        shape.sqrEdge[(i + 2) % 3] = magSqr(toNext);
-        // No division by zero: solvers trap floating-point exceptions, and
-        // a zero-area triangle is marked invalid and skipped anyway
-        shape.cot[i] =
-            std::isgreater(twiceArea, scalar(0)) ? cosine/twiceArea : 0;
-        shape.angle[i] = ::atan2(twiceArea, cosine);
-    }
-
-    return shape;
-}
-
-
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::triangleGeometry::update

@@ -32,6 +32,7 @@ Description
 
 SourceFiles
     triangleGeometry.C
+    triangleGeometryTemplates.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -41,23 +42,31 @@ SourceFiles
 #include "surfaceTopology.H"
 #include "pointField.H"
 #include "FixedList.H"
+#include "dualNumber.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
 {
 
+//- Three coordinates (or three per-vertex values) of scalar type Type
+template<class Type>
+using triple = FixedList<Type, 3>;
+
+
 /*---------------------------------------------------------------------------*\
-                       Struct triangleShape Declaration
+                      Struct triangleShapeOf Declaration
 \*---------------------------------------------------------------------------*/
 
-//- What an area scheme needs to know of one triangle
-struct triangleShape
+//- What an area scheme needs to know of one triangle, in the scalar type
+//  Type (scalar; or dualNumber for the element's derivatives)
+template<class Type>
+struct triangleShapeOf
 {
-    scalar area;
-    FixedList<scalar, 3> sqrEdge;
-    FixedList<scalar, 3> cot;
-    FixedList<scalar, 3> angle;
+    Type area;
+    triple<Type> sqrEdge;
+    triple<Type> cot;
+    triple<Type> angle;
 
     //- Index of the largest interior angle
     label largestAngle() const
@@ -69,8 +78,64 @@ struct triangleShape
     }
 
     //- The shape of the triangle with these corners
-    static triangleShape of(const point& a, const point& b, const point& c);
+    static triangleShapeOf of
+    (
+        const triple<Type>& a,
+        const triple<Type>& b,
+        const triple<Type>& c
+    );
+
+    //- The same from points
+    static triangleShapeOf of(const point& a, const point& b, const point& c);
 };
+
+typedef triangleShapeOf<scalar> triangleShape;
+
+
+// Vector algebra on triples, for the templated kernels
+
+template<class Type>
+inline triple<Type> operator-(const triple<Type>& a, const triple<Type>& b)
+{
+    return triple<Type>({a[0] - b[0], a[1] - b[1], a[2] - b[2]});
+}
+
+template<class Type>
+inline Type dot(const triple<Type>& a, const triple<Type>& b)
+{
+    return a[0]*b[0] + a[1]*b[1] + a[2]*b[2];
+}
+
+template<class Type>
+inline triple<Type> cross(const triple<Type>& a, const triple<Type>& b)
+{
+    return triple<Type>
+    ({
+        a[1]*b[2] - a[2]*b[1],
+        a[2]*b[0] - a[0]*b[2],
+        a[0]*b[1] - a[1]*b[0]
+    });
+}
+
+//- A point as a triple of its scalar type
+template<class Type = scalar>
+inline triple<Type> asTriple(const vector& v)
+{
+    return triple<Type>({Type(v.x()), Type(v.y()), Type(v.z())});
+}
+
+//- Area vector of a triangle, 1/2 (b - a) x (c - a) (eq. 2.21)
+template<class Type>
+inline triple<Type> areaVectorOf
+(
+    const triple<Type>& a,
+    const triple<Type>& b,
+    const triple<Type>& c
+)
+{
+    const triple<Type> twice(cross(b - a, c - a));
+    return triple<Type>({0.5*twice[0], 0.5*twice[1], 0.5*twice[2]});
+}
 
 
 /*---------------------------------------------------------------------------*\
@@ -112,6 +177,12 @@ public:
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 } // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "triangleGeometryTemplates.C"
+#endif
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

@@ -24,15 +24,16 @@ namespace areaSchemes
 
 Foam::areaSchemes::GAC::GAC(const dictionary& coeffs)
 :
-    areaScheme(coeffs)
+    areaSchemeOf<GAC>(coeffs)
 {}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::vertexShares Foam::areaSchemes::GAC::geometryAdaptiveShares
+template<class Type>
+Foam::triple<Type> Foam::areaSchemes::GAC::geometryAdaptiveShares
 (
-    const triangleShape& shape
+    const triangleShapeOf<Type>& shape
 )
 {
     // The thesis's naming: C the largest angle, a, b, c opposite A, B, C
@@ -40,22 +41,22 @@ Foam::vertexShares Foam::areaSchemes::GAC::geometryAdaptiveShares
     const label A = (C + 1) % 3;
     const label B = (C + 2) % 3;
 
-    const scalar a2 = shape.sqrEdge[A];
-    const scalar b2 = shape.sqrEdge[B];
-    const scalar c2 = shape.sqrEdge[C];
+    const Type& a2 = shape.sqrEdge[A];
+    const Type& b2 = shape.sqrEdge[B];
+    const Type& c2 = shape.sqrEdge[C];
 
-    const scalar deltaC = shape.angle[C] - 0.5*constant::mathematical::pi;
-    const scalar cos2 = sqr(::cos(deltaC));
+    const Type deltaC = shape.angle[C] - 0.5*constant::mathematical::pi;
+    const Type cos2 = sqr(cos(deltaC));
 
     // Eq. 2.62
-    const scalar pA = a2/(c2 - b2*cos2) + (a2 + c2 - b2)/(64*a2*cos2);
+    const Type pA = a2/(c2 - b2*cos2) + (a2 + c2 - b2)/(64*a2*cos2);
     // Eq. 2.63
-    const scalar pB = b2/(c2 - a2*cos2) + (b2 + c2 - a2)/(64*b2*cos2);
+    const Type pB = b2/(c2 - a2*cos2) + (b2 + c2 - a2)/(64*b2*cos2);
     // Eq. 2.64
-    const scalar pC = c2/((a2 + b2)*cos2) - (a2 + b2 - c2)/(64*c2*cos2);
+    const Type pC = c2/((a2 + b2)*cos2) - (a2 + b2 - c2)/(64*c2*cos2);
 
     // Eq. 2.51
-    vertexShares share;
+    triple<Type> share;
     share[A] = 0.25*pA;
     share[B] = 0.25*pB;
     share[C] = 0.5*pC;
@@ -63,9 +64,10 @@ Foam::vertexShares Foam::areaSchemes::GAC::geometryAdaptiveShares
 }
 
 
-Foam::vertexShares Foam::areaSchemes::GAC::shares
+template<class Type>
+Foam::triple<Type> Foam::areaSchemes::GAC::sharesOf
 (
-    const triangleShape& shape
+    const triangleShapeOf<Type>& shape
 ) const
 {
     return
@@ -73,5 +75,12 @@ Foam::vertexShares Foam::areaSchemes::GAC::shares
       ? geometryAdaptiveShares(shape)
       : voronoiShares(shape);
 }
+
+
+// SGAC blends these parts too
+template Foam::vertexShares
+Foam::areaSchemes::GAC::geometryAdaptiveShares(const triangleShape&);
+template Foam::dualVertexShares
+Foam::areaSchemes::GAC::geometryAdaptiveShares(const dualTriangleShape&);
 
 // ************************************************************************* //

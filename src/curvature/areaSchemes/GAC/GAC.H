@@ -58,7 +58,7 @@ namespace areaSchemes
 
 class GAC
 :
-    public areaScheme
+    public areaSchemeOf<GAC>
 {
 
 public:
@@ -75,10 +75,15 @@ public:
     // Member Functions
 
         //- Eqs. 2.51, 2.62-2.64 with C the largest angle, whatever it is
-        static vertexShares geometryAdaptiveShares(const triangleShape& shape);
+        template<class Type>
+        static triple<Type> geometryAdaptiveShares
+        (
+            const triangleShapeOf<Type>& shape
+        );
 
         //- Fractions A_i/A of the area of one triangle
-        virtual vertexShares shares(const triangleShape& shape) const;
+        template<class Type>
+        triple<Type> sharesOf(const triangleShapeOf<Type>& shape) const;
 };
 
 

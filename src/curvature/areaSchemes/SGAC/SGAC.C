@@ -6,6 +6,8 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "SGAC.H"
+#include "GAC.H"
+#include "correctedVoronoi.H"
 #include "addToRunTimeSelectionTable.H"
 #include "mathematicalConstants.H"
 
@@ -20,15 +22,11 @@ namespace areaSchemes
 }
 }
 
-#include "GAC.H"
-#include "correctedVoronoi.H"
-#include "unitConversion.H"
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::areaSchemes::SGAC::SGAC(const dictionary& coeffs)
 :
-    areaScheme(coeffs),
+    areaSchemeOf<SGAC>(coeffs),
     steepness_(coeffs.getOrDefault<scalar>("steepness", 2)),
     threshold_(coeffs.getOrDefault<scalar>("threshold", 90)),
     lowerAngle_(88),
@@ -71,18 +69,28 @@ Foam::areaSchemes::SGAC::SGAC(const dictionary& coeffs)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::scalar Foam::areaSchemes::SGAC::blendWeight(const scalar angleDeg) const
+template<class Type>
+Type Foam::areaSchemes::SGAC::blendWeight(const Type& angleDeg) const
 {
-    return 1/(1 + ::exp(-steepness_*(angleDeg - threshold_)));
+    return 1/(1 + exp(-steepness_*(angleDeg - threshold_)));
 }
 
 
-Foam::vertexShares Foam::areaSchemes::SGAC::shares
+// The unit tests check the sigmoid on its own
+template Foam::scalar Foam::areaSchemes::SGAC::blendWeight
 (
-    const triangleShape& shape
+    const scalar&
+) const;
+
+
+template<class Type>
+Foam::triple<Type> Foam::areaSchemes::SGAC::sharesOf
+(
+    const triangleShapeOf<Type>& shape
 ) const
 {
-    const scalar theta = radToDeg(shape.angle[shape.largestAngle()]);
+    const Type theta =
+        shape.angle[shape.largestAngle()]*(180/constant::mathematical::pi);
 
     if (theta < lowerAngle_)
     {
@@ -93,11 +101,11 @@ Foam::vertexShares Foam::areaSchemes::SGAC::shares
         return GAC::geometryAdaptiveShares(shape);
     }
 
-    const scalar t = blendWeight(theta);
-    const vertexShares corrected(correctedVoronoi::correctedShares(shape));
-    const vertexShares adaptive(GAC::geometryAdaptiveShares(shape));
+    const Type t = blendWeight(theta);
+    const triple<Type> corrected(correctedVoronoi::correctedShares(shape));
+    const triple<Type> adaptive(GAC::geometryAdaptiveShares(shape));
 
-    vertexShares share;
+    triple<Type> share;
     for (label i = 0; i < 3; ++i)
     {
         share[i] = (1 - t)*corrected[i] + t*adaptive[i];

@@ -64,7 +64,7 @@ namespace areaSchemes
 
 class SGAC
 :
-    public areaScheme
+    public areaSchemeOf<SGAC>
 {
     // Private Data
 
@@ -88,10 +88,12 @@ public:
     // Member Functions
 
         //- The sigmoid weight t of the GAC parts at this angle [deg]
-        scalar blendWeight(const scalar angleDeg) const;
+        template<class Type>
+        Type blendWeight(const Type& angleDeg) const;
 
         //- Fractions A_i/A of the area of one triangle
-        virtual vertexShares shares(const triangleShape& shape) const;
+        template<class Type>
+        triple<Type> sharesOf(const triangleShapeOf<Type>& shape) const;
 };
 
 

@@ -19,9 +19,13 @@ namespace Foam
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::vertexShares Foam::areaScheme::voronoiShares(const triangleShape& shape)
+template<class Type>
+Foam::triple<Type> Foam::areaScheme::voronoiShares
+(
+    const triangleShapeOf<Type>& shape
+)
 {
-    vertexShares share;
+    triple<Type> share;
     for (label i = 0; i < 3; ++i)
     {
         const label j = (i + 1) % 3;
@@ -37,12 +41,26 @@ Foam::vertexShares Foam::areaScheme::voronoiShares(const triangleShape& shape)
 }
 
 
-bool Foam::areaScheme::isObtuse(const triangleShape& shape)
+template<class Type>
+bool Foam::areaScheme::isObtuse(const triangleShapeOf<Type>& shape)
 {
     return
         shape.angle[shape.largestAngle()]
       > 0.5*constant::mathematical::pi;
 }
+
+
+// The two scalar types of the kernels
+template Foam::vertexShares Foam::areaScheme::voronoiShares
+(
+    const triangleShape&
+);
+template Foam::dualVertexShares Foam::areaScheme::voronoiShares
+(
+    const dualTriangleShape&
+);
+template bool Foam::areaScheme::isObtuse(const triangleShape&);
+template bool Foam::areaScheme::isObtuse(const dualTriangleShape&);
 
 
 void Foam::areaScheme::shares

@@ -52,8 +52,17 @@ SourceFiles
 namespace Foam
 {
 
+//- A scalar with its derivatives with respect to the nine coordinates of
+//  one triangle
+typedef dualNumber<9> triangleDual;
+
+typedef triangleShapeOf<triangleDual> dualTriangleShape;
+
 //- Fractions of a triangle's area given to its vertices 0, 1, 2
-typedef FixedList<scalar, 3> vertexShares;
+typedef triple<scalar> vertexShares;
+
+//- The same with their derivatives
+typedef triple<triangleDual> dualVertexShares;
 
 /*---------------------------------------------------------------------------*\
                          Class areaScheme Declaration
@@ -108,6 +117,10 @@ public:
         //- Fractions A_i/A of the area of one triangle
         virtual vertexShares shares(const triangleShape& shape) const = 0;
 
+        //- The same, with their derivatives (the branch taken at a switch)
+        virtual dualVertexShares shares(const dualTriangleShape& shape)
+            const = 0;
+
         //- Fractions of every triangle (invalid ones get zero)
         void shares
         (
@@ -120,10 +133,44 @@ public:
 
         //- Signed Voronoi part of each vertex, eq. 2.41:
         //  A_i = 1/8 (|r_ij|^2 cot(k) + |r_ik|^2 cot(j))
-        static vertexShares voronoiShares(const triangleShape& shape);
+        template<class Type>
+        static triple<Type> voronoiShares(const triangleShapeOf<Type>& shape);
 
         //- True if the largest angle is above 90 degrees
-        static bool isObtuse(const triangleShape& shape);
+        template<class Type>
+        static bool isObtuse(const triangleShapeOf<Type>& shape);
+};
+
+
+/*---------------------------------------------------------------------------*\
+                        Class areaSchemeOf Declaration
+\*---------------------------------------------------------------------------*/
+
+//- The base of a scheme whose member template
+//      template<class Type>
+//      triple<Type> sharesOf(const triangleShapeOf<Type>&) const
+//  writes its formula once, for values and for derivatives alike
+template<class Scheme>
+class areaSchemeOf
+:
+    public areaScheme
+{
+public:
+
+    explicit areaSchemeOf(const dictionary& coeffs)
+    :
+        areaScheme(coeffs)
+    {}
+
+    virtual vertexShares shares(const triangleShape& shape) const
+    {
+        return static_cast<const Scheme&>(*this).sharesOf(shape);
+    }
+
+    virtual dualVertexShares shares(const dualTriangleShape& shape) const
+    {
+        return static_cast<const Scheme&>(*this).sharesOf(shape);
+    }
 };
 
 

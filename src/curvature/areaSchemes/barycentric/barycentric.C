@@ -24,19 +24,20 @@ namespace areaSchemes
 
 Foam::areaSchemes::barycentric::barycentric(const dictionary& coeffs)
 :
-    areaScheme(coeffs)
+    areaSchemeOf<barycentric>(coeffs)
 {}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::vertexShares Foam::areaSchemes::barycentric::shares
+template<class Type>
+Foam::triple<Type> Foam::areaSchemes::barycentric::sharesOf
 (
-    const triangleShape&
+    const triangleShapeOf<Type>&
 ) const
 {
     // Eq. 2.10
-    return vertexShares(1.0/3.0);
+    return triple<Type>(Type(1.0/3.0));
 }
 
 // ************************************************************************* //

@@ -44,7 +44,7 @@ namespace areaSchemes
 
 class barycentric
 :
-    public areaScheme
+    public areaSchemeOf<barycentric>
 {
 
 public:
@@ -62,7 +62,8 @@ public:
 
 
         //- Fractions A_i/A of the area of one triangle
-        virtual vertexShares shares(const triangleShape& shape) const;
+        template<class Type>
+        triple<Type> sharesOf(const triangleShapeOf<Type>& shape) const;
 };
 
 

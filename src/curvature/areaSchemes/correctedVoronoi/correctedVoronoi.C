@@ -24,15 +24,16 @@ namespace areaSchemes
 
 Foam::areaSchemes::correctedVoronoi::correctedVoronoi(const dictionary& coeffs)
 :
-    areaScheme(coeffs)
+    areaSchemeOf<correctedVoronoi>(coeffs)
 {}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::vertexShares Foam::areaSchemes::correctedVoronoi::correctedShares
+template<class Type>
+Foam::triple<Type> Foam::areaSchemes::correctedVoronoi::correctedShares
 (
-    const triangleShape& shape
+    const triangleShapeOf<Type>& shape
 )
 {
     if (!isObtuse(shape))
@@ -41,18 +42,26 @@ Foam::vertexShares Foam::areaSchemes::correctedVoronoi::correctedShares
     }
 
     // Eq. 2.17
-    vertexShares share(0.25);
+    triple<Type> share(Type(0.25));
     share[shape.largestAngle()] = 0.5;
     return share;
 }
 
 
-Foam::vertexShares Foam::areaSchemes::correctedVoronoi::shares
+template<class Type>
+Foam::triple<Type> Foam::areaSchemes::correctedVoronoi::sharesOf
 (
-    const triangleShape& shape
+    const triangleShapeOf<Type>& shape
 ) const
 {
     return correctedShares(shape);
 }
+
+
+// SGAC blends these parts too
+template Foam::vertexShares
+Foam::areaSchemes::correctedVoronoi::correctedShares(const triangleShape&);
+template Foam::dualVertexShares
+Foam::areaSchemes::correctedVoronoi::correctedShares(const dualTriangleShape&);
 
 // ************************************************************************* //

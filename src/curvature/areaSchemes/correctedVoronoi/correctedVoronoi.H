@@ -47,7 +47,7 @@ namespace areaSchemes
 
 class correctedVoronoi
 :
-    public areaScheme
+    public areaSchemeOf<correctedVoronoi>
 {
 
 public:
@@ -64,10 +64,15 @@ public:
     // Member Functions
 
         //- Eq. 2.17 in an obtuse triangle, Voronoi otherwise
-        static vertexShares correctedShares(const triangleShape& shape);
+        template<class Type>
+        static triple<Type> correctedShares
+        (
+            const triangleShapeOf<Type>& shape
+        );
 
         //- Fractions A_i/A of the area of one triangle
-        virtual vertexShares shares(const triangleShape& shape) const;
+        template<class Type>
+        triple<Type> sharesOf(const triangleShapeOf<Type>& shape) const;
 };
 
 

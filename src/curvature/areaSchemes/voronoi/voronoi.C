@@ -24,15 +24,16 @@ namespace areaSchemes
 
 Foam::areaSchemes::voronoi::voronoi(const dictionary& coeffs)
 :
-    areaScheme(coeffs)
+    areaSchemeOf<voronoi>(coeffs)
 {}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::vertexShares Foam::areaSchemes::voronoi::shares
+template<class Type>
+Foam::triple<Type> Foam::areaSchemes::voronoi::sharesOf
 (
-    const triangleShape& shape
+    const triangleShapeOf<Type>& shape
 ) const
 {
     return voronoiShares(shape);

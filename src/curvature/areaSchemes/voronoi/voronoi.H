@@ -47,7 +47,7 @@ namespace areaSchemes
 
 class voronoi
 :
-    public areaScheme
+    public areaSchemeOf<voronoi>
 {
 
 public:
@@ -65,7 +65,8 @@ public:
 
 
         //- Fractions A_i/A of the area of one triangle
-        virtual vertexShares shares(const triangleShape& shape) const;
+        template<class Type>
+        triple<Type> sharesOf(const triangleShapeOf<Type>& shape) const;
 };
 
 

@@ -1,0 +1,62 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "triangleGeometry.H"
+
+// * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
+
+template<class Type>
+Foam::triangleShapeOf<Type> Foam::triangleShapeOf<Type>::of
+(
+    const triple<Type>& a,
+    const triple<Type>& b,
+    const triple<Type>& c
+)
+{
+    const triple<const triple<Type>*> corners({&a, &b, &c});
+
+    triangleShapeOf<Type> shape;
+    const triple<Type> normal(cross(b - a, c - a));
+    const scalar normalSqr = valueOf(dot(normal, normal));
+    // No sqrt'(0) for a zero-area triangle (marked invalid and skipped)
+    const Type twiceArea =
+        std::isgreater(normalSqr, scalar(0))
+      ? Type(sqrt(dot(normal, normal))) : Type(0);
+    shape.area = 0.5*twiceArea;
+
+    for (label i = 0; i < 3; ++i)
+    {
+        const triple<Type>& here = *corners[i];
+        const triple<Type> toNext(*corners[(i + 1) % 3] - here);
+        const triple<Type> toPrev(*corners[(i + 2) % 3] - here);
+        const Type cosine = dot(toNext, toPrev);
+
+        shape.sqrEdge[(i + 2) % 3] = dot(toNext, toNext);
+        // No division by zero: solvers trap floating-point exceptions, and
+        // a zero-area triangle is marked invalid and skipped anyway
+        shape.cot[i] =
+            std::isgreater(normalSqr, scalar(0))
+          ? Type(cosine/twiceArea) : Type(0);
+        shape.angle[i] = atan2(twiceArea, cosine);
+    }
+
+    return shape;
+}
+
+
+template<class Type>
+Foam::triangleShapeOf<Type> Foam::triangleShapeOf<Type>::of
+(
+    const point& a,
+    const point& b,
+    const point& c
+)
+{
+    return of(asTriple<Type>(a), asTriple<Type>(b), asTriple<Type>(c));
+}
+
+// ************************************************************************* //
