@@ -393,21 +393,25 @@ def bumpy_lift(x, y):
                                                       "hexagon"])
 @pytest.mark.parametrize("scheme", ["barycentric", "voronoi"])
 def test_polygon_fan_average(surface_curvature, tmp_dir, scheme, m_outer):
-    """Polygons = average over all fan triangulations (weight 1/n each).
+    """`-polygons fanAverage`: the average over all fan triangulations.
 
     K on an asymmetric height field (K needs no normal) and H on a 5-fold
     symmetric sphere star (normal +z), against the Python fan average
-    centre_star_quantities; tolerance rel 1e-10 (round-off).
+    centre_star_quantities; tolerance rel 1e-10 (round-off).  Quads are
+    the same under the default `centroid` (tests/test_polygons.py).
     """
+    fans = (17, "-polygons", "fanAverage")
     kinds = {1: "quadrilaterals", 2: "other polygons", 3: "other polygons"}
     bumpy = polygon_star(m_outer, 5, bumpy_lift, twist=0.05)
-    _, K, out = centre(surface_curvature, bumpy, tmp_dir / "b.obj", scheme)
+    _, K, out = centre(surface_curvature, bumpy, tmp_dir / "b.obj", scheme,
+                       *fans)
     assert f"5 {kinds[m_outer]}" in out, out
     A, theta, _ = centre_star_quantities(bumpy, scheme)
     assert K == pytest.approx((2 * np.pi - theta) / A, rel=1e-10)
 
     sphere = polygon_star(m_outer, 5, sphere_lift)
-    H, K, _ = centre(surface_curvature, sphere, tmp_dir / "s.obj", scheme)
+    H, K, _ = centre(surface_curvature, sphere, tmp_dir / "s.obj", scheme,
+                     *fans)
     A, theta, lap = centre_star_quantities(sphere, scheme)
     assert K == pytest.approx((2 * np.pi - theta) / A, rel=1e-10)
     assert H == pytest.approx(-lap[2] / (4 * A), rel=1e-10)

@@ -45,6 +45,10 @@ Usage
       - \par -aggregate \<faces|points\>
         What the p-norm runs over, default faces
 
+      - \par -polygons \<name\>
+        How polygons become triangles (centroid centroidQuads fanAverage),
+        default centroid
+
       - \par -includeBoundary
         Boundary points of the selected surface enter the constraint value
 

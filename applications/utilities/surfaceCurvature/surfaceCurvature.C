@@ -39,6 +39,10 @@ Usage
       - \par -aggregate \<faces|points\>
         What the p-norm runs over, default faces
 
+      - \par -polygons \<name\>
+        How polygons become triangles (centroid centroidQuads fanAverage),
+        default centroid
+
       - \par -includeBoundary
         Boundary points of an open surface enter the constraint value
 
@@ -126,7 +130,10 @@ int main(int argc, char *argv[])
             << exit(FatalError);
     }
 
-    const surfaceTopology topology(faces, points.size());
+    const surfaceTopology topology
+    (
+        faces, points.size(), constraint.polygons()
+    );
     const pointSynchroniser serial(points.size());
 
     constraint.evaluate

@@ -8,6 +8,21 @@ License
 #include "angleDefect.H"
 #include "mathematicalConstants.H"
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
+
+namespace
+{
+
+// Eq. 3.7's full angle; pi for a boundary point (geodesic boundary)
+Foam::scalar fullAngle(const bool onBoundary)
+{
+    using Foam::constant::mathematical::pi;
+    return onBoundary ? pi : 2*pi;
+}
+
+} // End anonymous namespace
+
+
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
 
 void Foam::curvatureKernels::accumulateAngles
@@ -22,7 +37,7 @@ void Foam::curvatureKernels::accumulateAngles
     const List<triangleShape>& shapes = geometry.shapes();
     const boolList& valid = geometry.valid();
 
-    angleSum.setSize(topology.nPoints());
+    angleSum.setSize(topology.nExtendedPoints());
     angleSum = Zero;
 
     forAll(triangles, trii)
@@ -40,6 +55,22 @@ void Foam::curvatureKernels::accumulateAngles
 }
 
 
+void Foam::curvatureKernels::restrictAngleSums
+(
+    const surfaceTopology& topology,
+    scalarField& angleSum
+)
+{
+    // A point's defect is 2 pi - angleSum: adding w_i (theta_c - 2 pi) to
+    // its angle sum adds w_i (2 pi - theta_c) to its defect
+    for (label v = 0; v < topology.nVirtualPoints(); ++v)
+    {
+        angleSum[topology.nPoints() + v] -= fullAngle(false);
+    }
+    topology.restrictSums(angleSum);
+}
+
+
 Foam::scalar Foam::curvatureKernels::gaussCurvature
 (
     const scalar angleSum,
@@ -47,11 +78,8 @@ Foam::scalar Foam::curvatureKernels::gaussCurvature
     const bool onBoundary
 )
 {
-    using constant::mathematical::pi;
-
-    // Eq. 3.7; pi for a boundary point (geodesic boundary)
-    const scalar fullAngle = onBoundary ? pi : 2*pi;
-    return (fullAngle - angleSum)/area;
+    // Eq. 3.7
+    return (fullAngle(onBoundary) - angleSum)/area;
 }
 
 // ************************************************************************* //

@@ -21,6 +21,10 @@ Description
     defect is taken against pi (Gauss-Bonnet with a straight boundary), so
     a flat open surface has K = 0 there too; such points are flagged.
 
+    A virtual centre of a polygon (surfaceTopology, polygons centroid) is
+    never on the boundary: its defect is taken against 2 pi and handed to
+    the face's points by the weights of the centre (restrictAngleSums).
+
 SourceFiles
     angleDefect.C
 
@@ -40,11 +44,20 @@ namespace curvatureKernels
 {
 
 //- Add every valid triangle's weighted angles to its points' angle sums
-//  (zeroed first), eq. 3.2
+//  (zeroed first), eq. 3.2, over the topology's extended points
 void accumulateAngles
 (
     const surfaceTopology& topology,
     const triangleGeometry& geometry,
+    scalarField& angleSum
+);
+
+//- Eliminate the virtual centres from angle sums over the extended
+//  points: each face point i takes w_i of its centre's angle defect
+//  2 pi - sum theta_c, so the total defect, and Gauss-Bonnet, is kept
+void restrictAngleSums
+(
+    const surfaceTopology& topology,
     scalarField& angleSum
 );
 

@@ -33,6 +33,13 @@ Foam::curvatureConstraint::curvatureConstraint(const dictionary& dict)
         aggregateTypeNames.getOrDefault("aggregate", dict, aggregateType::faces)
     ),
     includeBoundary_(dict.getOrDefault<bool>("includeBoundary", false)),
+    polygons_
+    (
+        surfaceTopology::polygonTreatmentNames.getOrDefault
+        (
+            "polygons", dict, surfaceTopology::polygonTreatment::centroid
+        )
+    ),
     value_(0),
     flagCounts_(curvatureFlags::nFlags, Zero),
     nIncludedPoints_(0),
@@ -53,7 +60,7 @@ Foam::curvatureConstraint::curvatureConstraint(const dictionary& dict)
 Foam::wordList Foam::curvatureConstraint::keywords() const
 {
     wordList names(estimator_->keywords());
-    names.append(wordList({"p", "aggregate", "includeBoundary"}));
+    names.append(wordList({"p", "aggregate", "includeBoundary", "polygons"}));
     return names;
 }
 
@@ -67,6 +74,16 @@ void Foam::curvatureConstraint::evaluate
 )
 {
     using namespace curvatureKernels;
+
+    if (topology.polygons() != polygons_)
+    {
+        FatalErrorInFunction
+            << "The topology triangulates polygons by "
+            << surfaceTopology::polygonTreatmentNames[topology.polygons()]
+            << ", the entry polygons says "
+            << surfaceTopology::polygonTreatmentNames[polygons_]
+            << ": build it with polygons()" << exit(FatalError);
+    }
 
     estimator_->estimate
     (

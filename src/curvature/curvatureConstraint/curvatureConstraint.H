@@ -36,6 +36,7 @@ Usage
     p               3;
     aggregate       faces;
     includeBoundary no;
+    polygons        centroid;
     \endverbatim
 
     \table
@@ -45,6 +46,7 @@ Usage
         p               | p-norm exponent, > 0                | no  | 3
         aggregate       | faces or points                     | no  | faces
         includeBoundary | boundary points enter the constraint | no | no
+        polygons        | triangulation of polygons (surfaceTopology) | no | centroid
     \endtable
 
 SourceFiles
@@ -94,6 +96,9 @@ private:
 
         bool includeBoundary_;
 
+        //- How the callers' surfaceTopology is to triangulate polygons
+        surfaceTopology::polygonTreatment polygons_;
+
 
     // Results of the last evaluate()
 
@@ -139,6 +144,12 @@ public:
         scalar p() const { return p_; }
         aggregateType aggregate() const { return aggregate_; }
         bool includeBoundary() const { return includeBoundary_; }
+
+        //- The polygon treatment to build the surfaceTopology with
+        surfaceTopology::polygonTreatment polygons() const
+        {
+            return polygons_;
+        }
 
         //- Compute every field and the constraint value
         void evaluate

@@ -7,21 +7,36 @@ License
 
 #include "curvatureOptions.H"
 #include "areaScheme.H"
+#include "surfaceTopology.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
+
+namespace
+{
+
+// The choices as the option's help lists them
+Foam::string choices(const Foam::wordList& names)
+{
+    Foam::string result;
+    for (const Foam::word& name : names)
+    {
+        result += ' ' + name;
+    }
+    return result;
+}
+
+} // End anonymous namespace
+
 
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
 
 void Foam::curvatureOptions::addOptions()
 {
-    string schemes;
-    for (const word& name : areaScheme::names())
-    {
-        schemes += ' ' + name;
-    }
     argList::addOption
     (
         "scheme",
         "name",
-        "Area scheme:" + schemes + " (default SGAC)"
+        "Area scheme:" + choices(areaScheme::names()) + " (default SGAC)"
     );
     argList::addOption("p", "value", "p-norm exponent > 0 (default 3)");
     argList::addOption
@@ -29,6 +44,14 @@ void Foam::curvatureOptions::addOptions()
         "aggregate",
         "faces|points",
         "What the p-norm runs over (default faces)"
+    );
+    argList::addOption
+    (
+        "polygons",
+        "name",
+        "How polygons become triangles:"
+      + choices(surfaceTopology::polygonTreatmentNames.toc())
+      + " (default centroid)"
     );
     argList::addBoolOption
     (
@@ -44,7 +67,7 @@ void Foam::curvatureOptions::addEntries
     dictionary& dict
 )
 {
-    for (const word& option : {"scheme", "aggregate"})
+    for (const char* option : {"scheme", "aggregate", "polygons"})
     {
         if (args.found(option))
         {

@@ -22,6 +22,7 @@ Description
         -scheme \<name\>   | scheme
         -p \<value\>       | p
         -aggregate \<faces\|points\> | aggregate
+        -polygons \<name\>    | polygons
         -includeBoundary | includeBoundary
     \endtable
     Options not given leave the entry out, so the library's defaults apply.

@@ -110,6 +110,9 @@ void Foam::curvatureOutput::printSummary
         << topology.nTriangleFaces() << " triangles, "
         << topology.nQuadFaces() << " quadrilaterals, "
         << topology.nPolygonFaces() << " other polygons)" << nl
+        << "Polygons: "
+        << surfaceTopology::polygonTreatmentNames[topology.polygons()]
+        << " (" << topology.nVirtualPoints() << " virtual centres)" << nl
         << "Estimator: " << constraint.estimator().description() << nl
         << "Included: " << constraint.nIncludedPoints() << " points, "
         << constraint.nIncludedFaces() << " faces" << nl << nl;

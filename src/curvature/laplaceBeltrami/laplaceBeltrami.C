@@ -22,7 +22,7 @@ void Foam::curvatureKernels::accumulateLaplacian
     const List<triangleShape>& shapes = geometry.shapes();
     const boolList& valid = geometry.valid();
 
-    laplacian.setSize(topology.nPoints());
+    laplacian.setSize(topology.nExtendedPoints());
     laplacian = Zero;
 
     forAll(triangles, trii)

@@ -44,7 +44,8 @@ namespace curvatureKernels
 {
 
 //- Eqs. 2.35-2.37: add every valid triangle's flux to its points'
-//  Laplacian (zeroed first)
+//  Laplacian (zeroed first); points and the result over the topology's
+//  extended points (surfaceTopology::extendPoints, restrictSums)
 void accumulateLaplacian
 (
     const surfaceTopology& topology,

@@ -147,7 +147,9 @@ void Foam::patchPointSynchroniser::syncTopology
         mesh_, edgeLabels, owner, minEqOp<label>(), labelMax
     );
 
-    labelList valence(topology.nPoints(), Zero);
+    // A polygon's virtual centre is a neighbour of its face's points on
+    // the one processor that has the face
+    labelList valence(topology.virtualNeighbours());
     forAll(edges, edgei)
     {
         if (owner[edgei] == ownId[edgei])

@@ -29,7 +29,8 @@ Description
     processor boundary is not taken as open: the face count of an edge is
     the sum over processors; the valence of a point is the number of
     distinct edges of the surface at it, each edge counted by one copy
-    chosen as for points.
+    chosen as for points, plus its polygons' virtual centres (each on the
+    one processor that has its face).
 
     In serial (or without shared points) everything reduces to the
     pointSynchroniser base.

@@ -10,7 +10,30 @@ License
 #include "EdgeMap.H"
 #include "DynamicList.H"
 
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+const Foam::Enum<Foam::surfaceTopology::polygonTreatment>
+Foam::surfaceTopology::polygonTreatmentNames
+({
+    { polygonTreatment::centroid, "centroid" },
+    { polygonTreatment::centroidQuads, "centroidQuads" },
+    { polygonTreatment::fanAverage, "fanAverage" },
+});
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+bool Foam::surfaceTopology::hasCentre(const label n) const
+{
+    switch (polygons_)
+    {
+        case polygonTreatment::centroid: return n > 4;
+        case polygonTreatment::centroidQuads: return n > 3;
+        case polygonTreatment::fanAverage: return false;
+    }
+    return false;
+}
+
 
 void Foam::surfaceTopology::addFanTriangles
 (
@@ -89,6 +112,39 @@ void Foam::surfaceTopology::addFanTriangles
 }
 
 
+void Foam::surfaceTopology::addCentreTriangles
+(
+    const label facei,
+    DynamicList<triFace>& triangles,
+    DynamicList<scalar>& weights,
+    DynamicList<label>& triangleFace,
+    DynamicList<label>& degeneratePoints
+)
+{
+    const face& f = faces_[facei];
+    const label n = f.size();
+    const label centre = nPoints_ + virtualFace_.size();
+
+    // The point average; weights minimising the triangles' squared areas
+    // (Bunge et al. 2020) would depend on the positions
+    virtualFace_.append(facei);
+    virtualWeights_.append(scalarList(n, scalar(1)/n));
+
+    forAll(f, i)
+    {
+        if (f[i] == f.nextLabel(i))
+        {
+            // A repeated point: no triangle, the face is degenerate
+            degeneratePoints.append(f[i]);
+            continue;
+        }
+        triangles.append(triFace(centre, f[i], f.nextLabel(i)));
+        weights.append(1);
+        triangleFace.append(facei);
+    }
+}
+
+
 void Foam::surfaceTopology::countEdges()
 {
     EdgeMap<label> edgeIndex(2*faces_.size());
@@ -133,8 +189,7 @@ void Foam::surfaceTopology::countEdges()
     edges_.transfer(edges);
     edgeFaceCount_.transfer(counts);
 
-    valence_.setSize(nPoints_);
-    valence_ = 0;
+    valence_ = virtualNeighbours_;
     for (const edge& e : edges_)
     {
         ++valence_[e.first()];
@@ -148,9 +203,11 @@ void Foam::surfaceTopology::countEdges()
 Foam::surfaceTopology::surfaceTopology
 (
     const UList<face>& faces,
-    const label nPoints
+    const label nPoints,
+    const polygonTreatment polygons
 )
 :
+    polygons_(polygons),
     nPoints_(nPoints),
     faces_(faces),
     nTriangleFaces_(0),
@@ -196,12 +253,21 @@ Foam::surfaceTopology::surfaceTopology
         if (n < 3)
         {
             degeneratePoints.append(faces_[facei]);
-            continue;
         }
-        addFanTriangles
-        (
-            facei, triangles, weights, triangleFace, degeneratePoints
-        );
+        else if (hasCentre(n))
+        {
+            addCentreTriangles
+            (
+                facei, triangles, weights, triangleFace, degeneratePoints
+            );
+        }
+        else
+        {
+            addFanTriangles
+            (
+                facei, triangles, weights, triangleFace, degeneratePoints
+            );
+        }
     }
 
     triangles_.transfer(triangles);
@@ -209,12 +275,61 @@ Foam::surfaceTopology::surfaceTopology
     triangleFace_.transfer(triangleFace);
     degeneratePoints_.transfer(degeneratePoints);
 
+    virtualNeighbours_.setSize(nPoints_);
+    virtualNeighbours_ = 0;
+    for (const label facei : virtualFace_)
+    {
+        for (const label pointi : faces_[facei])
+        {
+            ++virtualNeighbours_[pointi];
+        }
+    }
+
     countEdges();
     setGlobalCounts(edgeFaceCount_, valence_);
 }
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::surfaceTopology::extendPoints
+(
+    const pointField& points,
+    pointField& extended
+) const
+{
+    extended.setSize(nExtendedPoints());
+    for (label pointi = 0; pointi < nPoints_; ++pointi)
+    {
+        extended[pointi] = points[pointi];
+    }
+
+    forAll(virtualFace_, v)
+    {
+        const face& f = faces_[virtualFace_[v]];
+        const scalarList& w = virtualWeights_[v];
+        point centre(Zero);
+        forAll(f, i)
+        {
+            centre += w[i]*points[f[i]];
+        }
+        extended[nPoints_ + v] = centre;
+    }
+}
+
+
+void Foam::surfaceTopology::restrictFlags(labelList& flags) const
+{
+    forAll(virtualFace_, v)
+    {
+        for (const label pointi : faces_[virtualFace_[v]])
+        {
+            flags[pointi] |= flags[nPoints_ + v];
+        }
+    }
+    flags.setSize(nPoints_);
+}
+
 
 void Foam::surfaceTopology::setGlobalCounts
 (
@@ -255,20 +370,30 @@ void Foam::surfaceTopology::setGlobalCounts
         pointFlags_[pointi] |= curvatureFlags::degenerate;
     }
 
-    // Points of no triangle at all
-    boolList used(nPoints_, false);
+    // Points of no triangle at all: marked first, cleared where used
+    // (in place, no list sized by a label the compiler cannot bound)
+    for (label& flag : pointFlags_)
+    {
+        flag |= curvatureFlags::isolated;
+    }
     for (const triFace& tri : triangles_)
     {
-        used[tri[0]] = used[tri[1]] = used[tri[2]] = true;
+        for (const label pointi : tri)
+        {
+            if (pointi < nPoints_)
+            {
+                pointFlags_[pointi] &= ~curvatureFlags::isolated;
+            }
+        }
     }
 
     forAll(pointFlags_, pointi)
     {
-        if (!used[pointi])
-        {
-            pointFlags_[pointi] |= curvatureFlags::isolated;
-        }
-        else if (valence_[pointi] <= 3)
+        if
+        (
+            !(pointFlags_[pointi] & curvatureFlags::isolated)
+         && valence_[pointi] <= 3
+        )
         {
             pointFlags_[pointi] |= curvatureFlags::lowValence;
         }

@@ -18,20 +18,51 @@ Description
     the number of faces on each, and the flags that follow from topology
     alone (boundary, non-manifold, isolated, low valence, degenerate faces).
 
-    Polygons enter as the average over all their fan triangulations, the
-    generalisation of the two-triangulation averaging of the thesis, ch. 4:
-    a face of n points gives, for each apex a, the n-2 triangles
-    (a, a+k, a+k+1); each distinct triangle is kept once with weight
-    (number of fans containing it)/n.  So a triangle is itself (weight 1),
-    a quadrilateral gives its four corner triangles of both diagonals with
-    weight 1/2 (eqs. 4.2, 4.13, 4.16), and any sum over the weighted
-    triangles is the average of that sum over the fan triangulations.
+    How a face of n points becomes weighted triangles (entry 'polygons'):
+    \table
+        Name          | Triangles                                  | n
+        centroid      | n triangles around a virtual centre point   | > 4
+        centroidQuads | as centroid, quadrilaterals too             | > 3
+        fanAverage    | average over the n fan triangulations       | > 3
+    \endtable
+    Triangles are always themselves, and under the default 'centroid' a
+    quadrilateral is the two-triangulation average of the thesis, ch. 4
+    (its four corner triangles, weight 1/2, eqs. 4.2, 4.13, 4.16), so the
+    thesis's results stay reproducible.
 
-    Point indices are local (0 .. nPoints-1); faces keep their orientation,
-    which the triangles inherit.
+    fanAverage is the thesis's generalisation of ch. 4: for each apex a the
+    n-2 triangles (a, a+k, a+k+1), each distinct triangle kept once with
+    weight (number of fans containing it)/n.  It folds triangles over a
+    non-convex polygon and makes zero-area ones at a hanging node collinear
+    with its neighbours, so a flat wall of snappyHexMesh faces gets K != 0.
+
+    centroid follows "Polygon Laplacian made simple" (Bunge, Herholz,
+    Kazhdan, Botsch, Comput. Graph. Forum 39(2), 2020): a face gets a
+    virtual point c = sum_i w_i x_i (here the point average, w_i = 1/n),
+    local index nPoints() + v, and the n triangles (c, x_i, x_i+1) of
+    weight 1, which inherit the face's orientation.  The estimators run
+    their per-triangle kernels on extendPoints() (the points followed by
+    the virtual ones) and then eliminate the virtual points with
+    restrictSums(), the transpose P^T of the prolongation x -> (x, c):
+    each face point i gets w_i times what the virtual point accumulated.
+    A star-shaped face seen from c (any convex face, a hanging node
+    collinear or not, a mildly dented face) then has no folded and no
+    zero-area triangle, a flat wall gives H = K = 0 to round-off, and a
+    hanging node is a regular point with a full ring (valence() counts
+    each virtual centre as a neighbour).  c is linear in the points, so
+    everything stays as smooth in the points as the triangle kernels are.
+
+    Point indices are local (0 .. nPoints-1, virtual points after them);
+    faces keep their orientation, which the triangles inherit.
+
+Usage
+    \verbatim
+    polygons    centroid;   // or centroidQuads, fanAverage
+    \endverbatim
 
 SourceFiles
     surfaceTopology.C
+    surfaceTopologyTemplates.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -43,6 +74,8 @@ SourceFiles
 #include "edgeList.H"
 #include "scalarList.H"
 #include "DynamicList.H"
+#include "pointField.H"
+#include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -55,21 +88,44 @@ namespace Foam
 
 class surfaceTopology
 {
+public:
+
+    // Public Data Types
+
+        //- How faces of more than three points become triangles
+        enum class polygonTreatment { centroid, centroidQuads, fanAverage };
+
+        static const Enum<polygonTreatment> polygonTreatmentNames;
+
+
+private:
+
     // Private Data
+
+        polygonTreatment polygons_;
 
         label nPoints_;
 
         //- Faces as given (local point indices)
         faceList faces_;
 
-        //- Fan triangles of all faces, each once
+        //- Triangles of all faces, each once (virtual centres included)
         triFaceList triangles_;
 
-        //- Weight of each triangle in its face's fan average
+        //- Weight of each triangle in its face's average
         scalarList triangleWeights_;
 
         //- Face of each triangle
         labelList triangleFace_;
+
+        //- Face of each virtual centre point
+        labelList virtualFace_;
+
+        //- Weights w_i of the face's points (face order) in each centre
+        List<scalarList> virtualWeights_;
+
+        //- Number of virtual centres each point is a corner of
+        labelList virtualNeighbours_;
 
         //- Edges (undirected, from consecutive face points)
         edgeList edges_;
@@ -77,7 +133,7 @@ class surfaceTopology
         //- Number of faces on each edge, as counted here
         labelList edgeFaceCount_;
 
-        //- Number of distinct neighbours of each point
+        //- Number of distinct neighbours of each point, centres included
         labelList valence_;
 
         //- Points of faces with fewer than three distinct points
@@ -94,6 +150,9 @@ class surfaceTopology
 
     // Private Member Functions
 
+        //- True if a face of n points gets a virtual centre
+        bool hasCentre(const label n) const;
+
         //- Append the distinct fan triangles of a face
         void addFanTriangles
         (
@@ -104,6 +163,16 @@ class surfaceTopology
             DynamicList<label>& degeneratePoints
         ) const;
 
+        //- Append a virtual centre of a face and its n triangles
+        void addCentreTriangles
+        (
+            const label facei,
+            DynamicList<triFace>& triangles,
+            DynamicList<scalar>& weights,
+            DynamicList<label>& triangleFace,
+            DynamicList<label>& degeneratePoints
+        );
+
         void countEdges();
 
 
@@ -112,14 +181,33 @@ public:
     // Constructors
 
         //- Construct from faces over local points 0 .. nPoints-1
-        surfaceTopology(const UList<face>& faces, const label nPoints);
+        surfaceTopology
+        (
+            const UList<face>& faces,
+            const label nPoints,
+            const polygonTreatment polygons = polygonTreatment::centroid
+        );
 
 
     // Member Functions
 
+        polygonTreatment polygons() const { return polygons_; }
         label nPoints() const { return nPoints_; }
         label nFaces() const { return faces_.size(); }
         const faceList& faces() const { return faces_; }
+
+        //- Number of virtual centre points
+        label nVirtualPoints() const { return virtualFace_.size(); }
+
+        //- The points followed by the virtual ones, the index range of
+        //  the triangles
+        label nExtendedPoints() const { return nPoints_ + nVirtualPoints(); }
+
+        const labelList& virtualFace() const { return virtualFace_; }
+        const List<scalarList>& virtualWeights() const
+        {
+            return virtualWeights_;
+        }
 
         const triFaceList& triangles() const { return triangles_; }
         const scalarList& triangleWeights() const { return triangleWeights_; }
@@ -129,12 +217,38 @@ public:
         const labelList& edgeFaceCount() const { return edgeFaceCount_; }
         const labelList& valence() const { return valence_; }
 
+        //- Number of virtual centres each point is a corner of (local:
+        //  a centre belongs to one face, on one processor)
+        const labelList& virtualNeighbours() const
+        {
+            return virtualNeighbours_;
+        }
+
         //- Topological flags of each point (curvatureFlags bits)
         const labelList& pointFlags() const { return pointFlags_; }
 
         label nTriangleFaces() const { return nTriangleFaces_; }
         label nQuadFaces() const { return nQuadFaces_; }
         label nPolygonFaces() const { return nPolygonFaces_; }
+
+        //- The prolongation P: the points followed by the virtual centres
+        //  c = sum_i w_i x_i, linear in the points
+        void extendPoints
+        (
+            const pointField& points,
+            pointField& extended
+        ) const;
+
+        //- The restriction P^T of per-point sums over the extended points:
+        //  each face point gets w_i times its centre's value, and the list
+        //  is cut to nPoints().  Local to the faces, so it comes before
+        //  the sums over processors.
+        template<class Type>
+        void restrictSums(List<Type>& values) const;
+
+        //- Flags over the extended points to flags of the points: a
+        //  centre's flags go to all points of its face
+        void restrictFlags(labelList& flags) const;
 
         //- Replace the edge face counts and valences by totals over all
         //  processors (an edge on a processor boundary is open locally)
@@ -150,6 +264,12 @@ public:
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 } // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "surfaceTopologyTemplates.C"
+#endif
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

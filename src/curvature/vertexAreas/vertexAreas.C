@@ -24,8 +24,8 @@ void Foam::curvatureKernels::accumulateVertexAreas
     const vectorField& areaVectors = geometry.areaVectors();
     const boolList& valid = geometry.valid();
 
-    area.setSize(topology.nPoints());
-    normal.setSize(topology.nPoints());
+    area.setSize(topology.nExtendedPoints());
+    normal.setSize(topology.nExtendedPoints());
     area = Zero;
     normal = Zero;
 

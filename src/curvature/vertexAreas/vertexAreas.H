@@ -38,7 +38,8 @@ namespace curvatureKernels
 {
 
 //- Add every valid triangle's parts to its points' area and normal
-//  (both zeroed first)
+//  (both zeroed first), over the topology's extended points
+//  (surfaceTopology::restrictSums eliminates the virtual ones)
 void accumulateVertexAreas
 (
     const surfaceTopology& topology,

@@ -11,7 +11,9 @@ Description
     Unit tests of the kernels on cases worked by hand from the thesis's
     equations: each area scheme's parts on single triangles (equilateral,
     right, obtuse at 100 and 120 degrees), the fan average of quadrilaterals
-    and pentagons, and eqs. 2.38 and 3.7 on a regular tetrahedron.
+    and pentagons, the virtual centres of polygons (prolongation,
+    restriction, Gauss-Bonnet on a cube with a hanging node), and eqs. 2.38
+    and 3.7 on a regular tetrahedron.
 
     Prints one line per check and closes with "N passed, M failed"; exits
     non-zero if any check failed.  Tolerance 1e-12 (relative to 1): the
@@ -282,7 +284,12 @@ int main(int argc, char *argv[])
             points[i] = point(::cos(angle), ::sin(angle), 0);
         }
         const faceList faces({face({0, 1, 2, 3, 4})});
-        const surfaceTopology topology(faces, points.size());
+        const surfaceTopology topology
+        (
+            faces,
+            points.size(),
+            surfaceTopology::polygonTreatment::fanAverage
+        );
         triangleGeometry geometry;
         geometry.update(topology, points);
 
@@ -302,6 +309,79 @@ int main(int argc, char *argv[])
             faces[0].mag(points),
             area
         );
+    }
+
+    // Unit cube with a hanging node h at the middle of the edge from
+    // (1 0 0) to (1 1 0), pushed out by 0.1 along (1 0 -1)/sqrt 2, so its
+    // two faces are pentagons.  Centroid: one virtual centre per pentagon
+    // at the average of its points, restricted by w = 1/5; the angle
+    // defects sum to 4 pi (Gauss-Bonnet, closed surface of genus 0) and
+    // the hanging node has 2 edge neighbours + 2 centres.
+    {
+        const scalar d = 0.1/::sqrt(2.0);
+        const pointField points
+        ({
+            point(0, 0, 0), point(1, 0, 0), point(1, 1, 0), point(0, 1, 0),
+            point(0, 0, 1), point(1, 0, 1), point(1, 1, 1), point(0, 1, 1),
+            point(1 + d, 0.5, -d)
+        });
+        const faceList faces
+        ({
+            face({0, 3, 2, 8, 1}), face({4, 5, 6, 7}), face({0, 1, 5, 4}),
+            face({2, 3, 7, 6}), face({0, 4, 7, 3}), face({1, 8, 2, 6, 5})
+        });
+        const surfaceTopology topology(faces, points.size());
+        check("hanging cube: virtual centres", 2, topology.nVirtualPoints());
+        check
+        (
+            "hanging cube: triangles", 4*4 + 2*5, topology.triangles().size()
+        );
+        check("hanging cube: hanging node valence", 4, topology.valence()[8]);
+
+        pointField extended;
+        topology.extendPoints(points, extended);
+        point centre(Zero);
+        for (const label pointi : faces[0])
+        {
+            centre += points[pointi]/5;
+        }
+        check("hanging cube: centre x", centre.x(), extended[9].x());
+        check("hanging cube: centre z", centre.z(), extended[9].z());
+
+        // P^T: a unit value at each centre goes w_i = 1/5 to its points
+        scalarList values(topology.nExtendedPoints(), Zero);
+        values[9] = 1;
+        values[10] = 1;
+        topology.restrictSums(values);
+        check("hanging cube: restricted size", 9, values.size());
+        check("hanging cube: P^T at the hanging node", 0.4, values[8]);
+        check("hanging cube: P^T at point 0", 0.2, values[0]);
+        check("hanging cube: P^T total", 2, sum(values));
+
+        for (const char* polygons : {"centroid", "fanAverage"})
+        {
+            dictionary dict;
+            dict.add("polygons", polygons);
+            curvatureConstraint constraint(dict);
+            const surfaceTopology polygonTopology
+            (
+                faces,
+                points.size(),
+                surfaceTopology::polygonTreatmentNames[polygons]
+            );
+            constraint.evaluate
+            (
+                polygonTopology, points, pointSynchroniser(9), true
+            );
+            const curvatureFields& fields = constraint.pointFields();
+            scalar defect = 0;
+            forAll(fields.K, pointi)
+            {
+                defect += fields.K[pointi]*fields.area[pointi];
+            }
+            check(string(polygons) + ": hanging cube, sum K A = 4 pi",
+                4*pi, defect);
+        }
     }
 
     // Regular tetrahedron, vertices (+-1, +-1, +-1) with an even number of

@@ -61,12 +61,21 @@ void Foam::curvatureEstimators::cotangent::estimate
 {
     using namespace curvatureKernels;
 
-    geometry_.update(topology, points);
+    // The triangles run over the points and the polygons' virtual centres
+    topology.extendPoints(points, extendedPoints_);
+    geometry_.update(topology, extendedPoints_);
     scheme_->shares(geometry_, shares_);
 
     accumulateVertexAreas(topology, geometry_, shares_, area_, normalSum_);
-    accumulateLaplacian(topology, points, geometry_, laplacian_);
+    accumulateLaplacian(topology, extendedPoints_, geometry_, laplacian_);
     accumulateAngles(topology, geometry_, angleSum_);
+
+    // A centre belongs to one face on one processor: eliminated here, so
+    // the sums over processors see only real points
+    topology.restrictSums(area_);
+    topology.restrictSums(normalSum_);
+    topology.restrictSums(laplacian_);
+    restrictAngleSums(topology, angleSum_);
 
     synchroniser.sum(area_);
     synchroniser.sum(normalSum_);
@@ -92,6 +101,9 @@ void Foam::curvatureEstimators::cotangent::estimate
         }
     }
 
+    // A point of an invalid triangle is degenerate; a centre's triangle
+    // makes its whole face so, since the centre's sums reach every point
+    labelList triangleFlags(topology.nExtendedPoints(), Zero);
     const triFaceList& triangles = topology.triangles();
     forAll(triangles, trii)
     {
@@ -99,9 +111,14 @@ void Foam::curvatureEstimators::cotangent::estimate
         {
             for (const label pointi : triangles[trii])
             {
-                flags[pointi] |= curvatureFlags::degenerate;
+                triangleFlags[pointi] |= curvatureFlags::degenerate;
             }
         }
+    }
+    topology.restrictFlags(triangleFlags);
+    forAll(flags, pointi)
+    {
+        flags[pointi] |= triangleFlags[pointi];
     }
 
     synchroniser.combineFlags(flags);

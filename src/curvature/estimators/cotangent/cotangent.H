@@ -17,12 +17,16 @@ Description
     Laplace-Beltrami of the position (eqs. 2.35-2.38), Gauss curvature from
     the angle defect (eq. 3.7), both over the vertex-centred finite volumes
     of an area scheme (areaScheme), principal and total curvature from them
-    (eqs. 5.5, 5.7).  Polygons enter through the fan average of
-    surfaceTopology (ch. 4 for quadrilaterals).
+    (eqs. 5.5, 5.7).  Polygons enter as surfaceTopology triangulates them
+    (ch. 4 for quadrilaterals; virtual centres for larger polygons): the
+    per-triangle kernels run over the points extended by the centres, and
+    the centres are eliminated from the per-point sums by P^T before those
+    are completed over processors.
 
-    After estimate() the intermediate quantities stay available: triangle
-    geometry and parts, and the per-point sums (area, normal, Laplacian,
-    angle sum) completed over processors.
+    After estimate() the intermediate quantities stay available: the
+    extended points, triangle geometry and parts (over the extended
+    points), and the per-point sums (area, normal, Laplacian, angle sum)
+    restricted to the points and completed over processors.
 
 Usage
     \verbatim
@@ -73,6 +77,9 @@ class cotangent
 
     // Intermediate quantities of the last estimate()
 
+        //- The points followed by the polygons' virtual centres
+        pointField extendedPoints_;
+
         triangleGeometry geometry_;
 
         List<vertexShares> shares_;
@@ -120,6 +127,7 @@ public:
     // Access to the intermediate quantities
 
         const areaScheme& scheme() const { return *scheme_; }
+        const pointField& extendedPoints() const { return extendedPoints_; }
         const triangleGeometry& geometry() const { return geometry_; }
         const List<vertexShares>& shares() const { return shares_; }
         const scalarField& area() const { return area_; }

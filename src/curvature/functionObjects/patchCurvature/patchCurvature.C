@@ -146,7 +146,10 @@ void Foam::functionObjects::patchCurvature::buildTopology()
 
     topology_.reset
     (
-        new surfaceTopology(surface.localFaces(), surface.nPoints())
+        new surfaceTopology
+        (
+            surface.localFaces(), surface.nPoints(), constraint_->polygons()
+        )
     );
     synchroniser_.reset
     (
@@ -407,7 +410,11 @@ bool Foam::functionObjects::patchCurvature::read(const dictionary& dict)
     dict_ = dict;
 
     const labelList patchIDs(selectPatches(dict));
-    if (patchIDs != patchIDs_)
+    if
+    (
+        patchIDs != patchIDs_
+     || (topology_ && topology_->polygons() != constraint_->polygons())
+    )
     {
         patchIDs_ = patchIDs;
         topology_.clear();

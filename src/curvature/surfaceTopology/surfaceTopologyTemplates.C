@@ -1,0 +1,29 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "surfaceTopology.H"
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class Type>
+void Foam::surfaceTopology::restrictSums(List<Type>& values) const
+{
+    // Bunge et al. 2020: the refined mesh's operators are used as P^T L P
+    forAll(virtualFace_, v)
+    {
+        const Type& centreValue = values[nPoints_ + v];
+        const face& f = faces_[virtualFace_[v]];
+        const scalarList& w = virtualWeights_[v];
+        forAll(f, i)
+        {
+            values[f[i]] += w[i]*centreValue;
+        }
+    }
+    values.setSize(nPoints_);
+}
+
+// ************************************************************************* //

@@ -1,0 +1,443 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Polygons of CFD walls: hanging nodes, non-convex faces (issue 7, part 1).
+
+- a flat wall of a 2:1 refined quad grid (pentagons and hexagons with
+  hanging nodes, collinear and off-line, dented faces), tilted in space;
+- a sphere of radius 1 snapped by snappyHexMesh from the dictionaries in
+  tests/cases/snappedSphere (surface level 2-3: 4- 5- and 6-point faces);
+- a cylinder of radius 1 with one hanging node (on the chord, and snapped
+  onto the cylinder).
+"""
+
+import os
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+import surfaces
+from conftest import write_obj
+
+TESTS_DIR = os.path.dirname(os.path.abspath(__file__))
+SNAPPED_SPHERE = os.path.join(TESTS_DIR, "cases", "snappedSphere")
+TIMEOUT = 120
+
+
+# ---------------------------------------------------------------------------
+# A flat wall of hanging-node polygons
+# ---------------------------------------------------------------------------
+
+def refined_grid(coarse, fine):
+    """Flat quadtree mesh in the z = 0 plane, in units of the fine cell.
+
+    `coarse`, `fine`: lower-left corners of 2x2 and 1x1 cells.  A face's
+    points are every cell corner on its boundary, counter-clockwise, so a
+    coarse cell next to fine ones gets hanging nodes (5 or 6 points).
+    """
+    cells = [(x, y, 2) for x, y in coarse] + [(x, y, 1) for x, y in fine]
+    corners = sorted({(x + dx, y + dy) for x, y, s in cells
+                      for dx in (0, s) for dy in (0, s)})
+    index = {c: i for i, c in enumerate(corners)}
+    faces = []
+    for x, y, s in cells:
+        ring = []
+        # bottom, right, top, left edges, each without its end point
+        for (x0, y0), (dx, dy) in (((x, y), (1, 0)), ((x + s, y), (0, 1)),
+                                   ((x + s, y + s), (-1, 0)),
+                                   ((x, y + s), (0, -1))):
+            for t in range(s):
+                c = (x0 + t * dx, y0 + t * dy)
+                if c in index:
+                    ring.append(index[c])
+        faces.append(ring)
+    points = np.array([[x, y, 0.0] for x, y in corners])
+    return surfaces.Mesh(points, faces)
+
+
+def flat_polygon_wall():
+    """8 x 8 fine units: coarse cells left, a fine column at x = 6..8 and
+    two refined coarse cells, so there are pentagons and hexagons with
+    hanging nodes on one side, on opposite sides and on adjacent sides.
+    Some hanging nodes are moved in the plane: one off the line outwards
+    (a convex pentagon), three inwards (a dented pentagon, hexagon and
+    heptagon: non-convex).  Then the plane is tilted."""
+    coarse = [(x, y) for x in (0, 2, 4) for y in (0, 2, 4, 6)
+              if (x, y) not in ((2, 2), (4, 4))]
+    fine = [(x, y) for x in (6, 7) for y in range(8)]
+    fine += [(x + dx, y + dy) for x, y in ((2, 2), (4, 4))
+             for dx in (0, 1) for dy in (0, 1)]
+    mesh = refined_grid(coarse, fine)
+    P = mesh.points
+    moves = {(6, 1): (0.1, 0.0),     # off the line, pentagon stays convex
+             (3, 2): (0.0, -0.1),    # into its pentagon: dented pentagon
+             (6, 7): (-0.15, 0.0),   # into its hexagon: dented hexagon
+             (6, 3): (-0.1, 0.0)}    # into its heptagon: dented heptagon
+    for (x, y), d in moves.items():
+        i = int(np.flatnonzero((P[:, 0] == x) & (P[:, 1] == y))[0])
+        P[i, :2] += d
+    # A generic plane, so that no coordinate is exactly zero
+    a, b = 0.4, 0.7
+    rot = np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0],
+                    [0, 0, 1]]) @ np.array([[1, 0, 0],
+                                            [0, np.cos(b), -np.sin(b)],
+                                            [0, np.sin(b), np.cos(b)]])
+    return surfaces.Mesh(P @ rot.T + [0.3, -0.2, 0.1], mesh.faces)
+
+
+def corner_turns(mesh, face):
+    """sin of the turn at each corner of a planar face (< 0: reflex,
+    0: collinear), seen from the face's normal."""
+    P = mesh.points[face]
+    normal = sum(np.cross(P[i], P[(i + 1) % len(P)]) for i in range(len(P)))
+    normal /= np.linalg.norm(normal)
+    turns = []
+    for i in range(len(P)):
+        u = P[i] - P[i - 1]
+        v = P[(i + 1) % len(P)] - P[i]
+        turns.append(np.dot(np.cross(u, v), normal)
+                     / np.linalg.norm(u) / np.linalg.norm(v))
+    return np.array(turns)
+
+
+def test_flat_wall_generator():
+    """The wall has the faces it is meant to have: pentagons and hexagons,
+    collinear hanging nodes, one off-line, a dented pentagon and hexagon."""
+    mesh = flat_polygon_wall()
+    sizes = [len(f) for f in mesh.faces]
+    assert sizes.count(5) == 3 and sizes.count(6) == 2, sizes
+    turns = [corner_turns(mesh, f) for f in mesh.faces]
+    dented = [len(f) for f, t in zip(mesh.faces, turns) if t.min() < -1e-3]
+    assert sorted(dented) == [5, 6, 7], dented
+    assert sum(np.sum(np.abs(t) < 1e-12) for t in turns) >= 6
+
+
+@pytest.mark.parametrize("scheme", ["SGAC", "voronoi", "correctedVoronoi",
+                                    "barycentric"])
+def test_flat_wall_is_flat(surface_curvature, tmp_dir, scheme):
+    """Default polygons (centroid): H = K = 0 and constraint 0 on the
+    interior points.  Tolerance 1e-12: the fine cell is 1, so H and K are
+    round-off of O(1) sums (1e-15 each) over a few dozen triangles."""
+    path = write_obj(flat_polygon_wall(), tmp_dir / "flat.obj")
+    rc, out, csv = surface_curvature(path, "-scheme", scheme)
+    assert rc == 0, out
+    assert "Polygons: centroid" in out, out
+    interior = ~_boundary_points(flat_polygon_wall())
+    assert np.abs(csv["H"][interior]).max() < 1e-12
+    assert np.abs(csv["K"][interior]).max() < 1e-12
+    assert _constraint(out) < 1e-12, out
+    assert " degenerate 0 " in out, out
+
+
+def test_flat_wall_fan_average_fails(surface_curvature, tmp_dir):
+    """The old fan average on the same wall: folded triangles over the
+    dented faces give K far from 0 (> 1e-3), zero-area fan triangles at
+    the collinear hanging nodes flag points degenerate, and the constraint
+    is not 0, so the test above can fail."""
+    path = write_obj(flat_polygon_wall(), tmp_dir / "flat.obj")
+    rc, out, csv = surface_curvature(path, "-polygons", "fanAverage")
+    assert rc == 0, out
+    interior = ~_boundary_points(flat_polygon_wall())
+    assert np.abs(csv["K"][interior]).max() > 1e-3
+    assert " degenerate 0 " not in out, out
+    assert _constraint(out) > 1e-4, out
+
+
+def _boundary_points(mesh):
+    P = mesh.points
+    edges = {}
+    for f in mesh.faces:
+        for i in range(len(f)):
+            e = tuple(sorted((f[i], f[(i + 1) % len(f)])))
+            edges[e] = edges.get(e, 0) + 1
+    boundary = np.zeros(len(P), bool)
+    for (a, b), n in edges.items():
+        if n == 1:
+            boundary[[a, b]] = True
+    return boundary
+
+
+def _constraint(out):
+    line = [l for l in out.splitlines() if l.startswith("Constraint value")]
+    assert line, out
+    return float(line[0].rsplit(":", 1)[1])
+
+
+def dented_quad_wall(dent=0.1):
+    """A flat 4 x 4 grid of unit quads whose point (2, 2) is moved by
+    (0.5 + dent)(1, 1): past the diagonal of the quad above-right of it,
+    which becomes non-convex (a dart); the other quads stay convex."""
+    mesh = refined_grid([], [(x, y) for x in range(4) for y in range(4)])
+    P = mesh.points
+    i = int(np.flatnonzero((P[:, 0] == 2) & (P[:, 1] == 2))[0])
+    P[i, :2] += 0.5 + dent
+    return mesh
+
+
+@pytest.mark.parametrize("polygons, flat", [("centroid", False),
+                                            ("centroidQuads", True)])
+def test_dented_quad(surface_curvature, tmp_dir, polygons, flat):
+    """A non-convex quad on a flat wall.  The thesis's two-triangulation
+    average (the default for quads) folds one diagonal: K != 0 (> 1e-3) at
+    its points.  centroidQuads triangulates quads around their centre too:
+    K = 0 to 1e-12 (round-off, unit cells).  Quads keep the thesis's
+    average by default so that its results stay reproducible."""
+    mesh = dented_quad_wall()
+    assert sum(corner_turns(mesh, f).min() < 0 for f in mesh.faces) == 1
+    path = write_obj(mesh, tmp_dir / "dart.obj")
+    rc, out, csv = surface_curvature(path, "-polygons", polygons)
+    assert rc == 0, out
+    K = np.abs(csv["K"][~_boundary_points(mesh)]).max()
+    assert (K < 1e-12) if flat else (K > 1e-3), K
+
+
+# ---------------------------------------------------------------------------
+# A sphere of radius 1 snapped by snappyHexMesh
+# ---------------------------------------------------------------------------
+
+def _run(args, cwd):
+    proc = subprocess.run(args, cwd=cwd, capture_output=True, text=True,
+                          timeout=TIMEOUT)
+    assert proc.returncode == 0, (args, (proc.stdout + proc.stderr)[-3000:])
+    return proc.stdout
+
+
+def read_obj(path):
+    points, faces = [], []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("v "):
+                points.append([float(v) for v in line.split()[1:4]])
+            elif line.startswith("f "):
+                faces.append([int(t.split("/")[0]) - 1
+                              for t in line.split()[1:]])
+    return surfaces.Mesh(np.array(points), faces)
+
+
+@pytest.fixture(scope="module")
+def snapped_sphere(tmp_path_factory):
+    """blockMesh + snappyHexMesh of tests/cases/snappedSphere (about 2 s),
+    the wall patch written as OBJ by surfaceMeshExtract (its normals point
+    into the sphere, out of the fluid, as the patch's)."""
+    for exe in ("blockMesh", "snappyHexMesh", "surfaceMeshExtract"):
+        assert shutil.which(exe), f"{exe} not on PATH: source etc/bashrc"
+    case = tmp_path_factory.mktemp("snappedSphere") / "case"
+    shutil.copytree(SNAPPED_SPHERE, case)
+    _run(["blockMesh"], case)
+    _run(["snappyHexMesh", "-overwrite"], case)
+    _run(["surfaceMeshExtract", "-patches", "(sphere)", "sphere.obj"], case)
+    return case / "sphere.obj"
+
+
+def point_kinds(mesh):
+    """(points of a face of more than 4 points, points of quads only)."""
+    of_polygon = np.zeros(len(mesh.points), bool)
+    quads_only = np.ones(len(mesh.points), bool)
+    for f in mesh.faces:
+        if len(f) > 4:
+            of_polygon[f] = True
+        if len(f) != 4:
+            quads_only[f] = False
+    return of_polygon, quads_only
+
+
+def rms(e):
+    return float(np.sqrt(np.mean(np.square(e))))
+
+
+def sphere_errors(surface_curvature, path, *options):
+    rc, out, csv = surface_curvature(path, "-flipNormals", *options)
+    assert rc == 0, out
+    mesh = read_obj(path)
+    of_polygon, quads_only = point_kinds(mesh)
+    error = csv["H"] - 1.0
+    return rms(error[of_polygon]), rms(error[quads_only]), csv, out
+
+
+def test_snapped_sphere_mesh(snapped_sphere):
+    """The snapped wall has what the test is about: many 5- and 6-point
+    faces, points exactly on the sphere (to 1e-6)."""
+    mesh = read_obj(snapped_sphere)
+    sizes = np.array([len(f) for f in mesh.faces])
+    assert np.sum(sizes > 4) > 0.2 * len(sizes), np.bincount(sizes)
+    assert np.all(sizes <= 6) and np.all(sizes >= 4)
+    r = np.linalg.norm(mesh.points, axis=1)
+    assert np.abs(r - 1).max() < 1e-6
+    of_polygon, quads_only = point_kinds(mesh)
+    assert quads_only.sum() > 500
+
+
+def test_snapped_sphere_polygons(surface_curvature, snapped_sphere):
+    """H on the snapped sphere (exact 1), SGAC.
+
+    Measured: RMS error 0.083 on points of polygons with centroid, 0.40
+    with the old fan average, 0.0051 on points of quads only under both.
+    Required: centroid at most 0.1 and at most a third of the fan average
+    on points of polygons; quads-only points identical under both (their
+    rings have no polygon) and below 0.01.  Points of polygons are still
+    about 16 times less accurate than points of quads: the virtual centre
+    lies inside the sphere (by about h^2/(2R)), which the cotangent
+    Laplacian sees; not yet 'as accurate as quads' (issue 7, part 1 b)."""
+    poly_c, quads_c, csv_c, out = sphere_errors(surface_curvature,
+                                                snapped_sphere)
+    assert "Polygons: centroid" in out, out
+    poly_f, quads_f, csv_f, _ = sphere_errors(surface_curvature,
+                                              snapped_sphere,
+                                              "-polygons", "fanAverage")
+    _, quads_only = point_kinds(read_obj(snapped_sphere))
+    assert poly_c < 0.1 and poly_c < poly_f / 3, (poly_c, poly_f)
+    assert quads_c < 0.01, quads_c
+    assert np.abs(csv_c["H"] - csv_f["H"])[quads_only].max() < 1e-12
+
+
+def read_vtp_point_field(path, name):
+    """A point field of surfaceCurvature's ascii .vtp (Float32)."""
+    with open(path) as f:
+        text = f.read()
+    point_data = text[text.index("<PointData"):]
+    start = point_data.index(f"Name='{name}'")
+    start = point_data.index(">", start) + 1
+    end = point_data.index("</DataArray>", start)
+    return np.array(point_data[start:end].split(), float)
+
+
+@pytest.mark.parametrize("polygons", ["centroid", "fanAverage"])
+def test_snapped_sphere_gauss_bonnet(surface_curvature, snapped_sphere,
+                                     tmp_dir, polygons):
+    """Closed wall: sum of K A_M over the points = 4 pi (the angle defects
+    of a sphere's triangulation).  The centres' defects are handed to the
+    face points, so the total is kept.  Tolerance 1e-5 relative: K and A
+    come from the .vtp file, which stores Float32 (the exact sum is
+    checked to 1e-12 in Test-curvatureKernels)."""
+    vtp = tmp_dir / "sphere.vtp"
+    rc, out, _ = surface_curvature(snapped_sphere, "-polygons", polygons,
+                                   "-vtk", vtp)
+    assert rc == 0, out
+    assert " degenerate 0 " in out and " nonPositiveArea 0 " in out, out
+    K = read_vtp_point_field(vtp, "K")
+    A = read_vtp_point_field(vtp, "area")
+    assert np.sum(K * A) == pytest.approx(4 * np.pi, rel=1e-5)
+
+
+# ---------------------------------------------------------------------------
+# A cylinder of radius 1 with hanging nodes
+# ---------------------------------------------------------------------------
+
+def hanging_cylinder(snapped, n_coarse=16, rows_coarse=3, rows_fine=6,
+                     dz=0.4):
+    """Cylinder x^2 + y^2 = 1, normals outward (fluid outside: H = +1/2).
+    Below z1 = rows_coarse dz a grid of n_coarse x rows_coarse quads, above
+    it one of 2 n_coarse x rows_fine (refined once, as hexRef8 does): the
+    top row of coarse faces are pentagons with a hanging node at the
+    middle of their top edge, on the chord (as hexRef8 leaves it) or
+    snapped onto the cylinder.  Returns (mesh, hanging node labels)."""
+    points, index = [], {}
+
+    def add(key, p):
+        index[key] = len(points)
+        points.append(p)
+
+    def on_cylinder(t, z):
+        return [np.cos(t), np.sin(t), z]
+
+    z1 = rows_coarse * dz
+    for k in range(rows_coarse + 1):
+        for j in range(n_coarse):
+            add(("c", k, j), on_cylinder(2 * np.pi * j / n_coarse, k * dz))
+    for j in range(n_coarse):
+        if snapped:
+            p = on_cylinder(2 * np.pi * (j + 0.5) / n_coarse, z1)
+        else:
+            a = np.array(points[index[("c", rows_coarse, j)]])
+            b = np.array(points[index[("c", rows_coarse,
+                                       (j + 1) % n_coarse)]])
+            p = list((a + b) / 2)
+        add(("h", j), p)
+    n_fine = 2 * n_coarse
+    for k in range(1, rows_fine + 1):
+        for i in range(n_fine):
+            add(("f", k, i), on_cylinder(2 * np.pi * i / n_fine,
+                                         z1 + k * dz / 2))
+
+    def fine(k, i):
+        if k == 0:
+            return index[("c", rows_coarse, i // 2) if i % 2 == 0
+                         else ("h", i // 2)]
+        return index[("f", k, i)]
+
+    faces = []
+    for k in range(rows_coarse):
+        for j in range(n_coarse):
+            jn = (j + 1) % n_coarse
+            top = [index[("c", k + 1, jn)], index[("c", k + 1, j)]]
+            if k == rows_coarse - 1:
+                top.insert(1, index[("h", j)])
+            faces.append([index[("c", k, j)], index[("c", k, jn)]] + top)
+    for k in range(rows_fine):
+        for i in range(n_fine):
+            i_next = (i + 1) % n_fine
+            faces.append([fine(k, i), fine(k, i_next),
+                          fine(k + 1, i_next), fine(k + 1, i)])
+    hanging = [index[("h", j)] for j in range(n_coarse)]
+    return surfaces.Mesh(np.array(points), faces), np.array(hanging)
+
+
+def cylinder_values(surface_curvature, tmp_dir, snapped, *options):
+    mesh, hanging = hanging_cylinder(snapped)
+    path = write_obj(mesh, tmp_dir / "cylinder.obj")
+    rc, out, csv = surface_curvature(path, *options)
+    assert rc == 0, out
+    z = mesh.points[:, 2]
+    of_polygon, _ = point_kinds(mesh)
+    interior = (z > 1e-9) & (z < z.max() - 1e-9)
+    return csv, of_polygon & interior, hanging, out
+
+
+def flag_counts(out):
+    line = [l for l in out.splitlines() if l.startswith("Flagged points:")]
+    words = line[0].split(":", 1)[1].split()
+    return {name: int(n) for name, n in zip(words[::2], words[1::2])}
+
+
+def assert_regular_hanging_nodes(out):
+    """Nothing degenerate; low valence only at the open ends' points (3
+    neighbours there), not at the hanging nodes (2 edge neighbours on the
+    coarse face's side, a fine one, and the face's centre)."""
+    counts = flag_counts(out)
+    assert counts["degenerate"] == 0, out
+    assert counts["lowValence"] == counts["boundary"] == 48, out
+
+
+def test_cylinder_snapped_hanging_node(surface_curvature, tmp_dir):
+    """Hanging nodes snapped onto the cylinder.  Points of the pentagons:
+    H within 0.05 of 1/2 (measured 0.482 to 0.537, SGAC; the fan average
+    gives -0.04 to 0.89, so it fails this), |K| < 0.4 (measured up to 0.34;
+    fan average up to 1.0; quads-only points have K = 0 to 1e-13 here,
+    a polygon's centre lies inside the cylinder).  No point is flagged
+    degenerate, no hanging node low-valence: it is a regular point."""
+    csv, sel, hanging, out = cylinder_values(surface_curvature, tmp_dir,
+                                             True)
+    assert np.abs(csv["H"][sel] - 0.5).max() < 0.05
+    assert np.abs(csv["K"][sel]).max() < 0.4
+    assert_regular_hanging_nodes(out)
+    csv_f, _, _, _ = cylinder_values(surface_curvature, tmp_dir, True,
+                                     "-polygons", "fanAverage")
+    assert np.abs(csv_f["H"][sel] - 0.5).max() > 0.3
+
+
+def test_cylinder_collinear_hanging_node(surface_curvature, tmp_dir):
+    """Hanging nodes on the chord (hexRef8 before snapping): the wall really
+    has a groove of depth 1 - cos(pi/16) = 0.019 along the fine row there,
+    so H at a hanging node is negative for any estimator (-0.19 here,
+    -0.17 with the fan average).  What the polygon treatment must get
+    right: no zero-area triangle (nothing flagged degenerate) and K
+    bounded, |K| < 0.2 at the points of the pentagons (measured 0.097),
+    where the fan average gives K up to 28 (fails this)."""
+    csv, sel, hanging, out = cylinder_values(surface_curvature, tmp_dir,
+                                             False)
+    assert_regular_hanging_nodes(out)
+    assert np.abs(csv["K"][sel]).max() < 0.2
+    assert np.all(np.isfinite(csv["H"][hanging]))
+    csv_f, _, _, _ = cylinder_values(surface_curvature, tmp_dir, False,
+                                     "-polygons", "fanAverage")
+    assert np.abs(csv_f["K"][sel]).max() > 10
