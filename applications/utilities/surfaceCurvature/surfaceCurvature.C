@@ -29,7 +29,7 @@ Usage
     \b surfaceCurvature [OPTION] \<surface file\>
 
     Options:
-      - \par -scheme, -p, -aggregate, -includeBoundary, -fields
+      - \par -scheme, -p, -aggregate, -polygons, -includeBoundary, -fields
         The options every libcurvature utility shares (curvatureOptions.H);
         -fields selects the csv columns and VTK arrays (curvatureQuantity.H)
 
@@ -122,7 +122,10 @@ int main(int argc, char *argv[])
             << exit(FatalError);
     }
 
-    const surfaceTopology topology(faces, points.size());
+    const surfaceTopology topology
+    (
+        faces, points.size(), constraint.polygons()
+    );
     const pointSynchroniser serial(points.size());
 
     constraint.evaluate

@@ -8,6 +8,7 @@ License
 #include "curvatureOptions.H"
 #include "areaScheme.H"
 #include "curvatureQuantity.H"
+#include "surfaceTopology.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -45,6 +46,14 @@ void Foam::curvatureOptions::addOptions()
         "faces|points",
         "What the p-norm runs over (default faces)"
     );
+    argList::addOption
+    (
+        "polygons",
+        "name",
+        "How polygons become triangles: "
+      + spaced(surfaceTopology::polygonTreatmentNames.toc())
+      + " (default centroid)"
+    );
     argList::addBoolOption
     (
         "includeBoundary",
@@ -73,7 +82,7 @@ void Foam::curvatureOptions::addEntries
     dictionary& dict
 )
 {
-    for (const char* option : {"scheme", "aggregate"})
+    for (const char* option : {"scheme", "aggregate", "polygons"})
     {
         if (args.found(option))
         {

@@ -22,6 +22,7 @@ Description
         -scheme \<name\>   | scheme
         -p \<value\>       | p
         -aggregate \<faces\|points\> | aggregate
+        -polygons \<name\>    | polygons
         -includeBoundary | includeBoundary
         -fields \<list\>  | fields (curvatureQuantity names)
     \endtable
