@@ -290,6 +290,7 @@ def test_snapped_sphere_polygons(surface_curvature, snapped_sphere):
     assert np.abs(csv_c["H"] - csv_f["H"])[quads_only].max() < 1e-12
 
 
+@pytest.mark.parametrize("polygons", ["centroid", "fanAverage"])
 def test_snapped_sphere_gauss_bonnet(surface_curvature, snapped_sphere,
                                      polygons):
     """Closed wall: sum of K A_M over the points = 4 pi (the angle defects
