@@ -25,36 +25,6 @@ Foam::scalar fullAngle(const bool onBoundary)
 
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
 
-void Foam::curvatureKernels::accumulateAngles
-(
-    const surfaceTopology& topology,
-    const triangleGeometry& geometry,
-    scalarField& angleSum
-)
-{
-    const triFaceList& triangles = topology.triangles();
-    const scalarList& weights = topology.triangleWeights();
-    const List<triangleShape>& shapes = geometry.shapes();
-    const boolList& valid = geometry.valid();
-
-    angleSum.setSize(topology.nExtendedPoints());
-    angleSum = Zero;
-
-    forAll(triangles, trii)
-    {
-        if (!valid[trii])
-        {
-            continue;
-        }
-        const triFace& tri = triangles[trii];
-        for (label i = 0; i < 3; ++i)
-        {
-            angleSum[tri[i]] += weights[trii]*shapes[trii].angle[i];
-        }
-    }
-}
-
-
 void Foam::curvatureKernels::restrictAngleSums
 (
     const surfaceTopology& topology,
@@ -80,6 +50,20 @@ Foam::scalar Foam::curvatureKernels::gaussCurvature
 {
     // Eq. 3.7
     return (fullAngle(onBoundary) - angleSum)/area;
+}
+
+
+void Foam::curvatureKernels::gaussCurvatureAdjoint
+(
+    const scalar gaussCurvature,
+    const scalar area,
+    const scalar dCdK,
+    scalar& dCdAngleSum,
+    scalar& dCdArea
+)
+{
+    dCdAngleSum = -dCdK/area;
+    dCdArea = -dCdK*gaussCurvature/area;
 }
 
 // ************************************************************************* //

@@ -9,47 +9,21 @@ License
 
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
 
-void Foam::curvatureKernels::accumulateLaplacian
+void Foam::curvatureKernels::meanCurvatureAdjoint
 (
-    const surfaceTopology& topology,
-    const pointField& points,
-    const triangleGeometry& geometry,
-    vectorField& laplacian
+    const vector& laplacian,
+    const vector& unitNormal,
+    const scalar area,
+    const scalar dCdH,
+    vector& dCdLaplacian,
+    vector& dCdUnitNormal,
+    scalar& dCdArea
 )
 {
-    const triFaceList& triangles = topology.triangles();
-    const scalarList& weights = topology.triangleWeights();
-    const List<triangleShape>& shapes = geometry.shapes();
-    const boolList& valid = geometry.valid();
-
-    laplacian.setSize(topology.nExtendedPoints());
-    laplacian = Zero;
-
-    forAll(triangles, trii)
-    {
-        if (!valid[trii])
-        {
-            continue;
-        }
-        const triFace& tri = triangles[trii];
-        const triangleShape& shape = shapes[trii];
-        const scalar w = weights[trii];
-
-        for (label i = 0; i < 3; ++i)
-        {
-            const label j = (i + 1) % 3;
-            const label k = (i + 2) % 3;
-            const point& ri = points[tri[i]];
-
-            // Eq. 2.35: edge ij lies opposite vertex k, edge ik opposite j
-            laplacian[tri[i]] +=
-                0.5*w
-               *(
-                    shape.cot[k]*(points[tri[j]] - ri)
-                  + shape.cot[j]*(points[tri[k]] - ri)
-                );
-        }
-    }
+    const scalar scale = dCdH/(2*area);
+    dCdLaplacian = scale*unitNormal;
+    dCdUnitNormal = scale*laplacian;
+    dCdArea = -dCdH*meanCurvature(laplacian, unitNormal, area)/area;
 }
 
 // ************************************************************************* //

@@ -25,6 +25,10 @@ Description
     n_M the unit node normal.  With n_M out of the fluid this is H > 0 where
     the wall is convex seen from the fluid.
 
+    The triangle's fluxes are a template on the scalar type (the element
+    kernel of the cotangent estimator); eq. 2.38 has its vector-Jacobian
+    product beside it for the reverse sweep.
+
 SourceFiles
     laplaceBeltrami.C
 
@@ -33,8 +37,8 @@ SourceFiles
 #ifndef curvatureKernels_laplaceBeltrami_H
 #define curvatureKernels_laplaceBeltrami_H
 
-#include "surfaceTopology.H"
 #include "triangleGeometry.H"
+#include "vector.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -43,16 +47,32 @@ namespace Foam
 namespace curvatureKernels
 {
 
-//- Eqs. 2.35-2.37: add every valid triangle's flux to its points'
-//  Laplacian (zeroed first); points and the result over the topology's
-//  extended points (surfaceTopology::extendPoints, restrictSums)
-void accumulateLaplacian
+//- Eq. 2.35: the flux of one triangle of weight w to each of its vertices
+template<class Type>
+inline void laplacianFluxes
 (
-    const surfaceTopology& topology,
-    const pointField& points,
-    const triangleGeometry& geometry,
-    vectorField& laplacian
-);
+    const scalar weight,
+    const triple<triple<Type>>& corners,
+    const triangleShapeOf<Type>& shape,
+    triple<triple<Type>>& flux
+)
+{
+    for (label i = 0; i < 3; ++i)
+    {
+        const label j = (i + 1) % 3;
+        const label k = (i + 2) % 3;
+
+        // Edge ij lies opposite vertex k, edge ik opposite j
+        const Type toJ = 0.5*weight*shape.cot[k];
+        const Type toK = 0.5*weight*shape.cot[j];
+        for (label cmpt = 0; cmpt < 3; ++cmpt)
+        {
+            flux[i][cmpt] =
+                toJ*(corners[j][cmpt] - corners[i][cmpt])
+              + toK*(corners[k][cmpt] - corners[i][cmpt]);
+        }
+    }
+}
 
 //- Eq. 2.38 at one point: the unit normal and A_M > 0 given
 inline scalar meanCurvature
@@ -64,6 +84,18 @@ inline scalar meanCurvature
 {
     return (laplacian & unitNormal)/(2*area);
 }
+
+//- The adjoint of eq. 2.38: dC/d(lap), dC/dn and dC/dA_M from dC/dH
+void meanCurvatureAdjoint
+(
+    const vector& laplacian,
+    const vector& unitNormal,
+    const scalar area,
+    const scalar dCdH,
+    vector& dCdLaplacian,
+    vector& dCdUnitNormal,
+    scalar& dCdArea
+);
 
 } // End namespace curvatureKernels
 } // End namespace Foam

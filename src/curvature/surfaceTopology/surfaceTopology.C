@@ -298,23 +298,7 @@ void Foam::surfaceTopology::extendPoints
     pointField& extended
 ) const
 {
-    extended.setSize(nExtendedPoints());
-    for (label pointi = 0; pointi < nPoints_; ++pointi)
-    {
-        extended[pointi] = points[pointi];
-    }
-
-    forAll(virtualFace_, v)
-    {
-        const face& f = faces_[virtualFace_[v]];
-        const scalarList& w = virtualWeights_[v];
-        point centre(Zero);
-        forAll(f, i)
-        {
-            centre += w[i]*points[f[i]];
-        }
-        extended[nPoints_ + v] = centre;
-    }
+    prolong(points, extended);
 }
 
 

@@ -239,6 +239,13 @@ public:
             pointField& extended
         ) const;
 
+        //- The prolongation P of any per-point values: each virtual centre
+        //  takes sum_i w_i v_i of its face's points.  It is also the
+        //  adjoint of restrictSums (and restrictSums the adjoint of P), so
+        //  the reverse sweep uses the pair the other way round.
+        template<class Type>
+        void prolong(const UList<Type>& values, List<Type>& extended) const;
+
         //- The restriction P^T of per-point sums over the extended points:
         //  each face point gets w_i times its centre's value, and the list
         //  is cut to nPoints().  Local to the faces, so it comes before

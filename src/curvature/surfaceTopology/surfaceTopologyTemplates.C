@@ -26,4 +26,31 @@ void Foam::surfaceTopology::restrictSums(List<Type>& values) const
     values.setSize(nPoints_);
 }
 
+
+template<class Type>
+void Foam::surfaceTopology::prolong
+(
+    const UList<Type>& values,
+    List<Type>& extended
+) const
+{
+    extended.setSize(nExtendedPoints());
+    for (label pointi = 0; pointi < nPoints_; ++pointi)
+    {
+        extended[pointi] = values[pointi];
+    }
+
+    forAll(virtualFace_, v)
+    {
+        const face& f = faces_[virtualFace_[v]];
+        const scalarList& w = virtualWeights_[v];
+        Type centre(Zero);
+        forAll(f, i)
+        {
+            centre += w[i]*values[f[i]];
+        }
+        extended[nPoints_ + v] = centre;
+    }
+}
+
 // ************************************************************************* //

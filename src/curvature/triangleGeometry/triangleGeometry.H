@@ -13,9 +13,11 @@ Class
     Foam::triangleGeometry
 
 Description
-    Geometry of the weighted triangles of a surfaceTopology, recomputed when
-    the points move: for each triangle its area vector, and the shape
-    quantities every area scheme and the Laplace-Beltrami operator read.
+    The geometry of one triangle that every area scheme and the
+    Laplace-Beltrami operator read: its area and, for each vertex, the
+    squared opposite edge, the cotangent and the angle; and its area vector.
+    Written once as templates on the scalar type (scalar for values,
+    dualNumber for the element's derivatives).
 
     For the vertex i of a triangle (i = 0, 1, 2):
     \vartable
@@ -27,11 +29,10 @@ Description
     The angle is atan2(|e1 x e2|, e1 . e2), the same value as the arccos of
     eq. 3.10 but accurate near 0 and pi.  The cotangent is
     (e1 . e2)/(2 A) (Appendix B).  A triangle whose area is zero to
-    round-off, or whose points are not finite, is marked invalid; the
+    round-off, or whose points are not finite, is invalid (isValid); the
     estimators skip it and flag its points.
 
 SourceFiles
-    triangleGeometry.C
     triangleGeometryTemplates.C
 
 \*---------------------------------------------------------------------------*/
@@ -39,7 +40,6 @@ SourceFiles
 #ifndef triangleGeometry_H
 #define triangleGeometry_H
 
-#include "surfaceTopology.H"
 #include "pointField.H"
 #include "FixedList.H"
 #include "dualNumber.H"
@@ -138,40 +138,20 @@ inline triple<Type> areaVectorOf
 }
 
 
-/*---------------------------------------------------------------------------*\
-                      Class triangleGeometry Declaration
-\*---------------------------------------------------------------------------*/
-
-class triangleGeometry
+//- A triangle whose area is zero to round-off, or whose points are not
+//  finite, is invalid: its cotangents are meaningless, so the estimators
+//  skip it and flag its points
+template<class Type>
+inline bool isValid(const triangleShapeOf<Type>& shape)
 {
-    // Private Data
-
-        List<triangleShape> shapes_;
-
-        //- Area vector (1/2 (r1 - r0) x (r2 - r0)), eq. 2.21
-        vectorField areaVectors_;
-
-        //- False for zero-area or non-finite triangles
-        boolList valid_;
-
-
-public:
-
-    // Constructors
-
-        //- Empty, for update()
-        triangleGeometry() = default;
-
-
-    // Member Functions
-
-        //- Recompute from the points
-        void update(const surfaceTopology& topology, const pointField& points);
-
-        const List<triangleShape>& shapes() const { return shapes_; }
-        const vectorField& areaVectors() const { return areaVectors_; }
-        const boolList& valid() const { return valid_; }
-};
+    const scalar area = valueOf(shape.area);
+    const scalar perimeterSqr =
+        valueOf(shape.sqrEdge[0] + shape.sqrEdge[1] + shape.sqrEdge[2]);
+    return
+        std::isfinite(area)
+     && std::isfinite(perimeterSqr)
+     && std::isgreater(area, 1e-12*perimeterSqr);
+}
 
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -9,45 +9,19 @@ License
 
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
 
-void Foam::curvatureKernels::accumulateVertexAreas
+Foam::vector Foam::curvatureKernels::unitNormalAdjoint
 (
-    const surfaceTopology& topology,
-    const triangleGeometry& geometry,
-    const UList<vertexShares>& triangleShares,
-    scalarField& area,
-    vectorField& normal
+    const vector& normalSum,
+    const vector& dCdUnitNormal,
+    const scalar orientation
 )
 {
-    const triFaceList& triangles = topology.triangles();
-    const scalarList& weights = topology.triangleWeights();
-    const List<triangleShape>& shapes = geometry.shapes();
-    const vectorField& areaVectors = geometry.areaVectors();
-    const boolList& valid = geometry.valid();
-
-    area.setSize(topology.nExtendedPoints());
-    normal.setSize(topology.nExtendedPoints());
-    area = Zero;
-    normal = Zero;
-
-    forAll(triangles, trii)
-    {
-        if (!valid[trii])
-        {
-            continue;
-        }
-        const triFace& tri = triangles[trii];
-        const vertexShares& share = triangleShares[trii];
-
-        for (label i = 0; i < 3; ++i)
-        {
-            const scalar part = weights[trii]*share[i];
-
-            // Eq. 2.11
-            area[tri[i]] += part*shapes[trii].area;
-            // Eqs. 2.13, 2.16
-            normal[tri[i]] += part*areaVectors[trii];
-        }
-    }
+    // dn/dN = s (I - N N^T/|N|^2)/|N|, symmetric
+    const scalar normalMag = mag(normalSum);
+    const vector direction = normalSum/normalMag;
+    return
+        orientation
+       *(dCdUnitNormal - (dCdUnitNormal & direction)*direction)/normalMag;
 }
 
 // ************************************************************************* //

@@ -16,7 +16,12 @@ Description
     Vertex-centred finite volumes from an area scheme's parts: the node
     area A_M = sum over its triangles of w A_i (eq. 2.11) and the
     area-partitioned node normal N_M = sum of w (A_i/A) N (eqs. 2.13, 2.16),
-    w being the triangle's weight in its face's fan average (eq. 4.2).
+    w being the triangle's weight in its face's fan average (eq. 4.2), and
+    the unit node normal n_M = N_M/|N_M|.
+
+    The triangle's parts are a template on the scalar type (the element
+    kernel of the cotangent estimator); the unit normal has its
+    vector-Jacobian product beside it for the reverse sweep.
 
 SourceFiles
     vertexAreas.C
@@ -26,9 +31,8 @@ SourceFiles
 #ifndef curvatureKernels_vertexAreas_H
 #define curvatureKernels_vertexAreas_H
 
-#include "surfaceTopology.H"
 #include "triangleGeometry.H"
-#include "areaScheme.H"
+#include "vector.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -37,16 +41,36 @@ namespace Foam
 namespace curvatureKernels
 {
 
-//- Add every valid triangle's parts to its points' area and normal
-//  (both zeroed first), over the topology's extended points
-//  (surfaceTopology::restrictSums eliminates the virtual ones)
-void accumulateVertexAreas
+//- One triangle's parts for its vertices: w A_i (eq. 2.11) and
+//  w (A_i/A) N (eqs. 2.13, 2.16), from the fractions A_i/A
+template<class Type>
+inline void vertexAreaParts
 (
-    const surfaceTopology& topology,
-    const triangleGeometry& geometry,
-    const UList<vertexShares>& triangleShares,
-    scalarField& area,
-    vectorField& normal
+    const scalar weight,
+    const triple<Type>& fractions,
+    const Type& area,
+    const triple<Type>& areaVector,
+    triple<Type>& areaPart,
+    triple<triple<Type>>& normalPart
+)
+{
+    for (label i = 0; i < 3; ++i)
+    {
+        const Type part = weight*fractions[i];
+        areaPart[i] = part*area;
+        for (label cmpt = 0; cmpt < 3; ++cmpt)
+        {
+            normalPart[i][cmpt] = part*areaVector[cmpt];
+        }
+    }
+}
+
+//- The adjoint of n = s N/|N| (s = +-1, |N| > 0): dC/dN from dC/dn
+vector unitNormalAdjoint
+(
+    const vector& normalSum,
+    const vector& dCdUnitNormal,
+    const scalar orientation
 );
 
 } // End namespace curvatureKernels

@@ -290,17 +290,19 @@ int main(int argc, char *argv[])
             points.size(),
             surfaceTopology::polygonTreatment::fanAverage
         );
-        triangleGeometry geometry;
-        geometry.update(topology, points);
-
         check("pentagon: fan triangles", 10, topology.triangles().size());
         scalar weightSum = 0;
         scalar area = 0;
         forAll(topology.triangles(), trii)
         {
+            const triFace& tri = topology.triangles()[trii];
             weightSum += topology.triangleWeights()[trii];
             area +=
-                topology.triangleWeights()[trii]*geometry.shapes()[trii].area;
+                topology.triangleWeights()[trii]
+               *triangleShape::of
+                (
+                    points[tri[0]], points[tri[1]], points[tri[2]]
+                ).area;
         }
         check("pentagon: weights sum", 3, weightSum);
         check

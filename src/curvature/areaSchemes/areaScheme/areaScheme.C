@@ -63,28 +63,4 @@ template bool Foam::areaScheme::isObtuse(const triangleShape&);
 template bool Foam::areaScheme::isObtuse(const dualTriangleShape&);
 
 
-void Foam::areaScheme::shares
-(
-    const triangleGeometry& geometry,
-    List<vertexShares>& triangleShares
-) const
-{
-    const List<triangleShape>& shapes = geometry.shapes();
-    const boolList& valid = geometry.valid();
-
-    triangleShares.setSize(shapes.size());
-
-    forAll(shapes, trii)
-    {
-        if (valid[trii])
-        {
-            triangleShares[trii] = shares(shapes[trii]);
-        }
-        else
-        {
-            triangleShares[trii] = Zero;
-        }
-    }
-}
-
 // ************************************************************************* //

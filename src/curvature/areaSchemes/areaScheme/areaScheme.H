@@ -121,13 +121,6 @@ public:
         virtual dualVertexShares shares(const dualTriangleShape& shape)
             const = 0;
 
-        //- Fractions of every triangle (invalid ones get zero)
-        void shares
-        (
-            const triangleGeometry& geometry,
-            List<vertexShares>& triangleShares
-        ) const;
-
 
     // The literature's partitions, shared by the schemes
 

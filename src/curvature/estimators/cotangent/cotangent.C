@@ -6,10 +6,8 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "cotangent.H"
+#include "cotangentElement.H"
 #include "curvatureFlags.H"
-#include "vertexAreas.H"
-#include "laplaceBeltrami.H"
-#include "angleDefect.H"
 #include "principalCurvatures.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -63,12 +61,7 @@ void Foam::curvatureEstimators::cotangent::estimate
 
     // The triangles run over the points and the polygons' virtual centres
     topology.extendPoints(points, extendedPoints_);
-    geometry_.update(topology, extendedPoints_);
-    scheme_->shares(geometry_, shares_);
-
-    accumulateVertexAreas(topology, geometry_, shares_, area_, normalSum_);
-    accumulateLaplacian(topology, extendedPoints_, geometry_, laplacian_);
-    accumulateAngles(topology, geometry_, angleSum_);
+    assemble(topology);
 
     // A centre belongs to one face on one processor: eliminated here, so
     // the sums over processors see only real points
@@ -107,7 +100,7 @@ void Foam::curvatureEstimators::cotangent::estimate
     const triFaceList& triangles = topology.triangles();
     forAll(triangles, trii)
     {
-        if (!geometry_.valid()[trii])
+        if (!validTriangles_[trii])
         {
             for (const label pointi : triangles[trii])
             {
@@ -164,6 +157,203 @@ void Foam::curvatureEstimators::cotangent::estimate
     }
 
     principalCurvatures(result);
+}
+
+
+Foam::triple<Foam::triple<Foam::scalar>>
+Foam::curvatureEstimators::cotangent::corners(const triFace& tri) const
+{
+    return triple<triple<scalar>>
+    ({
+        asTriple(extendedPoints_[tri[0]]),
+        asTriple(extendedPoints_[tri[1]]),
+        asTriple(extendedPoints_[tri[2]])
+    });
+}
+
+
+void Foam::curvatureEstimators::cotangent::assemble
+(
+    const surfaceTopology& topology
+)
+{
+    const triFaceList& triangles = topology.triangles();
+    const scalarList& weights = topology.triangleWeights();
+    const label nExtended = topology.nExtendedPoints();
+
+    area_.setSize(nExtended);
+    normalSum_.setSize(nExtended);
+    laplacian_.setSize(nExtended);
+    angleSum_.setSize(nExtended);
+    area_ = Zero;
+    normalSum_ = Zero;
+    laplacian_ = Zero;
+    angleSum_ = Zero;
+    validTriangles_.setSize(triangles.size());
+
+    forAll(triangles, trii)
+    {
+        const triFace& tri = triangles[trii];
+        const cotangentElement<scalar> element
+        (
+            corners(tri), weights[trii], *scheme_
+        );
+        validTriangles_[trii] = element.valid;
+        if (!element.valid)
+        {
+            continue;
+        }
+
+        for (label i = 0; i < 3; ++i)
+        {
+            const label pointi = tri[i];
+            area_[pointi] += element.area[i];
+            angleSum_[pointi] += element.angle[i];
+            for (direction cmpt = 0; cmpt < 3; ++cmpt)
+            {
+                normalSum_[pointi][cmpt] += element.normal[i][cmpt];
+                laplacian_[pointi][cmpt] += element.laplacian[i][cmpt];
+            }
+        }
+    }
+}
+
+
+void Foam::curvatureEstimators::cotangent::gradient
+(
+    const surfaceTopology& topology,
+    const pointSynchroniser& synchroniser,
+    const bool normalsIntoFluid,
+    const curvatureFields& result,
+    const scalarField& dCdH,
+    const scalarField& dCdK,
+    vectorField& dCdx
+) const
+{
+    using namespace curvatureKernels;
+
+    // Every copy of a point computed H and K from the same completed sums:
+    // the adjoint of those sums is the total over the copies
+    scalarField dCdHTotal(dCdH);
+    scalarField dCdKTotal(dCdK);
+    synchroniser.sum(dCdHTotal);
+    synchroniser.sum(dCdKTotal);
+
+    // Adjoints of the per-point sums (eqs. 2.38, 3.7, n_M = N_M/|N_M|)
+    const label nPoints = topology.nPoints();
+    const scalar orientation = normalsIntoFluid ? -1 : 1;
+    scalarField dCdArea(nPoints, Zero);
+    vectorField dCdNormalSum(nPoints, Zero);
+    vectorField dCdLaplacian(nPoints, Zero);
+    scalarField dCdAngleSum(nPoints, Zero);
+
+    forAll(dCdArea, pointi)
+    {
+        if (!std::isfinite(result.H[pointi]) || !(result.area[pointi] > 0))
+        {
+            // No curvature computed there: the point's values are constants
+            continue;
+        }
+        const scalar A = area_[pointi];
+
+        vector dCdUnitNormal;
+        scalar dCdAreaOfH;
+        meanCurvatureAdjoint
+        (
+            laplacian_[pointi],
+            result.normal[pointi],
+            A,
+            dCdHTotal[pointi],
+            dCdLaplacian[pointi],
+            dCdUnitNormal,
+            dCdAreaOfH
+        );
+        dCdNormalSum[pointi] =
+            unitNormalAdjoint
+            (
+                normalSum_[pointi], dCdUnitNormal, orientation
+            );
+
+        scalar dCdAreaOfK;
+        gaussCurvatureAdjoint
+        (
+            result.K[pointi],
+            A,
+            dCdKTotal[pointi],
+            dCdAngleSum[pointi],
+            dCdAreaOfK
+        );
+        dCdArea[pointi] = dCdAreaOfH + dCdAreaOfK;
+    }
+
+    // The virtual centres: restrictSums' adjoint is the prolongation (the
+    // angle sums' shift by 2 pi is a constant)
+    scalarField dCdAreaExt;
+    vectorField dCdNormalExt;
+    vectorField dCdLaplacianExt;
+    scalarField dCdAngleExt;
+    topology.prolong(dCdArea, dCdAreaExt);
+    topology.prolong(dCdNormalSum, dCdNormalExt);
+    topology.prolong(dCdLaplacian, dCdLaplacianExt);
+    topology.prolong(dCdAngleSum, dCdAngleExt);
+
+    // Each element's vector-Jacobian product
+    const triFaceList& triangles = topology.triangles();
+    const scalarList& weights = topology.triangleWeights();
+    vectorField dCdxExt(topology.nExtendedPoints(), Zero);
+
+    forAll(triangles, trii)
+    {
+        if (!validTriangles_[trii])
+        {
+            continue;
+        }
+        const triFace& tri = triangles[trii];
+
+        const triple<triple<scalar>> x(corners(tri));
+        triple<triple<triangleDual>> seeded;
+        for (label corner = 0; corner < 3; ++corner)
+        {
+            for (label cmpt = 0; cmpt < 3; ++cmpt)
+            {
+                seeded[corner][cmpt] =
+                    triangleDual::variable(x[corner][cmpt], 3*corner + cmpt);
+            }
+        }
+        const cotangentElement<triangleDual> element
+        (
+            seeded, weights[trii], *scheme_
+        );
+
+        for (label i = 0; i < 3; ++i)
+        {
+            const label pointi = tri[i];
+            const vector& dN = dCdNormalExt[pointi];
+            const vector& dL = dCdLaplacianExt[pointi];
+
+            for (label input = 0; input < 9; ++input)
+            {
+                scalar sum =
+                    dCdAreaExt[pointi]*element.area[i].d[input]
+                  + dCdAngleExt[pointi]*element.angle[i].d[input];
+                for (direction cmpt = 0; cmpt < 3; ++cmpt)
+                {
+                    sum +=
+                        dN[cmpt]*element.normal[i][cmpt].d[input]
+                      + dL[cmpt]*element.laplacian[i][cmpt].d[input];
+                }
+                dCdxExt[tri[input/3]][input % 3] += sum;
+            }
+        }
+    }
+
+    // The centres' positions are the prolongation of the points: its
+    // adjoint is the restriction
+    topology.restrictSums(dCdxExt);
+    dCdx.transfer(dCdxExt);
+
+    // This processor's triangles gave its part; the copies add up
+    synchroniser.sum(dCdx);
 }
 
 // ************************************************************************* //

@@ -52,6 +52,7 @@ SourceFiles
 #include "curvatureEstimator.H"
 #include "areaScheme.H"
 #include "triangleGeometry.H"
+#include "triFace.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -80,9 +81,8 @@ class cotangent
         //- The points followed by the polygons' virtual centres
         pointField extendedPoints_;
 
-        triangleGeometry geometry_;
-
-        List<vertexShares> shares_;
+        //- False for the zero-area or non-finite triangles (skipped)
+        boolList validTriangles_;
 
         //- A_M (eq. 2.11)
         scalarField area_;
@@ -95,6 +95,16 @@ class cotangent
 
         //- Weighted interior angles (eq. 3.2)
         scalarField angleSum_;
+
+
+    // Private Member Functions
+
+        //- The corners of a triangle, from the extended points
+        triple<triple<scalar>> corners(const triFace& tri) const;
+
+        //- The forward sweep: every element's contributions added to the
+        //  sums over the extended points
+        void assemble(const surfaceTopology& topology);
 
 
 public:
@@ -123,13 +133,27 @@ public:
             curvatureFields& result
         );
 
+        //- The reverse sweep: the adjoints of the point sums (eqs. 2.38,
+        //  3.7), prolonged to the virtual centres, each element's
+        //  vector-Jacobian product, the centres restricted, the copies
+        //  over processors added
+        virtual void gradient
+        (
+            const surfaceTopology& topology,
+            const pointSynchroniser& synchroniser,
+            const bool normalsIntoFluid,
+            const curvatureFields& result,
+            const scalarField& dCdH,
+            const scalarField& dCdK,
+            vectorField& dCdx
+        ) const;
+
 
     // Access to the intermediate quantities
 
         const areaScheme& scheme() const { return *scheme_; }
         const pointField& extendedPoints() const { return extendedPoints_; }
-        const triangleGeometry& geometry() const { return geometry_; }
-        const List<vertexShares>& shares() const { return shares_; }
+        const boolList& validTriangles() const { return validTriangles_; }
         const scalarField& area() const { return area_; }
         const vectorField& normalSum() const { return normalSum_; }
         const vectorField& laplacian() const { return laplacian_; }

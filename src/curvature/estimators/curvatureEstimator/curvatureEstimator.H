@@ -112,6 +112,24 @@ public:
             const bool normalsIntoFluid,
             curvatureFields& result
         ) = 0;
+
+        //- The derivative dC/dx of a function C of the nodal H and K, from
+        //  dC/dH and dC/dK (each processor's part at its copies of a
+        //  point; zero where C does not depend on it), after estimate()
+        //  with the same topology, synchroniser and orientation.  dC/dx is
+        //  complete and the same on every copy of a point.  At a switch
+        //  (an area scheme's branch, a clamp) it is the derivative of the
+        //  branch taken.
+        virtual void gradient
+        (
+            const surfaceTopology& topology,
+            const pointSynchroniser& synchroniser,
+            const bool normalsIntoFluid,
+            const curvatureFields& result,
+            const scalarField& dCdH,
+            const scalarField& dCdK,
+            vectorField& dCdx
+        ) const = 0;
 };
 
 
