@@ -33,6 +33,10 @@ Usage
         The options every libcurvature utility shares (curvatureOptions.H);
         -fields selects the csv columns and VTK arrays (curvatureQuantity.H)
 
+      - \par -gradient
+        The same as -sensitivities: dC/dx of the constraint value in the
+        csv columns dCdx,dCdy,dCdz and the VTK arrays
+
       - \par -flipNormals
         The file's normals point out of the fluid
 
@@ -75,6 +79,11 @@ int main(int argc, char *argv[])
         "flipNormals",
         "The file's normals point out of the fluid"
     );
+    argList::addBoolOption
+    (
+        "gradient",
+        "The same as -sensitivities: the csv gets dCdx,dCdy,dCdz"
+    );
     argList::addOption("csv", "file", "Write the nodal curvature as csv");
     argList::addOption("vtk", "file", "Write the surface with fields (.vtp)");
 
@@ -93,6 +102,10 @@ int main(int argc, char *argv[])
     dictionary options;
     options.name() = "surfaceCurvature-options";
     curvatureOptions::addEntries(args, options);
+    if (args.found("gradient"))
+    {
+        options.set("sensitivities", true);
+    }
 
     curvatureConstraint constraint(options);
     const curvatureQuantity::selection quantities

@@ -9,6 +9,7 @@ License
 #include "curvatureFlags.H"
 #include "faceInterpolation.H"
 #include "pNormAggregate.H"
+#include "principalCurvatures.H"
 #include "PstreamReduceOps.H"
 #include "BitOps.H"
 
@@ -40,6 +41,7 @@ Foam::curvatureConstraint::curvatureConstraint(const dictionary& dict)
             "polygons", dict, surfaceTopology::polygonTreatment::centroid
         )
     ),
+    sensitivities_(dict.getOrDefault<bool>("sensitivities", false)),
     topology_(nullptr),
     value_(0),
     flagCounts_(curvatureFlags::nFlags, Zero),
@@ -61,7 +63,11 @@ Foam::curvatureConstraint::curvatureConstraint(const dictionary& dict)
 Foam::wordList Foam::curvatureConstraint::keywords() const
 {
     wordList names(estimator_->keywords());
-    names.append(wordList({"p", "aggregate", "includeBoundary", "polygons"}));
+    names.append
+    (
+        wordList
+        ({"p", "aggregate", "includeBoundary", "polygons", "sensitivities"})
+    );
     return names;
 }
 
@@ -155,6 +161,93 @@ void Foam::curvatureConstraint::evaluate
         // kept so that no NaN can reach an optimiser
         value_ = 0;
     }
+
+    if (sensitivities_)
+    {
+        computeGradient(topology, points, synchroniser, normalsIntoFluid);
+    }
+}
+
+
+void Foam::curvatureConstraint::computeGradient
+(
+    const surfaceTopology& topology,
+    const pointField& points,
+    const pointSynchroniser& synchroniser,
+    const bool normalsIntoFluid
+)
+{
+    using namespace curvatureKernels;
+
+    const faceList& faces = topology.faces();
+    const labelList& flags = pointFields_.flags;
+    const label excluded = curvatureFlags::excludedMask(includeBoundary_);
+
+    // The aggregate (eqs. 5.14, 6.1) back to the nodal total curvature and
+    // the face areas
+    scalarField dCdTotal(topology.nPoints(), Zero);
+    scalarField dCdFaceAreas(faces.size(), Zero);
+    if (aggregate_ == aggregateType::faces)
+    {
+        const scalarField dCdNormalised
+        (
+            pNormGradient
+            (
+                normalisedTotalCurvature_, faceIncluded_, p_, value_
+            )
+        );
+        scalarField dCdFaceValues;
+        areaNormaliseAdjoint
+        (
+            dCdNormalised,
+            faceValues(pointFields_.totalCurvature),
+            faceAreas_,
+            gSum(faceAreas_),
+            dCdFaceValues,
+            dCdFaceAreas
+        );
+        pointToFaceAdjoint(faces, dCdFaceValues, flags, excluded, dCdTotal);
+    }
+    else
+    {
+        dCdTotal =
+            pNormGradient
+            (
+                pointFields_.totalCurvature, pointIncluded_, p_, value_
+            );
+    }
+
+    // Eqs. 5.5, 5.7
+    scalarField dCdH(dCdTotal.size(), Zero);
+    scalarField dCdK(dCdTotal.size(), Zero);
+    forAll(dCdTotal, pointi)
+    {
+        totalCurvatureAdjoint
+        (
+            pointFields_.H[pointi],
+            pointFields_.K[pointi],
+            dCdTotal[pointi],
+            dCdH[pointi],
+            dCdK[pointi]
+        );
+    }
+
+    estimator_->gradient
+    (
+        topology,
+        synchroniser,
+        normalsIntoFluid,
+        pointFields_,
+        dCdH,
+        dCdK,
+        pointGradient_
+    );
+
+    // The face areas' part: this processor's faces, completed over copies
+    vectorField areaPart(topology.nPoints(), Zero);
+    addFaceAreaGradient(faces, points, dCdFaceAreas, areaPart);
+    synchroniser.sum(areaPart);
+    pointGradient_ += areaPart;
 }
 
 
@@ -170,6 +263,39 @@ Foam::tmp<Foam::scalarField> Foam::curvatureConstraint::faceValues
         pointFields_.flags,
         curvatureFlags::excludedMask(includeBoundary_)
     );
+}
+
+
+Foam::tmp<Foam::scalarField>
+Foam::curvatureConstraint::normalSensitivity() const
+{
+    const faceList& faces = topology_->faces();
+    auto tresult = tmp<scalarField>::New(faces.size(), Zero);
+    if (pointGradient_.size() != pointFields_.size())
+    {
+        return tresult;
+    }
+
+    scalarField pointDensity(pointFields_.size(), Zero);
+    forAll(pointDensity, pointi)
+    {
+        const scalar A = pointFields_.area[pointi];
+        if (A > 0)
+        {
+            pointDensity[pointi] =
+                (pointGradient_[pointi] & pointFields_.normal[pointi])/A;
+        }
+    }
+    forAll(faces, facei)
+    {
+        scalar sum = 0;
+        for (const label pointi : faces[facei])
+        {
+            sum += pointDensity[pointi];
+        }
+        tresult.ref()[facei] = sum/faces[facei].size();
+    }
+    return tresult;
 }
 
 

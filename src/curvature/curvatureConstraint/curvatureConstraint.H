@@ -104,6 +104,9 @@ private:
         //- How the callers' surfaceTopology is to triangulate polygons
         surfaceTopology::polygonTreatment polygons_;
 
+        //- Compute dC/dx at every evaluation
+        bool sensitivities_;
+
 
     // Results of the last evaluate()
 
@@ -117,6 +120,9 @@ private:
 
         //- Bitwise or of the flags of each face's points
         labelList faceFlags_;
+
+        //- dC/dx of each point (with sensitivities)
+        vectorField pointGradient_;
 
         scalarField faceAreas_;
 
@@ -132,6 +138,20 @@ private:
 
         label nIncludedPoints_;
         label nIncludedFaces_;
+
+
+    // Private Member Functions
+
+        //- The reverse sweep after evaluate(): the aggregate, eqs. 6.1,
+        //  5.7 and 5.5 back to dC/dH and dC/dK, the estimator's sweep to
+        //  dC/dx, and the face areas' own part
+        void computeGradient
+        (
+            const surfaceTopology& topology,
+            const pointField& points,
+            const pointSynchroniser& synchroniser,
+            const bool normalsIntoFluid
+        );
 
 
 public:
@@ -186,6 +206,19 @@ public:
         }
 
         const labelList& faceFlags() const { return faceFlags_; }
+
+        //- Whether evaluate() computes dC/dx
+        bool sensitivities() const { return sensitivities_; }
+
+        //- dC/dx of each point of the surface: complete, and the same on
+        //  every copy of a point shared by processors (zero unless
+        //  sensitivities)
+        const vectorField& pointGradient() const { return pointGradient_; }
+
+        //- The sensitivity map: per face, the mean over its points of
+        //  dC/dx . n_M/A_M, the derivative per unit area of a normal
+        //  displacement (zero at points without curvature)
+        tmp<scalarField> normalSensitivity() const;
         const boolList& faceIncluded() const { return faceIncluded_; }
         const boolList& pointIncluded() const { return pointIncluded_; }
 

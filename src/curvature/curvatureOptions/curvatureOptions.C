@@ -59,6 +59,12 @@ void Foam::curvatureOptions::addOptions()
         "includeBoundary",
         "Boundary points enter the constraint value"
     );
+    argList::addBoolOption
+    (
+        "sensitivities",
+        "Also dC/dx of the constraint value (the reverse sweep):"
+        " pointSensitivity, normalSensitivity"
+    );
 
     wordList defaults;
     for (const curvatureQuantity& q : curvatureQuantity::defaults())
@@ -94,6 +100,7 @@ void Foam::curvatureOptions::addEntries
         dict.add("p", args.get<scalar>("p"));
     }
     dict.add("includeBoundary", args.found("includeBoundary"));
+    dict.add("sensitivities", args.found("sensitivities"));
     if (args.found("fields"))
     {
         dict.add("fields", args.getList<word>("fields"));

@@ -24,6 +24,7 @@ Description
         -aggregate \<faces\|points\> | aggregate
         -polygons \<name\>    | polygons
         -includeBoundary | includeBoundary
+        -sensitivities   | sensitivities
         -fields \<list\>  | fields (curvatureQuantity names)
     \endtable
     The utilities' headers refer here instead of repeating the list.

@@ -78,15 +78,14 @@ void Foam::curvatureOutput::writeCsv
         if (q.isVector())
         {
             vectorColumns.set(i, q.vectorValues(constraint).ptr());
-            for (const char* component : {"_x", "_y", "_z"})
-            {
-                os  << ',' << q.shortName << component;
-            }
         }
         else
         {
             scalarColumns.set(i, q.scalarValues(constraint).ptr());
-            os  << ',' << q.shortName;
+        }
+        for (const word& column : q.columnNames())
+        {
+            os  << ',' << column;
         }
     }
     os  << nl;

@@ -8,6 +8,7 @@ License
 #include "curvatureQuantity.H"
 #include "curvatureConstraint.H"
 #include "HashSet.H"
+#include <sstream>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -68,6 +69,9 @@ const Foam::UList<Foam::curvatureQuantity>& Foam::curvatureQuantity::table()
     const label perArea = -2;
     const label dimless = 0;
     const label area = 2;
+    // dC/dx of a constraint of dimensions 1/m^2, and per area
+    const label perVolume = -3;
+    const label perLength5 = -5;
 
     static const List<curvatureQuantity> quantities
     ({
@@ -75,24 +79,28 @@ const Foam::UList<Foam::curvatureQuantity>& Foam::curvatureQuantity::table()
             "H", "H", face, perLength, true, false,
             "mean curvature, mean of the face's included points",
             [](const C& c) { return c.faceValues(c.pointFields().H); },
-            nullptr
+            nullptr,
+            false, nullptr
         },
         {
             "K", "K", face, perArea, true, false, "Gauss curvature",
             [](const C& c) { return c.faceValues(c.pointFields().K); },
-            nullptr
+            nullptr,
+            false, nullptr
         },
         {
             "k1", "k1", face, perLength, true, false,
             "larger principal curvature",
             [](const C& c) { return c.faceValues(c.pointFields().k1); },
-            nullptr
+            nullptr,
+            false, nullptr
         },
         {
             "k2", "k2", face, perLength, true, false,
             "smaller principal curvature",
             [](const C& c) { return c.faceValues(c.pointFields().k2); },
-            nullptr
+            nullptr,
+            false, nullptr
         },
         {
             "totalCurvature", "totalCurvature", face, perArea, true, false,
@@ -101,74 +109,86 @@ const Foam::UList<Foam::curvatureQuantity>& Foam::curvatureQuantity::table()
             {
                 return c.faceValues(c.pointFields().totalCurvature);
             },
-            nullptr
+            nullptr,
+            false, nullptr
         },
         {
             "normalisedTotalCurvature", "normalisedTotalCurvature", face,
             perArea, true, false,
             "total curvature times S_f/sum(S_f) (eq. 6.1)",
             [](const C& c) { return view(c.normalisedTotalCurvature()); },
-            nullptr
+            nullptr,
+            false, nullptr
         },
         {
             "flags", "flags", face, dimless, true, false,
             "bitwise or of the flags of the face's points",
             [](const C& c) { return asScalars(c.faceFlags()); },
-            nullptr
+            nullptr,
+            false, nullptr
         },
         {
             "included", "included", face, dimless, true, false,
             "1 where the face enters the constraint value",
             [](const C& c) { return asScalars(c.faceIncluded()); },
-            nullptr
+            nullptr,
+            false, nullptr
         },
         {
             "pointH", "H", point, perLength, true, true,
             "nodal mean curvature (eq. 2.38)",
             [](const C& c) { return view(c.pointFields().H); },
-            nullptr
+            nullptr,
+            false, nullptr
         },
         {
             "pointK", "K", point, perArea, true, true,
             "nodal Gauss curvature (eq. 3.7)",
             [](const C& c) { return view(c.pointFields().K); },
-            nullptr
+            nullptr,
+            false, nullptr
         },
         {
             "pointK1", "k1", point, perLength, true, true,
             "nodal larger principal curvature (eq. 5.5)",
             [](const C& c) { return view(c.pointFields().k1); },
-            nullptr
+            nullptr,
+            false, nullptr
         },
         {
             "pointK2", "k2", point, perLength, true, true,
             "nodal smaller principal curvature (eq. 5.5)",
             [](const C& c) { return view(c.pointFields().k2); },
-            nullptr
+            nullptr,
+            false, nullptr
         },
         {
             "pointTotalCurvature", "totalCurvature", point, perArea, true,
             true, "nodal k1^2 + k2^2 (eq. 5.7)",
             [](const C& c) { return view(c.pointFields().totalCurvature); },
-            nullptr
+            nullptr,
+            false, nullptr
         },
         {
             "pointFlags", "flags", point, dimless, true, false,
             "nodal curvatureFlags bits",
             [](const C& c) { return asScalars(c.pointFields().flags); },
-            nullptr
+            nullptr,
+            false, nullptr
         },
         {
             "pointIncluded", "included", point, dimless, false, false,
             "1 where the point enters the constraint value",
             [](const C& c) { return asScalars(c.pointIncluded()); },
-            nullptr
+            nullptr,
+            false, nullptr
         },
         {
             "pointArea", "area", point, area, false, false,
             "finite-volume area A_M of the point",
             [](const C& c) { return view(c.pointFields().area); },
-            nullptr
+            nullptr,
+            false, nullptr
         },
         {
             "pointNormal", "normal", point, dimless, false, false,
@@ -177,7 +197,23 @@ const Foam::UList<Foam::curvatureQuantity>& Foam::curvatureQuantity::table()
             [](const C& c)
             {
                 return tmp<vectorField>(c.pointFields().normal);
-            }
+            },
+            false, nullptr
+        },
+        {
+            "pointSensitivity", "dCdx", point, perVolume, false, false,
+            "dC/dx of the constraint value (sensitivities)",
+            nullptr,
+            [](const C& c) { return tmp<vectorField>(c.pointGradient()); },
+            true, "dCdx dCdy dCdz"
+        },
+        {
+            "normalSensitivity", "normalSensitivity", face, perLength5,
+            false, false,
+            "mean of the points' dC/dx . n/A_M (sensitivities)",
+            [](const C& c) { return c.normalSensitivity(); },
+            nullptr,
+            true, nullptr
         },
     });
 
@@ -268,11 +304,25 @@ Foam::curvatureQuantity::selection Foam::curvatureQuantity::select
     wordList names;
     if (!dict.readIfPresent(keyword, names))
     {
-        return defaults();
+        for (const curvatureQuantity& q : defaults())
+        {
+            names.append(q.name);
+        }
     }
 
     selection result;
     word badName;
+    const bool sensitivities = dict.getOrDefault<bool>("sensitivities", false);
+    if (sensitivities)
+    {
+        for (const curvatureQuantity& q : table())
+        {
+            if (q.needsGradient && !names.found(q.name))
+            {
+                names.append(q.name);
+            }
+        }
+    }
     if (!select(names, result, badName))
     {
         FatalIOErrorInFunction(dict)
@@ -286,7 +336,39 @@ Foam::curvatureQuantity::selection Foam::curvatureQuantity::select
         }
         FatalIOError << exit(FatalIOError);
     }
+    for (const curvatureQuantity& q : result)
+    {
+        if (q.needsGradient && !sensitivities)
+        {
+            FatalIOErrorInFunction(dict)
+                << "The quantity " << q.name << " in the " << keyword
+                << " entry comes from the reverse sweep: set"
+                << " 'sensitivities yes' (option -sensitivities)"
+                << exit(FatalIOError);
+        }
+    }
     return result;
+}
+
+
+Foam::wordList Foam::curvatureQuantity::columnNames() const
+{
+    if (!isVector())
+    {
+        return wordList({shortName});
+    }
+    if (componentNames)
+    {
+        wordList names;
+        std::istringstream is(componentNames);
+        std::string name;
+        while (is >> name)
+        {
+            names.append(word(name));
+        }
+        return names;
+    }
+    return wordList({shortName + "_x", shortName + "_y", shortName + "_z"});
 }
 
 // ************************************************************************* //

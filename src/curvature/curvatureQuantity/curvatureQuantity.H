@@ -35,7 +35,11 @@ Description
         pointIncluded            | point | scalar | no  | 1 where the point enters the constraint
         pointArea                | point | scalar | no  | finite-volume area A_M [m^2]
         pointNormal              | point | vector | no  | unit node normal, out of the fluid
+        pointSensitivity         | point | vector | sensitivities | dC/dx of the constraint value [1/m^3]
+        normalSensitivity        | face  | scalar | sensitivities | mean over the face's points of dC/dx . n_M/A_M [1/m^5]
     \endtable
+    The last two come from the reverse sweep: they are written when the
+    entry sensitivities is on (and only then may they be selected).
     Face values are the mean over the face's included points (section 6.2);
     a face with no included point has zero.  The short name of a quantity is
     its short name in files that say the location otherwise (csv columns,
@@ -110,6 +114,13 @@ public:
         scalarAccessor scalarValues;
         vectorAccessor vectorValues;
 
+        //- Computed by the reverse sweep: only with sensitivities
+        bool needsGradient;
+
+        //- A vector's csv column names ("a b c"), or nullptr for
+        //  \<shortName\>_x, _y, _z
+        const char* componentNames;
+
 
     // Member Functions
 
@@ -142,9 +153,14 @@ public:
         );
 
         //- The quantities named by the list entry 'keyword' of dict (the
-        //  defaults without it), in table order; an unknown name is a
+        //  defaults without it), in table order, with those of the reverse
+        //  sweep when dict has 'sensitivities yes'; an unknown name, or a
+        //  quantity of the reverse sweep without sensitivities, is a
         //  FatalIOError listing the valid names
         static selection select(const dictionary& dict, const word& keyword);
+
+        //- The csv column names of this quantity
+        wordList columnNames() const;
 
         //- The quantities of these names, in table order; false (and
         //  badName set) if a name is not in the table

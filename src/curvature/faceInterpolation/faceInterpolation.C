@@ -6,6 +6,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "faceInterpolation.H"
+#include "PstreamReduceOps.H"
 
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
 
@@ -78,6 +79,99 @@ Foam::tmp<Foam::scalarField> Foam::curvatureKernels::areaNormalise
         tnormalised.ref() = scalarField(faceValues)*faceAreas/totalArea;
     }
     return tnormalised;
+}
+
+
+
+void Foam::curvatureKernels::pointToFaceAdjoint
+(
+    const UList<face>& faces,
+    const scalarUList& dCdFace,
+    const labelUList& pointFlags,
+    const label excludedMask,
+    scalarField& dCdPoint
+)
+{
+    forAll(faces, facei)
+    {
+        label n = 0;
+        for (const label pointi : faces[facei])
+        {
+            if (!(pointFlags[pointi] & excludedMask))
+            {
+                ++n;
+            }
+        }
+        for (const label pointi : faces[facei])
+        {
+            if (!(pointFlags[pointi] & excludedMask))
+            {
+                dCdPoint[pointi] += dCdFace[facei]/n;
+            }
+        }
+    }
+}
+
+
+void Foam::curvatureKernels::areaNormaliseAdjoint
+(
+    const scalarUList& dCdNormalised,
+    const scalarUList& faceValues,
+    const scalarUList& faceAreas,
+    const scalar totalArea,
+    scalarField& dCdFaceValues,
+    scalarField& dCdFaceAreas
+)
+{
+    dCdFaceValues.setSize(faceValues.size());
+    dCdFaceAreas.setSize(faceValues.size());
+    dCdFaceValues = Zero;
+    dCdFaceAreas = Zero;
+    if (!(totalArea > 0))
+    {
+        return;
+    }
+
+    // d/dS_g of kappa_f S_f/sum(S): kappa_f/sum(S) for g = f, and
+    // - kappa_f S_f/sum(S)^2 for every g
+    scalar throughTotal = 0;
+    forAll(faceValues, facei)
+    {
+        dCdFaceValues[facei] = dCdNormalised[facei]*faceAreas[facei]/totalArea;
+        dCdFaceAreas[facei] = dCdNormalised[facei]*faceValues[facei]/totalArea;
+        throughTotal -=
+            dCdNormalised[facei]*faceValues[facei]*faceAreas[facei]
+           /sqr(totalArea);
+    }
+    reduce(throughTotal, sumOp<scalar>());
+    dCdFaceAreas += throughTotal;
+}
+
+
+void Foam::curvatureKernels::addFaceAreaGradient
+(
+    const UList<face>& faces,
+    const pointField& points,
+    const scalarUList& dCdFaceAreas,
+    vectorField& dCdx
+)
+{
+    forAll(faces, facei)
+    {
+        const face& f = faces[facei];
+        const vector areaVector = f.areaNormal(points);
+        const scalar area = mag(areaVector);
+        if (!(area > 0) || !std::isfinite(area) || dCdFaceAreas[facei] == 0)
+        {
+            continue;
+        }
+        const vector scaled = 0.5*dCdFaceAreas[facei]*areaVector/area;
+        forAll(f, k)
+        {
+            dCdx[f[k]] += (points[f.nextLabel(k)] - points[f.prevLabel(k)])
+                ^ scaled;
+        }
+    }
 }
 
 // ************************************************************************* //

@@ -66,6 +66,44 @@ tmp<scalarField> areaNormalise
     const scalar totalArea
 );
 
+
+// Adjoints for the reverse sweep
+
+//- The adjoint of pointToFace: each face's dC/d(face value) shared
+//  equally among its included points, added to dCdPoint
+void pointToFaceAdjoint
+(
+    const UList<face>& faces,
+    const scalarUList& dCdFace,
+    const labelUList& pointFlags,
+    const label excludedMask,
+    scalarField& dCdPoint
+);
+
+//- The adjoint of eq. 6.1: dC/d(face value) and dC/dS_f from dC/d(the
+//  normalised values); S_f enters both directly and through the total
+//  over all faces of all processors (collective)
+void areaNormaliseAdjoint
+(
+    const scalarUList& dCdNormalised,
+    const scalarUList& faceValues,
+    const scalarUList& faceAreas,
+    const scalar totalArea,
+    scalarField& dCdFaceValues,
+    scalarField& dCdFaceAreas
+);
+
+//- Add dC/dS_f dS_f/dx to the points of every face, S_f = |S_f| the
+//  magnitude of the face's area vector 1/2 sum_k x_k x x_k+1 (face::mag;
+//  dS_f/dx_k = 1/2 (x_k+1 - x_k-1) x S_f/|S_f|)
+void addFaceAreaGradient
+(
+    const UList<face>& faces,
+    const pointField& points,
+    const scalarUList& dCdFaceAreas,
+    vectorField& dCdx
+);
+
 } // End namespace curvatureKernels
 } // End namespace Foam
 

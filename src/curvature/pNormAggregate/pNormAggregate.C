@@ -46,4 +46,30 @@ Foam::scalar Foam::curvatureKernels::pNorm
     return largest*::pow(sum, 1/p);
 }
 
+
+Foam::tmp<Foam::scalarField> Foam::curvatureKernels::pNormGradient
+(
+    const scalarUList& values,
+    const boolUList& included,
+    const scalar p,
+    const scalar value
+)
+{
+    auto tgradient = tmp<scalarField>::New(values.size(), Zero);
+    if (!(value > 0))
+    {
+        return tgradient;
+    }
+    scalarField& gradient = tgradient.ref();
+    forAll(values, i)
+    {
+        if (included[i])
+        {
+            gradient[i] =
+                sign(values[i])*::pow(mag(values[i])/value, p - 1);
+        }
+    }
+    return tgradient;
+}
+
 // ************************************************************************* //

@@ -29,6 +29,7 @@ SourceFiles
 #define curvatureKernels_pNormAggregate_H
 
 #include "scalarField.H"
+#include "tmp.H"
 #include "boolList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -44,6 +45,16 @@ scalar pNorm
     const scalarUList& values,
     const boolUList& included,
     const scalar p
+);
+
+//- Its derivative at the value f_p: sign(x_i) (|x_i|/f_p)^(p-1) at the
+//  included entries, zero elsewhere and where f_p = 0
+tmp<scalarField> pNormGradient
+(
+    const scalarUList& values,
+    const boolUList& included,
+    const scalar p,
+    const scalar value
 );
 
 } // End namespace curvatureKernels

@@ -51,6 +51,18 @@ constexpr scalar umbilicTolerance = 0.1;
 //- Angle-sum round-off [rad] below which (K - H^2) A_M is not flagged
 constexpr scalar umbilicAngleRoundOff = 1e-10;
 
+//- The adjoint of eq. 5.7 through eq. 5.5: dC/dH and dC/dK from
+//  dC/d(total curvature); total = 4 H^2 - 2 K, or 2 H^2 where clamped
+//  (H^2 < K: the derivative of that branch)
+void totalCurvatureAdjoint
+(
+    const scalar H,
+    const scalar K,
+    const scalar dCdTotal,
+    scalar& dCdH,
+    scalar& dCdK
+);
+
 //- Fill k1, k2 and totalCurvature of every point from its H and K;
 //  set the umbilicClamped flag where the root was clamped
 void principalCurvatures(curvatureFields& fields);
