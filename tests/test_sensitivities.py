@@ -1,0 +1,194 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""dC/dx of the constraint value (the reverse sweep) against central
+differences of the value itself, as a user would take them from outside:
+surfaceCurvature prints the constraint value with 17 digits.
+
+Checked on random points of jittered meshes of each kind (triangles,
+quadrilaterals, polygons with hanging nodes, open surfaces with and without
+their boundary points), for every area scheme and both aggregates; and
+through the function object: the pointSensitivity field of patchCurvature
+equals surfaceCurvature's gradient, and decomposed runs give the serial
+field.
+
+Tolerance: |FD - dC/dx| <= 1e-6 max|dC/dx| (the issue's "relative 1e-6
+where smooth").  Central differences with h = 1e-6 (the meshes are of unit
+size) have a truncation error ~h^2 and a round-off error ~1e-16 C/h, both
+far below it (measured: 1e-9 to 2e-8).  The meshes are jittered (2 % of an
+edge, fixed seed) so that no triangle sits on the 90 degree switch of
+correctedVoronoi, GAC and SGAC, where the derivative is that of the branch
+taken and central differences straddle the branches.
+"""
+
+import os
+import re
+
+import numpy as np
+import pytest
+
+from foamcase import (
+    PARALLEL_RTOL, decompose, extruded_case, mpirun, read_points, rel_diff,
+    run)
+import surfaces
+from conftest import SCHEMES
+
+#: Agreement required with central differences, relative to max |dC/dx|
+FD_RTOL = 1e-6
+#: The finite-difference step (meshes of unit size)
+STEP = 1e-6
+
+
+def jittered(mesh, amount=0.02, seed=7):
+    """The mesh with every point moved at random by about amount times its
+    shortest edge (fixed seed)."""
+    rng = np.random.default_rng(seed)
+    points = np.array(mesh.points, dtype=float)
+    shortest = np.full(len(points), np.inf)
+    for f in mesh.faces:
+        for a, b in zip(f, list(f[1:]) + [f[0]]):
+            length = np.linalg.norm(points[a] - points[b])
+            shortest[a] = min(shortest[a], length)
+            shortest[b] = min(shortest[b], length)
+    points += amount * shortest[:, None] * rng.standard_normal(points.shape)
+    return surfaces.Mesh(points, mesh.faces)
+
+
+def polygon_cylinder():
+    """A cylinder with hanging nodes snapped onto it (test_polygons)."""
+    from test_polygons import hanging_cylinder
+    return hanging_cylinder(True)[0]
+
+
+MESHES = {
+    "triangles": lambda: jittered(surfaces.icosphere(2)),
+    "quads": lambda: jittered(surfaces.torus_quads(10, 7)),
+    "polygons": lambda: jittered(polygon_cylinder()),
+    "open": lambda: jittered(surfaces.saddle(6)),
+}
+
+
+def constraint(surface_curvature, path, options, csv=False):
+    code, out, table = surface_curvature(path, *options, csv=csv)
+    assert code == 0, out
+    value = float(re.search(r"Constraint value[^:]*:\s*(\S+)", out).group(1))
+    return value, table
+
+
+def check_gradient(surface_curvature, tmp_path, mesh, options, n_points=3,
+                   seed=3):
+    """Central differences of the printed value at n_points random points,
+    each direction, against the csv's dCdx, dCdy, dCdz."""
+    path = os.path.join(str(tmp_path), "surface.obj")
+    mesh.write_obj(path, precision=17)
+    _, table = constraint(surface_curvature, path,
+                          options + ["-gradient"], csv=True)
+    gradient = np.stack([table["dCdx"], table["dCdy"], table["dCdz"]],
+                        axis=1)
+    scale = np.abs(gradient).max()
+    assert scale > 0
+    rng = np.random.default_rng(seed)
+    worst = 0.0
+    for k in rng.choice(len(mesh.points), n_points, replace=False):
+        for c in range(3):
+            values = []
+            for sign in (1, -1):
+                points = np.array(mesh.points, dtype=float)
+                points[k, c] += sign * STEP
+                surfaces.Mesh(points, mesh.faces).write_obj(path,
+                                                            precision=17)
+                values.append(constraint(surface_curvature, path,
+                                         options)[0])
+            fd = (values[0] - values[1]) / (2 * STEP)
+            worst = max(worst, abs(fd - gradient[k, c]) / scale)
+    return worst
+
+
+@pytest.mark.parametrize("aggregate", ["faces", "points"])
+@pytest.mark.parametrize("scheme", SCHEMES)
+@pytest.mark.parametrize("kind", sorted(MESHES))
+def test_gradient_matches_finite_differences(surface_curvature, tmp_path,
+                                             kind, scheme, aggregate):
+    options = ["-scheme", scheme, "-aggregate", aggregate]
+    worst = check_gradient(surface_curvature, tmp_path, MESHES[kind](),
+                           options)
+    assert worst <= FD_RTOL, worst
+
+
+@pytest.mark.parametrize("kind", ["open", "polygons"])
+def test_gradient_with_boundary_points(surface_curvature, tmp_path, kind):
+    """includeBoundary: the boundary points' own values enter too."""
+    worst = check_gradient(surface_curvature, tmp_path, MESHES[kind](),
+                           ["-includeBoundary"])
+    assert worst <= FD_RTOL, worst
+
+
+def test_gradient_of_flat_wall_is_tangential(surface_curvature, tmp_path):
+    """A flat wall has C = 0 and gradient 0 (C >= 0 is at its minimum)."""
+    path = os.path.join(str(tmp_path), "flat.obj")
+    mesh = surfaces.saddle(5, a=0.0, b=0.0)
+    mesh.write_obj(path)
+    value, table = constraint(surface_curvature, path, ["-gradient"],
+                              csv=True)
+    assert value <= 1e-12
+    assert np.abs(table["dCdz"]).max() <= 1e-9
+
+
+def point_vectors(path, n):
+    """The internal values of a pointVectorField."""
+    with open(path) as f:
+        text = f.read()
+    body = text[text.index("internalField"):]
+    if "nonuniform" not in body[:body.index(";")]:
+        return np.zeros((n, 3))
+    body = body[body.index("(", body.index("nonuniform")) + 1:]
+    return np.array([v.split() for v in
+                     re.findall(r"\(([^()]*)\)", body)[:n]], dtype=float)
+
+
+@pytest.mark.parametrize("n", [2])
+def test_function_object_sensitivities(tmp_path, env, n):
+    """patchCurvature -sensitivities writes dC/dx as a pointVectorField
+    equal to surfaceCurvature's gradient (matched by coordinates), and
+    mpirun -np 2 gives the serial field to 1e-10 (points on the processor
+    boundary included)."""
+    mesh = jittered(surfaces.torus_quads(12, 8))
+    case = extruded_case(tmp_path, "torus", mesh, env)
+    run(["patchCurvature", "-patches", "(originalPatch)", "-sensitivities"],
+        case, env)
+    points = read_points(case)
+    field = os.path.join(case, "0", "patchCurvature:pointSensitivity")
+    serial = point_vectors(field, len(points))
+    assert os.path.isfile(os.path.join(case, "0",
+                                       "patchCurvature:normalSensitivity"))
+
+    csv = os.path.join(case, "gradient.csv")
+    run(["surfaceCurvature", "surface.obj", "-gradient", "-csv", csv],
+        case, env)
+    data = np.genfromtxt(csv, delimiter=",", names=True)
+    key = {tuple(np.round(p, 9)): i for i, p in enumerate(points)}
+    index = [key[tuple(np.round(p, 9))]
+             for p in np.stack([data["x"], data["y"], data["z"]], axis=1)]
+    gradient = np.stack([data["dCdx"], data["dCdy"], data["dCdz"]], axis=1)
+    assert rel_diff(serial[index], gradient) <= 1e-10
+
+    decompose(case, n, env)
+    for proc in range(n):
+        stale = os.path.join(case, f"processor{proc}", "0",
+                             "patchCurvature:pointSensitivity")
+        if os.path.exists(stale):
+            os.remove(stale)
+    run(mpirun(n) + ["patchCurvature", "-patches", "(originalPatch)",
+                     "-sensitivities", "-parallel"], case, env)
+    os.remove(field)
+    run(["reconstructPar", "-withZero", "-fields",
+         "(patchCurvature:pointSensitivity)"], case, env)
+    parallel = point_vectors(field, len(points))
+    assert rel_diff(parallel, serial) <= PARALLEL_RTOL
+
+
+def test_sensitivity_fields_need_the_entry(tmp_path, surface_curvature):
+    """Selecting pointSensitivity without sensitivities is an error that
+    says what to set."""
+    path = os.path.join(str(tmp_path), "sphere.obj")
+    surfaces.icosphere(1).write_obj(path)
+    code, out, _ = surface_curvature(path, "-fields", "(pointSensitivity)")
+    assert code != 0 and "sensitivities" in out
