@@ -8,8 +8,10 @@
 The first prints, per surface and scheme, the RMSE of the total curvature
 k1^2 + k2^2 (eq. 5.7-5.8), the max relative error of H (max |H - H_e| /
 max |H_e| on surfaces where H_e vanishes somewhere), the RMSE of H and the
-max |K - K_e|, over interior points (all points on closed surfaces).  The
-second prints the reproduction of the thesis's tables (tests/README.md).
+max |K - K_e|, over interior points (all points on closed surfaces; on the
+snapped sphere the points of quads only, or the points of a face of 5 or 6
+points).  The second prints the reproduction of the thesis's tables
+(tests/README.md).
 """
 
 import os
@@ -24,10 +26,13 @@ from conftest import MESH_DIR, SCHEMES, run_surface_curvature, write_obj  # noqa
 import thesis_reference as ref  # noqa: E402
 
 
-def cases():
-    """(name, mesh, analytic function, interior only)."""
+def cases(workdir):
+    """(name, mesh, analytic function, interior only or a point mask)."""
     sphere = surfaces.sphere_curvature
     torus = surfaces.torus_curvature
+    snapped = surfaces.snapped_sphere(os.path.join(workdir, "snapped"))
+    of_polygon, quads_only = surfaces.point_kinds(snapped)
+    n_snapped = f"{len(snapped.points)} pts"
     return [
         ("sphere, icosphere level 3 (642 pts)", surfaces.icosphere(3),
          sphere, False),
@@ -44,6 +49,12 @@ def cases():
          surfaces.saddle(21), surfaces.saddle_curvature, True),
         ("catenoid 36x21 quads, u in [-1,1]", surfaces.catenoid(21, 36),
          surfaces.catenoid_curvature, True),
+        (f"sphere, snappyHexMesh level 2-3 ({n_snapped}), "
+         f"points of quads only ({quads_only.sum()})", snapped, sphere,
+         quads_only),
+        (f"sphere, snappyHexMesh level 2-3 ({n_snapped}), "
+         f"points of polygons ({of_polygon.sum()})", snapped, sphere,
+         of_polygon),
     ]
 
 
@@ -52,10 +63,13 @@ def accuracy(workdir):
     print("| Surface | Scheme | RMSE total curvature | max rel. error H "
           "| RMSE H | max abs. error K |")
     print("|---|---|---:|---:|---:|---:|")
-    for k, (name, mesh, exact_fn, interior) in enumerate(cases()):
+    for k, (name, mesh, exact_fn, interior) in enumerate(cases(workdir)):
         path = write_obj(mesh, os.path.join(workdir, f"case{k}.obj"))
-        mask = (~mesh.boundary_points() if interior
-                else np.ones(len(mesh.points), bool))
+        if isinstance(interior, np.ndarray):
+            mask = interior
+        else:
+            mask = (~mesh.boundary_points() if interior
+                    else np.ones(len(mesh.points), bool))
         exact = exact_fn(mesh.points)
         for scheme in SCHEMES:
             rc, out, csv = run_surface_curvature(path, "-scheme", scheme)

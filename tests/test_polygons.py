@@ -10,18 +10,16 @@
 """
 
 import os
+import pathlib
 import shutil
-import subprocess
 
 import numpy as np
 import pytest
 
 import surfaces
+import test_patchCurvature as pc
 from conftest import write_obj
-
-TESTS_DIR = os.path.dirname(os.path.abspath(__file__))
-SNAPPED_SPHERE = os.path.join(TESTS_DIR, "cases", "snappedSphere")
-TIMEOUT = 120
+from test_patchCurvature import env  # noqa: F401 (the fixture)
 
 
 # ---------------------------------------------------------------------------
@@ -122,7 +120,7 @@ def test_flat_wall_is_flat(surface_curvature, tmp_dir, scheme):
     rc, out, csv = surface_curvature(path, "-scheme", scheme)
     assert rc == 0, out
     assert "Polygons: centroid" in out, out
-    interior = ~_boundary_points(flat_polygon_wall())
+    interior = ~flat_polygon_wall().boundary_points()
     assert np.abs(csv["H"][interior]).max() < 1e-12
     assert np.abs(csv["K"][interior]).max() < 1e-12
     assert _constraint(out) < 1e-12, out
@@ -137,24 +135,10 @@ def test_flat_wall_fan_average_fails(surface_curvature, tmp_dir):
     path = write_obj(flat_polygon_wall(), tmp_dir / "flat.obj")
     rc, out, csv = surface_curvature(path, "-polygons", "fanAverage")
     assert rc == 0, out
-    interior = ~_boundary_points(flat_polygon_wall())
+    interior = ~flat_polygon_wall().boundary_points()
     assert np.abs(csv["K"][interior]).max() > 1e-3
     assert " degenerate 0 " not in out, out
     assert _constraint(out) > 1e-4, out
-
-
-def _boundary_points(mesh):
-    P = mesh.points
-    edges = {}
-    for f in mesh.faces:
-        for i in range(len(f)):
-            e = tuple(sorted((f[i], f[(i + 1) % len(f)])))
-            edges[e] = edges.get(e, 0) + 1
-    boundary = np.zeros(len(P), bool)
-    for (a, b), n in edges.items():
-        if n == 1:
-            boundary[[a, b]] = True
-    return boundary
 
 
 def _constraint(out):
@@ -187,7 +171,7 @@ def test_dented_quad(surface_curvature, tmp_dir, polygons, flat):
     path = write_obj(mesh, tmp_dir / "dart.obj")
     rc, out, csv = surface_curvature(path, "-polygons", polygons)
     assert rc == 0, out
-    K = np.abs(csv["K"][~_boundary_points(mesh)]).max()
+    K = np.abs(csv["K"][~mesh.boundary_points()]).max()
     assert (K < 1e-12) if flat else (K > 1e-3), K
 
 
@@ -195,50 +179,15 @@ def test_dented_quad(surface_curvature, tmp_dir, polygons, flat):
 # A sphere of radius 1 snapped by snappyHexMesh
 # ---------------------------------------------------------------------------
 
-def _run(args, cwd):
-    proc = subprocess.run(args, cwd=cwd, capture_output=True, text=True,
-                          timeout=TIMEOUT)
-    assert proc.returncode == 0, (args, (proc.stdout + proc.stderr)[-3000:])
-    return proc.stdout
-
-
-def read_obj(path):
-    points, faces = [], []
-    with open(path) as f:
-        for line in f:
-            if line.startswith("v "):
-                points.append([float(v) for v in line.split()[1:4]])
-            elif line.startswith("f "):
-                faces.append([int(t.split("/")[0]) - 1
-                              for t in line.split()[1:]])
-    return surfaces.Mesh(np.array(points), faces)
-
-
 @pytest.fixture(scope="module")
 def snapped_sphere(tmp_path_factory):
-    """blockMesh + snappyHexMesh of tests/cases/snappedSphere (about 2 s),
-    the wall patch written as OBJ by surfaceMeshExtract (its normals point
-    into the sphere, out of the fluid, as the patch's)."""
+    """The wall of surfaces.snapped_sphere as an OBJ with outward normals
+    (fluid outside: H = +1), in the directory of its case."""
     for exe in ("blockMesh", "snappyHexMesh", "surfaceMeshExtract"):
         assert shutil.which(exe), f"{exe} not on PATH: source etc/bashrc"
     case = tmp_path_factory.mktemp("snappedSphere") / "case"
-    shutil.copytree(SNAPPED_SPHERE, case)
-    _run(["blockMesh"], case)
-    _run(["snappyHexMesh", "-overwrite"], case)
-    _run(["surfaceMeshExtract", "-patches", "(sphere)", "sphere.obj"], case)
-    return case / "sphere.obj"
-
-
-def point_kinds(mesh):
-    """(points of a face of more than 4 points, points of quads only)."""
-    of_polygon = np.zeros(len(mesh.points), bool)
-    quads_only = np.ones(len(mesh.points), bool)
-    for f in mesh.faces:
-        if len(f) > 4:
-            of_polygon[f] = True
-        if len(f) != 4:
-            quads_only[f] = False
-    return of_polygon, quads_only
+    mesh = surfaces.snapped_sphere(case)
+    return pathlib.Path(write_obj(mesh, case / "sphere.obj"))
 
 
 def rms(e):
@@ -246,10 +195,10 @@ def rms(e):
 
 
 def sphere_errors(surface_curvature, path, *options):
-    rc, out, csv = surface_curvature(path, "-flipNormals", *options)
+    rc, out, csv = surface_curvature(path, *options)
     assert rc == 0, out
-    mesh = read_obj(path)
-    of_polygon, quads_only = point_kinds(mesh)
+    mesh = surfaces.read_obj(path)
+    of_polygon, quads_only = surfaces.point_kinds(mesh)
     error = csv["H"] - 1.0
     return rms(error[of_polygon]), rms(error[quads_only]), csv, out
 
@@ -257,13 +206,13 @@ def sphere_errors(surface_curvature, path, *options):
 def test_snapped_sphere_mesh(snapped_sphere):
     """The snapped wall has what the test is about: many 5- and 6-point
     faces, points exactly on the sphere (to 1e-6)."""
-    mesh = read_obj(snapped_sphere)
+    mesh = surfaces.read_obj(snapped_sphere)
     sizes = np.array([len(f) for f in mesh.faces])
     assert np.sum(sizes > 4) > 0.2 * len(sizes), np.bincount(sizes)
     assert np.all(sizes <= 6) and np.all(sizes >= 4)
     r = np.linalg.norm(mesh.points, axis=1)
     assert np.abs(r - 1).max() < 1e-6
-    of_polygon, quads_only = point_kinds(mesh)
+    of_polygon, quads_only = surfaces.point_kinds(mesh)
     assert quads_only.sum() > 500
 
 
@@ -284,7 +233,7 @@ def test_snapped_sphere_polygons(surface_curvature, snapped_sphere):
     poly_f, quads_f, csv_f, _ = sphere_errors(surface_curvature,
                                               snapped_sphere,
                                               "-polygons", "fanAverage")
-    _, quads_only = point_kinds(read_obj(snapped_sphere))
+    _, quads_only = surfaces.point_kinds(surfaces.read_obj(snapped_sphere))
     assert poly_c < 0.1 and poly_c < poly_f / 3, (poly_c, poly_f)
     assert quads_c < 0.01, quads_c
     assert np.abs(csv_c["H"] - csv_f["H"])[quads_only].max() < 1e-12
@@ -388,7 +337,7 @@ def cylinder_values(surface_curvature, tmp_dir, snapped, *options):
     rc, out, csv = surface_curvature(path, *options)
     assert rc == 0, out
     z = mesh.points[:, 2]
-    of_polygon, _ = point_kinds(mesh)
+    of_polygon, _ = surfaces.point_kinds(mesh)
     interior = (z > 1e-9) & (z < z.max() - 1e-9)
     return csv, of_polygon & interior, hanging, out
 
@@ -441,3 +390,27 @@ def test_cylinder_collinear_hanging_node(surface_curvature, tmp_dir):
     csv_f, _, _, _ = cylinder_values(surface_curvature, tmp_dir, False,
                                      "-polygons", "fanAverage")
     assert np.abs(csv_f["K"][sel]).max() > 10
+
+
+# ---------------------------------------------------------------------------
+# Serial and decomposed on the snapped sphere
+# ---------------------------------------------------------------------------
+
+def test_snapped_sphere_parallel(snapped_sphere, env):
+    """The patchCurvature utility on the snapped wall, serial and
+    mpirun -np 2 (simple decomposition through polygons): the .dat rows
+    agree to PARALLEL_RTOL (1e-10), since the centres are eliminated on
+    the processor that has their face, before the sums over processors."""
+    case = os.fspath(snapped_sphere.parent)
+    serial_case = case + "-serial"
+    shutil.copytree(case, serial_case)
+    options = ["-patches", "(sphere)", "-noWriteFields"]
+    pc.run(["patchCurvature"] + options, serial_case, env)
+    pc.decompose(case, 2, env)
+    pc.run(pc.mpirun(2) + ["patchCurvature", "-parallel"] + options, case,
+           env)
+    serial, names = pc.read_dat(pc.dat_file(serial_case))
+    parallel, _ = pc.read_dat(pc.dat_file(case))
+    assert len(serial) == len(parallel) == 1
+    pc.assert_rows_agree(serial[0], parallel[0], names)
+    assert serial[0]["constraint"] > 0

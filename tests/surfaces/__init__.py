@@ -28,6 +28,10 @@ Analytic curvature
 The formulas are checked numerically by ``surfaces.selfcheck``.
 """
 
+import os
+import shutil
+import subprocess
+
 import numpy as np
 
 __all__ = [
@@ -35,7 +39,7 @@ __all__ = [
     "uv_surface", "uv_surface_parameters",
     "uv_star", "uv_quad_star", "sphere_quad_star",
     "torus_quads", "torus_triangles", "saddle", "catenoid",
-    "uv_sphere", "icosphere",
+    "uv_sphere", "icosphere", "snapped_sphere", "point_kinds",
     "sphere_curvature", "torus_curvature", "saddle_curvature",
     "catenoid_curvature", "uv_surface_curvature",
 ]
@@ -329,6 +333,40 @@ def icosphere(level, R=1.0):
 # ----------------------------------------------------------------------------
 # Analytic curvature
 # ----------------------------------------------------------------------------
+
+def point_kinds(mesh):
+    """(points of a face of more than 4 points, points of quads only)."""
+    of_polygon = np.zeros(len(mesh.points), bool)
+    quads_only = np.ones(len(mesh.points), bool)
+    for face in mesh.faces:
+        if len(face) > 4:
+            of_polygon[face] = True
+        if len(face) != 4:
+            quads_only[face] = False
+    return of_polygon, quads_only
+
+
+def snapped_sphere(case):
+    """Sphere of radius 1 meshed by OpenFOAM's blockMesh and snappyHexMesh
+    from the dictionaries of tests/cases/snappedSphere (surface level 2-3,
+    so 4-, 5- and 6-point faces), in the new directory `case` (about 2 s;
+    OpenFOAM must be on PATH).  Returns the wall patch, its faces reversed
+    so that the normals point outward (the patch's point into the sphere,
+    out of the fluid)."""
+    source = os.path.join(os.path.dirname(os.path.dirname(
+        os.path.abspath(__file__))), "cases", "snappedSphere")
+    shutil.copytree(source, case)
+    for args in (["blockMesh"], ["snappyHexMesh", "-overwrite"],
+                 ["surfaceMeshExtract", "-patches", "(sphere)",
+                  "patch.obj"]):
+        proc = subprocess.run(args, cwd=case, capture_output=True,
+                              text=True, timeout=120)
+        if proc.returncode != 0:
+            raise RuntimeError(f"{args[0]} failed in {case}:\n"
+                               + (proc.stdout + proc.stderr)[-3000:])
+    patch = read_obj(os.path.join(case, "patch.obj"))
+    return Mesh(patch.points, [face[::-1] for face in patch.faces])
+
 
 def _principal(k1, k2):
     """Curvature dict from principal curvatures (sorted so that k1 >= k2)."""

@@ -50,7 +50,19 @@ Description
     zero-area triangle, a flat wall gives H = K = 0 to round-off, and a
     hanging node is a regular point with a full ring (valence() counts
     each virtual centre as a neighbour).  c is linear in the points, so
-    everything stays as smooth in the points as the triangle kernels are.
+    everything stays as smooth in the points as the triangle kernels are
+    (the reverse pass is the triangle kernels' one on the extended points
+    followed by P^T); the angle defect of the centre is taken against
+    2 pi, so the defects still sum to 2 pi chi (Gauss-Bonnet).
+
+    Limits, measured (tests/test_polygons.py): a face that is not
+    star-shaped from its point average folds a centre triangle, which is
+    not detected; on a sphere snapped by snappyHexMesh the points of
+    polygons have about 16 times the H error of points of quads (the
+    centre lies inside the sphere), against 80 times with fanAverage.
+    A dented quadrilateral folds one diagonal of the thesis's average;
+    centroidQuads treats it as the polygons (but changes the thesis's
+    values of every quadrilateral, hence not the default).
 
     Point indices are local (0 .. nPoints-1, virtual points after them);
     faces keep their orientation, which the triangles inherit.
