@@ -110,16 +110,20 @@ def test_flat_wall_generator():
     assert sum(np.sum(np.abs(t) < 1e-12) for t in turns) >= 6
 
 
+@pytest.mark.parametrize("polygons", ["default", "centroid"])
 @pytest.mark.parametrize("scheme", ["SGAC", "voronoi", "correctedVoronoi",
                                     "barycentric"])
-def test_flat_wall_is_flat(surface_curvature, tmp_dir, scheme):
-    """Default polygons (centroid): H = K = 0 and constraint 0 on the
-    interior points.  Tolerance 1e-12: the fine cell is 1, so H and K are
-    round-off of O(1) sums (1e-15 each) over a few dozen triangles."""
+def test_flat_wall_is_flat(surface_curvature, tmp_dir, scheme, polygons):
+    """validFans (the default) and centroid: H = K = 0 and constraint 0 on
+    the interior points, nothing degenerate.  Tolerance 1e-12: the fine
+    cell is 1, so H and K are round-off of O(1) sums (1e-15 each) over a
+    few dozen triangles."""
     path = write_obj(flat_polygon_wall(), tmp_dir / "flat.obj")
-    rc, out, csv = surface_curvature(path, "-scheme", scheme)
+    options = [] if polygons == "default" else ["-polygons", polygons]
+    rc, out, csv = surface_curvature(path, "-scheme", scheme, *options)
     assert rc == 0, out
-    assert "Polygons: centroid" in out, out
+    name = "validFans" if polygons == "default" else polygons
+    assert f"Polygons: {name}" in out, out
     interior = ~flat_polygon_wall().boundary_points()
     assert np.abs(csv["H"][interior]).max() < 1e-12
     assert np.abs(csv["K"][interior]).max() < 1e-12
@@ -158,14 +162,16 @@ def dented_quad_wall(dent=0.1):
     return mesh
 
 
-@pytest.mark.parametrize("polygons, flat", [("centroid", False),
+@pytest.mark.parametrize("polygons, flat", [("validFans", False),
+                                            ("centroid", False),
                                             ("centroidQuads", True)])
 def test_dented_quad(surface_curvature, tmp_dir, polygons, flat):
     """A non-convex quad on a flat wall.  The thesis's two-triangulation
-    average (the default for quads) folds one diagonal: K != 0 (> 1e-3) at
-    its points.  centroidQuads triangulates quads around their centre too:
-    K = 0 to 1e-12 (round-off, unit cells).  Quads keep the thesis's
-    average by default so that its results stay reproducible."""
+    average (quads under validFans and centroid) folds one diagonal:
+    K != 0 (> 1e-3) at its points.  centroidQuads triangulates quads
+    around their centre too: K = 0 to 1e-12 (round-off, unit cells).
+    Quads keep the thesis's average by default so that its results stay
+    reproducible."""
     mesh = dented_quad_wall()
     assert sum(corner_turns(mesh, f).min() < 0 for f in mesh.faces) == 1
     path = write_obj(mesh, tmp_dir / "dart.obj")
@@ -216,27 +222,40 @@ def test_snapped_sphere_mesh(snapped_sphere):
     assert quads_only.sum() > 500
 
 
-def test_snapped_sphere_polygons(surface_curvature, snapped_sphere):
-    """H on the snapped sphere (exact 1), SGAC.
+#: Required RMS H error on the snapped sphere: (polygons, scheme) ->
+#: (bound on points of polygons, bound on polygons/quads-only ratio).
+#: Measured (polygons RMS, quads RMS): validFans voronoi 2.5e-5, 3.1e-5
+#: (as accurate as quads: voronoi is nearly exact on points on a sphere);
+#: validFans SGAC 0.074, 0.0051 (the mixed area of the obtuse triangles a
+#: hanging node makes: K's RMS error is the same 0.074); centroid SGAC
+#: 0.083 and voronoi 0.077 (the centre lies inside the sphere); fanAverage
+#: SGAC 0.40 (fails every bound here).
+SPHERE_BOUNDS = {
+    ("validFans", "voronoi"): (1e-4, 2.0),
+    ("validFans", "SGAC"): (0.08, 20),
+    ("centroid", "SGAC"): (0.1, 20),
+}
 
-    Measured: RMS error 0.083 on points of polygons with centroid, 0.40
-    with the old fan average, 0.0051 on points of quads only under both.
-    Required: centroid at most 0.1 and at most a third of the fan average
-    on points of polygons; quads-only points identical under both (their
-    rings have no polygon) and below 0.01.  Points of polygons are still
-    about 16 times less accurate than points of quads: the virtual centre
-    lies inside the sphere (by about h^2/(2R)), which the cotangent
-    Laplacian sees; not yet 'as accurate as quads' (issue 7, part 1 b)."""
-    poly_c, quads_c, csv_c, out = sphere_errors(surface_curvature,
-                                                snapped_sphere)
-    assert "Polygons: centroid" in out, out
-    poly_f, quads_f, csv_f, _ = sphere_errors(surface_curvature,
-                                              snapped_sphere,
-                                              "-polygons", "fanAverage")
+
+@pytest.mark.parametrize("polygons, scheme", sorted(SPHERE_BOUNDS))
+def test_snapped_sphere_polygons(surface_curvature, snapped_sphere,
+                                 polygons, scheme):
+    """RMS H error (exact 1) on points of polygons and of quads only,
+    against SPHERE_BOUNDS; at most a quarter of the fan average's error on
+    points of polygons; points of quads only identical to the fan
+    average's to 1e-12 (their rings have no polygon)."""
+    poly, quads, csv, out = sphere_errors(surface_curvature, snapped_sphere,
+                                          "-polygons", polygons,
+                                          "-scheme", scheme)
+    assert f"Polygons: {polygons}" in out, out
+    poly_f, _, csv_f, _ = sphere_errors(surface_curvature, snapped_sphere,
+                                        "-polygons", "fanAverage",
+                                        "-scheme", scheme)
+    bound, ratio = SPHERE_BOUNDS[(polygons, scheme)]
+    assert poly < bound and poly < ratio * quads, (poly, quads)
+    assert poly < poly_f / 4, (poly, poly_f)
     _, quads_only = surfaces.point_kinds(surfaces.read_obj(snapped_sphere))
-    assert poly_c < 0.1 and poly_c < poly_f / 3, (poly_c, poly_f)
-    assert quads_c < 0.01, quads_c
-    assert np.abs(csv_c["H"] - csv_f["H"])[quads_only].max() < 1e-12
+    assert np.abs(csv["H"] - csv_f["H"])[quads_only].max() < 1e-12
 
 
 def read_vtp_point_field(path, name):
@@ -250,12 +269,13 @@ def read_vtp_point_field(path, name):
     return np.array(point_data[start:end].split(), float)
 
 
-@pytest.mark.parametrize("polygons", ["centroid", "fanAverage"])
+@pytest.mark.parametrize("polygons", ["validFans", "centroid", "fanAverage"])
 def test_snapped_sphere_gauss_bonnet(surface_curvature, snapped_sphere,
                                      tmp_dir, polygons):
     """Closed wall: sum of K A_M over the points = 4 pi (the angle defects
-    of a sphere's triangulation).  The centres' defects are handed to the
-    face points, so the total is kept.  Tolerance 1e-5 relative: K and A
+    of a sphere's triangulation).  Any fan's angles sum to (n - 2) pi, and
+    the centres' defects are handed to the face points, so the total is
+    kept under every treatment.  Tolerance 1e-5 relative: K and A
     come from the .vtp file, which stores Float32 (the exact sum is
     checked to 1e-12 in Test-curvatureKernels)."""
     vtp = tmp_dir / "sphere.vtp"
@@ -357,33 +377,42 @@ def assert_regular_hanging_nodes(out):
     assert counts["lowValence"] == counts["boundary"] == 48, out
 
 
-def test_cylinder_snapped_hanging_node(surface_curvature, tmp_dir):
+#: Measured on the pentagons' points of the snapped cylinder (SGAC):
+#: polygons -> (max |H - 1/2|, max |K|).  Quads-only points have K = 0 to
+#: 1e-13 here; the fan average gives H from -0.04 to 0.89, K up to 1.0.
+CYLINDER_SNAPPED = {"validFans": (0.034, 0.074), "centroid": (0.037, 0.34)}
+
+
+@pytest.mark.parametrize("polygons", sorted(CYLINDER_SNAPPED))
+def test_cylinder_snapped_hanging_node(surface_curvature, tmp_dir,
+                                       polygons):
     """Hanging nodes snapped onto the cylinder.  Points of the pentagons:
-    H within 0.05 of 1/2 (measured 0.482 to 0.537, SGAC; the fan average
-    gives -0.04 to 0.89, so it fails this), |K| < 0.4 (measured up to 0.34;
-    fan average up to 1.0; quads-only points have K = 0 to 1e-13 here,
-    a polygon's centre lies inside the cylinder).  No point is flagged
-    degenerate, no hanging node low-valence: it is a regular point."""
+    H within 0.05 of 1/2 and |K| below 1.2 times the measured maximum
+    (CYLINDER_SNAPPED; the fan average fails the H bound).  No point is
+    flagged degenerate, no hanging node low-valence: it is a regular
+    point."""
     csv, sel, hanging, out = cylinder_values(surface_curvature, tmp_dir,
-                                             True)
+                                             True, "-polygons", polygons)
     assert np.abs(csv["H"][sel] - 0.5).max() < 0.05
-    assert np.abs(csv["K"][sel]).max() < 0.4
+    assert np.abs(csv["K"][sel]).max() < 1.2 * CYLINDER_SNAPPED[polygons][1]
     assert_regular_hanging_nodes(out)
     csv_f, _, _, _ = cylinder_values(surface_curvature, tmp_dir, True,
                                      "-polygons", "fanAverage")
     assert np.abs(csv_f["H"][sel] - 0.5).max() > 0.3
 
 
-def test_cylinder_collinear_hanging_node(surface_curvature, tmp_dir):
+@pytest.mark.parametrize("polygons", ["validFans", "centroid"])
+def test_cylinder_collinear_hanging_node(surface_curvature, tmp_dir,
+                                         polygons):
     """Hanging nodes on the chord (hexRef8 before snapping): the wall really
     has a groove of depth 1 - cos(pi/16) = 0.019 along the fine row there,
-    so H at a hanging node is negative for any estimator (-0.19 here,
-    -0.17 with the fan average).  What the polygon treatment must get
-    right: no zero-area triangle (nothing flagged degenerate) and K
-    bounded, |K| < 0.2 at the points of the pentagons (measured 0.097),
-    where the fan average gives K up to 28 (fails this)."""
+    so H at a hanging node is negative for any estimator (-0.15 validFans,
+    -0.19 centroid, -0.17 fan average).  What the polygon treatment must
+    get right: no zero-area triangle (nothing flagged degenerate) and K
+    bounded, |K| < 0.2 at the points of the pentagons (measured 0.080
+    validFans, 0.097 centroid), where the fan average gives K up to 28."""
     csv, sel, hanging, out = cylinder_values(surface_curvature, tmp_dir,
-                                             False)
+                                             False, "-polygons", polygons)
     assert_regular_hanging_nodes(out)
     assert np.abs(csv["K"][sel]).max() < 0.2
     assert np.all(np.isfinite(csv["H"][hanging]))
@@ -396,15 +425,19 @@ def test_cylinder_collinear_hanging_node(surface_curvature, tmp_dir):
 # Serial and decomposed on the snapped sphere
 # ---------------------------------------------------------------------------
 
-def test_snapped_sphere_parallel(snapped_sphere, env):
+@pytest.mark.parametrize("polygons", ["validFans", "centroid"])
+def test_snapped_sphere_parallel(snapped_sphere, env, tmp_path, polygons):
     """The patchCurvature utility on the snapped wall, serial and
     mpirun -np 2 (simple decomposition through polygons): the .dat rows
-    agree to PARALLEL_RTOL (1e-10), since the centres are eliminated on
-    the processor that has their face, before the sums over processors."""
-    case = os.fspath(snapped_sphere.parent)
-    serial_case = case + "-serial"
-    shutil.copytree(case, serial_case)
-    options = ["-patches", "(sphere)", "-noWriteFields"]
+    agree to PARALLEL_RTOL (1e-10).  A face is on one processor: its fan
+    weights and its centre's elimination are local, before the sums over
+    processors."""
+    case = os.fspath(tmp_path / "parallel")
+    serial_case = os.fspath(tmp_path / "serial")
+    shutil.copytree(snapped_sphere.parent, case)
+    shutil.copytree(snapped_sphere.parent, serial_case)
+    options = ["-patches", "(sphere)", "-noWriteFields", "-polygons",
+               polygons]
     pc.run(["patchCurvature"] + options, serial_case, env)
     pc.decompose(case, 2, env)
     pc.run(pc.mpirun(2) + ["patchCurvature", "-parallel"] + options, case,

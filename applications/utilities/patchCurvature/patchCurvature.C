@@ -46,8 +46,8 @@ Usage
         What the p-norm runs over, default faces
 
       - \par -polygons \<name\>
-        How polygons become triangles (centroid centroidQuads fanAverage),
-        default centroid
+        How polygons become triangles (validFans centroid centroidQuads
+        fanAverage), default validFans
 
       - \par -includeBoundary
         Boundary points of the selected surface enter the constraint value

@@ -33,7 +33,7 @@ void Foam::curvatureKernels::accumulateAngles
 )
 {
     const triFaceList& triangles = topology.triangles();
-    const scalarList& weights = topology.triangleWeights();
+    const scalarList& weights = geometry.weights();
     const List<triangleShape>& shapes = geometry.shapes();
     const boolList& valid = geometry.valid();
 

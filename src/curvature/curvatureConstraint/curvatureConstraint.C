@@ -37,7 +37,7 @@ Foam::curvatureConstraint::curvatureConstraint(const dictionary& dict)
     (
         surfaceTopology::polygonTreatmentNames.getOrDefault
         (
-            "polygons", dict, surfaceTopology::polygonTreatment::centroid
+            "polygons", dict, surfaceTopology::defaultPolygons
         )
     ),
     value_(0),

@@ -36,7 +36,7 @@ Usage
     p               3;
     aggregate       faces;
     includeBoundary no;
-    polygons        centroid;
+    polygons        validFans;
     \endverbatim
 
     \table
@@ -46,7 +46,7 @@ Usage
         p               | p-norm exponent, > 0                | no  | 3
         aggregate       | faces or points                     | no  | faces
         includeBoundary | boundary points enter the constraint | no | no
-        polygons        | triangulation of polygons (surfaceTopology) | no | centroid
+        polygons        | triangulation of polygons (surfaceTopology) | no | validFans
     \endtable
 
 SourceFiles

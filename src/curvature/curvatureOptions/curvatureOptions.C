@@ -32,6 +32,13 @@ Foam::string choices(const Foam::wordList& names)
 
 void Foam::curvatureOptions::addOptions()
 {
+    const word defaultPolygons
+    (
+        surfaceTopology::polygonTreatmentNames
+        [
+            surfaceTopology::defaultPolygons
+        ]
+    );
     argList::addOption
     (
         "scheme",
@@ -51,7 +58,7 @@ void Foam::curvatureOptions::addOptions()
         "name",
         "How polygons become triangles:"
       + choices(surfaceTopology::polygonTreatmentNames.toc())
-      + " (default centroid)"
+      + " (default " + defaultPolygons + ')' 
     );
     argList::addBoolOption
     (

@@ -147,9 +147,9 @@ void Foam::patchPointSynchroniser::syncTopology
         mesh_, edgeLabels, owner, minEqOp<label>(), labelMax
     );
 
-    // A polygon's virtual centre is a neighbour of its face's points on
-    // the one processor that has the face
-    labelList valence(topology.virtualNeighbours());
+    // A polygon's virtual centre or diagonals are neighbours of its
+    // face's points on the one processor that has the face
+    labelList valence(topology.extraNeighbours());
     forAll(edges, edgei)
     {
         if (owner[edgei] == ownId[edgei])

@@ -29,8 +29,9 @@ Description
     processor boundary is not taken as open: the face count of an edge is
     the sum over processors; the valence of a point is the number of
     distinct edges of the surface at it, each edge counted by one copy
-    chosen as for points, plus its polygons' virtual centres (each on the
-    one processor that has its face).
+    chosen as for points, plus the virtual centres or fan diagonals of its
+    polygons (surfaceTopology::extraNeighbours, each on the one processor
+    that has its face).
 
     In serial (or without shared points) everything reduces to the
     pointSynchroniser base.

@@ -18,7 +18,12 @@ Foam::surfaceTopology::polygonTreatmentNames
     { polygonTreatment::centroid, "centroid" },
     { polygonTreatment::centroidQuads, "centroidQuads" },
     { polygonTreatment::fanAverage, "fanAverage" },
+    { polygonTreatment::validFans, "validFans" },
 });
+
+
+constexpr Foam::surfaceTopology::polygonTreatment
+Foam::surfaceTopology::defaultPolygons;
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -30,6 +35,7 @@ bool Foam::surfaceTopology::hasCentre(const label n) const
         case polygonTreatment::centroid: return n > 4;
         case polygonTreatment::centroidQuads: return n > 3;
         case polygonTreatment::fanAverage: return false;
+        case polygonTreatment::validFans: return false;
     }
     return false;
 }
@@ -41,7 +47,8 @@ void Foam::surfaceTopology::addFanTriangles
     DynamicList<triFace>& triangles,
     DynamicList<scalar>& weights,
     DynamicList<label>& triangleFace,
-    DynamicList<label>& degeneratePoints
+    DynamicList<label>& degeneratePoints,
+    labelListList* fans
 ) const
 {
     const face& f = faces_[facei];
@@ -59,6 +66,11 @@ void Foam::surfaceTopology::addFanTriangles
     // Distinct fan triangles of this face, with the number of fans using each
     DynamicList<triFace> fanTriangles(n*(n - 2));
     DynamicList<label> nFans(n*(n - 2));
+    const label offset = triangles.size();
+    if (fans)
+    {
+        fans->setSize(n);
+    }
 
     for (label apex = 0; apex < n; ++apex)
     {
@@ -93,12 +105,17 @@ void Foam::surfaceTopology::addFanTriangles
 
             if (found < 0)
             {
+                found = fanTriangles.size();
                 fanTriangles.append(tri);
                 nFans.append(1);
             }
             else
             {
                 ++nFans[found];
+            }
+            if (fans)
+            {
+                (*fans)[apex].append(offset + found);
             }
         }
     }
@@ -189,7 +206,7 @@ void Foam::surfaceTopology::countEdges()
     edges_.transfer(edges);
     edgeFaceCount_.transfer(counts);
 
-    valence_ = virtualNeighbours_;
+    valence_ = extraNeighbours_;
     for (const edge& e : edges_)
     {
         ++valence_[e.first()];
@@ -232,6 +249,8 @@ Foam::surfaceTopology::surfaceTopology
     DynamicList<scalar> weights(2*faces_.size());
     DynamicList<label> triangleFace(2*faces_.size());
     DynamicList<label> degeneratePoints;
+    DynamicList<label> weightedFaces;
+    DynamicList<labelListList> faceFans;
 
     forAll(faces_, facei)
     {
@@ -261,6 +280,16 @@ Foam::surfaceTopology::surfaceTopology
                 facei, triangles, weights, triangleFace, degeneratePoints
             );
         }
+        else if (polygons_ == polygonTreatment::validFans && n > 4)
+        {
+            weightedFaces.append(facei);
+            faceFans.append(labelListList());
+            addFanTriangles
+            (
+                facei, triangles, weights, triangleFace, degeneratePoints,
+                &faceFans.last()
+            );
+        }
         else
         {
             addFanTriangles
@@ -275,13 +304,24 @@ Foam::surfaceTopology::surfaceTopology
     triangleFace_.transfer(triangleFace);
     degeneratePoints_.transfer(degeneratePoints);
 
-    virtualNeighbours_.setSize(nPoints_);
-    virtualNeighbours_ = 0;
+    weightedFaces_.transfer(weightedFaces);
+    faceFans_.transfer(faceFans);
+
+    extraNeighbours_.setSize(nPoints_);
+    extraNeighbours_ = 0;
     for (const label facei : virtualFace_)
     {
         for (const label pointi : faces_[facei])
         {
-            ++virtualNeighbours_[pointi];
+            ++extraNeighbours_[pointi];
+        }
+    }
+    for (const label facei : weightedFaces_)
+    {
+        // The other points of the face but the two along its edges
+        for (const label pointi : faces_[facei])
+        {
+            extraNeighbours_[pointi] += faces_[facei].size() - 3;
         }
     }
 

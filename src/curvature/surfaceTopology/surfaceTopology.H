@@ -21,20 +21,36 @@ Description
     How a face of n points becomes weighted triangles (entry 'polygons'):
     \table
         Name          | Triangles                                  | n
+        validFans     | its fan triangulations, weighted by shape  | > 4
         centroid      | n triangles around a virtual centre point   | > 4
         centroidQuads | as centroid, quadrilaterals too             | > 3
         fanAverage    | average over the n fan triangulations       | > 3
     \endtable
-    Triangles are always themselves, and under the default 'centroid' a
+    Triangles are always themselves, and except under centroidQuads a
     quadrilateral is the two-triangulation average of the thesis, ch. 4
     (its four corner triangles, weight 1/2, eqs. 4.2, 4.13, 4.16), so the
-    thesis's results stay reproducible.
+    thesis's results stay reproducible.  validFans is the default.
 
     fanAverage is the thesis's generalisation of ch. 4: for each apex a the
     n-2 triangles (a, a+k, a+k+1), each distinct triangle kept once with
     weight (number of fans containing it)/n.  It folds triangles over a
     non-convex polygon and makes zero-area ones at a hanging node collinear
     with its neighbours, so a flat wall of snappyHexMesh faces gets K != 0.
+
+    validFans keeps the same triangles but weights each fan by its shape
+    (triangleGeometry: a fan with a folded or zero-area triangle gets no
+    weight, fans without obtuse triangles are preferred; C1 in the
+    points).  Every fan with weight is a valid triangulation of the face,
+    so a flat wall gives H = K = 0 to round-off, and the triangles have
+    only real points, which lie on the wall: on a sphere snapped by
+    snappyHexMesh points of polygons are as accurate as points of quads
+    (voronoi: RMS H error 2.5e-5 against 3.1e-5).  A face that no point
+    of it sees whole has no valid fan: its points are flagged degenerate.
+    The diagonals count in valence(), so a hanging node is a regular point.
+    The angles of any fan sum to (n-2) pi, so Gauss-Bonnet is kept.  For
+    the sensitivities: the weights depend on the points (C1 ramps), so
+    the reverse pass has their derivative too, nonzero only where a fan
+    is near-degenerate or near-obtuse.
 
     centroid follows "Polygon Laplacian made simple" (Bunge, Herholz,
     Kazhdan, Botsch, Comput. Graph. Forum 39(2), 2020): a face gets a
@@ -55,21 +71,22 @@ Description
     followed by P^T); the angle defect of the centre is taken against
     2 pi, so the defects still sum to 2 pi chi (Gauss-Bonnet).
 
-    Limits, measured (tests/test_polygons.py): a face that is not
-    star-shaped from its point average folds a centre triangle, which is
-    not detected; on a sphere snapped by snappyHexMesh the points of
-    polygons have about 16 times the H error of points of quads (the
-    centre lies inside the sphere), against 80 times with fanAverage.
-    A dented quadrilateral folds one diagonal of the thesis's average;
-    centroidQuads treats it as the polygons (but changes the thesis's
-    values of every quadrilateral, hence not the default).
+    Limits of centroid, measured (tests/test_polygons.py): a face that is
+    not star-shaped from its point average folds a centre triangle, which
+    is not detected; on the snapped sphere the points of polygons have
+    about 16 times the H error of points of quads (SGAC; 2500 times with
+    voronoi: the centre lies inside the sphere, by about h^2/(2R), and the
+    cotangent Laplacian sees it), against 80 times with fanAverage.  A
+    dented quadrilateral folds one diagonal of the thesis's average under
+    every treatment but centroidQuads, which changes the thesis's values
+    of every quadrilateral, hence is not the default.
 
     Point indices are local (0 .. nPoints-1, virtual points after them);
     faces keep their orientation, which the triangles inherit.
 
 Usage
     \verbatim
-    polygons    centroid;   // or centroidQuads, fanAverage
+    polygons    validFans;  // or centroid, centroidQuads, fanAverage
     \endverbatim
 
 SourceFiles
@@ -105,9 +122,19 @@ public:
     // Public Data Types
 
         //- How faces of more than three points become triangles
-        enum class polygonTreatment { centroid, centroidQuads, fanAverage };
+        enum class polygonTreatment
+        {
+            centroid,
+            centroidQuads,
+            fanAverage,
+            validFans
+        };
 
         static const Enum<polygonTreatment> polygonTreatmentNames;
+
+        //- The treatment without a 'polygons' entry
+        static constexpr polygonTreatment defaultPolygons =
+            polygonTreatment::validFans;
 
 
 private:
@@ -136,8 +163,15 @@ private:
         //- Weights w_i of the face's points (face order) in each centre
         List<scalarList> virtualWeights_;
 
-        //- Number of virtual centres each point is a corner of
-        labelList virtualNeighbours_;
+        //- Faces whose fans are weighted by their shape (validFans)
+        labelList weightedFaces_;
+
+        //- Of each weighted face, its fans' triangles (n fans of n-2)
+        List<labelListList> faceFans_;
+
+        //- Neighbours of each point not along an edge: virtual centres,
+        //  the diagonals of weighted faces
+        labelList extraNeighbours_;
 
         //- Edges (undirected, from consecutive face points)
         edgeList edges_;
@@ -165,14 +199,16 @@ private:
         //- True if a face of n points gets a virtual centre
         bool hasCentre(const label n) const;
 
-        //- Append the distinct fan triangles of a face
+        //- Append the distinct fan triangles of a face; the triangles of
+        //  each fan (indices into triangles) to fans if given
         void addFanTriangles
         (
             const label facei,
             DynamicList<triFace>& triangles,
             DynamicList<scalar>& weights,
             DynamicList<label>& triangleFace,
-            DynamicList<label>& degeneratePoints
+            DynamicList<label>& degeneratePoints,
+            labelListList* fans = nullptr
         ) const;
 
         //- Append a virtual centre of a face and its n triangles
@@ -197,7 +233,7 @@ public:
         (
             const UList<face>& faces,
             const label nPoints,
-            const polygonTreatment polygons = polygonTreatment::centroid
+            const polygonTreatment polygons = defaultPolygons
         );
 
 
@@ -229,11 +265,18 @@ public:
         const labelList& edgeFaceCount() const { return edgeFaceCount_; }
         const labelList& valence() const { return valence_; }
 
-        //- Number of virtual centres each point is a corner of (local:
-        //  a centre belongs to one face, on one processor)
-        const labelList& virtualNeighbours() const
+        //- Faces whose fan weights follow their shape (validFans)
+        const labelList& weightedFaces() const { return weightedFaces_; }
+
+        //- Of each weighted face, the triangles of each of its fans
+        const List<labelListList>& faceFans() const { return faceFans_; }
+
+        //- Neighbours of each point not along an edge: the virtual
+        //  centres and the diagonals of weighted faces it is a corner of
+        //  (local: a face is on one processor)
+        const labelList& extraNeighbours() const
         {
-            return virtualNeighbours_;
+            return extraNeighbours_;
         }
 
         //- Topological flags of each point (curvatureFlags bits)

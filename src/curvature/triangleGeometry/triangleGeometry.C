@@ -6,6 +6,30 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "triangleGeometry.H"
+#include "mathematicalConstants.H"
+#include "unitConversion.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
+
+namespace
+{
+
+// The C1 step 3x^2 - 2x^3 of x clamped to [0, 1]; 0 for NaN
+Foam::scalar smoothStep(const Foam::scalar x)
+{
+    if (!(x > 0))
+    {
+        return 0;
+    }
+    if (x >= 1)
+    {
+        return 1;
+    }
+    return x*x*(3 - 2*x);
+}
+
+} // End anonymous namespace
+
 
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
 
@@ -38,6 +62,91 @@ Foam::triangleShape Foam::triangleShape::of
     }
 
     return shape;
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::triangleGeometry::weighFans
+(
+    const surfaceTopology& topology,
+    const pointField& points
+)
+{
+    // Constants of the fan weights (see the header)
+    const scalar q0 = 0.2;
+    const scalar thetaLim = degToRad(100);
+    const scalar dTheta = degToRad(10);
+    const scalar epsilon = 1e-3;
+
+    const labelList& weightedFaces = topology.weightedFaces();
+    const List<labelListList>& faceFans = topology.faceFans();
+
+    forAll(weightedFaces, facei)
+    {
+        const face& f = topology.faces()[weightedFaces[facei]];
+        const labelListList& fans = faceFans[facei];
+        const vector areaNormal = f.areaNormal(points);
+        const scalar areaMag = mag(areaNormal);
+        const vector unitNormal =
+            std::isgreater(areaMag, scalar(0)) ? areaNormal/areaMag : Zero;
+
+        scalarList omega(fans.size());
+        scalar omegaSum = 0;
+        forAll(fans, fani)
+        {
+            scalar validity = 1;
+            scalar acuteness = 1;
+            for (const label trii : fans[fani])
+            {
+                const triangleShape& shape = shapes_[trii];
+                const scalar perimeterSqr =
+                    shape.sqrEdge[0] + shape.sqrEdge[1] + shape.sqrEdge[2];
+                const scalar quality =
+                    perimeterSqr > 0
+                  ? 4*::sqrt(3.0)*(areaVectors_[trii] & unitNormal)
+                   /perimeterSqr
+                  : 0;
+                // An invalid (zero-area) triangle removes its fan: its
+                // s(q/q0) < 1e-20 there, so the step is not felt
+                validity *= valid_[trii] ? smoothStep(quality/q0) : 0;
+                acuteness *= smoothStep
+                (
+                    (thetaLim - shape.angle[shape.largestAngle()])/dTheta
+                );
+            }
+            omega[fani] = validity*(acuteness + epsilon);
+            omegaSum += omega[fani];
+        }
+
+        if (!(omegaSum > 0))
+        {
+            // No point sees the whole face: the fan average, flagged
+            for (const labelList& fan : fans)
+            {
+                for (const label trii : fan)
+                {
+                    valid_[trii] = false;
+                }
+            }
+            continue;
+        }
+
+        for (const labelList& fan : fans)
+        {
+            for (const label trii : fan)
+            {
+                weights_[trii] = 0;
+            }
+        }
+        forAll(fans, fani)
+        {
+            for (const label trii : fans[fani])
+            {
+                weights_[trii] += omega[fani]/omegaSum;
+            }
+        }
+    }
 }
 
 
@@ -75,6 +184,9 @@ void Foam::triangleGeometry::update
          && std::isfinite(perimeterSqr)
          && shape.area > 1e-12*perimeterSqr;
     }
+
+    weights_ = topology.triangleWeights();
+    weighFans(topology, points);
 }
 
 // ************************************************************************* //

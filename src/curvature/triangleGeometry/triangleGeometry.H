@@ -30,6 +30,27 @@ Description
     round-off, or whose points are not finite, is marked invalid; the
     estimators skip it and flag its points.
 
+    Triangle weights: the topology's, except for the faces it weights by
+    shape (polygons validFans, faces of 5 or more points).  There each fan
+    triangulation T of the face gets
+        omega_T = prod_t s(q_t/q0) (prod_t s((theta_lim - theta_t)/dtheta)
+                  + epsilon)
+    over its triangles t, with s(x) = 3x^2 - 2x^3 on [0, 1] (0 below, 1
+    above: C1), q_t = 4 sqrt(3) (a_t . n_f)/(sum of squared edges) the
+    signed shape quality of t against the face's unit normal n_f (1 for an
+    equilateral triangle, 0 for a zero-area one, negative if folded),
+    q0 = 0.2, theta_t the largest angle of t, theta_lim = 100 deg,
+    dtheta = 10 deg, epsilon = 1e-3.  A triangle's weight is the sum of
+    omega_T over the fans containing it over the sum of all omega_T.  So
+    a fan with a folded or zero-area triangle (a collinear hanging node,
+    a non-convex face) has no weight, fans without obtuse triangles are
+    preferred (the mixed area schemes handle obtuse triangles worst), a
+    well-shaped convex face is the plain fan average of the thesis's
+    generalisation, and the weights are C1 in the points.  A face with no
+    fan of positive weight (no point sees the whole face) keeps the fan
+    average and its triangles are marked invalid, so its points are
+    flagged degenerate.
+
 SourceFiles
     triangleGeometry.C
 
@@ -86,8 +107,23 @@ class triangleGeometry
         //- Area vector (1/2 (r1 - r0) x (r2 - r0)), eq. 2.21
         vectorField areaVectors_;
 
-        //- False for zero-area or non-finite triangles
+        //- False for zero-area or non-finite triangles, and for the
+        //  triangles of a weighted face without a valid fan
         boolList valid_;
+
+        //- Weight of each triangle in its face's average: the topology's,
+        //  or for weighted faces (validFans) from their fans' shapes
+        scalarList weights_;
+
+
+    // Private Member Functions
+
+        //- The weights of the fans of the weighted faces
+        void weighFans
+        (
+            const surfaceTopology& topology,
+            const pointField& points
+        );
 
 
 public:
@@ -106,6 +142,7 @@ public:
         const List<triangleShape>& shapes() const { return shapes_; }
         const vectorField& areaVectors() const { return areaVectors_; }
         const boolList& valid() const { return valid_; }
+        const scalarList& weights() const { return weights_; }
 };
 
 

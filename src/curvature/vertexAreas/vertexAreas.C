@@ -19,7 +19,7 @@ void Foam::curvatureKernels::accumulateVertexAreas
 )
 {
     const triFaceList& triangles = topology.triangles();
-    const scalarList& weights = topology.triangleWeights();
+    const scalarList& weights = geometry.weights();
     const List<triangleShape>& shapes = geometry.shapes();
     const vectorField& areaVectors = geometry.areaVectors();
     const boolList& valid = geometry.valid();

@@ -16,7 +16,8 @@ Description
     Vertex-centred finite volumes from an area scheme's parts: the node
     area A_M = sum over its triangles of w A_i (eq. 2.11) and the
     area-partitioned node normal N_M = sum of w (A_i/A) N (eqs. 2.13, 2.16),
-    w being the triangle's weight in its face's fan average (eq. 4.2).
+    w being the triangle's weight in its face's average (eq. 4.2 for
+    quadrilaterals; triangleGeometry::weights).
 
 SourceFiles
     vertexAreas.C

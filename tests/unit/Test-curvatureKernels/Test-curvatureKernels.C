@@ -12,7 +12,8 @@ Description
     equations: each area scheme's parts on single triangles (equilateral,
     right, obtuse at 100 and 120 degrees), the fan average of quadrilaterals
     and pentagons, the virtual centres of polygons (prolongation,
-    restriction, Gauss-Bonnet on a cube with a hanging node), and eqs. 2.38
+    restriction, Gauss-Bonnet on a cube with a hanging node), the shape
+    weights of the fans of a pentagon with a hanging node, and eqs. 2.38
     and 3.7 on a regular tetrahedron.
 
     Prints one line per check and closes with "N passed, M failed"; exits
@@ -75,6 +76,49 @@ static void checkShares
             actual[i]
         );
     }
+}
+
+
+//- A face of all the points, in order: the number of its triangles, the
+//  weight of one, and the weights' sums (n - 2, and the face's area when
+//  weighting the triangles' areas)
+static void checkWeightedFace
+(
+    const string& name,
+    const pointField& points,
+    const surfaceTopology::polygonTreatment polygons,
+    const label nTriangles,
+    const triFace& triangle,
+    const scalar triangleWeight
+)
+{
+    labelList labels(points.size());
+    forAll(labels, i)
+    {
+        labels[i] = i;
+    }
+    const faceList faces({face(labels)});
+    const surfaceTopology topology(faces, points.size(), polygons);
+    triangleGeometry geometry;
+    geometry.update(topology, points);
+
+    check(name + ": triangles", nTriangles, topology.triangles().size());
+    scalar weightSum = 0;
+    scalar area = 0;
+    scalar weight = -1;
+    forAll(topology.triangles(), trii)
+    {
+        const scalar w = geometry.weights()[trii];
+        weightSum += w;
+        area += w*geometry.shapes()[trii].area;
+        if (triFace::compare(topology.triangles()[trii], triangle))
+        {
+            weight = w;
+        }
+    }
+    check(name + ": weights sum", points.size() - 2, weightSum);
+    check(name + ": weighted area", faces[0].mag(points), area);
+    check(name + ": weight of the triangle", triangleWeight, weight);
 }
 
 
@@ -283,31 +327,14 @@ int main(int argc, char *argv[])
             const scalar angle = 2*pi*i/5;
             points[i] = point(::cos(angle), ::sin(angle), 0);
         }
-        const faceList faces({face({0, 1, 2, 3, 4})});
-        const surfaceTopology topology
+        checkWeightedFace
         (
-            faces,
-            points.size(),
-            surfaceTopology::polygonTreatment::fanAverage
-        );
-        triangleGeometry geometry;
-        geometry.update(topology, points);
-
-        check("pentagon: fan triangles", 10, topology.triangles().size());
-        scalar weightSum = 0;
-        scalar area = 0;
-        forAll(topology.triangles(), trii)
-        {
-            weightSum += topology.triangleWeights()[trii];
-            area +=
-                topology.triangleWeights()[trii]*geometry.shapes()[trii].area;
-        }
-        check("pentagon: weights sum", 3, weightSum);
-        check
-        (
-            "pentagon: weighted area",
-            faces[0].mag(points),
-            area
+            "pentagon, fanAverage",
+            points,
+            surfaceTopology::polygonTreatment::fanAverage,
+            10,
+            triFace(0, 1, 2),
+            0.4
         );
     }
 
@@ -330,7 +357,12 @@ int main(int argc, char *argv[])
             face({0, 3, 2, 8, 1}), face({4, 5, 6, 7}), face({0, 1, 5, 4}),
             face({2, 3, 7, 6}), face({0, 4, 7, 3}), face({1, 8, 2, 6, 5})
         });
-        const surfaceTopology topology(faces, points.size());
+        const surfaceTopology topology
+        (
+            faces,
+            points.size(),
+            surfaceTopology::polygonTreatment::centroid
+        );
         check("hanging cube: virtual centres", 2, topology.nVirtualPoints());
         check
         (
@@ -358,7 +390,7 @@ int main(int argc, char *argv[])
         check("hanging cube: P^T at point 0", 0.2, values[0]);
         check("hanging cube: P^T total", 2, sum(values));
 
-        for (const char* polygons : {"centroid", "fanAverage"})
+        for (const char* polygons : {"validFans", "centroid", "fanAverage"})
         {
             dictionary dict;
             dict.add("polygons", polygons);
@@ -382,6 +414,32 @@ int main(int argc, char *argv[])
             check(string(polygons) + ": hanging cube, sum K A = 4 pi",
                 4*pi, defect);
         }
+    }
+
+    // validFans on the square (0 0) (2 0) (2 2) (0 2) with the collinear
+    // hanging node h = (1 0): the fans from 0 and 2 hold the zero-area
+    // triangle (0 h 2) and get no weight; the fan from h has only right
+    // and acute triangles (weight 1 + eps); the fans from (2 2) and (0 2)
+    // each hold a triangle obtuse at h (116.6 deg, weight eps).  The
+    // triangle (h (2 0) (2 2)) is in the fans from h and from (2 2), so
+    // its weight is (1 + 2 eps)/(1 + 3 eps), eps = 1e-3; the weights still
+    // sum to n - 2 = 3 and the weighted areas to the face's, 4.
+    {
+        const pointField points
+        ({
+            point(0, 0, 0), point(1, 0, 0), point(2, 0, 0), point(2, 2, 0),
+            point(0, 2, 0)
+        });
+        const scalar eps = 1e-3;
+        checkWeightedFace
+        (
+            "pentagon with a hanging node, validFans",
+            points,
+            surfaceTopology::polygonTreatment::validFans,
+            10,
+            triFace(1, 2, 3),
+            (1 + 2*eps)/(1 + 3*eps)
+        );
     }
 
     // Regular tetrahedron, vertices (+-1, +-1, +-1) with an even number of

@@ -101,13 +101,14 @@ void Foam::curvatureEstimators::cotangent::estimate
         }
     }
 
-    // A point of an invalid triangle is degenerate; a centre's triangle
+    // A point of an invalid triangle is degenerate (not if the triangle
+    // has no weight: a fan that validFans leaves out); a centre's triangle
     // makes its whole face so, since the centre's sums reach every point
     labelList triangleFlags(topology.nExtendedPoints(), Zero);
     const triFaceList& triangles = topology.triangles();
     forAll(triangles, trii)
     {
-        if (!geometry_.valid()[trii])
+        if (!geometry_.valid()[trii] && geometry_.weights()[trii] > 0)
         {
             for (const label pointi : triangles[trii])
             {

@@ -18,7 +18,8 @@ Description
     the angle defect (eq. 3.7), both over the vertex-centred finite volumes
     of an area scheme (areaScheme), principal and total curvature from them
     (eqs. 5.5, 5.7).  Polygons enter as surfaceTopology triangulates them
-    (ch. 4 for quadrilaterals; virtual centres for larger polygons): the
+    (ch. 4 for quadrilaterals; for larger polygons shape-weighted fans, whose
+    weights triangleGeometry computes, or virtual centres): the
     per-triangle kernels run over the points extended by the centres, and
     the centres are eliminated from the per-point sums by P^T before those
     are completed over processors.

@@ -96,7 +96,7 @@ Usage
         p               | p-norm exponent, > 0                 | no  | 3
         aggregate       | faces or points                      | no  | faces
         includeBoundary | boundary points enter the constraint | no  | no
-        polygons        | centroid, centroidQuads, fanAverage (surfaceTopology) | no | centroid
+        polygons        | validFans centroid centroidQuads fanAverage (surfaceTopology) | no | validFans
         writeFields     | write the fields at write times      | no  | yes
         writeVtk        | also write the surface as .vtp       | no  | no
     \endtable
