@@ -447,3 +447,58 @@ def test_snapped_sphere_parallel(snapped_sphere, env, tmp_path, polygons):
     assert len(serial) == len(parallel) == 1
     pc.assert_rows_agree(serial[0], parallel[0], names)
     assert serial[0]["constraint"] > 0
+
+
+# ---------------------------------------------------------------------------
+# The stock motorBike case, meshed coarsely
+# ---------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def motorbike(tmp_path_factory, env):
+    """simpleFoam/motorBike of the OpenFOAM tutorials, snappyHexMesh at
+    surface level (3 4), features at 4, the box at 2, no layers (about
+    6 s): its floor lowerWall (z = 0) has 942 faces, 149 of 5-7 points
+    (hanging nodes), some non-convex."""
+    source = os.path.join(env["FOAM_TUTORIALS"], "incompressible",
+                          "simpleFoam", "motorBike")
+    case = tmp_path_factory.mktemp("motorBike") / "case"
+    shutil.copytree(source, case, symlinks=False)
+    shutil.copy(os.path.join(env["FOAM_TUTORIALS"], "resources", "geometry",
+                             "motorBike.obj.gz"),
+                case / "constant" / "triSurface")
+    dictionary = case / "system" / "snappyHexMeshDict"
+    text = dictionary.read_text()
+    for old, new in (("level (5 6);", "level (3 4);"),
+                     ("            level 6;", "            level 4;"),
+                     ("levels ((1E15 4));", "levels ((1E15 2));"),
+                     ("addLayers       true;", "addLayers       false;")):
+        assert old in text, old
+        text = text.replace(old, new)
+    dictionary.write_text(text)
+    for args in (["surfaceFeatureExtract"], ["blockMesh"],
+                 ["snappyHexMesh", "-overwrite"]):
+        pc.run(args, case, env)
+    return case
+
+
+@pytest.mark.parametrize("polygons, flat", [("validFans", True),
+                                            ("centroid", True),
+                                            ("fanAverage", False)])
+def test_motorbike_floor_is_flat(motorbike, env, polygons, flat):
+    """The motorBike floor through the patchCurvature utility: K = 0 to
+    1e-11 (round-off of defects of 1e-15 over point areas of about 1e-4
+    m^2; measured 5.6e-13) and constraint < 1e-14 with validFans and
+    centroid, nothing degenerate; the fan average gives K from -5.5 to 2.2
+    and a constraint of 4.2e-4 (the issue's numbers)."""
+    case = motorbike
+    pc.run(["patchCurvature", "-patches", "(lowerWall)", "-noWriteFields",
+            "-polygons", polygons], case, env)
+    rows, _ = pc.read_dat(pc.dat_file(case))
+    row = rows[-1]
+    K = max(abs(row["min(K)"]), abs(row["max(K)"]))
+    if flat:
+        assert K < 1e-11 and row["constraint"] < 1e-14, row
+        assert row["n(degenerate)"] == 0, row
+    else:
+        assert K > 1 and row["constraint"] > 1e-4, row
+    shutil.rmtree(os.path.join(case, "postProcessing"))

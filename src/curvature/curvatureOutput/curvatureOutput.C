@@ -112,7 +112,8 @@ void Foam::curvatureOutput::printSummary
         << topology.nPolygonFaces() << " other polygons)" << nl
         << "Polygons: "
         << surfaceTopology::polygonTreatmentNames[topology.polygons()]
-        << " (" << topology.nVirtualPoints() << " virtual centres)" << nl
+        << " (" << topology.weightedFaces().size() << " shape-weighted, "
+        << topology.nVirtualPoints() << " with a virtual centre)" << nl
         << "Estimator: " << constraint.estimator().description() << nl
         << "Included: " << constraint.nIncludedPoints() << " points, "
         << constraint.nIncludedFaces() << " faces" << nl << nl;

@@ -75,7 +75,7 @@ Description
     not star-shaped from its point average folds a centre triangle, which
     is not detected; on the snapped sphere the points of polygons have
     about 16 times the H error of points of quads (SGAC; 2500 times with
-    voronoi: the centre lies inside the sphere, by about h^2/(2R), and the
+    voronoi: the centre lies inside the sphere, and the
     cotangent Laplacian sees it), against 80 times with fanAverage.  A
     dented quadrilateral folds one diagonal of the thesis's average under
     every treatment but centroidQuads, which changes the thesis's values

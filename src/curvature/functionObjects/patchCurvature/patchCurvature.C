@@ -191,6 +191,12 @@ void Foam::functionObjects::patchCurvature::writeFileHeader(Ostream& os)
     (
         os, "includeBoundary", Switch(constraint_->includeBoundary())
     );
+    writeHeaderValue
+    (
+        os,
+        "polygons",
+        surfaceTopology::polygonTreatmentNames[constraint_->polygons()]
+    );
     writeCommented(os, "Time");
     writeTabbed(os, "constraint");
     for (const word& quantity : curvatureFields::quantityNames())
