@@ -226,8 +226,9 @@ def test_snapped_sphere_mesh(snapped_sphere):
 #: (bound on points of polygons, bound on polygons/quads-only ratio).
 #: Measured (polygons RMS, quads RMS): validFans voronoi 2.5e-5, 3.1e-5
 #: (as accurate as quads: voronoi is nearly exact on points on a sphere);
-#: validFans SGAC 0.074, 0.0051 (the mixed area of the obtuse triangles a
-#: hanging node makes: K's RMS error is the same 0.074); centroid SGAC
+#: validFans SGAC 0.074, 0.0051 (an area error, K's RMS error is the same
+#: 0.074, at the points of 3 faces with angles near 120 degrees, where the
+#: GAC parts overshoot; 0.010 at the hanging nodes); centroid SGAC
 #: 0.083 and voronoi 0.077 (the centre lies inside the sphere); fanAverage
 #: SGAC 0.40 (fails every bound here).
 SPHERE_BOUNDS = {
