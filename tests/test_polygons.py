@@ -10,18 +10,15 @@
 """
 
 import os
+import pathlib
 import shutil
-import subprocess
 
 import numpy as np
 import pytest
 
 import surfaces
+import foamcase as pc
 from conftest import write_obj
-
-TESTS_DIR = os.path.dirname(os.path.abspath(__file__))
-SNAPPED_SPHERE = os.path.join(TESTS_DIR, "cases", "snappedSphere")
-TIMEOUT = 120
 
 
 # ---------------------------------------------------------------------------
@@ -112,17 +109,21 @@ def test_flat_wall_generator():
     assert sum(np.sum(np.abs(t) < 1e-12) for t in turns) >= 6
 
 
+@pytest.mark.parametrize("polygons", ["default", "centroid"])
 @pytest.mark.parametrize("scheme", ["SGAC", "voronoi", "correctedVoronoi",
                                     "barycentric"])
-def test_flat_wall_is_flat(surface_curvature, tmp_dir, scheme):
-    """Default polygons (centroid): H = K = 0 and constraint 0 on the
-    interior points.  Tolerance 1e-12: the fine cell is 1, so H and K are
-    round-off of O(1) sums (1e-15 each) over a few dozen triangles."""
+def test_flat_wall_is_flat(surface_curvature, tmp_dir, scheme, polygons):
+    """validFans (the default) and centroid: H = K = 0 and constraint 0 on
+    the interior points, nothing degenerate.  Tolerance 1e-12: the fine
+    cell is 1, so H and K are round-off of O(1) sums (1e-15 each) over a
+    few dozen triangles."""
     path = write_obj(flat_polygon_wall(), tmp_dir / "flat.obj")
-    rc, out, csv = surface_curvature(path, "-scheme", scheme)
+    options = [] if polygons == "default" else ["-polygons", polygons]
+    rc, out, csv = surface_curvature(path, "-scheme", scheme, *options)
     assert rc == 0, out
-    assert "Polygons: centroid" in out, out
-    interior = ~_boundary_points(flat_polygon_wall())
+    name = "validFans" if polygons == "default" else polygons
+    assert f"Polygons: {name}" in out, out
+    interior = ~flat_polygon_wall().boundary_points()
     assert np.abs(csv["H"][interior]).max() < 1e-12
     assert np.abs(csv["K"][interior]).max() < 1e-12
     assert _constraint(out) < 1e-12, out
@@ -137,24 +138,10 @@ def test_flat_wall_fan_average_fails(surface_curvature, tmp_dir):
     path = write_obj(flat_polygon_wall(), tmp_dir / "flat.obj")
     rc, out, csv = surface_curvature(path, "-polygons", "fanAverage")
     assert rc == 0, out
-    interior = ~_boundary_points(flat_polygon_wall())
+    interior = ~flat_polygon_wall().boundary_points()
     assert np.abs(csv["K"][interior]).max() > 1e-3
     assert " degenerate 0 " not in out, out
     assert _constraint(out) > 1e-4, out
-
-
-def _boundary_points(mesh):
-    P = mesh.points
-    edges = {}
-    for f in mesh.faces:
-        for i in range(len(f)):
-            e = tuple(sorted((f[i], f[(i + 1) % len(f)])))
-            edges[e] = edges.get(e, 0) + 1
-    boundary = np.zeros(len(P), bool)
-    for (a, b), n in edges.items():
-        if n == 1:
-            boundary[[a, b]] = True
-    return boundary
 
 
 def _constraint(out):
@@ -174,20 +161,22 @@ def dented_quad_wall(dent=0.1):
     return mesh
 
 
-@pytest.mark.parametrize("polygons, flat", [("centroid", False),
+@pytest.mark.parametrize("polygons, flat", [("validFans", False),
+                                            ("centroid", False),
                                             ("centroidQuads", True)])
 def test_dented_quad(surface_curvature, tmp_dir, polygons, flat):
     """A non-convex quad on a flat wall.  The thesis's two-triangulation
-    average (the default for quads) folds one diagonal: K != 0 (> 1e-3) at
-    its points.  centroidQuads triangulates quads around their centre too:
-    K = 0 to 1e-12 (round-off, unit cells).  Quads keep the thesis's
-    average by default so that its results stay reproducible."""
+    average (quads under validFans and centroid) folds one diagonal:
+    K != 0 (> 1e-3) at its points.  centroidQuads triangulates quads
+    around their centre too: K = 0 to 1e-12 (round-off, unit cells).
+    Quads keep the thesis's average by default so that its results stay
+    reproducible."""
     mesh = dented_quad_wall()
     assert sum(corner_turns(mesh, f).min() < 0 for f in mesh.faces) == 1
     path = write_obj(mesh, tmp_dir / "dart.obj")
     rc, out, csv = surface_curvature(path, "-polygons", polygons)
     assert rc == 0, out
-    K = np.abs(csv["K"][~_boundary_points(mesh)]).max()
+    K = np.abs(csv["K"][~mesh.boundary_points()]).max()
     assert (K < 1e-12) if flat else (K > 1e-3), K
 
 
@@ -195,50 +184,15 @@ def test_dented_quad(surface_curvature, tmp_dir, polygons, flat):
 # A sphere of radius 1 snapped by snappyHexMesh
 # ---------------------------------------------------------------------------
 
-def _run(args, cwd):
-    proc = subprocess.run(args, cwd=cwd, capture_output=True, text=True,
-                          timeout=TIMEOUT)
-    assert proc.returncode == 0, (args, (proc.stdout + proc.stderr)[-3000:])
-    return proc.stdout
-
-
-def read_obj(path):
-    points, faces = [], []
-    with open(path) as f:
-        for line in f:
-            if line.startswith("v "):
-                points.append([float(v) for v in line.split()[1:4]])
-            elif line.startswith("f "):
-                faces.append([int(t.split("/")[0]) - 1
-                              for t in line.split()[1:]])
-    return surfaces.Mesh(np.array(points), faces)
-
-
 @pytest.fixture(scope="module")
 def snapped_sphere(tmp_path_factory):
-    """blockMesh + snappyHexMesh of tests/cases/snappedSphere (about 2 s),
-    the wall patch written as OBJ by surfaceMeshExtract (its normals point
-    into the sphere, out of the fluid, as the patch's)."""
+    """The wall of surfaces.snapped_sphere as an OBJ with outward normals
+    (fluid outside: H = +1), in the directory of its case."""
     for exe in ("blockMesh", "snappyHexMesh", "surfaceMeshExtract"):
         assert shutil.which(exe), f"{exe} not on PATH: source etc/bashrc"
     case = tmp_path_factory.mktemp("snappedSphere") / "case"
-    shutil.copytree(SNAPPED_SPHERE, case)
-    _run(["blockMesh"], case)
-    _run(["snappyHexMesh", "-overwrite"], case)
-    _run(["surfaceMeshExtract", "-patches", "(sphere)", "sphere.obj"], case)
-    return case / "sphere.obj"
-
-
-def point_kinds(mesh):
-    """(points of a face of more than 4 points, points of quads only)."""
-    of_polygon = np.zeros(len(mesh.points), bool)
-    quads_only = np.ones(len(mesh.points), bool)
-    for f in mesh.faces:
-        if len(f) > 4:
-            of_polygon[f] = True
-        if len(f) != 4:
-            quads_only[f] = False
-    return of_polygon, quads_only
+    mesh = surfaces.snapped_sphere(case)
+    return pathlib.Path(write_obj(mesh, case / "sphere.obj"))
 
 
 def rms(e):
@@ -246,10 +200,10 @@ def rms(e):
 
 
 def sphere_errors(surface_curvature, path, *options):
-    rc, out, csv = surface_curvature(path, "-flipNormals", *options)
+    rc, out, csv = surface_curvature(path, *options)
     assert rc == 0, out
-    mesh = read_obj(path)
-    of_polygon, quads_only = point_kinds(mesh)
+    mesh = surfaces.read_obj(path)
+    of_polygon, quads_only = surfaces.point_kinds(mesh)
     error = csv["H"] - 1.0
     return rms(error[of_polygon]), rms(error[quads_only]), csv, out
 
@@ -257,46 +211,61 @@ def sphere_errors(surface_curvature, path, *options):
 def test_snapped_sphere_mesh(snapped_sphere):
     """The snapped wall has what the test is about: many 5- and 6-point
     faces, points exactly on the sphere (to 1e-6)."""
-    mesh = read_obj(snapped_sphere)
+    mesh = surfaces.read_obj(snapped_sphere)
     sizes = np.array([len(f) for f in mesh.faces])
     assert np.sum(sizes > 4) > 0.2 * len(sizes), np.bincount(sizes)
     assert np.all(sizes <= 6) and np.all(sizes >= 4)
     r = np.linalg.norm(mesh.points, axis=1)
     assert np.abs(r - 1).max() < 1e-6
-    of_polygon, quads_only = point_kinds(mesh)
+    of_polygon, quads_only = surfaces.point_kinds(mesh)
     assert quads_only.sum() > 500
 
 
-def test_snapped_sphere_polygons(surface_curvature, snapped_sphere):
-    """H on the snapped sphere (exact 1), SGAC.
-
-    Measured: RMS error 0.083 on points of polygons with centroid, 0.40
-    with the old fan average, 0.0051 on points of quads only under both.
-    Required: centroid at most 0.1 and at most a third of the fan average
-    on points of polygons; quads-only points identical under both (their
-    rings have no polygon) and below 0.01.  Points of polygons are still
-    about 16 times less accurate than points of quads: the virtual centre
-    lies inside the sphere (by about h^2/(2R)), which the cotangent
-    Laplacian sees; not yet 'as accurate as quads' (issue 7, part 1 b)."""
-    poly_c, quads_c, csv_c, out = sphere_errors(surface_curvature,
-                                                snapped_sphere)
-    assert "Polygons: centroid" in out, out
-    poly_f, quads_f, csv_f, _ = sphere_errors(surface_curvature,
-                                              snapped_sphere,
-                                              "-polygons", "fanAverage")
-    _, quads_only = point_kinds(read_obj(snapped_sphere))
-    assert poly_c < 0.1 and poly_c < poly_f / 3, (poly_c, poly_f)
-    assert quads_c < 0.01, quads_c
-    assert np.abs(csv_c["H"] - csv_f["H"])[quads_only].max() < 1e-12
+#: Required RMS H error on the snapped sphere: (polygons, scheme) ->
+#: (bound on points of polygons, bound on polygons/quads-only ratio).
+#: Measured (polygons RMS, quads RMS): validFans voronoi 2.5e-5, 3.1e-5
+#: (as accurate as quads: voronoi is nearly exact on points on a sphere);
+#: validFans SGAC 0.074, 0.0051 (an area error, K's RMS error is the same
+#: 0.074, at the points of 3 faces with angles near 120 degrees, where the
+#: GAC parts overshoot; 0.010 at the hanging nodes); centroid SGAC
+#: 0.083 and voronoi 0.077 (the centre lies inside the sphere); fanAverage
+#: SGAC 0.40 (fails every bound here).
+SPHERE_BOUNDS = {
+    ("validFans", "voronoi"): (1e-4, 2.0),
+    ("validFans", "SGAC"): (0.08, 20),
+    ("centroid", "SGAC"): (0.1, 20),
+}
 
 
-@pytest.mark.parametrize("polygons", ["centroid", "fanAverage"])
+@pytest.mark.parametrize("polygons, scheme", sorted(SPHERE_BOUNDS))
+def test_snapped_sphere_polygons(surface_curvature, snapped_sphere,
+                                 polygons, scheme):
+    """RMS H error (exact 1) on points of polygons and of quads only,
+    against SPHERE_BOUNDS; at most a quarter of the fan average's error on
+    points of polygons; points of quads only identical to the fan
+    average's to 1e-12 (their rings have no polygon)."""
+    poly, quads, csv, out = sphere_errors(surface_curvature, snapped_sphere,
+                                          "-polygons", polygons,
+                                          "-scheme", scheme)
+    assert f"Polygons: {polygons}" in out, out
+    poly_f, _, csv_f, _ = sphere_errors(surface_curvature, snapped_sphere,
+                                        "-polygons", "fanAverage",
+                                        "-scheme", scheme)
+    bound, ratio = SPHERE_BOUNDS[(polygons, scheme)]
+    assert poly < bound and poly < ratio * quads, (poly, quads)
+    assert poly < poly_f / 4, (poly, poly_f)
+    _, quads_only = surfaces.point_kinds(surfaces.read_obj(snapped_sphere))
+    assert np.abs(csv["H"] - csv_f["H"])[quads_only].max() < 1e-12
+
+
+@pytest.mark.parametrize("polygons", ["validFans", "centroid", "fanAverage"])
 def test_snapped_sphere_gauss_bonnet(surface_curvature, snapped_sphere,
                                      polygons):
     """Closed wall: sum of K A_M over the points = 4 pi (the angle defects
-    of a sphere's triangulation).  The centres' defects are handed to the
-    face points, so the total is kept.  Tolerance 1e-10 relative: the csv
-    has 17 digits, and the sum of the defects is exact but for round-off."""
+    of a sphere's triangulation).  Any fan's angles sum to (n - 2) pi, and
+    the centres' defects are handed to the face points, so the total is
+    kept under every treatment.  Tolerance 1e-10 relative: the csv has 17
+    digits, and the sum of the defects is exact but for round-off."""
     rc, out, csv = surface_curvature(snapped_sphere, "-polygons", polygons,
                                      "-fields", "(pointK pointArea)")
     assert rc == 0, out
@@ -374,7 +343,7 @@ def cylinder_values(surface_curvature, tmp_dir, snapped, *options):
     rc, out, csv = surface_curvature(path, *options)
     assert rc == 0, out
     z = mesh.points[:, 2]
-    of_polygon, _ = point_kinds(mesh)
+    of_polygon, _ = surfaces.point_kinds(mesh)
     interior = (z > 1e-9) & (z < z.max() - 1e-9)
     return csv, of_polygon & interior, hanging, out
 
@@ -394,36 +363,128 @@ def assert_regular_hanging_nodes(out):
     assert counts["lowValence"] == counts["boundary"] == 48, out
 
 
-def test_cylinder_snapped_hanging_node(surface_curvature, tmp_dir):
+#: Measured on the pentagons' points of the snapped cylinder (SGAC):
+#: polygons -> (max |H - 1/2|, max |K|).  Quads-only points have K = 0 to
+#: 1e-13 here; the fan average gives H from -0.04 to 0.89, K up to 1.0.
+CYLINDER_SNAPPED = {"validFans": (0.034, 0.074), "centroid": (0.037, 0.34)}
+
+
+@pytest.mark.parametrize("polygons", sorted(CYLINDER_SNAPPED))
+def test_cylinder_snapped_hanging_node(surface_curvature, tmp_dir,
+                                       polygons):
     """Hanging nodes snapped onto the cylinder.  Points of the pentagons:
-    H within 0.05 of 1/2 (measured 0.482 to 0.537, SGAC; the fan average
-    gives -0.04 to 0.89, so it fails this), |K| < 0.4 (measured up to 0.34;
-    fan average up to 1.0; quads-only points have K = 0 to 1e-13 here,
-    a polygon's centre lies inside the cylinder).  No point is flagged
-    degenerate, no hanging node low-valence: it is a regular point."""
+    H within 0.05 of 1/2 and |K| below 1.2 times the measured maximum
+    (CYLINDER_SNAPPED; the fan average fails the H bound).  No point is
+    flagged degenerate, no hanging node low-valence: it is a regular
+    point."""
     csv, sel, hanging, out = cylinder_values(surface_curvature, tmp_dir,
-                                             True)
+                                             True, "-polygons", polygons)
     assert np.abs(csv["H"][sel] - 0.5).max() < 0.05
-    assert np.abs(csv["K"][sel]).max() < 0.4
+    assert np.abs(csv["K"][sel]).max() < 1.2 * CYLINDER_SNAPPED[polygons][1]
     assert_regular_hanging_nodes(out)
     csv_f, _, _, _ = cylinder_values(surface_curvature, tmp_dir, True,
                                      "-polygons", "fanAverage")
     assert np.abs(csv_f["H"][sel] - 0.5).max() > 0.3
 
 
-def test_cylinder_collinear_hanging_node(surface_curvature, tmp_dir):
+@pytest.mark.parametrize("polygons", ["validFans", "centroid"])
+def test_cylinder_collinear_hanging_node(surface_curvature, tmp_dir,
+                                         polygons):
     """Hanging nodes on the chord (hexRef8 before snapping): the wall really
     has a groove of depth 1 - cos(pi/16) = 0.019 along the fine row there,
-    so H at a hanging node is negative for any estimator (-0.19 here,
-    -0.17 with the fan average).  What the polygon treatment must get
-    right: no zero-area triangle (nothing flagged degenerate) and K
-    bounded, |K| < 0.2 at the points of the pentagons (measured 0.097),
-    where the fan average gives K up to 28 (fails this)."""
+    so H at a hanging node is negative for any estimator (-0.15 validFans,
+    -0.19 centroid, -0.17 fan average).  What the polygon treatment must
+    get right: no zero-area triangle (nothing flagged degenerate) and K
+    bounded, |K| < 0.2 at the points of the pentagons (measured 0.080
+    validFans, 0.097 centroid), where the fan average gives K up to 28."""
     csv, sel, hanging, out = cylinder_values(surface_curvature, tmp_dir,
-                                             False)
+                                             False, "-polygons", polygons)
     assert_regular_hanging_nodes(out)
     assert np.abs(csv["K"][sel]).max() < 0.2
     assert np.all(np.isfinite(csv["H"][hanging]))
     csv_f, _, _, _ = cylinder_values(surface_curvature, tmp_dir, False,
                                      "-polygons", "fanAverage")
     assert np.abs(csv_f["K"][sel]).max() > 10
+
+
+# ---------------------------------------------------------------------------
+# Serial and decomposed on the snapped sphere
+# ---------------------------------------------------------------------------
+
+@pytest.mark.parametrize("polygons", ["validFans", "centroid"])
+def test_snapped_sphere_parallel(snapped_sphere, env, tmp_path, polygons):
+    """The patchCurvature utility on the snapped wall, serial and
+    mpirun -np 2 (simple decomposition through polygons): the .dat rows
+    agree to PARALLEL_RTOL (1e-10).  A face is on one processor: its fan
+    weights and its centre's elimination are local, before the sums over
+    processors."""
+    case = os.fspath(tmp_path / "parallel")
+    serial_case = os.fspath(tmp_path / "serial")
+    shutil.copytree(snapped_sphere.parent, case)
+    shutil.copytree(snapped_sphere.parent, serial_case)
+    options = ["-patches", "(sphere)", "-noWriteFields", "-polygons",
+               polygons]
+    pc.run(["patchCurvature"] + options, serial_case, env)
+    pc.decompose(case, 2, env)
+    pc.run(pc.mpirun(2) + ["patchCurvature", "-parallel"] + options, case,
+           env)
+    serial, names = pc.read_dat(pc.dat_file(serial_case))
+    parallel, _ = pc.read_dat(pc.dat_file(case))
+    assert len(serial) == len(parallel) == 1
+    pc.assert_rows_agree(serial[0], parallel[0], names)
+    assert serial[0]["constraint"] > 0
+
+
+# ---------------------------------------------------------------------------
+# The stock motorBike case, meshed coarsely
+# ---------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def motorbike(tmp_path_factory, env):
+    """simpleFoam/motorBike of the OpenFOAM tutorials, snappyHexMesh at
+    surface level (3 4), features at 4, the box at 2, no layers (about
+    6 s): its floor lowerWall (z = 0) has 942 faces, 149 of 5-7 points
+    (hanging nodes), some non-convex."""
+    source = os.path.join(env["FOAM_TUTORIALS"], "incompressible",
+                          "simpleFoam", "motorBike")
+    case = tmp_path_factory.mktemp("motorBike") / "case"
+    shutil.copytree(source, case, symlinks=False)
+    shutil.copy(os.path.join(env["FOAM_TUTORIALS"], "resources", "geometry",
+                             "motorBike.obj.gz"),
+                case / "constant" / "triSurface")
+    dictionary = case / "system" / "snappyHexMeshDict"
+    text = dictionary.read_text()
+    for old, new in (("level (5 6);", "level (3 4);"),
+                     ("            level 6;", "            level 4;"),
+                     ("levels ((1E15 4));", "levels ((1E15 2));"),
+                     ("addLayers       true;", "addLayers       false;")):
+        assert old in text, old
+        text = text.replace(old, new)
+    dictionary.write_text(text)
+    for args in (["surfaceFeatureExtract"], ["blockMesh"],
+                 ["snappyHexMesh", "-overwrite"]):
+        pc.run(args, case, env)
+    return case
+
+
+@pytest.mark.parametrize("polygons, flat", [("validFans", True),
+                                            ("centroid", True),
+                                            ("fanAverage", False)])
+def test_motorbike_floor_is_flat(motorbike, env, polygons, flat):
+    """The motorBike floor through the patchCurvature utility: K = 0 to
+    1e-11 (round-off of defects of 1e-15 over point areas of about 1e-4
+    m^2; measured 5.6e-13) and constraint < 1e-14 with validFans and
+    centroid, nothing degenerate; the fan average gives K from -5.5 to 2.2
+    and a constraint of 4.2e-4 (the issue's numbers)."""
+    case = motorbike
+    pc.run(["patchCurvature", "-patches", "(lowerWall)", "-noWriteFields",
+            "-polygons", polygons], case, env)
+    rows, _ = pc.read_dat(pc.dat_file(case))
+    row = rows[-1]
+    K = max(abs(row["min(K)"]), abs(row["max(K)"]))
+    if flat:
+        assert K < 1e-11 and row["constraint"] < 1e-14, row
+        assert row["n(degenerate)"] == 0, row
+    else:
+        assert K > 1 and row["constraint"] > 1e-4, row
+    shutil.rmtree(os.path.join(case, "postProcessing"))

@@ -38,7 +38,7 @@ Foam::curvatureConstraint::curvatureConstraint(const dictionary& dict)
     (
         surfaceTopology::polygonTreatmentNames.getOrDefault
         (
-            "polygons", dict, surfaceTopology::polygonTreatment::centroid
+            "polygons", dict, surfaceTopology::defaultPolygons
         )
     ),
     sensitivities_(dict.getOrDefault<bool>("sensitivities", false)),

@@ -33,6 +33,13 @@ static string spaced(const UList<word>& words)
 
 void Foam::curvatureOptions::addOptions()
 {
+    const word defaultPolygons
+    (
+        surfaceTopology::polygonTreatmentNames
+        [
+            surfaceTopology::defaultPolygons
+        ]
+    );
     argList::addOption
     (
         "scheme",
@@ -52,7 +59,7 @@ void Foam::curvatureOptions::addOptions()
         "name",
         "How polygons become triangles: "
       + spaced(surfaceTopology::polygonTreatmentNames.toc())
-      + " (default centroid)"
+      + " (default " + defaultPolygons + ')'
     );
     argList::addBoolOption
     (

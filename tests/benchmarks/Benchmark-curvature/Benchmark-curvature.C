@@ -88,9 +88,10 @@ int main(int argc, char *argv[])
 
     Info<< "Torus " << n << " x " << n << ": " << points.size()
         << " points; median of " << repeat << " runs" << nl << nl
-        << setw(12) << "faces" << setw(18) << "step"
+        << setw(12) << "faces" << setw(22) << "step"
         << setw(14) << "median [ms]" << setw(14) << "ns/face"
-        << setw(18) << "ratio to bary" << nl;
+        << setw(18) << "ratio to bary" << setw(16) << "ratio to value"
+        << nl;
 
     for (const faceList* facesPtr : {&triangles, &quads})
     {
@@ -105,36 +106,64 @@ int main(int argc, char *argv[])
         );
         const surfaceTopology topology(faces, points.size());
 
+        // Value alone, then value and dC/dx (the reverse sweep)
         scalar barycentricSeconds = 0;
         List<Tuple2<word, scalar>> rows;
+        List<scalar> gradientRatios;
         for (const word& scheme : areaScheme::names())
         {
-            dictionary dict;
-            dict.add("scheme", scheme);
-            curvatureConstraint constraint(dict);
-            const scalar seconds = medianSeconds
-            (
-                repeat,
-                [&]() { constraint.evaluate(topology, points, serial, false); }
-            );
-            if (scheme == "barycentric")
+            scalar valueSeconds = 0;
+            for (const bool sensitivities : {false, true})
             {
-                barycentricSeconds = seconds;
+                dictionary dict;
+                dict.add("scheme", scheme);
+                dict.add("sensitivities", sensitivities);
+                curvatureConstraint constraint(dict);
+                const scalar seconds = medianSeconds
+                (
+                    repeat,
+                    [&]()
+                    {
+                        constraint.evaluate(topology, points, serial, false);
+                    }
+                );
+                if (!sensitivities)
+                {
+                    valueSeconds = seconds;
+                    if (scheme == "barycentric")
+                    {
+                        barycentricSeconds = seconds;
+                    }
+                }
+                rows.append
+                (
+                    Tuple2<word, scalar>
+                    (
+                        sensitivities ? word(scheme + "+dC/dx") : scheme,
+                        seconds
+                    )
+                );
+                gradientRatios.append(seconds/valueSeconds);
             }
-            rows.append(Tuple2<word, scalar>(scheme, seconds));
         }
 
-        const auto line = [&](const word& step, const scalar seconds)
+        const auto line = [&]
+        (
+            const word& step,
+            const scalar seconds,
+            const scalar toValue
+        )
         {
-            Info<< setw(12) << kind << setw(18) << step
+            Info<< setw(12) << kind << setw(22) << step
                 << setw(14) << 1e3*seconds
                 << setw(14) << 1e9*seconds/faces.size()
-                << setw(18) << seconds/barycentricSeconds << nl;
+                << setw(18) << seconds/barycentricSeconds
+                << setw(16) << toValue << nl;
         };
-        line("topology (once)", topologySeconds);
-        for (const auto& row : rows)
+        line("topology (once)", topologySeconds, 0);
+        forAll(rows, rowi)
         {
-            line(row.first(), row.second());
+            line(rows[rowi].first(), rows[rowi].second(), gradientRatios[rowi]);
         }
     }
 

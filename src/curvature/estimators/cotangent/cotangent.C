@@ -7,6 +7,7 @@ License
 
 #include "cotangent.H"
 #include "cotangentElement.H"
+#include "fanWeights.H"
 #include "curvatureFlags.H"
 #include "principalCurvatures.H"
 #include "addToRunTimeSelectionTable.H"
@@ -61,6 +62,7 @@ void Foam::curvatureEstimators::cotangent::estimate
 
     // The triangles run over the points and the polygons' virtual centres
     topology.extendPoints(points, extendedPoints_);
+    fanWeights(topology, extendedPoints_, weights_, withoutValidFan_);
     assemble(topology);
 
     // A centre belongs to one face on one processor: eliminated here, so
@@ -94,13 +96,14 @@ void Foam::curvatureEstimators::cotangent::estimate
         }
     }
 
-    // A point of an invalid triangle is degenerate; a centre's triangle
+    // A point of an invalid triangle is degenerate (not if the triangle
+    // has no weight: a fan that validFans leaves out); a centre's triangle
     // makes its whole face so, since the centre's sums reach every point
     labelList triangleFlags(topology.nExtendedPoints(), Zero);
     const triFaceList& triangles = topology.triangles();
     forAll(triangles, trii)
     {
-        if (!validTriangles_[trii])
+        if (!validTriangles_[trii] && weights_[trii] > 0)
         {
             for (const label pointi : triangles[trii])
             {
@@ -178,7 +181,6 @@ void Foam::curvatureEstimators::cotangent::assemble
 )
 {
     const triFaceList& triangles = topology.triangles();
-    const scalarList& weights = topology.triangleWeights();
     const label nExtended = topology.nExtendedPoints();
 
     area_.setSize(nExtended);
@@ -194,25 +196,23 @@ void Foam::curvatureEstimators::cotangent::assemble
     forAll(triangles, trii)
     {
         const triFace& tri = triangles[trii];
-        const cotangentElement<scalar> element
-        (
-            corners(tri), weights[trii], *scheme_
-        );
-        validTriangles_[trii] = element.valid;
-        if (!element.valid)
+        const cotangentElement<scalar> element(corners(tri), *scheme_);
+        validTriangles_[trii] = element.valid && !withoutValidFan_[trii];
+        if (!validTriangles_[trii])
         {
             continue;
         }
 
+        const scalar w = weights_[trii];
         for (label i = 0; i < 3; ++i)
         {
             const label pointi = tri[i];
-            area_[pointi] += element.area[i];
-            angleSum_[pointi] += element.angle[i];
+            area_[pointi] += w*element.area[i];
+            angleSum_[pointi] += w*element.angle[i];
             for (direction cmpt = 0; cmpt < 3; ++cmpt)
             {
-                normalSum_[pointi][cmpt] += element.normal[i][cmpt];
-                laplacian_[pointi][cmpt] += element.laplacian[i][cmpt];
+                normalSum_[pointi][cmpt] += w*element.normal[i][cmpt];
+                laplacian_[pointi][cmpt] += w*element.laplacian[i][cmpt];
             }
         }
     }
@@ -297,10 +297,10 @@ void Foam::curvatureEstimators::cotangent::gradient
     topology.prolong(dCdLaplacian, dCdLaplacianExt);
     topology.prolong(dCdAngleSum, dCdAngleExt);
 
-    // Each element's vector-Jacobian product
+    // Each element's vector-Jacobian product, and dC/dw of its weight
     const triFaceList& triangles = topology.triangles();
-    const scalarList& weights = topology.triangleWeights();
     vectorField dCdxExt(topology.nExtendedPoints(), Zero);
+    scalarList dCdWeights(triangles.size(), Zero);
 
     forAll(triangles, trii)
     {
@@ -320,16 +320,24 @@ void Foam::curvatureEstimators::cotangent::gradient
                     triangleDual::variable(x[corner][cmpt], 3*corner + cmpt);
             }
         }
-        const cotangentElement<triangleDual> element
-        (
-            seeded, weights[trii], *scheme_
-        );
+        const cotangentElement<triangleDual> element(seeded, *scheme_);
+        const scalar w = weights_[trii];
 
         for (label i = 0; i < 3; ++i)
         {
             const label pointi = tri[i];
             const vector& dN = dCdNormalExt[pointi];
             const vector& dL = dCdLaplacianExt[pointi];
+
+            dCdWeights[trii] +=
+                dCdAreaExt[pointi]*element.area[i].v
+              + dCdAngleExt[pointi]*element.angle[i].v;
+            for (direction cmpt = 0; cmpt < 3; ++cmpt)
+            {
+                dCdWeights[trii] +=
+                    dN[cmpt]*element.normal[i][cmpt].v
+                  + dL[cmpt]*element.laplacian[i][cmpt].v;
+            }
 
             for (label input = 0; input < 9; ++input)
             {
@@ -342,10 +350,13 @@ void Foam::curvatureEstimators::cotangent::gradient
                         dN[cmpt]*element.normal[i][cmpt].d[input]
                       + dL[cmpt]*element.laplacian[i][cmpt].d[input];
                 }
-                dCdxExt[tri[input/3]][input % 3] += sum;
+                dCdxExt[tri[input/3]][input % 3] += w*sum;
             }
         }
     }
+
+    // The shape-weighted faces' weights depend on the points too
+    fanWeightsAdjoint(topology, extendedPoints_, dCdWeights, dCdxExt);
 
     // The centres' positions are the prolongation of the points: its
     // adjoint is the restriction

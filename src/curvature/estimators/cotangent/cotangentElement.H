@@ -13,13 +13,15 @@ Class
     Foam::cotangentElement
 
 Description
-    The element kernel of the cotangent estimator: everything one weighted
-    triangle adds to the sums of its three vertices,
+    The element kernel of the cotangent estimator: everything one triangle
+    adds to the sums of its three vertices, per unit weight (the assembly
+    multiplies by the triangle's weight w in its face's average, eq. 4.2,
+    which for validFans faces depends on the points: fanWeights),
     \vartable
-        area[i]      | w A_i                        (eq. 2.11)
-        normal[i]    | w (A_i/A) N                  (eqs. 2.13, 2.16)
-        laplacian[i] | w times the flux of eq. 2.35
-        angle[i]     | w theta_i                    (eq. 3.2)
+        area[i]      | A_i                          (eq. 2.11)
+        normal[i]    | (A_i/A) N                    (eqs. 2.13, 2.16)
+        laplacian[i] | the flux of eq. 2.35
+        angle[i]     | theta_i                      (eq. 3.2)
     \endvartable
     from the triangle's corners and the area scheme's fractions A_i/A.
 
@@ -74,7 +76,6 @@ public:
         cotangentElement
         (
             const triple<triple<Type>>& corners,
-            const scalar weight,
             const areaScheme& scheme
         )
         {
@@ -92,15 +93,15 @@ public:
 
             vertexAreaParts
             (
-                weight,
+                1,
                 scheme.shares(shape),
                 shape.area,
                 areaVectorOf(corners[0], corners[1], corners[2]),
                 area,
                 normal
             );
-            laplacianFluxes(weight, corners, shape, laplacian);
-            weightedAngles(weight, shape, angle);
+            laplacianFluxes(1, corners, shape, laplacian);
+            weightedAngles(1, shape, angle);
         }
 };
 
