@@ -821,7 +821,8 @@ def test_patch_selection(tmp_path, env):
     floor = last_row("-patches", "(floor)")
     bump = last_row("-patches", "(bump)")
     # floor + bump: the lines x = 1 and x = 2 (nz + 1 points each, counted
-    # by floor and by bump) are inside the surface but for their ends
+    # by floor and by bump) are inside the surface, their ends too (they lie
+    # on the symmetry patch sides, which mirrors the surface)
     nz = 5
     assert (floor["n(boundary)"] + bump["n(boundary)"]
-            - union["n(boundary)"]) == 2 * 2 * (nz + 1) - 4
+            - union["n(boundary)"]) == 2 * 2 * (nz + 1)

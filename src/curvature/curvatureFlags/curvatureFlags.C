@@ -20,7 +20,10 @@ const Foam::wordList& Foam::curvatureFlags::names()
         "nonFinite",
         "nonPositiveArea",
         "lowValence",
-        "umbilicClamped"
+        "umbilicClamped",
+        "symmetry",
+        "section2D",
+        "axisymmetric"
     });
     return flagNames;
 }

@@ -26,7 +26,13 @@ Description
         nonPositiveArea | its finite-volume area A_M <= 0        | yes
         lowValence      | three or fewer neighbours              | no
         umbilicClamped  | H^2 < K: principal curvatures clamped  | no
+        symmetry        | on a symmetry plane: ring mirrored     | no
+        section2D       | on an empty patch: 2D section curve    | no
+        axisymmetric    | on a wedge patch: surface of revolution | no
     \endtable
+
+    The last three say how a point on the edge of a patch was completed
+    (patchEdges); such a point is not a boundary point.
 
     "Excluded" means the point does not enter the constraint value (and its
     curvature is set to zero where it cannot be computed); boundary points
@@ -61,15 +67,21 @@ enum flag : label
     nonFinite       = 1 << 4,
     nonPositiveArea = 1 << 5,
     lowValence      = 1 << 6,
-    umbilicClamped  = 1 << 7
+    umbilicClamped  = 1 << 7,
+    symmetry        = 1 << 8,
+    section2D       = 1 << 9,
+    axisymmetric    = 1 << 10
 };
 
 //- Number of distinct flags
-constexpr label nFlags = 8;
+constexpr label nFlags = 11;
 
 //- Points with these flags never enter the constraint value
 constexpr label alwaysExcluded =
     nonManifold | isolated | degenerate | nonFinite | nonPositiveArea;
+
+//- Points whose curvature is that of a section curve (patchEdges)
+constexpr label section = section2D | axisymmetric;
 
 //- Points with these flags have no curvature (reported as zero)
 constexpr label noCurvature = isolated | nonFinite | nonPositiveArea;

@@ -81,12 +81,15 @@ Foam::labelList Foam::patchPointSynchroniser::meshEdges
 Foam::patchPointSynchroniser::patchPointSynchroniser
 (
     const polyMesh& mesh,
-    const labelList& meshPoints
+    const labelList& meshPoints,
+    const labelList& patchIDs
 )
 :
     pointSynchroniser(countedPoints(mesh, meshPoints)),
     mesh_(mesh),
-    meshPoints_(meshPoints)
+    meshPoints_(meshPoints),
+    patchIDs_(patchIDs),
+    edges_()
 {}
 
 
@@ -98,6 +101,7 @@ void Foam::patchPointSynchroniser::sum(scalarField& values) const
     (
         mesh_, meshPoints_, values, plusEqOp<scalar>(), scalar(0)
     );
+    edges_.mirror(values);
 }
 
 
@@ -107,6 +111,7 @@ void Foam::patchPointSynchroniser::sum(vectorField& values) const
     (
         mesh_, meshPoints_, values, plusEqOp<vector>(), vector::zero
     );
+    edges_.mirror(values);
 }
 
 
@@ -122,10 +127,12 @@ void Foam::patchPointSynchroniser::combineFlags(labelList& flags) const
 void Foam::patchPointSynchroniser::syncTopology
 (
     surfaceTopology& topology
-) const
+)
 {
     const labelList edgeLabels(meshEdges(topology));
     const edgeList& edges = topology.edges();
+
+    edges_ = patchEdges(mesh_, patchIDs_, meshPoints_, edges, edgeLabels);
 
     // Faces on each edge, over all processors
     labelList edgeFaceCount(topology.edgeFaceCount());
@@ -133,6 +140,11 @@ void Foam::patchPointSynchroniser::syncTopology
     (
         mesh_, edgeLabels, edgeFaceCount, plusEqOp<label>(), label(0)
     );
+    for (const label edgei : edges_.closedEdges())
+    {
+        // The other half (mirror) or the unresolved direction (section)
+        edgeFaceCount[edgei] = 2;
+    }
 
     // One copy of each edge counts it: the smallest global edge index
     const globalIndex globalEdges(mesh_.nEdges());
@@ -160,6 +172,25 @@ void Foam::patchPointSynchroniser::syncTopology
     (
         mesh_, meshPoints_, valence, plusEqOp<label>(), label(0)
     );
+
+    // A mirror doubles the neighbours off the plane
+    labelList nOnPlane(topology.nPoints(), Zero);
+    for (const label edgei : edges_.mirrorEdges())
+    {
+        if (owner[edgei] == ownId[edgei])
+        {
+            ++nOnPlane[edges[edgei].first()];
+            ++nOnPlane[edges[edgei].second()];
+        }
+    }
+    syncTools::syncPointList
+    (
+        mesh_, meshPoints_, nOnPlane, plusEqOp<label>(), label(0)
+    );
+    for (const label pointi : edges_.mirrorPoints())
+    {
+        valence[pointi] = 2*valence[pointi] - nOnPlane[pointi];
+    }
 
     topology.setGlobalCounts(edgeFaceCount, valence);
 }

@@ -31,8 +31,14 @@ Description
     distinct edges of the surface at it, each edge counted by one copy
     chosen as for points.
 
-    In serial (or without shared points) everything reduces to the
-    pointSynchroniser base.
+    syncTopology() also finds how the surface's open edges lie on the other
+    patches (patchEdges): edges on symmetry, empty and wedge patches are not
+    open, and after the processor sums the rings of points on symmetry
+    planes are completed by their mirror images (patchEdges::mirror), so
+    that the rest of a point's ring enters like another processor's part.
+
+    In serial (or without shared points and such patches) everything
+    reduces to the pointSynchroniser base.
 
 SourceFiles
     patchPointSynchroniser.C
@@ -43,6 +49,7 @@ SourceFiles
 #define patchPointSynchroniser_H
 
 #include "pointSynchroniser.H"
+#include "patchEdges.H"
 #include "polyMesh.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -67,6 +74,12 @@ class patchPointSynchroniser
         //- Mesh point of each local point of the surface
         const labelList meshPoints_;
 
+        //- The patches the surface is made of
+        const labelList patchIDs_;
+
+        //- How its edges lie on the other patches (from syncTopology)
+        patchEdges edges_;
+
 
     // Private Member Functions
 
@@ -85,11 +98,13 @@ public:
 
     // Constructors
 
-        //- For the surface whose local points are these mesh points
+        //- For the surface of the patches patchIDs whose local points are
+        //  these mesh points
         patchPointSynchroniser
         (
             const polyMesh& mesh,
-            const labelList& meshPoints
+            const labelList& meshPoints,
+            const labelList& patchIDs
         );
 
 
@@ -101,17 +116,22 @@ public:
 
         const labelList& meshPoints() const { return meshPoints_; }
 
-        //- Add the contributions of the other copies of each point
+        //- Add the contributions of the other copies of each point, then
+        //  the mirror images at points on symmetry planes
         virtual void sum(scalarField& values) const;
         virtual void sum(vectorField& values) const;
 
         //- Bitwise-or the flags of the other copies of each point
         virtual void combineFlags(labelList& flags) const;
 
-        //- Set the edge face counts and valences of the topology (built
-        //  from the local faces over the local points) to their totals
-        //  over processors
-        void syncTopology(surfaceTopology& topology) const;
+        virtual const patchEdges& edges() const { return edges_; }
+
+        //- Find the patch edges, then set the edge face counts and
+        //  valences of the topology (built from the local faces over the
+        //  local points) to their totals over processors, with edges on
+        //  symmetry, empty and wedge patches not open and the mirrored
+        //  neighbours in the valence
+        void syncTopology(surfaceTopology& topology);
 };
 
 

@@ -6,6 +6,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "pointSynchroniser.H"
+#include "patchEdges.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -19,5 +20,14 @@ Foam::pointSynchroniser::pointSynchroniser(const boolList& counted)
 :
     counted_(counted)
 {}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+const Foam::patchEdges& Foam::pointSynchroniser::edges() const
+{
+    static const patchEdges none;
+    return none;
+}
 
 // ************************************************************************* //

@@ -18,7 +18,8 @@ Description
     processor boundary then needs the sums of all processors that share it.
     This base class is the serial case (nothing to add) and tells which
     points a processor counts in global sums (all of them).  The patch
-    version (patchPointSynchroniser) does it for points shared by processors.
+    version (patchPointSynchroniser) does it for points shared by processors,
+    and completes the rings of points on symmetry planes (patchEdges).
 
 SourceFiles
     pointSynchroniser.C
@@ -37,6 +38,8 @@ SourceFiles
 
 namespace Foam
 {
+
+class patchEdges;
 
 /*---------------------------------------------------------------------------*\
                       Class pointSynchroniser Declaration
@@ -77,6 +80,9 @@ public:
         //- True where this processor counts the point in global sums,
         //  so that a shared point is counted once
         const boolList& counted() const { return counted_; }
+
+        //- How the surface's edges lie on other patches (none here)
+        virtual const patchEdges& edges() const;
 };
 
 

@@ -11,6 +11,7 @@ License
 #include "laplaceBeltrami.H"
 #include "angleDefect.H"
 #include "principalCurvatures.H"
+#include "sectionCurvature.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -73,6 +74,15 @@ void Foam::curvatureEstimators::cotangent::estimate
     synchroniser.sum(laplacian_);
     synchroniser.sum(angleSum_);
 
+    const patchEdges& edges = synchroniser.edges();
+    accumulateSectionTangents
+    (
+        topology.edges(), edges.sectionEdges(), points,
+        sectionTangent_, sectionLength_
+    );
+    synchroniser.sum(sectionTangent_);
+    synchroniser.sum(sectionLength_);
+
     const label nPoints = topology.nPoints();
     result.resize(nPoints);
     labelList& flags = result.flags;
@@ -80,6 +90,8 @@ void Foam::curvatureEstimators::cotangent::estimate
 
     forAll(points, pointi)
     {
+        flags[pointi] |= edges.kind(pointi);
+
         const point& p = points[pointi];
         if
         (
@@ -125,16 +137,24 @@ void Foam::curvatureEstimators::cotangent::estimate
             continue;
         }
 
-        const vector unitNormal = orientation*normalSum_[pointi]/normalMag;
-        const scalar H = meanCurvature(laplacian_[pointi], unitNormal, A);
-        const scalar K = gaussCurvature
+        vector unitNormal = orientation*normalSum_[pointi]/normalMag;
+        scalar H = meanCurvature(laplacian_[pointi], unitNormal, A);
+        scalar K = gaussCurvature
         (
             angleSum_[pointi],
             A,
             flags[pointi] & curvatureFlags::boundary
         );
+        const bool sectionFailed =
+            (flags[pointi] & curvatureFlags::section)
+         && !sectionCurvatures
+            (
+                edges, pointi, points[pointi], normalSum_[pointi],
+                sectionTangent_[pointi], sectionLength_[pointi],
+                orientation, unitNormal, H, K
+            );
 
-        if (!std::isfinite(H) || !std::isfinite(K))
+        if (sectionFailed || !std::isfinite(H) || !std::isfinite(K))
         {
             flags[pointi] |= curvatureFlags::degenerate;
             continue;

@@ -18,7 +18,8 @@ Description
     the angle defect (eq. 3.7), both over the vertex-centred finite volumes
     of an area scheme (areaScheme), principal and total curvature from them
     (eqs. 5.5, 5.7).  Polygons enter through the fan average of
-    surfaceTopology (ch. 4 for quadrilaterals).
+    surfaceTopology (ch. 4 for quadrilaterals).  Points on empty and wedge
+    patches take the section curvature instead (curvatureEstimator).
 
     After estimate() the intermediate quantities stay available: triangle
     geometry and parts, and the per-point sums (area, normal, Laplacian,
@@ -89,6 +90,11 @@ class cotangent
         //- Weighted interior angles (eq. 3.2)
         scalarField angleSum_;
 
+        //- Unit tangents and half lengths of the section edges
+        //  (curvatureKernels::accumulateSectionTangents)
+        vectorField sectionTangent_;
+        scalarField sectionLength_;
+
 
 public:
 
@@ -126,6 +132,8 @@ public:
         const vectorField& normalSum() const { return normalSum_; }
         const vectorField& laplacian() const { return laplacian_; }
         const scalarField& angleSum() const { return angleSum_; }
+        const vectorField& sectionTangent() const { return sectionTangent_; }
+        const scalarField& sectionLength() const { return sectionLength_; }
 };
 
 

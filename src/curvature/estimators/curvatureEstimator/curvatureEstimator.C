@@ -6,6 +6,8 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "curvatureEstimator.H"
+#include "sectionCurvature.H"
+#include "curvatureFlags.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -13,6 +15,54 @@ namespace Foam
 {
     defineTypeNameAndDebug(curvatureEstimator, 0);
     defineRunTimeSelectionTable(curvatureEstimator, dictionary);
+}
+
+
+// * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
+
+bool Foam::curvatureEstimator::sectionCurvatures
+(
+    const patchEdges& edges,
+    const label pointi,
+    const point& p,
+    const vector& normalSum,
+    const vector& tangentSum,
+    const scalar length,
+    const scalar orientation,
+    vector& unitNormal,
+    scalar& H,
+    scalar& K
+)
+{
+    using namespace curvatureKernels;
+
+    // The normal of the section curve: in the section (and mirror) planes
+    const vector n = edges.inPlanes(pointi, normalSum);
+    const scalar magN = mag(n);
+    if (!(length > 0) || !(magN > 0))
+    {
+        return false;
+    }
+    unitNormal = orientation*n/magN;
+
+    const scalar k1 = sectionCurvature(tangentSum, unitNormal, length);
+    scalar k2 = 0;
+    if (edges.kind(pointi) & curvatureFlags::axisymmetric)
+    {
+        vector unitRadial;
+        const scalar r = edges.radial(p, unitRadial);
+
+        // On the axis both directions are meridians; the threshold only
+        // keeps 1/r finite (not differentiable there)
+        k2 =
+            r > 1e-6*length
+          ? revolutionCurvature(unitNormal, unitRadial, r)
+          : k1;
+    }
+
+    H = 0.5*(k1 + k2);
+    K = k1*k2;
+    return true;
 }
 
 

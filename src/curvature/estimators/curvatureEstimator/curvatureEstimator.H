@@ -23,6 +23,11 @@ Description
     through a pointSynchroniser, and keeps its intermediate quantities after
     estimate() so that a backward (sensitivity) pass can reach them.
 
+    Points on empty and wedge patches (curvatureFlags::section) take the
+    curvature of the section curve and of the revolution
+    (sectionCurvatures(), curvatureKernels::sectionCurvature), whatever the
+    estimator: the mesh does not resolve the other direction.
+
 Usage
     \verbatim
     estimator   cotangent;     // optional, the default
@@ -40,6 +45,7 @@ SourceFiles
 #include "surfaceTopology.H"
 #include "pointSynchroniser.H"
 #include "curvatureFields.H"
+#include "patchEdges.H"
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
@@ -55,6 +61,32 @@ namespace Foam
 
 class curvatureEstimator
 {
+protected:
+
+    // Protected Member Functions
+
+        //- H and K of a section point from its sums over the section
+        //  edges (accumulateSectionTangents, completed over processors):
+        //  k1 of the section curve; k2 = 0 (2D) or of the revolution
+        //  (axisymmetric), k2 = k1 on the axis; H = (k1 + k2)/2,
+        //  K = k1 k2.  The unit normal is normalSum in the point's planes,
+        //  times orientation.  False where the section or the normal
+        //  vanishes.
+        static bool sectionCurvatures
+        (
+            const patchEdges& edges,
+            const label pointi,
+            const point& p,
+            const vector& normalSum,
+            const vector& tangentSum,
+            const scalar length,
+            const scalar orientation,
+            vector& unitNormal,
+            scalar& H,
+            scalar& K
+        );
+
+
 public:
 
     //- Runtime type information

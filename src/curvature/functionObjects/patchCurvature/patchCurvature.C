@@ -150,7 +150,7 @@ void Foam::functionObjects::patchCurvature::buildTopology()
     );
     synchroniser_.reset
     (
-        new patchPointSynchroniser(mesh_, surface.meshPoints())
+        new patchPointSynchroniser(mesh_, surface.meshPoints(), patchIDs_)
     );
     synchroniser_->syncTopology(*topology_);
 

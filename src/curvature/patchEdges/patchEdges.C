@@ -1,0 +1,391 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "patchEdges.H"
+#include "curvatureFlags.H"
+#include "syncTools.H"
+#include "symmetryPlanePolyPatch.H"
+#include "symmetryPolyPatch.H"
+#include "emptyPolyPatch.H"
+#include "wedgePolyPatch.H"
+#include "processorPolyPatch.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+namespace Foam
+{
+
+//- The role of a patch at the edge of the surface: a curvatureFlags bit,
+//  or 0 where the wall just ends (or continues through a coupling)
+static label patchRole(const polyPatch& pp)
+{
+    if (isA<symmetryPlanePolyPatch>(pp) || isA<symmetryPolyPatch>(pp))
+    {
+        return curvatureFlags::symmetry;
+    }
+    if (isA<emptyPolyPatch>(pp))
+    {
+        return curvatureFlags::section2D;
+    }
+    if (isA<wedgePolyPatch>(pp))
+    {
+        return curvatureFlags::axisymmetric;
+    }
+    return 0;
+}
+
+
+//- The unit normal of a planar patch over all processors; an empty patch
+//  (front and back in one) by the magnitudes of the components, as
+//  polyMesh finds the empty direction
+static vector planeNormal(const polyPatch& pp)
+{
+    vector n =
+        isA<emptyPolyPatch>(pp)
+      ? gSum(cmptMag(pp.faceAreas()))
+      : gSum(pp.faceAreas());
+    const scalar magN = mag(n);
+    return magN > VSMALL ? n/magN : vector::zero;
+}
+
+} // End namespace Foam
+
+
+void Foam::patchEdges::findAxis(const polyBoundaryMesh& pbm)
+{
+    // The first wedge plane and the one that makes the largest angle with it
+    label first = -1;
+    label second = -1;
+    scalar largest = 0;
+    vectorField normals(pbm.size(), Zero);
+    forAll(pbm, patchi)
+    {
+        if (!isA<wedgePolyPatch>(pbm[patchi]))
+        {
+            continue;
+        }
+        normals[patchi] = planeNormal(pbm[patchi]);
+        if (first < 0)
+        {
+            first = patchi;
+        }
+        else if (mag(normals[first] ^ normals[patchi]) > largest)
+        {
+            largest = mag(normals[first] ^ normals[patchi]);
+            second = patchi;
+        }
+    }
+    hasAxis_ = (second >= 0 && largest > 1e-8);
+    if (!hasAxis_)
+    {
+        return;
+    }
+
+    const vector& n1 = normals[first];
+    const vector& n2 = normals[second];
+    const scalar d1 = gAverage(pbm[first].faceCentres() & n1);
+    const scalar d2 = gAverage(pbm[second].faceCentres() & n2);
+
+    // The line where the planes n1.x = d1 and n2.x = d2 meet
+    axis_ = (n1 ^ n2)/largest;
+    axisPoint_ = (d1*(n2 ^ axis_) - d2*(n1 ^ axis_))/largest;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::patchEdges::patchEdges()
+:
+    hasAxis_(false),
+    axis_(Zero),
+    axisPoint_(Zero)
+{}
+
+
+Foam::patchEdges::patchEdges
+(
+    const polyMesh& mesh,
+    const labelUList& patchIDs,
+    const labelUList& meshPoints,
+    const edgeList& edges,
+    const labelUList& meshEdges
+)
+:
+    patchEdges()
+{
+    const polyBoundaryMesh& pbm = mesh.boundaryMesh();
+
+    const labelHashSet selected(patchIDs);
+
+    findAxis(pbm);
+
+    labelList roles(pbm.size(), Zero);
+    vectorField normals(pbm.size(), Zero);
+    bool any = false;
+    forAll(pbm, patchi)
+    {
+        const polyPatch& pp = pbm[patchi];
+        if (selected.found(patchi) || isA<processorPolyPatch>(pp))
+        {
+            continue;
+        }
+        roles[patchi] = patchRole(pp);
+        if (roles[patchi] == curvatureFlags::axisymmetric && !hasAxis_)
+        {
+            // A single wedge plane: nothing to revolve about
+            roles[patchi] = 0;
+        }
+        if (roles[patchi] && !isA<symmetryPolyPatch>(pp))
+        {
+            normals[patchi] = planeNormal(pp);
+        }
+        any = any || roles[patchi];
+    }
+    if (!any)
+    {
+        return;
+    }
+
+    // Surface points over the whole mesh: another processor may hold a
+    // face of such a patch at a surface point where it has no surface face
+    labelList localPoint(mesh.nPoints(), -1);
+    UIndirectList<label>(localPoint, meshPoints) = identity(meshPoints.size());
+    labelList onSurface(mesh.nPoints(), Zero);
+    UIndirectList<label>(onSurface, meshPoints) = 1;
+    syncTools::syncPointList(mesh, onSurface, maxEqOp<label>(), label(0));
+
+    // The patch of each mesh edge between surface points on such a patch
+    const edgeList& allEdges = mesh.edges();
+    const labelListList& pointEdges = mesh.pointEdges();
+    labelList edgePatch(mesh.nEdges(), -1);
+    forAll(pbm, patchi)
+    {
+        if (!roles[patchi])
+        {
+            continue;
+        }
+        for (const face& f : pbm[patchi])
+        {
+            forAll(f, fp)
+            {
+                const label a = f[fp];
+                const label b = f.nextLabel(fp);
+                if (!onSurface[a] || !onSurface[b])
+                {
+                    continue;
+                }
+                for (const label edgei : pointEdges[a])
+                {
+                    if (allEdges[edgei].otherVertex(a) == b)
+                    {
+                        edgePatch[edgei] = max(edgePatch[edgei], patchi);
+                    }
+                }
+            }
+        }
+    }
+    syncTools::syncEdgeList(mesh, edgePatch, maxEqOp<label>(), label(-1));
+
+    // The (up to two) patches of each point, from its edges on them
+    const label nPoints = meshPoints.size();
+    labelList lowPatch(nPoints, labelMax);
+    labelList highPatch(nPoints, -1);
+    DynamicList<label> sectionEdges;
+    DynamicList<label> mirrorEdges;
+    DynamicList<label> closedEdges;
+    forAll(edges, edgei)
+    {
+        const label patchi = edgePatch[meshEdges[edgei]];
+        if (patchi < 0)
+        {
+            continue;
+        }
+        closedEdges.append(edgei);
+        if (roles[patchi] == curvatureFlags::symmetry)
+        {
+            mirrorEdges.append(edgei);
+        }
+        else
+        {
+            sectionEdges.append(edgei);
+        }
+        for (const label pointi : {edges[edgei].first(), edges[edgei].second()})
+        {
+            lowPatch[pointi] = min(lowPatch[pointi], patchi);
+            highPatch[pointi] = max(highPatch[pointi], patchi);
+        }
+    }
+    sectionEdges_.transfer(sectionEdges);
+    mirrorEdges_.transfer(mirrorEdges);
+    closedEdges_.transfer(closedEdges);
+
+    syncTools::syncPointList
+    (
+        mesh, meshPoints, lowPatch, minEqOp<label>(), labelMax
+    );
+    syncTools::syncPointList
+    (
+        mesh, meshPoints, highPatch, maxEqOp<label>(), label(-1)
+    );
+
+    // Normals of curved symmetry patches at their points, over processors
+    vectorField lowNormal(nPoints, Zero);
+    vectorField highNormal(nPoints, Zero);
+    const vectorField& faceAreas = mesh.faceAreas();
+    forAll(pbm, patchi)
+    {
+        const polyPatch& pp = pbm[patchi];
+        if (!roles[patchi] || !isA<symmetryPolyPatch>(pp))
+        {
+            continue;
+        }
+        forAll(pp, i)
+        {
+            for (const label meshPointi : pp[i])
+            {
+                const label pointi = localPoint[meshPointi];
+                if (pointi < 0)
+                {
+                    continue;
+                }
+                if (lowPatch[pointi] == patchi)
+                {
+                    lowNormal[pointi] += faceAreas[pp.start() + i];
+                }
+                if (highPatch[pointi] == patchi)
+                {
+                    highNormal[pointi] += faceAreas[pp.start() + i];
+                }
+            }
+        }
+    }
+    syncTools::syncPointList
+    (
+        mesh, meshPoints, lowNormal, plusEqOp<vector>(), vector::zero
+    );
+    syncTools::syncPointList
+    (
+        mesh, meshPoints, highNormal, plusEqOp<vector>(), vector::zero
+    );
+
+    kinds_.setSize(nPoints, Zero);
+    planes_.setSize(nPoints);
+    DynamicList<label> mirrorPoints;
+    DynamicList<vector> mirrorNormals;
+    for (label pointi = 0; pointi < nPoints; ++pointi)
+    {
+        const label slots[2] = {lowPatch[pointi], highPatch[pointi]};
+        const vector slotNormals[2] = {lowNormal[pointi], highNormal[pointi]};
+        for (label sloti = 0; sloti < 2; ++sloti)
+        {
+            const label patchi = slots[sloti];
+            if
+            (
+                patchi < 0 || patchi == labelMax
+             || (sloti == 1 && patchi == slots[0])
+            )
+            {
+                continue;
+            }
+            vector m =
+                isA<symmetryPolyPatch>(pbm[patchi])
+              ? slotNormals[sloti]
+              : normals[patchi];
+            const scalar magM = mag(m);
+            if (!(magM > VSMALL))
+            {
+                continue;
+            }
+            m /= magM;
+
+            kinds_[pointi] |= roles[patchi];
+            planes_[pointi].append(m);
+            if (roles[patchi] == curvatureFlags::symmetry)
+            {
+                mirrorPoints.append(pointi);
+                mirrorNormals.append(m);
+            }
+        }
+    }
+    mirrorPoints_.transfer(mirrorPoints);
+    mirrorNormals_.transfer(mirrorNormals);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::patchEdges::mirror(scalarField& values) const
+{
+    for (const label pointi : mirrorPoints_)
+    {
+        values[pointi] *= 2;
+    }
+}
+
+
+void Foam::patchEdges::mirror(vectorField& values) const
+{
+    forAll(mirrorPoints_, i)
+    {
+        const vector& m = mirrorNormals_[i];
+        vector& v = values[mirrorPoints_[i]];
+
+        // v + (I - 2 m m) v
+        v = 2*(v - (v & m)*m);
+    }
+}
+
+
+Foam::vector Foam::patchEdges::inPlanes
+(
+    const label pointi,
+    const vector& v
+) const
+{
+    if (planes_.empty())
+    {
+        return v;
+    }
+
+    // Remove the span of the plane normals (Gram-Schmidt)
+    const vectorList& normals = planes_[pointi];
+    vectorList basis(normals.size());
+    label nBasis = 0;
+    vector result(v);
+    for (const vector& m : normals)
+    {
+        vector b(m);
+        for (label i = 0; i < nBasis; ++i)
+        {
+            b -= (b & basis[i])*basis[i];
+        }
+        const scalar magB = mag(b);
+        if (magB > 1e-12)
+        {
+            basis[nBasis] = b/magB;
+            result -= (result & basis[nBasis])*basis[nBasis];
+            ++nBasis;
+        }
+    }
+    return result;
+}
+
+
+Foam::scalar Foam::patchEdges::radial
+(
+    const point& p,
+    vector& unitRadial
+) const
+{
+    vector d = p - axisPoint_;
+    d -= (d & axis_)*axis_;
+    const scalar r = mag(d);
+    unitRadial = r > VSMALL ? d/r : vector::zero;
+    return r;
+}
+
+// ************************************************************************* //

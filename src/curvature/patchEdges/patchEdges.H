@@ -1,0 +1,163 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+    This file is part of libcurvature, which links to OpenFOAM.  It is free
+    software: you can redistribute it and/or modify it under the terms of the
+    GNU General Public License as published by the Free Software Foundation,
+    either version 3 of the License, or (at your option) any later version.
+
+Class
+    Foam::patchEdges
+
+Description
+    Where the edge of a surface made of patches of a polyMesh lies on a
+    patch that does not end the wall but stands for more of it.  Built once
+    per topology (by patchPointSynchroniser); the serial surface files have
+    none (the default constructor).
+
+    Each open edge of the surface lies on exactly one other boundary patch
+    (the other boundary face at that mesh edge); its type decides:
+    \table
+        Patch type              | The surface there is       | Point flag
+        symmetryPlane, symmetry | half of its mirror image   | symmetry
+        empty                   | an extruded curve (2D)     | section2D
+        wedge                   | a surface of revolution    | axisymmetric
+        cyclic                  | continued on the other side (syncTools couples the points and edges already) | -
+        anything else           | ended: a real boundary     | boundary
+    \endtable
+    Edges on symmetry, empty and wedge patches are not open: their points
+    are not boundary points.
+
+    Mirror: at a point on a symmetry plane of unit normal m (the plane's
+    normal, or for a curved symmetry patch the normal of its faces at the
+    point) the rest of the ring is the mirror image of the ring, so every
+    point sum completes as a scalar s -> 2 s and a vector
+    v -> v + (I - 2 m m) v.  Linear and symmetric: its own adjoint.  A point
+    on two symmetry planes takes both in turn, which is exact for
+    perpendicular planes (a quarter model).
+
+    Sections: the section edges (on empty and wedge patches) carry the
+    section curve's curvature (curvatureKernels::sectionCurvature); the
+    normal of a point lies in every symmetry, empty and wedge plane through
+    it (inPlanes()).  A wedge point gets the revolution curvature about the
+    axis of the mesh's wedge patches (the line where two of their planes
+    meet).
+
+    Up to two such patches per point are kept (a point on three is rare).
+
+SourceFiles
+    patchEdges.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef patchEdges_H
+#define patchEdges_H
+
+#include "polyMesh.H"
+#include "edgeList.H"
+#include "vectorList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class patchEdges Declaration
+\*---------------------------------------------------------------------------*/
+
+class patchEdges
+{
+    // Private Data
+
+        //- curvatureFlags bits symmetry, section2D, axisymmetric of each
+        //  point (empty where there is none anywhere)
+        labelList kinds_;
+
+        //- Mirror planes: a point and the unit normal of one of its planes
+        labelList mirrorPoints_;
+        vectorField mirrorNormals_;
+
+        //- Unit normals of the planes each point's normal lies in
+        List<vectorList> planes_;
+
+        //- Surface edges on empty and wedge patches
+        labelList sectionEdges_;
+
+        //- Surface edges on symmetry patches
+        labelList mirrorEdges_;
+
+        //- Surface edges that are not open (mirror and section edges)
+        labelList closedEdges_;
+
+        //- The axis of the wedge patches: direction and a point
+        bool hasAxis_;
+        vector axis_;
+        point axisPoint_;
+
+
+    // Private Member Functions
+
+        //- Find the axis where two wedge planes meet (collective)
+        void findAxis(const polyBoundaryMesh& pbm);
+
+
+public:
+
+    // Constructors
+
+        //- None: a surface without such edges
+        patchEdges();
+
+        //- The surface of the patches patchIDs of mesh, whose local points
+        //  are meshPoints and whose edges (local points) are edges, on the
+        //  mesh edges meshEdges (collective)
+        patchEdges
+        (
+            const polyMesh& mesh,
+            const labelUList& patchIDs,
+            const labelUList& meshPoints,
+            const edgeList& edges,
+            const labelUList& meshEdges
+        );
+
+
+    // Member Functions
+
+        //- The curvatureFlags bits of a point (symmetry, section2D,
+        //  axisymmetric)
+        label kind(const label pointi) const
+        {
+            return kinds_.empty() ? 0 : kinds_[pointi];
+        }
+
+        const labelList& mirrorPoints() const { return mirrorPoints_; }
+        const labelList& sectionEdges() const { return sectionEdges_; }
+        const labelList& mirrorEdges() const { return mirrorEdges_; }
+        const labelList& closedEdges() const { return closedEdges_; }
+
+        //- Complete point sums by the mirror images of the rings
+        void mirror(scalarField& values) const;
+        void mirror(vectorField& values) const;
+
+        //- v without its components normal to the point's planes
+        vector inPlanes(const label pointi, const vector& v) const;
+
+        //- Distance of p from the wedge axis, and the unit vector from the
+        //  axis to p (zero on the axis)
+        scalar radial(const point& p, vector& unitRadial) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,102 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+    This file is part of libcurvature, which links to OpenFOAM.  It is free
+    software: you can redistribute it and/or modify it under the terms of the
+    GNU General Public License as published by the Free Software Foundation,
+    either version 3 of the License, or (at your option) any later version.
+
+Namespace
+    Foam::curvatureKernels
+
+Description
+    Curvature of a wall that is a section curve swept along a direction the
+    mesh does not resolve: a 2D planar case (the wall between two empty
+    patches, an extruded curve) or an axisymmetric case (the wall between
+    two wedge patches, a surface of revolution).
+
+    Section curvature, the 1D analogue of eqs. 2.35-2.38 (the discrete
+    Laplace-Beltrami of the position along the curve): at point i with
+    section edges (i, j),
+        kappa_i = sum_j (x_j - x_i)/|x_j - x_i|,
+        L_i     = sum_j |x_j - x_i|/2,
+        k       = (kappa_i . n_i)/L_i,
+    n_i the unit normal out of the fluid, so that k > 0 where the wall is
+    convex seen from the fluid (the sign of H).  Through points equally
+    spaced on a circle of radius R (edges |e| = 2 R sin(alpha/2)) it is
+    exact: 2 sin(alpha/2)/|e| = 1/R.
+
+    Revolution curvature (the parallels of a surface of revolution about an
+    axis): at distance r from the axis, e_r the unit vector from the axis
+    to the point,
+        k = -(n . e_r)/r,
+    the normal curvature of the parallel circle, whose curvature vector is
+    -e_r/r (Meusnier).
+
+    Both are sums of per-edge terms and smooth functions of the positions
+    away from zero-length edges and the axis, so their reverse pass is a
+    sum of per-edge vector-Jacobian products.
+
+SourceFiles
+    sectionCurvature.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef curvatureKernels_sectionCurvature_H
+#define curvatureKernels_sectionCurvature_H
+
+#include "edgeList.H"
+#include "pointField.H"
+#include "scalarField.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace curvatureKernels
+{
+
+//- The sums kappa_i and L_i above over the listed edges (zeroed first);
+//  a zero-length edge adds nothing
+void accumulateSectionTangents
+(
+    const edgeList& edges,
+    const labelUList& sectionEdges,
+    const pointField& points,
+    vectorField& tangentSum,
+    scalarField& length
+);
+
+//- The section curvature of one point, L_i > 0 given
+inline scalar sectionCurvature
+(
+    const vector& tangentSum,
+    const vector& unitNormal,
+    const scalar length
+)
+{
+    return (tangentSum & unitNormal)/length;
+}
+
+//- The curvature of the parallel at distance r > 0 from the axis
+inline scalar revolutionCurvature
+(
+    const vector& unitNormal,
+    const vector& unitRadial,
+    const scalar r
+)
+{
+    return -(unitNormal & unitRadial)/r;
+}
+
+} // End namespace curvatureKernels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
