@@ -195,7 +195,6 @@ Foam::patchEdges::patchEdges
     labelList lowPatch(nPoints, labelMax);
     labelList highPatch(nPoints, -1);
     DynamicList<label> sectionEdges;
-    DynamicList<label> mirrorEdges;
     DynamicList<label> closedEdges;
     forAll(edges, edgei)
     {
@@ -205,11 +204,7 @@ Foam::patchEdges::patchEdges
             continue;
         }
         closedEdges.append(edgei);
-        if (roles[patchi] == curvatureFlags::symmetry)
-        {
-            mirrorEdges.append(edgei);
-        }
-        else
+        if (roles[patchi] != curvatureFlags::symmetry)
         {
             sectionEdges.append(edgei);
         }
@@ -220,7 +215,6 @@ Foam::patchEdges::patchEdges
         }
     }
     sectionEdges_.transfer(sectionEdges);
-    mirrorEdges_.transfer(mirrorEdges);
     closedEdges_.transfer(closedEdges);
 
     syncTools::syncPointList

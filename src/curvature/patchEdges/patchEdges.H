@@ -87,9 +87,6 @@ class patchEdges
         //- Surface edges on empty and wedge patches
         labelList sectionEdges_;
 
-        //- Surface edges on symmetry patches
-        labelList mirrorEdges_;
-
         //- Surface edges that are not open (mirror and section edges)
         labelList closedEdges_;
 
@@ -136,7 +133,6 @@ public:
 
         const labelList& mirrorPoints() const { return mirrorPoints_; }
         const labelList& sectionEdges() const { return sectionEdges_; }
-        const labelList& mirrorEdges() const { return mirrorEdges_; }
         const labelList& closedEdges() const { return closedEdges_; }
 
         //- Complete point sums by the mirror images of the rings

@@ -173,9 +173,10 @@ void Foam::patchPointSynchroniser::syncTopology
         mesh_, meshPoints_, valence, plusEqOp<label>(), label(0)
     );
 
-    // A mirror doubles the neighbours off the plane
+    // The other half (mirror) or the next layer (section) doubles the
+    // neighbours off the plane
     labelList nOnPlane(topology.nPoints(), Zero);
-    for (const label edgei : edges_.mirrorEdges())
+    for (const label edgei : edges_.closedEdges())
     {
         if (owner[edgei] == ownId[edgei])
         {
@@ -187,9 +188,12 @@ void Foam::patchPointSynchroniser::syncTopology
     (
         mesh_, meshPoints_, nOnPlane, plusEqOp<label>(), label(0)
     );
-    for (const label pointi : edges_.mirrorPoints())
+    forAll(valence, pointi)
     {
-        valence[pointi] = 2*valence[pointi] - nOnPlane[pointi];
+        if (edges_.kind(pointi))
+        {
+            valence[pointi] = 2*valence[pointi] - nOnPlane[pointi];
+        }
     }
 
     topology.setGlobalCounts(edgeFaceCount, valence);

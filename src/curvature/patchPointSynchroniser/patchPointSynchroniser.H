@@ -129,8 +129,8 @@ public:
         //- Find the patch edges, then set the edge face counts and
         //  valences of the topology (built from the local faces over the
         //  local points) to their totals over processors, with edges on
-        //  symmetry, empty and wedge patches not open and the mirrored
-        //  neighbours in the valence
+        //  symmetry, empty and wedge patches not open and the neighbours
+        //  beyond those planes in the valence
         void syncTopology(surfaceTopology& topology);
 };
 
