@@ -463,3 +463,85 @@ def test_2D_airfoil2D_tutorial(tmp_path, env):
     away = np.linalg.norm(xy - trailing_edge, axis=1) > 0.3 * chord
     difference = np.abs(kappa - spline)[away] / spline[away]
     assert np.median(difference) <= 2e-2, np.median(difference)
+
+
+# ----------------------------------------------------------------------------
+# Axisymmetric (wedge patches)
+# ----------------------------------------------------------------------------
+
+def wedge_sphere_blockMeshDict(R, R_outer, n_arc, n_radial, angle=5.0):
+    """A wedge of 'angle' degrees about the z axis (centre plane y = 0)
+    between a sphere of radius R (patch 'sphere', a wall, the fluid
+    outside) and one of radius R_outer (patch 'outer'): two blocks from
+    pole to equator to pole, their edges on the axis collapsed; the wedge
+    planes are the patches 'front' (y > 0) and 'back'."""
+    a = np.radians(angle / 2)
+
+    def meridian(r, theta, side):
+        return (r * np.sin(theta) * np.cos(a),
+                side * r * np.sin(theta) * np.sin(a), r * np.cos(theta))
+
+    vertices = [(0, 0, -R), (0, 0, -R_outer),
+                meridian(R_outer, np.pi / 2, -1), meridian(R, np.pi / 2, -1),
+                meridian(R_outer, np.pi / 2, 1), meridian(R, np.pi / 2, 1),
+                (0, 0, R_outer), (0, 0, R)]
+    arcs = [(0, 3, R, 0.75 * np.pi, -1), (0, 5, R, 0.75 * np.pi, 1),
+            (1, 2, R_outer, 0.75 * np.pi, -1),
+            (1, 4, R_outer, 0.75 * np.pi, 1),
+            (3, 7, R, 0.25 * np.pi, -1), (5, 7, R, 0.25 * np.pi, 1),
+            (2, 6, R_outer, 0.25 * np.pi, -1),
+            (4, 6, R_outer, 0.25 * np.pi, 1)]
+    fmt = "({:.17g} {:.17g} {:.17g})"
+    return f"""
+scale 1;
+vertices
+(
+{chr(10).join("    " + fmt.format(*p) for p in vertices)}
+);
+blocks
+(
+    hex (0 1 4 5 0 1 2 3) ({n_radial} {n_arc} 1) simpleGrading (1 1 1)
+    hex (5 4 6 7 3 2 6 7) ({n_radial} {n_arc} 1) simpleGrading (1 1 1)
+);
+edges
+(
+{chr(10).join(f"    arc {i} {j} " + fmt.format(*meridian(r, t, side))
+              for i, j, r, t, side in arcs)}
+);
+boundary
+(
+    sphere {{ type wall; faces ((0 0 3 5) (5 3 7 7)); }}
+    outer {{ type patch; faces ((1 4 2 1) (4 6 6 2)); }}
+    front {{ type wedge; faces ((0 1 4 5) (5 4 6 7)); }}
+    back {{ type wedge; faces ((0 1 2 3) (3 2 6 7)); }}
+);
+"""
+
+
+def test_wedge_sphere(tmp_path, env):
+    """A sphere of radius R = 0.5 in a 5 degree wedge (32 faces from pole
+    to pole): every wall point is axisymmetric, not boundary, included;
+    H = 1/R, K = 1/R^2, k1 = k2 = 1/R at every point, poles included
+    (the section curvature and normal are exact through points of the
+    meridian, and so is the revolution curvature: H and K to 1e-9, the
+    round-off of blockMesh's arc points; k1, k2 = H +- sqrt(H^2 - K) to
+    1e-7, as the root of a round-off difference at an umbilic is
+    sqrt(1e-16))."""
+    R = 0.5
+    case = blockMesh_case(tmp_path, "wedge",
+                          wedge_sphere_blockMeshDict(R, 2.0, 16, 6), env)
+    run(["patchCurvature", "-patches", "(sphere)"], case, env)
+    points, _ = patch_points(case, "sphere")
+    assert len(points) == 2 * 31 + 2
+    fields = point_fields(case)
+    flags = fields["pointCurvatureFlags"][points].astype(int)
+    assert np.all(flags & AXISYMMETRIC)
+    assert not np.any(flags & BOUNDARY)
+    rows, _ = read_dat(dat_file(case))
+    assert rows[0]["nIncludedPoints"] == len(points)
+    for name, exact, tolerance in (("pointCurvatureH", 1 / R, 1e-9),
+                                   ("pointCurvatureK", 1 / R**2, 1e-9),
+                                   ("pointCurvatureK1", 1 / R, 1e-7),
+                                   ("pointCurvatureK2", 1 / R, 1e-7)):
+        error = np.max(np.abs(fields[name][points] / exact - 1))
+        assert error <= tolerance, (name, error)

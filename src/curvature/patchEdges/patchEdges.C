@@ -13,6 +13,7 @@ License
 #include "emptyPolyPatch.H"
 #include "wedgePolyPatch.H"
 #include "processorPolyPatch.H"
+#include "EdgeMap.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -111,6 +112,7 @@ Foam::patchEdges::patchEdges
     const polyMesh& mesh,
     const labelUList& patchIDs,
     const labelUList& meshPoints,
+    const faceList& faces,
     const edgeList& edges,
     const labelUList& meshEdges
 )
@@ -194,7 +196,7 @@ Foam::patchEdges::patchEdges
     const label nPoints = meshPoints.size();
     labelList lowPatch(nPoints, labelMax);
     labelList highPatch(nPoints, -1);
-    DynamicList<label> sectionEdges;
+    EdgeMap<label> sectionEdgeIndex;
     DynamicList<label> closedEdges;
     forAll(edges, edgei)
     {
@@ -206,7 +208,7 @@ Foam::patchEdges::patchEdges
         closedEdges.append(edgei);
         if (roles[patchi] != curvatureFlags::symmetry)
         {
-            sectionEdges.append(edgei);
+            sectionEdgeIndex.insert(edges[edgei], sectionEdgeIndex.size());
         }
         for (const label pointi : {edges[edgei].first(), edges[edgei].second()})
         {
@@ -214,8 +216,23 @@ Foam::patchEdges::patchEdges
             highPatch[pointi] = max(highPatch[pointi], patchi);
         }
     }
-    sectionEdges_.transfer(sectionEdges);
     closedEdges_.transfer(closedEdges);
+
+    // A section edge is on one face, which runs along it in the direction
+    // of the section curve's (the surface's boundary) orientation
+    sectionEdges_.setSize(sectionEdgeIndex.size());
+    for (const face& f : faces)
+    {
+        forAll(f, fp)
+        {
+            const edge e(f[fp], f.nextLabel(fp));
+            const auto iter = sectionEdgeIndex.cfind(e);
+            if (iter.found())
+            {
+                sectionEdges_[*iter] = e;
+            }
+        }
+    }
 
     syncTools::syncPointList
     (
@@ -296,6 +313,19 @@ Foam::patchEdges::patchEdges
             }
             m /= magM;
 
+            if
+            (
+                roles[patchi] == curvatureFlags::axisymmetric
+             && !(kinds_[pointi] & curvatureFlags::axisymmetric)
+            )
+            {
+                if (rotations_.empty())
+                {
+                    rotations_.setSize(nPoints, tensor::I);
+                }
+                rotations_[pointi] =
+                    refCast<const wedgePolyPatch>(pbm[patchi]).faceT();
+            }
             kinds_[pointi] |= roles[patchi];
             planes_[pointi].append(m);
             if (roles[patchi] == curvatureFlags::symmetry)
@@ -334,10 +364,11 @@ void Foam::patchEdges::mirror(vectorField& values) const
 }
 
 
-Foam::vector Foam::patchEdges::inPlanes
+Foam::vector Foam::patchEdges::sectionNormal
 (
     const label pointi,
-    const vector& v
+    const vector& v,
+    const vector& t
 ) const
 {
     if (planes_.empty())
@@ -345,11 +376,12 @@ Foam::vector Foam::patchEdges::inPlanes
         return v;
     }
 
+    vector result(rotations_.empty() ? v : (rotations_[pointi] & v));
+
     // Remove the span of the plane normals (Gram-Schmidt)
     const vectorList& normals = planes_[pointi];
     vectorList basis(normals.size());
     label nBasis = 0;
-    vector result(v);
     for (const vector& m : normals)
     {
         vector b(m);
@@ -363,6 +395,17 @@ Foam::vector Foam::patchEdges::inPlanes
             basis[nBasis] = b/magB;
             result -= (result & basis[nBasis])*basis[nBasis];
             ++nBasis;
+        }
+    }
+
+    // Within the one section plane: normal to the section's tangent
+    if (nBasis == 1)
+    {
+        const vector tInPlane = t - (t & basis[0])*basis[0];
+        const scalar magT = mag(tInPlane);
+        if (magT > VSMALL)
+        {
+            result -= (result & tInPlane)/sqr(magT)*tInPlane;
         }
     }
     return result;

@@ -42,9 +42,12 @@ Description
     Sections: the section edges (on empty and wedge patches) carry the
     section curve's curvature (curvatureKernels::sectionCurvature); the
     normal of a point lies in every symmetry, empty and wedge plane through
-    it (inPlanes()).  A wedge point gets the revolution curvature about the
-    axis of the mesh's wedge patches (the line where two of their planes
-    meet).
+    it and is normal to the section's tangent (sectionNormal()).  The faces of a wedge lie between its planes, so
+    their normals lie in its centre plane: at a point of a wedge plane they
+    are rotated by the half wedge angle into that plane (projecting them
+    would shorten their radial part by the cosine of that angle).  A wedge
+    point gets the revolution curvature about the axis of the mesh's wedge
+    patches (the line where two of their planes meet).
 
     Up to two such patches per point are kept (a point on three is rare).
 
@@ -59,6 +62,7 @@ SourceFiles
 #include "polyMesh.H"
 #include "edgeList.H"
 #include "vectorList.H"
+#include "tensorField.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -84,8 +88,13 @@ class patchEdges
         //- Unit normals of the planes each point's normal lies in
         List<vectorList> planes_;
 
-        //- Surface edges on empty and wedge patches
-        labelList sectionEdges_;
+        //- Rotation from the wedge's centre plane to the point's wedge
+        //  plane (wedgePolyPatch::faceT), where there are wedge points
+        tensorField rotations_;
+
+        //- Surface edges on empty and wedge patches, oriented as their
+        //  face runs along them (consistently along a section curve)
+        edgeList sectionEdges_;
 
         //- Surface edges that are not open (mirror and section edges)
         labelList closedEdges_;
@@ -110,13 +119,14 @@ public:
         patchEdges();
 
         //- The surface of the patches patchIDs of mesh, whose local points
-        //  are meshPoints and whose edges (local points) are edges, on the
-        //  mesh edges meshEdges (collective)
+        //  are meshPoints and whose faces and edges (local points) are
+        //  faces and edges, on the mesh edges meshEdges (collective)
         patchEdges
         (
             const polyMesh& mesh,
             const labelUList& patchIDs,
             const labelUList& meshPoints,
+            const faceList& faces,
             const edgeList& edges,
             const labelUList& meshEdges
         );
@@ -132,15 +142,25 @@ public:
         }
 
         const labelList& mirrorPoints() const { return mirrorPoints_; }
-        const labelList& sectionEdges() const { return sectionEdges_; }
+        const edgeList& sectionEdges() const { return sectionEdges_; }
         const labelList& closedEdges() const { return closedEdges_; }
 
         //- Complete point sums by the mirror images of the rings
         void mirror(scalarField& values) const;
         void mirror(vectorField& values) const;
 
-        //- v without its components normal to the point's planes
-        vector inPlanes(const label pointi, const vector& v) const;
+        //- The section curve's normal direction at a point from the node
+        //  normal v of the faces and the section tangent t
+        //  (curvatureKernels::accumulateSection): v rotated into the
+        //  point's wedge plane (wedge points), without its components
+        //  normal to the point's planes and, where there is one plane only
+        //  (elsewhere the planes fix it), along t.  Linear in v.
+        vector sectionNormal
+        (
+            const label pointi,
+            const vector& v,
+            const vector& t
+        ) const;
 
         //- Distance of p from the wedge axis, and the unit vector from the
         //  axis to p (zero on the axis)

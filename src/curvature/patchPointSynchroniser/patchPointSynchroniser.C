@@ -132,7 +132,10 @@ void Foam::patchPointSynchroniser::syncTopology
     const labelList edgeLabels(meshEdges(topology));
     const edgeList& edges = topology.edges();
 
-    edges_ = patchEdges(mesh_, patchIDs_, meshPoints_, edges, edgeLabels);
+    edges_ = patchEdges
+    (
+        mesh_, patchIDs_, meshPoints_, topology.faces(), edges, edgeLabels
+    );
 
     // Faces on each edge, over all processors
     labelList edgeFaceCount(topology.edgeFaceCount());

@@ -9,23 +9,24 @@ License
 
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
 
-void Foam::curvatureKernels::accumulateSectionTangents
+void Foam::curvatureKernels::accumulateSection
 (
-    const edgeList& edges,
-    const labelUList& sectionEdges,
+    const edgeList& sectionEdges,
     const pointField& points,
-    vectorField& tangentSum,
-    scalarField& length
+    vectorField& laplacian,
+    scalarField& length,
+    vectorField& tangent
 )
 {
-    tangentSum.setSize(points.size());
+    laplacian.setSize(points.size());
     length.setSize(points.size());
-    tangentSum = Zero;
+    tangent.setSize(points.size());
+    laplacian = Zero;
     length = Zero;
+    tangent = Zero;
 
-    for (const label edgei : sectionEdges)
+    for (const edge& e : sectionEdges)
     {
-        const edge& e = edges[edgei];
         const vector d = points[e.second()] - points[e.first()];
         const scalar magD = mag(d);
         if (!(magD > 0))
@@ -33,12 +34,17 @@ void Foam::curvatureKernels::accumulateSectionTangents
             continue;
         }
 
-        // The 1D analogue of eq. 2.35: the unit tangent towards each end
-        tangentSum[e.first()] += d/magD;
-        tangentSum[e.second()] -= d/magD;
+        // The 1D analogue of eq. 2.35: the unit vector towards each end
+        laplacian[e.first()] += d/magD;
+        laplacian[e.second()] -= d/magD;
         length[e.first()] += 0.5*magD;
         length[e.second()] += 0.5*magD;
+
+        // The circle's tangent (see the header), into and out of the edge
+        tangent[e.first()] += d/sqr(magD);
+        tangent[e.second()] += d/sqr(magD);
     }
 }
+
 
 // ************************************************************************* //

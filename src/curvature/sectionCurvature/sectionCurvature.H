@@ -25,9 +25,18 @@ Description
         L_i     = sum_j |x_j - x_i|/2,
         k       = (kappa_i . n_i)/L_i,
     n_i the unit normal out of the fluid, so that k > 0 where the wall is
-    convex seen from the fluid (the sign of H).  Through points equally
-    spaced on a circle of radius R (edges |e| = 2 R sin(alpha/2)) it is
-    exact: 2 sin(alpha/2)/|e| = 1/R.
+    convex seen from the fluid (the sign of H).  Through three points of a
+    circle of radius R it is exact, 1/R, whatever their spacing, when n_i
+    is the circle's normal.
+
+    Section tangent: with the edges oriented along the curve (a -> b),
+        t_i = sum over the edges at i of (x_b - x_a)/|x_b - x_a|^2,
+    which is (d_1/|d_1|^2 + d_2/|d_2|^2) for the edges d_1 into and d_2 out
+    of i: the tangent of the circle through the three points, exactly.  The
+    node normal of the faces (an area-weighted mean) tilts where the faces
+    differ in size, the more so near a wedge's axis, where the revolution
+    curvature divides its radial part by the distance to the axis; its
+    part normal to t_i is the circle's normal.
 
     Revolution curvature (the parallels of a surface of revolution about an
     axis): at distance r from the axis, e_r the unit vector from the axis
@@ -36,9 +45,9 @@ Description
     the normal curvature of the parallel circle, whose curvature vector is
     -e_r/r (Meusnier).
 
-    Both are sums of per-edge terms and smooth functions of the positions
-    away from zero-length edges and the axis, so their reverse pass is a
-    sum of per-edge vector-Jacobian products.
+    The sums are of per-edge terms, smooth functions of the positions away
+    from zero-length edges and the axis, so their reverse pass is a sum of
+    per-edge vector-Jacobian products.
 
 SourceFiles
     sectionCurvature.C
@@ -59,26 +68,26 @@ namespace Foam
 namespace curvatureKernels
 {
 
-//- The sums kappa_i and L_i above over the listed edges (zeroed first);
-//  a zero-length edge adds nothing
-void accumulateSectionTangents
+//- The sums kappa_i, L_i and t_i above over the oriented section edges
+//  (zeroed first); a zero-length edge adds nothing
+void accumulateSection
 (
-    const edgeList& edges,
-    const labelUList& sectionEdges,
+    const edgeList& sectionEdges,
     const pointField& points,
-    vectorField& tangentSum,
-    scalarField& length
+    vectorField& laplacian,
+    scalarField& length,
+    vectorField& tangent
 );
 
 //- The section curvature of one point, L_i > 0 given
 inline scalar sectionCurvature
 (
-    const vector& tangentSum,
+    const vector& laplacian,
     const vector& unitNormal,
     const scalar length
 )
 {
-    return (tangentSum & unitNormal)/length;
+    return (laplacian & unitNormal)/length;
 }
 
 //- The curvature of the parallel at distance r > 0 from the axis

@@ -75,13 +75,14 @@ void Foam::curvatureEstimators::cotangent::estimate
     synchroniser.sum(angleSum_);
 
     const patchEdges& edges = synchroniser.edges();
-    accumulateSectionTangents
+    accumulateSection
     (
-        topology.edges(), edges.sectionEdges(), points,
-        sectionTangent_, sectionLength_
+        edges.sectionEdges(), points,
+        sectionLaplacian_, sectionLength_, sectionTangent_
     );
-    synchroniser.sum(sectionTangent_);
+    synchroniser.sum(sectionLaplacian_);
     synchroniser.sum(sectionLength_);
+    synchroniser.sum(sectionTangent_);
 
     const label nPoints = topology.nPoints();
     result.resize(nPoints);
@@ -150,8 +151,8 @@ void Foam::curvatureEstimators::cotangent::estimate
          && !sectionCurvatures
             (
                 edges, pointi, points[pointi], normalSum_[pointi],
-                sectionTangent_[pointi], sectionLength_[pointi],
-                orientation, unitNormal, H, K
+                sectionLaplacian_[pointi], sectionLength_[pointi],
+                sectionTangent_[pointi], orientation, unitNormal, H, K
             );
 
         if (sectionFailed || !std::isfinite(H) || !std::isfinite(K))

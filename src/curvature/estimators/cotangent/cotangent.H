@@ -90,10 +90,10 @@ class cotangent
         //- Weighted interior angles (eq. 3.2)
         scalarField angleSum_;
 
-        //- Unit tangents and half lengths of the section edges
-        //  (curvatureKernels::accumulateSectionTangents)
-        vectorField sectionTangent_;
+        //- Sums over the section edges (curvatureKernels::accumulateSection)
+        vectorField sectionLaplacian_;
         scalarField sectionLength_;
+        vectorField sectionTangent_;
 
 
 public:
@@ -132,8 +132,12 @@ public:
         const vectorField& normalSum() const { return normalSum_; }
         const vectorField& laplacian() const { return laplacian_; }
         const scalarField& angleSum() const { return angleSum_; }
-        const vectorField& sectionTangent() const { return sectionTangent_; }
+        const vectorField& sectionLaplacian() const
+        {
+            return sectionLaplacian_;
+        }
         const scalarField& sectionLength() const { return sectionLength_; }
+        const vectorField& sectionTangent() const { return sectionTangent_; }
 };
 
 

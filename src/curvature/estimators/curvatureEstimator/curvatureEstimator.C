@@ -26,8 +26,9 @@ bool Foam::curvatureEstimator::sectionCurvatures
     const label pointi,
     const point& p,
     const vector& normalSum,
-    const vector& tangentSum,
+    const vector& laplacian,
     const scalar length,
+    const vector& tangent,
     const scalar orientation,
     vector& unitNormal,
     scalar& H,
@@ -37,7 +38,7 @@ bool Foam::curvatureEstimator::sectionCurvatures
     using namespace curvatureKernels;
 
     // The normal of the section curve: in the section (and mirror) planes
-    const vector n = edges.inPlanes(pointi, normalSum);
+    const vector n = edges.sectionNormal(pointi, normalSum, tangent);
     const scalar magN = mag(n);
     if (!(length > 0) || !(magN > 0))
     {
@@ -45,7 +46,7 @@ bool Foam::curvatureEstimator::sectionCurvatures
     }
     unitNormal = orientation*n/magN;
 
-    const scalar k1 = sectionCurvature(tangentSum, unitNormal, length);
+    const scalar k1 = sectionCurvature(laplacian, unitNormal, length);
     scalar k2 = 0;
     if (edges.kind(pointi) & curvatureFlags::axisymmetric)
     {

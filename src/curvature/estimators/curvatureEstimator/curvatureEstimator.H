@@ -66,20 +66,21 @@ protected:
     // Protected Member Functions
 
         //- H and K of a section point from its sums over the section
-        //  edges (accumulateSectionTangents, completed over processors):
-        //  k1 of the section curve; k2 = 0 (2D) or of the revolution
-        //  (axisymmetric), k2 = k1 on the axis; H = (k1 + k2)/2,
-        //  K = k1 k2.  The unit normal is normalSum in the point's planes,
-        //  times orientation.  False where the section or the normal
-        //  vanishes.
+        //  edges (curvatureKernels::accumulateSection, completed over
+        //  processors): k1 of the section curve; k2 = 0 (2D) or of the
+        //  revolution (axisymmetric), k2 = k1 on the axis; H = (k1 + k2)/2,
+        //  K = k1 k2.  The unit normal is the section's
+        //  (patchEdges::sectionNormal of normalSum), times orientation.
+        //  False where the section or the normal vanishes.
         static bool sectionCurvatures
         (
             const patchEdges& edges,
             const label pointi,
             const point& p,
             const vector& normalSum,
-            const vector& tangentSum,
+            const vector& laplacian,
             const scalar length,
+            const vector& tangent,
             const scalar orientation,
             vector& unitNormal,
             scalar& H,
