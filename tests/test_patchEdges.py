@@ -545,3 +545,167 @@ def test_wedge_sphere(tmp_path, env):
                                    ("pointCurvatureK2", 1 / R, 1e-7)):
         error = np.max(np.abs(fields[name][points] / exact - 1))
         assert error <= tolerance, (name, error)
+
+
+# ----------------------------------------------------------------------------
+# Cyclic
+# ----------------------------------------------------------------------------
+
+def bumped_channel_blockMeshDict(n_periods, cyclic, L=1.0, W=1.0, n=(12, 3,
+                                                                     4)):
+    """A channel of n_periods periods of length L in x, from x = 0, width W
+    in z, height 1: the wall 'floor' y = A(z) cos(2 pi x/L) with A = 0.05 at
+    z = 0, W and 0.15 at z = W/2 (two blocks in z, polyLine edges; the
+    interpolation between them bends the floor across too), 'top' and
+    'sides' patches, the ends 'left' and 'right' a cyclic pair or
+    patches."""
+    xs = L * np.arange(n_periods + 1)
+    zs = (0.0, W / 2, W)
+    amplitude = (0.05, 0.15, 0.05)
+
+    def floor(x, k):
+        return amplitude[k] * np.cos(2 * np.pi * x / L)
+
+    index = {}
+    vertices = []
+    for k, z in enumerate(zs):
+        for j in (0, 1):
+            for i, x in enumerate(xs):
+                index[i, j, k] = len(vertices)
+                vertices.append((x, floor(x, k) if j == 0 else 1.0, z))
+
+    def hexa(i, k):
+        return [index[i, 0, k], index[i + 1, 0, k], index[i + 1, 1, k],
+                index[i, 1, k], index[i, 0, k + 1], index[i + 1, 0, k + 1],
+                index[i + 1, 1, k + 1], index[i, 1, k + 1]]
+
+    blocks, edges = [], []
+    faces = {name: [] for name in ("floor", "top", "sides", "left",
+                                   "right")}
+    fmt = "({:.17g} {:.17g} {:.17g})"
+    for i in range(n_periods):
+        for k in range(2):
+            v = hexa(i, k)
+            blocks.append(f"hex ({' '.join(map(str, v))}) "
+                          f"({n[0]} {n[1]} {n[2]}) simpleGrading (1 1 1)")
+            faces["floor"].append((v[0], v[1], v[5], v[4]))
+            faces["top"].append((v[3], v[7], v[6], v[2]))
+            if k == 0:
+                faces["sides"].append((v[0], v[3], v[2], v[1]))
+            else:
+                faces["sides"].append((v[4], v[5], v[6], v[7]))
+            if i == 0:
+                faces["left"].append((v[0], v[4], v[7], v[3]))
+            if i == n_periods - 1:
+                faces["right"].append((v[1], v[2], v[6], v[5]))
+        for k in range(3):
+            x = np.linspace(xs[i], xs[i + 1], 41)[1:-1]
+            samples = " ".join(fmt.format(xx, floor(xx, k), zs[k])
+                               for xx in x)
+            edges.append(f"polyLine {index[i, 0, k]} {index[i + 1, 0, k]} "
+                         f"({samples})")
+
+    def patch(name, patch_type, extra=""):
+        listed = " ".join("(" + " ".join(map(str, f)) + ")"
+                          for f in faces[name])
+        return f"    {name} {{ type {patch_type}; {extra} faces ({listed}); }}"
+
+    if cyclic:
+        ends = [patch("left", "cyclic", "neighbourPatch right;"),
+                patch("right", "cyclic", "neighbourPatch left;")]
+    else:
+        ends = [patch("left", "patch"), patch("right", "patch")]
+    return f"""
+scale 1;
+vertices
+(
+{chr(10).join("    " + fmt.format(*p) for p in vertices)}
+);
+blocks
+(
+{chr(10).join("    " + b for b in blocks)}
+);
+edges
+(
+{chr(10).join("    " + e for e in edges)}
+);
+boundary
+(
+{patch("floor", "wall")}
+{patch("top", "patch")}
+{patch("sides", "patch")}
+{chr(10).join(ends)}
+);
+"""
+
+
+def test_cyclic_matches_uncut_wall(tmp_path, env):
+    """A floor of one period with the cyclic pair left/right: at its points
+    on x = 0 and x = L (coupled copies) the values of the same floor two
+    periods long, uncut at x = L (relative 1e-10 of each quantity's largest
+    magnitude: the copies differ by a translation's round-off); those
+    points are not boundary points but where they meet the sides."""
+    cut = blockMesh_case(tmp_path, "cyclic",
+                         bumped_channel_blockMeshDict(1, True), env)
+    uncut = blockMesh_case(tmp_path, "uncut",
+                           bumped_channel_blockMeshDict(2, False), env)
+    for case in (cut, uncut):
+        run(["patchCurvature", "-patches", "(floor)"], case, env)
+
+    cut_points, _ = patch_points(cut, "floor")
+    uncut_points, _ = patch_points(uncut, "floor")
+    cut_xyz = read_points(cut)[cut_points]
+    uncut_xyz = read_points(uncut)[uncut_points]
+    index = by_coordinates(uncut_xyz)
+    cut_fields = point_fields(cut)
+    uncut_fields = point_fields(uncut)
+    for x in (0.0, 1.0):
+        on_end = np.isclose(cut_xyz[:, 0], x, atol=1e-12)
+        assert on_end.sum() == 2 * 4 + 1
+        # The uncut floor's points at x = L (interior there)
+        match = [uncut_points[index[tuple(np.round(p + [1.0 - x, 0, 0],
+                                                   9))]]
+                 for p in cut_xyz[on_end]]
+        for name in QUANTITY_FIELDS:
+            a = cut_fields[name][cut_points[on_end]]
+            b = uncut_fields[name][match]
+            scale = np.max(np.abs(uncut_fields[name][uncut_points]))
+            assert np.max(np.abs(a - b)) <= 1e-10 * scale, (x, name)
+        flags = cut_fields["pointCurvatureFlags"][
+            cut_points[on_end]].astype(int)
+        inner = (cut_xyz[on_end, 2] > 0) & (cut_xyz[on_end, 2] < 1)
+        assert not np.any(flags[inner] & BOUNDARY)
+        assert np.all(flags[~inner] & BOUNDARY)
+    # The floor is curved both ways: the test sees K
+    assert np.max(np.abs(cut_fields["pointCurvatureK"][cut_points])) > 0.1
+
+
+# ----------------------------------------------------------------------------
+# Warnings
+# ----------------------------------------------------------------------------
+
+def test_warning_when_a_patch_gives_nothing(tmp_path, env):
+    """A strip one face wide (the sides of an extruded open saddle) has
+    boundary points only: one warning says how many points are out, by
+    flag, which patch gives none, and that includeBoundary lets them in;
+    with includeBoundary there is no warning.  A 2D case whose points all
+    enter has none either."""
+    case = make_case(tmp_path, "saddle", surfaces.saddle(8))
+    run(["extrudeMesh"], case, env)
+    _, out = run(["patchCurvature", "-patches", "(sides)"], case, env)
+    assert out.count("points excluded from the curvature constraint") == 1
+    assert "No point of the patches 1(sides) enters it" in out
+    assert "includeBoundary yes" in out
+    rows, _ = read_dat(dat_file(case))
+    assert rows[0]["nIncludedPoints"] == 0
+
+    shutil.rmtree(os.path.join(case, "postProcessing"))
+    _, out = run(["patchCurvature", "-patches", "(sides)",
+                  "-includeBoundary"], case, env)
+    assert "excluded" not in out
+
+    cylinder = blockMesh_case(
+        tmp_path, "cylinder",
+        annulus_blockMeshDict(0.5, 2.0, 8, 4, 0.1, "empty"), env)
+    _, out = run(["patchCurvature", "-patches", "(cylinder)"], cylinder, env)
+    assert "excluded" not in out

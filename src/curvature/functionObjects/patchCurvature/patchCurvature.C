@@ -18,6 +18,7 @@ License
 #include "processorPolyPatch.H"
 #include "addToRunTimeSelectionTable.H"
 #include "OStringStream.H"
+#include "BitOps.H"
 #include <cctype>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -208,8 +209,11 @@ void Foam::functionObjects::patchCurvature::writeFileHeader(Ostream& os)
 
 void Foam::functionObjects::patchCurvature::checkFlags()
 {
-    const labelList& counts = constraint_->flagCounts();
+    const curvatureConstraint& c = *constraint_;
+    const labelList& counts = c.flagCounts();
     const wordList& names = curvatureFlags::names();
+    const label excludedMask =
+        curvatureFlags::excludedMask(c.includeBoundary());
 
     label nExcluded = 0;
     forAll(counts, flagi)
@@ -220,26 +224,70 @@ void Foam::functionObjects::patchCurvature::checkFlags()
         }
     }
 
-    if (nExcluded && !warned_)
-    {
-        warned_ = true;
+    // Out of the constraint for any reason, boundary points included
+    const label nPoints = returnReduce
+    (
+        label(BitOps::count(synchroniser_->counted())), sumOp<label>()
+    );
+    const label nOut = nPoints - c.nIncludedPoints();
 
-        OStringStream counted;
-        forAll(counts, flagi)
+    // Patches with faces but no included face (no included point)
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+    const boolList& faceIncluded = c.faceIncluded();
+    DynamicList<word> silentPatches;
+    label facei = 0;
+    for (const label patchi : patchIDs_)
+    {
+        const label nFaces = pbm[patchi].size();
+        label nIncluded = 0;
+        for (label i = 0; i < nFaces; ++i)
         {
-            if (counts[flagi])
+            nIncluded += faceIncluded[facei++];
+        }
+        if
+        (
+            returnReduce(nFaces, sumOp<label>())
+         && !returnReduce(nIncluded, sumOp<label>())
+        )
+        {
+            silentPatches.append(pbm[patchi].name());
+        }
+    }
+
+    if (warned_ || !(nExcluded || 10*nOut > nPoints || silentPatches.size()))
+    {
+        return;
+    }
+    warned_ = true;
+
+    OStringStream reasons;
+    OStringStream hints;
+    forAll(counts, flagi)
+    {
+        if (counts[flagi] && (excludedMask & (1 << flagi)))
+        {
+            reasons << ' ' << names[flagi] << ' ' << counts[flagi];
+            if ((1 << flagi) == curvatureFlags::boundary)
             {
-                counted << ' ' << names[flagi] << ' ' << counts[flagi];
+                hints << "  Boundary points (where the surface ends on a"
+                    << " patch that is not symmetry, empty, wedge or cyclic)"
+                    << " enter with includeBoundary yes.";
             }
         }
-
-        WarningInFunction
-            << type() << ' ' << name() << " at time " << time_.timeName()
-            << ": " << nExcluded << " points excluded from the curvature"
-            << " constraint (flagged points:" << counted.str().c_str()
-            << ").  The run goes on; the counts of every execution are in"
-            << " the .dat file; this warning is not repeated." << endl;
     }
+    if (silentPatches.size())
+    {
+        hints << "  No point of the patches " << flatOutput(silentPatches)
+            << " enters it.";
+    }
+
+    WarningInFunction
+        << type() << ' ' << name() << " at time " << time_.timeName()
+        << ": " << nOut << " of " << nPoints << " points excluded from the"
+        << " curvature constraint (flagged points:" << reasons.str().c_str()
+        << ")." << hints.str().c_str()
+        << "  The run goes on; the counts of every execution are in the"
+        << " .dat file; this warning is not repeated." << endl;
 }
 
 

@@ -204,7 +204,9 @@ class patchCurvature
         //- Write the file header
         void writeFileHeader(Ostream& os);
 
-        //- Warn the first time excluded points appear
+        //- Warn once, with the reasons, when points are excluded for bad
+        //  geometry, when more than a tenth of the points are out of the
+        //  constraint, or when a patch has no point in it
         void checkFlags();
 
         //- The field names of the quantities
