@@ -35,10 +35,14 @@ if TESTS_DIR not in sys.path:
     sys.path.insert(0, TESTS_DIR)
 
 import surfaces  # noqa: E402
-from test_patchCurvature import (  # noqa: E402,F401  (env is a fixture)
-    PARALLEL_RTOL, POINT_FIELDS, assert_rows_agree, dat_file, env,
-    make_case, mpirun, read_boundary, read_dat, read_internal_field,
-    read_label_list, read_points, rel_diff, run, write_dict)
+import test_patchCurvature  # noqa: E402
+from test_patchCurvature import (  # noqa: E402
+    PARALLEL_RTOL, POINT_FIELDS, assert_rows_agree, dat_file, make_case,
+    mpirun, read_boundary, read_dat, read_internal_field, read_points,
+    rel_diff, run, write_dict)
+
+#: The environment fixture (etc/bashrc) of test_patchCurvature.py
+env = test_patchCurvature.env
 
 QUANTITY_FIELDS = ("pointCurvatureH", "pointCurvatureK", "pointCurvatureK1",
                    "pointCurvatureK2", "pointTotalCurvature")
@@ -152,10 +156,10 @@ def hemisphere(n_lat, n_lon):
     return surfaces.Mesh(points[upper], faces)
 
 
-def half_sphere_case(root, env, name="half"):
+def half_sphere_case(root, env, name="half", patch_type="symmetryPlane"):
     """A one-layer shell outside a unit half sphere (the fluid outside),
     extruded radially so that its side faces lie in the plane z = 0, which
-    is the symmetryPlane 'sides'."""
+    is the patch 'sides' of type patch_type."""
     case = make_case(root, name, hemisphere(12, 24))
     write_dict(os.path.join(case, "system", "extrudeMeshDict"),
                "extrudeMeshDict", """
@@ -170,17 +174,19 @@ mergeFaces      false;
 mergeTol        0;
 """)
     run(["extrudeMesh"], case, env)
-    set_patch_type(case, "sides", "symmetryPlane")
+    set_patch_type(case, "sides", patch_type)
     return case
 
 
-def test_half_sphere_symmetry_plane(tmp_path, env):
-    """The half sphere on a symmetryPlane has the values of the full sphere
-    (the half mirrored by mirrorMesh) at every point of the half, equator
+@pytest.mark.parametrize("patch_type", ["symmetryPlane", "symmetry"])
+def test_half_sphere_symmetry_plane(tmp_path, env, patch_type):
+    """The half sphere on a symmetryPlane (or a symmetry patch, whose
+    normal is taken point by point) has the values of the full sphere (the
+    half mirrored by mirrorMesh) at every point of the half, equator
     included (relative 1e-10 of each quantity's largest magnitude: the two
     sums differ in order only); its equator points are flagged symmetry,
     not boundary, and included."""
-    half = half_sphere_case(tmp_path, env)
+    half = half_sphere_case(tmp_path, env, patch_type=patch_type)
     full = os.path.join(str(tmp_path), "full")
     shutil.copytree(half, full)
     write_dict(os.path.join(full, "system", "mirrorMeshDict"),
@@ -405,6 +411,23 @@ def copy_stock_mesh(tutorial_mesh, root, name, env):
     return case
 
 
+def spline_comparison(case, patches, trailing_edge_distance):
+    """Relative differences of sqrt(total curvature) to the periodic
+    spline's curvature at the section points farther from the trailing edge
+    (the point of largest x) than the given fraction of the chord; the
+    section points in order and the fields."""
+    order, points = section_loop(case, patches)
+    fields = point_fields(case)
+    xy = points[order, :2]
+    spline = np.abs(periodic_spline_curvature(xy))
+    kappa = np.sqrt(fields["pointTotalCurvature"][order])
+    trailing_edge = xy[np.argmax(xy[:, 0])]
+    chord = xy[:, 0].max() - xy[:, 0].min()
+    away = (np.linalg.norm(xy - trailing_edge, axis=1)
+            > trailing_edge_distance * chord)
+    return np.abs(kappa - spline)[away] / spline[away], away, order, fields
+
+
 def test_2D_airfoil_naca0012(tmp_path, env):
     """The naca0012 mesh of the adjoint tutorials (pressure and suction
     walls, 199 faces each, front and back empty): every wall point is
@@ -418,22 +441,14 @@ def test_2D_airfoil_naca0012(tmp_path, env):
         "incompressible/adjointOptimisationFoam/resources/meshes/naca0012/"
         "polyMesh", tmp_path, "naca0012", env)
     run(["patchCurvature", "-patches", "(pressure suction)"], case, env)
+    difference, away, order, fields = spline_comparison(
+        case, ("pressure", "suction"), 0.05)
     rows, _ = read_dat(dat_file(case))
-    order, points = section_loop(case, ("pressure", "suction"))
     assert rows[0]["nIncludedPoints"] == 2 * len(order)
     assert rows[0]["n(section2D)"] == 2 * len(order)
     assert rows[0]["n(boundary)"] == 0 and rows[0]["n(lowValence)"] == 0
     assert rows[0]["constraint"] > 0
-
-    fields = point_fields(case)
-    xy = points[order, :2]
-    spline = np.abs(periodic_spline_curvature(xy))
-    kappa = np.sqrt(fields["pointTotalCurvature"][order])
-    trailing_edge = xy[np.argmax(xy[:, 0])]
-    chord = xy[:, 0].max() - xy[:, 0].min()
-    away = np.linalg.norm(xy - trailing_edge, axis=1) > 0.05 * chord
     assert away.sum() > 0.9 * len(order)
-    difference = np.abs(kappa - spline)[away] / spline[away]
     assert np.median(difference) <= 2e-3, np.median(difference)
     assert np.all(fields["pointCurvatureH"][order][away] > 0)
     assert np.all(fields["pointCurvatureK"][order] == 0)
@@ -448,20 +463,11 @@ def test_2D_airfoil2D_tutorial(tmp_path, env):
     case = copy_stock_mesh("incompressible/simpleFoam/airFoil2D/constant/"
                            "polyMesh", tmp_path, "airFoil2D", env)
     run(["patchCurvature", "-patches", "(walls)"], case, env)
+    difference, _, order, _ = spline_comparison(case, ("walls",), 0.3)
     rows, _ = read_dat(dat_file(case))
-    order, points = section_loop(case, ("walls",))
     assert rows[0]["nIncludedPoints"] == 2 * len(order) == 156
     assert rows[0]["n(boundary)"] == 0
     assert rows[0]["constraint"] > 0
-
-    fields = point_fields(case)
-    xy = points[order, :2]
-    spline = np.abs(periodic_spline_curvature(xy))
-    kappa = np.sqrt(fields["pointTotalCurvature"][order])
-    trailing_edge = xy[np.argmax(xy[:, 0])]
-    chord = xy[:, 0].max() - xy[:, 0].min()
-    away = np.linalg.norm(xy - trailing_edge, axis=1) > 0.3 * chord
-    difference = np.abs(kappa - spline)[away] / spline[away]
     assert np.median(difference) <= 2e-2, np.median(difference)
 
 
@@ -523,10 +529,10 @@ def test_wedge_sphere(tmp_path, env):
     to pole): every wall point is axisymmetric, not boundary, included;
     H = 1/R, K = 1/R^2, k1 = k2 = 1/R at every point, poles included
     (the section curvature and normal are exact through points of the
-    meridian, and so is the revolution curvature: H and K to 1e-9, the
-    round-off of blockMesh's arc points; k1, k2 = H +- sqrt(H^2 - K) to
-    1e-7, as the root of a round-off difference at an umbilic is
-    sqrt(1e-16))."""
+    meridian, and so is the revolution curvature: 1e-9, the round-off of
+    blockMesh's arc points; k1 and k2 come from the section, not back from
+    H and K through eq. 5.5, whose root would turn round-off at this
+    umbilic into 1e-8)."""
     R = 0.5
     case = blockMesh_case(tmp_path, "wedge",
                           wedge_sphere_blockMeshDict(R, 2.0, 16, 6), env)
@@ -539,12 +545,20 @@ def test_wedge_sphere(tmp_path, env):
     assert not np.any(flags & BOUNDARY)
     rows, _ = read_dat(dat_file(case))
     assert rows[0]["nIncludedPoints"] == len(points)
-    for name, exact, tolerance in (("pointCurvatureH", 1 / R, 1e-9),
-                                   ("pointCurvatureK", 1 / R**2, 1e-9),
-                                   ("pointCurvatureK1", 1 / R, 1e-7),
-                                   ("pointCurvatureK2", 1 / R, 1e-7)):
+    for name, exact in (("pointCurvatureH", 1 / R),
+                        ("pointCurvatureK", 1 / R**2),
+                        ("pointCurvatureK1", 1 / R),
+                        ("pointCurvatureK2", 1 / R)):
         error = np.max(np.abs(fields[name][points] / exact - 1))
-        assert error <= tolerance, (name, error)
+        assert error <= 1e-9, (name, error)
+
+
+def test_wedge_sphere_parallel(tmp_path, env):
+    """Serial = mpirun -np 2, cut at the equator (z = 0)."""
+    case = blockMesh_case(tmp_path, "wedge",
+                          wedge_sphere_blockMeshDict(0.5, 2.0, 16, 6), env)
+    assert_parallel_matches(case, env, ["-patches", "(sphere)"],
+                            n=(1, 1, 2))
 
 
 # ----------------------------------------------------------------------------

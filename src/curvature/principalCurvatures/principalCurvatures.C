@@ -14,18 +14,22 @@ void Foam::curvatureKernels::principalCurvatures(curvatureFields& fields)
 {
     forAll(fields.H, pointi)
     {
-        const scalar H = fields.H[pointi];
-        const scalar discriminant = sqr(H) - fields.K[pointi];
-
-        if (discriminant < 0)
+        // Section points have theirs from the section (curvatureEstimator)
+        if (!(fields.flags[pointi] & curvatureFlags::section))
         {
-            fields.flags[pointi] |= curvatureFlags::umbilicClamped;
-        }
-        const scalar root = ::sqrt(max(discriminant, scalar(0)));
+            const scalar H = fields.H[pointi];
+            const scalar discriminant = sqr(H) - fields.K[pointi];
 
-        // Eq. 5.5
-        fields.k1[pointi] = H + root;
-        fields.k2[pointi] = H - root;
+            if (discriminant < 0)
+            {
+                fields.flags[pointi] |= curvatureFlags::umbilicClamped;
+            }
+            const scalar root = ::sqrt(max(discriminant, scalar(0)));
+
+            // Eq. 5.5
+            fields.k1[pointi] = H + root;
+            fields.k2[pointi] = H - root;
+        }
 
         // Eq. 5.7
         fields.totalCurvature[pointi] =

@@ -18,7 +18,8 @@ Description
         kappa = k1^2 + k2^2                                  (eq. 5.7)
     Where H^2 < K (possible for discrete estimates near umbilics) the root
     is taken as zero, k1 = k2 = H, and the point is flagged
-    curvatureFlags::umbilicClamped.
+    curvatureFlags::umbilicClamped.  Points of 2D and axisymmetric sections
+    (curvatureFlags::section) come with k1 and k2 already (only eq. 5.7).
 
 SourceFiles
     principalCurvatures.C

@@ -152,7 +152,8 @@ void Foam::curvatureEstimators::cotangent::estimate
             (
                 edges, pointi, points[pointi], normalSum_[pointi],
                 sectionLaplacian_[pointi], sectionLength_[pointi],
-                sectionTangent_[pointi], orientation, unitNormal, H, K
+                sectionTangent_[pointi], orientation, unitNormal, H, K,
+                result.k1[pointi], result.k2[pointi]
             );
 
         if (sectionFailed || !std::isfinite(H) || !std::isfinite(K))

@@ -32,7 +32,9 @@ bool Foam::curvatureEstimator::sectionCurvatures
     const scalar orientation,
     vector& unitNormal,
     scalar& H,
-    scalar& K
+    scalar& K,
+    scalar& principal1,
+    scalar& principal2
 )
 {
     using namespace curvatureKernels;
@@ -63,6 +65,11 @@ bool Foam::curvatureEstimator::sectionCurvatures
 
     H = 0.5*(k1 + k2);
     K = k1*k2;
+
+    // Known here: eq. 5.5 would take them back from H and K through a root
+    // that amplifies round-off to its square root at an umbilic (a sphere)
+    principal1 = max(k1, k2);
+    principal2 = min(k1, k2);
     return true;
 }
 

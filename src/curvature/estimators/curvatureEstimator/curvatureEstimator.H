@@ -69,7 +69,8 @@ protected:
         //  edges (curvatureKernels::accumulateSection, completed over
         //  processors): k1 of the section curve; k2 = 0 (2D) or of the
         //  revolution (axisymmetric), k2 = k1 on the axis; H = (k1 + k2)/2,
-        //  K = k1 k2.  The unit normal is the section's
+        //  K = k1 k2, and the principal curvatures (principal1 >=
+        //  principal2).  The unit normal is the section's
         //  (patchEdges::sectionNormal of normalSum), times orientation.
         //  False where the section or the normal vanishes.
         static bool sectionCurvatures
@@ -84,7 +85,9 @@ protected:
             const scalar orientation,
             vector& unitNormal,
             scalar& H,
-            scalar& K
+            scalar& K,
+            scalar& principal1,
+            scalar& principal2
         );
 
 
