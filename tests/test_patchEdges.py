@@ -411,6 +411,40 @@ def copy_stock_mesh(tutorial_mesh, root, name, env):
     return case
 
 
+def test_2D_pitzDaily(tmp_path, env):
+    """The stock pitzDaily (blockMesh from its dictionary): every wall
+    point is section2D; the 8 where the walls end on the inlet and outlet
+    are boundary points, the 942 others enter the constraint (it was 0);
+    K = 0 everywhere, also at those 8 with includeBoundary (it was 3.9e6);
+    the straight part of the upper wall has H = 0 to round-off."""
+    case = make_case(tmp_path, "pitzDaily", surfaces.icosphere(0))
+    shutil.copy(os.path.join(env["FOAM_TUTORIALS"], "incompressible",
+                             "simpleFoam", "pitzDaily", "system",
+                             "blockMeshDict"),
+                os.path.join(case, "system"))
+    run(["blockMesh"], case, env)
+    _, out = run(["patchCurvature"], case, env)
+    assert "excluded" not in out
+    rows, _ = read_dat(dat_file(case))
+    assert rows[0]["n(section2D)"] == 950 and rows[0]["n(boundary)"] == 8
+    assert rows[0]["nIncludedPoints"] == 942
+    assert rows[0]["constraint"] > 0
+
+    shutil.rmtree(os.path.join(case, "postProcessing"))
+    run(["patchCurvature", "-includeBoundary"], case, env)
+    rows, _ = read_dat(dat_file(case))
+    assert rows[0]["nIncludedPoints"] == 950
+    fields = point_fields(case)
+    upper, _ = patch_points(case, "upperWall")
+    lower, _ = patch_points(case, "lowerWall")
+    walls = np.union1d(upper, lower)
+    assert np.all(fields["pointCurvatureK"][walls] == 0)
+    x = read_points(case)[upper, 0]
+    straight = upper[(x > 0.01) & (x < 0.2)]
+    assert len(straight) > 20
+    assert np.max(np.abs(fields["pointCurvatureH"][straight])) < 1e-9
+
+
 def spline_comparison(case, patches, trailing_edge_distance):
     """Relative differences of sqrt(total curvature) to the periodic
     spline's curvature at the section points farther from the trailing edge

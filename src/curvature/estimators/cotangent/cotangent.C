@@ -139,24 +139,34 @@ void Foam::curvatureEstimators::cotangent::estimate
         }
 
         vector unitNormal = orientation*normalSum_[pointi]/normalMag;
-        scalar H = meanCurvature(laplacian_[pointi], unitNormal, A);
-        scalar K = gaussCurvature
-        (
-            angleSum_[pointi],
-            A,
-            flags[pointi] & curvatureFlags::boundary
-        );
-        const bool sectionFailed =
-            (flags[pointi] & curvatureFlags::section)
-         && !sectionCurvatures
+        scalar H = 0;
+        scalar K = 0;
+        scalar k1 = 0;
+        scalar k2 = 0;
+        bool valid = true;
+        if (flags[pointi] & curvatureFlags::section)
+        {
+            // A section swept along a direction the mesh does not resolve
+            valid = sectionCurvatures
             (
                 edges, pointi, points[pointi], normalSum_[pointi],
                 sectionLaplacian_[pointi], sectionLength_[pointi],
-                sectionTangent_[pointi], orientation, unitNormal, H, K,
-                result.k1[pointi], result.k2[pointi]
+                sectionTangent_[pointi], orientation, unitNormal,
+                H, K, k1, k2
             );
+        }
+        else
+        {
+            H = meanCurvature(laplacian_[pointi], unitNormal, A);
+            K = gaussCurvature
+            (
+                angleSum_[pointi],
+                A,
+                flags[pointi] & curvatureFlags::boundary
+            );
+        }
 
-        if (sectionFailed || !std::isfinite(H) || !std::isfinite(K))
+        if (!valid || !std::isfinite(H) || !std::isfinite(K))
         {
             flags[pointi] |= curvatureFlags::degenerate;
             continue;
@@ -164,6 +174,8 @@ void Foam::curvatureEstimators::cotangent::estimate
 
         result.H[pointi] = H;
         result.K[pointi] = K;
+        result.k1[pointi] = k1;
+        result.k2[pointi] = k2;
         result.normal[pointi] = unitNormal;
         result.area[pointi] = A;
     }
