@@ -240,11 +240,13 @@ def test_half_sphere_parallel(tmp_path, env):
 # ----------------------------------------------------------------------------
 
 def annulus_blockMeshDict(R, R_outer, n_arc, n_radial, depth, front_back,
-                          grading=1, wedge_angle=None):
+                          grading=1, n_blocks=4):
     """Four blocks between a circle of radius R (patch 'cylinder', a wall)
     and one of radius R_outer (patch 'outer'), one cell thick in z with the
     patch type front_back on both faces; the arcs carry n_arc cells each
-    (graded by 'grading' along the arc)."""
+    (graded by 'grading' along the arc).  With n_blocks < 4 a sector of
+    n_blocks quarters from 45 degrees, its ends the rotational cyclic pair
+    'start' and 'end'."""
     c = np.cos(np.radians([45, 135, 225, 315]))
     s = np.sin(np.radians([45, 135, 225, 315]))
     vertices = []
@@ -256,7 +258,7 @@ def annulus_blockMeshDict(R, R_outer, n_arc, n_radial, depth, front_back,
         return 8 * top + 4 * outer + k % 4
     blocks, edges, walls, outers, sides = [], [], [], [], []
     mid = np.radians([90, 180, 270, 0])
-    for k in range(4):
+    for k in range(n_blocks):
         blocks.append(
             f"hex ({v(k, 0, 0)} {v(k, 1, 0)} {v(k + 1, 1, 0)} "
             f"{v(k + 1, 0, 0)} {v(k, 0, 1)} {v(k, 1, 1)} {v(k + 1, 1, 1)} "
@@ -277,6 +279,16 @@ def annulus_blockMeshDict(R, R_outer, n_arc, n_radial, depth, front_back,
                      f"{v(k + 1, 0, 0)})")
         sides.append(f"({v(k, 0, 1)} {v(k + 1, 0, 1)} {v(k + 1, 1, 1)} "
                      f"{v(k, 1, 1)})")
+    ends = ""
+    if n_blocks < 4:
+        n = n_blocks
+        rotation = ("transform rotational; rotationAxis (0 0 1); "
+                    "rotationCentre (0 0 0);")
+        ends = f"""
+    start {{ type cyclic; neighbourPatch end; {rotation}
+        faces (({v(0, 0, 0)} {v(0, 0, 1)} {v(0, 1, 1)} {v(0, 1, 0)})); }}
+    end {{ type cyclic; neighbourPatch start; {rotation}
+        faces (({v(n, 0, 0)} {v(n, 1, 0)} {v(n, 1, 1)} {v(n, 0, 1)})); }}"""
     return f"""
 scale 1;
 vertices
@@ -295,7 +307,7 @@ boundary
 (
     cylinder {{ type wall; faces ({" ".join(walls)}); }}
     outer {{ type patch; faces ({" ".join(outers)}); }}
-    frontAndBack {{ type {front_back}; faces ({" ".join(sides)}); }}
+    frontAndBack {{ type {front_back}; faces ({" ".join(sides)}); }}{ends}
 );
 """
 
@@ -685,6 +697,25 @@ boundary
 {chr(10).join(ends)}
 );
 """
+
+
+def test_rotational_cyclic_2D(tmp_path, env):
+    """A quarter of the 2D cylinder between a rotational cyclic pair: the
+    points on the cyclic ends (their neighbours' sums rotated by syncTools)
+    have k1 = 1/R like the others (1e-9), none is a boundary point."""
+    R = 0.5
+    case = blockMesh_case(
+        tmp_path, "sector",
+        annulus_blockMeshDict(R, 2.0, 16, 8, 0.1, "empty", 3, n_blocks=1),
+        env)
+    run(["patchCurvature", "-patches", "(cylinder)"], case, env)
+    points, _ = patch_points(case, "cylinder")
+    fields = point_fields(case)
+    assert len(points) == 2 * 17
+    assert not np.any(fields["pointCurvatureFlags"][points].astype(int)
+                      & BOUNDARY)
+    k1 = fields["pointCurvatureK1"][points]
+    assert np.max(np.abs(k1 * R - 1)) <= 1e-9, np.max(np.abs(k1 * R - 1))
 
 
 def test_cyclic_matches_uncut_wall(tmp_path, env):
