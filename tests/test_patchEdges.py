@@ -240,13 +240,13 @@ def test_half_sphere_parallel(tmp_path, env):
 # ----------------------------------------------------------------------------
 
 def annulus_blockMeshDict(R, R_outer, n_arc, n_radial, depth, front_back,
-                          grading=1, n_blocks=4):
+                          grading=1, n_blocks=4, ends_type="cyclic"):
     """Four blocks between a circle of radius R (patch 'cylinder', a wall)
     and one of radius R_outer (patch 'outer'), one cell thick in z with the
     patch type front_back on both faces; the arcs carry n_arc cells each
     (graded by 'grading' along the arc).  With n_blocks < 4 a sector of
-    n_blocks quarters from 45 degrees, its ends the rotational cyclic pair
-    'start' and 'end'."""
+    n_blocks quarters from 45 degrees, its ends the patches 'start' and
+    'end': a rotational cyclic pair or of type ends_type."""
     c = np.cos(np.radians([45, 135, 225, 315]))
     s = np.sin(np.radians([45, 135, 225, 315]))
     vertices = []
@@ -282,12 +282,16 @@ def annulus_blockMeshDict(R, R_outer, n_arc, n_radial, depth, front_back,
     ends = ""
     if n_blocks < 4:
         n = n_blocks
-        rotation = ("transform rotational; rotationAxis (0 0 1); "
-                    "rotationCentre (0 0 0);")
+        start_type = end_type = f"type {ends_type};"
+        if ends_type == "cyclic":
+            rotation = ("transform rotational; rotationAxis (0 0 1); "
+                        "rotationCentre (0 0 0);")
+            start_type += f" neighbourPatch end; {rotation}"
+            end_type += f" neighbourPatch start; {rotation}"
         ends = f"""
-    start {{ type cyclic; neighbourPatch end; {rotation}
+    start {{ {start_type}
         faces (({v(0, 0, 0)} {v(0, 0, 1)} {v(0, 1, 1)} {v(0, 1, 0)})); }}
-    end {{ type cyclic; neighbourPatch start; {rotation}
+    end {{ {end_type}
         faces (({v(n, 0, 0)} {v(n, 1, 0)} {v(n, 1, 1)} {v(n, 0, 1)})); }}"""
     return f"""
 scale 1;
@@ -352,6 +356,28 @@ def test_2D_cylinder(tmp_path, env, grading):
                        rtol=tolerance)
     assert np.allclose(np.sqrt(fields["pointTotalCurvature"][points]),
                        1 / R, rtol=tolerance)
+
+
+def test_2D_half_cylinder_symmetry(tmp_path, env):
+    """Half the 2D cylinder, cut along a diameter by symmetryPlanes: the
+    points on the planes (on an empty patch too) are mirrored and take the
+    section curvature, k1 = 1/R like the others (1e-9); serial = mpirun
+    -np 2."""
+    R = 0.5
+    case = blockMesh_case(
+        tmp_path, "half",
+        annulus_blockMeshDict(R, 2.0, 16, 8, 0.1, "empty", 3, n_blocks=2,
+                              ends_type="symmetryPlane"), env)
+    run(["patchCurvature", "-patches", "(cylinder)"], case, env)
+    points, _ = patch_points(case, "cylinder")
+    fields = point_fields(case)
+    flags = fields["pointCurvatureFlags"][points].astype(int)
+    assert len(points) == 2 * 33
+    assert np.sum((flags & SYMMETRY) > 0) == 4
+    assert np.all(flags & SECTION_2D) and not np.any(flags & BOUNDARY)
+    k1 = fields["pointCurvatureK1"][points]
+    assert np.max(np.abs(k1 * R - 1)) <= 1e-9, np.max(np.abs(k1 * R - 1))
+    assert_parallel_matches(case, env, ["-patches", "(cylinder)"])
 
 
 def test_2D_cylinder_parallel(tmp_path, env):
