@@ -14,6 +14,7 @@ License
 #include "wedgePolyPatch.H"
 #include "processorPolyPatch.H"
 #include "EdgeMap.H"
+#include "bitSet.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -197,7 +198,6 @@ Foam::patchEdges::patchEdges
     labelList lowPatch(nPoints, labelMax);
     labelList highPatch(nPoints, -1);
     EdgeMap<label> sectionEdgeIndex;
-    DynamicList<label> closedEdges;
     forAll(edges, edgei)
     {
         const label patchi = edgePatch[meshEdges[edgei]];
@@ -205,7 +205,6 @@ Foam::patchEdges::patchEdges
         {
             continue;
         }
-        closedEdges.append(edgei);
         if (roles[patchi] != curvatureFlags::symmetry)
         {
             sectionEdgeIndex.insert(edges[edgei], sectionEdgeIndex.size());
@@ -216,8 +215,6 @@ Foam::patchEdges::patchEdges
             highPatch[pointi] = max(highPatch[pointi], patchi);
         }
     }
-    closedEdges_.transfer(closedEdges);
-
     // A section edge is on one face, which runs along it in the direction
     // of the section curve's (the surface's boundary) orientation
     sectionEdges_.setSize(sectionEdgeIndex.size());
@@ -285,6 +282,7 @@ Foam::patchEdges::patchEdges
 
     kinds_.setSize(nPoints, Zero);
     planes_.setSize(nPoints);
+    bitSet unresolved(nPoints);
     DynamicList<label> mirrorPoints;
     DynamicList<vector> mirrorNormals;
     for (label pointi = 0; pointi < nPoints; ++pointi)
@@ -309,6 +307,8 @@ Foam::patchEdges::patchEdges
             const scalar magM = mag(m);
             if (!(magM > VSMALL))
             {
+                // A curved symmetry patch without a face here
+                unresolved.set(pointi);
                 continue;
             }
             m /= magM;
@@ -337,6 +337,25 @@ Foam::patchEdges::patchEdges
     }
     mirrorPoints_.transfer(mirrorPoints);
     mirrorNormals_.transfer(mirrorNormals);
+
+    DynamicList<label> closedEdges;
+    forAll(edges, edgei)
+    {
+        const edge& e = edges[edgei];
+        const label patchi = edgePatch[meshEdges[edgei]];
+        if
+        (
+            patchi >= 0
+         && !(
+                roles[patchi] == curvatureFlags::symmetry
+             && (unresolved.test(e.first()) || unresolved.test(e.second()))
+            )
+        )
+        {
+            closedEdges.append(edgei);
+        }
+    }
+    closedEdges_.transfer(closedEdges);
 }
 
 

@@ -25,11 +25,12 @@ Description
         symmetryPlane, symmetry | half of its mirror image   | symmetry
         empty                   | an extruded curve (2D)     | section2D
         wedge                   | a surface of revolution    | axisymmetric
-        cyclic                  | continued on the other side (syncTools couples the points and edges already) | -
+        cyclic                  | continued on the other side | -
         anything else           | ended: a real boundary     | boundary
     \endtable
     Edges on symmetry, empty and wedge patches are not open: their points
-    are not boundary points.
+    are not boundary points.  Cyclic patches need nothing here: syncTools
+    already couples their points and edges (translations and rotations).
 
     Mirror: at a point on a symmetry plane of unit normal m (the plane's
     normal, or for a curved symmetry patch the normal of its faces at the
@@ -37,17 +38,20 @@ Description
     point sum completes as a scalar s -> 2 s and a vector
     v -> v + (I - 2 m m) v.  Linear and symmetric: its own adjoint.  A point
     on two symmetry planes takes both in turn, which is exact for
-    perpendicular planes (a quarter model).
+    perpendicular planes (a quarter model).  Where no processor holding the
+    point has a face of a curved symmetry patch at it, its normal is
+    unknown: the point is not mirrored and its edges there stay open.
 
     Sections: the section edges (on empty and wedge patches) carry the
     section curve's curvature (curvatureKernels::sectionCurvature); the
     normal of a point lies in every symmetry, empty and wedge plane through
-    it and is normal to the section's tangent (sectionNormal()).  The faces of a wedge lie between its planes, so
-    their normals lie in its centre plane: at a point of a wedge plane they
-    are rotated by the half wedge angle into that plane (projecting them
-    would shorten their radial part by the cosine of that angle).  A wedge
-    point gets the revolution curvature about the axis of the mesh's wedge
-    patches (the line where two of their planes meet).
+    it and is normal to the section's tangent (sectionNormal()).  The faces
+    of a wedge lie between its planes, so their normals lie in its centre
+    plane: at a point of a wedge plane they are rotated by the half wedge
+    angle into that plane (projecting them would shorten their radial part
+    by the cosine of that angle).  A wedge point gets the revolution
+    curvature about the axis of the mesh's wedge patches (the line where
+    two of their planes meet).
 
     Up to two such patches per point are kept (a point on three is rare).
 
