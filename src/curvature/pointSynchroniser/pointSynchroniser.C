@@ -6,6 +6,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "pointSynchroniser.H"
+#include "patchEdges.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -33,6 +34,13 @@ void Foam::pointSynchroniser::useCountedCopyFlags(labelList& flags) const
         }
     }
     combineFlags(flags);
+}
+
+
+const Foam::patchEdges& Foam::pointSynchroniser::edges() const
+{
+    static const patchEdges none;
+    return none;
 }
 
 // ************************************************************************* //

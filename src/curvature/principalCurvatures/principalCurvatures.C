@@ -14,30 +14,34 @@ void Foam::curvatureKernels::principalCurvatures(curvatureFields& fields)
 {
     forAll(fields.H, pointi)
     {
-        const scalar H = fields.H[pointi];
-        const scalar discriminant = sqr(H) - fields.K[pointi];
-
-        const scalar excess = -discriminant*fields.area[pointi];
-        if
-        (
-            excess
-          > umbilicTolerance*sqr(H)*fields.area[pointi] + umbilicAngleRoundOff
-        )
+        // Section points have theirs from the section (curvatureEstimator)
+        if (!(fields.flags[pointi] & curvatureFlags::section))
         {
-            fields.flags[pointi] |= curvatureFlags::umbilicClamped;
-        }
-        const scalar root = ::sqrt(max(discriminant, scalar(0)));
+            const scalar H = fields.H[pointi];
+            const scalar discriminant = sqr(H) - fields.K[pointi];
 
-        // Eq. 5.5
-        fields.k1[pointi] = H + root;
-        fields.k2[pointi] = H - root;
+            const scalar excess = -discriminant*fields.area[pointi];
+            if
+            (
+                excess
+              > umbilicTolerance*sqr(H)*fields.area[pointi]
+              + umbilicAngleRoundOff
+            )
+            {
+                fields.flags[pointi] |= curvatureFlags::umbilicClamped;
+            }
+            const scalar root = ::sqrt(max(discriminant, scalar(0)));
+
+            // Eq. 5.5
+            fields.k1[pointi] = H + root;
+            fields.k2[pointi] = H - root;
+        }
 
         // Eq. 5.7
         fields.totalCurvature[pointi] =
             sqr(fields.k1[pointi]) + sqr(fields.k2[pointi]);
     }
 }
-
 
 
 void Foam::curvatureKernels::totalCurvatureAdjoint

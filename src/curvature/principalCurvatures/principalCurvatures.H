@@ -26,6 +26,8 @@ Description
     umbilicTolerance (10 %), or where K A_M exceeds H^2 A_M by more than
     round-off of the angle sum at a flat point (H = 0); a point so flagged
     has H and K that disagree beyond the estimate's accuracy.
+    Points of 2D and axisymmetric sections (curvatureFlags::section) come
+    with k1 and k2 already (only eq. 5.7).
 
 SourceFiles
     principalCurvatures.C

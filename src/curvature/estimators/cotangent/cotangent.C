@@ -10,6 +10,7 @@ License
 #include "fanWeights.H"
 #include "curvatureFlags.H"
 #include "principalCurvatures.H"
+#include "sectionCurvature.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -77,6 +78,16 @@ void Foam::curvatureEstimators::cotangent::estimate
     synchroniser.sum(laplacian_);
     synchroniser.sum(angleSum_);
 
+    const patchEdges& edges = synchroniser.edges();
+    accumulateSection
+    (
+        edges.sectionEdges(), points,
+        sectionLaplacian_, sectionLength_, sectionTangent_
+    );
+    synchroniser.sum(sectionLaplacian_);
+    synchroniser.sum(sectionLength_);
+    synchroniser.sum(sectionTangent_);
+
     const label nPoints = topology.nPoints();
     result.resize(nPoints);
     labelList& flags = result.flags;
@@ -84,6 +95,8 @@ void Foam::curvatureEstimators::cotangent::estimate
 
     forAll(points, pointi)
     {
+        flags[pointi] |= edges.kind(pointi);
+
         const point& p = points[pointi];
         if
         (
@@ -138,16 +151,35 @@ void Foam::curvatureEstimators::cotangent::estimate
             continue;
         }
 
-        const vector unitNormal = orientation*normalSum_[pointi]/normalMag;
-        const scalar H = meanCurvature(laplacian_[pointi], unitNormal, A);
-        const scalar K = gaussCurvature
-        (
-            angleSum_[pointi],
-            A,
-            flags[pointi] & curvatureFlags::boundary
-        );
+        vector unitNormal = orientation*normalSum_[pointi]/normalMag;
+        scalar H = 0;
+        scalar K = 0;
+        scalar k1 = 0;
+        scalar k2 = 0;
+        bool valid = true;
+        if (flags[pointi] & curvatureFlags::section)
+        {
+            // A section swept along a direction the mesh does not resolve
+            valid = sectionCurvatures
+            (
+                edges, pointi, points[pointi], normalSum_[pointi],
+                sectionLaplacian_[pointi], sectionLength_[pointi],
+                sectionTangent_[pointi], orientation, unitNormal,
+                H, K, k1, k2
+            );
+        }
+        else
+        {
+            H = meanCurvature(laplacian_[pointi], unitNormal, A);
+            K = gaussCurvature
+            (
+                angleSum_[pointi],
+                A,
+                flags[pointi] & curvatureFlags::boundary
+            );
+        }
 
-        if (!std::isfinite(H) || !std::isfinite(K))
+        if (!valid || !std::isfinite(H) || !std::isfinite(K))
         {
             flags[pointi] |= curvatureFlags::degenerate;
             continue;
@@ -155,6 +187,8 @@ void Foam::curvatureEstimators::cotangent::estimate
 
         result.H[pointi] = H;
         result.K[pointi] = K;
+        result.k1[pointi] = k1;
+        result.k2[pointi] = k2;
         result.normal[pointi] = unitNormal;
         result.area[pointi] = A;
     }

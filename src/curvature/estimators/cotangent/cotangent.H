@@ -19,10 +19,11 @@ Description
     of an area scheme (areaScheme), principal and total curvature from them
     (eqs. 5.5, 5.7).  Polygons enter as surfaceTopology triangulates them
     (ch. 4 for quadrilaterals; for larger polygons shape-weighted fans, whose
-    weights triangleGeometry computes, or virtual centres): the
+    weights fanWeights computes, or virtual centres): the
     per-triangle kernels run over the points extended by the centres, and
     the centres are eliminated from the per-point sums by P^T before those
-    are completed over processors.
+    are completed over processors.  Points on empty and wedge patches take
+    the section curvature instead (curvatureEstimator).
 
     After estimate() the intermediate quantities stay available: the
     extended points, triangle geometry and parts (over the extended
@@ -103,6 +104,11 @@ class cotangent
         //- Weighted interior angles (eq. 3.2)
         scalarField angleSum_;
 
+        //- Sums over the section edges (curvatureKernels::accumulateSection)
+        vectorField sectionLaplacian_;
+        scalarField sectionLength_;
+        vectorField sectionTangent_;
+
 
     // Private Member Functions
 
@@ -165,6 +171,12 @@ public:
         const vectorField& normalSum() const { return normalSum_; }
         const vectorField& laplacian() const { return laplacian_; }
         const scalarField& angleSum() const { return angleSum_; }
+        const vectorField& sectionLaplacian() const
+        {
+            return sectionLaplacian_;
+        }
+        const scalarField& sectionLength() const { return sectionLength_; }
+        const vectorField& sectionTangent() const { return sectionTangent_; }
 };
 
 
