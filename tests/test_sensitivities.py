@@ -5,10 +5,12 @@ surfaceCurvature prints the constraint value with 17 digits.
 
 Checked on random points of jittered meshes of each kind (triangles,
 quadrilaterals, polygons with hanging nodes, open surfaces with and without
-their boundary points), for every area scheme and both aggregates; and
-through the function object: the pointSensitivity field of patchCurvature
-equals surfaceCurvature's gradient, and decomposed runs give the serial
-field.
+their boundary points), for every area scheme and both aggregates; through
+the function object: the pointSensitivity field of patchCurvature equals
+surfaceCurvature's gradient, and decomposed runs give the serial field; and
+on walls that end on other patches (a half sphere on a symmetryPlane, a 2D
+cylinder, a sphere in a wedge) against central differences of the
+function object's value over moved meshes.
 
 Tolerance: |FD - dC/dx| <= 1e-6 max|dC/dx| (the issue's "relative 1e-6
 where smooth").  Central differences with h = 1e-6 (the meshes are of unit
@@ -192,3 +194,94 @@ def test_sensitivity_fields_need_the_entry(tmp_path, surface_curvature):
     surfaces.icosphere(1).write_obj(path)
     code, out, _ = surface_curvature(path, "-fields", "(pointSensitivity)")
     assert code != 0 and "sensitivities" in out
+
+
+# ----------------------------------------------------------------------------
+# Walls ending on symmetry, empty and wedge patches (issue 7's patch edges)
+# ----------------------------------------------------------------------------
+
+def write_points(case, time, points):
+    """A polyMesh/points file of a later time (moved points)."""
+    os.makedirs(os.path.join(case, time, "polyMesh"), exist_ok=True)
+    with open(os.path.join(case, time, "polyMesh", "points"), "w") as f:
+        f.write("FoamFile { version 2.0; format ascii; class vectorField; "
+                f'location "{time}/polyMesh"; object points; }}\n'
+                f"{len(points)}\n(\n"
+                + "\n".join("({:.17g} {:.17g} {:.17g})".format(*p)
+                            for p in points)
+                + "\n)\n")
+
+
+def check_case_gradient(case, env, patches, candidates, n_points=3,
+                        seed=5):
+    """The pointSensitivity of patchCurvature at time 0 against central
+    differences of its .dat constraint over moved copies of the mesh (one
+    time directory each, one run of the utility)."""
+    from foamcase import dat_file, read_dat
+    run(["patchCurvature", "-patches", patches, "-sensitivities"], case, env)
+    points = read_points(case)
+    gradient = point_vectors(
+        os.path.join(case, "0", "patchCurvature:pointSensitivity"),
+        len(points))
+    shutil_rm(os.path.join(case, "postProcessing"))
+
+    rng = np.random.default_rng(seed)
+    chosen = rng.choice(candidates, n_points, replace=False)
+    moves = [(k, c, s) for k in chosen for c in range(3) for s in (1, -1)]
+    for t, (k, c, s) in enumerate(moves, start=1):
+        moved = points.copy()
+        moved[k, c] += s * STEP
+        write_points(case, str(t), moved)
+    run(["patchCurvature", "-patches", patches, "-noZero",
+         "-noWriteFields"], case, env)
+    values = [r["constraint"] for r in read_dat(dat_file(case))[0]]
+    assert len(values) == len(moves)
+    scale = np.abs(gradient).max()
+    worst = 0.0
+    for i in range(0, len(moves), 2):
+        k, c, _ = moves[i]
+        fd = (values[i] - values[i + 1]) / (2 * STEP)
+        worst = max(worst, abs(fd - gradient[k, c]) / scale)
+    return worst
+
+
+def shutil_rm(path):
+    import shutil
+    shutil.rmtree(path, ignore_errors=True)
+
+
+def test_gradient_half_sphere_symmetry(tmp_path, env):
+    """The mirrored ring of points on a symmetryPlane, and its neighbours."""
+    from test_patchEdges import half_sphere_case, patch_points
+    case = half_sphere_case(tmp_path, env)
+    wall, _ = patch_points(case, "originalPatch")
+    points = read_points(case)
+    near_plane = wall[points[wall, 2] < 0.3]
+    worst = check_case_gradient(case, env, "(originalPatch)", near_plane)
+    assert worst <= FD_RTOL, worst
+
+
+def test_gradient_2D_cylinder(tmp_path, env):
+    """Section points of a 2D case (graded, so the spacing is uneven)."""
+    from test_patchEdges import (annulus_blockMeshDict, blockMesh_case,
+                                 patch_points)
+    case = blockMesh_case(
+        tmp_path, "cylinder",
+        annulus_blockMeshDict(0.5, 2.0, 8, 4, 0.1, "empty", 3), env)
+    wall, _ = patch_points(case, "cylinder")
+    worst = check_case_gradient(case, env, "(cylinder)", wall)
+    assert worst <= FD_RTOL, worst
+
+
+def test_gradient_wedge_sphere(tmp_path, env):
+    """Axisymmetric section points away from the axis (at the axis k2 = k1
+    is a switch, not differentiable)."""
+    from test_patchEdges import (blockMesh_case, patch_points,
+                                 wedge_sphere_blockMeshDict)
+    case = blockMesh_case(tmp_path, "wedge",
+                          wedge_sphere_blockMeshDict(0.5, 2.0, 8, 3), env)
+    wall, _ = patch_points(case, "sphere")
+    points = read_points(case)
+    off_axis = wall[np.hypot(points[wall, 0], points[wall, 1]) > 0.1]
+    worst = check_case_gradient(case, env, "(sphere)", off_axis)
+    assert worst <= FD_RTOL, worst

@@ -228,7 +228,9 @@ void Foam::curvatureConstraint::computeGradient
             pointFields_.K[pointi],
             dCdTotal[pointi],
             dCdH[pointi],
-            dCdK[pointi]
+            dCdK[pointi],
+            // A section point's k1, k2 are its own (4 H^2 - 2 K holds)
+            !(flags[pointi] & curvatureFlags::section)
         );
     }
 
@@ -246,7 +248,7 @@ void Foam::curvatureConstraint::computeGradient
     // The face areas' part: this processor's faces, completed over copies
     vectorField areaPart(topology.nPoints(), Zero);
     addFaceAreaGradient(faces, points, dCdFaceAreas, areaPart);
-    synchroniser.sum(areaPart);
+    synchroniser.sumCopies(areaPart);
     pointGradient_ += areaPart;
 }
 

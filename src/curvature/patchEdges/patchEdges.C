@@ -383,6 +383,34 @@ void Foam::patchEdges::mirror(vectorField& values) const
 }
 
 
+Foam::label Foam::patchEdges::sectionBasis
+(
+    const label pointi,
+    vectorList& basis
+) const
+{
+    // The span of the plane normals (Gram-Schmidt)
+    const vectorList& normals = planes_[pointi];
+    basis.setSize(normals.size());
+    label nBasis = 0;
+    for (const vector& m : normals)
+    {
+        vector b(m);
+        for (label i = 0; i < nBasis; ++i)
+        {
+            b -= (b & basis[i])*basis[i];
+        }
+        const scalar magB = mag(b);
+        if (magB > 1e-12)
+        {
+            basis[nBasis++] = b/magB;
+        }
+    }
+    basis.setSize(nBasis);
+    return nBasis;
+}
+
+
 Foam::vector Foam::patchEdges::sectionNormal
 (
     const label pointi,
@@ -397,28 +425,15 @@ Foam::vector Foam::patchEdges::sectionNormal
 
     vector result(rotations_.empty() ? v : (rotations_[pointi] & v));
 
-    // Remove the span of the plane normals (Gram-Schmidt)
-    const vectorList& normals = planes_[pointi];
-    vectorList basis(normals.size());
-    label nBasis = 0;
-    for (const vector& m : normals)
+    vectorList basis;
+    sectionBasis(pointi, basis);
+    for (const vector& b : basis)
     {
-        vector b(m);
-        for (label i = 0; i < nBasis; ++i)
-        {
-            b -= (b & basis[i])*basis[i];
-        }
-        const scalar magB = mag(b);
-        if (magB > 1e-12)
-        {
-            basis[nBasis] = b/magB;
-            result -= (result & basis[nBasis])*basis[nBasis];
-            ++nBasis;
-        }
+        result -= (result & b)*b;
     }
 
     // Within the one section plane: normal to the section's tangent
-    if (nBasis == 1)
+    if (basis.size() == 1)
     {
         const vector tInPlane = t - (t & basis[0])*basis[0];
         const scalar magT = mag(tInPlane);
@@ -428,6 +443,62 @@ Foam::vector Foam::patchEdges::sectionNormal
         }
     }
     return result;
+}
+
+
+void Foam::patchEdges::sectionNormalAdjoint
+(
+    const label pointi,
+    const vector& v,
+    const vector& t,
+    const vector& dCdNormal,
+    vector& dCdv,
+    vector& dCdt
+) const
+{
+    dCdt = Zero;
+    if (planes_.empty())
+    {
+        dCdv = dCdNormal;
+        return;
+    }
+
+    vectorList basis;
+    sectionBasis(pointi, basis);
+    const auto planeProjection = [&basis](vector u)
+    {
+        for (const vector& b : basis)
+        {
+            u -= (u & b)*b;
+        }
+        return u;
+    };
+
+    // n = u - (u . tau^) tau^ with u = P R v and tau = P t (one plane), or
+    // n = u (two planes); P symmetric, tau^ in the plane
+    vector dCdu(dCdNormal);
+    if (basis.size() == 1)
+    {
+        const vector u(planeProjection(rotations_.empty() ? v : (rotations_[pointi] & v)));
+        const vector tau(planeProjection(t));
+        const scalar magT = mag(tau);
+        if (magT > VSMALL)
+        {
+            const vector unitTau = tau/magT;
+            dCdu = dCdNormal - (dCdNormal & unitTau)*unitTau;
+            const vector dCdUnitTau =
+                -((dCdNormal & unitTau)*u + (u & unitTau)*dCdNormal);
+            dCdt = planeProjection
+            (
+                (dCdUnitTau - (dCdUnitTau & unitTau)*unitTau)/magT
+            );
+        }
+    }
+    dCdv = planeProjection(dCdu);
+    if (!rotations_.empty())
+    {
+        dCdv = dCdv & rotations_[pointi];
+    }
 }
 
 
@@ -442,6 +513,27 @@ Foam::scalar Foam::patchEdges::radial
     const scalar r = mag(d);
     unitRadial = r > VSMALL ? d/r : vector::zero;
     return r;
+}
+
+
+Foam::vector Foam::patchEdges::radialAdjoint
+(
+    const point& p,
+    const scalar dCdr,
+    const vector& dCdUnitRadial
+) const
+{
+    vector unitRadial;
+    const scalar r = radial(p, unitRadial);
+    if (!(r > VSMALL))
+    {
+        return Zero;
+    }
+    // d = (I - a a)(p - o), r = |d|, e_r = d/r
+    vector dCdd =
+        dCdr*unitRadial
+      + (dCdUnitRadial - (dCdUnitRadial & unitRadial)*unitRadial)/r;
+    return dCdd - (dCdd & axis_)*axis_;
 }
 
 // ************************************************************************* //

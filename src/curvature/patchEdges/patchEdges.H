@@ -114,6 +114,9 @@ class patchEdges
         //- Find the axis where two wedge planes meet (collective)
         void findAxis(const polyBoundaryMesh& pbm);
 
+        //- An orthonormal basis of the span of the point's plane normals
+        label sectionBasis(const label pointi, vectorList& basis) const;
+
 
 public:
 
@@ -166,9 +169,28 @@ public:
             const vector& t
         ) const;
 
+        //- The adjoint of sectionNormal: dC/dv and dC/dt from dC/dn
+        void sectionNormalAdjoint
+        (
+            const label pointi,
+            const vector& v,
+            const vector& t,
+            const vector& dCdNormal,
+            vector& dCdv,
+            vector& dCdt
+        ) const;
+
         //- Distance of p from the wedge axis, and the unit vector from the
         //  axis to p (zero on the axis)
         scalar radial(const point& p, vector& unitRadial) const;
+
+        //- The adjoint of radial: dC/dp from dC/dr and dC/d(unit radial)
+        vector radialAdjoint
+        (
+            const point& p,
+            const scalar dCdr,
+            const vector& dCdUnitRadial
+        ) const;
 };
 
 

@@ -95,23 +95,21 @@ Foam::patchPointSynchroniser::patchPointSynchroniser
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::patchPointSynchroniser::sum(scalarField& values) const
+void Foam::patchPointSynchroniser::sumCopies(scalarField& values) const
 {
     syncTools::syncPointList
     (
         mesh_, meshPoints_, values, plusEqOp<scalar>(), scalar(0)
     );
-    edges_.mirror(values);
 }
 
 
-void Foam::patchPointSynchroniser::sum(vectorField& values) const
+void Foam::patchPointSynchroniser::sumCopies(vectorField& values) const
 {
     syncTools::syncPointList
     (
         mesh_, meshPoints_, values, plusEqOp<vector>(), vector::zero
     );
-    edges_.mirror(values);
 }
 
 

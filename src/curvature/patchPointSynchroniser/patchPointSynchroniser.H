@@ -118,10 +118,10 @@ public:
 
         const labelList& meshPoints() const { return meshPoints_; }
 
-        //- Add the contributions of the other copies of each point, then
-        //  the mirror images at points on symmetry planes
-        virtual void sum(scalarField& values) const;
-        virtual void sum(vectorField& values) const;
+        //- Add the contributions of the other copies of each point
+        //  (processors, coupled patches)
+        virtual void sumCopies(scalarField& values) const;
+        virtual void sumCopies(vectorField& values) const;
 
         //- Bitwise-or the flags of the other copies of each point
         virtual void combineFlags(labelList& flags) const;

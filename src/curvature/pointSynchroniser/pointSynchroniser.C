@@ -37,6 +37,20 @@ void Foam::pointSynchroniser::useCountedCopyFlags(labelList& flags) const
 }
 
 
+void Foam::pointSynchroniser::sum(scalarField& values) const
+{
+    sumCopies(values);
+    edges().mirror(values);
+}
+
+
+void Foam::pointSynchroniser::sum(vectorField& values) const
+{
+    sumCopies(values);
+    edges().mirror(values);
+}
+
+
 const Foam::patchEdges& Foam::pointSynchroniser::edges() const
 {
     static const patchEdges none;

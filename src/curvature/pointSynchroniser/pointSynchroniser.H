@@ -71,8 +71,17 @@ public:
     // Member Functions
 
         //- Add the contributions of the other processors sharing a point
-        virtual void sum(scalarField& values) const {}
-        virtual void sum(vectorField& values) const {}
+        virtual void sumCopies(scalarField& values) const {}
+        virtual void sumCopies(vectorField& values) const {}
+
+        //- Complete a per-point ring sum: the other processors' parts
+        //  (sumCopies), then the mirror images of the rings on symmetry
+        //  planes (patchEdges::mirror).  Both are linear and symmetric, so
+        //  the reverse sweep takes the same operations; it uses them apart
+        //  where an adjoint is a copy's part (sumCopies only) or a ring's
+        //  (mirror only).
+        void sum(scalarField& values) const;
+        void sum(vectorField& values) const;
 
         //- Bitwise-or the flags of the other processors sharing a point
         virtual void combineFlags(labelList& flags) const {}

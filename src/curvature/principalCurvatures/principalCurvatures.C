@@ -50,11 +50,12 @@ void Foam::curvatureKernels::totalCurvatureAdjoint
     const scalar K,
     const scalar dCdTotal,
     scalar& dCdH,
-    scalar& dCdK
+    scalar& dCdK,
+    const bool clampable
 )
 {
     // (H + r)^2 + (H - r)^2 = 2 H^2 + 2 r^2, r^2 = max(H^2 - K, 0)
-    const bool clamped = sqr(H) - K < 0;
+    const bool clamped = clampable && sqr(H) - K < 0;
     dCdH = dCdTotal*(clamped ? 4 : 8)*H;
     dCdK = clamped ? 0 : -2*dCdTotal;
 }

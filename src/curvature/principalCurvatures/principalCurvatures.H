@@ -62,7 +62,8 @@ void totalCurvatureAdjoint
     const scalar K,
     const scalar dCdTotal,
     scalar& dCdH,
-    scalar& dCdK
+    scalar& dCdK,
+    const bool clampable = true
 );
 
 //- Fill k1, k2 and totalCurvature of every point from its H and K;

@@ -47,4 +47,40 @@ void Foam::curvatureKernels::accumulateSection
 }
 
 
+void Foam::curvatureKernels::accumulateSectionAdjoint
+(
+    const edgeList& sectionEdges,
+    const pointField& points,
+    const vectorField& dCdLaplacian,
+    const scalarField& dCdLength,
+    const vectorField& dCdTangent,
+    vectorField& dCdx
+)
+{
+    for (const edge& e : sectionEdges)
+    {
+        const label a = e.first();
+        const label b = e.second();
+        const vector d = points[b] - points[a];
+        const scalar magD = mag(d);
+        if (!(magD > 0))
+        {
+            continue;
+        }
+        const vector unitD = d/magD;
+
+        // d/dd of d/|d|, |d|/2 and d/|d|^2, each symmetric
+        const vector dLap = dCdLaplacian[a] - dCdLaplacian[b];
+        const vector dTan = dCdTangent[a] + dCdTangent[b];
+        const vector dCdd =
+            (dLap - (dLap & unitD)*unitD)/magD
+          + 0.5*(dCdLength[a] + dCdLength[b])*unitD
+          + (dTan - 2*(dTan & unitD)*unitD)/sqr(magD);
+
+        dCdx[b] += dCdd;
+        dCdx[a] -= dCdd;
+    }
+}
+
+
 // ************************************************************************* //

@@ -79,6 +79,18 @@ void accumulateSection
     vectorField& tangent
 );
 
+//- The adjoint of accumulateSection: dC/dx of the edges' points added to
+//  dCdx from dC/d(the three sums)
+void accumulateSectionAdjoint
+(
+    const edgeList& sectionEdges,
+    const pointField& points,
+    const vectorField& dCdLaplacian,
+    const scalarField& dCdLength,
+    const vectorField& dCdTangent,
+    vectorField& dCdx
+);
+
 //- The section curvature of one point, L_i > 0 given
 inline scalar sectionCurvature
 (

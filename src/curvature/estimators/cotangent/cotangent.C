@@ -270,22 +270,47 @@ void Foam::curvatureEstimators::cotangent::gradient
     // the adjoint of those sums is the total over the copies
     scalarField dCdHTotal(dCdH);
     scalarField dCdKTotal(dCdK);
-    synchroniser.sum(dCdHTotal);
-    synchroniser.sum(dCdKTotal);
+    synchroniser.sumCopies(dCdHTotal);
+    synchroniser.sumCopies(dCdKTotal);
 
-    // Adjoints of the per-point sums (eqs. 2.38, 3.7, n_M = N_M/|N_M|)
+    // Adjoints of the per-point sums (eqs. 2.38, 3.7, n_M = N_M/|N_M|;
+    // the section's at the points of 2D and axisymmetric sections)
     const label nPoints = topology.nPoints();
     const scalar orientation = normalsIntoFluid ? -1 : 1;
+    const patchEdges& edges = synchroniser.edges();
     scalarField dCdArea(nPoints, Zero);
     vectorField dCdNormalSum(nPoints, Zero);
     vectorField dCdLaplacian(nPoints, Zero);
     scalarField dCdAngleSum(nPoints, Zero);
+    vectorField dCdSectionLaplacian(nPoints, Zero);
+    scalarField dCdSectionLength(nPoints, Zero);
+    vectorField dCdSectionTangent(nPoints, Zero);
+    // The dependence on a point's own position, counted by one copy
+    vectorField dCdOwnPosition(nPoints, Zero);
 
     forAll(dCdArea, pointi)
     {
         if (!std::isfinite(result.H[pointi]) || !(result.area[pointi] > 0))
         {
             // No curvature computed there: the point's values are constants
+            continue;
+        }
+        if (result.flags[pointi] & curvatureFlags::section)
+        {
+            vector dCdPoint;
+            sectionCurvaturesAdjoint
+            (
+                edges, pointi, extendedPoints_[pointi], normalSum_[pointi],
+                sectionLaplacian_[pointi], sectionLength_[pointi],
+                sectionTangent_[pointi], orientation,
+                dCdHTotal[pointi], dCdKTotal[pointi],
+                dCdNormalSum[pointi], dCdSectionLaplacian[pointi],
+                dCdSectionLength[pointi], dCdSectionTangent[pointi], dCdPoint
+            );
+            if (synchroniser.counted()[pointi])
+            {
+                dCdOwnPosition[pointi] = dCdPoint;
+            }
             continue;
         }
         const scalar A = area_[pointi];
@@ -319,6 +344,16 @@ void Foam::curvatureEstimators::cotangent::gradient
         );
         dCdArea[pointi] = dCdAreaOfH + dCdAreaOfK;
     }
+
+    // The mirror images of the rings: every local part of a sum entered
+    // it also mirrored (the copies' parts entered it once: no sum here)
+    edges.mirror(dCdArea);
+    edges.mirror(dCdNormalSum);
+    edges.mirror(dCdLaplacian);
+    edges.mirror(dCdAngleSum);
+    edges.mirror(dCdSectionLaplacian);
+    edges.mirror(dCdSectionLength);
+    edges.mirror(dCdSectionTangent);
 
     // The virtual centres: restrictSums' adjoint is the prolongation (the
     // angle sums' shift by 2 pi is a constant)
@@ -397,8 +432,16 @@ void Foam::curvatureEstimators::cotangent::gradient
     topology.restrictSums(dCdxExt);
     dCdx.transfer(dCdxExt);
 
+    // The section edges' sums, and the points' own positions
+    accumulateSectionAdjoint
+    (
+        edges.sectionEdges(), extendedPoints_,
+        dCdSectionLaplacian, dCdSectionLength, dCdSectionTangent, dCdx
+    );
+    dCdx += dCdOwnPosition;
+
     // This processor's triangles gave its part; the copies add up
-    synchroniser.sum(dCdx);
+    synchroniser.sumCopies(dCdx);
 }
 
 // ************************************************************************* //

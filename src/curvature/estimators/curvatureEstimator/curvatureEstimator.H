@@ -90,6 +90,29 @@ protected:
             scalar& principal2
         );
 
+        //- The adjoint of sectionCurvatures: from dC/dH and dC/dK of the
+        //  point to dC/d(normalSum) and dC/d(the section sums) (to be
+        //  completed like the sums), and dC/dp of the point's own position
+        //  (the distance to a wedge's axis)
+        static void sectionCurvaturesAdjoint
+        (
+            const patchEdges& edges,
+            const label pointi,
+            const point& p,
+            const vector& normalSum,
+            const vector& laplacian,
+            const scalar length,
+            const vector& tangent,
+            const scalar orientation,
+            const scalar dCdH,
+            const scalar dCdK,
+            vector& dCdNormalSum,
+            vector& dCdLaplacian,
+            scalar& dCdLength,
+            vector& dCdTangent,
+            vector& dCdPoint
+        );
+
 
 public:
 
