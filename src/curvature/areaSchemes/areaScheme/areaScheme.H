@@ -52,9 +52,10 @@ SourceFiles
 namespace Foam
 {
 
-//- A scalar with its derivatives with respect to the nine coordinates of
-//  one triangle
-typedef dualNumber<9> triangleDual;
+//- A scalar with its derivatives with respect to the six coordinates of
+//  a triangle's two edge vectors from its first corner (the kernels are
+//  invariant to translation)
+typedef dualNumber<6> triangleDual;
 
 typedef triangleShapeOf<triangleDual> dualTriangleShape;
 

@@ -379,14 +379,19 @@ void Foam::curvatureEstimators::cotangent::gradient
         }
         const triFace& tri = triangles[trii];
 
+        // The element depends on its edge vectors only: seeded on the two
+        // from the first corner, which is then the origin
         const triple<triple<scalar>> x(corners(tri));
         triple<triple<triangleDual>> seeded;
-        for (label corner = 0; corner < 3; ++corner)
+        for (label cmpt = 0; cmpt < 3; ++cmpt)
         {
-            for (label cmpt = 0; cmpt < 3; ++cmpt)
+            seeded[0][cmpt] = 0;
+            for (label corner = 1; corner < 3; ++corner)
             {
-                seeded[corner][cmpt] =
-                    triangleDual::variable(x[corner][cmpt], 3*corner + cmpt);
+                seeded[corner][cmpt] = triangleDual::variable
+                (
+                    x[corner][cmpt] - x[0][cmpt], 3*(corner - 1) + cmpt
+                );
             }
         }
         const cotangentElement<triangleDual> element(seeded, *scheme_);
@@ -408,7 +413,7 @@ void Foam::curvatureEstimators::cotangent::gradient
                   + dL[cmpt]*element.laplacian[i][cmpt].v;
             }
 
-            for (label input = 0; input < 9; ++input)
+            for (label input = 0; input < 6; ++input)
             {
                 scalar sum =
                     dCdAreaExt[pointi]*element.area[i].d[input]
@@ -419,7 +424,9 @@ void Foam::curvatureEstimators::cotangent::gradient
                         dN[cmpt]*element.normal[i][cmpt].d[input]
                       + dL[cmpt]*element.laplacian[i][cmpt].d[input];
                 }
-                dCdxExt[tri[input/3]][input % 3] += w*sum;
+                // d/d(x_k - x_0): to x_k, and minus to x_0
+                dCdxExt[tri[1 + input/3]][input % 3] += w*sum;
+                dCdxExt[tri[0]][input % 3] -= w*sum;
             }
         }
     }

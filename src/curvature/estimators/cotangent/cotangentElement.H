@@ -26,8 +26,8 @@ Description
     from the triangle's corners and the area scheme's fractions A_i/A.
 
     One template on the scalar type serves both sweeps: with scalar it is
-    the forward assembly; with triangleDual (the nine corner coordinates
-    seeded) every entry carries its derivatives, whose contraction with the
+    the forward assembly; with triangleDual (the six coordinates of the
+    two edge vectors from the first corner seeded) every entry carries its derivatives, whose contraction with the
     adjoints of the vertex sums is the element's vector-Jacobian product
     in the reverse sweep.  The formulas themselves stay in triangleGeometry,
     the area schemes, vertexAreas, laplaceBeltrami and angleDefect.
