@@ -285,3 +285,24 @@ def test_gradient_wedge_sphere(tmp_path, env):
     off_axis = wall[np.hypot(points[wall, 0], points[wall, 1]) > 0.1]
     worst = check_case_gradient(case, env, "(sphere)", off_axis)
     assert worst <= FD_RTOL, worst
+
+
+def test_tutorial_roughSurface(tmp_path, env):
+    """tutorials/roughSurface in a short form (8 cycles): the constraint
+    falls at every cycle (the backtracking step guarantees it) and to less
+    than 0.6 of its start (measured 0.304 -> 0.150 in 8 cycles), the
+    pictures are written."""
+    import shutil
+    from foamcase import REPO_DIR
+    case = os.path.join(str(tmp_path), "roughSurface")
+    shutil.copytree(os.path.join(REPO_DIR, "tutorials", "roughSurface"), case)
+    _, out = run(["./Allrun", "8"], case, env)
+    history = np.loadtxt(os.path.join(case, "history.csv"), delimiter=",",
+                         skiprows=1)
+    assert len(history) == 9
+    assert np.all(np.diff(history[:, 1]) < 0)
+    assert history[-1, 1] < 0.6 * history[0, 1]
+    assert "decreasing at every cycle: True" in out
+    for picture in ("constraintHistory.png", "totalCurvature_before.png",
+                    "totalCurvature_after.png"):
+        assert os.path.getsize(os.path.join(case, picture)) > 1000
