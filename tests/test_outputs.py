@@ -128,10 +128,10 @@ def test_two_instances_separate_fields(channel, tmp_path, env):
                             "bump")
     assert maximum == pytest.approx(bump.max(), rel=1e-10)
 
+    # The flat top wall gives exactly 0 (printed "0")
     digits = re.findall(r"constraint value = (\S+)", out)
-    assert len(digits) == 2
-    assert all(len(re.sub(r"e.*|[-.]", "", d).lstrip("0")) >= 15
-               for d in digits), digits
+    assert len(digits) == 2 and float(digits[1]) == 0
+    assert len(re.sub(r"e.*|[-.]", "", digits[0]).lstrip("0")) >= 15, digits
 
 
 # Each form, the patches it selects, and where its fields go

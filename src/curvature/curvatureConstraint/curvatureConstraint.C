@@ -10,6 +10,8 @@ License
 #include "faceInterpolation.H"
 #include "pNormAggregate.H"
 #include "principalCurvatures.H"
+#include "featureEdges.H"
+#include "unitConversion.H"
 #include "PstreamReduceOps.H"
 #include "BitOps.H"
 
@@ -42,12 +44,21 @@ Foam::curvatureConstraint::curvatureConstraint(const dictionary& dict)
         )
     ),
     sensitivities_(dict.getOrDefault<bool>("sensitivities", false)),
+    featureAngle_(dict.getOrDefault<scalar>("featureAngle", 30)),
+    excludeFeatures_(dict.getOrDefault<bool>("excludeFeatures", false)),
     topology_(nullptr),
     value_(0),
     flagCounts_(curvatureFlags::nFlags, Zero),
     nIncludedPoints_(0),
     nIncludedFaces_(0)
 {
+    if (!(featureAngle_ > 0 && featureAngle_ < 180))
+    {
+        FatalIOErrorInFunction(dict)
+            << "The featureAngle " << featureAngle_ << " must lie between 0"
+            << " and 180 degrees (default 30, as snappyHexMesh's)"
+            << exit(FatalIOError);
+    }
     if (!(p_ > 0) || !std::isfinite(p_))
     {
         FatalIOErrorInFunction(dict)
@@ -66,7 +77,10 @@ Foam::wordList Foam::curvatureConstraint::keywords() const
     names.append
     (
         wordList
-        ({"p", "aggregate", "includeBoundary", "polygons", "sensitivities"})
+        ({
+            "p", "aggregate", "includeBoundary", "polygons", "sensitivities",
+            "featureAngle", "excludeFeatures"
+        })
     );
     return names;
 }
@@ -97,10 +111,11 @@ void Foam::curvatureConstraint::evaluate
     (
         topology, points, synchroniser, normalsIntoFluid, pointFields_
     );
+    flagFeatures(topology, points, synchroniser);
     synchroniser.useCountedCopyFlags(pointFields_.flags);
 
     const labelList& flags = pointFields_.flags;
-    const label excluded = curvatureFlags::excludedMask(includeBoundary_);
+    const label excluded = excludedMask();
     const boolList& counted = synchroniser.counted();
 
     pointIncluded_.setSize(flags.size());
@@ -181,7 +196,7 @@ void Foam::curvatureConstraint::computeGradient
 
     const faceList& faces = topology.faces();
     const labelList& flags = pointFields_.flags;
-    const label excluded = curvatureFlags::excludedMask(includeBoundary_);
+    const label excluded = excludedMask();
 
     // The aggregate (eqs. 5.14, 6.1) back to the nodal total curvature and
     // the face areas
@@ -229,6 +244,7 @@ void Foam::curvatureConstraint::computeGradient
             dCdTotal[pointi],
             dCdH[pointi],
             dCdK[pointi],
+            pointFields_.area[pointi],
             // A section point's k1, k2 are its own (4 H^2 - 2 K holds)
             !(flags[pointi] & curvatureFlags::section)
         );
@@ -253,6 +269,44 @@ void Foam::curvatureConstraint::computeGradient
 }
 
 
+Foam::label Foam::curvatureConstraint::excludedMask() const
+{
+    return
+        curvatureFlags::excludedMask(includeBoundary_)
+      | (excludeFeatures_ ? label(curvatureFlags::feature) : label(0));
+}
+
+
+void Foam::curvatureConstraint::flagFeatures
+(
+    const surfaceTopology& topology,
+    const pointField& points,
+    const pointSynchroniser& synchroniser
+)
+{
+    using namespace curvatureKernels;
+
+    vectorField sums;
+    scalarField nFaces;
+    edgeNormalSums(topology, points, sums, nFaces);
+    synchroniser.sumEdgeCopies(sums);
+    synchroniser.sumEdgeCopies(nFaces);
+    const boolList feature
+    (
+        featureEdges(sums, nFaces, degToRad(featureAngle_))
+    );
+    const edgeList& edges = topology.edges();
+    forAll(edges, edgei)
+    {
+        if (feature[edgei])
+        {
+            pointFields_.flags[edges[edgei].first()] |= curvatureFlags::feature;
+            pointFields_.flags[edges[edgei].second()] |= curvatureFlags::feature;
+        }
+    }
+}
+
+
 Foam::tmp<Foam::scalarField> Foam::curvatureConstraint::faceValues
 (
     const scalarUList& pointValues
@@ -263,7 +317,7 @@ Foam::tmp<Foam::scalarField> Foam::curvatureConstraint::faceValues
         topology_->faces(),
         pointValues,
         pointFields_.flags,
-        curvatureFlags::excludedMask(includeBoundary_)
+        excludedMask()
     );
 }
 

@@ -42,6 +42,9 @@ Usage
     aggregate       faces;
     includeBoundary no;
     polygons        validFans;
+    sensitivities   no;
+    featureAngle    30;
+    excludeFeatures no;
     \endverbatim
 
     \table
@@ -52,6 +55,9 @@ Usage
         aggregate       | faces or points                     | no  | faces
         includeBoundary | boundary points enter the constraint | no | no
         polygons        | triangulation of polygons (surfaceTopology) | no | validFans
+        sensitivities   | also dC/dx (the reverse sweep)      | no  | no
+        featureAngle    | crease angle [deg] of a feature point (featureEdges) | no | 30
+        excludeFeatures | feature points stay out of the constraint | no | no
     \endtable
 
 SourceFiles
@@ -107,6 +113,12 @@ private:
         //- Compute dC/dx at every evaluation
         bool sensitivities_;
 
+        //- Crease angle [deg] above which points are flagged feature
+        scalar featureAngle_;
+
+        //- Feature points stay out of the constraint value
+        bool excludeFeatures_;
+
 
     // Results of the last evaluate()
 
@@ -141,6 +153,14 @@ private:
 
 
     // Private Member Functions
+
+        //- Flag the points on sharp edges (featureEdges)
+        void flagFeatures
+        (
+            const surfaceTopology& topology,
+            const pointField& points,
+            const pointSynchroniser& synchroniser
+        );
 
         //- The reverse sweep after evaluate(): the aggregate, eqs. 6.1,
         //  5.7 and 5.5 back to dC/dH and dC/dK, the estimator's sweep to
@@ -206,6 +226,9 @@ public:
         }
 
         const labelList& faceFlags() const { return faceFlags_; }
+
+        //- The flags that keep a point out of the constraint value
+        label excludedMask() const;
 
         //- Whether evaluate() computes dC/dx
         bool sensitivities() const { return sensitivities_; }

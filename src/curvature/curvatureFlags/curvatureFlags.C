@@ -23,7 +23,8 @@ const Foam::wordList& Foam::curvatureFlags::names()
         "umbilicClamped",
         "symmetry",
         "section2D",
-        "axisymmetric"
+        "axisymmetric",
+        "feature"
     });
     return flagNames;
 }

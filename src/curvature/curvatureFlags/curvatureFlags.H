@@ -29,6 +29,7 @@ Description
         symmetry        | on a symmetry plane: ring mirrored     | no
         section2D       | on an empty patch: 2D section curve    | no
         axisymmetric    | on a wedge patch: surface of revolution | no
+        feature         | on a sharp edge (featureAngle)         | option (excludeFeatures)
     \endtable
 
     The last three say how a point on the edge of a patch was completed
@@ -70,11 +71,12 @@ enum flag : label
     umbilicClamped  = 1 << 7,
     symmetry        = 1 << 8,
     section2D       = 1 << 9,
-    axisymmetric    = 1 << 10
+    axisymmetric    = 1 << 10,
+    feature         = 1 << 11
 };
 
 //- Number of distinct flags
-constexpr label nFlags = 11;
+constexpr label nFlags = 12;
 
 //- Points with these flags never enter the constraint value
 constexpr label alwaysExcluded =

@@ -68,6 +68,17 @@ void Foam::curvatureOptions::addOptions()
     );
     argList::addBoolOption
     (
+        "excludeFeatures",
+        "Points on sharp edges stay out of the constraint value"
+    );
+    argList::addOption
+    (
+        "featureAngle",
+        "degrees",
+        "Crease angle that flags a point as on a sharp edge (default 30)"
+    );
+    argList::addBoolOption
+    (
         "sensitivities",
         "Also dC/dx of the constraint value (the reverse sweep):"
         " pointSensitivity, normalSensitivity"
@@ -102,12 +113,16 @@ void Foam::curvatureOptions::addEntries
             dict.add(option, args.get<word>(option));
         }
     }
-    if (args.found("p"))
+    for (const char* option : {"p", "featureAngle"})
     {
-        dict.add("p", args.get<scalar>("p"));
+        if (args.found(option))
+        {
+            dict.add(option, args.get<scalar>(option));
+        }
     }
     dict.add("includeBoundary", args.found("includeBoundary"));
     dict.add("sensitivities", args.found("sensitivities"));
+    dict.add("excludeFeatures", args.found("excludeFeatures"));
     if (args.found("fields"))
     {
         dict.add("fields", args.getList<word>("fields"));

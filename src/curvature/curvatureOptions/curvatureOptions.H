@@ -25,6 +25,8 @@ Description
         -polygons \<name\>    | polygons
         -includeBoundary | includeBoundary
         -sensitivities   | sensitivities
+        -featureAngle \<deg\> | featureAngle
+        -excludeFeatures | excludeFeatures
         -fields \<list\>  | fields (curvatureQuantity names)
     \endtable
     The utilities' headers refer here instead of repeating the list.

@@ -89,7 +89,8 @@ Foam::patchPointSynchroniser::patchPointSynchroniser
     mesh_(mesh),
     meshPoints_(meshPoints),
     patchIDs_(patchIDs),
-    edges_()
+    edges_(),
+    edgeLabels_()
 {}
 
 
@@ -113,6 +114,30 @@ void Foam::patchPointSynchroniser::sumCopies(vectorField& values) const
 }
 
 
+void Foam::patchPointSynchroniser::sumEdgeCopies
+(
+    scalarField& edgeValues
+) const
+{
+    syncTools::syncEdgeList
+    (
+        mesh_, edgeLabels_, edgeValues, plusEqOp<scalar>(), scalar(0)
+    );
+}
+
+
+void Foam::patchPointSynchroniser::sumEdgeCopies
+(
+    vectorField& edgeValues
+) const
+{
+    syncTools::syncEdgeList
+    (
+        mesh_, edgeLabels_, edgeValues, plusEqOp<vector>(), vector::zero
+    );
+}
+
+
 void Foam::patchPointSynchroniser::combineFlags(labelList& flags) const
 {
     syncTools::syncPointList
@@ -127,7 +152,8 @@ void Foam::patchPointSynchroniser::syncTopology
     surfaceTopology& topology
 )
 {
-    const labelList edgeLabels(meshEdges(topology));
+    edgeLabels_ = meshEdges(topology);
+    const labelList& edgeLabels = edgeLabels_;
     const edgeList& edges = topology.edges();
 
     edges_ = patchEdges

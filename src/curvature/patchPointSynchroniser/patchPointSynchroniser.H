@@ -82,6 +82,9 @@ class patchPointSynchroniser
         //- How its edges lie on the other patches (from syncTopology)
         patchEdges edges_;
 
+        //- Mesh edge of each edge of the topology (from syncTopology)
+        mutable labelList edgeLabels_;
+
 
     // Private Member Functions
 
@@ -122,6 +125,10 @@ public:
         //  (processors, coupled patches)
         virtual void sumCopies(scalarField& values) const;
         virtual void sumCopies(vectorField& values) const;
+
+        //- Add the contributions of the other copies of each edge
+        virtual void sumEdgeCopies(scalarField& edgeValues) const;
+        virtual void sumEdgeCopies(vectorField& edgeValues) const;
 
         //- Bitwise-or the flags of the other copies of each point
         virtual void combineFlags(labelList& flags) const;

@@ -74,6 +74,11 @@ public:
         virtual void sumCopies(scalarField& values) const {}
         virtual void sumCopies(vectorField& values) const {}
 
+        //- Add the contributions of the other copies of each edge of the
+        //  topology (after syncTopology)
+        virtual void sumEdgeCopies(scalarField& edgeValues) const {}
+        virtual void sumEdgeCopies(vectorField& edgeValues) const {}
+
         //- Complete a per-point ring sum: the other processors' parts
         //  (sumCopies), then the mirror images of the rings on symmetry
         //  planes (patchEdges::mirror).  Both are linear and symmetric, so

@@ -30,7 +30,10 @@ void Foam::curvatureKernels::principalCurvatures(curvatureFields& fields)
             {
                 fields.flags[pointi] |= curvatureFlags::umbilicClamped;
             }
-            const scalar root = ::sqrt(max(discriminant, scalar(0)));
+            const scalar root =
+                rootIsNoise(discriminant, fields.area[pointi])
+              ? 0
+              : ::sqrt(max(discriminant, scalar(0)));
 
             // Eq. 5.5
             fields.k1[pointi] = H + root;
@@ -51,11 +54,14 @@ void Foam::curvatureKernels::totalCurvatureAdjoint
     const scalar dCdTotal,
     scalar& dCdH,
     scalar& dCdK,
+    const scalar area,
     const bool clampable
 )
 {
     // (H + r)^2 + (H - r)^2 = 2 H^2 + 2 r^2, r^2 = max(H^2 - K, 0)
-    const bool clamped = clampable && sqr(H) - K < 0;
+    const scalar discriminant = sqr(H) - K;
+    const bool clamped =
+        clampable && (discriminant < 0 || rootIsNoise(discriminant, area));
     dCdH = dCdTotal*(clamped ? 4 : 8)*H;
     dCdK = clamped ? 0 : -2*dCdTotal;
 }

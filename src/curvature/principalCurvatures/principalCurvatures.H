@@ -25,7 +25,10 @@ Description
     where the clamp changes the total curvature by more than
     umbilicTolerance (10 %), or where K A_M exceeds H^2 A_M by more than
     round-off of the angle sum at a flat point (H = 0); a point so flagged
-    has H and K that disagree beyond the estimate's accuracy.
+    has H and K that disagree beyond the estimate's accuracy.  Where
+    |H^2 - K| A_M is itself round-off (a flat point) the root is taken as
+    zero too (rootIsNoise): its root would turn 1e-14 into 1e-7, different
+    in every decomposition.
     Points of 2D and axisymmetric sections (curvatureFlags::section) come
     with k1 and k2 already (only eq. 5.7).
 
@@ -53,9 +56,17 @@ constexpr scalar umbilicTolerance = 0.1;
 //- Angle-sum round-off [rad] below which (K - H^2) A_M is not flagged
 constexpr scalar umbilicAngleRoundOff = 1e-10;
 
+//- True where H^2 - K is round-off of the angle sum (|H^2 - K| A_M below
+//  umbilicAngleRoundOff, as at a flat point): its root would be the root
+//  of round-off (1e-7 from 1e-14), so k1 = k2 = H there
+inline bool rootIsNoise(const scalar discriminant, const scalar area)
+{
+    return mag(discriminant)*area < umbilicAngleRoundOff;
+}
+
 //- The adjoint of eq. 5.7 through eq. 5.5: dC/dH and dC/dK from
 //  dC/d(total curvature); total = 4 H^2 - 2 K, or 2 H^2 where clamped
-//  (H^2 < K: the derivative of that branch)
+//  (H^2 < K, or H^2 - K round-off: the derivative of that branch)
 void totalCurvatureAdjoint
 (
     const scalar H,
@@ -63,6 +74,7 @@ void totalCurvatureAdjoint
     const scalar dCdTotal,
     scalar& dCdH,
     scalar& dCdK,
+    const scalar area,
     const bool clampable = true
 );
 

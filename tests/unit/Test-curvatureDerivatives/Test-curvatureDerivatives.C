@@ -319,7 +319,7 @@ int main(int argc, char *argv[])
         {
             const scalar H0 = 1.1;
             scalar dH, dK;
-            totalCurvatureAdjoint(H0, K0, 1, dH, dK);
+            totalCurvatureAdjoint(H0, K0, 1, dH, dK, 1);
             check
             (
                 "eqs. 5.5, 5.7 at H^2 - K = " + Foam::name(sqr(H0) - K0),

@@ -296,8 +296,7 @@ void Foam::functionObjects::patchCurvature::checkFlags()
     const curvatureConstraint& c = *constraint_;
     const labelList& counts = c.flagCounts();
     const wordList& names = curvatureFlags::names();
-    const label excludedMask =
-        curvatureFlags::excludedMask(c.includeBoundary());
+    const label excludedMask = c.excludedMask();
 
     label nExcluded = 0;
     forAll(counts, flagi)

@@ -111,6 +111,9 @@ Usage
         aggregate       | faces or points                      | no  | faces
         includeBoundary | boundary points enter the constraint | no  | no
         polygons        | validFans centroid centroidQuads fanAverage (surfaceTopology) | no | validFans
+        sensitivities   | also dC/dx: pointSensitivity, normalSensitivity | no | no
+        featureAngle    | crease angle [deg] that flags a point feature | no | 30
+        excludeFeatures | feature points stay out of the constraint | no | no
         writeFields     | write the fields at write times      | no  | yes
         writeVtk        | also write the surface as .vtp       | no  | no
     \endtable

@@ -1,0 +1,72 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+    This file is part of libcurvature, which links to OpenFOAM.  It is free
+    software: you can redistribute it and/or modify it under the terms of the
+    GNU General Public License as published by the Free Software Foundation,
+    either version 3 of the License, or (at your option) any later version.
+
+Namespace
+    Foam::curvatureKernels
+
+Description
+    Points on sharp edges inside a surface (a step, a trailing edge, the
+    corner of pitzDaily's step): an edge of two faces whose unit normals
+    differ by more than the feature angle (as snappyHexMesh's
+    resolveFeatureAngle, default 30 degrees) is a feature edge, and its
+    points are flagged.  The angle comes from the sum S of the two faces'
+    unit normals, |S|^2 = 2 + 2 cos(angle), a sum over the edge's faces
+    that is completed over processors like any other (so an edge on a
+    processor boundary is judged as in serial).  There the discrete curvature is finite but grows
+    without bound under refinement (a crease has infinite curvature), so
+    section 6.2 of the thesis recommends keeping such points out of the
+    constraint: the entry excludeFeatures does.
+
+SourceFiles
+    featureEdges.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef curvatureKernels_featureEdges_H
+#define curvatureKernels_featureEdges_H
+
+#include "surfaceTopology.H"
+#include "boolList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace curvatureKernels
+{
+
+//- The sum, over this processor's faces on each edge of the topology, of
+//  their unit normals, and their number
+void edgeNormalSums
+(
+    const surfaceTopology& topology,
+    const pointField& points,
+    vectorField& sums,
+    scalarField& nFaces
+);
+
+//- True for the edges of two faces whose normals differ by more than
+//  featureAngle [rad], from the completed sums of edgeNormalSums
+boolList featureEdges
+(
+    const vectorField& sums,
+    const scalarField& nFaces,
+    const scalar featureAngle
+);
+
+} // End namespace curvatureKernels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
