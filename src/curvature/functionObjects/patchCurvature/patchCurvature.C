@@ -13,9 +13,6 @@ License
 #include "pointMesh.H"
 #include "calculatedFvPatchFields.H"
 #include "calculatedPointPatchFields.H"
-#include "indirectPrimitivePatch.H"
-#include "wallPolyPatch.H"
-#include "processorPolyPatch.H"
 #include "addToRunTimeSelectionTable.H"
 #include "OStringStream.H"
 
@@ -93,144 +90,33 @@ Foam::labelList Foam::functionObjects::patchCurvature::selectPatches
     const dictionary& dict
 ) const
 {
-    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
-
-    labelHashSet selected;
-
     const bool positional = fieldsArePatches(dict);
-    const word keyword(positional ? "fields" : "patches");
-
-    wordRes patchNames;
-    if (dict.readIfPresent(keyword, patchNames))
+    OStringStream note;
+    if (positional)
     {
-        if (patchNames.empty())
-        {
-            FatalIOErrorInFunction(dict)
-                << "The " << keyword << " entry of " << type() << ' '
-                << name() << " selects no patch" << nl
-                << "Valid patch names: " << flatOutput(pbm.names()) << nl
-                << "Valid patch groups: "
-                << flatOutput(pbm.groupPatchIDs().sortedToc()) << nl
-                << exit(FatalIOError);
-        }
-        for (const wordRe& patchName : patchNames)
-        {
-            const labelHashSet matched
-            (
-                pbm.patchSet(wordRes(one(), patchName), false, true)
-            );
-            if (matched.empty())
-            {
-                FatalIOErrorInFunction(dict)
-                    << "No patch matches " << patchName << " in the "
-                    << keyword << " entry of " << type() << ' ' << name();
-                if (positional)
-                {
-                    FatalIOError
-                        << " (read as patches, the positional form of"
-                        << " #includeFunc, since not all of its words are"
-                        << " output quantities: "
-                        << flatOutput(curvatureQuantity::names()) << ')';
-                }
-                FatalIOError
-                    << nl << "Valid patch names: "
-                    << flatOutput(pbm.names()) << nl
-                    << "Valid patch groups: "
-                    << flatOutput(pbm.groupPatchIDs().sortedToc()) << nl
-                    << exit(FatalIOError);
-            }
-            selected |= matched;
-        }
+        note
+            << "(read as patches, the positional form of #includeFunc,"
+            << " since not all of its words are output quantities: "
+            << flatOutput(curvatureQuantity::names()) << ')';
     }
-    else
-    {
-        forAll(pbm, patchi)
-        {
-            if (isA<wallPolyPatch>(pbm[patchi]))
-            {
-                selected.insert(patchi);
-            }
-        }
-        if (selected.empty())
-        {
-            FatalIOErrorInFunction(dict)
-                << "There is no wall patch; select the patches with a"
-                << " patches entry" << nl << "Valid patch names: "
-                << flatOutput(pbm.names()) << nl
-                << exit(FatalIOError);
-        }
-    }
-
-    // Never the processor patches
-    DynamicList<label> patchIDs(selected.size());
-    label nFaces = 0;
-    for (const label patchi : selected.sortedToc())
-    {
-        if (!isA<processorPolyPatch>(pbm[patchi]))
-        {
-            patchIDs.append(patchi);
-            nFaces += pbm[patchi].size();
-        }
-    }
-
-    if (returnReduce(nFaces, sumOp<label>()) == 0)
-    {
-        wordList names(patchIDs.size());
-        forAll(patchIDs, i)
-        {
-            names[i] = pbm[patchIDs[i]].name();
-        }
-        FatalIOErrorInFunction(dict)
-            << "The patches selected by " << type() << ' ' << name()
-            << ' ' << flatOutput(names) << " have no face" << nl
-            << "Patches with faces: ";
-        for (label patchi = 0; patchi < pbm.nNonProcessor(); ++patchi)
-        {
-            if (returnReduce(pbm[patchi].size(), sumOp<label>()))
-            {
-                FatalIOError << pbm[patchi].name() << ' ';
-            }
-        }
-        FatalIOError << nl << exit(FatalIOError);
-    }
-
-    return labelList(std::move(patchIDs));
+    return patchSurface::selectPatches
+    (
+        mesh_.boundaryMesh(),
+        dict,
+        positional ? "fields" : "patches",
+        type() + ' ' + name(),
+        note.str()
+    );
 }
 
 
 void Foam::functionObjects::patchCurvature::buildTopology()
 {
+    surface_.reset(new patchSurface(mesh_, patchIDs_));
+
     const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
-
-    DynamicList<label> faceLabels;
-    for (const label patchi : patchIDs_)
-    {
-        const polyPatch& pp = pbm[patchi];
-        forAll(pp, i)
-        {
-            faceLabels.append(pp.start() + i);
-        }
-    }
-    faceLabels_.transfer(faceLabels);
-
-    const indirectPrimitivePatch surface
-    (
-        IndirectList<face>(mesh_.faces(), faceLabels_),
-        mesh_.points()
-    );
-
-    topology_.reset
-    (
-        new surfaceTopology(surface.localFaces(), surface.nPoints())
-    );
-    synchroniser_.reset
-    (
-        new patchPointSynchroniser(mesh_, surface.meshPoints())
-    );
-    synchroniser_->syncTopology(*topology_);
-
     Log << type() << ' ' << name() << ": "
-        << returnReduce(faceLabels_.size(), sumOp<label>())
+        << returnReduce(surface_->faceLabels().size(), sumOp<label>())
         << " faces on the patches";
     for (const label patchi : patchIDs_)
     {
@@ -402,7 +288,7 @@ void Foam::functionObjects::patchCurvature::storePointField
         q, pointMesh::New(mesh_), calculatedPointPatchField<Type>::typeName
     ).primitiveFieldRef();
 
-    const labelList& meshPoints = synchroniser_->meshPoints();
+    const labelList& meshPoints = surface_->meshPoints();
     forAll(meshPoints, pointi)
     {
         values[meshPoints[pointi]] = pointValues[pointi];
@@ -471,9 +357,7 @@ Foam::functionObjects::patchCurvature::patchCurvature
     writeFields_(true),
     writeVtk_(false),
     constraint_(),
-    faceLabels_(),
-    topology_(),
-    synchroniser_(),
+    surface_(),
     warned_(false),
     nEvaluations_(0)
 {
@@ -531,8 +415,7 @@ bool Foam::functionObjects::patchCurvature::read(const dictionary& dict)
     if (patchIDs != patchIDs_)
     {
         patchIDs_ = patchIDs;
-        topology_.clear();
-        synchroniser_.clear();
+        surface_.clear();
     }
 
     // Fields of an earlier selection or name must not linger
@@ -552,14 +435,16 @@ bool Foam::functionObjects::patchCurvature::read(const dictionary& dict)
 
 bool Foam::functionObjects::patchCurvature::execute()
 {
-    if (!topology_)
+    if (!surface_)
     {
         buildTopology();
     }
 
-    const pointField points(mesh_.points(), synchroniser_->meshPoints());
-
-    constraint_->evaluate(*topology_, points, *synchroniser_, false);
+    constraint_->evaluate
+    (
+        surface_->topology(), surface_->points(), surface_->synchroniser(),
+        false
+    );
     ++nEvaluations_;
 
     checkFlags();
@@ -621,7 +506,7 @@ bool Foam::functionObjects::patchCurvature::execute()
 
 bool Foam::functionObjects::patchCurvature::write()
 {
-    if (!nEvaluations_ || !topology_)
+    if (!nEvaluations_ || !surface_)
     {
         // Nothing evaluated since the last read or topology change
         execute();
@@ -648,10 +533,10 @@ bool Foam::functionObjects::patchCurvature::write()
         }
         mkDir(file.path());
 
-        const pointField points(mesh_.points(), synchroniser_->meshPoints());
         curvatureOutput::writeVtk
         (
-            file, points, topology_->faces(), *constraint_, fields_
+            file, surface_->points(), surface_->topology().faces(),
+            *constraint_, fields_
         );
         Log << "    writing " << file.name() << ".vtp" << endl;
     }
@@ -664,8 +549,7 @@ void Foam::functionObjects::patchCurvature::topologyChanged()
 {
     // Patches may have been added or removed, the fields' sizes changed
     patchIDs_ = selectPatches(dict_);
-    topology_.clear();
-    synchroniser_.clear();
+    surface_.clear();
     clearFields();
 }
 

@@ -159,8 +159,7 @@ SourceFiles
 #include "writeFile.H"
 #include "curvatureConstraint.H"
 #include "curvatureQuantity.H"
-#include "surfaceTopology.H"
-#include "patchPointSynchroniser.H"
+#include "patchSurface.H"
 #include "autoPtr.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -205,12 +204,7 @@ class patchCurvature
 
     // Patch addressing, built on first use and after topology changes
 
-        //- Mesh face of each face of the surface
-        labelList faceLabels_;
-
-        autoPtr<surfaceTopology> topology_;
-
-        autoPtr<patchPointSynchroniser> synchroniser_;
+        autoPtr<patchSurface> surface_;
 
         //- A warning about excluded points has been given
         bool warned_;
@@ -235,7 +229,7 @@ class patchCurvature
         //  form); no face on them is a FatalIOError
         labelList selectPatches(const dictionary& dict) const;
 
-        //- Build the surface, its topology and the synchroniser
+        //- Build the surface of the selected patches
         void buildTopology();
 
         //- Write the file header
