@@ -64,10 +64,21 @@ void Foam::curvatureConstraint::evaluate
     const surfaceTopology& topology,
     const pointField& points,
     const pointSynchroniser& synchroniser,
-    const bool normalsIntoFluid
+    const bool normalsIntoFluid,
+    const bool gradient
 )
 {
     using namespace curvatureKernels;
+
+    // Before the results below, which the gradient's evaluations overwrite
+    vectorField pointGradient;
+    if (gradient)
+    {
+        pointGradient = finiteDifferenceGradient
+        (
+            topology, points, synchroniser, normalsIntoFluid
+        );
+    }
 
     topology_ = &topology;
     estimator_->estimate
@@ -138,6 +149,8 @@ void Foam::curvatureConstraint::evaluate
         // kept so that no NaN can reach an optimiser
         value_ = 0;
     }
+
+    pointGradient_.transfer(pointGradient);
 }
 
 

@@ -128,6 +128,23 @@ private:
         label nIncludedPoints_;
         label nIncludedFaces_;
 
+        //- dC/dx of each local point, when evaluate() was asked for it
+        vectorField pointGradient_;
+
+
+    // Private Member Functions
+
+        //- dC/dx of each local point by central differences of value().
+        //  TEMPORARY (finiteDifferenceGradient.C): replaced by the analytic
+        //  reverse pass, which keeps the interface of pointGradient()
+        tmp<vectorField> finiteDifferenceGradient
+        (
+            const surfaceTopology& topology,
+            const pointField& points,
+            const pointSynchroniser& synchroniser,
+            const bool normalsIntoFluid
+        );
+
 
 public:
 
@@ -148,13 +165,15 @@ public:
         aggregateType aggregate() const { return aggregate_; }
         bool includeBoundary() const { return includeBoundary_; }
 
-        //- Compute every field and the constraint value
+        //- Compute every field and the constraint value, and with
+        //  gradient its derivative pointGradient()
         void evaluate
         (
             const surfaceTopology& topology,
             const pointField& points,
             const pointSynchroniser& synchroniser,
-            const bool normalsIntoFluid
+            const bool normalsIntoFluid,
+            const bool gradient = false
         );
 
 
@@ -177,6 +196,11 @@ public:
         const labelList& faceFlags() const { return faceFlags_; }
         const boolList& faceIncluded() const { return faceIncluded_; }
         const boolList& pointIncluded() const { return pointIncluded_; }
+
+        //- dC/dx of each local point (empty unless evaluate() was asked
+        //  for the gradient).  A point shared by processors carries the
+        //  complete derivative on every copy: sum over counted() points.
+        const vectorField& pointGradient() const { return pointGradient_; }
 
         const labelList& flagCounts() const { return flagCounts_; }
         label nIncludedPoints() const { return nIncludedPoints_; }
