@@ -1,0 +1,137 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "objectiveCurvature.H"
+#include "curvatureOutput.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace objectives
+{
+    defineTypeNameAndDebug(objectiveCurvature, 0);
+    addToRunTimeSelectionTable
+    (
+        objectiveIncompressible,
+        objectiveCurvature,
+        dictionary
+    );
+}
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::objectives::objectiveCurvature::checkEntries
+(
+    const dictionary& dict
+) const
+{
+    // The framework's own entries of an objective, then ours
+    wordList own
+    ({
+        "type", "weight", "integrationStartTime", "integrationEndTime",
+        "patches", "bound"
+    });
+    own.append(constraint_.keywords());
+
+    const wordHashSet valid(own);
+    for (const entry& e : dict)
+    {
+        if (!valid.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Unknown entry " << e.keyword() << " in the " << type()
+                << " objective " << objectiveName() << nl
+                << "Valid entries: " << flatOutput(own) << nl
+                << exit(FatalIOError);
+        }
+    }
+}
+
+
+void Foam::objectives::objectiveCurvature::evaluate(const bool gradient)
+{
+    constraint_.evaluate
+    (
+        surface_.topology(),
+        surface_.points(),
+        surface_.synchroniser(),
+        false,
+        gradient
+    );
+    J_ = constraint_.value() - bound_;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::objectives::objectiveCurvature::objectiveCurvature
+(
+    const fvMesh& mesh,
+    const dictionary& dict,
+    const word& adjointSolverName,
+    const word& primalSolverName
+)
+:
+    objectiveIncompressible(mesh, dict, adjointSolverName, primalSolverName),
+    constraint_(dict),
+    bound_(dict.getOrDefault<scalar>("bound", 0)),
+    surface_
+    (
+        mesh,
+        patchSurface::selectPatches
+        (
+            mesh.boundaryMesh(),
+            dict,
+            "patches",
+            type() + " objective " + objectiveName()
+        )
+    )
+{
+    checkEntries(dict);
+
+    // A geometric value: no averaging over primal iterations
+    computeMeanFields_ = false;
+
+    evaluate(false);
+    Info<< type() << " objective " << objectiveName() << ": f_p = "
+        << curvatureOutput::exact(constraint_.value()).c_str()
+        << ", bound " << bound_ << ", "
+        << constraint_.nIncludedPoints() << " points and "
+        << constraint_.nIncludedFaces() << " faces included" << endl;
+
+    if (constraint_.nIncludedFaces() == 0)
+    {
+        WarningInFunction
+            << type() << " objective " << objectiveName()
+            << ": no face enters the constraint (its value stays 0)."
+            << "  On a 2D case every wall point is on the edge of the"
+            << " surface: set includeBoundary yes." << endl;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::objectives::objectiveCurvature::J()
+{
+    evaluate(false);
+    return J_;
+}
+
+
+const Foam::vectorField&
+Foam::objectives::objectiveCurvature::pointGradient()
+{
+    evaluate(true);
+    return constraint_.pointGradient();
+}
+
+// ************************************************************************* //
