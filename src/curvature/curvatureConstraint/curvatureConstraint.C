@@ -91,7 +91,8 @@ void Foam::curvatureConstraint::evaluate
     const surfaceTopology& topology,
     const pointField& points,
     const pointSynchroniser& synchroniser,
-    const bool normalsIntoFluid
+    const bool normalsIntoFluid,
+    const bool gradient
 )
 {
     using namespace curvatureKernels;
@@ -177,9 +178,13 @@ void Foam::curvatureConstraint::evaluate
         value_ = 0;
     }
 
-    if (sensitivities_)
+    if (sensitivities_ || gradient)
     {
         computeGradient(topology, points, synchroniser, normalsIntoFluid);
+    }
+    else
+    {
+        pointGradient_.clear();
     }
 }
 

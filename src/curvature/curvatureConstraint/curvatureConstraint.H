@@ -199,13 +199,15 @@ public:
             return polygons_;
         }
 
-        //- Compute every field and the constraint value
+        //- Compute every field and the constraint value, and dC/dx
+        //  (pointGradient()) with sensitivities or gradient
         void evaluate
         (
             const surfaceTopology& topology,
             const pointField& points,
             const pointSynchroniser& synchroniser,
-            const bool normalsIntoFluid
+            const bool normalsIntoFluid,
+            const bool gradient = false
         );
 
 
@@ -233,15 +235,17 @@ public:
         //- Whether evaluate() computes dC/dx
         bool sensitivities() const { return sensitivities_; }
 
-        //- dC/dx of each point of the surface: complete, and the same on
-        //  every copy of a point shared by processors (zero unless
-        //  sensitivities)
+        //- dC/dx of each local point of the surface (empty unless
+        //  sensitivities or evaluate(..., gradient)).  A point shared by
+        //  processors carries the complete derivative on every copy: a sum
+        //  over the points counts counted() ones only.
         const vectorField& pointGradient() const { return pointGradient_; }
 
         //- The sensitivity map: per face, the mean over its points of
         //  dC/dx . n_M/A_M, the derivative per unit area of a normal
         //  displacement (zero at points without curvature)
         tmp<scalarField> normalSensitivity() const;
+
         const boolList& faceIncluded() const { return faceIncluded_; }
         const boolList& pointIncluded() const { return pointIncluded_; }
 

@@ -13,9 +13,6 @@ License
 #include "pointMesh.H"
 #include "calculatedFvPatchFields.H"
 #include "calculatedPointPatchFields.H"
-#include "indirectPrimitivePatch.H"
-#include "wallPolyPatch.H"
-#include "processorPolyPatch.H"
 #include "addToRunTimeSelectionTable.H"
 #include "OStringStream.H"
 #include "BitOps.H"
@@ -94,147 +91,36 @@ Foam::labelList Foam::functionObjects::patchCurvature::selectPatches
     const dictionary& dict
 ) const
 {
-    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
-
-    labelHashSet selected;
-
     const bool positional = fieldsArePatches(dict);
-    const word keyword(positional ? "fields" : "patches");
-
-    wordRes patchNames;
-    if (dict.readIfPresent(keyword, patchNames))
+    OStringStream note;
+    if (positional)
     {
-        if (patchNames.empty())
-        {
-            FatalIOErrorInFunction(dict)
-                << "The " << keyword << " entry of " << type() << ' '
-                << name() << " selects no patch" << nl
-                << "Valid patch names: " << flatOutput(pbm.names()) << nl
-                << "Valid patch groups: "
-                << flatOutput(pbm.groupPatchIDs().sortedToc()) << nl
-                << exit(FatalIOError);
-        }
-        for (const wordRe& patchName : patchNames)
-        {
-            const labelHashSet matched
-            (
-                pbm.patchSet(wordRes(one(), patchName), false, true)
-            );
-            if (matched.empty())
-            {
-                FatalIOErrorInFunction(dict)
-                    << "No patch matches " << patchName << " in the "
-                    << keyword << " entry of " << type() << ' ' << name();
-                if (positional)
-                {
-                    FatalIOError
-                        << " (read as patches, the positional form of"
-                        << " #includeFunc, since not all of its words are"
-                        << " output quantities: "
-                        << flatOutput(curvatureQuantity::names()) << ')';
-                }
-                FatalIOError
-                    << nl << "Valid patch names: "
-                    << flatOutput(pbm.names()) << nl
-                    << "Valid patch groups: "
-                    << flatOutput(pbm.groupPatchIDs().sortedToc()) << nl
-                    << exit(FatalIOError);
-            }
-            selected |= matched;
-        }
+        note
+            << "(read as patches, the positional form of #includeFunc,"
+            << " since not all of its words are output quantities: "
+            << flatOutput(curvatureQuantity::names()) << ')';
     }
-    else
-    {
-        forAll(pbm, patchi)
-        {
-            if (isA<wallPolyPatch>(pbm[patchi]))
-            {
-                selected.insert(patchi);
-            }
-        }
-        if (selected.empty())
-        {
-            FatalIOErrorInFunction(dict)
-                << "There is no wall patch; select the patches with a"
-                << " patches entry" << nl << "Valid patch names: "
-                << flatOutput(pbm.names()) << nl
-                << exit(FatalIOError);
-        }
-    }
-
-    // Never the processor patches
-    DynamicList<label> patchIDs(selected.size());
-    label nFaces = 0;
-    for (const label patchi : selected.sortedToc())
-    {
-        if (!isA<processorPolyPatch>(pbm[patchi]))
-        {
-            patchIDs.append(patchi);
-            nFaces += pbm[patchi].size();
-        }
-    }
-
-    if (returnReduce(nFaces, sumOp<label>()) == 0)
-    {
-        wordList names(patchIDs.size());
-        forAll(patchIDs, i)
-        {
-            names[i] = pbm[patchIDs[i]].name();
-        }
-        FatalIOErrorInFunction(dict)
-            << "The patches selected by " << type() << ' ' << name()
-            << ' ' << flatOutput(names) << " have no face" << nl
-            << "Patches with faces: ";
-        for (label patchi = 0; patchi < pbm.nNonProcessor(); ++patchi)
-        {
-            if (returnReduce(pbm[patchi].size(), sumOp<label>()))
-            {
-                FatalIOError << pbm[patchi].name() << ' ';
-            }
-        }
-        FatalIOError << nl << exit(FatalIOError);
-    }
-
-    return labelList(std::move(patchIDs));
+    return patchSurface::selectPatches
+    (
+        mesh_.boundaryMesh(),
+        dict,
+        positional ? "fields" : "patches",
+        type() + ' ' + name(),
+        note.str()
+    );
 }
 
 
 void Foam::functionObjects::patchCurvature::buildTopology()
 {
+    surface_.reset
+    (
+        new patchSurface(mesh_, patchIDs_, constraint_->polygons())
+    );
+
     const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
-
-    DynamicList<label> faceLabels;
-    for (const label patchi : patchIDs_)
-    {
-        const polyPatch& pp = pbm[patchi];
-        forAll(pp, i)
-        {
-            faceLabels.append(pp.start() + i);
-        }
-    }
-    faceLabels_.transfer(faceLabels);
-
-    const indirectPrimitivePatch surface
-    (
-        IndirectList<face>(mesh_.faces(), faceLabels_),
-        mesh_.points()
-    );
-
-    topology_.reset
-    (
-        new surfaceTopology
-        (
-            surface.localFaces(), surface.nPoints(), constraint_->polygons()
-        )
-    );
-    synchroniser_.reset
-    (
-        new patchPointSynchroniser(mesh_, surface.meshPoints(), patchIDs_)
-    );
-    synchroniser_->syncTopology(*topology_);
-
     Log << type() << ' ' << name() << ": "
-        << returnReduce(faceLabels_.size(), sumOp<label>())
+        << returnReduce(surface_->faceLabels().size(), sumOp<label>())
         << " faces on the patches";
     for (const label patchi : patchIDs_)
     {
@@ -310,7 +196,8 @@ void Foam::functionObjects::patchCurvature::checkFlags()
     // Out of the constraint for any reason, boundary points included
     const label nPoints = returnReduce
     (
-        label(BitOps::count(synchroniser_->counted())), sumOp<label>()
+        label(BitOps::count(surface_->synchroniser().counted())),
+        sumOp<label>()
     );
     const label nOut = nPoints - c.nIncludedPoints();
 
@@ -458,7 +345,7 @@ void Foam::functionObjects::patchCurvature::storePointField
         q, pointMesh::New(mesh_), calculatedPointPatchField<Type>::typeName
     ).primitiveFieldRef();
 
-    const labelList& meshPoints = synchroniser_->meshPoints();
+    const labelList& meshPoints = surface_->meshPoints();
     forAll(meshPoints, pointi)
     {
         values[meshPoints[pointi]] = pointValues[pointi];
@@ -527,9 +414,7 @@ Foam::functionObjects::patchCurvature::patchCurvature
     writeFields_(true),
     writeVtk_(false),
     constraint_(),
-    faceLabels_(),
-    topology_(),
-    synchroniser_(),
+    surface_(),
     warned_(false),
     nEvaluations_(0)
 {
@@ -587,12 +472,11 @@ bool Foam::functionObjects::patchCurvature::read(const dictionary& dict)
     if
     (
         patchIDs != patchIDs_
-     || (topology_ && topology_->polygons() != constraint_->polygons())
+     || (surface_ && surface_->topology().polygons() != constraint_->polygons())
     )
     {
         patchIDs_ = patchIDs;
-        topology_.clear();
-        synchroniser_.clear();
+        surface_.clear();
     }
 
     // Fields of an earlier selection or name must not linger
@@ -612,14 +496,16 @@ bool Foam::functionObjects::patchCurvature::read(const dictionary& dict)
 
 bool Foam::functionObjects::patchCurvature::execute()
 {
-    if (!topology_)
+    if (!surface_)
     {
         buildTopology();
     }
 
-    const pointField points(mesh_.points(), synchroniser_->meshPoints());
-
-    constraint_->evaluate(*topology_, points, *synchroniser_, false);
+    constraint_->evaluate
+    (
+        surface_->topology(), surface_->points(), surface_->synchroniser(),
+        false
+    );
     ++nEvaluations_;
 
     checkFlags();
@@ -681,7 +567,7 @@ bool Foam::functionObjects::patchCurvature::execute()
 
 bool Foam::functionObjects::patchCurvature::write()
 {
-    if (!nEvaluations_ || !topology_)
+    if (!nEvaluations_ || !surface_)
     {
         // Nothing evaluated since the last read or topology change
         execute();
@@ -708,10 +594,10 @@ bool Foam::functionObjects::patchCurvature::write()
         }
         mkDir(file.path());
 
-        const pointField points(mesh_.points(), synchroniser_->meshPoints());
         curvatureOutput::writeVtk
         (
-            file, points, topology_->faces(), *constraint_, fields_
+            file, surface_->points(), surface_->topology().faces(),
+            *constraint_, fields_
         );
         Log << "    writing " << file.name() << ".vtp" << endl;
     }
@@ -724,8 +610,7 @@ void Foam::functionObjects::patchCurvature::topologyChanged()
 {
     // Patches may have been added or removed, the fields' sizes changed
     patchIDs_ = selectPatches(dict_);
-    topology_.clear();
-    synchroniser_.clear();
+    surface_.clear();
     clearFields();
 }
 
