@@ -24,10 +24,9 @@ from foamcase import REPO_DIR, mpirun, run
 TUTORIAL = os.path.join(REPO_DIR, "tutorials", "sbendCurvature")
 
 #: Relative agreement of dJ/db with the differences, on the dominant
-#: components.  The differences in b are converged to about 1e-8 at
-#: h = 1e-7 (h = 1e-6 gives the same digits); what is left is the error of
-#: the point gradient of the temporary finite-difference implementation
-#: (measured 2e-6 to 3e-6 here), which the analytic pass removes.
+#: components (the issue's bound).  The differences in b are converged to
+#: about 1e-8 at h = 1e-7 (h = 1e-6 gives the same digits); measured with
+#: the analytic dC/dx: 3e-10 to 1.8e-8, serial and np 2 alike.
 RTOL = 1e-5
 
 #: Step of the control points [m] (points move by at most h)
@@ -214,13 +213,12 @@ def test_confined_directions_and_values(sbend):
 
 
 def test_serial_equals_parallel(sbend):
-    """np 2 gives the serial derivatives.  1e-6, not 1e-10: the temporary
-    finite-difference point gradient divides the round-off of differently
-    ordered sums by its step (the analytic pass will meet 1e-10)."""
+    """np 2 gives the serial derivatives to 1e-10 (relative to the largest
+    component), round-off of differently ordered sums."""
     for name in SOLVERS:
         np.testing.assert_allclose(
-            sbend["parallel"][name], sbend["serial"][name], rtol=1e-6,
-            atol=1e-6 * np.abs(sbend["serial"][name]).max())
+            sbend["parallel"][name], sbend["serial"][name], rtol=0,
+            atol=1e-10 * np.abs(sbend["serial"][name]).max())
 
 
 def test_bad_objective_in_adjointCurvature(tmp_path, env):
