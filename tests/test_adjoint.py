@@ -163,7 +163,7 @@ def sbend(tmp_path_factory, env):
     differences = {}
     for name, settings in SOLVERS.items():
         _, pc = run(["patchCurvature", "-patches", settings["patches"],
-                     "-p", str(settings["p"]), "-includeBoundary", "-noZero",
+                     "-p", str(settings["p"]), "-noZero",
                      "-noWriteFields"], fd, env)
         values = constraint_values(pc)
         sample = 0

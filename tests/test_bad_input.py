@@ -121,9 +121,9 @@ def test_non_finite_coordinates(surface_curvature, tmp_dir, token):
 # Hard but valid geometry
 # ---------------------------------------------------------------------------
 
-def check_valid_run(run, path, scheme="SGAC"):
+def check_valid_run(run, path, scheme="SGAC", *options):
     """Run; assert exit 0, finite csv and constraint; return flag counts."""
-    rc, out, csv = run(path, "-scheme", scheme)
+    rc, out, csv = run(path, "-scheme", scheme, *options)
     assert rc == 0, out
     for name, values in csv.items():
         assert np.all(np.isfinite(values)), (name, out)
@@ -136,18 +136,21 @@ def test_zero_area_face(surface_curvature, tmp_dir, scheme):
     """A sliver (a, m, b) with m the midpoint of the boundary edge a-b: its
     3 points are 'degenerate'; m, in no other face, has A_M = 0 and is
     'nonPositiveArea'; the constraint value is that of the mesh without it
-    (degenerate points are excluded)."""
+    (degenerate points are excluded; boundary points too here, a and b
+    being boundary points of the mesh without it)."""
     mesh = surfaces.saddle(4)
     a, b = mesh.faces[0][0], mesh.faces[0][1]
     points = np.vstack([mesh.points, 0.5 * (mesh.points[a] + mesh.points[b])])
     sliver = surfaces.Mesh(points, mesh.faces + [[a, len(points) - 1, b]])
     flags, csv, out = check_valid_run(
-        surface_curvature, write_obj(sliver, tmp_dir / "z.obj"), scheme)
+        surface_curvature, write_obj(sliver, tmp_dir / "z.obj"), scheme,
+        "-excludeBoundary")
     assert flags["degenerate"] == 3
     assert flags["nonPositiveArea"] == 1
     assert csv["H"][-1] == 0 and csv["K"][-1] == 0
     _, _, ref_out = check_valid_run(
-        surface_curvature, write_obj(mesh, tmp_dir / "ref.obj"), scheme)
+        surface_curvature, write_obj(mesh, tmp_dir / "ref.obj"), scheme,
+        "-excludeBoundary")
     assert constraint_value(out) == pytest.approx(constraint_value(ref_out),
                                                   rel=1e-12)
 
@@ -197,15 +200,16 @@ def test_duplicate_point_used(surface_curvature, tmp_dir):
 
 @pytest.mark.parametrize("include", [False, True])
 def test_open_surface(surface_curvature, tmp_dir, include):
-    """Open saddle 6x6: 20 boundary points flagged; -includeBoundary changes
-    the constraint value (the boundary then enters it)."""
+    """Open saddle 6x6: 20 boundary points flagged; -excludeBoundary changes
+    the constraint value (the boundary points, which enter by default with
+    their one-sided estimates, then stay out)."""
     mesh = surfaces.saddle(6)
     path = write_obj(mesh, tmp_dir / "open.obj")
     flags, _, out = check_valid_run(surface_curvature, path)
     assert flags["boundary"] == int(mesh.boundary_points().sum()) == 20
     if include:
         rc, out_b, _ = surface_curvature(path, "-scheme", "SGAC",
-                                         "-includeBoundary")
+                                         "-excludeBoundary")
         assert rc == 0, out_b
         value = constraint_value(out_b)
         assert np.isfinite(value) and value != constraint_value(out)

@@ -96,8 +96,9 @@ def test_parallel_matches_serial(tmp_path, env, surface, n):
     """mpirun -np 2/3 after decomposePar gives the serial results."""
     case = extruded_case(tmp_path, surface, SURFACES[surface](), env)
     options = ["-patches", "(originalPatch)"]
-    if surface == "saddle":
-        options.append("-includeBoundary")
+    if surface == "torusQuads":
+        # The saddle's boundary points enter by default; the torus has none
+        options.append("-excludeBoundary")
     run(["patchCurvature", *options], case, env)
     serial_rows, names = read_dat(dat_file(case))
     serial = {f: read_patch_field(os.path.join(case, "0", f))

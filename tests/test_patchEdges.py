@@ -451,9 +451,10 @@ def copy_stock_mesh(tutorial_mesh, root, name, env):
 def test_2D_pitzDaily(tmp_path, env):
     """The stock pitzDaily (blockMesh from its dictionary): every wall
     point is section2D; the 8 where the walls end on the inlet and outlet
-    are boundary points, the 942 others enter the constraint (it was 0);
-    K = 0 everywhere, also at those 8 with includeBoundary (it was 3.9e6);
-    the straight part of the upper wall has H = 0 to round-off."""
+    are boundary points (with one-sided estimates: all 950 enter the
+    constraint, which was 0; 942 with excludeBoundary); K = 0 everywhere,
+    also at those 8 (it was 3.9e6); the straight part of the upper wall has
+    H = 0 to round-off."""
     case = make_case(tmp_path, "pitzDaily", surfaces.icosphere(0))
     shutil.copy(os.path.join(env["FOAM_TUTORIALS"], "incompressible",
                              "simpleFoam", "pitzDaily", "system",
@@ -464,13 +465,15 @@ def test_2D_pitzDaily(tmp_path, env):
     assert "excluded" not in out
     rows, _ = read_dat(dat_file(case))
     assert rows[0]["n(section2D)"] == 950 and rows[0]["n(boundary)"] == 8
-    assert rows[0]["nIncludedPoints"] == 942
+    assert rows[0]["nIncludedPoints"] == 950
     assert rows[0]["constraint"] > 0
 
     shutil.rmtree(os.path.join(case, "postProcessing"))
-    run(["patchCurvature", "-includeBoundary"], case, env)
+    run(["patchCurvature", "-excludeBoundary"], case, env)
     rows, _ = read_dat(dat_file(case))
-    assert rows[0]["nIncludedPoints"] == 950
+    assert rows[0]["nIncludedPoints"] == 942
+    shutil.rmtree(os.path.join(case, "postProcessing"))
+    run(["patchCurvature"], case, env)
     fields = point_fields(case)
     upper, _ = patch_points(case, "upperWall")
     lower, _ = patch_points(case, "lowerWall")
@@ -790,13 +793,14 @@ def test_cyclic_matches_uncut_wall(tmp_path, env):
 
 def test_warning_when_a_patch_gives_nothing(tmp_path, env):
     """A strip one face wide (the sides of an extruded open saddle) has
-    boundary points only: one warning says how many points are out, by
-    flag, which patch gives none, and that includeBoundary lets them in;
-    with includeBoundary there is no warning.  A 2D case whose points all
-    enter has none either."""
+    boundary points only: with excludeBoundary one warning says how many
+    points are out, by flag, which patch gives none, and that
+    includeBoundary lets them in; by default (included) there is no
+    warning.  A 2D case whose points all enter has none either."""
     case = make_case(tmp_path, "saddle", surfaces.saddle(8))
     run(["extrudeMesh"], case, env)
-    _, out = run(["patchCurvature", "-patches", "(sides)"], case, env)
+    _, out = run(["patchCurvature", "-patches", "(sides)",
+                  "-excludeBoundary"], case, env)
     assert out.count("points excluded from the curvature constraint") == 1
     assert "No point of the patches 1(sides) enters it" in out
     assert "includeBoundary yes" in out
@@ -804,8 +808,7 @@ def test_warning_when_a_patch_gives_nothing(tmp_path, env):
     assert rows[0]["nIncludedPoints"] == 0
 
     shutil.rmtree(os.path.join(case, "postProcessing"))
-    _, out = run(["patchCurvature", "-patches", "(sides)",
-                  "-includeBoundary"], case, env)
+    _, out = run(["patchCurvature", "-patches", "(sides)"], case, env)
     assert "excluded" not in out
 
     cylinder = blockMesh_case(

@@ -116,10 +116,11 @@ def test_gradient_matches_finite_differences(surface_curvature, tmp_path,
 
 
 @pytest.mark.parametrize("kind", ["open", "polygons"])
-def test_gradient_with_boundary_points(surface_curvature, tmp_path, kind):
-    """includeBoundary: the boundary points' own values enter too."""
+def test_gradient_without_boundary_points(surface_curvature, tmp_path, kind):
+    """-excludeBoundary: the boundary points' one-sided estimates stay out
+    (they enter by default, as in the other tests)."""
     worst = check_gradient(surface_curvature, tmp_path, MESHES[kind](),
-                           ["-includeBoundary"])
+                           ["-excludeBoundary"])
     assert worst <= FD_RTOL, worst
 
 

@@ -36,7 +36,7 @@ Usage
         Patches: names, regular expressions, groups, e.g. '(wall ".*Body")',
         default all wall patches
 
-      - \par -scheme, -p, -aggregate, -polygons, -includeBoundary, -fields
+      - \par -scheme, -p, -aggregate, -polygons, -excludeBoundary, -fields
         The options every libcurvature utility shares (curvatureOptions.H);
         -fields selects the fields (curvatureQuantity.H)
 

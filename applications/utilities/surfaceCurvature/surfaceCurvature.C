@@ -29,7 +29,7 @@ Usage
     \b surfaceCurvature [OPTION] \<surface file\>
 
     Options:
-      - \par -scheme, -p, -aggregate, -polygons, -includeBoundary, -fields
+      - \par -scheme, -p, -aggregate, -polygons, -excludeBoundary, -fields
         The options every libcurvature utility shares (curvatureOptions.H);
         -fields selects the csv columns and VTK arrays (curvatureQuantity.H)
 

@@ -11,6 +11,7 @@ License
 #include "pNormAggregate.H"
 #include "principalCurvatures.H"
 #include "featureEdges.H"
+#include "boundaryEstimate.H"
 #include "unitConversion.H"
 #include "PstreamReduceOps.H"
 #include "BitOps.H"
@@ -35,7 +36,7 @@ Foam::curvatureConstraint::curvatureConstraint(const dictionary& dict)
     (
         aggregateTypeNames.getOrDefault("aggregate", dict, aggregateType::faces)
     ),
-    includeBoundary_(dict.getOrDefault<bool>("includeBoundary", false)),
+    includeBoundary_(dict.getOrDefault<bool>("includeBoundary", true)),
     polygons_
     (
         surfaceTopology::polygonTreatmentNames.getOrDefault
@@ -112,6 +113,7 @@ void Foam::curvatureConstraint::evaluate
     (
         topology, points, synchroniser, normalsIntoFluid, pointFields_
     );
+    estimateBoundary(topology, synchroniser);
     flagFeatures(topology, points, synchroniser);
     synchroniser.useCountedCopyFlags(pointFields_.flags);
 
@@ -255,6 +257,8 @@ void Foam::curvatureConstraint::computeGradient
         );
     }
 
+    estimateBoundaryAdjoint(topology, synchroniser, dCdH, dCdK);
+
     estimator_->gradient
     (
         topology,
@@ -271,6 +275,85 @@ void Foam::curvatureConstraint::computeGradient
     addFaceAreaGradient(faces, points, dCdFaceAreas, areaPart);
     synchroniser.sumCopies(areaPart);
     pointGradient_ += areaPart;
+}
+
+
+void Foam::curvatureConstraint::estimateBoundary
+(
+    const surfaceTopology& topology,
+    const pointSynchroniser& synchroniser
+)
+{
+    using namespace curvatureKernels;
+
+    const label nPoints = topology.nPoints();
+    for (label pass = 0; pass < 2; ++pass)
+    {
+        scalarField sumH, sumK;
+        scalarField& count = boundaryCount_[pass];
+        neighbourSums
+        (
+            pass, topology.faces(), pointFields_.flags,
+            pass ? boundaryCount_[0] : scalarField(nPoints, Zero),
+            pointFields_.H, pointFields_.K, sumH, sumK, count
+        );
+        synchroniser.sumCopies(sumH);
+        synchroniser.sumCopies(sumK);
+        synchroniser.sumCopies(count);
+
+        forAll(count, pointi)
+        {
+            if (count[pointi] > 0)
+            {
+                pointFields_.H[pointi] = sumH[pointi]/count[pointi];
+                pointFields_.K[pointi] = sumK[pointi]/count[pointi];
+                // Decided again from these values
+                pointFields_.flags[pointi] &= ~curvatureFlags::umbilicClamped;
+            }
+        }
+    }
+    // Eqs. 5.5, 5.7 again (the same for every other point)
+    principalCurvatures(pointFields_);
+}
+
+
+void Foam::curvatureConstraint::estimateBoundaryAdjoint
+(
+    const surfaceTopology& topology,
+    const pointSynchroniser& synchroniser,
+    scalarField& dCdH,
+    scalarField& dCdK
+) const
+{
+    using namespace curvatureKernels;
+
+    // The passes in reverse: a target's dC/dH, dC/dK (complete) go to the
+    // points it took its values from
+    const label nPoints = topology.nPoints();
+    for (label pass = 1; pass >= 0; --pass)
+    {
+        const scalarField& count = boundaryCount_[pass];
+        scalarField dCdHTarget(nPoints, Zero);
+        scalarField dCdKTarget(nPoints, Zero);
+        forAll(count, pointi)
+        {
+            if (count[pointi] > 0)
+            {
+                dCdHTarget[pointi] = dCdH[pointi];
+                dCdKTarget[pointi] = dCdK[pointi];
+                dCdH[pointi] = 0;
+                dCdK[pointi] = 0;
+            }
+        }
+        synchroniser.sumCopies(dCdHTarget);
+        synchroniser.sumCopies(dCdKTarget);
+        neighbourSumsAdjoint
+        (
+            pass, topology.faces(), pointFields_.flags,
+            pass ? boundaryCount_[0] : scalarField(nPoints, Zero),
+            count, dCdHTarget, dCdKTarget, dCdH, dCdK
+        );
+    }
 }
 
 

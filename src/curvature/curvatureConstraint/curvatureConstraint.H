@@ -26,8 +26,9 @@ Description
     - points: the nodal total curvature of the included points, each point
               counted once over processors.
     A point is included unless it carries an excluding flag
-    (curvatureFlags); boundary points of an open surface are included only
-    with includeBoundary.  The flags of a point shared by processors are
+    (curvatureFlags); boundary points of an open surface (a wall meeting an
+    inlet) take a one-sided estimate (boundaryEstimate) and are included
+    unless includeBoundary is no.  The flags of a point shared by processors are
     those its counting copy decided (pointSynchroniser::counted), so every
     copy and every decomposition agree.
 
@@ -40,7 +41,7 @@ Usage
     scheme          SGAC;
     p               3;
     aggregate       faces;
-    includeBoundary no;
+    includeBoundary yes;
     polygons        validFans;
     sensitivities   no;
     featureAngle    30;
@@ -53,7 +54,7 @@ Usage
         scheme          | area scheme of the cotangent estimator | no | SGAC
         p               | p-norm exponent, > 0                | no  | 3
         aggregate       | faces or points                     | no  | faces
-        includeBoundary | boundary points enter the constraint | no | no
+        includeBoundary | boundary points (one-sided estimates) enter the constraint | no | yes
         polygons        | triangulation of polygons (surfaceTopology) | no | validFans
         sensitivities   | also dC/dx (the reverse sweep)      | no  | no
         featureAngle    | crease angle [deg] of a feature point (featureEdges) | no | 30
@@ -136,6 +137,10 @@ private:
         //- dC/dx of each point (with sensitivities)
         vectorField pointGradient_;
 
+        //- Of each boundary point, the number of values its one-sided
+        //  estimate averages, in each of the two passes (boundaryEstimate)
+        FixedList<scalarField, 2> boundaryCount_;
+
         scalarField faceAreas_;
 
         boolList faceIncluded_;
@@ -153,6 +158,23 @@ private:
 
 
     // Private Member Functions
+
+        //- The one-sided estimate at boundary points (boundaryEstimate)
+        void estimateBoundary
+        (
+            const surfaceTopology& topology,
+            const pointSynchroniser& synchroniser
+        );
+
+        //- Its adjoint: dC/dH, dC/dK of the estimated points handed to
+        //  the points they took their values from
+        void estimateBoundaryAdjoint
+        (
+            const surfaceTopology& topology,
+            const pointSynchroniser& synchroniser,
+            scalarField& dCdH,
+            scalarField& dCdK
+        ) const;
 
         //- Flag the points on sharp edges (featureEdges)
         void flagFeatures

@@ -63,8 +63,9 @@ void Foam::curvatureOptions::addOptions()
     );
     argList::addBoolOption
     (
-        "includeBoundary",
-        "Boundary points enter the constraint value"
+        "excludeBoundary",
+        "Points on the surface's edge (one-sided estimates) stay out of the"
+        " constraint value"
     );
     argList::addBoolOption
     (
@@ -120,7 +121,7 @@ void Foam::curvatureOptions::addEntries
             dict.add(option, args.get<scalar>(option));
         }
     }
-    dict.add("includeBoundary", args.found("includeBoundary"));
+    dict.add("includeBoundary", !args.found("excludeBoundary"));
     dict.add("sensitivities", args.found("sensitivities"));
     dict.add("excludeFeatures", args.found("excludeFeatures"));
     if (args.found("fields"))

@@ -23,7 +23,7 @@ Description
         -p \<value\>       | p
         -aggregate \<faces\|points\> | aggregate
         -polygons \<name\>    | polygons
-        -includeBoundary | includeBoundary
+        -excludeBoundary | includeBoundary no
         -sensitivities   | sensitivities
         -featureAngle \<deg\> | featureAngle
         -excludeFeatures | excludeFeatures

@@ -31,8 +31,9 @@ Description
     H = +1/R).
 
     Points on the edge of the selected surface (a wall meeting an inlet)
-    carry the flag 'boundary'; they enter the constraint value only with
-    includeBoundary.  Geometry trouble during a run (degenerate faces,
+    carry the flag 'boundary' and take a one-sided estimate from the
+    interior points of their faces (boundaryEstimate); they enter the
+    constraint value unless includeBoundary is no.  Geometry trouble during a run (degenerate faces,
     non-finite points, ...) never stops the run: the points are flagged,
     excluded and counted, and a warning is printed the first time.
 
@@ -109,7 +110,7 @@ Usage
         scheme          | area scheme (barycentric voronoi correctedVoronoi GAC SGAC) | no | SGAC
         p               | p-norm exponent, > 0                 | no  | 3
         aggregate       | faces or points                      | no  | faces
-        includeBoundary | boundary points enter the constraint | no  | no
+        includeBoundary | boundary points (one-sided estimates) enter the constraint | no | yes
         polygons        | validFans centroid centroidQuads fanAverage (surfaceTopology) | no | validFans
         sensitivities   | also dC/dx: pointSensitivity, normalSensitivity | no | no
         featureAngle    | crease angle [deg] that flags a point feature | no | 30
