@@ -154,6 +154,26 @@ Foam::string Foam::curvatureOutput::exact(const scalar value)
 }
 
 
+Foam::string Foam::curvatureOutput::exclusionReasons
+(
+    const curvatureConstraint& constraint
+)
+{
+    const labelList& counts = constraint.flagCounts();
+    const label excludedMask = constraint.excludedMask();
+    std::ostringstream os;
+    forAll(counts, flagi)
+    {
+        if (counts[flagi] && (excludedMask & (1 << flagi)))
+        {
+            os  << ' ' << curvatureFlags::names()[flagi] << ' '
+                << counts[flagi];
+        }
+    }
+    return os.str();
+}
+
+
 void Foam::curvatureOutput::printSummary
 (
     Ostream& os,
@@ -188,6 +208,15 @@ void Foam::curvatureOutput::printSummary
         << ", over "
         << curvatureConstraint::aggregateTypeNames[constraint.aggregate()]
         << "): " << exact(constraint.value()).c_str() << nl;
+
+    // As the function object warns: most points out, or every one
+    const label nOut = topology.nPoints() - constraint.nIncludedPoints();
+    if (10*nOut > topology.nPoints() || !constraint.nIncludedPoints())
+    {
+        os  << nl << "Warning: " << nOut << " of " << topology.nPoints()
+            << " points are out of the constraint value (flagged points:"
+            << exclusionReasons(constraint).c_str() << ")" << nl;
+    }
 
     os  << nl << "Flagged points:";
     const labelList& counts = constraint.flagCounts();

@@ -67,6 +67,9 @@ void writeVtk
 //  can be taken from printed values
 string exact(const scalar value);
 
+//- " flag count" of every flag that keeps points out of the constraint
+string exclusionReasons(const curvatureConstraint& constraint);
+
 //- Print the counts, min/max/mean of each quantity, the constraint value
 //  and the flag counts
 void printSummary

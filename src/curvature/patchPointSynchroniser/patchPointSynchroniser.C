@@ -12,33 +12,58 @@ License
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+namespace Foam
+{
+
+//- True for the one copy of each item (point or edge) that counts it: the
+//  copy of the smallest global index, found by the given min-sync
+template<class MinSync>
+static boolList countingCopies
+(
+    const globalIndex& global,
+    const labelUList& labels,
+    const MinSync& minSync
+)
+{
+    labelList owner(labels.size());
+    forAll(labels, i)
+    {
+        owner[i] = global.toGlobal(labels[i]);
+    }
+    const labelList ownId(owner);
+    minSync(owner);
+
+    // (A boolList of a size computed here trips GCC 12's
+    // -Walloc-size-larger-than; built by appending it does not)
+    DynamicList<bool> counted(owner.size());
+    forAll(owner, i)
+    {
+        counted.append(owner[i] == ownId[i]);
+    }
+    return boolList(std::move(counted));
+}
+
+} // End namespace Foam
+
+
 Foam::boolList Foam::patchPointSynchroniser::countedPoints
 (
     const polyMesh& mesh,
     const labelList& meshPoints
 )
 {
-    // Smallest global point index over the copies on the surface
-    const globalIndex globalPoints(mesh.nPoints());
-
-    labelList owner(meshPoints.size());
-    forAll(meshPoints, pointi)
-    {
-        owner[pointi] = globalPoints.toGlobal(meshPoints[pointi]);
-    }
-    const labelList ownId(owner);
-
-    syncTools::syncPointList
+    return countingCopies
     (
-        mesh, meshPoints, owner, minEqOp<label>(), labelMax
+        globalIndex(mesh.nPoints()),
+        meshPoints,
+        [&](labelList& owner)
+        {
+            syncTools::syncPointList
+            (
+                mesh, meshPoints, owner, minEqOp<label>(), labelMax
+            );
+        }
     );
-
-    boolList counted(meshPoints.size());
-    forAll(counted, pointi)
-    {
-        counted[pointi] = (owner[pointi] == ownId[pointi]);
-    }
-    return counted;
 }
 
 
@@ -174,16 +199,20 @@ void Foam::patchPointSynchroniser::syncTopology
     }
 
     // One copy of each edge counts it: the smallest global edge index
-    const globalIndex globalEdges(mesh_.nEdges());
-    labelList owner(edges.size());
-    forAll(edgeLabels, edgei)
-    {
-        owner[edgei] = globalEdges.toGlobal(edgeLabels[edgei]);
-    }
-    const labelList ownId(owner);
-    syncTools::syncEdgeList
+    const boolList countedEdge
     (
-        mesh_, edgeLabels, owner, minEqOp<label>(), labelMax
+        countingCopies
+        (
+            globalIndex(mesh_.nEdges()),
+            edgeLabels,
+            [&](labelList& owner)
+            {
+                syncTools::syncEdgeList
+                (
+                    mesh_, edgeLabels, owner, minEqOp<label>(), labelMax
+                );
+            }
+        )
     );
 
     // A polygon's virtual centre or diagonals are neighbours of its
@@ -191,7 +220,7 @@ void Foam::patchPointSynchroniser::syncTopology
     labelList valence(topology.extraNeighbours());
     forAll(edges, edgei)
     {
-        if (owner[edgei] == ownId[edgei])
+        if (countedEdge[edgei])
         {
             ++valence[edges[edgei].first()];
             ++valence[edges[edgei].second()];
@@ -207,7 +236,7 @@ void Foam::patchPointSynchroniser::syncTopology
     labelList nOnPlane(topology.nPoints(), Zero);
     for (const label edgei : edges_.closedEdges())
     {
-        if (owner[edgei] == ownId[edgei])
+        if (countedEdge[edgei])
         {
             ++nOnPlane[edges[edgei].first()];
             ++nOnPlane[edges[edgei].second()];

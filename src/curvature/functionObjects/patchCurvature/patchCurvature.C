@@ -181,7 +181,6 @@ void Foam::functionObjects::patchCurvature::checkFlags()
 {
     const curvatureConstraint& c = *constraint_;
     const labelList& counts = c.flagCounts();
-    const wordList& names = curvatureFlags::names();
     const label excludedMask = c.excludedMask();
 
     label nExcluded = 0;
@@ -230,20 +229,13 @@ void Foam::functionObjects::patchCurvature::checkFlags()
     }
     warned_ = true;
 
-    OStringStream reasons;
     OStringStream hints;
-    forAll(counts, flagi)
+    // curvatureFlags::boundary is bit 0
+    if (counts[0] && (excludedMask & curvatureFlags::boundary))
     {
-        if (counts[flagi] && (excludedMask & (1 << flagi)))
-        {
-            reasons << ' ' << names[flagi] << ' ' << counts[flagi];
-            if ((1 << flagi) == curvatureFlags::boundary)
-            {
-                hints << "  Boundary points (where the surface ends on a"
-                    << " patch that is not symmetry, empty, wedge or cyclic)"
-                    << " enter with includeBoundary yes.";
-            }
-        }
+        hints << "  Boundary points (where the surface ends on a patch that"
+            << " is not symmetry, empty, wedge or cyclic) enter with"
+            << " includeBoundary yes.";
     }
     if (silentPatches.size())
     {
@@ -254,7 +246,8 @@ void Foam::functionObjects::patchCurvature::checkFlags()
     WarningInFunction
         << type() << ' ' << name() << " at time " << time_.timeName()
         << ": " << nOut << " of " << nPoints << " points excluded from the"
-        << " curvature constraint (flagged points:" << reasons.str().c_str()
+        << " curvature constraint (flagged points:"
+        << curvatureOutput::exclusionReasons(c).c_str()
         << ")." << hints.str().c_str()
         << "  The run goes on; the counts of every execution are in the"
         << " .dat file; this warning is not repeated." << endl;
