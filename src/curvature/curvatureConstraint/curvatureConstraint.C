@@ -253,7 +253,7 @@ void Foam::curvatureConstraint::computeGradient
             dCdK[pointi],
             pointFields_.area[pointi],
             // A section point's k1, k2 are its own (4 H^2 - 2 K holds)
-            !(flags[pointi] & curvatureFlags::section)
+            !sectionPrincipals(flags[pointi])
         );
     }
 

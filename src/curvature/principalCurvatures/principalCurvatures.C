@@ -14,8 +14,7 @@ void Foam::curvatureKernels::principalCurvatures(curvatureFields& fields)
 {
     forAll(fields.H, pointi)
     {
-        // Section points have theirs from the section (curvatureEstimator)
-        if (!(fields.flags[pointi] & curvatureFlags::section))
+        if (!sectionPrincipals(fields.flags[pointi]))
         {
             const scalar H = fields.H[pointi];
             const scalar discriminant = sqr(H) - fields.K[pointi];

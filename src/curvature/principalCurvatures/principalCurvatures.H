@@ -41,6 +41,7 @@ SourceFiles
 #define curvatureKernels_principalCurvatures_H
 
 #include "curvatureFields.H"
+#include "curvatureFlags.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -55,6 +56,17 @@ constexpr scalar umbilicTolerance = 0.1;
 
 //- Angle-sum round-off [rad] below which (K - H^2) A_M is not flagged
 constexpr scalar umbilicAngleRoundOff = 1e-10;
+
+//- True for the points whose k1 and k2 come from the section
+//  (curvatureEstimator), not from H and K: section points, but for those
+//  on the surface's edge, which take the one-sided estimate of H and K
+//  (boundaryEstimate)
+inline bool sectionPrincipals(const label flags)
+{
+    return
+        (flags & curvatureFlags::section)
+    && !(flags & curvatureFlags::boundary);
+}
 
 //- True where H^2 - K is round-off of the angle sum (|H^2 - K| A_M below
 //  umbilicAngleRoundOff, as at a flat point): its root would be the root
