@@ -307,3 +307,40 @@ def test_tutorial_roughSurface(tmp_path, env):
     for picture in ("constraintHistory.png", "totalCurvature_before.png",
                     "totalCurvature_after.png"):
         assert os.path.getsize(os.path.join(case, picture)) > 1000
+
+
+def test_sensitivity_fields_reach_paraview(tmp_path, env):
+    """foamToVTK writes pointSensitivity (3 components) and
+    normalSensitivity onto the patch's .vtp, which ParaView opens: the XML
+    is read here and the point array has the field's values."""
+    import xml.etree.ElementTree as ElementTree
+    mesh = jittered(surfaces.torus_quads(8, 6))
+    case = extruded_case(tmp_path, "torus", mesh, env)
+    run(["patchCurvature", "-patches", "(originalPatch)", "-sensitivities"],
+        case, env)
+    run(["foamToVTK", "-time", "0"], case, env)
+    vtp = [os.path.join(root, f) for root, _, files in os.walk(
+        os.path.join(case, "VTK")) for f in files
+        if f == "originalPatch.vtp"]
+    assert len(vtp) == 1, vtp
+    tree = ElementTree.parse(vtp[0])
+    arrays = {a.get("Name"): a for a in tree.iter("DataArray")}
+    vector = arrays["patchCurvature:pointSensitivity"]
+    assert vector.get("NumberOfComponents") == "3"
+    assert "patchCurvature:normalSensitivity" in arrays
+    if vector.get("format") == "binary":
+        # base64 of a byte-count header and the values
+        import base64
+        header = 8 if tree.getroot().get("header_type") == "UInt64" else 4
+        dtype = {"Float32": np.float32, "Float64": np.float64}[
+            vector.get("type")]
+        values = np.frombuffer(base64.b64decode(vector.text.strip())[header:],
+                               dtype=dtype)
+    else:
+        values = np.array(vector.text.split(), dtype=float)
+    points = read_points(case)
+    field = point_vectors(
+        os.path.join(case, "0", "patchCurvature:pointSensitivity"),
+        len(points))
+    assert values.size == 3 * len(mesh.points)
+    assert np.isclose(np.abs(values).max(), np.abs(field).max(), rtol=1e-6)
