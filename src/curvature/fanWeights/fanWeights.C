@@ -120,12 +120,7 @@ void Foam::curvatureKernels::fanFactors
         shape.sqrEdge[0] + shape.sqrEdge[1] + shape.sqrEdge[2];
     const Type quality =
         valueOf(perimeterSqr) > 0
-      ? Type
-        (
-            4*std::sqrt(3.0)
-           *dot(areaVectorOf(corners[0], corners[1], corners[2]), unitFaceNormal)
-           /perimeterSqr
-        )
+      ? Type(4*std::sqrt(3.0)*dot(shape.areaVector, unitFaceNormal)/perimeterSqr)
       : Type(0);
 
     // An invalid (zero-area) triangle removes its fans: its s(q/q0) is

@@ -6,7 +6,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "featureEdges.H"
-#include "EdgeMap.H"
 
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
 
@@ -18,32 +17,28 @@ void Foam::curvatureKernels::edgeNormalSums
     scalarField& nFaces
 )
 {
-    const edgeList& edges = topology.edges();
-    EdgeMap<label> edgeIndex(2*edges.size());
-    forAll(edges, edgei)
-    {
-        edgeIndex.insert(edges[edgei], edgei);
-    }
-
-    sums.setSize(edges.size());
-    nFaces.setSize(edges.size());
+    const label nEdges = topology.edges().size();
+    sums.setSize(nEdges);
+    nFaces.setSize(nEdges);
     sums = Zero;
     nFaces = Zero;
-    for (const face& f : topology.faces())
+
+    const faceList& faces = topology.faces();
+    const labelListList& faceEdges = topology.faceEdges();
+    forAll(faces, facei)
     {
-        const vector areaNormal = f.areaNormal(points);
+        const vector areaNormal = faces[facei].areaNormal(points);
         const scalar areaMag = mag(areaNormal);
         if (!std::isgreater(areaMag, scalar(0)))
         {
             continue;
         }
-        forAll(f, i)
+        for (const label edgei : faceEdges[facei])
         {
-            const auto iter = edgeIndex.cfind(edge(f[i], f.nextLabel(i)));
-            if (iter.found())
+            if (edgei >= 0)
             {
-                sums[*iter] += areaNormal/areaMag;
-                nFaces[*iter] += 1;
+                sums[edgei] += areaNormal/areaMag;
+                nFaces[edgei] += 1;
             }
         }
     }

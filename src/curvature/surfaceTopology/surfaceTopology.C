@@ -167,9 +167,15 @@ void Foam::surfaceTopology::countEdges()
     EdgeMap<label> edgeIndex(2*faces_.size());
     DynamicList<edge> edges(2*faces_.size());
     DynamicList<label> counts(2*faces_.size());
+    faceEdges_.setSize(faces_.size());
 
-    for (const face& f : faces_)
+    forAll(faces_, facei)
     {
+        const face& f = faces_[facei];
+        labelList& sides = faceEdges_[facei];
+        sides.setSize(f.size());
+        sides = -1;
+
         // A face counts once on an edge even if it runs along it twice
         DynamicList<label> seen(f.size());
 
@@ -195,6 +201,7 @@ void Foam::surfaceTopology::countEdges()
                 counts.append(0);
             }
 
+            sides[i] = edgei;
             if (!seen.found(edgei))
             {
                 seen.append(edgei);

@@ -179,6 +179,10 @@ private:
         //- Number of faces on each edge, as counted here
         labelList edgeFaceCount_;
 
+        //- Of each face, the edge of each side (point i to i+1; -1 where
+        //  the two points are the same)
+        labelListList faceEdges_;
+
         //- Number of distinct neighbours of each point, centres included
         labelList valence_;
 
@@ -263,6 +267,7 @@ public:
 
         const edgeList& edges() const { return edges_; }
         const labelList& edgeFaceCount() const { return edgeFaceCount_; }
+        const labelListList& faceEdges() const { return faceEdges_; }
         const labelList& valence() const { return valence_; }
 
         //- Faces whose fan weights follow their shape (validFans)

@@ -64,6 +64,8 @@ template<class Type>
 struct triangleShapeOf
 {
     Type area;
+    //- 1/2 (b - a) x (c - a) (eq. 2.21)
+    triple<Type> areaVector;
     triple<Type> sqrEdge;
     triple<Type> cot;
     triple<Type> angle;
@@ -123,20 +125,6 @@ inline triple<Type> asTriple(const vector& v)
 {
     return triple<Type>({Type(v.x()), Type(v.y()), Type(v.z())});
 }
-
-//- Area vector of a triangle, 1/2 (b - a) x (c - a) (eq. 2.21)
-template<class Type>
-inline triple<Type> areaVectorOf
-(
-    const triple<Type>& a,
-    const triple<Type>& b,
-    const triple<Type>& c
-)
-{
-    const triple<Type> twice(cross(b - a, c - a));
-    return triple<Type>({0.5*twice[0], 0.5*twice[1], 0.5*twice[2]});
-}
-
 
 //- A triangle whose area is zero to round-off, or whose points are not
 //  finite, is invalid: its cotangents are meaningless, so the estimators

@@ -21,6 +21,10 @@ Foam::triangleShapeOf<Type> Foam::triangleShapeOf<Type>::of
 
     triangleShapeOf<Type> shape;
     const triple<Type> normal(cross(b - a, c - a));
+    for (label cmpt = 0; cmpt < 3; ++cmpt)
+    {
+        shape.areaVector[cmpt] = 0.5*normal[cmpt];
+    }
     const scalar normalSqr = valueOf(dot(normal, normal));
     // No sqrt'(0) for a zero-area triangle (marked invalid and skipped)
     const Type twiceArea =

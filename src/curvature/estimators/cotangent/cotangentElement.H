@@ -96,7 +96,7 @@ public:
                 1,
                 scheme.shares(shape),
                 shape.area,
-                areaVectorOf(corners[0], corners[1], corners[2]),
+                shape.areaVector,
                 area,
                 normal
             );
