@@ -10,7 +10,7 @@ k1^2 + k2^2 (eq. 5.7-5.8), the max relative error of H (max |H - H_e| /
 max |H_e| on surfaces where H_e vanishes somewhere), the RMSE of H and the
 max |K - K_e|, over interior points (all points on closed surfaces; on the
 snapped sphere the points of quads only, or the points of a face of 5 or 6
-points).  The second prints the reproduction of the thesis's tables
+points; on the saddle also its boundary points alone).  The second prints the reproduction of the thesis's tables
 (tests/README.md).
 """
 
@@ -47,6 +47,9 @@ def cases(workdir):
          torus, False),
         ("saddle z = (x^2 - y^2)/2, [-1,1]^2, 21x21, triangles",
          surfaces.saddle(21), surfaces.saddle_curvature, True),
+        ("saddle, the same, boundary points only (one-sided estimates)",
+         surfaces.saddle(21), surfaces.saddle_curvature,
+         surfaces.saddle(21).boundary_points()),
         ("catenoid 36x21 quads, u in [-1,1]", surfaces.catenoid(21, 36),
          surfaces.catenoid_curvature, True),
         (f"sphere, snappyHexMesh level 2-3 ({n_snapped}), "
