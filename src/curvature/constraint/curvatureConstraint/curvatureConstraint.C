@@ -114,6 +114,8 @@ void Foam::curvatureConstraint::evaluate
         topology, points, synchroniser, normalsIntoFluid, pointFields_
     );
     estimateBoundary(topology, synchroniser);
+    // Estimator-neutral: from H and K (eqs. 5.5, 5.7)
+    principalCurvatures(pointFields_);
     flagFeatures(topology, points, synchroniser);
     synchroniser.useCountedCopyFlags(pointFields_.flags);
 
@@ -307,13 +309,9 @@ void Foam::curvatureConstraint::estimateBoundary
             {
                 pointFields_.H[pointi] = sumH[pointi]/count[pointi];
                 pointFields_.K[pointi] = sumK[pointi]/count[pointi];
-                // Decided again from these values
-                pointFields_.flags[pointi] &= ~curvatureFlags::umbilicClamped;
             }
         }
     }
-    // Eqs. 5.5, 5.7 again (the same for every other point)
-    principalCurvatures(pointFields_);
 }
 
 

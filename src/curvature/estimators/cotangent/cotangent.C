@@ -9,7 +9,6 @@ License
 #include "cotangentElement.H"
 #include "fanWeights.H"
 #include "curvatureFlags.H"
-#include "principalCurvatures.H"
 #include "sectionCurvature.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -192,8 +191,6 @@ void Foam::curvatureEstimators::cotangent::estimate
         result.normal[pointi] = unitNormal;
         result.area[pointi] = A;
     }
-
-    principalCurvatures(result);
 }
 
 

@@ -16,10 +16,11 @@ Description
     The thesis's estimator: nodal mean curvature from the cotangent
     Laplace-Beltrami of the position (eqs. 2.35-2.38), Gauss curvature from
     the angle defect (eq. 3.7), both over the vertex-centred finite volumes
-    of an area scheme (areaScheme), principal and total curvature from them
-    (eqs. 5.5, 5.7).  Polygons enter as surfaceTopology triangulates them
-    (ch. 4 for quadrilaterals; for larger polygons shape-weighted fans, whose
-    weights fanWeights computes, or virtual centres): the
+    of an area scheme (areaScheme); the principal and total curvature from
+    them (eqs. 5.5, 5.7) follow in curvatureConstraint.  Polygons enter as
+    surfaceTopology triangulates them (ch. 4 for quadrilaterals; for larger
+    polygons shape-weighted fans, whose weights fanWeights computes, or
+    virtual centres): the
     per-triangle kernels run over the points extended by the centres, and
     the centres are eliminated from the per-point sums by P^T before those
     are completed over processors.  Points on empty and wedge patches take

@@ -159,7 +159,10 @@ public:
         //- One line saying what estimates, for logs
         virtual string description() const = 0;
 
-        //- Nodal curvature of the points.
+        //- Nodal curvature of the points: H, K (and k1, k2 where they
+        //  come from a section), flags, normals and areas; the principal
+        //  and total curvature follow from H and K in curvatureConstraint,
+        //  whatever the estimator.
         //  normalsIntoFluid: the faces' normals point into the fluid (a
         //  surface file whose normals point away from a body); false for
         //  an OpenFOAM patch, whose normals point out of the fluid.
