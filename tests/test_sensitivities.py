@@ -344,3 +344,35 @@ def test_sensitivity_fields_reach_paraview(tmp_path, env):
         len(points))
     assert values.size == 3 * len(mesh.points)
     assert np.isclose(np.abs(values).max(), np.abs(field).max(), rtol=1e-6)
+
+
+@pytest.mark.parametrize("scheme", SCHEMES)
+def test_gradient_finite_on_bad_geometry(surface_curvature, tmp_path, scheme):
+    """A zero-area sliver, a duplicate point and a non-manifold fin: the
+    gradient is finite everywhere (bad geometry never puts NaN into dC/dx
+    any more than into C)."""
+    mesh = surfaces.saddle(5)
+    a, b = mesh.faces[0][0], mesh.faces[0][1]
+    points = np.vstack([mesh.points, 0.5 * (mesh.points[a] + mesh.points[b]),
+                        mesh.points[b] + [0, 0, 0.3]])
+    n = len(mesh.points)
+    faces = mesh.faces + [[a, n, b], [a, b, n + 1]]
+    path = os.path.join(str(tmp_path), "bad.obj")
+    surfaces.Mesh(points, faces).write_obj(path)
+    code, out, csv = surface_curvature(path, "-scheme", scheme, "-gradient")
+    assert code == 0, out
+    for column in ("dCdx", "dCdy", "dCdz"):
+        assert np.all(np.isfinite(csv[column])), column
+    assert np.isfinite(float(re.search(r"Constraint value[^:]*:\s*(\S+)",
+                                       out).group(1)))
+
+
+@pytest.mark.parametrize("polygons", ["centroid", "centroidQuads",
+                                      "fanAverage"])
+def test_gradient_other_polygon_treatments(surface_curvature, tmp_path,
+                                           polygons):
+    """The virtual centres (prolonged, restricted) and the plain fan
+    average; validFans, the default, is in the tests above."""
+    worst = check_gradient(surface_curvature, tmp_path, MESHES["polygons"](),
+                           ["-polygons", polygons])
+    assert worst <= FD_RTOL, worst
