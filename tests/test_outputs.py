@@ -28,7 +28,7 @@ import pytest
 from foamcase import (
     REPO_DIR, assert_rows_agree, dat_file, decompose, extruded_case,
     mpirun, read_boundary, read_dat, read_internal_field, read_patch_field,
-    read_points, run, write_dict)
+    read_points, run)
 import surfaces
 
 #: The patches of tutorials/bumpChannel and their numbers of faces
