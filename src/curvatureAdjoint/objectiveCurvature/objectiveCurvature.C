@@ -111,9 +111,9 @@ Foam::objectives::objectiveCurvature::objectiveCurvature
     {
         WarningInFunction
             << type() << " objective " << objectiveName()
-            << ": no face enters the constraint (its value stays 0)."
-            << "  On a 2D case every wall point is on the edge of the"
-            << " surface: set includeBoundary yes." << endl;
+            << ": no face enters the constraint (its value stays 0);"
+            << " the patchCurvature function object's .dat file counts the"
+            << " points by flag." << endl;
     }
 }
 

@@ -68,12 +68,11 @@ Usage
         scheme          | area scheme (barycentric voronoi correctedVoronoi GAC SGAC) | no | SGAC
         p               | p-norm exponent, > 0                 | no  | 3
         aggregate       | faces or points                      | no  | faces
-        includeBoundary | boundary points enter the constraint | no  | no
+        includeBoundary | boundary points (one-sided estimates) enter the constraint | no | yes
         bound           | kappa_max: J = f_p - bound           | no  | 0
     \endtable
     The entries are those of the patchCurvature function object; an
-    unknown entry is a FatalIOError.  On a 2D (one cell thick) case every
-    point of a wall is on the edge of the surface: use includeBoundary yes.
+    unknown entry is a FatalIOError.
 
 See also
     Foam::adjointCurvature

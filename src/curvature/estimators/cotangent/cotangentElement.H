@@ -93,15 +93,15 @@ public:
 
             vertexAreaParts
             (
-                1,
                 scheme.shares(shape),
                 shape.area,
                 shape.areaVector,
                 area,
                 normal
             );
-            laplacianFluxes(1, corners, shape, laplacian);
-            weightedAngles(1, shape, angle);
+            laplacianFluxes(corners, shape, laplacian);
+            // The terms of the angle sums of eq. 3.2
+            angle = shape.angle;
         }
 };
 

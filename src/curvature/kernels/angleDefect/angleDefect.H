@@ -21,9 +21,9 @@ Description
     defect is taken against pi (Gauss-Bonnet with a straight boundary), so
     a flat open surface has K = 0 there too; such points are flagged.
 
-    The triangle's angles are a template on the scalar type (the element
-    kernel of the cotangent estimator); eq. 3.7 has its vector-Jacobian
-    product beside it for the reverse sweep.
+    The triangle's angles come from triangleGeometry (a template on the
+    scalar type, for the element kernel's two sweeps); eq. 3.7 has its
+    vector-Jacobian product beside it for the reverse sweep.
     A virtual centre of a polygon (surfaceTopology, polygons centroid) is
     never on the boundary: its defect is taken against 2 pi and handed to
     the face's points by the weights of the centre (restrictAngleSums).
@@ -45,22 +45,6 @@ namespace Foam
 {
 namespace curvatureKernels
 {
-
-//- One triangle's weighted interior angles for its vertices, the terms
-//  of the angle sums of eq. 3.2
-template<class Type>
-inline void weightedAngles
-(
-    const scalar weight,
-    const triangleShapeOf<Type>& shape,
-    triple<Type>& angles
-)
-{
-    for (label i = 0; i < 3; ++i)
-    {
-        angles[i] = weight*shape.angle[i];
-    }
-}
 
 //- Eliminate the virtual centres from angle sums over the extended
 //  points: each face point i takes w_i of its centre's angle defect

@@ -47,11 +47,11 @@ namespace Foam
 namespace curvatureKernels
 {
 
-//- Eq. 2.35: the flux of one triangle of weight w to each of its vertices
+//- Eq. 2.35: the flux of one triangle to each of its vertices (the
+//  assembly multiplies by the triangle's weight w)
 template<class Type>
 inline void laplacianFluxes
 (
-    const scalar weight,
     const triple<triple<Type>>& corners,
     const triangleShapeOf<Type>& shape,
     triple<triple<Type>>& flux
@@ -63,8 +63,8 @@ inline void laplacianFluxes
         const label k = (i + 2) % 3;
 
         // Edge ij lies opposite vertex k, edge ik opposite j
-        const Type toJ = 0.5*weight*shape.cot[k];
-        const Type toK = 0.5*weight*shape.cot[j];
+        const Type toJ = 0.5*shape.cot[k];
+        const Type toK = 0.5*shape.cot[j];
         for (label cmpt = 0; cmpt < 3; ++cmpt)
         {
             flux[i][cmpt] =

@@ -41,12 +41,12 @@ namespace Foam
 namespace curvatureKernels
 {
 
-//- One triangle's parts for its vertices: w A_i (eq. 2.11) and
-//  w (A_i/A) N (eqs. 2.13, 2.16), from the fractions A_i/A
+//- One triangle's parts for its vertices: A_i (eq. 2.11) and (A_i/A) N
+//  (eqs. 2.13, 2.16), from the fractions A_i/A (the assembly multiplies
+//  by the triangle's weight w)
 template<class Type>
 inline void vertexAreaParts
 (
-    const scalar weight,
     const triple<Type>& fractions,
     const Type& area,
     const triple<Type>& areaVector,
@@ -56,7 +56,7 @@ inline void vertexAreaParts
 {
     for (label i = 0; i < 3; ++i)
     {
-        const Type part = weight*fractions[i];
+        const Type& part = fractions[i];
         areaPart[i] = part*area;
         for (label cmpt = 0; cmpt < 3; ++cmpt)
         {
