@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Walls whose edges lie on symmetry, empty (2D), wedge and cyclic patches.
 
-Such an edge does not end the wall (src/curvature/surface/patchEdges): a symmetry
+Such an edge does not end the wall (src/curvature/patch/edgeCompletion): a symmetry
 plane mirrors it, an empty patch extrudes it (a 2D case: the curvature of
 the section curve), a wedge revolves it (an axisymmetric case), a cyclic
 continues it on the other side.  Checked here on OpenFOAM meshes made in
@@ -46,7 +46,7 @@ QUANTITY_FIELDS = ("pointH", "pointK", "pointK1", "pointK2",
                    "pointTotalCurvature")
 POINT_FIELDS = QUANTITY_FIELDS + ("pointFlags",)
 
-#: Bits of curvatureFlags (src/curvature/io/curvatureFlags)
+#: Bits of curvatureFlags (src/curvature/core/curvatureFlags)
 BOUNDARY = 1 << 0
 SYMMETRY = 1 << 8
 SECTION_2D = 1 << 9

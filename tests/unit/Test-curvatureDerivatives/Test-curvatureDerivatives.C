@@ -328,7 +328,7 @@ int main(int argc, char *argv[])
                 (
                     [](const scalarList& y)
                     {
-                        curvatureFields f;
+                        nodalCurvature f;
                         f.resize(1);
                         f.H[0] = y[0];
                         f.K[0] = y[1];

@@ -412,7 +412,7 @@ int main(int argc, char *argv[])
             (
                 polygonTopology, points, pointSynchroniser(9), true
             );
-            const curvatureFields& fields = constraint.pointFields();
+            const nodalCurvature& fields = constraint.pointFields();
             scalar defect = 0;
             forAll(fields.K, pointi)
             {
@@ -472,7 +472,7 @@ int main(int argc, char *argv[])
             dict.add("scheme", scheme);
             curvatureConstraint constraint(dict);
             constraint.evaluate(topology, points, pointSynchroniser(4), true);
-            const curvatureFields& fields = constraint.pointFields();
+            const nodalCurvature& fields = constraint.pointFields();
             check(scheme + ": tetrahedron A_M", 2*::sqrt(3.0), fields.area[1]);
             check
             (

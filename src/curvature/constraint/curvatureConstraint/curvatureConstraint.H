@@ -126,7 +126,7 @@ private:
         //- The topology of the last evaluate(), which the caller keeps
         const surfaceTopology* topology_;
 
-        curvatureFields pointFields_;
+        nodalCurvature pointFields_;
 
         //- Eq. 6.1 of the face total curvature
         scalarField normalisedTotalCurvature_;
@@ -238,7 +238,7 @@ public:
         //- The constraint value f_p (eq. 6.2); never NaN
         scalar value() const { return value_; }
 
-        const curvatureFields& pointFields() const { return pointFields_; }
+        const nodalCurvature& pointFields() const { return pointFields_; }
 
         //- Face values of nodal values: the mean over each face's
         //  included points (section 6.2; zero where there is none)

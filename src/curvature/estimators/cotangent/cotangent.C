@@ -55,7 +55,7 @@ void Foam::curvatureEstimators::cotangent::estimate
     const pointField& points,
     const pointSynchroniser& synchroniser,
     const bool normalsIntoFluid,
-    curvatureFields& result
+    nodalCurvature& result
 )
 {
     using namespace curvatureKernels;
@@ -77,7 +77,7 @@ void Foam::curvatureEstimators::cotangent::estimate
     synchroniser.sum(laplacian_);
     synchroniser.sum(angleSum_);
 
-    const patchEdges& edges = synchroniser.edges();
+    const edgeCompletion& edges = synchroniser.edges();
     accumulateSection
     (
         edges.sectionEdges(), points,
@@ -255,7 +255,7 @@ void Foam::curvatureEstimators::cotangent::gradient
     const surfaceTopology& topology,
     const pointSynchroniser& synchroniser,
     const bool normalsIntoFluid,
-    const curvatureFields& result,
+    const nodalCurvature& result,
     const scalarField& dCdH,
     const scalarField& dCdK,
     vectorField& dCdx
@@ -274,7 +274,7 @@ void Foam::curvatureEstimators::cotangent::gradient
     // the section's at the points of 2D and axisymmetric sections)
     const label nPoints = topology.nPoints();
     const scalar orientation = normalsIntoFluid ? -1 : 1;
-    const patchEdges& edges = synchroniser.edges();
+    const edgeCompletion& edges = synchroniser.edges();
     scalarField dCdArea(nPoints, Zero);
     vectorField dCdNormalSum(nPoints, Zero);
     vectorField dCdLaplacian(nPoints, Zero);

@@ -144,7 +144,7 @@ public:
             const pointField& points,
             const pointSynchroniser& synchroniser,
             const bool normalsIntoFluid,
-            curvatureFields& result
+            nodalCurvature& result
         );
 
         //- The reverse sweep: the adjoints of the point sums (eqs. 2.38,
@@ -156,7 +156,7 @@ public:
             const surfaceTopology& topology,
             const pointSynchroniser& synchroniser,
             const bool normalsIntoFluid,
-            const curvatureFields& result,
+            const nodalCurvature& result,
             const scalarField& dCdH,
             const scalarField& dCdK,
             vectorField& dCdx

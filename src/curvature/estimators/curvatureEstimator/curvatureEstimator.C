@@ -40,7 +40,7 @@ struct sectionPoint
 
 static sectionPoint sectionOf
 (
-    const patchEdges& edges,
+    const edgeCompletion& edges,
     const label pointi,
     const point& p,
     const vector& normalSum,
@@ -91,7 +91,7 @@ static sectionPoint sectionOf
 
 bool Foam::curvatureEstimator::sectionCurvatures
 (
-    const patchEdges& edges,
+    const edgeCompletion& edges,
     const label pointi,
     const point& p,
     const vector& normalSum,
@@ -132,7 +132,7 @@ bool Foam::curvatureEstimator::sectionCurvatures
 
 void Foam::curvatureEstimator::sectionCurvaturesAdjoint
 (
-    const patchEdges& edges,
+    const edgeCompletion& edges,
     const label pointi,
     const point& p,
     const vector& normalSum,

@@ -15,7 +15,7 @@ Class
 Description
     Abstract base of the nodal curvature estimators: from the positions of a
     surface whose topology is built once, the nodal H, K, principal and
-    total curvature with flags (curvatureFields).  Selected by the entry
+    total curvature with flags (nodalCurvature).  Selected by the entry
     'estimator' through a run-time selection table; the thesis's family is
     'cotangent' (the default), which takes an area scheme.
 
@@ -44,8 +44,8 @@ SourceFiles
 
 #include "surfaceTopology.H"
 #include "pointSynchroniser.H"
-#include "curvatureFields.H"
-#include "patchEdges.H"
+#include "nodalCurvature.H"
+#include "edgeCompletion.H"
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
@@ -71,11 +71,11 @@ protected:
         //  revolution (axisymmetric), k2 = k1 on the axis; H = (k1 + k2)/2,
         //  K = k1 k2, and the principal curvatures (principal1 >=
         //  principal2).  The unit normal is the section's
-        //  (patchEdges::sectionNormal of normalSum), times orientation.
+        //  (edgeCompletion::sectionNormal of normalSum), times orientation.
         //  False where the section or the normal vanishes.
         static bool sectionCurvatures
         (
-            const patchEdges& edges,
+            const edgeCompletion& edges,
             const label pointi,
             const point& p,
             const vector& normalSum,
@@ -96,7 +96,7 @@ protected:
         //  (the distance to a wedge's axis)
         static void sectionCurvaturesAdjoint
         (
-            const patchEdges& edges,
+            const edgeCompletion& edges,
             const label pointi,
             const point& p,
             const vector& normalSum,
@@ -172,7 +172,7 @@ public:
             const pointField& points,
             const pointSynchroniser& synchroniser,
             const bool normalsIntoFluid,
-            curvatureFields& result
+            nodalCurvature& result
         ) = 0;
 
         //- The derivative dC/dx of a function C of the nodal H and K, from
@@ -187,7 +187,7 @@ public:
             const surfaceTopology& topology,
             const pointSynchroniser& synchroniser,
             const bool normalsIntoFluid,
-            const curvatureFields& result,
+            const nodalCurvature& result,
             const scalarField& dCdH,
             const scalarField& dCdK,
             vectorField& dCdx

@@ -10,7 +10,7 @@ License
 
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
 
-void Foam::curvatureKernels::principalCurvatures(curvatureFields& fields)
+void Foam::curvatureKernels::principalCurvatures(nodalCurvature& fields)
 {
     forAll(fields.H, pointi)
     {

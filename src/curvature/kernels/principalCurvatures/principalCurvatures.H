@@ -40,7 +40,7 @@ SourceFiles
 #ifndef curvatureKernels_principalCurvatures_H
 #define curvatureKernels_principalCurvatures_H
 
-#include "curvatureFields.H"
+#include "nodalCurvature.H"
 #include "curvatureFlags.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -92,7 +92,7 @@ void totalCurvatureAdjoint
 
 //- Fill k1, k2 and totalCurvature of every point from its H and K;
 //  set the umbilicClamped flag where the root was clamped
-void principalCurvatures(curvatureFields& fields);
+void principalCurvatures(nodalCurvature& fields);
 
 } // End namespace curvatureKernels
 } // End namespace Foam

@@ -5,7 +5,7 @@ License
     SPDX-License-Identifier: GPL-3.0-or-later
 \*---------------------------------------------------------------------------*/
 
-#include "patchEdges.H"
+#include "edgeCompletion.H"
 #include "curvatureFlags.H"
 #include "syncTools.H"
 #include "symmetryPlanePolyPatch.H"
@@ -57,7 +57,7 @@ static vector planeNormal(const polyPatch& pp)
 } // End namespace Foam
 
 
-void Foam::patchEdges::findAxis(const polyBoundaryMesh& pbm)
+void Foam::edgeCompletion::findAxis(const polyBoundaryMesh& pbm)
 {
     // The first wedge plane and the one that makes the largest angle with it
     label first = -1;
@@ -100,7 +100,7 @@ void Foam::patchEdges::findAxis(const polyBoundaryMesh& pbm)
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::patchEdges::patchEdges()
+Foam::edgeCompletion::edgeCompletion()
 :
     hasAxis_(false),
     axis_(Zero),
@@ -108,7 +108,7 @@ Foam::patchEdges::patchEdges()
 {}
 
 
-Foam::patchEdges::patchEdges
+Foam::edgeCompletion::edgeCompletion
 (
     const polyMesh& mesh,
     const labelUList& patchIDs,
@@ -118,7 +118,7 @@ Foam::patchEdges::patchEdges
     const labelUList& meshEdges
 )
 :
-    patchEdges()
+    edgeCompletion()
 {
     const polyBoundaryMesh& pbm = mesh.boundaryMesh();
 
@@ -361,7 +361,7 @@ Foam::patchEdges::patchEdges
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::patchEdges::mirror(scalarField& values) const
+void Foam::edgeCompletion::mirror(scalarField& values) const
 {
     for (const label pointi : mirrorPoints_)
     {
@@ -370,7 +370,7 @@ void Foam::patchEdges::mirror(scalarField& values) const
 }
 
 
-void Foam::patchEdges::mirror(vectorField& values) const
+void Foam::edgeCompletion::mirror(vectorField& values) const
 {
     forAll(mirrorPoints_, i)
     {
@@ -383,7 +383,7 @@ void Foam::patchEdges::mirror(vectorField& values) const
 }
 
 
-Foam::label Foam::patchEdges::sectionBasis
+Foam::label Foam::edgeCompletion::sectionBasis
 (
     const label pointi,
     vectorList& basis
@@ -411,7 +411,7 @@ Foam::label Foam::patchEdges::sectionBasis
 }
 
 
-Foam::vector Foam::patchEdges::sectionNormal
+Foam::vector Foam::edgeCompletion::sectionNormal
 (
     const label pointi,
     const vector& v,
@@ -446,7 +446,7 @@ Foam::vector Foam::patchEdges::sectionNormal
 }
 
 
-void Foam::patchEdges::sectionNormalAdjoint
+void Foam::edgeCompletion::sectionNormalAdjoint
 (
     const label pointi,
     const vector& v,
@@ -502,7 +502,7 @@ void Foam::patchEdges::sectionNormalAdjoint
 }
 
 
-Foam::scalar Foam::patchEdges::radial
+Foam::scalar Foam::edgeCompletion::radial
 (
     const point& p,
     vector& unitRadial
@@ -516,7 +516,7 @@ Foam::scalar Foam::patchEdges::radial
 }
 
 
-Foam::vector Foam::patchEdges::radialAdjoint
+Foam::vector Foam::edgeCompletion::radialAdjoint
 (
     const point& p,
     const scalar dCdr,

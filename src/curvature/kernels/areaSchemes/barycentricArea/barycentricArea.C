@@ -5,7 +5,7 @@ License
     SPDX-License-Identifier: GPL-3.0-or-later
 \*---------------------------------------------------------------------------*/
 
-#include "barycentric.H"
+#include "barycentricArea.H"
 #include "addToRunTimeSelectionTable.H"
 #include "mathematicalConstants.H"
 
@@ -15,23 +15,23 @@ namespace Foam
 {
 namespace areaSchemes
 {
-    defineTypeNameAndDebug(barycentric, 0);
-    addToRunTimeSelectionTable(areaScheme, barycentric, dictionary);
+    defineTypeNameAndDebug(barycentricArea, 0);
+    addToRunTimeSelectionTable(areaScheme, barycentricArea, dictionary);
 }
 }
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::areaSchemes::barycentric::barycentric(const dictionary& coeffs)
+Foam::areaSchemes::barycentricArea::barycentricArea(const dictionary& coeffs)
 :
-    areaSchemeOf<barycentric>(coeffs)
+    areaSchemeOf<barycentricArea>(coeffs)
 {}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class Type>
-Foam::triple<Type> Foam::areaSchemes::barycentric::sharesOf
+Foam::triple<Type> Foam::areaSchemes::barycentricArea::sharesOf
 (
     const triangleShapeOf<Type>&
 ) const

@@ -19,7 +19,7 @@ Description
     This base class is the serial case (nothing to add) and tells which
     points a processor counts in global sums (all of them).  The patch
     version (patchPointSynchroniser) does it for points shared by processors,
-    and completes the rings of points on symmetry planes (patchEdges).
+    and completes the rings of points on symmetry planes (edgeCompletion).
 
 SourceFiles
     pointSynchroniser.C
@@ -39,7 +39,7 @@ SourceFiles
 namespace Foam
 {
 
-class patchEdges;
+class edgeCompletion;
 
 /*---------------------------------------------------------------------------*\
                       Class pointSynchroniser Declaration
@@ -81,7 +81,7 @@ public:
 
         //- Complete a per-point ring sum: the other processors' parts
         //  (sumCopies), then the mirror images of the rings on symmetry
-        //  planes (patchEdges::mirror).  Both are linear and symmetric, so
+        //  planes (edgeCompletion::mirror).  Both are linear and symmetric, so
         //  the reverse sweep takes the same operations; it uses them apart
         //  where an adjoint is a copy's part (sumCopies only) or a ring's
         //  (mirror only).
@@ -103,7 +103,7 @@ public:
 
 
         //- How the surface's edges lie on other patches (none here)
-        virtual const patchEdges& edges() const;
+        virtual const edgeCompletion& edges() const;
 };
 
 

@@ -10,7 +10,7 @@ License
     either version 3 of the License, or (at your option) any later version.
 
 Class
-    Foam::patchEdges
+    Foam::edgeCompletion
 
 Description
     Where the edge of a surface made of patches of a polyMesh lies on a
@@ -56,7 +56,7 @@ Description
     Up to two such patches per point are kept (a point on three is rare).
 
 SourceFiles
-    patchEdges.C
+    edgeCompletion.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -74,10 +74,10 @@ namespace Foam
 {
 
 /*---------------------------------------------------------------------------*\
-                         Class patchEdges Declaration
+                         Class edgeCompletion Declaration
 \*---------------------------------------------------------------------------*/
 
-class patchEdges
+class edgeCompletion
 {
     // Private Data
 
@@ -123,12 +123,12 @@ public:
     // Constructors
 
         //- None: a surface without such edges
-        patchEdges();
+        edgeCompletion();
 
         //- The surface of the patches patchIDs of mesh, whose local points
         //  are meshPoints and whose faces and edges (local points) are
         //  faces and edges, on the mesh edges meshEdges (collective)
-        patchEdges
+        edgeCompletion
         (
             const polyMesh& mesh,
             const labelUList& patchIDs,

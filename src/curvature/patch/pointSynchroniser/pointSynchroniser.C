@@ -6,7 +6,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "pointSynchroniser.H"
-#include "patchEdges.H"
+#include "edgeCompletion.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -51,9 +51,9 @@ void Foam::pointSynchroniser::sum(vectorField& values) const
 }
 
 
-const Foam::patchEdges& Foam::pointSynchroniser::edges() const
+const Foam::edgeCompletion& Foam::pointSynchroniser::edges() const
 {
-    static const patchEdges none;
+    static const edgeCompletion none;
     return none;
 }
 

@@ -10,10 +10,10 @@ License
     either version 3 of the License, or (at your option) any later version.
 
 Class
-    Foam::areaSchemes::barycentric
+    Foam::areaSchemes::barycentricArea
 
 Description
-    The barycentric VCFV (thesis section 2.3.1): the medians' intersection
+    The barycentric VCFV, scheme name barycentric (thesis section 2.3.1): the medians' intersection
     shares every triangle equally, A_i = A/3 (eq. 2.10).
 
 Usage
@@ -22,12 +22,12 @@ Usage
     \endverbatim
 
 SourceFiles
-    barycentric.C
+    barycentricArea.C
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef areaSchemes_barycentric_H
-#define areaSchemes_barycentric_H
+#ifndef areaSchemes_barycentricArea_H
+#define areaSchemes_barycentricArea_H
 
 #include "areaScheme.H"
 
@@ -39,12 +39,12 @@ namespace areaSchemes
 {
 
 /*---------------------------------------------------------------------------*\
-                          Class barycentric Declaration
+                       Class barycentricArea Declaration
 \*---------------------------------------------------------------------------*/
 
-class barycentric
+class barycentricArea
 :
-    public areaSchemeOf<barycentric>
+    public areaSchemeOf<barycentricArea>
 {
 
 public:
@@ -55,7 +55,7 @@ public:
 
     // Constructors
 
-        explicit barycentric(const dictionary& coeffs);
+        explicit barycentricArea(const dictionary& coeffs);
 
 
     // Member Functions

@@ -181,7 +181,7 @@ void Foam::patchPointSynchroniser::syncTopology
     const labelList& edgeLabels = edgeLabels_;
     const edgeList& edges = topology.edges();
 
-    edges_ = patchEdges
+    edges_ = edgeCompletion
     (
         mesh_, patchIDs_, meshPoints_, topology.faces(), edges, edgeLabels
     );

@@ -33,7 +33,7 @@ Description
     \endtable
 
     The last three say how a point on the edge of a patch was completed
-    (patchEdges); such a point is not a boundary point.
+    (edgeCompletion); such a point is not a boundary point.
 
     "Excluded" means the point does not enter the constraint value (and its
     curvature is set to zero where it cannot be computed); boundary points
@@ -82,7 +82,7 @@ constexpr label nFlags = 12;
 constexpr label alwaysExcluded =
     nonManifold | isolated | degenerate | nonFinite | nonPositiveArea;
 
-//- Points whose curvature is that of a section curve (patchEdges)
+//- Points whose curvature is that of a section curve (edgeCompletion)
 constexpr label section = section2D | axisymmetric;
 
 //- Points with these flags have no curvature (reported as zero)

@@ -34,9 +34,9 @@ Description
     that has its face).
 
     syncTopology() also finds how the surface's open edges lie on the other
-    patches (patchEdges): edges on symmetry, empty and wedge patches are not
+    patches (edgeCompletion): edges on symmetry, empty and wedge patches are not
     open, and after the processor sums the rings of points on symmetry
-    planes are completed by their mirror images (patchEdges::mirror), so
+    planes are completed by their mirror images (edgeCompletion::mirror), so
     that the rest of a point's ring enters like another processor's part.
 
     In serial (or without shared points and such patches) everything
@@ -51,7 +51,7 @@ SourceFiles
 #define patchPointSynchroniser_H
 
 #include "pointSynchroniser.H"
-#include "patchEdges.H"
+#include "edgeCompletion.H"
 #include "polyMesh.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -80,7 +80,7 @@ class patchPointSynchroniser
         const labelList patchIDs_;
 
         //- How its edges lie on the other patches (from syncTopology)
-        patchEdges edges_;
+        edgeCompletion edges_;
 
         //- Mesh edge of each edge of the topology (from syncTopology)
         mutable labelList edgeLabels_;
@@ -133,7 +133,7 @@ public:
         //- Bitwise-or the flags of the other copies of each point
         virtual void combineFlags(labelList& flags) const;
 
-        virtual const patchEdges& edges() const { return edges_; }
+        virtual const edgeCompletion& edges() const { return edges_; }
 
         //- Find the patch edges, then set the edge face counts and
         //  valences of the topology (built from the local faces over the

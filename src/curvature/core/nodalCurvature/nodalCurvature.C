@@ -5,11 +5,11 @@ License
     SPDX-License-Identifier: GPL-3.0-or-later
 \*---------------------------------------------------------------------------*/
 
-#include "curvatureFields.H"
+#include "nodalCurvature.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::curvatureFields::resize(const label n)
+void Foam::nodalCurvature::resize(const label n)
 {
     H.setSize(n);
     K.setSize(n);

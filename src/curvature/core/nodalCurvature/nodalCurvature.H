@@ -10,7 +10,7 @@ License
     either version 3 of the License, or (at your option) any later version.
 
 Class
-    Foam::curvatureFields
+    Foam::nodalCurvature
 
 Description
     Nodal curvature of a surface, as every estimator returns it.
@@ -32,7 +32,7 @@ Description
     The outputs made of these are listed in curvatureQuantity.
 
 SourceFiles
-    curvatureFields.C
+    nodalCurvature.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -49,10 +49,10 @@ namespace Foam
 {
 
 /*---------------------------------------------------------------------------*\
-                       Class curvatureFields Declaration
+                       Class nodalCurvature Declaration
 \*---------------------------------------------------------------------------*/
 
-class curvatureFields
+class nodalCurvature
 {
 public:
 
@@ -70,7 +70,7 @@ public:
 
     // Constructors
 
-        curvatureFields() = default;
+        nodalCurvature() = default;
 
 
     // Member Functions
