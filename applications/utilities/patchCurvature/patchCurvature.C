@@ -104,8 +104,8 @@ int main(int argc, char *argv[])
         dict.add("patches", args.getList<wordRe>("patches"));
     }
     curvatureOptions::addEntries(args, dict);
-    dict.add("writeFields", !args.found("noWriteFields"));
-    dict.add("writeVtk", args.found("writeVtk"));
+    dict.add("writeFields", Switch(!args.found("noWriteFields")));
+    dict.add("writeVtk", Switch(args.found("writeVtk")));
     if (regionName != polyMesh::defaultRegion)
     {
         dict.add("region", regionName);

@@ -55,9 +55,9 @@ Usage
 #include "curvatureConstraint.H"
 #include "curvatureOptions.H"
 #include "curvatureOutput.H"
+#include "curvatureReport.H"
 #include "curvatureFlags.H"
-#include "surfaceTopology.H"
-#include "pointSynchroniser.H"
+#include "curvatureSurface.H"
 
 using namespace Foam;
 
@@ -104,7 +104,7 @@ int main(int argc, char *argv[])
     curvatureOptions::addEntries(args, options);
     if (args.found("gradient"))
     {
-        options.set("sensitivities", true);
+        options.set("sensitivities", Switch(true));
     }
 
     curvatureConstraint constraint(options);
@@ -135,24 +135,16 @@ int main(int argc, char *argv[])
             << exit(FatalError);
     }
 
-    const surfaceTopology topology
+    const curvatureSurface curvedSurface
     (
         faces, points.size(), constraint.polygons()
     );
-    const pointSynchroniser serial(points.size());
-
-    constraint.evaluate
-    (
-        topology,
-        points,
-        serial,
-        !args.found("flipNormals")
-    );
+    constraint.evaluate(curvedSurface, points, !args.found("flipNormals"));
 
     // A surface file with NaN or infinite coordinates is bad input here,
     // not geometry to flag as in a running solver
-    const label nNonFinite = constraint.flagCounts()
-        [curvatureFlags::names().find("nonFinite")];
+    const label nNonFinite = constraint.inclusion().flagCounts()
+        [curvatureFlags::bit(curvatureFlags::nonFinite)];
     if (nNonFinite)
     {
         const labelList& flags = constraint.pointFields().flags;
@@ -167,13 +159,13 @@ int main(int argc, char *argv[])
             << first << ')' << exit(FatalError);
     }
 
-    curvatureOutput::printSummary(Info, topology, constraint);
+    curvatureReport::printSummary(Info, curvedSurface, constraint);
 
     fileName outputFile;
     if (args.readIfPresent("csv", outputFile))
     {
         curvatureOutput::writeCsv(outputFile, points, constraint, quantities);
-        Info<< "Wrote " << outputFile << nl;
+        Info<< "Wrote " << outputFile.c_str() << nl;
     }
     if (args.readIfPresent("vtk", outputFile))
     {
@@ -181,7 +173,7 @@ int main(int argc, char *argv[])
         (
             outputFile, points, faces, constraint, quantities
         );
-        Info<< "Wrote " << outputFile.lessExt() << ".vtp" << nl;
+        Info<< "Wrote " << (outputFile.lessExt() + ".vtp").c_str() << nl;
     }
 
     return 0;

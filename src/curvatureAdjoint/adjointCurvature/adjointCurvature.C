@@ -7,6 +7,7 @@ License
 
 #include "adjointCurvature.H"
 #include "OFstream.H"
+#include "listReduce.H"
 #include "IOmanip.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -35,11 +36,7 @@ Foam::vectorField Foam::adjointCurvature::controlPointDerivatives
     const vectorField& dJdx = objective.pointGradient();
     const boolList& counted = surface.synchroniser().counted();
 
-    Map<label> localPoint(2*surface.meshPoints().size());
-    forAll(surface.meshPoints(), pointi)
-    {
-        localPoint.insert(surface.meshPoints()[pointi], pointi);
-    }
+    const Map<label>& localPoint = surface.patch().meshPointMap();
 
     // Each point once: by its counting copy, through its first patch
     // (a copy, not a size: GCC 12 warns of a negative size otherwise)
@@ -88,8 +85,7 @@ Foam::vectorField Foam::adjointCurvature::controlPointDerivatives
         passedCPs += nCPs;
     }
 
-    Pstream::listCombineGather(dJdb, plusEqOp<vector>());
-    Pstream::listCombineScatter(dJdb);
+    listReduce(dJdb, plusEqOp<vector>());
 
     return objective.weight()*dJdb;
 }

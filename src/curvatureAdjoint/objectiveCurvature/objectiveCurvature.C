@@ -6,7 +6,8 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "objectiveCurvature.H"
-#include "curvatureOutput.H"
+#include "curvatureReport.H"
+#include "curvatureEntries.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -33,39 +34,19 @@ void Foam::objectives::objectiveCurvature::checkEntries
     const dictionary& dict
 ) const
 {
-    // The framework's own entries of an objective, then ours
-    wordList own
-    ({
-        "type", "weight", "integrationStartTime", "integrationEndTime",
-        "patches", "bound"
-    });
+    // The rest of the entries are the adjoint framework's
+    wordList own({"patches", "bound"});
     own.append(constraint_.keywords());
-
-    const wordHashSet valid(own);
-    for (const entry& e : dict)
-    {
-        if (!valid.found(e.keyword()))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Unknown entry " << e.keyword() << " in the " << type()
-                << " objective " << objectiveName() << nl
-                << "Valid entries: " << flatOutput(own) << nl
-                << exit(FatalIOError);
-        }
-    }
+    curvatureEntries::check
+    (
+        dict, own, type() + " objective " + objectiveName(), false
+    );
 }
 
 
 void Foam::objectives::objectiveCurvature::evaluate(const bool gradient)
 {
-    constraint_.evaluate
-    (
-        surface_.topology(),
-        surface_.points(),
-        surface_.synchroniser(),
-        false,
-        gradient
-    );
+    constraint_.evaluate(surface_, surface_.points(), false, gradient);
     J_ = constraint_.value() - bound_;
 }
 
@@ -102,12 +83,13 @@ Foam::objectives::objectiveCurvature::objectiveCurvature
 
     evaluate(false);
     Info<< type() << " objective " << objectiveName() << ": f_p = "
-        << curvatureOutput::exact(constraint_.value()).c_str()
+        << curvatureReport::fullPrecision(constraint_.value()).c_str()
         << ", bound " << bound_ << ", "
-        << constraint_.nIncludedPoints() << " points and "
-        << constraint_.nIncludedFaces() << " faces included" << endl;
+        << constraint_.inclusion().nIncludedPoints() << " points and "
+        << constraint_.inclusion().nIncludedFaces() << " faces included"
+        << endl;
 
-    if (constraint_.nIncludedFaces() == 0)
+    if (constraint_.inclusion().nIncludedFaces() == 0)
     {
         WarningInFunction
             << type() << " objective " << objectiveName()

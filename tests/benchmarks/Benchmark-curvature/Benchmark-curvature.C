@@ -23,8 +23,7 @@ Usage
 #include "argList.H"
 #include "curvatureConstraint.H"
 #include "areaScheme.H"
-#include "surfaceTopology.H"
-#include "pointSynchroniser.H"
+#include "curvatureSurface.H"
 #include "mathematicalConstants.H"
 #include "IOmanip.H"
 #include <chrono>
@@ -97,14 +96,12 @@ int main(int argc, char *argv[])
     {
         const faceList& faces = *facesPtr;
         const word kind(facesPtr == &quads ? "quads" : "triangles");
-        const pointSynchroniser serial(points.size());
-
         const scalar topologySeconds = medianSeconds
         (
             repeat,
-            [&]() { surfaceTopology topology(faces, points.size()); }
+            [&]() { curvatureSurface surface(faces, points.size()); }
         );
-        const surfaceTopology topology(faces, points.size());
+        const curvatureSurface surface(faces, points.size());
 
         // Value alone, then value and dC/dx (the reverse sweep)
         scalar barycentricSeconds = 0;
@@ -117,14 +114,14 @@ int main(int argc, char *argv[])
             {
                 dictionary dict;
                 dict.add("scheme", scheme);
-                dict.add("sensitivities", sensitivities);
+                dict.add("sensitivities", Switch(sensitivities));
                 curvatureConstraint constraint(dict);
                 const scalar seconds = medianSeconds
                 (
                     repeat,
                     [&]()
                     {
-                        constraint.evaluate(topology, points, serial, false);
+                        constraint.evaluate(surface, points, false);
                     }
                 );
                 if (!sensitivities)

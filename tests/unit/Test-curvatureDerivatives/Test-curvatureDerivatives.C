@@ -32,6 +32,8 @@ Description
 #include "fanWeights.H"
 #include "sectionCurvature.H"
 #include "surfaceTopology.H"
+#include "surfaceGeometry.H"
+#include "unitVector.H"
 #include "Random.H"
 #include <functional>
 
@@ -289,7 +291,7 @@ int main(int argc, char *argv[])
         (
             vector(x[0], x[1], x[2]), -N/mag(N), x[6], 1, dLap, dUnit, dA
         );
-        const vector dN = unitNormalAdjoint(N, dUnit, -1);
+        const vector dN = unitVector::adjoint(N, -dUnit);
         check
         (
             "eq. 2.38 with the unit normal",
@@ -328,13 +330,9 @@ int main(int argc, char *argv[])
                 (
                     [](const scalarList& y)
                     {
-                        nodalCurvature f;
-                        f.resize(1);
-                        f.H[0] = y[0];
-                        f.K[0] = y[1];
-                        f.area[0] = 1;
-                        principalCurvatures(f);
-                        return f.totalCurvature[0];
+                        scalar k1, k2;
+                        principalCurvatures(y[0], y[1], 1, k1, k2);
+                        return totalCurvature(k1, k2);
                     },
                     scalarList({H0, K0})
                 )
@@ -351,7 +349,8 @@ int main(int argc, char *argv[])
             point(0, 0, 0), point(1, 0, 0.1), point(1, 1, 0), point(0, 1, 0.2),
             point(2, 0, 0.3), point(2.2, 0.6, 0), point(1.8, 1.1, 0.1)
         });
-        const labelList flags(points.size(), Zero);
+        const boolList usable(points.size(), true);
+        const pointSynchroniser serial(points.size());
         const scalarList total({1.0, 2.0, 0.5, 3.0, 1.5, 0.7, 2.2});
         const scalar p = 3;
 
@@ -370,13 +369,17 @@ int main(int argc, char *argv[])
             }
             const scalarField faceValues
             (
-                pointToFace(faces, SubList<scalar>(y, 7), flags, 0)
+                pointToFace(faces, SubList<scalar>(y, 7), usable)
             );
-            return pNorm
+            const scalarField normalised
             (
-                areaNormalise(faceValues, areas, sum(areas))(),
-                boolList(faces.size(), true),
-                p
+                areaNormalise(faceValues, areas, sum(areas))
+            );
+            const boolList all(faces.size(), true);
+            const scalar largest = pNormLargest(normalised, all);
+            return pNormValue
+            (
+                largest, pNormSum(normalised, all, p, largest), p
             );
         };
 
@@ -398,23 +401,25 @@ int main(int argc, char *argv[])
         {
             areas[f] = faces[f].mag(points);
         }
-        const scalarField faceValues(pointToFace(faces, total, flags, 0));
+        const scalarField faceValues(pointToFace(faces, total, usable));
         const scalarField normalised
         (
             areaNormalise(faceValues, areas, sum(areas))
         );
         const boolList all(faces.size(), true);
-        const scalar value = pNorm(normalised, all, p);
+        const scalar largest = pNormLargest(normalised, all);
+        const scalar value =
+            pNormValue(largest, pNormSum(normalised, all, p, largest), p);
         scalarField dFaceValues, dAreas;
         areaNormaliseAdjoint
         (
             pNormGradient(normalised, all, p, value)(),
-            faceValues, areas, sum(areas), dFaceValues, dAreas
+            faceValues, areas, sum(areas), serial, dFaceValues, dAreas
         );
         scalarField dTotal(total.size(), Zero);
-        pointToFaceAdjoint(faces, dFaceValues, flags, 0, dTotal);
+        pointToFaceAdjoint(faces, dFaceValues, usable, dTotal);
         vectorField dx(points.size(), Zero);
-        addFaceAreaGradient(faces, points, dAreas, dx);
+        surfaceGeometry(faces, points).addAreaGradient(faces, points, dAreas, dx);
 
         scalarList analytic(x.size());
         forAll(dTotal, i)
@@ -491,7 +496,7 @@ int main(int argc, char *argv[])
             }
             scalarList w;
             boolList none;
-            fanWeights(topology, moved, w, none);
+            fanWeights(topology, surfaceGeometry(faces, moved), moved, w, none);
             scalar s = 0;
             forAll(w, t)
             {
@@ -508,7 +513,7 @@ int main(int argc, char *argv[])
             }
         }
         vectorField dx(points.size(), Zero);
-        fanWeightsAdjoint(topology, points, c, dx);
+        fanWeightsAdjoint(topology, surfaceGeometry(faces, points), points, c, dx);
         scalarList analytic(x.size());
         forAll(dx, i)
         {

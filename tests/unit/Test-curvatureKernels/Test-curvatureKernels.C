@@ -31,7 +31,7 @@ Description
 #include "fanWeights.H"
 #include "curvatureConstraint.H"
 #include "curvatureFlags.H"
-#include "pointSynchroniser.H"
+#include "curvatureSurface.H"
 #include "mathematicalConstants.H"
 #include "unitConversion.H"
 
@@ -102,7 +102,11 @@ static void checkWeightedFace
     const surfaceTopology topology(faces, points.size(), polygons);
     scalarList weights;
     boolList withoutValidFan;
-    curvatureKernels::fanWeights(topology, points, weights, withoutValidFan);
+    curvatureKernels::fanWeights
+    (
+        topology, surfaceGeometry(faces, points), points, weights,
+        withoutValidFan
+    );
 
     check(name + ": triangles", nTriangles, topology.triangles().size());
     scalar weightSum = 0;
@@ -300,15 +304,16 @@ int main(int argc, char *argv[])
         ({
             point(0, 0, 0), point(1, 0, 0), point(1, 1, 0), point(0, 1, 0)
         });
-        const surfaceTopology topology(faces, points.size());
+        const curvatureSurface surface(faces, points.size());
+        const surfaceTopology& topology = surface.topology();
         check("square: fan triangles", 4, topology.triangles().size());
         check("square: weight", 0.5, topology.triangleWeights()[0]);
 
         dictionary dict;
         dict.add("scheme", "voronoi");
-        dict.add("includeBoundary", true);
+        dict.add("includeBoundary", Switch(true));
         curvatureConstraint constraint(dict);
-        constraint.evaluate(topology, points, pointSynchroniser(4), false);
+        constraint.evaluate(surface, points, false);
         check("square: corner area", 0.25, constraint.pointFields().area[0]);
         check
         (
@@ -320,7 +325,10 @@ int main(int argc, char *argv[])
         (
             "square: corners flagged boundary",
             4,
-            constraint.flagCounts()[curvatureFlags::names().find("boundary")]
+            constraint.inclusion().flagCounts()
+            [
+                curvatureFlags::bit(curvatureFlags::boundary)
+            ]
         );
     }
 
@@ -402,16 +410,13 @@ int main(int argc, char *argv[])
             dictionary dict;
             dict.add("polygons", polygons);
             curvatureConstraint constraint(dict);
-            const surfaceTopology polygonTopology
+            const curvatureSurface polygonSurface
             (
                 faces,
                 points.size(),
                 surfaceTopology::polygonTreatmentNames[polygons]
             );
-            constraint.evaluate
-            (
-                polygonTopology, points, pointSynchroniser(9), true
-            );
+            constraint.evaluate(polygonSurface, points, true);
             const nodalCurvature& fields = constraint.pointFields();
             scalar defect = 0;
             forAll(fields.K, pointi)
@@ -464,14 +469,14 @@ int main(int argc, char *argv[])
         ({
             face({0, 1, 3}), face({0, 2, 1}), face({0, 3, 2}), face({1, 2, 3})
         });
-        const surfaceTopology topology(faces, points.size());
+        const curvatureSurface surface(faces, points.size());
 
         for (const word& scheme : areaScheme::names())
         {
             dictionary dict;
             dict.add("scheme", scheme);
             curvatureConstraint constraint(dict);
-            constraint.evaluate(topology, points, pointSynchroniser(4), true);
+            constraint.evaluate(surface, points, true);
             const nodalCurvature& fields = constraint.pointFields();
             check(scheme + ": tetrahedron A_M", 2*::sqrt(3.0), fields.area[1]);
             check
@@ -485,8 +490,8 @@ int main(int argc, char *argv[])
             (
                 scheme + ": tetrahedron umbilicClamped",
                 4,
-                constraint.flagCounts()
-                [curvatureFlags::names().find("umbilicClamped")]
+                constraint.inclusion().flagCounts()
+                [curvatureFlags::bit(curvatureFlags::umbilicClamped)]
             );
         }
 
@@ -495,7 +500,7 @@ int main(int argc, char *argv[])
         dict.add("aggregate", "points");
         dict.add("p", 2);
         curvatureConstraint constraint(dict);
-        constraint.evaluate(topology, points, pointSynchroniser(4), false);
+        constraint.evaluate(surface, points, false);
         check("tetrahedron, patch convention H", -1/::sqrt(3.0),
             constraint.pointFields().H[0]);
         check

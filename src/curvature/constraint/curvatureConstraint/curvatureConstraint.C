@@ -11,12 +11,15 @@ License
 #include "pNormAggregate.H"
 #include "principalCurvatures.H"
 #include "featureEdges.H"
-#include "boundaryEstimate.H"
 #include "unitConversion.H"
-#include "PstreamReduceOps.H"
-#include "BitOps.H"
+#include "curvatureEntries.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(curvatureConstraint, 0);
+}
 
 const Foam::Enum<Foam::curvatureConstraint::aggregateType>
 Foam::curvatureConstraint::aggregateTypeNames
@@ -25,18 +28,48 @@ Foam::curvatureConstraint::aggregateTypeNames
     { aggregateType::points, "points" },
 });
 
+const Foam::wordList Foam::curvatureConstraint::statisticsNames
+({
+    "H", "K", "k1", "k2", "totalCurvature"
+});
+
+constexpr Foam::scalar Foam::curvatureConstraint::defaultP;
+constexpr Foam::curvatureConstraint::aggregateType
+Foam::curvatureConstraint::defaultAggregate;
+constexpr Foam::scalar Foam::curvatureConstraint::defaultFeatureAngle;
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+//- The nodal quantities of the statistics, in statisticsNames' order
+static FixedList<const scalarField*, 5> statisticsFields
+(
+    const nodalCurvature& fields
+)
+{
+    return FixedList<const scalarField*, 5>
+    ({
+        &fields.H, &fields.K, &fields.k1, &fields.k2, &fields.totalCurvature
+    });
+}
+
+} // End namespace Foam
+
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::curvatureConstraint::curvatureConstraint(const dictionary& dict)
 :
     estimator_(curvatureEstimator::New(dict)),
-    p_(dict.getOrDefault<scalar>("p", 3)),
+    p_(dict.getOrDefault<scalar>("p", defaultP)),
     aggregate_
     (
-        aggregateTypeNames.getOrDefault("aggregate", dict, aggregateType::faces)
+        aggregateTypeNames.getOrDefault("aggregate", dict, defaultAggregate)
     ),
-    includeBoundary_(dict.getOrDefault<bool>("includeBoundary", true)),
+    includeBoundary_(curvatureEntries::getSwitch(dict, "includeBoundary", true)),
     polygons_
     (
         surfaceTopology::polygonTreatmentNames.getOrDefault
@@ -44,21 +77,22 @@ Foam::curvatureConstraint::curvatureConstraint(const dictionary& dict)
             "polygons", dict, surfaceTopology::defaultPolygons
         )
     ),
-    sensitivities_(dict.getOrDefault<bool>("sensitivities", false)),
-    featureAngle_(dict.getOrDefault<scalar>("featureAngle", 30)),
-    excludeFeatures_(dict.getOrDefault<bool>("excludeFeatures", false)),
-    topology_(nullptr),
-    value_(0),
-    flagCounts_(curvatureFlags::nFlags, Zero),
-    nIncludedPoints_(0),
-    nIncludedFaces_(0)
+    sensitivities_(curvatureEntries::getSwitch(dict, "sensitivities", false)),
+    featureAngle_
+    (
+        dict.getOrDefault<scalar>("featureAngle", defaultFeatureAngle)
+    ),
+    excludeFeatures_(curvatureEntries::getSwitch(dict, "excludeFeatures", false)),
+    surface_(nullptr),
+    totalArea_(0),
+    value_(0)
 {
     if (!(featureAngle_ > 0 && featureAngle_ < 180))
     {
         FatalIOErrorInFunction(dict)
             << "The featureAngle " << featureAngle_ << " must lie between 0"
-            << " and 180 degrees (default 30, as snappyHexMesh's)"
-            << exit(FatalIOError);
+            << " and 180 degrees (default " << defaultFeatureAngle
+            << ", as snappyHexMesh's)" << exit(FatalIOError);
     }
     if (!(p_ > 0) || !std::isfinite(p_))
     {
@@ -67,6 +101,301 @@ Foam::curvatureConstraint::curvatureConstraint(const dictionary& dict)
             << " number > 0 (the thesis uses p = 3)"
             << exit(FatalIOError);
     }
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::curvatureConstraint::flagFeatures(const curvatureSurface& surface)
+{
+    using namespace curvatureKernels;
+
+    const surfaceTopology& topology = surface.topology();
+    vectorField sums;
+    scalarField nFaces;
+    edgeNormalSums(topology, geometry_, sums, nFaces);
+    fieldBundle edgeSums;
+    surface.synchroniser().sumEdgeCopies(edgeSums.add(sums).add(nFaces));
+
+    const boolList feature
+    (
+        featureEdges(sums, nFaces, degToRad(featureAngle_))
+    );
+    const edgeList& edges = topology.edges();
+    labelList& flags = pointFields_.flags;
+    forAll(edges, edgei)
+    {
+        if (feature[edgei])
+        {
+            flags[edges[edgei].first()] |= curvatureFlags::feature;
+            flags[edges[edgei].second()] |= curvatureFlags::feature;
+        }
+    }
+}
+
+
+void Foam::curvatureConstraint::estimateBoundary
+(
+    const curvatureSurface& surface
+)
+{
+    using namespace curvatureKernels;
+
+    const faceList& faces = surface.faces();
+    const pointSynchroniser& synchroniser = surface.synchroniser();
+    const boolList& counted = synchroniser.counted();
+    nodalCurvature& fields = pointFields_;
+
+    // The estimate at the targets of a pass, into the merged fields
+    const auto merge = [this, &fields](const boundaryEstimate::pass p)
+    {
+        forAll(fields.H, pointi)
+        {
+            if (!boundary_.estimatedBy(p, pointi))
+            {
+                continue;
+            }
+            const scalar H = boundary_.H()[pointi];
+            const scalar K = boundary_.K()[pointi];
+            scalar& k1 = fields.k1[pointi];
+            scalar& k2 = fields.k2[pointi];
+            label& flags = fields.flags[pointi];
+            flags &= ~curvatureFlags::umbilicClamped;
+            if (principalCurvatures(H, K, fields.area[pointi], k1, k2))
+            {
+                flags |= curvatureFlags::umbilicClamped;
+            }
+            fields.H[pointi] = H;
+            fields.K[pointi] = K;
+            fields.totalCurvature[pointi] = totalCurvature(k1, k2);
+        }
+    };
+
+    // The first pass, and every copy takes the flags of the counting copy
+    scalarField countedFlags(fields.size(), Zero);
+    forAll(countedFlags, pointi)
+    {
+        if (counted[pointi])
+        {
+            countedFlags[pointi] = fields.flags[pointi];
+        }
+    }
+    fieldBundle sums;
+    boundary_.accumulate
+    (
+        boundaryEstimate::fromInterior, faces, fields.flags, fields.H,
+        fields.K, sums
+    );
+    synchroniser.sumCopies(sums.add(countedFlags));
+    forAll(countedFlags, pointi)
+    {
+        // Integers below 2^53: exact
+        fields.flags[pointi] = label(countedFlags[pointi]);
+    }
+    boundary_.finish(boundaryEstimate::fromInterior);
+    merge(boundaryEstimate::fromInterior);
+
+    // The second pass (grid corners), from the first's estimates
+    fieldBundle cornerSums;
+    boundary_.accumulate
+    (
+        boundaryEstimate::fromBoundary, faces, fields.flags, fields.H,
+        fields.K, cornerSums
+    );
+    synchroniser.sumCopies(cornerSums);
+    boundary_.finish(boundaryEstimate::fromBoundary);
+    merge(boundaryEstimate::fromBoundary);
+}
+
+
+void Foam::curvatureConstraint::aggregate(const curvatureSurface& surface)
+{
+    using namespace curvatureKernels;
+
+    const pointSynchroniser& synchroniser = surface.synchroniser();
+    const faceList& faces = surface.faces();
+
+    label excluded = curvatureFlags::alwaysExcluded;
+    if (!includeBoundary_)
+    {
+        excluded |= curvatureFlags::boundary;
+    }
+    if (excludeFeatures_)
+    {
+        excluded |= curvatureFlags::feature;
+    }
+    inclusion_ = curvatureInclusion
+    (
+        faces,
+        pointFields_.flags,
+        synchroniser.counted(),
+        excluded,
+        surface.faceGroupStarts()
+    );
+    const boolList& pointIncluded = inclusion_.pointIncluded();
+
+    // The statistics' local parts
+    const FixedList<const scalarField*, 5> quantities
+    (
+        statisticsFields(pointFields_)
+    );
+    FixedList<scalar, 5> localMin(GREAT);
+    FixedList<scalar, 5> localMax(-GREAT);
+    FixedList<scalar, 5> localSum(Zero);
+    forAll(pointIncluded, pointi)
+    {
+        if (pointIncluded[pointi])
+        {
+            forAll(quantities, q)
+            {
+                const scalar v = (*quantities[q])[pointi];
+                localMin[q] = min(localMin[q], v);
+                localMax[q] = max(localMax[q], v);
+                localSum[q] += v;
+            }
+        }
+    }
+
+    // Sums: the counts, the total area, the statistics' sums
+    scalarList sums(inclusion_.localCounts());
+    const label areaSlot = sums.size();
+    sums.append(sum(geometry_.areas()));
+    const label statisticsSlot = sums.size();
+    for (const scalar s : localSum)
+    {
+        sums.append(s);
+    }
+    synchroniser.sumReduce(sums);
+    inclusion_.setCounts(sums);
+    totalArea_ = sums[areaSlot];
+
+    normalisedTotalCurvature_ = areaNormalise
+    (
+        faceValues(pointFields_.totalCurvature), geometry_.areas(), totalArea_
+    );
+
+    const bool overFaces = (aggregate_ == aggregateType::faces);
+    const scalarField& values =
+        overFaces ? normalisedTotalCurvature_ : pointFields_.totalCurvature;
+    const boolList& included =
+        overFaces ? inclusion_.faceIncluded() : pointIncluded;
+
+    // Maxima: the aggregate's largest, the statistics' maxima and minima
+    scalarList maxima(1, pNormLargest(values, included));
+    for (label q = 0; q < 5; ++q)
+    {
+        maxima.append(localMax[q]);
+        maxima.append(-localMin[q]);
+    }
+    synchroniser.maxReduce(maxima);
+
+    scalarList pNormSums(1, pNormSum(values, included, p_, maxima[0]));
+    synchroniser.sumReduce(pNormSums);
+    value_ = pNormValue(maxima[0], pNormSums[0], p_);
+    if (!std::isfinite(value_))
+    {
+        // Unreachable by construction (non-finite points are excluded);
+        // kept so that no NaN can reach an optimiser
+        value_ = 0;
+    }
+
+    const label nIncluded = inclusion_.nIncludedPoints();
+    for (label q = 0; q < 5; ++q)
+    {
+        statistics& s = statistics_[q];
+        s = statistics();
+        if (nIncluded)
+        {
+            s.min = -maxima[2 + 2*q];
+            s.max = maxima[1 + 2*q];
+            s.mean = sums[statisticsSlot + q]/nIncluded;
+        }
+    }
+}
+
+
+void Foam::curvatureConstraint::computeGradient
+(
+    const curvatureSurface& surface,
+    const pointField& points
+)
+{
+    using namespace curvatureKernels;
+
+    const faceList& faces = surface.faces();
+    const pointSynchroniser& synchroniser = surface.synchroniser();
+    const labelList& flags = pointFields_.flags;
+    const boolList& usable = inclusion_.pointUsable();
+
+    // The aggregate (eqs. 5.14, 6.1) back to the nodal total curvature and
+    // the face areas
+    scalarField dCdTotal(surface.nPoints(), Zero);
+    scalarField dCdFaceAreas(faces.size(), Zero);
+    if (aggregate_ == aggregateType::faces)
+    {
+        const scalarField dCdNormalised
+        (
+            pNormGradient
+            (
+                normalisedTotalCurvature_, inclusion_.faceIncluded(), p_,
+                value_
+            )
+        );
+        scalarField dCdFaceValues;
+        areaNormaliseAdjoint
+        (
+            dCdNormalised,
+            faceValues(pointFields_.totalCurvature),
+            geometry_.areas(),
+            totalArea_,
+            synchroniser,
+            dCdFaceValues,
+            dCdFaceAreas
+        );
+        pointToFaceAdjoint(faces, dCdFaceValues, usable, dCdTotal);
+    }
+    else
+    {
+        dCdTotal =
+            pNormGradient
+            (
+                pointFields_.totalCurvature, inclusion_.pointIncluded(), p_,
+                value_
+            );
+    }
+
+    // Eqs. 5.5, 5.7 at the merged values
+    scalarField dCdH(dCdTotal.size(), Zero);
+    scalarField dCdK(dCdTotal.size(), Zero);
+    forAll(dCdTotal, pointi)
+    {
+        totalCurvatureAdjoint
+        (
+            pointFields_.H[pointi],
+            pointFields_.K[pointi],
+            dCdTotal[pointi],
+            dCdH[pointi],
+            dCdK[pointi],
+            pointFields_.area[pointi],
+            // A section point's k1, k2 are its own (4 H^2 - 2 K holds)
+            !hasSectionPrincipals(flags[pointi])
+        );
+    }
+
+    // The boundary estimate's targets take their values from others: what
+    // is left at the estimator's values
+    boundary_.adjoint(faces, flags, synchroniser, dCdH, dCdK);
+
+    estimator_->gradient
+    (
+        surface, geometry_, points, dCdH, dCdK, scalarField(), pointGradient_
+    );
+
+    // The face areas' part: this processor's faces, completed over copies
+    vectorField areaPart(surface.nPoints(), Zero);
+    geometry_.addAreaGradient(faces, points, dCdFaceAreas, areaPart);
+    synchroniser.sumCopies(areaPart);
+    pointGradient_ += areaPart;
 }
 
 
@@ -89,15 +418,13 @@ Foam::wordList Foam::curvatureConstraint::keywords() const
 
 void Foam::curvatureConstraint::evaluate
 (
-    const surfaceTopology& topology,
+    const curvatureSurface& surface,
     const pointField& points,
-    const pointSynchroniser& synchroniser,
     const bool normalsIntoFluid,
     const bool gradient
 )
 {
-    using namespace curvatureKernels;
-
+    const surfaceTopology& topology = surface.topology();
     if (topology.polygons() != polygons_)
     {
         FatalErrorInFunction
@@ -108,287 +435,33 @@ void Foam::curvatureConstraint::evaluate
             << ": build it with polygons()" << exit(FatalError);
     }
 
-    topology_ = &topology;
-    estimator_->estimate
-    (
-        topology, points, synchroniser, normalsIntoFluid, pointFields_
-    );
-    estimateBoundary(topology, synchroniser);
-    // Estimator-neutral: from H and K (eqs. 5.5, 5.7)
-    principalCurvatures(pointFields_);
-    flagFeatures(topology, points, synchroniser);
-    synchroniser.useCountedCopyFlags(pointFields_.flags);
+    surface_ = &surface;
+    surface.synchroniser().resetCounts();
 
-    const labelList& flags = pointFields_.flags;
-    const label excluded = excludedMask();
-    const boolList& counted = synchroniser.counted();
+    geometry_ = surfaceGeometry(topology.faces(), points);
+    estimator_->estimate(surface, geometry_, points, normalsIntoFluid);
+    pointFields_ = estimator_->result();
+    flagFeatures(surface);
+    estimateBoundary(surface);
+    aggregate(surface);
 
-    pointIncluded_.setSize(flags.size());
-    labelList countedFlags(flags.size(), Zero);
-    forAll(flags, pointi)
+    if (debug)
     {
-        pointIncluded_[pointi] = counted[pointi] && !(flags[pointi] & excluded);
-        if (counted[pointi])
-        {
-            countedFlags[pointi] = flags[pointi];
-        }
-    }
-    flagCounts_ = curvatureFlags::count(countedFlags);
-    // The one version-specific call of the library (renamed in v2206)
-#if OPENFOAM >= 2206
-    Pstream::listCombineReduce(flagCounts_, plusEqOp<label>());
-#else
-    Pstream::listCombineGather(flagCounts_, plusEqOp<label>());
-    Pstream::listCombineScatter(flagCounts_);
-#endif
-    nIncludedPoints_ = returnReduce(label(BitOps::count(pointIncluded_)), sumOp<label>());
-
-    const faceList& faces = topology.faces();
-    faceFlags_.setSize(faces.size());
-    forAll(faces, facei)
-    {
-        label faceFlags = 0;
-        for (const label pointi : faces[facei])
-        {
-            faceFlags |= flags[pointi];
-        }
-        faceFlags_[facei] = faceFlags;
-    }
-    faceIncluded_ = includedFaces(faces, flags, excluded);
-    nIncludedFaces_ = returnReduce(label(BitOps::count(faceIncluded_)), sumOp<label>());
-
-    faceAreas_.setSize(faces.size());
-    forAll(faces, facei)
-    {
-        const scalar area = faces[facei].mag(points);
-        faceAreas_[facei] = std::isfinite(area) ? area : 0;
-    }
-    const scalar totalArea = gSum(faceAreas_);
-
-    normalisedTotalCurvature_ = areaNormalise
-    (
-        faceValues(pointFields_.totalCurvature), faceAreas_, totalArea
-    );
-
-    value_ =
-        aggregate_ == aggregateType::faces
-      ? pNorm(normalisedTotalCurvature_, faceIncluded_, p_)
-      : pNorm(pointFields_.totalCurvature, pointIncluded_, p_);
-
-    if (!std::isfinite(value_))
-    {
-        // Unreachable by construction (non-finite points are excluded);
-        // kept so that no NaN can reach an optimiser
-        value_ = 0;
+        const pointSynchroniser::collectiveCounts& n =
+            surface.synchroniser().counts();
+        Info<< "curvatureConstraint: collectives of the evaluation: "
+            << n.pointExchanges << " point exchanges, "
+            << n.edgeExchanges << " edge exchanges, "
+            << n.reductions << " reductions" << endl;
     }
 
     if (sensitivities_ || gradient)
     {
-        computeGradient(topology, points, synchroniser, normalsIntoFluid);
+        computeGradient(surface, points);
     }
     else
     {
         pointGradient_.clear();
-    }
-}
-
-
-void Foam::curvatureConstraint::computeGradient
-(
-    const surfaceTopology& topology,
-    const pointField& points,
-    const pointSynchroniser& synchroniser,
-    const bool normalsIntoFluid
-)
-{
-    using namespace curvatureKernels;
-
-    const faceList& faces = topology.faces();
-    const labelList& flags = pointFields_.flags;
-    const label excluded = excludedMask();
-
-    // The aggregate (eqs. 5.14, 6.1) back to the nodal total curvature and
-    // the face areas
-    scalarField dCdTotal(topology.nPoints(), Zero);
-    scalarField dCdFaceAreas(faces.size(), Zero);
-    if (aggregate_ == aggregateType::faces)
-    {
-        const scalarField dCdNormalised
-        (
-            pNormGradient
-            (
-                normalisedTotalCurvature_, faceIncluded_, p_, value_
-            )
-        );
-        scalarField dCdFaceValues;
-        areaNormaliseAdjoint
-        (
-            dCdNormalised,
-            faceValues(pointFields_.totalCurvature),
-            faceAreas_,
-            gSum(faceAreas_),
-            dCdFaceValues,
-            dCdFaceAreas
-        );
-        pointToFaceAdjoint(faces, dCdFaceValues, flags, excluded, dCdTotal);
-    }
-    else
-    {
-        dCdTotal =
-            pNormGradient
-            (
-                pointFields_.totalCurvature, pointIncluded_, p_, value_
-            );
-    }
-
-    // Eqs. 5.5, 5.7
-    scalarField dCdH(dCdTotal.size(), Zero);
-    scalarField dCdK(dCdTotal.size(), Zero);
-    forAll(dCdTotal, pointi)
-    {
-        totalCurvatureAdjoint
-        (
-            pointFields_.H[pointi],
-            pointFields_.K[pointi],
-            dCdTotal[pointi],
-            dCdH[pointi],
-            dCdK[pointi],
-            pointFields_.area[pointi],
-            // A section point's k1, k2 are its own (4 H^2 - 2 K holds)
-            !sectionPrincipals(flags[pointi])
-        );
-    }
-
-    estimateBoundaryAdjoint(topology, synchroniser, dCdH, dCdK);
-
-    estimator_->gradient
-    (
-        topology,
-        synchroniser,
-        normalsIntoFluid,
-        pointFields_,
-        dCdH,
-        dCdK,
-        pointGradient_
-    );
-
-    // The face areas' part: this processor's faces, completed over copies
-    vectorField areaPart(topology.nPoints(), Zero);
-    addFaceAreaGradient(faces, points, dCdFaceAreas, areaPart);
-    synchroniser.sumCopies(areaPart);
-    pointGradient_ += areaPart;
-}
-
-
-void Foam::curvatureConstraint::estimateBoundary
-(
-    const surfaceTopology& topology,
-    const pointSynchroniser& synchroniser
-)
-{
-    using namespace curvatureKernels;
-
-    const label nPoints = topology.nPoints();
-    for (label pass = 0; pass < 2; ++pass)
-    {
-        scalarField sumH, sumK;
-        scalarField& count = boundaryCount_[pass];
-        neighbourSums
-        (
-            pass, topology.faces(), pointFields_.flags,
-            pass ? boundaryCount_[0] : scalarField(nPoints, Zero),
-            pointFields_.H, pointFields_.K, sumH, sumK, count
-        );
-        synchroniser.sumCopies(sumH);
-        synchroniser.sumCopies(sumK);
-        synchroniser.sumCopies(count);
-
-        forAll(count, pointi)
-        {
-            if (count[pointi] > 0)
-            {
-                pointFields_.H[pointi] = sumH[pointi]/count[pointi];
-                pointFields_.K[pointi] = sumK[pointi]/count[pointi];
-            }
-        }
-    }
-}
-
-
-void Foam::curvatureConstraint::estimateBoundaryAdjoint
-(
-    const surfaceTopology& topology,
-    const pointSynchroniser& synchroniser,
-    scalarField& dCdH,
-    scalarField& dCdK
-) const
-{
-    using namespace curvatureKernels;
-
-    // The passes in reverse: a target's dC/dH, dC/dK (complete) go to the
-    // points it took its values from
-    const label nPoints = topology.nPoints();
-    for (label pass = 1; pass >= 0; --pass)
-    {
-        const scalarField& count = boundaryCount_[pass];
-        scalarField dCdHTarget(nPoints, Zero);
-        scalarField dCdKTarget(nPoints, Zero);
-        forAll(count, pointi)
-        {
-            if (count[pointi] > 0)
-            {
-                dCdHTarget[pointi] = dCdH[pointi];
-                dCdKTarget[pointi] = dCdK[pointi];
-                dCdH[pointi] = 0;
-                dCdK[pointi] = 0;
-            }
-        }
-        synchroniser.sumCopies(dCdHTarget);
-        synchroniser.sumCopies(dCdKTarget);
-        neighbourSumsAdjoint
-        (
-            pass, topology.faces(), pointFields_.flags,
-            pass ? boundaryCount_[0] : scalarField(nPoints, Zero),
-            count, dCdHTarget, dCdKTarget, dCdH, dCdK
-        );
-    }
-}
-
-
-Foam::label Foam::curvatureConstraint::excludedMask() const
-{
-    return
-        curvatureFlags::excludedMask(includeBoundary_)
-      | (excludeFeatures_ ? label(curvatureFlags::feature) : label(0));
-}
-
-
-void Foam::curvatureConstraint::flagFeatures
-(
-    const surfaceTopology& topology,
-    const pointField& points,
-    const pointSynchroniser& synchroniser
-)
-{
-    using namespace curvatureKernels;
-
-    vectorField sums;
-    scalarField nFaces;
-    edgeNormalSums(topology, points, sums, nFaces);
-    synchroniser.sumEdgeCopies(sums);
-    synchroniser.sumEdgeCopies(nFaces);
-    const boolList feature
-    (
-        featureEdges(sums, nFaces, degToRad(featureAngle_))
-    );
-    const edgeList& edges = topology.edges();
-    forAll(edges, edgei)
-    {
-        if (feature[edgei])
-        {
-            pointFields_.flags[edges[edgei].first()] |= curvatureFlags::feature;
-            pointFields_.flags[edges[edgei].second()] |= curvatureFlags::feature;
-        }
     }
 }
 
@@ -400,10 +473,7 @@ Foam::tmp<Foam::scalarField> Foam::curvatureConstraint::faceValues
 {
     return curvatureKernels::pointToFace
     (
-        topology_->faces(),
-        pointValues,
-        pointFields_.flags,
-        excludedMask()
+        surface_->faces(), pointValues, inclusion_.pointUsable()
     );
 }
 
@@ -411,7 +481,7 @@ Foam::tmp<Foam::scalarField> Foam::curvatureConstraint::faceValues
 Foam::tmp<Foam::scalarField>
 Foam::curvatureConstraint::normalSensitivity() const
 {
-    const faceList& faces = topology_->faces();
+    const faceList& faces = surface_->faces();
     auto tresult = tmp<scalarField>::New(faces.size(), Zero);
     if (pointGradient_.size() != pointFields_.size())
     {
@@ -441,30 +511,17 @@ Foam::curvatureConstraint::normalSensitivity() const
 }
 
 
-Foam::curvatureConstraint::statistics
-Foam::curvatureConstraint::pointStatistics(const scalarUList& values) const
+const Foam::curvatureConstraint::statistics&
+Foam::curvatureConstraint::pointStatistics(const word& name) const
 {
-    scalar minValue = GREAT;
-    scalar maxValue = -GREAT;
-    scalar sum = 0;
-    forAll(values, pointi)
+    const label q = statisticsNames.find(name);
+    if (q < 0)
     {
-        if (pointIncluded_[pointi])
-        {
-            minValue = min(minValue, values[pointi]);
-            maxValue = max(maxValue, values[pointi]);
-            sum += values[pointi];
-        }
+        FatalErrorInFunction
+            << "No statistics of " << name << "; there are "
+            << flatOutput(statisticsNames) << abort(FatalError);
     }
-    reduce(minValue, minOp<scalar>());
-    reduce(maxValue, maxOp<scalar>());
-    reduce(sum, sumOp<scalar>());
-
-    if (nIncludedPoints_ == 0)
-    {
-        return statistics(Zero);
-    }
-    return statistics({minValue, maxValue, sum/nIncludedPoints_});
+    return statistics_[q];
 }
 
 // ************************************************************************* //

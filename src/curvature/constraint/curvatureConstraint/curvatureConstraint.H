@@ -15,22 +15,36 @@ Class
 Description
     From the points of a surface to the single constraint value of the
     thesis, and every field on the way: nodal curvature by an estimator,
-    face values by interpolation, area normalisation (eq. 6.1) and the
-    p-norm aggregate (eqs. 5.14, 6.2) of the total curvature k1^2 + k2^2.
-    The patchCurvature function object, the utilities and the tests all go
-    through this class.
+    the one-sided estimate at boundary points, feature points, one
+    inclusion decision (curvatureInclusion), face values, area
+    normalisation (eq. 6.1) and the p-norm aggregate (eqs. 5.14, 6.2) of
+    the total curvature k1^2 + k2^2, with the statistics of the included
+    points.  The patchCurvature function object, the utilities, the
+    adjoint objective and the tests all go through this class.
 
     The aggregate runs over
     - faces:  the area-normalised face total curvature (eq. 6.1), faces
               with at least one included point;
     - points: the nodal total curvature of the included points, each point
               counted once over processors.
-    A point is included unless it carries an excluding flag
-    (curvatureFlags); boundary points of an open surface (a wall meeting an
-    inlet) take a one-sided estimate (boundaryEstimate) and are included
-    unless includeBoundary is no.  The flags of a point shared by processors are
-    those its counting copy decided (pointSynchroniser::counted), so every
-    copy and every decomposition agree.
+
+    One evaluation, and its collectives (pointSynchroniser counts them):
+    \table
+        Step                                          | Exchanges | Reductions
+        per-face geometry (surfaceGeometry)           |           |
+        estimator: ring sums completed (one bundle)   | 1         |
+        feature edges (featureEdges)                  | 1 (edges) |
+        boundary estimate, first pass, with the flags of each point's counting copy | 1 |
+        boundary estimate, second pass                | 1         |
+        inclusion, statistics, eq. 6.1, aggregate     |           | 4
+    \endtable
+    The flags of a point are decided once: every copy of a point computes
+    them from the same completed sums, and the first pass of the boundary
+    estimate gives every copy those of its counting copy (where a rotation
+    of a cyclic could make round-off differ), so every decomposition
+    agrees.  Each later step reads the estimator's result, never changing
+    it: the boundary estimate and the features make fields of their own,
+    merged into pointFields().
 
     The outputs (nodal and face quantities) are listed, with their
     accessors, in the one table of curvatureQuantity.
@@ -70,8 +84,11 @@ SourceFiles
 #define curvatureConstraint_H
 
 #include "curvatureEstimator.H"
+#include "curvatureInclusion.H"
+#include "boundaryEstimate.H"
 #include "Enum.H"
 #include "FixedList.H"
+#include "className.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -86,14 +103,33 @@ class curvatureConstraint
 {
 public:
 
+    //- Name and debug switch (debug 1: the collectives of each evaluation)
+    ClassName("curvatureConstraint");
+
+
     // Public Data Types
 
         enum class aggregateType { faces, points };
 
         static const Enum<aggregateType> aggregateTypeNames;
 
-        //- Minimum, maximum and mean of a quantity
-        typedef FixedList<scalar, 3> statistics;
+        //- Minimum, maximum and mean of a quantity over the included points
+        struct statistics
+        {
+            scalar min = 0;
+            scalar max = 0;
+            scalar mean = 0;
+        };
+
+        //- The nodal quantities with statistics, in this order
+        static const wordList statisticsNames;
+
+
+    // Defaults of the entries
+
+        static constexpr scalar defaultP = 3;
+        static constexpr aggregateType defaultAggregate = aggregateType::faces;
+        static constexpr scalar defaultFeatureAngle = 30;
 
 
 private:
@@ -123,76 +159,57 @@ private:
 
     // Results of the last evaluate()
 
-        //- The topology of the last evaluate(), which the caller keeps
-        const surfaceTopology* topology_;
+        //- The surface of the last evaluate(), which the caller keeps
+        const curvatureSurface* surface_;
 
+        //- The per-face geometry of the last evaluation
+        surfaceGeometry geometry_;
+
+        //- The estimator's result with the boundary estimate and the
+        //  feature flags merged in
         nodalCurvature pointFields_;
+
+        boundaryEstimate boundary_;
+
+        curvatureInclusion inclusion_;
+
+        //- sum(S_f) over all processors
+        scalar totalArea_;
 
         //- Eq. 6.1 of the face total curvature
         scalarField normalisedTotalCurvature_;
 
-        //- Bitwise or of the flags of each face's points
-        labelList faceFlags_;
-
         //- dC/dx of each point (with sensitivities)
         vectorField pointGradient_;
 
-        //- Of each boundary point, the number of values its one-sided
-        //  estimate averages, in each of the two passes (boundaryEstimate)
-        FixedList<scalarField, 2> boundaryCount_;
-
-        scalarField faceAreas_;
-
-        boolList faceIncluded_;
-
-        //- Points counted here and not excluded
-        boolList pointIncluded_;
-
         scalar value_;
 
-        //- Number of points with each flag, over all processors
-        labelList flagCounts_;
-
-        label nIncludedPoints_;
-        label nIncludedFaces_;
+        FixedList<statistics, 5> statistics_;
 
 
     // Private Member Functions
 
-        //- The one-sided estimate at boundary points (boundaryEstimate)
-        void estimateBoundary
-        (
-            const surfaceTopology& topology,
-            const pointSynchroniser& synchroniser
-        );
+        //- Flag the points on sharp edges (featureEdges; one edge
+        //  exchange)
+        void flagFeatures(const curvatureSurface& surface);
 
-        //- Its adjoint: dC/dH, dC/dK of the estimated points handed to
-        //  the points they took their values from
-        void estimateBoundaryAdjoint
-        (
-            const surfaceTopology& topology,
-            const pointSynchroniser& synchroniser,
-            scalarField& dCdH,
-            scalarField& dCdK
-        ) const;
+        //- Both passes of the boundary estimate into pointFields_; the
+        //  first pass's exchange also gives every copy of a point the
+        //  flags of its counting copy
+        void estimateBoundary(const curvatureSurface& surface);
 
-        //- Flag the points on sharp edges (featureEdges)
-        void flagFeatures
-        (
-            const surfaceTopology& topology,
-            const pointField& points,
-            const pointSynchroniser& synchroniser
-        );
+        //- The inclusion, eq. 6.1, the aggregate and the statistics, with
+        //  their reductions batched
+        void aggregate(const curvatureSurface& surface);
 
         //- The reverse sweep after evaluate(): the aggregate, eqs. 6.1,
-        //  5.7 and 5.5 back to dC/dH and dC/dK, the estimator's sweep to
-        //  dC/dx, and the face areas' own part
+        //  5.7 and 5.5 back to dC/dH and dC/dK, the boundary estimate's
+        //  adjoint, the estimator's sweep to dC/dx, and the face areas'
+        //  own part
         void computeGradient
         (
-            const surfaceTopology& topology,
-            const pointField& points,
-            const pointSynchroniser& synchroniser,
-            const bool normalsIntoFluid
+            const curvatureSurface& surface,
+            const pointField& points
         );
 
 
@@ -214,8 +231,9 @@ public:
         scalar p() const { return p_; }
         aggregateType aggregate() const { return aggregate_; }
         bool includeBoundary() const { return includeBoundary_; }
+        bool excludeFeatures() const { return excludeFeatures_; }
 
-        //- The polygon treatment to build the surfaceTopology with
+        //- The polygon treatment to build the surface with
         surfaceTopology::polygonTreatment polygons() const
         {
             return polygons_;
@@ -225,9 +243,8 @@ public:
         //  (pointGradient()) with sensitivities or gradient
         void evaluate
         (
-            const surfaceTopology& topology,
+            const curvatureSurface& surface,
             const pointField& points,
-            const pointSynchroniser& synchroniser,
             const bool normalsIntoFluid,
             const bool gradient = false
         );
@@ -240,19 +257,19 @@ public:
 
         const nodalCurvature& pointFields() const { return pointFields_; }
 
+        //- What enters the constraint, and the counts
+        const curvatureInclusion& inclusion() const { return inclusion_; }
+
+        const surfaceGeometry& geometry() const { return geometry_; }
+
         //- Face values of nodal values: the mean over each face's
-        //  included points (section 6.2; zero where there is none)
+        //  usable points (section 6.2; zero where there is none)
         tmp<scalarField> faceValues(const scalarUList& pointValues) const;
 
         const scalarField& normalisedTotalCurvature() const
         {
             return normalisedTotalCurvature_;
         }
-
-        const labelList& faceFlags() const { return faceFlags_; }
-
-        //- The flags that keep a point out of the constraint value
-        label excludedMask() const;
 
         //- Whether evaluate() computes dC/dx
         bool sensitivities() const { return sensitivities_; }
@@ -268,16 +285,10 @@ public:
         //  displacement (zero at points without curvature)
         tmp<scalarField> normalSensitivity() const;
 
-        const boolList& faceIncluded() const { return faceIncluded_; }
-        const boolList& pointIncluded() const { return pointIncluded_; }
-
-        const labelList& flagCounts() const { return flagCounts_; }
-        label nIncludedPoints() const { return nIncludedPoints_; }
-        label nIncludedFaces() const { return nIncludedFaces_; }
-
-        //- Min, max, mean of nodal values over the included points of
-        //  all processors (zeros where there is none)
-        statistics pointStatistics(const scalarUList& values) const;
+        //- Min, max, mean of the nodal quantity of this name
+        //  (statisticsNames) over the included points of all processors
+        //  (zeros where there is none)
+        const statistics& pointStatistics(const word& name) const;
 };
 
 

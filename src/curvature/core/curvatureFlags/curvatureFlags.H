@@ -88,6 +88,12 @@ constexpr label section = section2D | axisymmetric;
 //- Points with these flags have no curvature (reported as zero)
 constexpr label noCurvature = isolated | nonFinite | nonPositiveArea;
 
+//- The bit number of a flag: the position of its name and count
+constexpr label bit(const label f, const label from = 0)
+{
+    return (f & (label(1) << from)) ? from : bit(f, from + 1);
+}
+
 //- The flags' names, in bit order
 const wordList& names();
 

@@ -26,10 +26,10 @@ Description
     are completed over processors.  Points on empty and wedge patches take
     the section curvature instead (curvatureEstimator).
 
-    After estimate() the intermediate quantities stay available: the
-    extended points, triangle geometry and parts (over the extended
-    points), and the per-point sums (area, normal, Laplacian, angle sum)
-    restricted to the points and completed over processors.
+    estimate() keeps what its reverse sweep reads: the extended points, the
+    triangle weights and validity, and the per-point sums (Laplacian, angle
+    sum) restricted to the points and completed over processors; the
+    reverse sweep recomputes each element from its corners.
 
 Usage
     \verbatim
@@ -93,22 +93,17 @@ class cotangent
         //- False for the zero-area or non-finite triangles (skipped)
         boolList validTriangles_;
 
-        //- A_M (eq. 2.11)
-        scalarField area_;
-
-        //- N_M, not normalised (eq. 2.13)
-        vectorField normalSum_;
-
         //- Integrated Laplace-Beltrami of the position (eq. 2.37)
         vectorField laplacian_;
 
         //- Weighted interior angles (eq. 3.2)
         scalarField angleSum_;
 
-        //- Sums over the section edges (curvatureKernels::accumulateSection)
-        vectorField sectionLaplacian_;
-        scalarField sectionLength_;
-        vectorField sectionTangent_;
+
+    // Adjoints of the last gradient()
+
+        mutable vectorField dCdLaplacian_;
+        mutable scalarField dCdAngleSum_;
 
 
     // Private Member Functions
@@ -116,15 +111,58 @@ class cotangent
         //- The corners of a triangle, from the extended points
         triple<triple<scalar>> corners(const triFace& tri) const;
 
-        //- The forward sweep: every element's contributions added to the
-        //  sums over the extended points
-        void assemble(const surfaceTopology& topology);
+
+protected:
+
+    // What the estimator provides (curvatureEstimator)
+
+        virtual void accumulate
+        (
+            const curvatureSurface& surface,
+            const surfaceGeometry& geometry,
+            const pointField& points,
+            fieldBundle& ownSums
+        );
+
+        //- Eqs. 2.38 and 3.7
+        virtual void curvatures
+        (
+            const boolList& wanted,
+            scalarField& H,
+            scalarField& K
+        ) const;
+
+        virtual void curvaturesAdjoint
+        (
+            const boolList& wanted,
+            const scalarField& dCdH,
+            const scalarField& dCdK,
+            vectorField& dCdUnitNormal,
+            scalarField& dCdArea,
+            fieldBundle& dCdOwnSums
+        ) const;
+
+        //- The sums' adjoints prolonged to the virtual centres, each
+        //  element's vector-Jacobian product, the fan weights' adjoint,
+        //  the centres restricted
+        virtual void accumulateAdjoint
+        (
+            const curvatureSurface& surface,
+            const surfaceGeometry& geometry,
+            const pointField& points,
+            const scalarField& dCdArea,
+            const vectorField& dCdNormalSum,
+            vectorField& dCdx
+        ) const;
 
 
 public:
 
     //- Runtime type information
     TypeName("cotangent");
+
+    //- The area scheme without a 'scheme' entry
+    static const word defaultScheme;
 
 
     // Constructors
@@ -138,46 +176,7 @@ public:
 
         virtual string description() const;
 
-        virtual void estimate
-        (
-            const surfaceTopology& topology,
-            const pointField& points,
-            const pointSynchroniser& synchroniser,
-            const bool normalsIntoFluid,
-            nodalCurvature& result
-        );
-
-        //- The reverse sweep: the adjoints of the point sums (eqs. 2.38,
-        //  3.7), prolonged to the virtual centres, each element's
-        //  vector-Jacobian product, the centres restricted, the copies
-        //  over processors added
-        virtual void gradient
-        (
-            const surfaceTopology& topology,
-            const pointSynchroniser& synchroniser,
-            const bool normalsIntoFluid,
-            const nodalCurvature& result,
-            const scalarField& dCdH,
-            const scalarField& dCdK,
-            vectorField& dCdx
-        ) const;
-
-
-    // Access to the intermediate quantities
-
         const areaScheme& scheme() const { return *scheme_; }
-        const pointField& extendedPoints() const { return extendedPoints_; }
-        const boolList& validTriangles() const { return validTriangles_; }
-        const scalarField& area() const { return area_; }
-        const vectorField& normalSum() const { return normalSum_; }
-        const vectorField& laplacian() const { return laplacian_; }
-        const scalarField& angleSum() const { return angleSum_; }
-        const vectorField& sectionLaplacian() const
-        {
-            return sectionLaplacian_;
-        }
-        const scalarField& sectionLength() const { return sectionLength_; }
-        const vectorField& sectionTangent() const { return sectionTangent_; }
 };
 
 

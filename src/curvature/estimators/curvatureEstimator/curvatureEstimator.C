@@ -7,8 +7,10 @@ License
 
 #include "curvatureEstimator.H"
 #include "sectionCurvature.H"
+#include "principalCurvatures.H"
 #include "curvatureFlags.H"
-#include "vertexAreas.H"
+#include "unitVector.H"
+#include "resetList.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -18,6 +20,8 @@ namespace Foam
     defineRunTimeSelectionTable(curvatureEstimator, dictionary);
 }
 
+const Foam::word Foam::curvatureEstimator::defaultName("cotangent");
+
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -25,7 +29,7 @@ namespace Foam
 {
 
 //- What both sweeps know of a section point
-struct sectionPoint
+struct sectionGeometry
 {
     bool valid;
     vector normal;          // the section normal, not normalised
@@ -38,9 +42,9 @@ struct sectionPoint
 };
 
 
-static sectionPoint sectionOf
+static sectionGeometry sectionOf
 (
-    const edgeCompletion& edges,
+    const edgeCompletion& completion,
     const label pointi,
     const point& p,
     const vector& normalSum,
@@ -52,14 +56,14 @@ static sectionPoint sectionOf
 {
     using namespace curvatureKernels;
 
-    sectionPoint s;
+    sectionGeometry s;
     s.valid = false;
     s.k1 = s.k2 = s.r = 0;
     s.revolution = false;
     s.unitRadial = s.unitNormal = Zero;
 
     // The normal of the section curve: in the section (and mirror) planes
-    s.normal = edges.sectionNormal(pointi, normalSum, tangent);
+    s.normal = completion.sectionNormal(pointi, normalSum, tangent);
     const scalar magN = mag(s.normal);
     if (!(length > 0) || !(magN > 0))
     {
@@ -69,9 +73,9 @@ static sectionPoint sectionOf
     s.unitNormal = orientation*s.normal/magN;
     s.k1 = sectionCurvature(laplacian, s.unitNormal, length);
 
-    if (edges.kind(pointi) & curvatureFlags::axisymmetric)
+    if (completion.kind(pointi) & curvatureFlags::axisymmetric)
     {
-        s.r = edges.radial(p, s.unitRadial);
+        s.r = completion.radial(p, s.unitRadial);
 
         // On the axis both directions are meridians; the threshold only
         // keeps 1/r finite (not differentiable there)
@@ -87,31 +91,27 @@ static sectionPoint sectionOf
 } // End namespace Foam
 
 
-// * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-bool Foam::curvatureEstimator::sectionCurvatures
+bool Foam::curvatureEstimator::sectionPoint
 (
-    const edgeCompletion& edges,
+    const edgeCompletion& completion,
     const label pointi,
     const point& p,
-    const vector& normalSum,
-    const vector& laplacian,
-    const scalar length,
-    const vector& tangent,
-    const scalar orientation,
     vector& unitNormal,
     scalar& H,
     scalar& K,
-    scalar& principal1,
-    scalar& principal2
-)
+    scalar& k1,
+    scalar& k2
+) const
 {
-    const sectionPoint s
+    const sectionGeometry s
     (
         sectionOf
         (
-            edges, pointi, p, normalSum, laplacian, length, tangent,
-            orientation
+            completion, pointi, p, normalSum_[pointi],
+            sectionLaplacian_[pointi], sectionLength_[pointi],
+            sectionTangent_[pointi], orientation_
         )
     );
     if (!s.valid)
@@ -124,22 +124,17 @@ bool Foam::curvatureEstimator::sectionCurvatures
 
     // Known here: eq. 5.5 would take them back from H and K through a root
     // that amplifies round-off to its square root at an umbilic (a sphere)
-    principal1 = max(s.k1, s.k2);
-    principal2 = min(s.k1, s.k2);
+    k1 = max(s.k1, s.k2);
+    k2 = min(s.k1, s.k2);
     return true;
 }
 
 
-void Foam::curvatureEstimator::sectionCurvaturesAdjoint
+void Foam::curvatureEstimator::sectionPointAdjoint
 (
-    const edgeCompletion& edges,
+    const edgeCompletion& completion,
     const label pointi,
     const point& p,
-    const vector& normalSum,
-    const vector& laplacian,
-    const scalar length,
-    const vector& tangent,
-    const scalar orientation,
     const scalar dCdH,
     const scalar dCdK,
     vector& dCdNormalSum,
@@ -147,22 +142,22 @@ void Foam::curvatureEstimator::sectionCurvaturesAdjoint
     scalar& dCdLength,
     vector& dCdTangent,
     vector& dCdPoint
-)
+) const
 {
-    using namespace curvatureKernels;
-
     dCdNormalSum = Zero;
     dCdLaplacian = Zero;
     dCdLength = 0;
     dCdTangent = Zero;
     dCdPoint = Zero;
 
-    const sectionPoint s
+    const scalar length = sectionLength_[pointi];
+    const vector& laplacian = sectionLaplacian_[pointi];
+    const sectionGeometry s
     (
         sectionOf
         (
-            edges, pointi, p, normalSum, laplacian, length, tangent,
-            orientation
+            completion, pointi, p, normalSum_[pointi], laplacian, length,
+            sectionTangent_[pointi], orientation_
         )
     );
     if (!s.valid)
@@ -179,14 +174,14 @@ void Foam::curvatureEstimator::sectionCurvaturesAdjoint
     {
         // k2 = -(n . e_r)/r
         dCdUnitNormal -= dCdk2*s.unitRadial/s.r;
-        dCdPoint = edges.radialAdjoint
+        dCdPoint = completion.radialAdjoint
         (
             p,
             dCdk2*(s.unitNormal & s.unitRadial)/sqr(s.r),
             -dCdk2*s.unitNormal/s.r
         );
     }
-    else if (edges.kind(pointi) & curvatureFlags::axisymmetric)
+    else if (completion.kind(pointi) & curvatureFlags::axisymmetric)
     {
         // On the axis k2 = k1
         dCdk1 += dCdk2;
@@ -197,12 +192,22 @@ void Foam::curvatureEstimator::sectionCurvaturesAdjoint
     dCdUnitNormal += dCdk1*laplacian/length;
     dCdLength = -dCdk1*s.k1/length;
 
-    const vector dCdn = unitNormalAdjoint(s.normal, dCdUnitNormal, orientation);
-    edges.sectionNormalAdjoint
+    const vector dCdn =
+        unitVector::adjoint(s.normal, orientation_*dCdUnitNormal);
+    completion.sectionNormalAdjoint
     (
-        pointi, normalSum, tangent, dCdn, dCdNormalSum, dCdTangent
+        pointi, normalSum_[pointi], sectionTangent_[pointi], dCdn,
+        dCdNormalSum, dCdTangent
     );
 }
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::curvatureEstimator::curvatureEstimator(const dictionary&)
+:
+    orientation_(1)
+{}
 
 
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
@@ -214,7 +219,7 @@ Foam::autoPtr<Foam::curvatureEstimator> Foam::curvatureEstimator::New
 {
     const word estimatorName
     (
-        dict.getOrDefault<word>("estimator", "cotangent")
+        dict.getOrDefault<word>("estimator", defaultName)
     );
 
     auto cstrIter = dictionaryConstructorTablePtr_->cfind(estimatorName);
@@ -237,6 +242,254 @@ Foam::autoPtr<Foam::curvatureEstimator> Foam::curvatureEstimator::New
 Foam::wordList Foam::curvatureEstimator::names()
 {
     return dictionaryConstructorTablePtr_->sortedToc();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::curvatureEstimator::estimate
+(
+    const curvatureSurface& surface,
+    const surfaceGeometry& geometry,
+    const pointField& points,
+    const bool normalsIntoFluid
+)
+{
+    using namespace curvatureKernels;
+
+    // Patch convention: the node normal points out of the fluid
+    orientation_ = normalsIntoFluid ? -1 : 1;
+
+    const edgeCompletion& completion = surface.completion();
+    const label nPoints = surface.nPoints();
+
+    result_.resize(nPoints);
+    labelList& flags = result_.flags;
+    flags = surface.topology().pointFlags();
+    forAll(points, pointi)
+    {
+        flags[pointi] |= completion.kind(pointi);
+
+        const point& p = points[pointi];
+        if
+        (
+            !std::isfinite(p.x())
+         || !std::isfinite(p.y())
+         || !std::isfinite(p.z())
+        )
+        {
+            flags[pointi] |= curvatureFlags::nonFinite;
+        }
+    }
+
+    // Every ring sum of a point, the estimator's and the sections', over
+    // processors and mirrors in one exchange
+    fieldBundle sums;
+    accumulate(surface, geometry, points, sums);
+    accumulateSection
+    (
+        completion.sectionEdges(), points,
+        sectionLaplacian_, sectionLength_, sectionTangent_
+    );
+    sums.add(area_).add(normalSum_).add(degenerate_)
+        .add(sectionLaplacian_).add(sectionLength_).add(sectionTangent_);
+    surface.completeRingSums(sums);
+
+    // A mirror doubles the count of invalid elements: still > 0
+    boolList wanted(nPoints, false);
+    estimated_.setSize(nPoints);
+    estimated_ = false;
+    for (label pointi = 0; pointi < nPoints; ++pointi)
+    {
+        if (degenerate_[pointi] > 0)
+        {
+            flags[pointi] |= curvatureFlags::degenerate;
+        }
+        if (flags[pointi] & curvatureFlags::noCurvature)
+        {
+            continue;
+        }
+        const scalar A = area_[pointi];
+        const scalar normalMag = mag(normalSum_[pointi]);
+        if (!(A > 0) || !(normalMag > 0))
+        {
+            flags[pointi] |= curvatureFlags::nonPositiveArea;
+            continue;
+        }
+        result_.area[pointi] = A;
+        result_.normal[pointi] = orientation_*normalSum_[pointi]/normalMag;
+        wanted[pointi] = !(flags[pointi] & curvatureFlags::section);
+    }
+
+    scalarField H(nPoints, Zero);
+    scalarField K(nPoints, Zero);
+    curvatures(wanted, H, K);
+
+    for (label pointi = 0; pointi < nPoints; ++pointi)
+    {
+        if (!(result_.area[pointi] > 0))
+        {
+            continue;
+        }
+
+        scalar k1 = 0;
+        scalar k2 = 0;
+        bool valid = true;
+        if (wanted[pointi])
+        {
+            valid = std::isfinite(H[pointi]) && std::isfinite(K[pointi]);
+            if (valid && principalCurvatures
+                (
+                    H[pointi], K[pointi], result_.area[pointi], k1, k2
+                ))
+            {
+                flags[pointi] |= curvatureFlags::umbilicClamped;
+            }
+        }
+        else
+        {
+            // A section swept along a direction the mesh does not resolve
+            valid = sectionPoint
+            (
+                completion, pointi, points[pointi], result_.normal[pointi],
+                H[pointi], K[pointi], k1, k2
+            );
+            valid = valid && std::isfinite(H[pointi]) && std::isfinite(K[pointi]);
+        }
+
+        if (!valid)
+        {
+            flags[pointi] |= curvatureFlags::degenerate;
+            result_.area[pointi] = 0;
+            result_.normal[pointi] = Zero;
+            continue;
+        }
+
+        estimated_[pointi] = true;
+        result_.H[pointi] = H[pointi];
+        result_.K[pointi] = K[pointi];
+        result_.k1[pointi] = k1;
+        result_.k2[pointi] = k2;
+        result_.totalCurvature[pointi] = totalCurvature(k1, k2);
+    }
+}
+
+
+void Foam::curvatureEstimator::gradient
+(
+    const curvatureSurface& surface,
+    const surfaceGeometry& geometry,
+    const pointField& points,
+    const scalarField& dCdH,
+    const scalarField& dCdK,
+    const scalarField& dCdArea,
+    vectorField& dCdx
+) const
+{
+    const label nPoints = surface.nPoints();
+    const edgeCompletion& completion = surface.completion();
+    const boolList& counted = surface.synchroniser().counted();
+
+    // Every copy of a point computed its values from the same completed
+    // sums: their adjoint is the total over the copies
+    scalarField dCdHTotal(dCdH);
+    scalarField dCdKTotal(dCdK);
+    scalarField dCdAreaTotal(dCdArea.size() ? dCdArea : scalarField(nPoints, Zero));
+    {
+        fieldBundle copies;
+        surface.synchroniser().sumCopies
+        (
+            copies.add(dCdHTotal).add(dCdKTotal).add(dCdAreaTotal)
+        );
+    }
+    forAll(estimated_, pointi)
+    {
+        if (!estimated_[pointi])
+        {
+            // No curvature computed there: its values are constants
+            dCdHTotal[pointi] = 0;
+            dCdKTotal[pointi] = 0;
+            dCdAreaTotal[pointi] = 0;
+        }
+    }
+
+    boolList wanted(estimated_);
+    forAll(wanted, pointi)
+    {
+        wanted[pointi] =
+            estimated_[pointi]
+        && !(result_.flags[pointi] & curvatureFlags::section);
+    }
+
+    // The estimator's sums, then the base's: A_M, n_M
+    vectorField dCdUnitNormal(nPoints, Zero);
+    fieldBundle dCdSums;
+    curvaturesAdjoint
+    (
+        wanted, dCdHTotal, dCdKTotal, dCdUnitNormal, dCdAreaTotal, dCdSums
+    );
+
+    vectorField dCdNormalSum(nPoints, Zero);
+    vectorField dCdSectionLaplacian(nPoints, Zero);
+    scalarField dCdSectionLength(nPoints, Zero);
+    vectorField dCdSectionTangent(nPoints, Zero);
+    // The dependence on a point's own position, counted by one copy
+    vectorField dCdOwnPosition(nPoints, Zero);
+    forAll(estimated_, pointi)
+    {
+        if (wanted[pointi])
+        {
+            dCdNormalSum[pointi] = unitVector::adjoint
+            (
+                normalSum_[pointi], orientation_*dCdUnitNormal[pointi]
+            );
+        }
+        else if (estimated_[pointi])
+        {
+            vector dCdPoint;
+            sectionPointAdjoint
+            (
+                completion, pointi, points[pointi],
+                dCdHTotal[pointi], dCdKTotal[pointi],
+                dCdNormalSum[pointi], dCdSectionLaplacian[pointi],
+                dCdSectionLength[pointi], dCdSectionTangent[pointi], dCdPoint
+            );
+            if (counted[pointi])
+            {
+                dCdOwnPosition[pointi] = dCdPoint;
+            }
+        }
+    }
+
+    // The mirror images of the rings: every local part of a sum entered
+    // it also mirrored (the copies' parts entered it once: no sum here)
+    dCdSums.add(dCdAreaTotal).add(dCdNormalSum)
+        .add(dCdSectionLaplacian).add(dCdSectionLength).add(dCdSectionTangent);
+    for (scalarField& values : dCdSums.scalars)
+    {
+        completion.mirror(values);
+    }
+    for (vectorField& values : dCdSums.vectors)
+    {
+        completion.mirror(values);
+    }
+
+    resetList(dCdx, nPoints);
+    accumulateAdjoint
+    (
+        surface, geometry, points, dCdAreaTotal, dCdNormalSum, dCdx
+    );
+
+    // The section edges' sums, and the points' own positions
+    curvatureKernels::accumulateSectionAdjoint
+    (
+        completion.sectionEdges(), points,
+        dCdSectionLaplacian, dCdSectionLength, dCdSectionTangent, dCdx
+    );
+    dCdx += dCdOwnPosition;
+
+    // This processor's elements gave its part; the copies add up
+    surface.synchroniser().sumCopies(dCdx);
 }
 
 // ************************************************************************* //

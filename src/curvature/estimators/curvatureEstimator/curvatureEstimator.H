@@ -13,20 +13,43 @@ Class
     Foam::curvatureEstimator
 
 Description
-    Abstract base of the nodal curvature estimators: from the positions of a
-    surface whose topology is built once, the nodal H, K, principal and
-    total curvature with flags (nodalCurvature).  Selected by the entry
+    Abstract base of the nodal curvature estimators, selected by the entry
     'estimator' through a run-time selection table; the thesis's family is
     'cotangent' (the default), which takes an area scheme.
 
-    An estimator accumulates local sums, completes them across processors
-    through a pointSynchroniser, and keeps its intermediate quantities after
-    estimate() so that a backward (sensitivity) pass can reach them.
+    The contract.  estimate() and gradient() are the base's; an estimator
+    provides the four steps in the middle:
+    \table
+        Step                     | Who     | What
+        flags                    | base    | topology, patch-edge kinds, non-finite points
+        accumulate()             | derived | this processor's part of the ring sums: A_M, N_M (base fields area_, normalSum_), the number of invalid elements at each point (degenerate_), and its own sums (in the bundle it returns)
+        completion               | base    | every ring sum of the point over processors and mirrors, in one exchange (curvatureSurface::completeRingSums)
+        orientation, checks      | base    | n_M = s N_M/|N_M|; A_M <= 0 or N_M = 0 is nonPositiveArea, an invalid element degenerate
+        curvatures()             | derived | H and K of the points it is asked for, from its completed sums and n_M
+        sections                 | base    | points on empty and wedge patches: the section curve and the revolution (curvatureKernels::sectionCurvature)
+        checks, principal        | base    | non-finite H or K is degenerate; k1, k2 (eq. 5.5) and the total curvature (eq. 5.7)
+    \endtable
+    and for the reverse sweep (dC/dx from dC/dH, dC/dK and dC/dA_M):
+    \table
+        Step                     | Who     | What
+        copies                   | base    | each copy's part summed (every copy computed its values from the same sums)
+        sections, orientation    | base    | the section's adjoint; dC/dN_M from dC/dn_M
+        curvaturesAdjoint()      | derived | dC/d(its sums), dC/dn_M and dC/dA_M of curvatures()
+        mirrors                  | base    | the mirror images' adjoint of every ring sum
+        accumulateAdjoint()      | derived | dC/dx of this processor's elements from dC/d(every ring sum)
+        copies                   | base    | the processors' parts of dC/dx summed
+    \endtable
+    The result (result()) is the estimator's own: no later step changes it
+    (the boundary estimate and the features make fields of their own in
+    curvatureConstraint), and the reverse sweep reads only what this
+    estimate() kept.  estimated() marks the points that have a curvature
+    value: the reverse sweep differentiates those and only those.
 
-    Points on empty and wedge patches (curvatureFlags::section) take the
-    curvature of the section curve and of the revolution
-    (sectionCurvatures(), curvatureKernels::sectionCurvature), whatever the
-    estimator: the mesh does not resolve the other direction.
+    Sign: normalsIntoFluid says the faces' normals point into the fluid (a
+    surface file whose normals point away from a body); false for an
+    OpenFOAM patch, whose normals point out of the fluid.  The unit normal
+    n_M then points out of the fluid and H > 0 where the wall is convex
+    seen from the fluid.
 
 Usage
     \verbatim
@@ -42,10 +65,9 @@ SourceFiles
 #ifndef curvatureEstimator_H
 #define curvatureEstimator_H
 
-#include "surfaceTopology.H"
-#include "pointSynchroniser.H"
+#include "curvatureSurface.H"
+#include "surfaceGeometry.H"
 #include "nodalCurvature.H"
-#include "edgeCompletion.H"
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
@@ -63,47 +85,60 @@ class curvatureEstimator
 {
 protected:
 
-    // Protected Member Functions
+    // Protected Data: the base's ring sums, which accumulate() fills with
+    // this processor's parts over the local points
 
-        //- H and K of a section point from its sums over the section
-        //  edges (curvatureKernels::accumulateSection, completed over
-        //  processors): k1 of the section curve; k2 = 0 (2D) or of the
-        //  revolution (axisymmetric), k2 = k1 on the axis; H = (k1 + k2)/2,
-        //  K = k1 k2, and the principal curvatures (principal1 >=
-        //  principal2).  The unit normal is the section's
-        //  (edgeCompletion::sectionNormal of normalSum), times orientation.
-        //  False where the section or the normal vanishes.
-        static bool sectionCurvatures
+        //- A_M (eq. 2.11)
+        scalarField area_;
+
+        //- N_M, not normalised (eq. 2.13)
+        vectorField normalSum_;
+
+        //- Number of invalid elements of the point (> 0: degenerate)
+        scalarField degenerate_;
+
+
+private:
+
+    // Private Data
+
+        //- +1 if n_M = N_M/|N_M| points out of the fluid, -1 if into it
+        scalar orientation_;
+
+        //- Sums over the section edges (curvatureKernels::accumulateSection)
+        vectorField sectionLaplacian_;
+        scalarField sectionLength_;
+        vectorField sectionTangent_;
+
+        nodalCurvature result_;
+
+        //- Points with a curvature value
+        boolList estimated_;
+
+
+    // Private Member Functions
+
+        //- H, K, k1, k2 and the unit normal of a section point from its
+        //  sums; false where the section or the normal vanishes
+        bool sectionPoint
         (
-            const edgeCompletion& edges,
+            const edgeCompletion& completion,
             const label pointi,
             const point& p,
-            const vector& normalSum,
-            const vector& laplacian,
-            const scalar length,
-            const vector& tangent,
-            const scalar orientation,
             vector& unitNormal,
             scalar& H,
             scalar& K,
-            scalar& principal1,
-            scalar& principal2
-        );
+            scalar& k1,
+            scalar& k2
+        ) const;
 
-        //- The adjoint of sectionCurvatures: from dC/dH and dC/dK of the
-        //  point to dC/d(normalSum) and dC/d(the section sums) (to be
-        //  completed like the sums), and dC/dp of the point's own position
-        //  (the distance to a wedge's axis)
-        static void sectionCurvaturesAdjoint
+        //- The adjoint of sectionPoint: dC/dN_M, dC/d(the section sums)
+        //  and dC/dp of the point's own position (a wedge's radius)
+        void sectionPointAdjoint
         (
-            const edgeCompletion& edges,
+            const edgeCompletion& completion,
             const label pointi,
             const point& p,
-            const vector& normalSum,
-            const vector& laplacian,
-            const scalar length,
-            const vector& tangent,
-            const scalar orientation,
             const scalar dCdH,
             const scalar dCdK,
             vector& dCdNormalSum,
@@ -111,7 +146,70 @@ protected:
             scalar& dCdLength,
             vector& dCdTangent,
             vector& dCdPoint
-        );
+        ) const;
+
+
+protected:
+
+    // Protected Member Functions
+
+        scalar orientation() const { return orientation_; }
+
+        //- The estimate so far (flags, the unit normals and areas are set
+        //  when curvatures() is called)
+        const nodalCurvature& partialResult() const { return result_; }
+
+
+    // What an estimator provides
+
+        //- This processor's part of the ring sums over the local points
+        //  (the local faces only): area_, normalSum_ and degenerate_ sized
+        //  to the points and filled; its own sums added to ownSums, which
+        //  the base completes in the same exchange
+        virtual void accumulate
+        (
+            const curvatureSurface& surface,
+            const surfaceGeometry& geometry,
+            const pointField& points,
+            fieldBundle& ownSums
+        ) = 0;
+
+        //- H and K at the points where wanted (not section points, A_M
+        //  and |N_M| > 0), from the completed sums and the unit normals of
+        //  partialResult()
+        virtual void curvatures
+        (
+            const boolList& wanted,
+            scalarField& H,
+            scalarField& K
+        ) const = 0;
+
+        //- The adjoint of curvatures() at the wanted points: dC/dn_M and
+        //  dC/dA_M added to (zero elsewhere), and dC/d(its own sums) as a
+        //  bundle of its own fields, sized and set here, which the base
+        //  completes through the mirrors' adjoint
+        virtual void curvaturesAdjoint
+        (
+            const boolList& wanted,
+            const scalarField& dCdH,
+            const scalarField& dCdK,
+            vectorField& dCdUnitNormal,
+            scalarField& dCdArea,
+            fieldBundle& dCdOwnSums
+        ) const = 0;
+
+        //- dC/dx of this processor's part of the sums (added to dCdx over
+        //  the local points) from dC/dA_M, dC/dN_M, dC/d(degenerate: none)
+        //  and dC/d(its own sums) as curvaturesAdjoint returned them
+        virtual void accumulateAdjoint
+        (
+            const curvatureSurface& surface,
+            const surfaceGeometry& geometry,
+            const pointField& points,
+            const scalarField& dCdArea,
+            const vectorField& dCdNormalSum,
+            vectorField& dCdx
+        ) const = 0;
 
 
 public:
@@ -132,9 +230,13 @@ public:
         );
 
 
+    //- The estimator without an 'estimator' entry
+    static const word defaultName;
+
+
     // Constructors
 
-        explicit curvatureEstimator(const dictionary&) {}
+        explicit curvatureEstimator(const dictionary&);
 
 
     // Selectors
@@ -159,39 +261,39 @@ public:
         //- One line saying what estimates, for logs
         virtual string description() const = 0;
 
-        //- Nodal curvature of the points: H, K (and k1, k2 where they
-        //  come from a section), flags, normals and areas; the principal
-        //  and total curvature follow from H and K in curvatureConstraint,
-        //  whatever the estimator.
-        //  normalsIntoFluid: the faces' normals point into the fluid (a
-        //  surface file whose normals point away from a body); false for
-        //  an OpenFOAM patch, whose normals point out of the fluid.
-        virtual void estimate
+        //- Nodal curvature of the points: H, K, k1, k2, total curvature,
+        //  unit normals, areas, flags (result())
+        void estimate
         (
-            const surfaceTopology& topology,
+            const curvatureSurface& surface,
+            const surfaceGeometry& geometry,
             const pointField& points,
-            const pointSynchroniser& synchroniser,
-            const bool normalsIntoFluid,
-            nodalCurvature& result
-        ) = 0;
+            const bool normalsIntoFluid
+        );
 
-        //- The derivative dC/dx of a function C of the nodal H and K, from
-        //  dC/dH and dC/dK (each processor's part at its copies of a
-        //  point; zero where C does not depend on it), after estimate()
-        //  with the same topology, synchroniser and orientation.  dC/dx is
-        //  complete and the same on every copy of a point.  At a switch
-        //  (an area scheme's branch, a clamp) it is the derivative of the
-        //  branch taken.
-        virtual void gradient
+        //- The result of the last estimate()
+        const nodalCurvature& result() const { return result_; }
+
+        //- The points of the last estimate() with a curvature value
+        const boolList& estimated() const { return estimated_; }
+
+        //- dC/dx of a function C of the result's H, K and A_M, from dC/dH,
+        //  dC/dK and dC/dA_M (each processor's part at its copies of a
+        //  point; zero where C does not depend on it; dCdArea may be
+        //  empty), after estimate() with the same surface, geometry and
+        //  points.  dC/dx is complete and the same on every copy of a
+        //  point.  At a switch (an area scheme's branch, a clamp) it is
+        //  the derivative of the branch taken.
+        void gradient
         (
-            const surfaceTopology& topology,
-            const pointSynchroniser& synchroniser,
-            const bool normalsIntoFluid,
-            const nodalCurvature& result,
+            const curvatureSurface& surface,
+            const surfaceGeometry& geometry,
+            const pointField& points,
             const scalarField& dCdH,
             const scalarField& dCdK,
+            const scalarField& dCdArea,
             vectorField& dCdx
-        ) const = 0;
+        ) const;
 };
 
 

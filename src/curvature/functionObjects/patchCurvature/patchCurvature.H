@@ -163,7 +163,7 @@ SourceFiles
 #include "fvMeshFunctionObject.H"
 #include "writeFile.H"
 #include "curvatureConstraint.H"
-#include "curvatureQuantity.H"
+#include "registeredCurvatureFields.H"
 #include "patchSurface.H"
 #include "autoPtr.H"
 
@@ -192,12 +192,6 @@ class patchCurvature
         //- The selected patches
         labelList patchIDs_;
 
-        //- The quantities kept as fields in the registry
-        curvatureQuantity::selection fields_;
-
-        //- First part of the field names: \<result\>:\<quantity\>
-        word resultName_;
-
         //- Write the fields at write times
         bool writeFields_;
 
@@ -206,25 +200,21 @@ class patchCurvature
 
         autoPtr<curvatureConstraint> constraint_;
 
+        //- The selected quantities as registered fields
+        autoPtr<registeredCurvatureFields> fields_;
 
-    // Patch addressing, built on first use and after topology changes
-
+        //- The surface of the selected patches, built on first use and
+        //  after topology changes
         autoPtr<patchSurface> surface_;
 
         //- A warning about excluded points has been given
         bool warned_;
 
-        //- Number of evaluations so far
+        //- Number of evaluations since the last read
         label nEvaluations_;
 
 
     // Private Member Functions
-
-        //- The entries of every function object
-        static const wordList& functionObjectKeywords();
-
-        //- The entries of this one (with those of the constraint)
-        wordList ownKeywords() const;
 
         //- True where the 'fields' entry names patches (the positional
         //  form of #includeFunc) rather than output quantities
@@ -234,53 +224,8 @@ class patchCurvature
         //  form); no face on them is a FatalIOError
         labelList selectPatches(const dictionary& dict) const;
 
-        //- Build the surface of the selected patches
-        void buildTopology();
-
         //- Write the file header
         void writeFileHeader(Ostream& os);
-
-        //- Warn once, with the reasons, when points are excluded for bad
-        //  geometry, when more than a tenth of the points are out of the
-        //  constraint, or when a patch has no point in it
-        void checkFlags();
-
-        //- The name of a quantity's field in the registry
-        word fieldName(const curvatureQuantity& q) const;
-
-        //- The quantity's field in the registry, made on first use
-        template<class FieldType, class MeshType>
-        FieldType& registeredField
-        (
-            const curvatureQuantity& q,
-            const MeshType& fieldMesh,
-            const word& patchFieldType
-        );
-
-        //- Face values into a volField on the selected patches
-        template<class Type>
-        void storeFaceField
-        (
-            const curvatureQuantity& q,
-            const Field<Type>& faceValues
-        );
-
-        //- Nodal values into a pointField
-        template<class Type>
-        void storePointField
-        (
-            const curvatureQuantity& q,
-            const Field<Type>& pointValues
-        );
-
-        template<class Type>
-        void storeField(const curvatureQuantity& q, const Field<Type>& values);
-
-        //- The selected quantities of the last evaluation into the registry
-        void storeFields();
-
-        //- Remove every field of this function object from the registry
-        void clearFields();
 
         //- No copy construct
         patchCurvature(const patchCurvature&) = delete;
@@ -306,8 +251,8 @@ public:
         );
 
 
-    //- Destructor: the fields leave the registry
-    virtual ~patchCurvature();
+    //- Destructor
+    virtual ~patchCurvature() = default;
 
 
     // Member Functions
@@ -322,13 +267,13 @@ public:
         virtual bool write();
 
         //- The mesh topology changed: select the patches again and
-        //  rebuild the patch addressing on the next execution
+        //  rebuild the surface on the next execution
         void topologyChanged();
 
         //- topologyChanged()
         virtual void updateMesh(const mapPolyMesh& mpm);
 
-        //- Nothing to do: the geometry is recomputed at every execution
+        //- Nothing to do: the geometry is computed at every execution
         virtual void movePoints(const polyMesh& mesh);
 
         //- The constraint evaluator with the results of the last execution

@@ -7,6 +7,8 @@ License
 
 #include "curvatureOptions.H"
 #include "areaScheme.H"
+#include "cotangent.H"
+#include "curvatureConstraint.H"
 #include "curvatureQuantity.H"
 #include "surfaceTopology.H"
 
@@ -44,14 +46,26 @@ void Foam::curvatureOptions::addOptions()
     (
         "scheme",
         "name",
-        "Area scheme: " + spaced(areaScheme::names()) + " (default SGAC)"
+        "Area scheme: " + spaced(areaScheme::names())
+      + " (default " + curvatureEstimators::cotangent::defaultScheme + ')'
     );
-    argList::addOption("p", "value", "p-norm exponent > 0 (default 3)");
+    argList::addOption
+    (
+        "p",
+        "value",
+        "p-norm exponent > 0 (default "
+      + Foam::name(curvatureConstraint::defaultP) + ')'
+    );
     argList::addOption
     (
         "aggregate",
         "faces|points",
-        "What the p-norm runs over (default faces)"
+        "What the p-norm runs over (default "
+      + curvatureConstraint::aggregateTypeNames
+        [
+            curvatureConstraint::defaultAggregate
+        ]
+      + ')'
     );
     argList::addOption
     (
@@ -76,7 +90,8 @@ void Foam::curvatureOptions::addOptions()
     (
         "featureAngle",
         "degrees",
-        "Crease angle that flags a point as on a sharp edge (default 30)"
+        "Crease angle that flags a point as on a sharp edge (default "
+      + Foam::name(curvatureConstraint::defaultFeatureAngle) + ')'
     );
     argList::addBoolOption
     (
@@ -121,9 +136,18 @@ void Foam::curvatureOptions::addEntries
             dict.add(option, args.get<scalar>(option));
         }
     }
-    dict.add("includeBoundary", !args.found("excludeBoundary"));
-    dict.add("sensitivities", args.found("sensitivities"));
-    dict.add("excludeFeatures", args.found("excludeFeatures"));
+    if (args.found("excludeBoundary"))
+    {
+        dict.add("includeBoundary", Switch(false));
+    }
+    if (args.found("sensitivities"))
+    {
+        dict.add("sensitivities", Switch(true));
+    }
+    if (args.found("excludeFeatures"))
+    {
+        dict.add("excludeFeatures", Switch(true));
+    }
     if (args.found("fields"))
     {
         dict.add("fields", args.getList<word>("fields"));

@@ -6,24 +6,61 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "curvatureOutput.H"
-#include "curvatureFlags.H"
 #include "OFstream.H"
 #include "foamVtkSurfaceWriter.H"
-#include "IOmanip.H"
-#include <sstream>
+#include "PatchTools.H"
+#include "globalIndex.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
 namespace Foam
 {
 
-//- The selected quantities at points (or faces) as VTK arrays
+//- The values of a quantity on the merged surface (on the master): face
+//  values in processor order, point values at each processor's unique
+//  points (uniquePoints, local indices)
+template<class Type>
+static tmp<Field<Type>> merged
+(
+    const Field<Type>& values,
+    const bool onPoints,
+    const labelList& uniquePoints,
+    const globalIndex& globalPoints,
+    const globalIndex& globalFaces
+)
+{
+    if (!Pstream::parRun())
+    {
+        return tmp<Field<Type>>(new Field<Type>(values));
+    }
+    auto tresult = tmp<Field<Type>>::New();
+    if (onPoints)
+    {
+        globalPoints.gather
+        (
+            Field<Type>(UIndirectList<Type>(values, uniquePoints)),
+            tresult.ref()
+        );
+    }
+    else
+    {
+        globalFaces.gather(values, tresult.ref());
+    }
+    return tresult;
+}
+
+
+//- The selected quantities at points (or faces) as VTK arrays of the
+//  merged surface (writer on the master only)
 static void writeVtkArrays
 (
-    vtk::surfaceWriter& writer,
+    vtk::surfaceWriter* writer,
     const curvatureConstraint& constraint,
     const curvatureQuantity::selection& quantities,
-    const bool onPoints
+    const bool onPoints,
+    const labelList& uniquePoints,
+    const globalIndex& globalPoints,
+    const globalIndex& globalFaces
 )
 {
     for (const curvatureQuantity& q : quantities)
@@ -34,12 +71,95 @@ static void writeVtkArrays
         }
         if (q.isVector())
         {
-            writer.write(q.shortName, q.vectorValues(constraint)());
+            const tmp<vectorField> values
+            (
+                merged
+                (
+                    q.vectorValues(constraint)(), onPoints, uniquePoints,
+                    globalPoints, globalFaces
+                )
+            );
+            if (writer)
+            {
+                writer->write(q.shortName, values());
+            }
         }
         else
         {
-            writer.write(q.shortName, q.scalarValues(constraint)());
+            const tmp<scalarField> values
+            (
+                merged
+                (
+                    q.scalarValues(constraint)(), onPoints, uniquePoints,
+                    globalPoints, globalFaces
+                )
+            );
+            if (writer)
+            {
+                writer->write(q.shortName, values());
+            }
         }
+    }
+}
+
+
+//- Write the (merged) surface with the selected quantities
+static void writeMergedVtk
+(
+    const fileName& file,
+    const pointField& points,
+    const faceList& faces,
+    const curvatureConstraint& constraint,
+    const curvatureQuantity::selection& quantities,
+    const labelList& uniquePoints,
+    const globalIndex& globalPoints,
+    const globalIndex& globalFaces
+)
+{
+    autoPtr<vtk::surfaceWriter> writer;
+    if (Pstream::master())
+    {
+        writer.reset
+        (
+            new vtk::surfaceWriter
+            (
+                points,
+                faces,
+                vtk::formatType::INLINE_ASCII,
+                file.lessExt(),
+                false
+            )
+        );
+        writer->writeGeometry();
+    }
+
+    const curvatureQuantity::selection pointQuantities
+    (
+        curvatureQuantity::at(curvatureQuantity::location::point, quantities)
+    );
+
+    // VTK wants the cell data first
+    if (writer)
+    {
+        writer->beginCellData(quantities.size() - pointQuantities.size());
+    }
+    writeVtkArrays
+    (
+        writer.get(), constraint, quantities, false, uniquePoints,
+        globalPoints, globalFaces
+    );
+    if (writer)
+    {
+        writer->beginPointData(pointQuantities.size());
+    }
+    writeVtkArrays
+    (
+        writer.get(), constraint, quantities, true, uniquePoints,
+        globalPoints, globalFaces
+    );
+    if (writer)
+    {
+        writer->close();
     }
 }
 
@@ -120,111 +240,64 @@ void Foam::curvatureOutput::writeVtk
     const curvatureQuantity::selection& quantities
 )
 {
-    vtk::surfaceWriter writer
+    writeMergedVtk
     (
-        points,
-        faces,
-        vtk::formatType::INLINE_ASCII,
-        file.lessExt(),
-        false
+        file, points, faces, constraint, quantities, identity(points.size()),
+        globalIndex(points.size()), globalIndex(faces.size())
     );
-    writer.writeGeometry();
-
-    const curvatureQuantity::selection pointQuantities
-    (
-        curvatureQuantity::at(curvatureQuantity::location::point, quantities)
-    );
-
-    // VTK wants the cell data first
-    writer.beginCellData(quantities.size() - pointQuantities.size());
-    writeVtkArrays(writer, constraint, quantities, false);
-    writer.beginPointData(pointQuantities.size());
-    writeVtkArrays(writer, constraint, quantities, true);
-
-    writer.close();
 }
 
 
-Foam::string Foam::curvatureOutput::exact(const scalar value)
-{
-    std::ostringstream os;
-    os.precision(17);
-    os  << value;
-    return os.str();
-}
-
-
-Foam::string Foam::curvatureOutput::exclusionReasons
+void Foam::curvatureOutput::writeVtk
 (
-    const curvatureConstraint& constraint
+    const fileName& file,
+    const patchSurface& surface,
+    const curvatureConstraint& constraint,
+    const curvatureQuantity::selection& quantities
 )
 {
-    const labelList& counts = constraint.flagCounts();
-    const label excludedMask = constraint.excludedMask();
-    std::ostringstream os;
-    forAll(counts, flagi)
+    if (!Pstream::parRun())
     {
-        if (counts[flagi] && (excludedMask & (1 << flagi)))
-        {
-            os  << ' ' << curvatureFlags::names()[flagi] << ' '
-                << counts[flagi];
-        }
+        writeVtk
+        (
+            file, surface.points(), surface.faces(), constraint, quantities
+        );
+        return;
     }
-    return os.str();
+
+    const indirectPrimitivePatch& patch = surface.patch();
+    labelList pointToGlobal;
+    labelList uniqueMeshPoints;
+    autoPtr<globalIndex> globalPoints;
+    autoPtr<globalIndex> globalFaces;
+    faceList mergedFaces;
+    pointField mergedPoints;
+    PatchTools::gatherAndMerge
+    (
+        surface.mesh(),
+        patch.localFaces(),
+        patch.meshPoints(),
+        patch.meshPointMap(),
+        pointToGlobal,
+        uniqueMeshPoints,
+        globalPoints,
+        globalFaces,
+        mergedFaces,
+        mergedPoints
+    );
+
+    labelList uniquePoints(uniqueMeshPoints.size());
+    forAll(uniqueMeshPoints, i)
+    {
+        uniquePoints[i] = patch.meshPointMap()[uniqueMeshPoints[i]];
+    }
+
+    writeMergedVtk
+    (
+        file, mergedPoints, mergedFaces, constraint, quantities,
+        uniquePoints, *globalPoints, *globalFaces
+    );
 }
 
-
-void Foam::curvatureOutput::printSummary
-(
-    Ostream& os,
-    const surfaceTopology& topology,
-    const curvatureConstraint& constraint
-)
-{
-    os  << "Surface: " << topology.nPoints() << " points, "
-        << topology.nFaces() << " faces ("
-        << topology.nTriangleFaces() << " triangles, "
-        << topology.nQuadFaces() << " quadrilaterals, "
-        << topology.nPolygonFaces() << " other polygons)" << nl
-        << "Polygons: "
-        << surfaceTopology::polygonTreatmentNames[topology.polygons()]
-        << " (" << topology.weightedFaces().size() << " shape-weighted, "
-        << topology.nVirtualPoints() << " with a virtual centre)" << nl
-        << "Estimator: " << constraint.estimator().description() << nl
-        << "Included: " << constraint.nIncludedPoints() << " points, "
-        << constraint.nIncludedFaces() << " faces" << nl << nl;
-
-    os  << setw(16) << "quantity" << setw(16) << "min"
-        << setw(16) << "max" << setw(16) << "mean" << nl;
-    for (const curvatureQuantity& q : curvatureQuantity::statisticsQuantities())
-    {
-        const curvatureConstraint::statistics s =
-            constraint.pointStatistics(q.scalarValues(constraint)());
-        os  << setw(16) << q.shortName << setw(16) << s[0]
-            << setw(16) << s[1] << setw(16) << s[2] << nl;
-    }
-
-    os  << nl << "Constraint value (p-norm, p = " << constraint.p()
-        << ", over "
-        << curvatureConstraint::aggregateTypeNames[constraint.aggregate()]
-        << "): " << exact(constraint.value()).c_str() << nl;
-
-    // As the function object warns: most points out, or every one
-    const label nOut = topology.nPoints() - constraint.nIncludedPoints();
-    if (10*nOut > topology.nPoints() || !constraint.nIncludedPoints())
-    {
-        os  << nl << "Warning: " << nOut << " of " << topology.nPoints()
-            << " points are out of the constraint value (flagged points:"
-            << exclusionReasons(constraint).c_str() << ")" << nl;
-    }
-
-    os  << nl << "Flagged points:";
-    const labelList& counts = constraint.flagCounts();
-    forAll(counts, bit)
-    {
-        os  << ' ' << curvatureFlags::names()[bit] << ' ' << counts[bit];
-    }
-    os  << nl;
-}
 
 // ************************************************************************* //

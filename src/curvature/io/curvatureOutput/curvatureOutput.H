@@ -21,7 +21,7 @@ Description
       a vector takes three columns label_x,label_y,label_z)
     - VTK (.vtp): the surface with the selected point quantities as point
       data and face quantities as cell data, for ParaView
-    - the summary table printed by the utilities
+    The summary the utilities print is curvatureReport's.
 
 SourceFiles
     curvatureOutput.C
@@ -33,7 +33,7 @@ SourceFiles
 
 #include "curvatureConstraint.H"
 #include "curvatureQuantity.H"
-#include "surfaceTopology.H"
+#include "patchSurface.H"
 #include "pointField.H"
 #include "fileName.H"
 
@@ -63,20 +63,15 @@ void writeVtk
     const curvatureQuantity::selection& quantities
 );
 
-//- A value with all 17 significant digits, so that finite differences
-//  can be taken from printed values
-string exact(const scalar value);
-
-//- " flag count" of every flag that keeps points out of the constraint
-string exclusionReasons(const curvatureConstraint& constraint);
-
-//- Print the counts, min/max/mean of each quantity, the constraint value
-//  and the flag counts
-void printSummary
+//- The same for the surface of patches: in parallel one file, written by
+//  the master, of the surface merged over processors (each shared point
+//  once), as OpenFOAM's surface writers write (collective)
+void writeVtk
 (
-    Ostream& os,
-    const surfaceTopology& topology,
-    const curvatureConstraint& constraint
+    const fileName& file,
+    const patchSurface& surface,
+    const curvatureConstraint& constraint,
+    const curvatureQuantity::selection& quantities
 );
 
 } // End namespace curvatureOutput

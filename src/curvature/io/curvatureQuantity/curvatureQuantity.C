@@ -8,6 +8,7 @@ License
 #include "curvatureQuantity.H"
 #include "curvatureConstraint.H"
 #include "HashSet.H"
+#include "curvatureEntries.H"
 #include <sstream>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -123,14 +124,14 @@ const Foam::UList<Foam::curvatureQuantity>& Foam::curvatureQuantity::table()
         {
             "flags", "flags", face, dimless, true, false,
             "bitwise or of the flags of the face's points",
-            [](const C& c) { return asScalars(c.faceFlags()); },
+            [](const C& c) { return asScalars(c.inclusion().faceFlags()); },
             nullptr,
             false, nullptr
         },
         {
             "included", "included", face, dimless, true, false,
             "1 where the face enters the constraint value",
-            [](const C& c) { return asScalars(c.faceIncluded()); },
+            [](const C& c) { return asScalars(c.inclusion().faceIncluded()); },
             nullptr,
             false, nullptr
         },
@@ -179,7 +180,7 @@ const Foam::UList<Foam::curvatureQuantity>& Foam::curvatureQuantity::table()
         {
             "pointIncluded", "included", point, dimless, false, false,
             "1 where the point enters the constraint value",
-            [](const C& c) { return asScalars(c.pointIncluded()); },
+            [](const C& c) { return asScalars(c.inclusion().pointIncluded()); },
             nullptr,
             false, nullptr
         },
@@ -312,7 +313,8 @@ Foam::curvatureQuantity::selection Foam::curvatureQuantity::select
 
     selection result;
     word badName;
-    const bool sensitivities = dict.getOrDefault<bool>("sensitivities", false);
+    const bool sensitivities =
+        curvatureEntries::getSwitch(dict, "sensitivities", false);
     if (sensitivities)
     {
         for (const curvatureQuantity& q : table())

@@ -7,108 +7,151 @@ License
 
 #include "boundaryEstimate.H"
 #include "curvatureFlags.H"
+#include "resetList.H"
 
-// * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-bool Foam::curvatureKernels::isSource
+bool Foam::boundaryEstimate::isSource
 (
-    const label pass,
+    const pass p,
     const label flags,
-    const scalar firstCount
-)
+    const label pointi
+) const
 {
     if (flags & curvatureFlags::alwaysExcluded)
     {
         return false;
     }
     const bool onBoundary = flags & curvatureFlags::boundary;
-    return pass == 0 ? !onBoundary : (onBoundary && firstCount > 0);
+    return
+        p == fromInterior
+      ? !onBoundary
+      : (onBoundary && estimatedBy(fromInterior, pointi));
 }
 
 
-bool Foam::curvatureKernels::isTarget
+bool Foam::boundaryEstimate::isTarget
 (
-    const label pass,
+    const pass p,
     const label flags,
-    const scalar firstCount
-)
+    const label pointi
+) const
 {
     return
         (flags & curvatureFlags::boundary)
      && !(flags & curvatureFlags::alwaysExcluded)
-     && (pass == 0 || !(firstCount > 0));
+     && (p == fromInterior || !estimatedBy(fromInterior, pointi));
 }
 
 
-void Foam::curvatureKernels::neighbourSums
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::boundaryEstimate::accumulate
 (
-    const label pass,
+    const pass p,
     const UList<face>& faces,
     const labelUList& flags,
-    const scalarUList& firstCount,
     const scalarUList& H,
     const scalarUList& K,
-    scalarField& sumH,
-    scalarField& sumK,
-    scalarField& count
+    fieldBundle& sums
 )
 {
-    sumH.setSize(flags.size());
-    sumK.setSize(flags.size());
-    count.setSize(flags.size());
-    sumH = Zero;
-    sumK = Zero;
-    count = Zero;
+    const label nPoints = flags.size();
+    if (p == fromInterior)
+    {
+        resetList(H_, nPoints);
+        resetList(K_, nPoints);
+        resetList(count_[fromBoundary], nPoints);
+    }
+    resetList(sumH_, nPoints);
+    resetList(sumK_, nPoints);
+    scalarField& count = count_[p];
+    resetList(count, nPoints);
 
     for (const face& f : faces)
     {
         for (const label b : f)
         {
-            if (!isTarget(pass, flags[b], firstCount[b]))
+            if (!isTarget(p, flags[b], b))
             {
                 continue;
             }
             for (const label i : f)
             {
-                if (isSource(pass, flags[i], firstCount[i]))
+                if (isSource(p, flags[i], i))
                 {
-                    sumH[b] += H[i];
-                    sumK[b] += K[i];
+                    sumH_[b] += H[i];
+                    sumK_[b] += K[i];
                     count[b] += 1;
                 }
             }
         }
     }
+    sums.add(sumH_).add(sumK_).add(count);
 }
 
 
-void Foam::curvatureKernels::neighbourSumsAdjoint
+void Foam::boundaryEstimate::finish(const pass p)
+{
+    const scalarField& count = count_[p];
+    forAll(count, pointi)
+    {
+        if (count[pointi] > 0)
+        {
+            H_[pointi] = sumH_[pointi]/count[pointi];
+            K_[pointi] = sumK_[pointi]/count[pointi];
+        }
+    }
+    sumH_.clear();
+    sumK_.clear();
+}
+
+
+void Foam::boundaryEstimate::adjoint
 (
-    const label pass,
     const UList<face>& faces,
     const labelUList& flags,
-    const scalarUList& firstCount,
-    const scalarUList& count,
-    const scalarUList& dCdHTarget,
-    const scalarUList& dCdKTarget,
+    const pointSynchroniser& synchroniser,
     scalarField& dCdH,
     scalarField& dCdK
-)
+) const
 {
-    for (const face& f : faces)
+    // The passes in reverse: a target's dC/dH, dC/dK (complete) go to the
+    // points it took its values from
+    const label nPoints = flags.size();
+    for (const pass p : {fromBoundary, fromInterior})
     {
-        for (const label b : f)
+        const scalarField& count = count_[p];
+        scalarField dCdHTarget(nPoints, Zero);
+        scalarField dCdKTarget(nPoints, Zero);
+        forAll(count, pointi)
         {
-            if (!isTarget(pass, flags[b], firstCount[b]) || !(count[b] > 0))
+            if (count[pointi] > 0)
             {
-                continue;
+                dCdHTarget[pointi] = dCdH[pointi];
+                dCdKTarget[pointi] = dCdK[pointi];
+                dCdH[pointi] = 0;
+                dCdK[pointi] = 0;
             }
-            for (const label i : f)
+        }
+        fieldBundle targets;
+        synchroniser.sumCopies(targets.add(dCdHTarget).add(dCdKTarget));
+
+        for (const face& f : faces)
+        {
+            for (const label b : f)
             {
-                if (isSource(pass, flags[i], firstCount[i]))
+                if (!isTarget(p, flags[b], b) || !(count[b] > 0))
                 {
-                    dCdH[i] += dCdHTarget[b]/count[b];
-                    dCdK[i] += dCdKTarget[b]/count[b];
+                    continue;
+                }
+                for (const label i : f)
+                {
+                    if (isSource(p, flags[i], i))
+                    {
+                        dCdH[i] += dCdHTarget[b]/count[b];
+                        dCdK[i] += dCdKTarget[b]/count[b];
+                    }
                 }
             }
         }

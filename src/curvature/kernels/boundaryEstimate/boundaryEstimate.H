@@ -9,8 +9,8 @@ License
     GNU General Public License as published by the Free Software Foundation,
     either version 3 of the License, or (at your option) any later version.
 
-Namespace
-    Foam::curvatureKernels
+Class
+    Foam::boundaryEstimate
 
 Description
     A one-sided estimate at the points on the edge of the surface (a wall
@@ -33,65 +33,125 @@ Description
     of its faces that have one; one with neither (a strip one face wide)
     keeps its ring estimate.
 
+    The estimate is a field of its own (H(), K() at its targets): the
+    estimator's values it reads are not changed.  Each pass is
+    accumulate() (this processor's sums, added to a bundle that the caller
+    completes over processors, with any other fields that travel in the
+    same exchange) then finish().
+
 SourceFiles
     boundaryEstimate.C
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef curvatureKernels_boundaryEstimate_H
-#define curvatureKernels_boundaryEstimate_H
+#ifndef boundaryEstimate_H
+#define boundaryEstimate_H
 
 #include "faceList.H"
 #include "scalarField.H"
+#include "FixedList.H"
+#include "pointSynchroniser.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
 {
-namespace curvatureKernels
+
+/*---------------------------------------------------------------------------*\
+                      Class boundaryEstimate Declaration
+\*---------------------------------------------------------------------------*/
+
+class boundaryEstimate
 {
+public:
 
-//- A point of the given pass whose values other points take: in the first
-//  pass an interior point with curvature, in the second a boundary point
-//  estimated in the first (from: its count of the first pass)
-bool isSource(const label pass, const label flags, const scalar firstCount);
+    // Public Data Types
 
-//- A point that takes its values in the given pass: a boundary point, in
-//  the second pass one that the first gave nothing
-bool isTarget(const label pass, const label flags, const scalar firstCount);
+        //- The two passes: from the interior points, then from the
+        //  boundary points the first pass estimated
+        enum pass : label { fromInterior = 0, fromBoundary = 1 };
 
-//- Over this processor's faces, for each target point of the pass: the
-//  sums of H and K of the source points of its faces, and their number
-//  (zeroed first)
-void neighbourSums
-(
-    const label pass,
-    const UList<face>& faces,
-    const labelUList& flags,
-    const scalarUList& firstCount,
-    const scalarUList& H,
-    const scalarUList& K,
-    scalarField& sumH,
-    scalarField& sumK,
-    scalarField& count
-);
 
-//- The adjoint of a pass: dC/dH_b/n_b and dC/dK_b/n_b of each target b
-//  added to the source points of its (this processor's) faces
-void neighbourSumsAdjoint
-(
-    const label pass,
-    const UList<face>& faces,
-    const labelUList& flags,
-    const scalarUList& firstCount,
-    const scalarUList& count,
-    const scalarUList& dCdHTarget,
-    const scalarUList& dCdKTarget,
-    scalarField& dCdH,
-    scalarField& dCdK
-);
+private:
 
-} // End namespace curvatureKernels
+    // Private Data
+
+        //- Of each point, the number of values its estimate averages in
+        //  each pass (zero: not a target of the pass)
+        FixedList<scalarField, 2> count_;
+
+        //- The sums of the pass being accumulated
+        scalarField sumH_;
+        scalarField sumK_;
+
+        //- The estimate at the targets of either pass
+        scalarField H_;
+        scalarField K_;
+
+
+    // Private Member Functions
+
+        //- A point whose values the targets of the pass take
+        bool isSource(const pass p, const label flags, const label pointi)
+            const;
+
+        //- A point that takes its values in the pass
+        bool isTarget(const pass p, const label flags, const label pointi)
+            const;
+
+
+public:
+
+    // Constructors
+
+        boundaryEstimate() = default;
+
+
+    // Member Functions
+
+        //- This processor's sums of the pass over its faces, from the
+        //  current values H and K (the estimator's; after the first pass
+        //  with its estimate in), added to sums for the caller to complete
+        void accumulate
+        (
+            const pass p,
+            const UList<face>& faces,
+            const labelUList& flags,
+            const scalarUList& H,
+            const scalarUList& K,
+            fieldBundle& sums
+        );
+
+        //- The estimate at the targets of the pass, from the completed sums
+        void finish(const pass p);
+
+        //- True where the pass set the estimate
+        bool estimatedBy(const pass p, const label pointi) const
+        {
+            return count_[p][pointi] > 0;
+        }
+
+        //- The estimate at the targets (zero elsewhere)
+        const scalarField& H() const { return H_; }
+        const scalarField& K() const { return K_; }
+
+        //- The adjoint of both passes: dC/dH and dC/dK of the targets
+        //  (each processor's part) handed to the points their estimate
+        //  took its values from, and zeroed at the targets (one exchange
+        //  per pass)
+        void adjoint
+        (
+            const UList<face>& faces,
+            const labelUList& flags,
+            const pointSynchroniser& synchroniser,
+            scalarField& dCdH,
+            scalarField& dCdK
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -6,15 +6,13 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "faceInterpolation.H"
-#include "PstreamReduceOps.H"
 
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
 
 Foam::boolList Foam::curvatureKernels::includedFaces
 (
     const UList<face>& faces,
-    const labelUList& pointFlags,
-    const label excludedMask
+    const boolUList& pointUsable
 )
 {
     boolList included(faces.size(), false);
@@ -22,7 +20,7 @@ Foam::boolList Foam::curvatureKernels::includedFaces
     {
         for (const label pointi : faces[facei])
         {
-            if (!(pointFlags[pointi] & excludedMask))
+            if (pointUsable[pointi])
             {
                 included[facei] = true;
                 break;
@@ -37,8 +35,7 @@ Foam::tmp<Foam::scalarField> Foam::curvatureKernels::pointToFace
 (
     const UList<face>& faces,
     const scalarUList& pointValues,
-    const labelUList& pointFlags,
-    const label excludedMask
+    const boolUList& pointUsable
 )
 {
     auto tfaceValues = tmp<scalarField>::New(faces.size(), Zero);
@@ -50,7 +47,7 @@ Foam::tmp<Foam::scalarField> Foam::curvatureKernels::pointToFace
         label n = 0;
         for (const label pointi : faces[facei])
         {
-            if (!(pointFlags[pointi] & excludedMask))
+            if (pointUsable[pointi])
             {
                 sum += pointValues[pointi];
                 ++n;
@@ -87,8 +84,7 @@ void Foam::curvatureKernels::pointToFaceAdjoint
 (
     const UList<face>& faces,
     const scalarUList& dCdFace,
-    const labelUList& pointFlags,
-    const label excludedMask,
+    const boolUList& pointUsable,
     scalarField& dCdPoint
 )
 {
@@ -97,14 +93,11 @@ void Foam::curvatureKernels::pointToFaceAdjoint
         label n = 0;
         for (const label pointi : faces[facei])
         {
-            if (!(pointFlags[pointi] & excludedMask))
-            {
-                ++n;
-            }
+            n += pointUsable[pointi];
         }
         for (const label pointi : faces[facei])
         {
-            if (!(pointFlags[pointi] & excludedMask))
+            if (pointUsable[pointi])
             {
                 dCdPoint[pointi] += dCdFace[facei]/n;
             }
@@ -119,6 +112,7 @@ void Foam::curvatureKernels::areaNormaliseAdjoint
     const scalarUList& faceValues,
     const scalarUList& faceAreas,
     const scalar totalArea,
+    const pointSynchroniser& synchroniser,
     scalarField& dCdFaceValues,
     scalarField& dCdFaceAreas
 )
@@ -143,35 +137,10 @@ void Foam::curvatureKernels::areaNormaliseAdjoint
             dCdNormalised[facei]*faceValues[facei]*faceAreas[facei]
            /sqr(totalArea);
     }
-    reduce(throughTotal, sumOp<scalar>());
-    dCdFaceAreas += throughTotal;
+    scalarList total(1, throughTotal);
+    synchroniser.sumReduce(total);
+    dCdFaceAreas += total[0];
 }
 
-
-void Foam::curvatureKernels::addFaceAreaGradient
-(
-    const UList<face>& faces,
-    const pointField& points,
-    const scalarUList& dCdFaceAreas,
-    vectorField& dCdx
-)
-{
-    forAll(faces, facei)
-    {
-        const face& f = faces[facei];
-        const vector areaVector = f.areaNormal(points);
-        const scalar area = mag(areaVector);
-        if (!(area > 0) || !std::isfinite(area) || dCdFaceAreas[facei] == 0)
-        {
-            continue;
-        }
-        const vector scaled = 0.5*dCdFaceAreas[facei]*areaVector/area;
-        forAll(f, k)
-        {
-            dCdx[f[k]] += (points[f.nextLabel(k)] - points[f.prevLabel(k)])
-                ^ scaled;
-        }
-    }
-}
 
 // ************************************************************************* //

@@ -15,8 +15,8 @@ Namespace
 Description
     Nodal values to faces, and the area normalisation of the thesis
     (section 6.2).  A face takes the arithmetic mean of its points' values
-    over the points that are not excluded (curvatureFlags); a face with no
-    such point takes zero and is reported as excluded.  The area-normalised
+    over its usable points (those that are not excluded: curvatureInclusion
+    decides which); a face with no such point takes zero and is excluded.  The area-normalised
     face value is
         kappa_fn = kappa_f S_f/sum(S_f)                      (eq. 6.1)
     with the sum over all faces of the surface (all processors).
@@ -32,6 +32,7 @@ SourceFiles
 #include "faceList.H"
 #include "scalarField.H"
 #include "boolList.H"
+#include "pointSynchroniser.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -40,22 +41,20 @@ namespace Foam
 namespace curvatureKernels
 {
 
-//- True for the faces with at least one point without excluded flags
+//- True for the faces with at least one usable point
 boolList includedFaces
 (
     const UList<face>& faces,
-    const labelUList& pointFlags,
-    const label excludedMask
+    const boolUList& pointUsable
 );
 
-//- Mean over each face of the values of its points without excluded
-//  flags (zero on a face with none)
+//- Mean over each face of the values of its usable points (zero on a
+//  face with none)
 tmp<scalarField> pointToFace
 (
     const UList<face>& faces,
     const scalarUList& pointValues,
-    const labelUList& pointFlags,
-    const label excludedMask
+    const boolUList& pointUsable
 );
 
 //- Eq. 6.1, totalArea being sum(S_f) over the whole surface
@@ -75,8 +74,7 @@ void pointToFaceAdjoint
 (
     const UList<face>& faces,
     const scalarUList& dCdFace,
-    const labelUList& pointFlags,
-    const label excludedMask,
+    const boolUList& pointUsable,
     scalarField& dCdPoint
 );
 
@@ -89,19 +87,9 @@ void areaNormaliseAdjoint
     const scalarUList& faceValues,
     const scalarUList& faceAreas,
     const scalar totalArea,
+    const pointSynchroniser& synchroniser,
     scalarField& dCdFaceValues,
     scalarField& dCdFaceAreas
-);
-
-//- Add dC/dS_f dS_f/dx to the points of every face, S_f = |S_f| the
-//  magnitude of the face's area vector 1/2 sum_k x_k x x_k+1 (face::mag;
-//  dS_f/dx_k = 1/2 (x_k+1 - x_k-1) x S_f/|S_f|)
-void addFaceAreaGradient
-(
-    const UList<face>& faces,
-    const pointField& points,
-    const scalarUList& dCdFaceAreas,
-    vectorField& dCdx
 );
 
 } // End namespace curvatureKernels

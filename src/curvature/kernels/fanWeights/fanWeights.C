@@ -20,15 +20,6 @@ static const scalar dTheta = degToRad(10);
 static const scalar epsilon = 1e-3;
 
 
-//- The unit normal of a face, zero if it has no area
-static vector unitFaceNormal(const face& f, const pointField& points)
-{
-    const vector areaNormal = f.areaNormal(points);
-    const scalar areaMag = mag(areaNormal);
-    return std::isgreater(areaMag, scalar(0)) ? areaNormal/areaMag : Zero;
-}
-
-
 //- The corners of a triangle in the scalar type Type
 template<class Type>
 static triple<triple<Type>> cornersOf
@@ -133,6 +124,7 @@ void Foam::curvatureKernels::fanFactors
 void Foam::curvatureKernels::fanWeights
 (
     const surfaceTopology& topology,
+    const surfaceGeometry& geometry,
     const pointField& points,
     scalarList& weights,
     boolList& withoutValidFan
@@ -153,10 +145,7 @@ void Foam::curvatureKernels::fanWeights
         const labelList faceTris(faceTriangles(fans, local));
         const triple<scalar> normal
         (
-            asTriple
-            (
-                unitFaceNormal(topology.faces()[weightedFaces[facei]], points)
-            )
+            asTriple(geometry.unitNormal(weightedFaces[facei]))
         );
 
         scalarList validity(faceTris.size());
@@ -203,6 +192,7 @@ void Foam::curvatureKernels::fanWeights
 void Foam::curvatureKernels::fanWeightsAdjoint
 (
     const surfaceTopology& topology,
+    const surfaceGeometry& geometry,
     const pointField& points,
     const scalarUList& dCdWeights,
     vectorField& dCdx
@@ -219,7 +209,7 @@ void Foam::curvatureKernels::fanWeightsAdjoint
         const labelListList& fans = faceFans[facei];
         const labelList faceTris(faceTriangles(fans, local));
 
-        const vector normal(unitFaceNormal(f, points));
+        const vector normal(geometry.unitNormal(weightedFaces[facei]));
         triple<fanDual> seededNormal;
         for (label cmpt = 0; cmpt < 3; ++cmpt)
         {
@@ -328,21 +318,17 @@ void Foam::curvatureKernels::fanWeightsAdjoint
             }
         }
 
-        // n_f = S_f/|S_f|, dS_f/dx_k = 1/2 (x_k+1 - x_k-1) x (.)
-        const vector areaNormal = f.areaNormal(points);
-        const scalar areaMag = mag(areaNormal);
-        if (!std::isgreater(areaMag, scalar(0)))
-        {
-            continue;
-        }
-        const vector dCdAreaNormal =
-            (dCdNormal - (dCdNormal & normal)*normal)/areaMag;
-        forAll(f, k)
-        {
-            dCdx[f[k]] +=
-                0.5*((points[f.nextLabel(k)] - points[f.prevLabel(k)])
-              ^ dCdAreaNormal);
-        }
+        // n_f = S_f/|S_f|
+        surfaceGeometry::areaVectorAdjoint
+        (
+            f,
+            points,
+            unitVector::adjoint
+            (
+                geometry.areaVectors()[weightedFaces[facei]], dCdNormal
+            ),
+            dCdx
+        );
     }
 }
 

@@ -50,6 +50,7 @@ SourceFiles
 
 #include "surfaceTopology.H"
 #include "triangleGeometry.H"
+#include "surfaceGeometry.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -90,11 +91,12 @@ void fanFactors
 );
 
 //- The weights of every triangle of the topology for these points (over
-//  the extended points), and true for the triangles of weighted faces
-//  without a valid fan
+//  the extended points; the faces' unit normals from their geometry), and
+//  true for the triangles of weighted faces without a valid fan
 void fanWeights
 (
     const surfaceTopology& topology,
+    const surfaceGeometry& geometry,
     const pointField& points,
     scalarList& weights,
     boolList& withoutValidFan
@@ -105,6 +107,7 @@ void fanWeights
 void fanWeightsAdjoint
 (
     const surfaceTopology& topology,
+    const surfaceGeometry& geometry,
     const pointField& points,
     const scalarUList& dCdWeights,
     vectorField& dCdx

@@ -12,7 +12,7 @@ License
 void Foam::curvatureKernels::edgeNormalSums
 (
     const surfaceTopology& topology,
-    const pointField& points,
+    const surfaceGeometry& geometry,
     vectorField& sums,
     scalarField& nFaces
 )
@@ -23,21 +23,20 @@ void Foam::curvatureKernels::edgeNormalSums
     sums = Zero;
     nFaces = Zero;
 
-    const faceList& faces = topology.faces();
     const labelListList& faceEdges = topology.faceEdges();
-    forAll(faces, facei)
+    forAll(faceEdges, facei)
     {
-        const vector areaNormal = faces[facei].areaNormal(points);
-        const scalar areaMag = mag(areaNormal);
+        const scalar areaMag = mag(geometry.areaVectors()[facei]);
         if (!std::isgreater(areaMag, scalar(0)))
         {
             continue;
         }
+        const vector unitNormal = geometry.areaVectors()[facei]/areaMag;
         for (const label edgei : faceEdges[facei])
         {
             if (edgei >= 0)
             {
-                sums[edgei] += areaNormal/areaMag;
+                sums[edgei] += unitNormal;
                 nFaces[edgei] += 1;
             }
         }

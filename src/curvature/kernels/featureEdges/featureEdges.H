@@ -34,6 +34,7 @@ SourceFiles
 #define curvatureKernels_featureEdges_H
 
 #include "surfaceTopology.H"
+#include "surfaceGeometry.H"
 #include "boolList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -48,7 +49,7 @@ namespace curvatureKernels
 void edgeNormalSums
 (
     const surfaceTopology& topology,
-    const pointField& points,
+    const surfaceGeometry& geometry,
     vectorField& sums,
     scalarField& nFaces
 );

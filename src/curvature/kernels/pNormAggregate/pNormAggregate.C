@@ -6,15 +6,13 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "pNormAggregate.H"
-#include "PstreamReduceOps.H"
 
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
 
-Foam::scalar Foam::curvatureKernels::pNorm
+Foam::scalar Foam::curvatureKernels::pNormLargest
 (
     const scalarUList& values,
-    const boolUList& included,
-    const scalar p
+    const boolUList& included
 )
 {
     scalar largest = 0;
@@ -25,25 +23,30 @@ Foam::scalar Foam::curvatureKernels::pNorm
             largest = max(largest, mag(values[i]));
         }
     }
-    reduce(largest, maxOp<scalar>());
+    return largest;
+}
 
-    if (largest <= 0)
-    {
-        return 0;
-    }
 
+Foam::scalar Foam::curvatureKernels::pNormSum
+(
+    const scalarUList& values,
+    const boolUList& included,
+    const scalar p,
+    const scalar largest
+)
+{
     scalar sum = 0;
-    forAll(values, i)
+    if (largest > 0)
     {
-        if (included[i])
+        forAll(values, i)
         {
-            sum += ::pow(mag(values[i])/largest, p);
+            if (included[i])
+            {
+                sum += ::pow(mag(values[i])/largest, p);
+            }
         }
     }
-    reduce(sum, sumOp<scalar>());
-
-    // Eq. 5.14
-    return largest*::pow(sum, 1/p);
+    return sum;
 }
 
 

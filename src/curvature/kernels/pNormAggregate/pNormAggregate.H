@@ -31,6 +31,7 @@ SourceFiles
 #include "scalarField.H"
 #include "tmp.H"
 #include "boolList.H"
+#include "Field.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -39,13 +40,33 @@ namespace Foam
 namespace curvatureKernels
 {
 
-//- Eq. 5.14 over the included entries of all processors (p > 0)
-scalar pNorm
+// Eq. 5.14 over the included entries of all processors (p > 0), in the
+// three steps that let a caller batch its reductions: f_p = m S^(1/p)
+// with m the largest |x_i| of all processors (scaled so that no power
+// overflows) and S = sum (|x_i|/m)^p over all processors
+
+//- This processor's largest |x_i| (0 if none)
+scalar pNormLargest(const scalarUList& values, const boolUList& included);
+
+//- This processor's sum of (|x_i|/largest)^p (0 if largest is not > 0)
+scalar pNormSum
 (
     const scalarUList& values,
     const boolUList& included,
-    const scalar p
+    const scalar p,
+    const scalar largest
 );
+
+//- f_p from the global largest and sum
+inline scalar pNormValue
+(
+    const scalar largest,
+    const scalar sum,
+    const scalar p
+)
+{
+    return largest > 0 ? largest*::pow(sum, 1/p) : 0;
+}
 
 //- Its derivative at the value f_p: sign(x_i) (|x_i|/f_p)^(p-1) at the
 //  included entries, zero elsewhere and where f_p = 0

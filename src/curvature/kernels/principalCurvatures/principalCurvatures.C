@@ -10,39 +10,27 @@ License
 
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
 
-void Foam::curvatureKernels::principalCurvatures(nodalCurvature& fields)
+bool Foam::curvatureKernels::principalCurvatures
+(
+    const scalar H,
+    const scalar K,
+    const scalar area,
+    scalar& k1,
+    scalar& k2
+)
 {
-    forAll(fields.H, pointi)
-    {
-        if (!sectionPrincipals(fields.flags[pointi]))
-        {
-            const scalar H = fields.H[pointi];
-            const scalar discriminant = sqr(H) - fields.K[pointi];
+    const scalar discriminant = sqr(H) - K;
+    const scalar root =
+        rootIsNoise(discriminant, area)
+      ? 0
+      : ::sqrt(max(discriminant, scalar(0)));
 
-            const scalar excess = -discriminant*fields.area[pointi];
-            if
-            (
-                excess
-              > umbilicTolerance*sqr(H)*fields.area[pointi]
-              + umbilicAngleRoundOff
-            )
-            {
-                fields.flags[pointi] |= curvatureFlags::umbilicClamped;
-            }
-            const scalar root =
-                rootIsNoise(discriminant, fields.area[pointi])
-              ? 0
-              : ::sqrt(max(discriminant, scalar(0)));
+    // Eq. 5.5
+    k1 = H + root;
+    k2 = H - root;
 
-            // Eq. 5.5
-            fields.k1[pointi] = H + root;
-            fields.k2[pointi] = H - root;
-        }
-
-        // Eq. 5.7
-        fields.totalCurvature[pointi] =
-            sqr(fields.k1[pointi]) + sqr(fields.k2[pointi]);
-    }
+    const scalar excess = -discriminant*area;
+    return excess > umbilicTolerance*sqr(H)*area + umbilicAngleRoundOff;
 }
 
 

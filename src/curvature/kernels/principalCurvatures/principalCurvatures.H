@@ -40,7 +40,6 @@ SourceFiles
 #ifndef curvatureKernels_principalCurvatures_H
 #define curvatureKernels_principalCurvatures_H
 
-#include "nodalCurvature.H"
 #include "curvatureFlags.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -61,7 +60,7 @@ constexpr scalar umbilicAngleRoundOff = 1e-10;
 //  (curvatureEstimator), not from H and K: section points, but for those
 //  on the surface's edge, which take the one-sided estimate of H and K
 //  (boundaryEstimate)
-inline bool sectionPrincipals(const label flags)
+inline bool hasSectionPrincipals(const label flags)
 {
     return
         (flags & curvatureFlags::section)
@@ -90,9 +89,22 @@ void totalCurvatureAdjoint
     const bool clampable = true
 );
 
-//- Fill k1, k2 and totalCurvature of every point from its H and K;
-//  set the umbilicClamped flag where the root was clamped
-void principalCurvatures(nodalCurvature& fields);
+//- Eq. 5.5 at one point: k1 >= k2 from H, K and A_M; true where the root
+//  was clamped beyond the estimate's accuracy (umbilicClamped)
+bool principalCurvatures
+(
+    const scalar H,
+    const scalar K,
+    const scalar area,
+    scalar& k1,
+    scalar& k2
+);
+
+//- Eq. 5.7
+inline scalar totalCurvature(const scalar k1, const scalar k2)
+{
+    return sqr(k1) + sqr(k2);
+}
 
 } // End namespace curvatureKernels
 } // End namespace Foam

@@ -6,8 +6,10 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "edgeCompletion.H"
+#include "SubField.H"
 #include "curvatureFlags.H"
-#include "syncTools.H"
+#include "patchPointSynchroniser.H"
+#include "globalMeshData.H"
 #include "symmetryPlanePolyPatch.H"
 #include "symmetryPolyPatch.H"
 #include "emptyPolyPatch.H"
@@ -110,16 +112,16 @@ Foam::edgeCompletion::edgeCompletion()
 
 Foam::edgeCompletion::edgeCompletion
 (
-    const polyMesh& mesh,
+    const patchPointSynchroniser& synchroniser,
     const labelUList& patchIDs,
-    const labelUList& meshPoints,
     const faceList& faces,
-    const edgeList& edges,
-    const labelUList& meshEdges
+    const edgeList& edges
 )
 :
     edgeCompletion()
 {
+    const polyMesh& mesh = synchroniser.mesh();
+    const labelList& meshPoints = synchroniser.meshPoints();
     const polyBoundaryMesh& pbm = mesh.boundaryMesh();
 
     const labelHashSet selected(patchIDs);
@@ -153,18 +155,48 @@ Foam::edgeCompletion::edgeCompletion
         return;
     }
 
-    // Surface points over the whole mesh: another processor may hold a
-    // face of such a patch at a surface point where it has no surface face
-    labelList localPoint(mesh.nPoints(), -1);
-    UIndirectList<label>(localPoint, meshPoints) = identity(meshPoints.size());
-    labelList onSurface(mesh.nPoints(), Zero);
-    UIndirectList<label>(onSurface, meshPoints) = 1;
-    syncTools::syncPointList(mesh, onSurface, maxEqOp<label>(), label(0));
+    // Addressing of the surface only (no whole-mesh lists): its points by
+    // mesh point, its edges by their local points
+    const label nPoints = meshPoints.size();
+    Map<label> localPoint(2*nPoints);
+    forAll(meshPoints, pointi)
+    {
+        localPoint.insert(meshPoints[pointi], pointi);
+    }
+    EdgeMap<label> localEdge(2*edges.size());
+    forAll(edges, edgei)
+    {
+        localEdge.insert(edges[edgei], edgei);
+    }
 
-    // The patch of each mesh edge between surface points on such a patch
-    const edgeList& allEdges = mesh.edges();
-    const labelListList& pointEdges = mesh.pointEdges();
-    labelList edgePatch(mesh.nEdges(), -1);
+    // Another processor may hold a face of such a patch at a surface edge
+    // where it has no surface face: the edge is then on the coupled patch,
+    // where the surface's points are marked for every processor
+    const globalMeshData& gd = mesh.globalData();
+    const indirectPrimitivePatch& cpp = gd.coupledPatch();
+    const Map<label>& cppPoint = cpp.meshPointMap();
+    labelList cppOnSurface(cpp.nPoints(), Zero);
+    forAll(meshPoints, pointi)
+    {
+        const auto iter = cppPoint.cfind(meshPoints[pointi]);
+        if (iter.found())
+        {
+            cppOnSurface[*iter] = 1;
+        }
+    }
+    globalMeshData::syncData
+    (
+        cppOnSurface,
+        gd.globalPointSlaves(),
+        gd.globalPointTransformedSlaves(),
+        gd.globalPointSlavesMap(),
+        maxEqOp<label>()
+    );
+
+    // The patch of each surface edge on such a patch (the largest index
+    // where there are two), and of each coupled-patch edge
+    labelList edgePatch(edges.size(), -1);
+    labelList cppEdgePatch(cpp.nEdges(), -1);
     forAll(pbm, patchi)
     {
         if (!roles[patchi])
@@ -177,30 +209,60 @@ Foam::edgeCompletion::edgeCompletion
             {
                 const label a = f[fp];
                 const label b = f.nextLabel(fp);
-                if (!onSurface[a] || !onSurface[b])
+                const auto localA = localPoint.cfind(a);
+                const auto localB = localPoint.cfind(b);
+                if (localA.found() && localB.found())
                 {
-                    continue;
-                }
-                for (const label edgei : pointEdges[a])
-                {
-                    if (allEdges[edgei].otherVertex(a) == b)
+                    const auto edgeIter =
+                        localEdge.cfind(edge(*localA, *localB));
+                    if (edgeIter.found())
                     {
-                        edgePatch[edgei] = max(edgePatch[edgei], patchi);
+                        edgePatch[*edgeIter] =
+                            max(edgePatch[*edgeIter], patchi);
+                    }
+                }
+                const auto cppA = cppPoint.cfind(a);
+                const auto cppB = cppPoint.cfind(b);
+                if
+                (
+                    cppA.found() && cppB.found()
+                 && cppOnSurface[*cppA] && cppOnSurface[*cppB]
+                )
+                {
+                    for (const label cppEdgei : cpp.pointEdges()[*cppA])
+                    {
+                        if (cpp.edges()[cppEdgei].otherVertex(*cppA) == *cppB)
+                        {
+                            cppEdgePatch[cppEdgei] =
+                                max(cppEdgePatch[cppEdgei], patchi);
+                        }
                     }
                 }
             }
         }
     }
-    syncTools::syncEdgeList(mesh, edgePatch, maxEqOp<label>(), label(-1));
+    globalMeshData::syncData
+    (
+        cppEdgePatch,
+        gd.globalEdgeSlaves(),
+        gd.globalEdgeTransformedSlaves(),
+        gd.globalEdgeSlavesMap(),
+        maxEqOp<label>()
+    );
+    const labelList& cppEdgeOf = synchroniser.coupledPatchEdges();
+    forAll(synchroniser.coupledEdges(), i)
+    {
+        label& patchi = edgePatch[synchroniser.coupledEdges()[i]];
+        patchi = max(patchi, cppEdgePatch[cppEdgeOf[i]]);
+    }
 
     // The (up to two) patches of each point, from its edges on them
-    const label nPoints = meshPoints.size();
     labelList lowPatch(nPoints, labelMax);
     labelList highPatch(nPoints, -1);
     EdgeMap<label> sectionEdgeIndex;
     forAll(edges, edgei)
     {
-        const label patchi = edgePatch[meshEdges[edgei]];
+        const label patchi = edgePatch[edgei];
         if (patchi < 0)
         {
             continue;
@@ -231,14 +293,8 @@ Foam::edgeCompletion::edgeCompletion
         }
     }
 
-    syncTools::syncPointList
-    (
-        mesh, meshPoints, lowPatch, minEqOp<label>(), labelMax
-    );
-    syncTools::syncPointList
-    (
-        mesh, meshPoints, highPatch, maxEqOp<label>(), label(-1)
-    );
+    synchroniser.combineCopies(lowPatch, minEqOp<label>(), labelMax);
+    synchroniser.combineCopies(highPatch, maxEqOp<label>(), label(-1));
 
     // Normals of curved symmetry patches at their points, over processors
     vectorField lowNormal(nPoints, Zero);
@@ -255,11 +311,12 @@ Foam::edgeCompletion::edgeCompletion
         {
             for (const label meshPointi : pp[i])
             {
-                const label pointi = localPoint[meshPointi];
-                if (pointi < 0)
+                const auto iter = localPoint.cfind(meshPointi);
+                if (!iter.found())
                 {
                     continue;
                 }
+                const label pointi = *iter;
                 if (lowPatch[pointi] == patchi)
                 {
                     lowNormal[pointi] += faceAreas[pp.start() + i];
@@ -271,14 +328,8 @@ Foam::edgeCompletion::edgeCompletion
             }
         }
     }
-    syncTools::syncPointList
-    (
-        mesh, meshPoints, lowNormal, plusEqOp<vector>(), vector::zero
-    );
-    syncTools::syncPointList
-    (
-        mesh, meshPoints, highNormal, plusEqOp<vector>(), vector::zero
-    );
+    fieldBundle planeNormals;
+    synchroniser.sumCopies(planeNormals.add(lowNormal).add(highNormal));
 
     kinds_.setSize(nPoints, Zero);
     planes_.setSize(nPoints);
@@ -342,7 +393,7 @@ Foam::edgeCompletion::edgeCompletion
     forAll(edges, edgei)
     {
         const edge& e = edges[edgei];
-        const label patchi = edgePatch[meshEdges[edgei]];
+        const label patchi = edgePatch[edgei];
         if
         (
             patchi >= 0

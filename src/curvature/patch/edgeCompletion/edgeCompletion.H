@@ -15,7 +15,7 @@ Class
 Description
     Where the edge of a surface made of patches of a polyMesh lies on a
     patch that does not end the wall but stands for more of it.  Built once
-    per topology (by patchPointSynchroniser); the serial surface files have
+    per topology (by patchSurface); the serial surface files have
     none (the default constructor).
 
     Each open edge of the surface lies on exactly one other boundary patch
@@ -64,6 +64,7 @@ SourceFiles
 #define patchEdges_H
 
 #include "polyMesh.H"
+#include "patchPointSynchroniser.H"
 #include "edgeList.H"
 #include "vectorList.H"
 #include "tensorField.H"
@@ -125,17 +126,17 @@ public:
         //- None: a surface without such edges
         edgeCompletion();
 
-        //- The surface of the patches patchIDs of mesh, whose local points
-        //  are meshPoints and whose faces and edges (local points) are
-        //  faces and edges, on the mesh edges meshEdges (collective)
+        //- The surface of the patches patchIDs of the synchroniser's mesh,
+        //  whose local points are the synchroniser's meshPoints and whose
+        //  faces and edges (local points) are faces and edges, the
+        //  synchroniser's edges set (collective).  Only surface-sized
+        //  and coupled-patch-sized lists are built.
         edgeCompletion
         (
-            const polyMesh& mesh,
+            const patchPointSynchroniser& synchroniser,
             const labelUList& patchIDs,
-            const labelUList& meshPoints,
             const faceList& faces,
-            const edgeList& edges,
-            const labelUList& meshEdges
+            const edgeList& edges
         );
 
 

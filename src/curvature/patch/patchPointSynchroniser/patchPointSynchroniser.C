@@ -6,45 +6,180 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "patchPointSynchroniser.H"
-#include "surfaceTopology.H"
-#include "syncTools.H"
+#include "globalMeshData.H"
 #include "globalIndex.H"
+#include "syncTools.H"
+#include "FixedList.H"
+#include "vectorTensorTransform.H"
 
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
 namespace Foam
 {
 
-//- True for the one copy of each item (point or edge) that counts it: the
-//  copy of the smallest global index, found by the given min-sync
-template<class MinSync>
-static boolList countingCopies
+//- One row of a bundle: the fields' values at one item, padded to N
+template<unsigned N>
+using bundleRow = FixedList<scalar, N>;
+
+
+//- Sum of two rows
+struct rowPlusEq
+{
+    template<unsigned N>
+    void operator()(bundleRow<N>& x, const bundleRow<N>& y) const
+    {
+        for (unsigned i = 0; i < N; ++i)
+        {
+            x[i] += y[i];
+        }
+    }
+};
+
+
+//- A coupling's rotation applied to the vector columns of rows
+class rowTransform
+{
+    //- First column of each vector
+    const labelList& vectorColumns_;
+
+public:
+
+    explicit rowTransform(const labelList& vectorColumns)
+    :
+        vectorColumns_(vectorColumns)
+    {}
+
+    template<unsigned N>
+    void operator()
+    (
+        const vectorTensorTransform& vt,
+        const bool forward,
+        List<bundleRow<N>>& rows
+    ) const
+    {
+        if (!vt.hasR())
+        {
+            return;
+        }
+        const tensor R(forward ? vt.R() : vt.R().T());
+        for (bundleRow<N>& row : rows)
+        {
+            for (const label c : vectorColumns_)
+            {
+                const vector v(R & vector(row[c], row[c + 1], row[c + 2]));
+                row[c] = v.x();
+                row[c + 1] = v.y();
+                row[c + 2] = v.z();
+            }
+        }
+    }
+};
+
+
+//- The bundle's values at the given local items, summed over copies on
+//  the coupled patch (item indices shared)
+template<unsigned N>
+static void sumRows
 (
-    const globalIndex& global,
-    const labelUList& labels,
-    const MinSync& minSync
+    fieldBundle& fields,
+    const labelList& local,
+    const labelList& shared,
+    const label nShared,
+    const labelListList& slaves,
+    const labelListList& transformedSlaves,
+    const mapDistribute& slavesMap,
+    const globalIndexAndTransform& transforms
 )
 {
-    labelList owner(labels.size());
-    forAll(labels, i)
+    labelList vectorColumns(fields.vectors.size());
+    forAll(vectorColumns, v)
     {
-        owner[i] = global.toGlobal(labels[i]);
+        vectorColumns[v] = fields.scalars.size() + 3*v;
     }
-    const labelList ownId(owner);
-    minSync(owner);
 
-    // (A boolList of a size computed here trips GCC 12's
-    // -Walloc-size-larger-than; built by appending it does not)
-    DynamicList<bool> counted(owner.size());
-    forAll(owner, i)
+    List<bundleRow<N>> rows(nShared, bundleRow<N>(scalar(0)));
+    forAll(local, i)
     {
-        counted.append(owner[i] == ownId[i]);
+        bundleRow<N>& row = rows[shared[i]];
+        label c = 0;
+        for (const scalarField& f : fields.scalars)
+        {
+            row[c++] = f[local[i]];
+        }
+        for (const vectorField& f : fields.vectors)
+        {
+            const vector& v = f[local[i]];
+            row[c++] = v.x();
+            row[c++] = v.y();
+            row[c++] = v.z();
+        }
     }
-    return boolList(std::move(counted));
+
+    globalMeshData::syncData
+    (
+        rows,
+        slaves,
+        transformedSlaves,
+        slavesMap,
+        transforms,
+        rowPlusEq(),
+        rowTransform(vectorColumns)
+    );
+
+    forAll(local, i)
+    {
+        const bundleRow<N>& row = rows[shared[i]];
+        label c = 0;
+        for (scalarField& f : fields.scalars)
+        {
+            f[local[i]] = row[c++];
+        }
+        for (vectorField& f : fields.vectors)
+        {
+            f[local[i]] = vector(row[c], row[c + 1], row[c + 2]);
+            c += 3;
+        }
+    }
+}
+
+
+//- sumRows with the smallest row that holds the bundle
+static void sumBundle
+(
+    fieldBundle& fields,
+    const labelList& local,
+    const labelList& shared,
+    const label nShared,
+    const labelListList& slaves,
+    const labelListList& transformedSlaves,
+    const mapDistribute& slavesMap,
+    const globalIndexAndTransform& transforms
+)
+{
+    const label n = fields.nColumns();
+    #define sumRowsOf(N)                                                      \
+        sumRows<N>                                                            \
+        (                                                                     \
+            fields, local, shared, nShared, slaves, transformedSlaves,        \
+            slavesMap, transforms                                             \
+        )
+    if (n <= 4) { sumRowsOf(4); }
+    else if (n <= 8) { sumRowsOf(8); }
+    else if (n <= 16) { sumRowsOf(16); }
+    else if (n <= 32) { sumRowsOf(32); }
+    else
+    {
+        FatalErrorInFunction
+            << "A bundle of " << n << " columns: at most 32 travel together"
+            << abort(FatalError);
+    }
+    #undef sumRowsOf
 }
 
 } // End namespace Foam
 
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 Foam::boolList Foam::patchPointSynchroniser::countedPoints
 (
@@ -52,52 +187,24 @@ Foam::boolList Foam::patchPointSynchroniser::countedPoints
     const labelList& meshPoints
 )
 {
-    return countingCopies
-    (
-        globalIndex(mesh.nPoints()),
-        meshPoints,
-        [&](labelList& owner)
-        {
-            syncTools::syncPointList
-            (
-                mesh, meshPoints, owner, minEqOp<label>(), labelMax
-            );
-        }
-    );
-}
-
-
-Foam::labelList Foam::patchPointSynchroniser::meshEdges
-(
-    const surfaceTopology& topology
-) const
-{
-    const edgeList& edges = topology.edges();
-    const edgeList& allEdges = mesh_.edges();
-    const labelListList& pointEdges = mesh_.pointEdges();
-
-    labelList result(edges.size(), -1);
-    forAll(edges, edgei)
+    const globalIndex global(mesh.nPoints());
+    labelList owner(meshPoints.size());
+    forAll(meshPoints, i)
     {
-        const label pointA = meshPoints_[edges[edgei].first()];
-        const label pointB = meshPoints_[edges[edgei].second()];
-        for (const label meshEdgei : pointEdges[pointA])
-        {
-            if (allEdges[meshEdgei].otherVertex(pointA) == pointB)
-            {
-                result[edgei] = meshEdgei;
-                break;
-            }
-        }
-        if (result[edgei] < 0)
-        {
-            // Cannot happen for faces of the mesh
-            FatalErrorInFunction
-                << "No mesh edge between mesh points " << pointA
-                << " and " << pointB << exit(FatalError);
-        }
+        owner[i] = global.toGlobal(meshPoints[i]);
     }
-    return result;
+    const labelList ownId(owner);
+    syncTools::syncPointList
+    (
+        mesh, meshPoints, owner, minEqOp<label>(), labelMax
+    );
+
+    boolList counted(owner.size(), false);
+    forAll(owner, i)
+    {
+        counted[i] = (owner[i] == ownId[i]);
+    }
+    return counted;
 }
 
 
@@ -106,155 +213,124 @@ Foam::labelList Foam::patchPointSynchroniser::meshEdges
 Foam::patchPointSynchroniser::patchPointSynchroniser
 (
     const polyMesh& mesh,
-    const labelList& meshPoints,
-    const labelList& patchIDs
+    const labelList& meshPoints
 )
 :
     pointSynchroniser(countedPoints(mesh, meshPoints)),
     mesh_(mesh),
-    meshPoints_(meshPoints),
-    patchIDs_(patchIDs),
-    edges_(),
-    edgeLabels_()
-{}
+    meshPoints_(meshPoints)
+{
+    const Map<label>& coupled = mesh_.globalData().coupledPatch().meshPointMap();
+    DynamicList<label> local(coupled.size());
+    DynamicList<label> shared(coupled.size());
+    forAll(meshPoints_, pointi)
+    {
+        const auto iter = coupled.cfind(meshPoints_[pointi]);
+        if (iter.found())
+        {
+            local.append(pointi);
+            shared.append(*iter);
+        }
+    }
+    coupledPoints_.transfer(local);
+    coupledPatchPoints_.transfer(shared);
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::patchPointSynchroniser::sumCopies(scalarField& values) const
+void Foam::patchPointSynchroniser::setEdges(const edgeList& edges)
 {
-    syncTools::syncPointList
+    const indirectPrimitivePatch& cpp = mesh_.globalData().coupledPatch();
+    const edgeList& cppEdges = cpp.edges();
+    const labelListList& cppPointEdges = cpp.pointEdges();
+
+    // The coupled patch's local point of each local point (-1 off it)
+    labelList cppPoint(meshPoints_.size(), -1);
+    forAll(coupledPoints_, i)
+    {
+        cppPoint[coupledPoints_[i]] = coupledPatchPoints_[i];
+    }
+
+    DynamicList<label> local(coupledPoints_.size());
+    DynamicList<label> shared(coupledPoints_.size());
+    forAll(edges, edgei)
+    {
+        const label a = cppPoint[edges[edgei].first()];
+        const label b = cppPoint[edges[edgei].second()];
+        if (a < 0 || b < 0)
+        {
+            continue;
+        }
+        for (const label cppEdgei : cppPointEdges[a])
+        {
+            if (cppEdges[cppEdgei].otherVertex(a) == b)
+            {
+                local.append(edgei);
+                shared.append(cppEdgei);
+                break;
+            }
+        }
+    }
+    coupledEdges_.transfer(local);
+    coupledPatchEdges_.transfer(shared);
+
+    // One copy of each edge counts it: the smallest global edge index
+    const globalIndex global(edges.size());
+    labelList owner(edges.size());
+    forAll(owner, edgei)
+    {
+        owner[edgei] = global.toGlobal(edgei);
+    }
+    const labelList ownId(owner);
+    combineCopies(owner, minEqOp<label>(), labelMax, true);
+    countedEdges_.setSize(edges.size());
+    forAll(owner, edgei)
+    {
+        countedEdges_[edgei] = (owner[edgei] == ownId[edgei]);
+    }
+}
+
+
+void Foam::patchPointSynchroniser::sumCopies(fieldBundle& fields) const
+{
+    countPointExchange();
+    const globalMeshData& gd = mesh_.globalData();
+    sumBundle
     (
-        mesh_, meshPoints_, values, plusEqOp<scalar>(), scalar(0)
+        fields,
+        coupledPoints_,
+        coupledPatchPoints_,
+        gd.coupledPatch().nPoints(),
+        gd.globalPointSlaves(),
+        gd.globalPointTransformedSlaves(),
+        gd.globalPointSlavesMap(),
+        gd.globalTransforms()
     );
 }
 
 
-void Foam::patchPointSynchroniser::sumCopies(vectorField& values) const
+void Foam::patchPointSynchroniser::sumEdgeCopies(fieldBundle& fields) const
 {
-    syncTools::syncPointList
+    countEdgeExchange();
+    const globalMeshData& gd = mesh_.globalData();
+    sumBundle
     (
-        mesh_, meshPoints_, values, plusEqOp<vector>(), vector::zero
-    );
-}
-
-
-void Foam::patchPointSynchroniser::sumEdgeCopies
-(
-    scalarField& edgeValues
-) const
-{
-    syncTools::syncEdgeList
-    (
-        mesh_, edgeLabels_, edgeValues, plusEqOp<scalar>(), scalar(0)
-    );
-}
-
-
-void Foam::patchPointSynchroniser::sumEdgeCopies
-(
-    vectorField& edgeValues
-) const
-{
-    syncTools::syncEdgeList
-    (
-        mesh_, edgeLabels_, edgeValues, plusEqOp<vector>(), vector::zero
+        fields,
+        coupledEdges_,
+        coupledPatchEdges_,
+        gd.coupledPatch().nEdges(),
+        gd.globalEdgeSlaves(),
+        gd.globalEdgeTransformedSlaves(),
+        gd.globalEdgeSlavesMap(),
+        gd.globalTransforms()
     );
 }
 
 
 void Foam::patchPointSynchroniser::combineFlags(labelList& flags) const
 {
-    syncTools::syncPointList
-    (
-        mesh_, meshPoints_, flags, bitOrEqOp<label>(), label(0)
-    );
-}
-
-
-void Foam::patchPointSynchroniser::syncTopology
-(
-    surfaceTopology& topology
-)
-{
-    edgeLabels_ = meshEdges(topology);
-    const labelList& edgeLabels = edgeLabels_;
-    const edgeList& edges = topology.edges();
-
-    edges_ = edgeCompletion
-    (
-        mesh_, patchIDs_, meshPoints_, topology.faces(), edges, edgeLabels
-    );
-
-    // Faces on each edge, over all processors
-    labelList edgeFaceCount(topology.edgeFaceCount());
-    syncTools::syncEdgeList
-    (
-        mesh_, edgeLabels, edgeFaceCount, plusEqOp<label>(), label(0)
-    );
-    for (const label edgei : edges_.closedEdges())
-    {
-        // The other half (mirror) or the unresolved direction (section)
-        edgeFaceCount[edgei] = 2;
-    }
-
-    // One copy of each edge counts it: the smallest global edge index
-    const boolList countedEdge
-    (
-        countingCopies
-        (
-            globalIndex(mesh_.nEdges()),
-            edgeLabels,
-            [&](labelList& owner)
-            {
-                syncTools::syncEdgeList
-                (
-                    mesh_, edgeLabels, owner, minEqOp<label>(), labelMax
-                );
-            }
-        )
-    );
-
-    // A polygon's virtual centre or diagonals are neighbours of its
-    // face's points on the one processor that has the face
-    labelList valence(topology.extraNeighbours());
-    forAll(edges, edgei)
-    {
-        if (countedEdge[edgei])
-        {
-            ++valence[edges[edgei].first()];
-            ++valence[edges[edgei].second()];
-        }
-    }
-    syncTools::syncPointList
-    (
-        mesh_, meshPoints_, valence, plusEqOp<label>(), label(0)
-    );
-
-    // The other half (mirror) or the next layer (section) doubles the
-    // neighbours off the plane
-    labelList nOnPlane(topology.nPoints(), Zero);
-    for (const label edgei : edges_.closedEdges())
-    {
-        if (countedEdge[edgei])
-        {
-            ++nOnPlane[edges[edgei].first()];
-            ++nOnPlane[edges[edgei].second()];
-        }
-    }
-    syncTools::syncPointList
-    (
-        mesh_, meshPoints_, nOnPlane, plusEqOp<label>(), label(0)
-    );
-    forAll(valence, pointi)
-    {
-        if (edges_.kind(pointi))
-        {
-            valence[pointi] = 2*valence[pointi] - nOnPlane[pointi];
-        }
-    }
-
-    topology.setGlobalCounts(edgeFaceCount, valence);
+    combineCopies(flags, bitOrEqOp<label>(), label(0));
 }
 
 // ************************************************************************* //

@@ -15,32 +15,25 @@ Class
 Description
     The pointSynchroniser of a surface made of boundary faces of a polyMesh
     (one patch or several), whose local points are the mesh points
-    meshPoints: point sums and flags are completed over processors (and
-    coupled patches) with syncTools on those mesh points.
+    meshPoints: sums and flags are completed over processors and coupled
+    patches on the mesh's coupled patch (globalMeshData), as syncTools
+    does, but with the surface's coupled points and edges looked up once
+    (not hashed at every call) and every field of a bundle in one exchange.
+    A master copy combines the values of a point and hands the total back,
+    so every copy of a point holds the same total, to the bit; a rotational
+    cyclic rotates the vectors of a bundle.  No whole-mesh addressing
+    (mesh edges, point-edges) is built: the surface's edges are matched to
+    the coupled patch's.
 
     A point is counted by exactly one of its copies: the one with the
-    smallest global index among the copies that belong to the surface.  A
-    copy on a processor that has the mesh point but no face of the surface
-    never counts, so a point is neither lost nor counted twice, whatever
-    the decomposition (a processor with no face of the surface is fine).
+    smallest global mesh-point index among the copies that belong to the
+    surface.  A copy on a processor that has the mesh point but no face of
+    the surface never counts, so a point is neither lost nor counted twice,
+    whatever the decomposition (a processor with no face of the surface is
+    fine).  An edge is counted likewise by one copy (countedEdges()).
 
-    syncTopology() replaces the edge face counts and valences of a
-    surfaceTopology by their totals over processors, so that an edge on a
-    processor boundary is not taken as open: the face count of an edge is
-    the sum over processors; the valence of a point is the number of
-    distinct edges of the surface at it, each edge counted by one copy
-    chosen as for points, plus the virtual centres or fan diagonals of its
-    polygons (surfaceTopology::extraNeighbours, each on the one processor
-    that has its face).
-
-    syncTopology() also finds how the surface's open edges lie on the other
-    patches (edgeCompletion): edges on symmetry, empty and wedge patches are not
-    open, and after the processor sums the rings of points on symmetry
-    planes are completed by their mirror images (edgeCompletion::mirror), so
-    that the rest of a point's ring enters like another processor's part.
-
-    In serial (or without shared points and such patches) everything
-    reduces to the pointSynchroniser base.
+    In serial (or without shared points) everything reduces to the
+    pointSynchroniser base.
 
 SourceFiles
     patchPointSynchroniser.C
@@ -51,15 +44,13 @@ SourceFiles
 #define patchPointSynchroniser_H
 
 #include "pointSynchroniser.H"
-#include "edgeCompletion.H"
 #include "polyMesh.H"
+#include "edgeList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
 {
-
-class surfaceTopology;
 
 /*---------------------------------------------------------------------------*\
                    Class patchPointSynchroniser Declaration
@@ -76,14 +67,16 @@ class patchPointSynchroniser
         //- Mesh point of each local point of the surface
         const labelList meshPoints_;
 
-        //- The patches the surface is made of
-        const labelList patchIDs_;
+        //- The local points on the coupled patch, and their indices there
+        labelList coupledPoints_;
+        labelList coupledPatchPoints_;
 
-        //- How its edges lie on the other patches (from syncTopology)
-        edgeCompletion edges_;
+        //- The local edges on the coupled patch, and their indices there
+        labelList coupledEdges_;
+        labelList coupledPatchEdges_;
 
-        //- Mesh edge of each edge of the topology (from syncTopology)
-        mutable labelList edgeLabels_;
+        //- True for the copy of each edge that counts it
+        boolList countedEdges_;
 
 
     // Private Member Functions
@@ -95,21 +88,16 @@ class patchPointSynchroniser
             const labelList& meshPoints
         );
 
-        //- Mesh edge of each edge of the topology
-        labelList meshEdges(const surfaceTopology& topology) const;
-
 
 public:
 
     // Constructors
 
-        //- For the surface of the patches patchIDs whose local points are
-        //  these mesh points
+        //- For the surface whose local points are these mesh points
         patchPointSynchroniser
         (
             const polyMesh& mesh,
-            const labelList& meshPoints,
-            const labelList& patchIDs
+            const labelList& meshPoints
         );
 
 
@@ -119,34 +107,55 @@ public:
 
     // Member Functions
 
+        const polyMesh& mesh() const { return mesh_; }
+
         const labelList& meshPoints() const { return meshPoints_; }
 
-        //- Add the contributions of the other copies of each point
-        //  (processors, coupled patches)
-        virtual void sumCopies(scalarField& values) const;
-        virtual void sumCopies(vectorField& values) const;
+        //- Match the surface's edges (over its local points) with the
+        //  coupled patch's, for sumEdgeCopies, and elect their counting
+        //  copies (collective)
+        void setEdges(const edgeList& edges);
 
-        //- Add the contributions of the other copies of each edge
-        virtual void sumEdgeCopies(scalarField& edgeValues) const;
-        virtual void sumEdgeCopies(vectorField& edgeValues) const;
+        //- True for the copy of each edge that counts it (after setEdges)
+        const boolList& countedEdges() const { return countedEdges_; }
 
-        //- Bitwise-or the flags of the other copies of each point
+        //- The local edges on the coupled patch, and their indices there
+        //  (after setEdges)
+        const labelList& coupledEdges() const { return coupledEdges_; }
+        const labelList& coupledPatchEdges() const
+        {
+            return coupledPatchEdges_;
+        }
+
+        virtual void sumCopies(fieldBundle& fields) const;
+
+        virtual void sumEdgeCopies(fieldBundle& fields) const;
+
         virtual void combineFlags(labelList& flags) const;
 
-        virtual const edgeCompletion& edges() const { return edges_; }
-
-        //- Find the patch edges, then set the edge face counts and
-        //  valences of the topology (built from the local faces over the
-        //  local points) to their totals over processors, with edges on
-        //  symmetry, empty and wedge patches not open and the neighbours
-        //  beyond those planes in the valence
-        void syncTopology(surfaceTopology& topology);
+        //- Combine integer values of the copies of each point (or, with
+        //  edges, of each edge) by the given operation, whose null value
+        //  a copy off the surface takes part with (collective)
+        template<class CombineOp>
+        void combineCopies
+        (
+            labelList& values,
+            const CombineOp& cop,
+            const label nullValue,
+            const bool edges = false
+        ) const;
 };
 
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 } // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "patchPointSynchroniserTemplates.C"
+#endif
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

@@ -6,9 +6,64 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "patchSurface.H"
-#include "indirectPrimitivePatch.H"
 #include "wallPolyPatch.H"
 #include "processorPolyPatch.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::patchSurface::totalTopologyCounts()
+{
+    const patchPointSynchroniser& synchroniser = patchSynchroniser();
+    surfaceTopology& topology = *topology_;
+    const edgeList& edges = topology.edges();
+
+    // Faces on each edge, over all processors
+    labelList edgeFaceCount(topology.edgeFaceCount());
+    synchroniser.combineCopies(edgeFaceCount, plusEqOp<label>(), 0, true);
+    for (const label edgei : completion_.closedEdges())
+    {
+        // The other half (mirror) or the unresolved direction (section)
+        edgeFaceCount[edgei] = 2;
+    }
+
+    // A polygon's virtual centre or diagonals are neighbours of its
+    // face's points on the one processor that has the face; an edge
+    // counts once, at its counting copy
+    const boolList& countedEdge = synchroniser.countedEdges();
+    labelList valence(topology.extraNeighbours());
+    forAll(edges, edgei)
+    {
+        if (countedEdge[edgei])
+        {
+            ++valence[edges[edgei].first()];
+            ++valence[edges[edgei].second()];
+        }
+    }
+    synchroniser.combineCopies(valence, plusEqOp<label>(), 0);
+
+    // The other half (mirror) or the next layer (section) doubles the
+    // neighbours off the plane
+    labelList nOnPlane(topology.nPoints(), Zero);
+    for (const label edgei : completion_.closedEdges())
+    {
+        if (countedEdge[edgei])
+        {
+            ++nOnPlane[edges[edgei].first()];
+            ++nOnPlane[edges[edgei].second()];
+        }
+    }
+    synchroniser.combineCopies(nOnPlane, plusEqOp<label>(), 0);
+    forAll(valence, pointi)
+    {
+        if (completion_.kind(pointi))
+        {
+            valence[pointi] = 2*valence[pointi] - nOnPlane[pointi];
+        }
+    }
+
+    topology.setGlobalCounts(edgeFaceCount, valence);
+}
+
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -19,40 +74,60 @@ Foam::patchSurface::patchSurface
     const surfaceTopology::polygonTreatment polygons
 )
 :
+    curvatureSurface(),
     mesh_(mesh),
     patchIDs_(patchIDs)
 {
     const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
 
     DynamicList<label> faceLabels;
-    for (const label patchi : patchIDs_)
+    faceGroupStarts_.setSize(patchIDs_.size() + 1);
+    forAll(patchIDs_, i)
     {
-        const polyPatch& pp = pbm[patchi];
-        forAll(pp, i)
+        faceGroupStarts_[i] = faceLabels.size();
+        const polyPatch& pp = pbm[patchIDs_[i]];
+        forAll(pp, facei)
         {
-            faceLabels.append(pp.start() + i);
+            faceLabels.append(pp.start() + facei);
         }
     }
+    faceGroupStarts_.last() = faceLabels.size();
     faceLabels_.transfer(faceLabels);
 
-    const indirectPrimitivePatch surface
+    patch_.reset
     (
-        IndirectList<face>(mesh_.faces(), faceLabels_),
-        mesh_.points()
+        new indirectPrimitivePatch
+        (
+            IndirectList<face>(mesh_.faces(), faceLabels_),
+            mesh_.points()
+        )
     );
+    const indirectPrimitivePatch& patch = *patch_;
 
     topology_.reset
     (
         new surfaceTopology
         (
-            surface.localFaces(), surface.nPoints(), polygons
+            patch.localFaces(),
+            patch.nPoints(),
+            patch.edges(),
+            patch.faceEdges(),
+            polygons
         )
     );
-    synchroniser_.reset
+
+    autoPtr<patchPointSynchroniser> synchroniser
     (
-        new patchPointSynchroniser(mesh_, surface.meshPoints(), patchIDs_)
+        new patchPointSynchroniser(mesh_, patch.meshPoints())
     );
-    synchroniser_->syncTopology(*topology_);
+    synchroniser->setEdges(topology_->edges());
+    completion_ = edgeCompletion
+    (
+        *synchroniser, patchIDs_, topology_->faces(), topology_->edges()
+    );
+    synchroniser_.reset(synchroniser.ptr());
+
+    totalTopologyCounts();
 }
 
 
@@ -140,14 +215,10 @@ Foam::labelList Foam::patchSurface::selectPatches
 
     if (returnReduce(nFaces, sumOp<label>()) == 0)
     {
-        wordList names(patchIDs.size());
-        forAll(patchIDs, i)
-        {
-            names[i] = pbm[patchIDs[i]].name();
-        }
         FatalIOErrorInFunction(dict)
             << "The patches selected by " << owner.c_str()
-            << ' ' << flatOutput(names) << " have no face" << nl
+            << ' ' << flatOutput(patchSurface::patchNames(pbm, patchIDs)) << " have no face"
+            << nl
             << "Patches with faces: ";
         for (label patchi = 0; patchi < pbm.nNonProcessor(); ++patchi)
         {
@@ -164,6 +235,27 @@ Foam::labelList Foam::patchSurface::selectPatches
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::wordList Foam::patchSurface::patchNames
+(
+    const polyBoundaryMesh& pbm,
+    const labelUList& patchIDs
+)
+{
+    wordList names(patchIDs.size());
+    forAll(patchIDs, i)
+    {
+        names[i] = pbm[patchIDs[i]].name();
+    }
+    return names;
+}
+
+
+Foam::wordList Foam::patchSurface::patchNames() const
+{
+    return patchNames(mesh_.boundaryMesh(), patchIDs_);
+}
+
 
 Foam::tmp<Foam::pointField> Foam::patchSurface::points() const
 {

@@ -13,12 +13,18 @@ Class
     Foam::patchSurface
 
 Description
-    The surface made of the faces of some patches of a polyMesh, as
-    curvatureConstraint takes it: its surfaceTopology (a point shared by two
-    of the patches uses the faces of both) and its patchPointSynchroniser,
-    with the processor sharing of edges and points already completed.
-    Built once; the positions are read from the mesh at each use, so a
-    moving mesh is followed.  Rebuild it after a topology change.
+    The curvatureSurface made of the faces of some patches of a polyMesh:
+    OpenFOAM's PrimitivePatch of those faces (kept: its local faces, mesh
+    points, edges and faceEdges are the surface's), its surfaceTopology (a
+    point shared by two of the patches uses the faces of both) with the
+    edge face counts and valences totalled over processors, its
+    patchPointSynchroniser and the completion of its edges on symmetry,
+    empty and wedge patches (edgeCompletion).  It also owns the order of
+    its faces: those of each selected patch in turn (patchStarts()).
+    Built once, from surface-sized and coupled-patch-sized lists only (no
+    whole-mesh edge addressing); the positions are read from the mesh at
+    each use, so a moving mesh is followed.  Rebuild it after a topology
+    change.
 
     selectPatches() is the one patch selection of every caller (the
     patchCurvature function object, the adjoint objective): names, regular
@@ -44,8 +50,9 @@ SourceFiles
 #ifndef patchSurface_H
 #define patchSurface_H
 
-#include "surfaceTopology.H"
+#include "curvatureSurface.H"
 #include "patchPointSynchroniser.H"
+#include "indirectPrimitivePatch.H"
 #include "autoPtr.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -58,6 +65,8 @@ namespace Foam
 \*---------------------------------------------------------------------------*/
 
 class patchSurface
+:
+    public curvatureSurface
 {
     // Private Data
 
@@ -68,9 +77,22 @@ class patchSurface
         //- Mesh face of each face of the surface
         labelList faceLabels_;
 
-        autoPtr<surfaceTopology> topology_;
+        //- The faces as OpenFOAM's patch
+        autoPtr<indirectPrimitivePatch> patch_;
 
-        autoPtr<patchPointSynchroniser> synchroniser_;
+
+    // Private Member Functions
+
+        const patchPointSynchroniser& patchSynchroniser() const
+        {
+            return static_cast<const patchPointSynchroniser&>(*synchroniser_);
+        }
+
+        //- Replace the edge face counts and valences of the topology by
+        //  their totals over processors, with the edges on symmetry,
+        //  empty and wedge patches not open and the neighbours beyond
+        //  those planes in the valence (collective)
+        void totalTopologyCounts();
 
 
 public:
@@ -103,22 +125,31 @@ public:
         );
 
 
+        //- The names of these patches
+        static wordList patchNames
+        (
+            const polyBoundaryMesh& pbm,
+            const labelUList& patchIDs
+        );
+
+
     // Member Functions
 
+        const polyMesh& mesh() const { return mesh_; }
         const labelList& patchIDs() const { return patchIDs_; }
         const labelList& faceLabels() const { return faceLabels_; }
-        const surfaceTopology& topology() const { return *topology_; }
 
-        const patchPointSynchroniser& synchroniser() const
-        {
-            return *synchroniser_;
-        }
+        //- The faces of selected patch i are patchStarts()[i] to
+        //  patchStarts()[i+1]-1
+        const labelList& patchStarts() const { return faceGroupStarts_; }
+
+        //- The names of the selected patches
+        wordList patchNames() const;
+
+        const indirectPrimitivePatch& patch() const { return *patch_; }
 
         //- Mesh point of each local point
-        const labelList& meshPoints() const
-        {
-            return synchroniser_->meshPoints();
-        }
+        const labelList& meshPoints() const { return patch_->meshPoints(); }
 
         //- The current positions of the local points
         tmp<pointField> points() const;

@@ -6,7 +6,8 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "pointSynchroniser.H"
-#include "edgeCompletion.H"
+#include "listReduce.H"
+#include "ops.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -24,37 +25,56 @@ Foam::pointSynchroniser::pointSynchroniser(const boolList& counted)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::pointSynchroniser::useCountedCopyFlags(labelList& flags) const
+void Foam::pointSynchroniser::sumCopies(fieldBundle&) const
 {
-    forAll(flags, pointi)
-    {
-        if (!counted_[pointi])
-        {
-            flags[pointi] = 0;
-        }
-    }
-    combineFlags(flags);
+    countPointExchange();
 }
 
 
-void Foam::pointSynchroniser::sum(scalarField& values) const
+void Foam::pointSynchroniser::sumCopies(scalarField& values) const
 {
-    sumCopies(values);
-    edges().mirror(values);
+    fieldBundle fields;
+    sumCopies(fields.add(values));
 }
 
 
-void Foam::pointSynchroniser::sum(vectorField& values) const
+void Foam::pointSynchroniser::sumCopies(vectorField& values) const
 {
-    sumCopies(values);
-    edges().mirror(values);
+    fieldBundle fields;
+    sumCopies(fields.add(values));
 }
 
 
-const Foam::edgeCompletion& Foam::pointSynchroniser::edges() const
+void Foam::pointSynchroniser::sumEdgeCopies(fieldBundle&) const
 {
-    static const edgeCompletion none;
-    return none;
+    countEdgeExchange();
+}
+
+
+void Foam::pointSynchroniser::combineFlags(labelList&) const
+{
+    countPointExchange();
+}
+
+
+void Foam::pointSynchroniser::sumReduce(List<scalar>& values) const
+{
+    ++counts_.reductions;
+    listReduce(values, plusEqOp<scalar>());
+}
+
+
+void Foam::pointSynchroniser::maxReduce(List<scalar>& values) const
+{
+    ++counts_.reductions;
+    listReduce(values, maxEqOp<scalar>());
+}
+
+
+void Foam::pointSynchroniser::minReduce(List<scalar>& values) const
+{
+    ++counts_.reductions;
+    listReduce(values, minEqOp<scalar>());
 }
 
 // ************************************************************************* //

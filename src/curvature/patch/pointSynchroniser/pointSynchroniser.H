@@ -13,13 +13,20 @@ Class
     Foam::pointSynchroniser
 
 Description
-    How per-point sums are completed across processors.  Every estimator
-    accumulates its point quantities from the local faces only; a point on a
-    processor boundary then needs the sums of all processors that share it.
-    This base class is the serial case (nothing to add) and tells which
-    points a processor counts in global sums (all of them).  The patch
-    version (patchPointSynchroniser) does it for points shared by processors,
-    and completes the rings of points on symmetry planes (edgeCompletion).
+    Every collective of a curvature evaluation: the exchanges that complete
+    per-point and per-edge sums across processors, and the global
+    reductions.  Each estimator and step accumulates from the local faces
+    only; a point or edge on a processor boundary then needs the sums of
+    all processors that share it.  The quantities of one stage travel
+    together (a fieldBundle), so that an evaluation makes few exchanges
+    whatever the number of its fields: curvatureConstraint's forward
+    evaluation makes at most 4 exchanges and 6 reductions, which
+    collectiveCounts counts (and tests/test_collectives.py checks).
+
+    This base class is the serial case (an exchange adds nothing) and says
+    which points a processor counts in global sums (all of them).  The
+    patch version (patchPointSynchroniser) exchanges over the points and
+    edges shared by processors and coupled patches.
 
 SourceFiles
     pointSynchroniser.C
@@ -33,13 +40,47 @@ SourceFiles
 #include "vectorField.H"
 #include "labelList.H"
 #include "boolList.H"
+#include "UPtrList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
 {
 
-class edgeCompletion;
+/*---------------------------------------------------------------------------*\
+                         Class fieldBundle Declaration
+\*---------------------------------------------------------------------------*/
+
+//- Per-point (or per-edge) fields that travel in one exchange: their
+//  values at the shared items are packed into one row per item
+class fieldBundle
+{
+public:
+
+    // Public Data
+
+        UPtrList<scalarField> scalars;
+        UPtrList<vectorField> vectors;
+
+
+    // Member Functions
+
+        fieldBundle& add(scalarField& values)
+        {
+            scalars.append(&values);
+            return *this;
+        }
+
+        fieldBundle& add(vectorField& values)
+        {
+            vectors.append(&values);
+            return *this;
+        }
+
+        //- Scalars per item
+        label nColumns() const { return scalars.size() + 3*vectors.size(); }
+};
+
 
 /*---------------------------------------------------------------------------*\
                       Class pointSynchroniser Declaration
@@ -47,10 +88,35 @@ class edgeCompletion;
 
 class pointSynchroniser
 {
+public:
+
+    // Public Data Types
+
+        //- The collectives made since the last resetCounts()
+        struct collectiveCounts
+        {
+            label pointExchanges = 0;
+            label edgeExchanges = 0;
+            label reductions = 0;
+        };
+
+
+private:
+
     // Private Data
 
         //- Points this processor counts in global sums
         boolList counted_;
+
+        mutable collectiveCounts counts_;
+
+
+protected:
+
+    // Protected Member Functions
+
+        void countPointExchange() const { ++counts_.pointExchanges; }
+        void countEdgeExchange() const { ++counts_.edgeExchanges; }
 
 
 public:
@@ -70,40 +136,41 @@ public:
 
     // Member Functions
 
-        //- Add the contributions of the other processors sharing a point
-        virtual void sumCopies(scalarField& values) const {}
-        virtual void sumCopies(vectorField& values) const {}
-
-        //- Add the contributions of the other copies of each edge of the
-        //  topology (after syncTopology)
-        virtual void sumEdgeCopies(scalarField& edgeValues) const {}
-        virtual void sumEdgeCopies(vectorField& edgeValues) const {}
-
-        //- Complete a per-point ring sum: the other processors' parts
-        //  (sumCopies), then the mirror images of the rings on symmetry
-        //  planes (edgeCompletion::mirror).  Both are linear and symmetric, so
-        //  the reverse sweep takes the same operations; it uses them apart
-        //  where an adjoint is a copy's part (sumCopies only) or a ring's
-        //  (mirror only).
-        void sum(scalarField& values) const;
-        void sum(vectorField& values) const;
-
-        //- Bitwise-or the flags of the other processors sharing a point
-        virtual void combineFlags(labelList& flags) const {}
-
         //- True where this processor counts the point in global sums,
         //  so that a shared point is counted once
         const boolList& counted() const { return counted_; }
 
-        //- Give every copy of a point the flags of the copy that counts
-        //  it.  Flags decided from completed sums can still differ between
-        //  copies by round-off; this makes one decision per point, the
-        //  same in every decomposition.
-        void useCountedCopyFlags(labelList& flags) const;
+
+    // Exchanges (each one collective)
+
+        //- Add to every field of the bundle, at each point, the values of
+        //  the other copies of the point (processors, coupled patches)
+        virtual void sumCopies(fieldBundle& fields) const;
+
+        //- The same for a single field
+        void sumCopies(scalarField& values) const;
+        void sumCopies(vectorField& values) const;
+
+        //- The same over the edges of the topology
+        virtual void sumEdgeCopies(fieldBundle& fields) const;
+
+        //- Bitwise-or the flags of the other copies of each point
+        virtual void combineFlags(labelList& flags) const;
 
 
-        //- How the surface's edges lie on other patches (none here)
-        virtual const edgeCompletion& edges() const;
+    // Reductions over processors (each one collective)
+
+        //- Element-wise sums, maxima and minima
+        void sumReduce(List<scalar>& values) const;
+        void maxReduce(List<scalar>& values) const;
+        void minReduce(List<scalar>& values) const;
+
+
+    // Counts
+
+        const collectiveCounts& counts() const { return counts_; }
+
+        void resetCounts() const { counts_ = collectiveCounts(); }
 };
 
 

@@ -162,11 +162,10 @@ void Foam::surfaceTopology::addCentreTriangles
 }
 
 
-void Foam::surfaceTopology::countEdges()
+void Foam::surfaceTopology::findEdges()
 {
     EdgeMap<label> edgeIndex(2*faces_.size());
     DynamicList<edge> edges(2*faces_.size());
-    DynamicList<label> counts(2*faces_.size());
     faceEdges_.setSize(faces_.size());
 
     forAll(faces_, facei)
@@ -175,9 +174,6 @@ void Foam::surfaceTopology::countEdges()
         labelList& sides = faceEdges_[facei];
         sides.setSize(f.size());
         sides = -1;
-
-        // A face counts once on an edge even if it runs along it twice
-        DynamicList<label> seen(f.size());
 
         forAll(f, i)
         {
@@ -188,30 +184,41 @@ void Foam::surfaceTopology::countEdges()
             }
 
             auto iter = edgeIndex.cfind(e);
-            label edgei;
             if (iter.found())
             {
-                edgei = *iter;
+                sides[i] = *iter;
             }
             else
             {
-                edgei = edges.size();
-                edgeIndex.insert(e, edgei);
+                sides[i] = edges.size();
+                edgeIndex.insert(e, edges.size());
                 edges.append(e);
-                counts.append(0);
-            }
-
-            sides[i] = edgei;
-            if (!seen.found(edgei))
-            {
-                seen.append(edgei);
-                ++counts[edgei];
             }
         }
     }
 
     edges_.transfer(edges);
-    edgeFaceCount_.transfer(counts);
+}
+
+
+void Foam::surfaceTopology::countEdges()
+{
+    edgeFaceCount_.setSize(edges_.size());
+    edgeFaceCount_ = 0;
+
+    forAll(faceEdges_, facei)
+    {
+        // A face counts once on an edge even if it runs along it twice
+        const labelList& sides = faceEdges_[facei];
+        forAll(sides, i)
+        {
+            const label edgei = sides[i];
+            if (edgei >= 0 && !SubList<label>(sides, i).found(edgei))
+            {
+                ++edgeFaceCount_[edgei];
+            }
+        }
+    }
 
     valence_ = extraNeighbours_;
     for (const edge& e : edges_)
@@ -237,6 +244,39 @@ Foam::surfaceTopology::surfaceTopology
     nTriangleFaces_(0),
     nQuadFaces_(0),
     nPolygonFaces_(0)
+{
+    triangulate();
+    findEdges();
+    countEdges();
+    setGlobalCounts(edgeFaceCount_, valence_);
+}
+
+
+Foam::surfaceTopology::surfaceTopology
+(
+    const UList<face>& faces,
+    const label nPoints,
+    const edgeList& edges,
+    const labelListList& faceEdges,
+    const polygonTreatment polygons
+)
+:
+    polygons_(polygons),
+    nPoints_(nPoints),
+    faces_(faces),
+    edges_(edges),
+    faceEdges_(faceEdges),
+    nTriangleFaces_(0),
+    nQuadFaces_(0),
+    nPolygonFaces_(0)
+{
+    triangulate();
+    countEdges();
+    setGlobalCounts(edgeFaceCount_, valence_);
+}
+
+
+void Foam::surfaceTopology::triangulate()
 {
     for (const face& f : faces_)
     {
@@ -332,8 +372,6 @@ Foam::surfaceTopology::surfaceTopology
         }
     }
 
-    countEdges();
-    setGlobalCounts(edgeFaceCount_, valence_);
 }
 
 

@@ -225,6 +225,14 @@ private:
             DynamicList<label>& degeneratePoints
         );
 
+        //- The triangles, weights and centres of the faces
+        void triangulate();
+
+        //- The edges and faceEdges from the faces (a side whose two
+        //  points are the same has no edge)
+        void findEdges();
+
+        //- The faces on each edge and the valences, as counted here
         void countEdges();
 
 
@@ -237,6 +245,18 @@ public:
         (
             const UList<face>& faces,
             const label nPoints,
+            const polygonTreatment polygons = defaultPolygons
+        );
+
+        //- The same with the edges and faceEdges (the edge of side i of
+        //  each face, from point i to i+1) given, as a PrimitivePatch has
+        //  them
+        surfaceTopology
+        (
+            const UList<face>& faces,
+            const label nPoints,
+            const edgeList& edges,
+            const labelListList& faceEdges,
             const polygonTreatment polygons = defaultPolygons
         );
 

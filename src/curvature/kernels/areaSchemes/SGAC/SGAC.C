@@ -9,6 +9,7 @@ License
 #include "GAC.H"
 #include "correctedVoronoi.H"
 #include "addToRunTimeSelectionTable.H"
+#include "curvatureEntries.H"
 #include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -29,20 +30,14 @@ Foam::areaSchemes::SGAC::SGAC(const dictionary& coeffs)
     areaSchemeOf<SGAC>(coeffs),
     steepness_(coeffs.getOrDefault<scalar>("steepness", 2)),
     threshold_(coeffs.getOrDefault<scalar>("threshold", 90)),
-    lowerAngle_(88),
-    upperAngle_(92)
+    lowerAngle_(0),
+    upperAngle_(0)
 {
-    const wordList valid({"steepness", "threshold", "band"});
-    for (const entry& e : coeffs)
-    {
-        if (!valid.found(e.keyword()))
-        {
-            FatalIOErrorInFunction(coeffs)
-                << "Unknown entry " << e.keyword() << " in " << coeffs.name()
-                << nl << "Valid entries: " << flatOutput(valid)
-                << exit(FatalIOError);
-        }
-    }
+    curvatureEntries::check
+    (
+        coeffs, wordList({"steepness", "threshold", "band"}), coeffs.name(),
+        true
+    );
 
     const Pair<scalar> band
     (

@@ -1,0 +1,156 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "curvatureInclusion.H"
+#include "curvatureFlags.H"
+#include "faceInterpolation.H"
+#include <sstream>
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::curvatureInclusion::curvatureInclusion()
+:
+    excludedMask_(curvatureFlags::alwaysExcluded),
+    nPoints_(0),
+    nIncludedPoints_(0),
+    nIncludedFaces_(0),
+    flagCounts_(curvatureFlags::nFlags, Zero)
+{}
+
+
+Foam::curvatureInclusion::curvatureInclusion
+(
+    const UList<face>& faces,
+    const labelUList& pointFlags,
+    const boolUList& counted,
+    const label excludedMask,
+    const labelUList& groupStarts
+)
+:
+    excludedMask_(excludedMask),
+    pointUsable_(pointFlags.size()),
+    pointIncluded_(pointFlags.size()),
+    faceIncluded_(),
+    faceFlags_(faces.size()),
+    groupStarts_(groupStarts),
+    nPoints_(0),
+    nIncludedPoints_(0),
+    nIncludedFaces_(0),
+    flagCounts_(curvatureFlags::nFlags, Zero),
+    groupFaces_(groupStarts.size() - 1, Zero),
+    groupIncludedFaces_(groupStarts.size() - 1, Zero)
+{
+    forAll(pointFlags, pointi)
+    {
+        pointUsable_[pointi] = !(pointFlags[pointi] & excludedMask_);
+        pointIncluded_[pointi] = counted[pointi] && pointUsable_[pointi];
+        if (counted[pointi])
+        {
+            ++nPoints_;
+            nIncludedPoints_ += pointIncluded_[pointi];
+            for (label bit = 0; bit < curvatureFlags::nFlags; ++bit)
+            {
+                if (pointFlags[pointi] & (1 << bit))
+                {
+                    ++flagCounts_[bit];
+                }
+            }
+        }
+    }
+
+    forAll(faces, facei)
+    {
+        label flags = 0;
+        for (const label pointi : faces[facei])
+        {
+            flags |= pointFlags[pointi];
+        }
+        faceFlags_[facei] = flags;
+    }
+    faceIncluded_ = curvatureKernels::includedFaces(faces, pointUsable_);
+
+    forAll(groupFaces_, groupi)
+    {
+        for (label facei = groupStarts_[groupi]; facei < groupStarts_[groupi + 1]; ++facei)
+        {
+            ++groupFaces_[groupi];
+            groupIncludedFaces_[groupi] += faceIncluded_[facei];
+        }
+        nIncludedFaces_ += groupIncludedFaces_[groupi];
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalarList Foam::curvatureInclusion::localCounts() const
+{
+    scalarList counts;
+    counts.append(nPoints_);
+    counts.append(nIncludedPoints_);
+    counts.append(nIncludedFaces_);
+    for (const label n : flagCounts_)
+    {
+        counts.append(n);
+    }
+    forAll(groupFaces_, groupi)
+    {
+        counts.append(groupFaces_[groupi]);
+        counts.append(groupIncludedFaces_[groupi]);
+    }
+    return counts;
+}
+
+
+void Foam::curvatureInclusion::setCounts(const UList<scalar>& totals)
+{
+    // Counts are integers below 2^53: exact as sums of scalars
+    label i = 0;
+    nPoints_ = label(totals[i++]);
+    nIncludedPoints_ = label(totals[i++]);
+    nIncludedFaces_ = label(totals[i++]);
+    for (label& n : flagCounts_)
+    {
+        n = label(totals[i++]);
+    }
+    forAll(groupFaces_, groupi)
+    {
+        groupFaces_[groupi] = label(totals[i++]);
+        groupIncludedFaces_[groupi] = label(totals[i++]);
+    }
+}
+
+
+Foam::label Foam::curvatureInclusion::nAlwaysExcluded() const
+{
+    label n = 0;
+    forAll(flagCounts_, bit)
+    {
+        if (curvatureFlags::alwaysExcluded & (1 << bit))
+        {
+            n += flagCounts_[bit];
+        }
+    }
+    return n;
+}
+
+
+Foam::string Foam::curvatureInclusion::exclusionReasons() const
+{
+    std::ostringstream os;
+    forAll(flagCounts_, bit)
+    {
+        if (flagCounts_[bit] && (excludedMask_ & (1 << bit)))
+        {
+            os  << ' ' << curvatureFlags::names()[bit] << ' '
+                << flagCounts_[bit];
+        }
+    }
+    return os.str();
+}
+
+// ************************************************************************* //

@@ -1,0 +1,139 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "curvatureReport.H"
+#include "curvatureFlags.H"
+#include "curvatureQuantity.H"
+#include "IOmanip.H"
+#include "OStringStream.H"
+#include <sstream>
+
+// * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
+
+Foam::string Foam::curvatureReport::fullPrecision(const scalar value)
+{
+    std::ostringstream os;
+    os.precision(17);
+    os  << value;
+    return os.str();
+}
+
+
+Foam::string Foam::curvatureReport::exclusionWarning
+(
+    const curvatureConstraint& constraint,
+    const UList<word>& groupNames
+)
+{
+    const curvatureInclusion& inclusion = constraint.inclusion();
+    const label nPoints = inclusion.nPoints();
+    const label nOut = inclusion.nExcludedPoints();
+
+    DynamicList<word> silentGroups;
+    forAll(inclusion.groupFaces(), groupi)
+    {
+        if
+        (
+            inclusion.groupFaces()[groupi]
+         && !inclusion.groupIncludedFaces()[groupi]
+        )
+        {
+            silentGroups.append(groupNames[groupi]);
+        }
+    }
+
+    if
+    (
+        !inclusion.nAlwaysExcluded()
+     && !(10*nOut > nPoints)
+     && silentGroups.empty()
+    )
+    {
+        return string::null;
+    }
+
+    OStringStream os;
+    os  << nOut << " of " << nPoints << " points excluded from the"
+        << " curvature constraint (flagged points:"
+        << inclusion.exclusionReasons().c_str() << ").";
+    const label boundaryBit = curvatureFlags::bit(curvatureFlags::boundary);
+    if
+    (
+        inclusion.flagCounts()[boundaryBit]
+     && (inclusion.excludedMask() & curvatureFlags::boundary)
+    )
+    {
+        os  << "  Boundary points (where the surface ends on a patch that"
+            << " is not symmetry, empty, wedge or cyclic) enter with"
+            << " includeBoundary yes.";
+    }
+    if (silentGroups.size())
+    {
+        os  << "  No point of the patches " << flatOutput(silentGroups)
+            << " enters it.";
+    }
+    return os.str();
+}
+
+
+void Foam::curvatureReport::printSummary
+(
+    Ostream& os,
+    const curvatureSurface& surface,
+    const curvatureConstraint& constraint
+)
+{
+    const surfaceTopology& topology = surface.topology();
+    const curvatureInclusion& inclusion = constraint.inclusion();
+
+    os  << "Surface: " << topology.nPoints() << " points, "
+        << topology.nFaces() << " faces ("
+        << topology.nTriangleFaces() << " triangles, "
+        << topology.nQuadFaces() << " quadrilaterals, "
+        << topology.nPolygonFaces() << " other polygons)" << nl
+        << "Polygons: "
+        << surfaceTopology::polygonTreatmentNames[topology.polygons()]
+        << " (" << topology.weightedFaces().size() << " shape-weighted, "
+        << topology.nVirtualPoints() << " with a virtual centre)" << nl
+        << "Estimator: " << constraint.estimator().description() << nl
+        << "Included: " << inclusion.nIncludedPoints() << " points, "
+        << inclusion.nIncludedFaces() << " faces" << nl << nl;
+
+    os  << setw(16) << "quantity" << setw(16) << "min"
+        << setw(16) << "max" << setw(16) << "mean" << nl;
+    for (const curvatureQuantity& q : curvatureQuantity::statisticsQuantities())
+    {
+        const curvatureConstraint::statistics& s =
+            constraint.pointStatistics(q.shortName);
+        os  << setw(16) << q.shortName << setw(16) << s.min
+            << setw(16) << s.max << setw(16) << s.mean << nl;
+    }
+
+    os  << nl << "Constraint value (p-norm, p = " << constraint.p()
+        << ", over "
+        << curvatureConstraint::aggregateTypeNames[constraint.aggregate()]
+        << "): " << fullPrecision(constraint.value()).c_str() << nl;
+
+    const string warning
+    (
+        exclusionWarning(constraint, wordList(1, word("surface")))
+    );
+    if (!warning.empty())
+    {
+        os  << nl << "Warning: " << warning.c_str() << nl;
+    }
+
+    os  << nl << "Flagged points:";
+    const labelList& counts = inclusion.flagCounts();
+    forAll(counts, bit)
+    {
+        os  << ' ' << curvatureFlags::names()[bit] << ' ' << counts[bit];
+    }
+    os  << nl;
+}
+
+// ************************************************************************* //

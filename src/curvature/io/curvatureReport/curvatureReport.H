@@ -1,0 +1,74 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+    This file is part of libcurvature, which links to OpenFOAM.  It is free
+    software: you can redistribute it and/or modify it under the terms of the
+    GNU General Public License as published by the Free Software Foundation,
+    either version 3 of the License, or (at your option) any later version.
+
+Namespace
+    Foam::curvatureReport
+
+Description
+    What a user is told of an evaluation, in one place for the function
+    object, the utilities and the adjoint objective: numbers with all their
+    digits, the one rule of when the exclusions deserve a warning and its
+    text, and the summary table the utilities print.
+
+    The warning rule: some point carries a flag that always excludes it
+    (curvatureFlags::alwaysExcluded), or more than a tenth of the points
+    are out of the constraint value for any reason, or a face group (a
+    patch) with faces has no included face.  A caller prints it once.
+
+SourceFiles
+    curvatureReport.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef curvatureReport_H
+#define curvatureReport_H
+
+#include "curvatureConstraint.H"
+#include "wordList.H"
+#include "Ostream.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace curvatureReport
+{
+
+//- A value with all 17 significant digits, so that finite differences
+//  can be taken from printed values
+string fullPrecision(const scalar value);
+
+//- The exclusion warning of the last evaluation of the constraint (empty
+//  if the rule above does not call for one): how many points are out and
+//  why, with hints.  groupNames names the surface's face groups (patches).
+string exclusionWarning
+(
+    const curvatureConstraint& constraint,
+    const UList<word>& groupNames
+);
+
+//- Print the counts, min/max/mean of each quantity, the constraint value,
+//  the exclusion warning and the flag counts
+void printSummary
+(
+    Ostream& os,
+    const curvatureSurface& surface,
+    const curvatureConstraint& constraint
+);
+
+} // End namespace curvatureReport
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

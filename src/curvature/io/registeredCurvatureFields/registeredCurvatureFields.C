@@ -1,0 +1,167 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "registeredCurvatureFields.H"
+#include "volFields.H"
+#include "pointFields.H"
+#include "pointMesh.H"
+#include "calculatedFvPatchFields.H"
+#include "calculatedPointPatchFields.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class FieldType, class MeshType>
+FieldType& Foam::registeredCurvatureFields::field
+(
+    const curvatureQuantity& q,
+    const MeshType& fieldMesh,
+    const word& patchFieldType
+) const
+{
+    const word fieldName(name(q));
+    FieldType* fieldPtr = mesh_.getObjectPtr<FieldType>(fieldName);
+    if (!fieldPtr)
+    {
+        fieldPtr = new FieldType
+        (
+            IOobject
+            (
+                fieldName,
+                mesh_.time().timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE
+            ),
+            fieldMesh,
+            dimensioned<typename FieldType::value_type>
+            (
+                q.dimensions(), Zero
+            ),
+            patchFieldType
+        );
+        mesh_.objectRegistry::store(fieldPtr);
+    }
+    return *fieldPtr;
+}
+
+
+template<class Type>
+void Foam::registeredCurvatureFields::storeFaceValues
+(
+    const curvatureQuantity& q,
+    const patchSurface& surface,
+    const Field<Type>& faceValues
+) const
+{
+    typedef GeometricField<Type, fvPatchField, volMesh> fieldType;
+
+    typename fieldType::Boundary& bf = field<fieldType>
+    (
+        q, mesh_, calculatedFvPatchField<Type>::typeName
+    ).boundaryFieldRef();
+
+    const labelList& starts = surface.patchStarts();
+    forAll(surface.patchIDs(), i)
+    {
+        bf[surface.patchIDs()[i]] =
+            SubField<Type>(faceValues, starts[i + 1] - starts[i], starts[i]);
+    }
+}
+
+
+template<class Type>
+void Foam::registeredCurvatureFields::storePointValues
+(
+    const curvatureQuantity& q,
+    const patchSurface& surface,
+    const Field<Type>& pointValues
+) const
+{
+    typedef GeometricField<Type, pointPatchField, pointMesh> fieldType;
+
+    Field<Type>& values = field<fieldType>
+    (
+        q, pointMesh::New(mesh_), calculatedPointPatchField<Type>::typeName
+    ).primitiveFieldRef();
+
+    UIndirectList<Type>(values, surface.meshPoints()) = pointValues;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::registeredCurvatureFields::registeredCurvatureFields
+(
+    const fvMesh& mesh,
+    const word& result,
+    const curvatureQuantity::selection& quantities
+)
+:
+    mesh_(mesh),
+    result_(result),
+    quantities_(quantities)
+{}
+
+
+// * * * * * * * * * * * * * * * * Destructor  * * * * * * * * * * * * * * * //
+
+Foam::registeredCurvatureFields::~registeredCurvatureFields()
+{
+    clear();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::word Foam::registeredCurvatureFields::name
+(
+    const curvatureQuantity& q
+) const
+{
+    return result_ + ':' + q.name;
+}
+
+
+void Foam::registeredCurvatureFields::store
+(
+    const patchSurface& surface,
+    const curvatureConstraint& constraint
+) const
+{
+    for (const curvatureQuantity& q : quantities_)
+    {
+        if (q.isVector())
+        {
+            const tmp<vectorField> values(q.vectorValues(constraint));
+            q.onPoints()
+          ? storePointValues(q, surface, values())
+          : storeFaceValues(q, surface, values());
+        }
+        else
+        {
+            const tmp<scalarField> values(q.scalarValues(constraint));
+            q.onPoints()
+          ? storePointValues(q, surface, values())
+          : storeFaceValues(q, surface, values());
+        }
+    }
+}
+
+
+void Foam::registeredCurvatureFields::clear() const
+{
+    for (const curvatureQuantity& q : curvatureQuantity::table())
+    {
+        regIOobject* fieldPtr = mesh_.getObjectPtr<regIOobject>(name(q));
+        if (fieldPtr && fieldPtr->ownedByRegistry())
+        {
+            fieldPtr->checkOut();
+        }
+    }
+}
+
+// ************************************************************************* //

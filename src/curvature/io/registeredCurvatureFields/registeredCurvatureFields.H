@@ -1,0 +1,137 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+    This file is part of libcurvature, which links to OpenFOAM.  It is free
+    software: you can redistribute it and/or modify it under the terms of the
+    GNU General Public License as published by the Free Software Foundation,
+    either version 3 of the License, or (at your option) any later version.
+
+Class
+    Foam::registeredCurvatureFields
+
+Description
+    The selected quantities (curvatureQuantity) of an evaluation on the
+    patches of a patchSurface as fields in the mesh's object registry,
+    where other function objects (fieldMinMax, coded, surfaceFieldValue,
+    ...) find them during a run, and from where they are written.  Each is
+    named \<result\>:\<quantity\> (OpenFOAM's scopedName convention), so any
+    number of instances coexist.  Face quantities are volFields whose
+    values are on the selected patches (calculated patch type; zero in the
+    cells and on the other patches, as foamToVTK and ParaView show them);
+    point quantities are pointFields (zero off the selected patches).
+
+SourceFiles
+    registeredCurvatureFields.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef registeredCurvatureFields_H
+#define registeredCurvatureFields_H
+
+#include "curvatureQuantity.H"
+#include "curvatureConstraint.H"
+#include "patchSurface.H"
+#include "fvMesh.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                  Class registeredCurvatureFields Declaration
+\*---------------------------------------------------------------------------*/
+
+class registeredCurvatureFields
+{
+    // Private Data
+
+        const fvMesh& mesh_;
+
+        //- First part of the names
+        word result_;
+
+        curvatureQuantity::selection quantities_;
+
+
+    // Private Member Functions
+
+        //- The quantity's field in the registry, made on first use
+        template<class FieldType, class MeshType>
+        FieldType& field
+        (
+            const curvatureQuantity& q,
+            const MeshType& fieldMesh,
+            const word& patchFieldType
+        ) const;
+
+        template<class Type>
+        void storeFaceValues
+        (
+            const curvatureQuantity& q,
+            const patchSurface& surface,
+            const Field<Type>& faceValues
+        ) const;
+
+        template<class Type>
+        void storePointValues
+        (
+            const curvatureQuantity& q,
+            const patchSurface& surface,
+            const Field<Type>& pointValues
+        ) const;
+
+
+public:
+
+    // Constructors
+
+        //- The quantities of the selection under result:
+        registeredCurvatureFields
+        (
+            const fvMesh& mesh,
+            const word& result,
+            const curvatureQuantity::selection& quantities
+        );
+
+
+    //- Destructor: the fields leave the registry
+    ~registeredCurvatureFields();
+
+
+    // Member Functions
+
+        //- The name of a quantity's field
+        word name(const curvatureQuantity& q) const;
+
+        //- The quantities of the constraint's last evaluation on the
+        //  surface into their fields
+        void store
+        (
+            const patchSurface& surface,
+            const curvatureConstraint& constraint
+        ) const;
+
+        const curvatureQuantity::selection& quantities() const
+        {
+            return quantities_;
+        }
+
+        //- Remove every field of every quantity under result: from the
+        //  registry (the selection's and any other)
+        void clear() const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

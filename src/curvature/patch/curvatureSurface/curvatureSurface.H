@@ -1,0 +1,132 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+    This file is part of libcurvature, which links to OpenFOAM.  It is free
+    software: you can redistribute it and/or modify it under the terms of the
+    GNU General Public License as published by the Free Software Foundation,
+    either version 3 of the License, or (at your option) any later version.
+
+Class
+    Foam::curvatureSurface
+
+Description
+    The one surface an evaluation runs on: its topology (surfaceTopology,
+    built once), how its points and edges are shared with other processors
+    (pointSynchroniser) and how its open edges are completed by symmetry,
+    2D and wedge patches (edgeCompletion).  A surface file is serial and
+    has no completion (this class); the surface of patches of a polyMesh is
+    a patchSurface.  Estimators, the constraint and the writers all take
+    it, so each concern has one owner:
+    \table
+        Concern                            | Owner
+        faces, triangles, edges, valences  | topology()
+        sums and flags over processors     | synchroniser()
+        mirrors, sections (patch edges)    | completion()
+        k-ring neighbourhoods              | neighbourhoods() (patch/surfaceNeighbourhoods)
+    \endtable
+
+    completeRingSums() is what every ring sum of an estimator needs: the
+    other processors' parts (sumCopies), then the mirror images of the
+    rings on symmetry planes (edgeCompletion::mirror), for all the fields
+    of one bundle in one exchange.
+
+SourceFiles
+    curvatureSurface.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef curvatureSurface_H
+#define curvatureSurface_H
+
+#include "surfaceTopology.H"
+#include "pointSynchroniser.H"
+#include "edgeCompletion.H"
+#include "autoPtr.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class curvatureSurface Declaration
+\*---------------------------------------------------------------------------*/
+
+class curvatureSurface
+{
+protected:
+
+    // Protected Data
+
+        autoPtr<surfaceTopology> topology_;
+
+        autoPtr<pointSynchroniser> synchroniser_;
+
+        edgeCompletion completion_;
+
+        //- The faces of group g (a patch) are faceGroupStarts_[g] to
+        //  faceGroupStarts_[g+1]-1
+        labelList faceGroupStarts_;
+
+
+    // Protected Constructors
+
+        //- For a derived surface that sets the members
+        curvatureSurface() = default;
+
+
+public:
+
+    // Constructors
+
+        //- A serial surface of these faces over points 0 .. nPoints-1
+        curvatureSurface
+        (
+            const UList<face>& faces,
+            const label nPoints,
+            const surfaceTopology::polygonTreatment polygons
+              = surfaceTopology::defaultPolygons
+        );
+
+
+    //- Destructor
+    virtual ~curvatureSurface() = default;
+
+
+    // Member Functions
+
+        const surfaceTopology& topology() const { return *topology_; }
+
+        const pointSynchroniser& synchroniser() const
+        {
+            return *synchroniser_;
+        }
+
+        const edgeCompletion& completion() const { return completion_; }
+
+        label nPoints() const { return topology_->nPoints(); }
+
+        const faceList& faces() const { return topology_->faces(); }
+
+        //- The faces of group g (a patch; a surface file is one group)
+        //  are faceGroupStarts()[g] to faceGroupStarts()[g+1]-1
+        const labelList& faceGroupStarts() const { return faceGroupStarts_; }
+
+        //- Complete ring sums: the other copies' parts, then the mirror
+        //  images of the rings (one exchange)
+        void completeRingSums(fieldBundle& fields) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
