@@ -11,7 +11,6 @@ License
 #include "curvatureOutput.H"
 #include "curvatureReport.H"
 #include "addToRunTimeSelectionTable.H"
-#include "OStringStream.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -27,95 +26,16 @@ namespace functionObjects
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-bool Foam::functionObjects::patchCurvature::fieldsArePatches
-(
-    const dictionary& dict
-)
-{
-    if (dict.found("patches") || !dict.found("fields"))
-    {
-        return false;
-    }
-    if (dict.found("field"))
-    {
-        // #includeFunc patchCurvature(wall) adds field and fields
-        return true;
-    }
-
-    // #includeFunc patchCurvature(floor,bump) adds fields only: they are
-    // patches unless every one is an output quantity
-    const wordList quantities(curvatureQuantity::names());
-    for (const wordRe& name : dict.get<wordRes>("fields"))
-    {
-        if (name.isPattern() || !quantities.found(name))
-        {
-            return true;
-        }
-    }
-    return false;
-}
-
-
 Foam::labelList Foam::functionObjects::patchCurvature::selectPatches
 (
     const dictionary& dict
 ) const
 {
-    const bool positional = fieldsArePatches(dict);
-    OStringStream note;
-    if (positional)
-    {
-        note
-            << "(read as patches, the positional form of #includeFunc,"
-            << " since not all of its words are output quantities: "
-            << flatOutput(curvatureQuantity::names()) << ')';
-    }
     return patchSurface::selectPatches
     (
-        mesh_.boundaryMesh(),
-        dict,
-        positional ? "fields" : "patches",
-        type() + ' ' + name(),
-        note.str()
+        mesh_.boundaryMesh(), dict, curvatureQuantity::names(),
+        type() + ' ' + name()
     );
-}
-
-
-void Foam::functionObjects::patchCurvature::writeFileHeader(Ostream& os)
-{
-    const curvatureConstraint& c = *constraint_;
-    writeHeader(os, "Patch curvature and the p-norm constraint value");
-    writeHeaderValue
-    (
-        os,
-        "Patches",
-        flatOutput(patchSurface::patchNames(mesh_.boundaryMesh(), patchIDs_))
-    );
-    writeHeaderValue(os, "p", c.p());
-    writeHeaderValue
-    (
-        os, "aggregate", curvatureConstraint::aggregateTypeNames[c.aggregate()]
-    );
-    writeHeaderValue(os, "includeBoundary", Switch(c.includeBoundary()));
-    writeHeaderValue
-    (
-        os, "polygons", surfaceTopology::polygonTreatmentNames[c.polygons()]
-    );
-    writeCommented(os, "Time");
-    writeTabbed(os, "constraint");
-    for (const curvatureQuantity& q : curvatureQuantity::statisticsQuantities())
-    {
-        writeTabbed(os, "min(" + q.shortName + ')');
-        writeTabbed(os, "max(" + q.shortName + ')');
-        writeTabbed(os, "mean(" + q.shortName + ')');
-    }
-    writeTabbed(os, "nIncludedPoints");
-    writeTabbed(os, "nIncludedFaces");
-    for (const word& flag : curvatureFlags::names())
-    {
-        writeTabbed(os, "n(" + flag + ')');
-    }
-    os  << endl;
 }
 
 
@@ -139,7 +59,11 @@ Foam::functionObjects::patchCurvature::patchCurvature
 
     if (writeToFile())
     {
-        writeFileHeader(file());
+        curvatureReport::writeDatHeader
+        (
+            *this, file(), *constraint_,
+            patchSurface::patchNames(mesh_.boundaryMesh(), patchIDs_)
+        );
     }
 }
 
@@ -180,7 +104,7 @@ bool Foam::functionObjects::patchCurvature::read(const dictionary& dict)
         (
             mesh_,
             dict.getOrDefault<word>("result", name()),
-            fieldsArePatches(dict)
+            patchSurface::fieldsArePatches(dict, curvatureQuantity::names())
           ? curvatureQuantity::defaults()
           : curvatureQuantity::select(dict, "fields")
         )
@@ -234,7 +158,12 @@ bool Foam::functionObjects::patchCurvature::execute()
         << "  (p = " << c.p() << ", "
         << curvatureConstraint::aggregateTypeNames[c.aggregate()] << ", "
         << inclusion.nIncludedPoints() << " points, "
-        << inclusion.nIncludedFaces() << " faces included)" << endl;
+        << inclusion.nIncludedFaces() << " faces included";
+    if (inclusion.nExcludedPoints())
+    {
+        Log << "; out:" << inclusion.exclusionReasons().c_str();
+    }
+    Log << ')' << endl;
 
     setResult("constraint", c.value());
     setResult("nIncludedPoints", inclusion.nIncludedPoints());
@@ -250,24 +179,7 @@ bool Foam::functionObjects::patchCurvature::execute()
 
     if (writeToFile())
     {
-        OFstream& os = file();
-        writeCurrentTime(os);
-        // All the digits an optimiser or a finite difference needs
-        os  << token::TAB << curvatureReport::fullPrecision(c.value()).c_str();
-        for (const curvatureQuantity& q : curvatureQuantity::statisticsQuantities())
-        {
-            const curvatureConstraint::statistics& s =
-                c.pointStatistics(q.shortName);
-            os  << token::TAB << s.min << token::TAB << s.max
-                << token::TAB << s.mean;
-        }
-        os  << token::TAB << inclusion.nIncludedPoints()
-            << token::TAB << inclusion.nIncludedFaces();
-        for (const label count : inclusion.flagCounts())
-        {
-            os  << token::TAB << count;
-        }
-        os  << endl;
+        curvatureReport::writeDatRow(*this, file(), c);
     }
 
     return true;

@@ -16,73 +16,34 @@ Group
     grpFieldFunctionObjects
 
 Description
-    Discrete curvature of wall patches and the p-norm curvature constraint
-    value of the thesis, during a run (serial or decomposed, on a moving
-    mesh) or afterwards (postProcess, the patchCurvature utility).
+    Discrete curvature of wall patches and the curvature constraint value
+    of the thesis, during a run (serial or decomposed, on a moving mesh) or
+    afterwards (postProcess, the patchCurvature utility).  The selected
+    patches form one surface (patchSurface): a point shared by two of them
+    uses the faces of both.  Foam::curvatureConstraint computes everything
+    (estimator, schemes, boundary estimate, features, aggregate); this
+    function object gathers the patches, passes them on and writes.
 
-    The selected patches form one surface: a point shared by two selected
-    patches uses the faces of both.  The curvature itself is computed by
-    Foam::curvatureConstraint (see there for the estimator, the schemes and
-    the aggregate); this function object only gathers the patch, passes it
-    on and writes the results.
+    Sign: H > 0 where the wall is convex seen from the fluid (a sphere in
+    an external flow: H = +1/R).  Geometry trouble during a run (degenerate
+    faces, non-finite points, ...) never stops the run: the points are
+    flagged, excluded and counted, and one warning is printed
+    (curvatureReport).
 
-    Sign: the normals are the patch normals (out of the fluid); H > 0 where
-    the wall is convex seen from the fluid (a sphere in an external flow:
-    H = +1/R).
-
-    Points on the edge of the selected surface (a wall meeting an inlet)
-    carry the flag 'boundary' and take a one-sided estimate from the
-    interior points of their faces (boundaryEstimate); they enter the
-    constraint value unless includeBoundary is no.  Geometry trouble during a run (degenerate faces,
-    non-finite points, ...) never stops the run: the points are flagged,
-    excluded and counted, and a warning is printed the first time.
-
-    At every execution:
-    - the log line with the constraint value,
-    - a row of postProcessing/\<name\>/\<startTime\>/patchCurvature.dat:
-      time, constraint value, min/max/mean over the included points of H,
-      K, k1, k2 and totalCurvature, the numbers of included points and
-      faces, and the number of points carrying each flag,
-    - the function object results (for other function objects and
-      scripts): constraint, min(H), max(H), mean(H), ... ,
-      nIncludedPoints, nIncludedFaces.
-
-    Fields: at every execution the selected quantities (entry fields,
-    see Foam::curvatureQuantity for the table) are stored in the mesh's
-    object registry, where other function objects (fieldMinMax, coded,
-    surfaceFieldValue, ...) find them during the run, and at write times
-    (writeFields yes) written into the time directory.  Each is named
-        \<result\>:\<quantity\>
-    with result defaulting to the function object's name (OpenFOAM's
-    scopedName convention), so any number of instances coexist: the
-    instance 'curvature' writes curvature:H, curvature:pointH, ...
-    \table
-        Quantity                 | Field type        | Contents
-        H, K                     | volScalarField    | face mean [1/m] and Gauss [1/m^2] curvature
-        k1, k2                   | volScalarField    | face principal curvatures [1/m]
-        totalCurvature           | volScalarField    | face k1^2 + k2^2 [1/m^2]
-        normalisedTotalCurvature | volScalarField    | eq. 6.1 of the face values
-        flags                    | volScalarField    | bitwise or of the face's point flags
-        included                 | volScalarField    | 1 where the face enters the constraint
-        pointH, pointK           | pointScalarField  | nodal H, K
-        pointK1, pointK2         | pointScalarField  | nodal principal curvatures
-        pointTotalCurvature      | pointScalarField  | nodal k1^2 + k2^2
-        pointFlags               | pointScalarField  | nodal curvatureFlags bits
-        pointIncluded (off)      | pointScalarField  | 1 where the point enters the constraint
-        pointArea (off)          | pointScalarField  | finite-volume area A_M [m^2]
-        pointNormal (off)        | pointVectorField  | unit node normal, out of the fluid
-    \endtable
-    (off: not in the default selection.)  The volume fields are zero in
-    the cells and on the other patches: the values are those on the
-    selected patches (calculated patch type), as foamToVTK and ParaView
-    show them.  The point fields are zero on the points not on the
-    selected patches.  With writeVtk, the surface with the selected
-    quantities is also written as
-    postProcessing/\<name\>/\<time\>/patchCurvature.vtp
-    (patchCurvature_processorN.vtp for each processor of a parallel run).
+    At every execution: the log line with the constraint value; a row of
+    postProcessing/\<name\>/\<startTime\>/patchCurvature.dat (time, the
+    constraint value with 17 digits, min/max/mean over the included points
+    of H, K, k1, k2 and totalCurvature, the numbers of included points and
+    faces, the number of points with each flag); the function object
+    results constraint, min(H), max(H), mean(H), ..., nIncludedPoints,
+    nIncludedFaces; and the selected quantities (entry fields, the table of
+    Foam::curvatureQuantity) as fields \<result\>:\<quantity\> in the mesh's
+    registry (registeredCurvatureFields), written at write times.  With
+    writeVtk the surface with the quantities is written as
+    postProcessing/\<name\>/\<time\>/patchCurvature.vtp, one file merged
+    over the processors of a parallel run.
 
 Usage
-    Example of function object specification:
     \verbatim
     curvature
     {
@@ -98,37 +59,36 @@ Usage
     }
     \endverbatim
 
-    Where the entries comprise:
     \table
         Property        | Description                          | Required | Default
         type            | type name: patchCurvature            | yes |
         libs            | (curvature)                          | yes |
         patches         | patch names, regular expressions, groups | no | all wall patches
-        fields          | output quantities (curvatureQuantity) | no | H K k1 k2 totalCurvature normalisedTotalCurvature flags included pointH pointK pointK1 pointK2 pointTotalCurvature pointFlags
+        fields          | output quantities (curvatureQuantity) | no | the defaults of curvatureQuantity
         result          | first part of the field names        | no  | the function object's name
-        estimator       | curvature estimator                  | no  | cotangent
-        scheme          | area scheme (barycentric voronoi correctedVoronoi GAC SGAC) | no | SGAC
-        p               | p-norm exponent, > 0                 | no  | 3
-        aggregate       | faces or points                      | no  | faces
-        includeBoundary | boundary points (one-sided estimates) enter the constraint | no | yes
-        polygons        | validFans centroid centroidQuads fanAverage (surfaceTopology) | no | validFans
-        sensitivities   | also dC/dx: pointSensitivity, normalSensitivity | no | no
-        featureAngle    | crease angle [deg] that flags a point feature | no | 30
-        excludeFeatures | feature points stay out of the constraint | no | no
         writeFields     | write the fields at write times      | no  | yes
         writeVtk        | also write the surface as .vtp       | no  | no
     \endtable
-    and the usual function object entries (log, executeControl,
-    executeInterval, writeControl, writeInterval, timeStart, timeEnd,
-    region, enabled, writePrecision, writeToFile, useUserTime).
+    and the entries of Foam::curvatureConstraint (the same table):
+    \table
+        Property        | Description                         | Required | Default
+        estimator       | curvature estimator                 | no  | cotangent
+        scheme          | area scheme of the cotangent estimator | no | SGAC
+        p               | p-norm exponent, > 0                | no  | 3
+        aggregate       | faces or points                     | no  | faces
+        includeBoundary | boundary points (one-sided estimates) enter the constraint | no | yes
+        polygons        | triangulation of polygons (surfaceTopology) | no | validFans
+        sensitivities   | also dC/dx (the reverse sweep)      | no  | no
+        featureAngle    | crease angle [deg] of a feature point (featureEdges) | no | 30
+        excludeFeatures | feature points stay out of the constraint | no | no
+    \endtable
+    and the function object entries of OpenFOAM (executeControl,
+    writeControl, ...).  A misspelt entry, an empty or unmatched patches
+    entry, patches without a face, an unknown quantity, scheme or
+    aggregate, a switch that is not yes/no, or p <= 0 is a FatalIOError at
+    construction, listing the valid choices (curvatureEntries).
 
-    An entry that is not one of these, a patches entry that is empty or
-    matches no patch, patches without a face, an unknown quantity, scheme
-    or aggregate, or p <= 0 is a FatalIOError at construction, listing the
-    valid choices.
-
-    With the template etc/caseDicts/postProcessing/patchCurvature, in
-    controlDict:
+    With the template etc/caseDicts/postProcessing/patchCurvature:
     \verbatim
     functions
     {
@@ -140,11 +100,9 @@ Usage
     \endverbatim
     v1912 reads an #includeFunc argument up to the first blank or quote,
     so lists are written without blanks, and regular expressions need the
-    dictionary form above or postProcess:
-    postProcess -func 'patchCurvature(patches=(wall "b.*"))'.  Positional
-    arguments (which v1912 passes as the entries field and fields) are the
-    patches; a 'fields' entry whose words are all quantities selects the
-    outputs.
+    dictionary form or postProcess -func 'patchCurvature(patches=(wall
+    "b.*"))'.  Positional arguments are the patches; a 'fields' entry whose
+    words are all quantities selects the outputs.
 
 See also
     Foam::curvatureConstraint
@@ -216,16 +174,9 @@ class patchCurvature
 
     // Private Member Functions
 
-        //- True where the 'fields' entry names patches (the positional
-        //  form of #includeFunc) rather than output quantities
-        static bool fieldsArePatches(const dictionary& dict);
-
         //- The patches selected by the patches entry (or the positional
         //  form); no face on them is a FatalIOError
         labelList selectPatches(const dictionary& dict) const;
-
-        //- Write the file header
-        void writeFileHeader(Ostream& os);
 
         //- No copy construct
         patchCurvature(const patchCurvature&) = delete;

@@ -44,6 +44,13 @@ void Foam::curvatureOptions::addOptions()
     );
     argList::addOption
     (
+        "estimator",
+        "name",
+        "Curvature estimator: " + spaced(curvatureEstimator::names())
+      + " (default " + curvatureEstimator::defaultName + ')'
+    );
+    argList::addOption
+    (
         "scheme",
         "name",
         "Area scheme: " + spaced(areaScheme::names())
@@ -122,7 +129,7 @@ void Foam::curvatureOptions::addEntries
     dictionary& dict
 )
 {
-    for (const char* option : {"scheme", "aggregate", "polygons"})
+    for (const char* option : {"estimator", "scheme", "aggregate", "polygons"})
     {
         if (args.found(option))
         {

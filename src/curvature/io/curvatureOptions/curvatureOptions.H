@@ -22,6 +22,7 @@ Description
         -scheme \<name\>   | scheme
         -p \<value\>       | p
         -aggregate \<faces\|points\> | aggregate
+        -estimator \<name\>   | estimator
         -polygons \<name\>    | polygons
         -excludeBoundary | includeBoundary no
         -sensitivities   | sensitivities
@@ -31,6 +32,8 @@ Description
     \endtable
     The utilities' headers refer here instead of repeating the list.
     Options not given leave the entry out, so the library's defaults apply.
+    An estimator of a library of one's own is loaded with OpenFOAM's -lib
+    option (-lib curvatureTestEstimators -estimator barycentricRing).
 
 SourceFiles
     curvatureOptions.C

@@ -10,6 +10,7 @@ License
 #include "curvatureQuantity.H"
 #include "IOmanip.H"
 #include "OStringStream.H"
+#include "Switch.H"
 #include <sstream>
 
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
@@ -80,6 +81,71 @@ Foam::string Foam::curvatureReport::exclusionWarning
 }
 
 
+void Foam::curvatureReport::writeDatHeader
+(
+    const functionObjects::writeFile& file,
+    Ostream& os,
+    const curvatureConstraint& c,
+    const UList<word>& patchNames
+)
+{
+    file.writeHeader(os, "Patch curvature and the p-norm constraint value");
+    file.writeHeaderValue(os, "Patches", flatOutput(patchNames));
+    file.writeHeaderValue(os, "p", c.p());
+    file.writeHeaderValue
+    (
+        os, "aggregate", curvatureConstraint::aggregateTypeNames[c.aggregate()]
+    );
+    file.writeHeaderValue(os, "includeBoundary", Switch(c.includeBoundary()));
+    file.writeHeaderValue
+    (
+        os, "polygons", surfaceTopology::polygonTreatmentNames[c.polygons()]
+    );
+    file.writeCommented(os, "Time");
+    file.writeTabbed(os, "constraint");
+    for (const curvatureQuantity& q : curvatureQuantity::statisticsQuantities())
+    {
+        file.writeTabbed(os, "min(" + q.shortName + ')');
+        file.writeTabbed(os, "max(" + q.shortName + ')');
+        file.writeTabbed(os, "mean(" + q.shortName + ')');
+    }
+    file.writeTabbed(os, "nIncludedPoints");
+    file.writeTabbed(os, "nIncludedFaces");
+    for (const word& flag : curvatureFlags::names())
+    {
+        file.writeTabbed(os, "n(" + flag + ')');
+    }
+    os  << endl;
+}
+
+
+void Foam::curvatureReport::writeDatRow
+(
+    const functionObjects::writeFile& file,
+    Ostream& os,
+    const curvatureConstraint& c
+)
+{
+    file.writeCurrentTime(os);
+    // All the digits an optimiser or a finite difference needs
+    os  << token::TAB << fullPrecision(c.value()).c_str();
+    for (const curvatureQuantity& q : curvatureQuantity::statisticsQuantities())
+    {
+        const curvatureConstraint::statistics& s = c.pointStatistics(q.shortName);
+        os  << token::TAB << s.min << token::TAB << s.max
+            << token::TAB << s.mean;
+    }
+    const curvatureInclusion& inclusion = c.inclusion();
+    os  << token::TAB << inclusion.nIncludedPoints()
+        << token::TAB << inclusion.nIncludedFaces();
+    for (const label count : inclusion.flagCounts())
+    {
+        os  << token::TAB << count;
+    }
+    os  << endl;
+}
+
+
 void Foam::curvatureReport::printSummary
 (
     Ostream& os,
@@ -99,7 +165,7 @@ void Foam::curvatureReport::printSummary
         << surfaceTopology::polygonTreatmentNames[topology.polygons()]
         << " (" << topology.weightedFaces().size() << " shape-weighted, "
         << topology.nVirtualPoints() << " with a virtual centre)" << nl
-        << "Estimator: " << constraint.estimator().description() << nl
+        << "Estimator: " << constraint.estimator().description().c_str() << nl
         << "Included: " << inclusion.nIncludedPoints() << " points, "
         << inclusion.nIncludedFaces() << " faces" << nl << nl;
 

@@ -16,7 +16,8 @@ Description
     What a user is told of an evaluation, in one place for the function
     object, the utilities and the adjoint objective: numbers with all their
     digits, the one rule of when the exclusions deserve a warning and its
-    text, and the summary table the utilities print.
+    text, the rows of the function object's .dat file and the summary table
+    the utilities print.
 
     The warning rule: some point carries a flag that always excludes it
     (curvatureFlags::alwaysExcluded), or more than a tenth of the points
@@ -34,6 +35,7 @@ SourceFiles
 #include "curvatureConstraint.H"
 #include "wordList.H"
 #include "Ostream.H"
+#include "writeFile.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -53,6 +55,26 @@ string exclusionWarning
 (
     const curvatureConstraint& constraint,
     const UList<word>& groupNames
+);
+
+//- The header of a function object's .dat file: the settings, then the
+//  columns (time, constraint, min/max/mean of each statistics quantity,
+//  the included points and faces, the points of each flag)
+void writeDatHeader
+(
+    const functionObjects::writeFile& file,
+    Ostream& os,
+    const curvatureConstraint& constraint,
+    const UList<word>& patchNames
+);
+
+//- The row of the last evaluation (the constraint value with all its
+//  digits)
+void writeDatRow
+(
+    const functionObjects::writeFile& file,
+    Ostream& os,
+    const curvatureConstraint& constraint
 );
 
 //- Print the counts, min/max/mean of each quantity, the constraint value,

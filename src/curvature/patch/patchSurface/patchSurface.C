@@ -8,6 +8,7 @@ License
 #include "patchSurface.H"
 #include "wallPolyPatch.H"
 #include "processorPolyPatch.H"
+#include "OStringStream.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -235,6 +236,59 @@ Foam::labelList Foam::patchSurface::selectPatches
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::patchSurface::fieldsArePatches
+(
+    const dictionary& dict,
+    const wordList& quantities
+)
+{
+    if (dict.found("patches") || !dict.found("fields"))
+    {
+        return false;
+    }
+    if (dict.found("field"))
+    {
+        // #includeFunc patchCurvature(wall) adds field and fields
+        return true;
+    }
+
+    // #includeFunc patchCurvature(floor,bump) adds fields only: they are
+    // patches unless every one is an output quantity
+    for (const wordRe& name : dict.get<wordRes>("fields"))
+    {
+        if (name.isPattern() || !quantities.found(name))
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+
+Foam::labelList Foam::patchSurface::selectPatches
+(
+    const polyBoundaryMesh& pbm,
+    const dictionary& dict,
+    const wordList& quantities,
+    const string& owner
+)
+{
+    const bool positional = fieldsArePatches(dict, quantities);
+    OStringStream note;
+    if (positional)
+    {
+        note
+            << "(read as patches, the positional form of #includeFunc,"
+            << " since not all of its words are output quantities: "
+            << flatOutput(quantities) << ')';
+    }
+    return selectPatches
+    (
+        pbm, dict, positional ? "fields" : "patches", owner, note.str()
+    );
+}
+
 
 Foam::wordList Foam::patchSurface::patchNames
 (

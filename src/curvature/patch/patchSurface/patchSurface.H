@@ -125,6 +125,25 @@ public:
         );
 
 
+        //- True where a function object's 'fields' entry names patches
+        //  (the positional form of #includeFunc: patchCurvature(floor))
+        //  rather than output quantities, which are the given names
+        static bool fieldsArePatches
+        (
+            const dictionary& dict,
+            const wordList& quantities
+        );
+
+        //- The patches of a function object's dictionary: its entry
+        //  patches, or its 'fields' in the positional form
+        static labelList selectPatches
+        (
+            const polyBoundaryMesh& pbm,
+            const dictionary& dict,
+            const wordList& quantities,
+            const string& owner
+        );
+
         //- The names of these patches
         static wordList patchNames
         (
