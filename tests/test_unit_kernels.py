@@ -1,31 +1,73 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""The C++ unit tests of the kernels (tests/unit), run through pytest."""
+"""The C++ unit tests of the kernels (tests/unit), one pytest item a check.
 
+Test-curvatureKernels checks the kernels on cases worked by hand
+(tolerance 1e-12: the expected values are exact fractions or closed
+forms); Test-curvatureDerivatives checks each kernel's derivative against
+central differences (1e-6 relative to the largest derivative: their error
+is near 1e-10 there).  Each program prints one PASS or FAIL line per check;
+each line is an item here, so a failure names its check.  A program that
+is missing, exits non-zero or runs fewer checks than it has is a failure
+too (a run that executes no check cannot pass).
+"""
+
+import re
 import shutil
 import subprocess
 
+import pytest
 
-def test_kernels_on_hand_worked_cases():
-    """Every check of Test-curvatureKernels passes (tolerance 1e-12 there:
-    the expected values are exact fractions or closed forms)."""
-    exe = shutil.which("Test-curvatureKernels")
-    assert exe, "Test-curvatureKernels is not built: run ./Allwmake"
-    run = subprocess.run([exe], capture_output=True, text=True, timeout=120)
-    failures = [l for l in run.stdout.splitlines() if l.startswith("FAIL")]
-    assert run.returncode == 0 and not failures, "\n".join(failures) or run.stderr
-    assert " passed, 0 failed" in run.stdout
+#: The programs and the fewest checks each must run
+PROGRAMS = {"Test-curvatureKernels": 100, "Test-curvatureDerivatives": 530}
+
+LINE = re.compile(r"^(PASS|FAIL) (.*?): (expected|max difference|sizes) ")
+
+_runs = {}
 
 
-def test_kernel_derivatives_against_finite_differences():
-    """Every check of Test-curvatureDerivatives passes: each kernel's
-    derivative (the element, each scheme's fractions at 60, 89.3, 100 and
-    120 degrees, the per-point adjoints, the aggregate, the virtual
-    centres, the validFans weights, the section sums) against central
-    differences, 1e-6 relative (their error is near 1e-10 there)."""
-    exe = shutil.which("Test-curvatureDerivatives")
-    assert exe, "Test-curvatureDerivatives is not built: run ./Allwmake"
-    run = subprocess.run([exe], capture_output=True, text=True, timeout=120)
-    failures = [l for l in run.stdout.splitlines() if l.startswith("FAIL")]
-    assert run.returncode == 0 and not failures, "\n".join(failures) or run.stderr
-    assert " passed, 0 failed" in run.stdout
-    assert int(run.stdout.split(" passed")[0].split()[-1]) > 400
+def run_program(program):
+    """(returncode, {check: (passed, line)}, output) of one run, cached."""
+    if program not in _runs:
+        exe = shutil.which(program)
+        if exe is None:
+            _runs[program] = (None, {}, f"{program} is not built: ./Allwmake")
+        else:
+            run = subprocess.run([exe], capture_output=True, text=True,
+                                 timeout=300)
+            checks = {}
+            for line in run.stdout.splitlines():
+                m = LINE.match(line)
+                if m:
+                    name, k = m.group(2), 2
+                    while name in checks:
+                        name = f"{m.group(2)} #{k}"
+                        k += 1
+                    checks[name] = (m.group(1) == "PASS", line)
+            _runs[program] = (run.returncode, checks,
+                              run.stdout + run.stderr)
+    return _runs[program]
+
+
+def pytest_generate_tests(metafunc):
+    if "check" in metafunc.fixturenames:
+        params = []
+        for program in PROGRAMS:
+            _, checks, _ = run_program(program)
+            params += [pytest.param(program, name, id=f"{program}:{name}")
+                       for name in checks]
+        metafunc.parametrize("program, check", params)
+
+
+def test_check(program, check):
+    passed, line = run_program(program)[1][check]
+    assert passed, line
+
+
+@pytest.mark.parametrize("program", sorted(PROGRAMS))
+def test_program_ran_every_check(program):
+    code, checks, output = run_program(program)
+    assert code == 0, output[-3000:]
+    assert len(checks) >= PROGRAMS[program], (
+        f"{program} ran {len(checks)} checks, fewer than {PROGRAMS[program]}")
+    last = output.strip().splitlines()[-1]
+    assert last.startswith(f"{len(checks)} passed, 0 failed"), last

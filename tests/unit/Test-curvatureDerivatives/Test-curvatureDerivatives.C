@@ -33,6 +33,9 @@ Description
 #include "sectionCurvature.H"
 #include "surfaceTopology.H"
 #include "surfaceGeometry.H"
+#include "edgeCompletion.H"
+#include "boundaryEstimate.H"
+#include "curvatureFlags.H"
 #include "unitVector.H"
 #include "Random.H"
 #include <functional>
@@ -49,12 +52,19 @@ static void check(const string& what, const scalarList& a, const scalarList& b)
 {
     scalar scale = 1;
     scalar error = 0;
+    if (a.size() != b.size())
+    {
+        ++nFailed;
+        Info<< "FAIL " << what.c_str() << ": sizes " << a.size() << " and "
+            << b.size() << nl;
+        return;
+    }
     forAll(a, i)
     {
         scale = max(scale, mag(a[i]));
         error = max(error, mag(a[i] - b[i]));
     }
-    const bool ok = error <= 1e-6*scale && a.size() == b.size();
+    const bool ok = error <= 1e-6*scale;
     (ok ? nPassed : nFailed)++;
     Info<< (ok ? "PASS " : "FAIL ") << what.c_str() << ": max difference "
         << error << " (scale " << scale << ')' << nl;
@@ -260,12 +270,20 @@ int main(int argc, char *argv[])
                             x
                         )
                     );
+                    // Corner 0 is the origin of the seeded edge vectors:
+                    // its derivative is minus the sum of the others'
+                    // (translation invariance, which the reverse sweep
+                    // relies on), compared here with its own differences
                     check
                     (
                         "element output " + Foam::name(q) + ", " + at,
                         scalarList(std::initializer_list<scalar>
-                        ({d.d[0], d.d[1], d.d[2], d.d[3], d.d[4], d.d[5]})),
-                        SubList<scalar>(fd, 6, 3)
+                        ({
+                            -d.d[0] - d.d[3], -d.d[1] - d.d[4],
+                            -d.d[2] - d.d[5],
+                            d.d[0], d.d[1], d.d[2], d.d[3], d.d[4], d.d[5]
+                        })),
+                        fd
                     );
                 }
             }
@@ -569,6 +587,316 @@ int main(int argc, char *argv[])
             }
         }
         check("section sums", analytic, gradientFD(f, x));
+    }
+
+
+    // The element's vector-Jacobian product (cotangentElement) against
+    // central differences of the adjoints contracted with the element
+    {
+        for (const word& name : schemes)
+        {
+            const autoPtr<areaScheme> scheme
+            (
+                areaScheme::New(name, dictionary())
+            );
+            const scalarList x(tiltedTriangle(100.0));
+            const triple<scalar> dA({0.3, -1.1, 0.7});
+            const triple<vector> dN
+            ({vector(0.1, 0.2, -0.3), vector(-1, 0.5, 0.2), vector(0.4, 0, 1)});
+            const triple<vector> dL
+            ({vector(1, -0.3, 0.2), vector(0.2, 0.8, -0.5), vector(-0.6, 0.1, 0.3)});
+            const triple<scalar> dTheta({-0.4, 0.9, 0.25});
+            const scalar w = 0.7;
+            const auto contracted = [&](const scalarList& y)
+            {
+                const cotangentElement<scalar> e(cornersOf<scalar>(y), *scheme);
+                scalar c = 0;
+                if (!e.valid)
+                {
+                    return c;
+                }
+                for (label i = 0; i < 3; ++i)
+                {
+                    c += dA[i]*e.area[i] + dTheta[i]*e.angle[i];
+                    for (label m = 0; m < 3; ++m)
+                    {
+                        c += dN[i][m]*e.normal[i][m] + dL[i][m]*e.laplacian[i][m];
+                    }
+                }
+                return w*c;
+            };
+            triple<vector> dCorners;
+            const scalar dW = cotangentElement<scalar>::vectorJacobianProduct
+            (
+                cornersOf<scalar>(x), *scheme, w, dA, dN, dL, dTheta, dCorners
+            );
+            scalarList analytic(9);
+            for (label k = 0; k < 3; ++k)
+            {
+                for (label m = 0; m < 3; ++m)
+                {
+                    analytic[3*k + m] = dCorners[k][m];
+                }
+            }
+            check
+            (
+                "element vector-Jacobian product, " + name,
+                analytic, gradientFD(contracted, x)
+            );
+            check
+            (
+                "element dC/dw, " + name, {dW}, {contracted(x)/w}
+            );
+        }
+    }
+
+    // The unit vector's adjoint alone (every normal of the library)
+    {
+        const scalarList x({0.3, -1.2, 0.8});
+        const vector g(0.7, 0.1, -0.4);
+        const vector d(unitVector::adjoint(vector(x[0], x[1], x[2]), g));
+        check
+        (
+            "unit vector", {d.x(), d.y(), d.z()},
+            gradientFD
+            (
+                [&g](const scalarList& y)
+                {
+                    return g & unitVector::of(vector(y[0], y[1], y[2]));
+                },
+                x
+            )
+        );
+    }
+
+    // Edge completion (without a mesh): a point 0 on one plane (normal z)
+    // with a wedge rotation, a point 1 on two planes, a point 2 on a mirror
+    // plane; the wedge axis along x through (0 0 -1)
+    const tensor rotation(Foam::cos(0.05), 0, Foam::sin(0.05), 0, 1, 0,
+                          -Foam::sin(0.05), 0, Foam::cos(0.05));
+    const edgeCompletion completion
+    (
+        labelList
+        ({
+            curvatureFlags::axisymmetric, curvatureFlags::section2D,
+            curvatureFlags::symmetry
+        }),
+        List<vectorList>
+        ({
+            vectorList({vector(0, 0, 1)}),
+            vectorList({vector(0, 0, 1), vector(0.6, 0.8, 0)}),
+            vectorList({vector(0, 1, 0)})
+        }),
+        tensorField({rotation, tensor::I, tensor::I}),
+        labelList({2}),
+        vectorField({vector(0, 1, 0)}),
+        vector(1, 0, 0),
+        point(0, 0, -1)
+    );
+    {
+        for (const label pointi : {0, 1})
+        {
+            const scalarList x({0.3, 1.2, -0.5, 0.9, 0.2, 0.4});
+            const vector g(0.5, -0.2, 1.3);
+            vector dv, dt;
+            completion.sectionNormalAdjoint
+            (
+                pointi, vector(x[0], x[1], x[2]), vector(x[3], x[4], x[5]),
+                g, dv, dt
+            );
+            check
+            (
+                "section normal, " + Foam::name(label(pointi + 1)) + " plane(s)",
+                {dv.x(), dv.y(), dv.z(), dt.x(), dt.y(), dt.z()},
+                gradientFD
+                (
+                    [&](const scalarList& y)
+                    {
+                        return g & completion.sectionNormal
+                        (
+                            pointi, vector(y[0], y[1], y[2]),
+                            vector(y[3], y[4], y[5])
+                        );
+                    },
+                    x
+                )
+            );
+        }
+
+        const scalarList x({0.4, 0.7, 0.9});
+        const scalar gr = 0.8;
+        const vector gu(0.3, -0.6, 0.2);
+        const vector d
+        (
+            completion.radialAdjoint(point(x[0], x[1], x[2]), gr, gu)
+        );
+        check
+        (
+            "wedge radius and radial direction", {d.x(), d.y(), d.z()},
+            gradientFD
+            (
+                [&](const scalarList& y)
+                {
+                    vector u;
+                    const scalar r =
+                        completion.radial(point(y[0], y[1], y[2]), u);
+                    return gr*r + (gu & u);
+                },
+                x
+            )
+        );
+
+        // The mirror is its own adjoint: <M u, v> = <u, M v>
+        vectorField u({vector(1, 2, 3), vector(-1, 0.5, 2), vector(0.3, 0.9, -0.7)});
+        vectorField v({vector(0.2, -1, 1), vector(2, 1, 0), vector(-0.5, 0.4, 1.1)});
+        scalarField a({1.5, -0.3, 0.8});
+        scalarField b({0.2, 0.7, -1.4});
+        const scalar uv0 = sum(u & v);
+        const scalar ab0 = sum(a*b);
+        vectorField Mu(u), Mv(v);
+        scalarField Ma(a), Mb(b);
+        completion.mirror(Mu);
+        completion.mirror(Mv);
+        completion.mirror(Ma);
+        completion.mirror(Mb);
+        check("mirror of vectors, symmetric", {sum(Mu & v)}, {sum(u & Mv)});
+        check("mirror of scalars, symmetric", {sum(Ma*b)}, {sum(a*Mb)});
+        check("mirror changes the plane's point", {scalar(uv0 != sum(Mu & v))}, {1});
+        check("mirror keeps the other points", {Mu[0].x(), Ma[1]}, {u[0].x(), a[1]});
+        (void)ab0;
+
+        // Section curvature of points 0 (axisymmetric) and 1 (2D): H and K
+        // as functions of N_M, kappa, L, t and the point
+        for (const label pointi : {0, 1})
+        {
+            const scalarList x
+            ({
+                0.1, 0.3, 0.2,     // N_M
+                -0.8, 0.2, 0.1,    // kappa
+                0.6,               // L
+                1.0, -0.4, 0.3,    // t
+                0.2, 0.9, 0.5      // p
+            });
+            const auto HK = [&](const scalarList& y, const label which)
+            {
+                vector n;
+                scalar H, K, k1, k2;
+                sectionPointCurvature
+                (
+                    completion, pointi, point(y[10], y[11], y[12]),
+                    vector(y[0], y[1], y[2]), vector(y[3], y[4], y[5]),
+                    y[6], vector(y[7], y[8], y[9]), 1, n, H, K, k1, k2
+                );
+                return which ? K : H;
+            };
+            for (const label which : {0, 1})
+            {
+                vector dN, dLap, dT, dP;
+                scalar dLength;
+                sectionPointCurvatureAdjoint
+                (
+                    completion, pointi, point(x[10], x[11], x[12]),
+                    vector(x[0], x[1], x[2]), vector(x[3], x[4], x[5]), x[6],
+                    vector(x[7], x[8], x[9]), 1,
+                    which ? 0 : 1, which ? 1 : 0,
+                    dN, dLap, dLength, dT, dP
+                );
+                check
+                (
+                    string(which ? "K" : "H") + " of a section point, "
+                  + (pointi ? "2D" : "axisymmetric"),
+                    {
+                        dN.x(), dN.y(), dN.z(), dLap.x(), dLap.y(), dLap.z(),
+                        dLength, dT.x(), dT.y(), dT.z(), dP.x(), dP.y(), dP.z()
+                    },
+                    gradientFD
+                    (
+                        [&HK, which](const scalarList& y)
+                        {
+                            return HK(y, which);
+                        },
+                        x
+                    )
+                );
+            }
+        }
+    }
+
+    // The boundary estimate's two passes on a strip of quads whose corner
+    // point 0 has no interior point in its face: C = sum a_i H_i + b_i K_i
+    // of the estimate against the interior points' H and K
+    {
+        // 3 x 2 quads: interior points are 5 and 6 (of a 4 x 3 grid)
+        const faceList faces
+        ({
+            face({0, 1, 5, 4}), face({1, 2, 6, 5}), face({2, 3, 7, 6}),
+            face({4, 5, 9, 8}), face({5, 6, 10, 9}), face({6, 7, 11, 10})
+        });
+        labelList flags(12, label(curvatureFlags::boundary));
+        flags[5] = 0;
+        flags[6] = 0;
+        const pointSynchroniser serial(12);
+        scalarList x(24);
+        forAll(x, i)
+        {
+            x[i] = 0.3 + 0.17*i - 0.01*i*i;
+        }
+        scalarList a(12), b(12);
+        forAll(a, i)
+        {
+            a[i] = 1 + 0.1*i;
+            b[i] = 0.5 - 0.07*i;
+        }
+        const auto C = [&](const scalarList& y)
+        {
+            boundaryEstimate estimate;
+            const scalarField H(SubList<scalar>(y, 12));
+            const scalarField K(SubList<scalar>(y, 12, 12));
+            scalarField finalH(H), finalK(K);
+            for (const auto pass :
+                {boundaryEstimate::fromInterior, boundaryEstimate::fromBoundary})
+            {
+                fieldBundle sums;
+                estimate.accumulate(pass, faces, flags, finalH, finalK, sums);
+                estimate.finish(pass);
+                forAll(finalH, i)
+                {
+                    if (estimate.estimatedBy(pass, i))
+                    {
+                        finalH[i] = estimate.H()[i];
+                        finalK[i] = estimate.K()[i];
+                    }
+                }
+            }
+            return sum(a*finalH) + sum(b*finalK);
+        };
+        boundaryEstimate estimate;
+        scalarField finalH(SubList<scalar>(x, 12));
+        scalarField finalK(SubList<scalar>(x, 12, 12));
+        for (const auto pass :
+            {boundaryEstimate::fromInterior, boundaryEstimate::fromBoundary})
+        {
+            fieldBundle sums;
+            estimate.accumulate(pass, faces, flags, finalH, finalK, sums);
+            estimate.finish(pass);
+            forAll(finalH, i)
+            {
+                if (estimate.estimatedBy(pass, i))
+                {
+                    finalH[i] = estimate.H()[i];
+                    finalK[i] = estimate.K()[i];
+                }
+            }
+        }
+        scalarField dH(a), dK(b);
+        estimate.adjoint(faces, flags, serial, dH, dK);
+        scalarList analytic(24);
+        forAll(dH, i)
+        {
+            analytic[i] = dH[i];
+            analytic[12 + i] = dK[i];
+        }
+        check("boundary estimate, both passes", analytic, gradientFD(C, x));
     }
 
     Info<< nl << nPassed << " passed, " << nFailed << " failed" << endl;

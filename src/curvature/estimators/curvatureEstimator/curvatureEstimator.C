@@ -23,74 +23,6 @@ namespace Foam
 const Foam::word Foam::curvatureEstimator::defaultName("cotangent");
 
 
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace Foam
-{
-
-//- What both sweeps know of a section point
-struct sectionGeometry
-{
-    bool valid;
-    vector normal;          // the section normal, not normalised
-    vector unitNormal;      // times the orientation
-    scalar k1;              // of the section curve
-    scalar k2;              // of the revolution (k1 on the axis, 0 in 2D)
-    bool revolution;        // k2 from the revolution (off the axis)
-    scalar r;               // distance to the wedge's axis
-    vector unitRadial;
-};
-
-
-static sectionGeometry sectionOf
-(
-    const edgeCompletion& completion,
-    const label pointi,
-    const point& p,
-    const vector& normalSum,
-    const vector& laplacian,
-    const scalar length,
-    const vector& tangent,
-    const scalar orientation
-)
-{
-    using namespace curvatureKernels;
-
-    sectionGeometry s;
-    s.valid = false;
-    s.k1 = s.k2 = s.r = 0;
-    s.revolution = false;
-    s.unitRadial = s.unitNormal = Zero;
-
-    // The normal of the section curve: in the section (and mirror) planes
-    s.normal = completion.sectionNormal(pointi, normalSum, tangent);
-    const scalar magN = mag(s.normal);
-    if (!(length > 0) || !(magN > 0))
-    {
-        return s;
-    }
-    s.valid = true;
-    s.unitNormal = orientation*s.normal/magN;
-    s.k1 = sectionCurvature(laplacian, s.unitNormal, length);
-
-    if (completion.kind(pointi) & curvatureFlags::axisymmetric)
-    {
-        s.r = completion.radial(p, s.unitRadial);
-
-        // On the axis both directions are meridians; the threshold only
-        // keeps 1/r finite (not differentiable there)
-        s.revolution = s.r > 1e-6*length;
-        s.k2 =
-            s.revolution
-          ? revolutionCurvature(s.unitNormal, s.unitRadial, s.r)
-          : s.k1;
-    }
-    return s;
-}
-
-} // End namespace Foam
-
-
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 bool Foam::curvatureEstimator::sectionPoint
@@ -105,28 +37,12 @@ bool Foam::curvatureEstimator::sectionPoint
     scalar& k2
 ) const
 {
-    const sectionGeometry s
+    return curvatureKernels::sectionPointCurvature
     (
-        sectionOf
-        (
-            completion, pointi, p, normalSum_[pointi],
-            sectionLaplacian_[pointi], sectionLength_[pointi],
-            sectionTangent_[pointi], orientation_
-        )
+        completion, pointi, p, normalSum_[pointi], sectionLaplacian_[pointi],
+        sectionLength_[pointi], sectionTangent_[pointi], orientation_,
+        unitNormal, H, K, k1, k2
     );
-    if (!s.valid)
-    {
-        return false;
-    }
-    unitNormal = s.unitNormal;
-    H = 0.5*(s.k1 + s.k2);
-    K = s.k1*s.k2;
-
-    // Known here: eq. 5.5 would take them back from H and K through a root
-    // that amplifies round-off to its square root at an umbilic (a sphere)
-    k1 = max(s.k1, s.k2);
-    k2 = min(s.k1, s.k2);
-    return true;
 }
 
 
@@ -144,60 +60,12 @@ void Foam::curvatureEstimator::sectionPointAdjoint
     vector& dCdPoint
 ) const
 {
-    dCdNormalSum = Zero;
-    dCdLaplacian = Zero;
-    dCdLength = 0;
-    dCdTangent = Zero;
-    dCdPoint = Zero;
-
-    const scalar length = sectionLength_[pointi];
-    const vector& laplacian = sectionLaplacian_[pointi];
-    const sectionGeometry s
+    curvatureKernels::sectionPointCurvatureAdjoint
     (
-        sectionOf
-        (
-            completion, pointi, p, normalSum_[pointi], laplacian, length,
-            sectionTangent_[pointi], orientation_
-        )
-    );
-    if (!s.valid)
-    {
-        return;
-    }
-
-    // H = (k1 + k2)/2, K = k1 k2
-    scalar dCdk1 = 0.5*dCdH + dCdK*s.k2;
-    const scalar dCdk2 = 0.5*dCdH + dCdK*s.k1;
-
-    vector dCdUnitNormal(Zero);
-    if (s.revolution)
-    {
-        // k2 = -(n . e_r)/r
-        dCdUnitNormal -= dCdk2*s.unitRadial/s.r;
-        dCdPoint = completion.radialAdjoint
-        (
-            p,
-            dCdk2*(s.unitNormal & s.unitRadial)/sqr(s.r),
-            -dCdk2*s.unitNormal/s.r
-        );
-    }
-    else if (completion.kind(pointi) & curvatureFlags::axisymmetric)
-    {
-        // On the axis k2 = k1
-        dCdk1 += dCdk2;
-    }
-
-    // k1 = (kappa . n)/L
-    dCdLaplacian = dCdk1*s.unitNormal/length;
-    dCdUnitNormal += dCdk1*laplacian/length;
-    dCdLength = -dCdk1*s.k1/length;
-
-    const vector dCdn =
-        unitVector::adjoint(s.normal, orientation_*dCdUnitNormal);
-    completion.sectionNormalAdjoint
-    (
-        pointi, normalSum_[pointi], sectionTangent_[pointi], dCdn,
-        dCdNormalSum, dCdTangent
+        completion, pointi, p, normalSum_[pointi], sectionLaplacian_[pointi],
+        sectionLength_[pointi], sectionTangent_[pointi], orientation_,
+        dCdH, dCdK, dCdNormalSum, dCdLaplacian, dCdLength, dCdTangent,
+        dCdPoint
     );
 }
 
@@ -299,6 +167,8 @@ void Foam::curvatureEstimator::estimate
     boolList wanted(nPoints, false);
     estimated_.setSize(nPoints);
     estimated_ = false;
+    estimatedFromRings_.setSize(nPoints);
+    estimatedFromRings_ = false;
     for (label pointi = 0; pointi < nPoints; ++pointi)
     {
         if (degenerate_[pointi] > 0)
@@ -366,6 +236,7 @@ void Foam::curvatureEstimator::estimate
         }
 
         estimated_[pointi] = true;
+        estimatedFromRings_[pointi] = wanted[pointi];
         result_.H[pointi] = H[pointi];
         result_.K[pointi] = K[pointi];
         result_.k1[pointi] = k1;
@@ -413,13 +284,7 @@ void Foam::curvatureEstimator::gradient
         }
     }
 
-    boolList wanted(estimated_);
-    forAll(wanted, pointi)
-    {
-        wanted[pointi] =
-            estimated_[pointi]
-        && !(result_.flags[pointi] & curvatureFlags::section);
-    }
+    const boolList& wanted = estimatedFromRings_;
 
     // The estimator's sums, then the base's: A_M, n_M
     vectorField dCdUnitNormal(nPoints, Zero);

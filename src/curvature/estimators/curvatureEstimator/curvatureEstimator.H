@@ -115,6 +115,9 @@ private:
         //- Points with a curvature value
         boolList estimated_;
 
+        //- Those of them whose value curvatures() gave (not sections)
+        boolList estimatedFromRings_;
+
 
     // Private Member Functions
 

@@ -60,6 +60,7 @@ SourceFiles
 #include "edgeList.H"
 #include "pointField.H"
 #include "scalarField.H"
+#include "edgeCompletion.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -101,6 +102,51 @@ inline scalar sectionCurvature
 {
     return (laplacian & unitNormal)/length;
 }
+
+//- H, K, k1 >= k2 and the unit normal of a point of a 2D or axisymmetric
+//  section from its completed sums (the node normal sum N_M, the section
+//  sums kappa, L, t) and the orientation (+-1): k1 of the section curve,
+//  k2 = 0 (2D) or of the revolution (axisymmetric; k1 on the axis),
+//  H = (k1 + k2)/2, K = k1 k2; the normal is the section's
+//  (edgeCompletion::sectionNormal of N_M).  False where the section or
+//  the normal vanishes.
+bool sectionPointCurvature
+(
+    const edgeCompletion& completion,
+    const label pointi,
+    const point& p,
+    const vector& normalSum,
+    const vector& laplacian,
+    const scalar length,
+    const vector& tangent,
+    const scalar orientation,
+    vector& unitNormal,
+    scalar& H,
+    scalar& K,
+    scalar& k1,
+    scalar& k2
+);
+
+//- Its adjoint: dC/dN_M, dC/d(the section sums) and dC/dp of the point's
+//  own position (the distance to a wedge's axis), from dC/dH and dC/dK
+void sectionPointCurvatureAdjoint
+(
+    const edgeCompletion& completion,
+    const label pointi,
+    const point& p,
+    const vector& normalSum,
+    const vector& laplacian,
+    const scalar length,
+    const vector& tangent,
+    const scalar orientation,
+    const scalar dCdH,
+    const scalar dCdK,
+    vector& dCdNormalSum,
+    vector& dCdLaplacian,
+    scalar& dCdLength,
+    vector& dCdTangent,
+    vector& dCdPoint
+);
 
 //- The curvature of the parallel at distance r > 0 from the axis
 inline scalar revolutionCurvature

@@ -112,6 +112,28 @@ Foam::edgeCompletion::edgeCompletion()
 
 Foam::edgeCompletion::edgeCompletion
 (
+    const labelList& kinds,
+    const List<vectorList>& planes,
+    const tensorField& rotations,
+    const labelList& mirrorPoints,
+    const vectorField& mirrorNormals,
+    const vector& axis,
+    const point& axisPoint
+)
+:
+    kinds_(kinds),
+    mirrorPoints_(mirrorPoints),
+    mirrorNormals_(mirrorNormals),
+    planes_(planes),
+    rotations_(rotations),
+    hasAxis_(mag(axis) > 0),
+    axis_(hasAxis_ ? axis/mag(axis) : axis),
+    axisPoint_(axisPoint)
+{}
+
+
+Foam::edgeCompletion::edgeCompletion
+(
     const patchPointSynchroniser& synchroniser,
     const labelUList& patchIDs,
     const faceList& faces,

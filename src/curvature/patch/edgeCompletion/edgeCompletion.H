@@ -126,6 +126,21 @@ public:
         //- None: a surface without such edges
         edgeCompletion();
 
+        //- From its parts, without a mesh (the kernel tests): each point's
+        //  kind (curvatureFlags bits) and plane normals, the rotations of
+        //  wedge points (or none), the mirror planes, the wedge axis (a
+        //  zero direction: none)
+        edgeCompletion
+        (
+            const labelList& kinds,
+            const List<vectorList>& planes,
+            const tensorField& rotations,
+            const labelList& mirrorPoints,
+            const vectorField& mirrorNormals,
+            const vector& axis,
+            const point& axisPoint
+        );
+
         //- The surface of the patches patchIDs of the synchroniser's mesh,
         //  whose local points are the synchroniser's meshPoints and whose
         //  faces and edges (local points) are faces and edges, the
