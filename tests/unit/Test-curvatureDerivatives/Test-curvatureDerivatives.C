@@ -593,13 +593,14 @@ int main(int argc, char *argv[])
     // The element's vector-Jacobian product (cotangentElement) against
     // central differences of the adjoints contracted with the element
     {
+        for (const scalar apex : {60.0, 89.3, 100.0, 120.0})
         for (const word& name : schemes)
         {
             const autoPtr<areaScheme> scheme
             (
                 areaScheme::New(name, dictionary())
             );
-            const scalarList x(tiltedTriangle(100.0));
+            const scalarList x(tiltedTriangle(apex));
             const triple<scalar> dA({0.3, -1.1, 0.7});
             const triple<vector> dN
             ({vector(0.1, 0.2, -0.3), vector(-1, 0.5, 0.2), vector(0.4, 0, 1)});
@@ -640,12 +641,14 @@ int main(int argc, char *argv[])
             }
             check
             (
-                "element vector-Jacobian product, " + name,
+                "element vector-Jacobian product, " + name + ", apex "
+              + Foam::name(apex),
                 analytic, gradientFD(contracted, x)
             );
             check
             (
-                "element dC/dw, " + name, {dW}, {contracted(x)/w}
+                "element dC/dw, " + name + ", apex " + Foam::name(apex),
+                {dW}, {contracted(x)/w}
             );
         }
     }

@@ -113,7 +113,11 @@ public:
         //- The reverse sweep of one element of weight w at these corners:
         //  from the adjoints of its vertices' sums (area, normal, Laplacian,
         //  angle) adds w (d element/dx)^T (adjoints) to dCdx of its corners
-        //  and returns dC/dw, the adjoints contracted with the element
+        //  and returns dC/dw, the adjoints contracted with the element.
+        //  Written by hand through the parts (eqs. 2.11, 2.13, 2.16), the
+        //  fluxes (eq. 2.35) and the shape (triangleGeometry); dual numbers
+        //  only for the scheme's shares, as functions of the ten shape
+        //  quantities, so no scheme formula is written twice.
         static scalar vectorJacobianProduct
         (
             const triple<triple<scalar>>& corners,
@@ -126,55 +130,129 @@ public:
             triple<vector>& dCdCorners
         )
         {
-            // The element depends on its edge vectors only: seeded on the
-            // two from the first corner, which is then the origin
-            triple<triple<triangleDual>> seeded;
-            for (label cmpt = 0; cmpt < 3; ++cmpt)
-            {
-                seeded[0][cmpt] = 0;
-                for (label corner = 1; corner < 3; ++corner)
-                {
-                    seeded[corner][cmpt] = triangleDual::variable
-                    (
-                        corners[corner][cmpt] - corners[0][cmpt],
-                        3*(corner - 1) + cmpt
-                    );
-                }
-            }
-            const cotangentElement<triangleDual> element(seeded, scheme);
+            const triple<vector> x
+            ({
+                vector(corners[0][0], corners[0][1], corners[0][2]),
+                vector(corners[1][0], corners[1][1], corners[1][2]),
+                vector(corners[2][0], corners[2][1], corners[2][2])
+            });
 
-            scalar dCdw = 0;
-            dCdCorners = triple<vector>(Zero);
+            // The shape (as triangleGeometry computes it), kept
+            const vector e1(x[1] - x[0]);
+            const vector e2(x[2] - x[0]);
+            const vector twiceAreaVector(e1 ^ e2);
+            const scalar T = mag(twiceAreaVector);
+            const scalar A = 0.5*T;
+            const vector S(0.5*twiceAreaVector);
+            triple<vector> toNext, toPrev;
+            triple<scalar> cosine, sqrEdge, cot, angle;
             for (label i = 0; i < 3; ++i)
             {
-                const vector& dN = dCdNormal[i];
-                const vector& dL = dCdLaplacian[i];
+                toNext[i] = x[(i + 1) % 3] - x[i];
+                toPrev[i] = x[(i + 2) % 3] - x[i];
+                cosine[i] = toNext[i] & toPrev[i];
+                sqrEdge[(i + 2) % 3] = magSqr(toNext[i]);
+                cot[i] = cosine[i]/T;
+                angle[i] = ::atan2(T, cosine[i]);
+            }
 
+            // The shares with their derivatives by the shape's quantities
+            shapeDualTriangle shape;
+            shape.area = shapeDual::variable(A, 0);
+            for (label k = 0; k < 3; ++k)
+            {
+                shape.areaVector[k] = S[k];
+                shape.sqrEdge[k] = shapeDual::variable(sqrEdge[k], 1 + k);
+                shape.cot[k] = shapeDual::variable(cot[k], 4 + k);
+                shape.angle[k] = shapeDual::variable(angle[k], 7 + k);
+            }
+            const shapeDualShares share(scheme.shares(shape));
+
+            // dC/dw, the adjoints against the element's values
+            scalar dCdw = 0;
+            for (label i = 0; i < 3; ++i)
+            {
+                const label j = (i + 1) % 3;
+                const label k = (i + 2) % 3;
+                const vector flux
+                (
+                    0.5*cot[k]*(x[j] - x[i]) + 0.5*cot[j]*(x[k] - x[i])
+                );
                 dCdw +=
-                    dCdArea[i]*element.area[i].v
-                  + dCdAngle[i]*element.angle[i].v;
-                for (direction cmpt = 0; cmpt < 3; ++cmpt)
-                {
-                    dCdw +=
-                        dN[cmpt]*element.normal[i][cmpt].v
-                      + dL[cmpt]*element.laplacian[i][cmpt].v;
-                }
+                    dCdArea[i]*share[i].v*A
+                  + share[i].v*(dCdNormal[i] & S)
+                  + (dCdLaplacian[i] & flux)
+                  + dCdAngle[i]*angle[i];
+            }
 
-                for (label input = 0; input < 6; ++input)
+            // The parts A_i = s_i A and N_i = s_i S
+            scalar gA = 0;
+            vector gS(Zero);
+            scalar gQuantity[10] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+            for (label i = 0; i < 3; ++i)
+            {
+                gA += dCdArea[i]*share[i].v;
+                gS += share[i].v*dCdNormal[i];
+                const scalar gShare = dCdArea[i]*A + (dCdNormal[i] & S);
+                for (label q = 0; q < 10; ++q)
                 {
-                    scalar sum =
-                        dCdArea[i]*element.area[i].d[input]
-                      + dCdAngle[i]*element.angle[i].d[input];
-                    for (direction cmpt = 0; cmpt < 3; ++cmpt)
-                    {
-                        sum +=
-                            dN[cmpt]*element.normal[i][cmpt].d[input]
-                          + dL[cmpt]*element.laplacian[i][cmpt].d[input];
-                    }
-                    // d/d(x_k - x_0): to x_k, and minus to x_0
-                    dCdCorners[1 + input/3][input % 3] += w*sum;
-                    dCdCorners[0][input % 3] -= w*sum;
+                    gQuantity[q] += gShare*share[i].d[q];
                 }
+            }
+            gA += gQuantity[0];
+            triple<scalar> gSqrEdge, gCot, gAngle;
+            for (label k = 0; k < 3; ++k)
+            {
+                gSqrEdge[k] = gQuantity[1 + k];
+                gCot[k] = gQuantity[4 + k];
+                gAngle[k] = gQuantity[7 + k] + dCdAngle[k];
+            }
+
+            // The fluxes of eq. 2.35
+            triple<vector> gx(vector::zero);
+            for (label i = 0; i < 3; ++i)
+            {
+                const label j = (i + 1) % 3;
+                const label k = (i + 2) % 3;
+                const vector& gL = dCdLaplacian[i];
+                gCot[k] += 0.5*(gL & (x[j] - x[i]));
+                gCot[j] += 0.5*(gL & (x[k] - x[i]));
+                gx[j] += 0.5*cot[k]*gL;
+                gx[k] += 0.5*cot[j]*gL;
+                gx[i] -= 0.5*(cot[k] + cot[j])*gL;
+            }
+
+            // The shape: cot = c/T, angle = atan2(T, c), A = T/2, S = n/2
+            scalar gT = 0.5*gA;
+            triple<scalar> gCosine;
+            for (label i = 0; i < 3; ++i)
+            {
+                const scalar r2 = sqr(T) + sqr(cosine[i]);
+                gT += -gCot[i]*cosine[i]/sqr(T) + gAngle[i]*cosine[i]/r2;
+                gCosine[i] = gCot[i]/T - gAngle[i]*T/r2;
+            }
+            const vector gTwiceAreaVector(0.5*gS + gT*twiceAreaVector/T);
+            for (label i = 0; i < 3; ++i)
+            {
+                const vector gNext
+                (
+                    gCosine[i]*toPrev[i]
+                  + 2*gSqrEdge[(i + 2) % 3]*toNext[i]
+                );
+                const vector gPrev(gCosine[i]*toNext[i]);
+                gx[(i + 1) % 3] += gNext;
+                gx[(i + 2) % 3] += gPrev;
+                gx[i] -= gNext + gPrev;
+            }
+            const vector gE1(e2 ^ gTwiceAreaVector);
+            const vector gE2(gTwiceAreaVector ^ e1);
+            gx[1] += gE1;
+            gx[2] += gE2;
+            gx[0] -= gE1 + gE2;
+
+            for (label i = 0; i < 3; ++i)
+            {
+                dCdCorners[i] = w*gx[i];
             }
             return dCdw;
         }

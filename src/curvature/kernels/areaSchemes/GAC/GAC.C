@@ -82,5 +82,7 @@ template Foam::vertexShares
 Foam::areaSchemes::GAC::geometryAdaptiveShares(const triangleShape&);
 template Foam::dualVertexShares
 Foam::areaSchemes::GAC::geometryAdaptiveShares(const dualTriangleShape&);
+template Foam::shapeDualShares
+Foam::areaSchemes::GAC::geometryAdaptiveShares(const shapeDualTriangle&);
 
 // ************************************************************************* //

@@ -59,8 +59,13 @@ template Foam::dualVertexShares Foam::areaScheme::voronoiShares
 (
     const dualTriangleShape&
 );
+template Foam::shapeDualShares Foam::areaScheme::voronoiShares
+(
+    const shapeDualTriangle&
+);
 template bool Foam::areaScheme::isObtuse(const triangleShape&);
 template bool Foam::areaScheme::isObtuse(const dualTriangleShape&);
+template bool Foam::areaScheme::isObtuse(const shapeDualTriangle&);
 
 
 // ************************************************************************* //

@@ -59,11 +59,19 @@ typedef dualNumber<6> triangleDual;
 
 typedef triangleShapeOf<triangleDual> dualTriangleShape;
 
+//- A scalar with its derivatives with respect to the ten quantities of a
+//  triangle's shape the schemes read (area, the squared edges, the
+//  cotangents and the angles: shapeInputs)
+typedef dualNumber<10> shapeDual;
+
+typedef triangleShapeOf<shapeDual> shapeDualTriangle;
+
 //- Fractions of a triangle's area given to its vertices 0, 1, 2
 typedef triple<scalar> vertexShares;
 
 //- The same with their derivatives
 typedef triple<triangleDual> dualVertexShares;
+typedef triple<shapeDual> shapeDualShares;
 
 /*---------------------------------------------------------------------------*\
                          Class areaScheme Declaration
@@ -122,6 +130,11 @@ public:
         virtual dualVertexShares shares(const dualTriangleShape& shape)
             const = 0;
 
+        //- The same, with their derivatives with respect to the shape's
+        //  quantities (the reverse sweep of the element)
+        virtual shapeDualShares shares(const shapeDualTriangle& shape)
+            const = 0;
+
 
     // The literature's partitions, shared by the schemes
 
@@ -162,6 +175,11 @@ public:
     }
 
     virtual dualVertexShares shares(const dualTriangleShape& shape) const
+    {
+        return static_cast<const Scheme&>(*this).sharesOf(shape);
+    }
+
+    virtual shapeDualShares shares(const shapeDualTriangle& shape) const
     {
         return static_cast<const Scheme&>(*this).sharesOf(shape);
     }

@@ -63,5 +63,7 @@ template Foam::vertexShares
 Foam::areaSchemes::correctedVoronoi::correctedShares(const triangleShape&);
 template Foam::dualVertexShares
 Foam::areaSchemes::correctedVoronoi::correctedShares(const dualTriangleShape&);
+template Foam::shapeDualShares
+Foam::areaSchemes::correctedVoronoi::correctedShares(const shapeDualTriangle&);
 
 // ************************************************************************* //
