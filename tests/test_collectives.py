@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""How many collectives one forward evaluation makes.
+"""How many collectives one forward evaluation makes, and that a patch
+computation builds no whole-mesh addressing.
 
 The quantities of one stage travel together (pointSynchroniser's bundles)
 and the reductions are batched (curvatureConstraint::aggregate), so a
@@ -26,6 +27,8 @@ from foamcase import decompose, extruded_case, mpirun, run  # noqa: E402
 MAX_EXCHANGES = 4
 MAX_REDUCTIONS = 6
 DEBUG = ["-debug-switch", "curvatureConstraint=1"]
+#: patchSurface's debug switch says whether whole-mesh edges were built
+ADDRESSING = ["-debug-switch", "patchSurface=1"]
 COUNTS = re.compile(r"collectives of the evaluation: (\d+) point exchanges,"
                     r" (\d+) edge exchanges, (\d+) reductions")
 
@@ -65,7 +68,8 @@ def test_function_object_on_three_patches(tmp_path, env, n):
     (originalPatch, otherSide and the sides), serial and mpirun -np 2: the
     bound holds whatever the number of patches and processors."""
     case = extruded_case(tmp_path, "saddle", surfaces.saddle(10), env)
-    options = ["-patches", "(originalPatch otherSide sides)", *DEBUG]
+    options = ["-patches", "(originalPatch otherSide sides)", *DEBUG,
+               *ADDRESSING]
     if n == 1:
         _, out = run(["patchCurvature", *options], case, env)
     else:
@@ -74,3 +78,5 @@ def test_function_object_on_three_patches(tmp_path, env, n):
                      case, env)
     assert_bounded(out)
     assert len(counts(out)) == 1
+    # A patch computation builds no whole-mesh edge addressing
+    assert "whole-mesh edge addressing built: no" in out, out[-2000:]

@@ -64,15 +64,24 @@ Usage
         type            | curvature                            | yes |
         weight          | weight of the objective              | yes |
         patches         | patch names, regular expressions, groups | no | all wall patches
-        estimator       | curvature estimator                  | no  | cotangent
-        scheme          | area scheme (barycentric voronoi correctedVoronoi GAC SGAC) | no | SGAC
-        p               | p-norm exponent, > 0                 | no  | 3
-        aggregate       | faces or points                      | no  | faces
-        includeBoundary | boundary points (one-sided estimates) enter the constraint | no | yes
         bound           | kappa_max: J = f_p - bound           | no  | 0
     \endtable
-    The entries are those of the patchCurvature function object; an
-    unknown entry is a FatalIOError.
+    and the entries of Foam::curvatureConstraint (the same table):
+    \table
+        Property        | Description                         | Required | Default
+        estimator       | curvature estimator                 | no  | cotangent
+        scheme          | area scheme of the cotangent estimator | no | SGAC
+        p               | p-norm exponent, > 0                | no  | 3
+        aggregate       | faces or points                     | no  | faces
+        includeBoundary | boundary points (one-sided estimates) enter the constraint | no | yes
+        polygons        | triangulation of polygons (surfaceTopology) | no | validFans
+        sensitivities   | also dC/dx (the reverse sweep)      | no  | no
+        featureAngle    | crease angle [deg] of a feature point (featureEdges) | no | 30
+        excludeFeatures | feature points stay out of the constraint | no | no
+    \endtable
+    The other entries of an objective (integrationStartTime, ...) are the
+    adjoint framework's; a misspelt entry is a FatalIOError
+    (curvatureEntries).
 
 See also
     Foam::adjointCurvature

@@ -134,6 +134,7 @@ bool Foam::functionObjects::patchCurvature::execute()
     const curvatureConstraint& c = *constraint_;
     constraint_->evaluate(*surface_, surface_->points(), false);
     ++nEvaluations_;
+    surface_->reportMeshAddressing();
 
     const string warning
     (

@@ -10,6 +10,14 @@ License
 #include "processorPolyPatch.H"
 #include "OStringStream.H"
 
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(patchSurface, 0);
+}
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 void Foam::patchSurface::totalTopologyCounts()
@@ -308,6 +316,22 @@ Foam::wordList Foam::patchSurface::patchNames
 Foam::wordList Foam::patchSurface::patchNames() const
 {
     return patchNames(mesh_.boundaryMesh(), patchIDs_);
+}
+
+
+void Foam::patchSurface::reportMeshAddressing() const
+{
+    if (debug)
+    {
+        const bool built =
+            returnReduce
+            (
+                mesh_.hasEdges() || mesh_.hasPointEdges(),
+                orOp<bool>()
+            );
+        Info<< "patchSurface: whole-mesh edge addressing built: "
+            << (built ? "yes" : "no") << endl;
+    }
 }
 
 

@@ -97,6 +97,11 @@ class patchSurface
 
 public:
 
+    //- Name and debug switch (debug 1: reports whether whole-mesh edge
+    //  addressing exists after building and evaluating: it must not)
+    ClassName("patchSurface");
+
+
     // Constructors
 
         //- The surface of the given (non-processor) patches
@@ -172,6 +177,10 @@ public:
 
         //- The current positions of the local points
         tmp<pointField> points() const;
+
+        //- With debug: say whether the mesh holds whole-mesh edge
+        //  addressing (edges, pointEdges)
+        void reportMeshAddressing() const;
 };
 
 
