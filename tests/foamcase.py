@@ -53,10 +53,10 @@ def foam_environment():
     return result
 
 
-def run(args, cwd, env, check=True):
+def run(args, cwd, env, check=True, timeout=TIMEOUT):
     """Run a command; return (returncode, stdout + stderr)."""
     proc = subprocess.run(args, cwd=cwd, env=env, capture_output=True,
-                          text=True, timeout=TIMEOUT)
+                          text=True, timeout=timeout)
     output = proc.stdout + proc.stderr
     if check and proc.returncode != 0:
         raise AssertionError(f"{' '.join(args)} failed "
@@ -323,3 +323,69 @@ laplacianSchemes { default Gauss linear corrected; }
 interpolationSchemes { default linear; }
 snGradSchemes { default corrected; }
 """)
+
+
+# ----------------------------------------------------------------------------
+# Stock snappyHexMesh cases
+# ----------------------------------------------------------------------------
+
+def _edit(path, replacements):
+    """Replace each old text (which must be there) by the new one."""
+    with open(path) as f:
+        text = f.read()
+    for old, new in replacements:
+        assert old in text, f"{old!r} not in {path}"
+        text = text.replace(old, new)
+    with open(path, "w") as f:
+        f.write(text)
+
+
+def extract_creases(case, env):
+    """surfaceFeatureExtract again, by geometric tests only
+    (geometricTestOnly yes: no edges between regions of the surface that
+    are not creases), after the mesh was made with the case's own."""
+    _edit(os.path.join(case, "system", "surfaceFeatureExtractDict"),
+          [("includedAngle       150;",
+            "includedAngle       150;\n    geometricTestOnly   yes;")])
+    run(["surfaceFeatureExtract"], case, env)
+
+
+def snapped_motorbike(case, env, level=(3, 4), timeout=TIMEOUT):
+    """simpleFoam/motorBike of the OpenFOAM tutorials, snappyHexMesh at
+    surface level (3 4) (the stock (5 6) less 2), features at the maximum
+    level, the refinement box at 2 below it, no layers (about 8 s at (3 4),
+    20 s at (4 5)): surfaceFeatureExtract, blockMesh, snappyHexMesh
+    -overwrite, each within timeout seconds."""
+    tutorials = env.get("FOAM_TUTORIALS",
+                        os.path.join(env["WM_PROJECT_DIR"], "tutorials"))
+    shutil.copytree(os.path.join(tutorials, "incompressible", "simpleFoam",
+                                 "motorBike"), case, symlinks=False)
+    shutil.copy(os.path.join(tutorials, "resources", "geometry",
+                             "motorBike.obj.gz"),
+                os.path.join(case, "constant", "triSurface"))
+    low, high = level
+    _edit(os.path.join(case, "system", "snappyHexMeshDict"),
+          [("level (5 6);", f"level ({low} {high});"),
+           ("            level 6;", f"            level {high};"),
+           ("levels ((1E15 4));", f"levels ((1E15 {high - 2}));"),
+           ("addLayers       true;", "addLayers       false;")])
+    for args in (["surfaceFeatureExtract"], ["blockMesh"],
+                 ["snappyHexMesh", "-overwrite"]):
+        run(args, case, env, timeout=timeout)
+    return case
+
+
+def snapped_flange(case, env):
+    """mesh/snappyHexMesh/flange of the OpenFOAM tutorials as it is (its
+    surface level (2 2), about 6 s)."""
+    tutorials = env.get("FOAM_TUTORIALS",
+                        os.path.join(env["WM_PROJECT_DIR"], "tutorials"))
+    shutil.copytree(os.path.join(tutorials, "mesh", "snappyHexMesh",
+                                 "flange"), case, symlinks=False)
+    shutil.copy(os.path.join(tutorials, "resources", "geometry",
+                             "flange.stl.gz"),
+                os.path.join(case, "constant", "triSurface"))
+    for args in (["blockMesh"], ["surfaceFeatureExtract"],
+                 ["snappyHexMesh", "-overwrite"]):
+        run(args, case, env)
+    return case

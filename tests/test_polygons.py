@@ -445,26 +445,8 @@ def motorbike(tmp_path_factory, env):
     surface level (3 4), features at 4, the box at 2, no layers (about
     6 s): its floor lowerWall (z = 0) has 942 faces, 149 of 5-7 points
     (hanging nodes), some non-convex."""
-    source = os.path.join(env["FOAM_TUTORIALS"], "incompressible",
-                          "simpleFoam", "motorBike")
-    case = tmp_path_factory.mktemp("motorBike") / "case"
-    shutil.copytree(source, case, symlinks=False)
-    shutil.copy(os.path.join(env["FOAM_TUTORIALS"], "resources", "geometry",
-                             "motorBike.obj.gz"),
-                case / "constant" / "triSurface")
-    dictionary = case / "system" / "snappyHexMeshDict"
-    text = dictionary.read_text()
-    for old, new in (("level (5 6);", "level (3 4);"),
-                     ("            level 6;", "            level 4;"),
-                     ("levels ((1E15 4));", "levels ((1E15 2));"),
-                     ("addLayers       true;", "addLayers       false;")):
-        assert old in text, old
-        text = text.replace(old, new)
-    dictionary.write_text(text)
-    for args in (["surfaceFeatureExtract"], ["blockMesh"],
-                 ["snappyHexMesh", "-overwrite"]):
-        pc.run(args, case, env)
-    return case
+    return pathlib.Path(pc.snapped_motorbike(
+        str(tmp_path_factory.mktemp("motorBike") / "case"), env))
 
 
 @pytest.mark.parametrize("polygons, flat", [("validFans", True),

@@ -1,0 +1,137 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Points flagged as features on snapped walls: the mesh's criterion (the
+angle between neighbouring faces' normals above featureAngle, 30 degrees)
+against the geometry's feature edges (surfaceFeatureExtract's .eMesh, a
+point within a fraction f of its mean edge length h of an edge:
+featureEdgeDistance).  Markdown table:
+
+    source etc/bashrc && python3 tests/feature_counts.py
+    source etc/bashrc && python3 tests/feature_counts.py --motorbike-level 4 5
+
+Cases: the stock motorBike snapped at surface level (3 4) (or the levels
+given), and the stock flange (mesh/snappyHexMesh/flange), each with the
+tutorial's own .eMesh (which snappyHexMesh snapped to) and, on the same
+mesh, with one extracted again by geometric tests only (geometricTestOnly
+yes: creases only, no edges between regions of the surface).  The wall:
+every patch of the geometry.  The mesh criterion is counted by the
+patchCurvature utility on the case and, per point, by surfaceCurvature on
+the wall extracted by surfaceMeshExtract (the same points); "both" counts
+the points flagged by the two criteria.
+"""
+
+import argparse
+import os
+import sys
+import tempfile
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import foamcase  # noqa: E402
+
+#: Tolerances, as fractions of the point's mean edge length
+FRACTIONS = (0.01, 0.05, 0.1, 0.2)
+
+
+def feature_bit(names):
+    """The bit of the flag 'feature', from the order of the .dat's n(...)
+    columns (the order of curvatureFlags)."""
+    flags = [n[2:-1] for n in names if n.startswith("n(") and n != "n()"]
+    return 1 << flags.index("feature")
+
+
+def mesh_features(case, geometry, env):
+    """The wall of the patches geometry.* of a snapped case, extracted to
+    wall.obj: its points and which of them the mesh criterion flags (per
+    point by surfaceCurvature; the count also by the patchCurvature
+    utility on the case)."""
+    patches = f'("{geometry}.*")'
+    foamcase.run(["patchCurvature", "-patches", patches, "-noWriteFields"],
+                 case, env)
+    rows, names = foamcase.read_dat(foamcase.dat_file(case))
+    foamcase.run(["surfaceMeshExtract", "-patches", patches, "wall.obj"],
+                 case, env)
+    foamcase.run(["surfaceCurvature", "wall.obj", "-csv", "wall.csv"], case,
+                 env)
+    header, curvature = _table(os.path.join(case, "wall.csv"))
+    flags = curvature[:, header.index("flags")].astype(int)
+    return {"points": curvature[:, :3],
+            "mesh": (flags & feature_bit(names)) != 0,
+            "patchCurvature": int(rows[-1]["n(feature)"])}
+
+
+def _table(path):
+    with open(path) as f:
+        header = f.readline().strip().split(",")
+    return header, np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+
+
+def feature_counts(case, geometry, env, wall):
+    """The points of the wall near the edges of constant/triSurface/
+    <geometry>.eMesh, at each of FRACTIONS, alone and with the mesh
+    criterion."""
+    eMesh = os.path.join("constant", "triSurface", f"{geometry}.eMesh")
+    _, out = foamcase.run(["Test-featureEdgeDistance", eMesh, "-surface",
+                           "wall.obj", "-csv", "distance.csv"], case, env)
+    _, distance = _table(os.path.join(case, "distance.csv"))
+    # The same points (both read wall.obj): match them by coordinates
+    index = {tuple(p): i for i, p in enumerate(wall["points"])}
+    mesh = wall["mesh"][[index[tuple(p)] for p in distance[:, :3]]]
+    relative = distance[:, 3] / distance[:, 4]
+    near = {f: relative <= f for f in FRACTIONS}
+    return {"points": len(distance),
+            "edges": int(out.split(".eMesh: ")[1].split()[0]),
+            "mesh": int(mesh.sum()), "patchCurvature": wall["patchCurvature"],
+            "eMesh": {f: int(n.sum()) for f, n in near.items()},
+            "both": {f: int((n & mesh).sum()) for f, n in near.items()},
+            "median distance": float(np.median(relative))}
+
+
+def cases(work, env, motorbike_level=(3, 4)):
+    """(name, counts): each case with its own .eMesh (the one
+    snappyHexMesh used), then with creases only, on the same mesh."""
+    level = f"({motorbike_level[0]} {motorbike_level[1]})"
+    result = []
+    for name, geometry in ((f"motorBike {level}", "motorBike"),
+                           ("flange (2 2)", "flange")):
+        case = os.path.join(work, geometry)
+        if geometry == "motorBike":
+            foamcase.snapped_motorbike(case, env, motorbike_level,
+                                       timeout=3600)
+        else:
+            foamcase.snapped_flange(case, env)
+        wall = mesh_features(case, geometry, env)
+        result.append((f"{name}, stock .eMesh",
+                       feature_counts(case, geometry, env, wall)))
+        foamcase.extract_creases(case, env)
+        result.append((f"{name}, creases only",
+                       feature_counts(case, geometry, env, wall)))
+    return result
+
+
+def markdown(rows):
+    head = ("| Wall | points | .eMesh edges | mesh 30 deg | "
+            + " | ".join(f".eMesh {f} h" for f in FRACTIONS)
+            + " | both at 0.1 h | median distance / h |")
+    lines = [head, "|---" + "|---:" * (len(FRACTIONS) + 5) + "|"]
+    for label, c in rows:
+        lines.append(
+            f"| {label} | {c['points']} | {c['edges']} | {c['mesh']} | "
+            + " | ".join(str(c["eMesh"][f]) for f in FRACTIONS)
+            + f" | {c['both'][0.1]} | {c['median distance']:.3g} |")
+    return "\n".join(lines)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--motorbike-level", nargs=2, type=int,
+                        default=(3, 4), metavar=("MIN", "MAX"))
+    args = parser.parse_args()
+    env = foamcase.foam_environment()
+    with tempfile.TemporaryDirectory(prefix="featureCounts.") as work:
+        print(markdown(cases(work, env, tuple(args.motorbike_level))))
+
+
+if __name__ == "__main__":
+    main()
