@@ -245,7 +245,8 @@ def test_bad_input(moving_run, tmp_path):
             (["wall", os.path.join(moving_run, "postProcessing", "curvature",
                                    "0.25"), "-q", "curliness"],
              "arrays: H K k1 k2 totalCurvature"),
-            (["history", moving_run, "--size", "big"], "expected WIDTHxHEIGHT")):
+            (["history", moving_run, "--size", "big"],
+             "expected WIDTHxHEIGHT")):
         code, out = curvature_plot(*args, "-o", png)
         assert code != 0 and message in out, (args, out)
         assert "Traceback" not in out and not png.exists(), out

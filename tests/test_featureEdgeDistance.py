@@ -3,7 +3,8 @@
 featureEdgeDistance (src/curvature/surface/featureEdgeDistance), which
 flags the points within a tolerance of the edges surfaceFeatureExtract
 writes, against the mesh's own criterion (normals more than 30 degrees
-apart) on stock snapped cases (tests/feature_counts.py prints the table).
+apart) on stock snapped cases (tests/snapped_walls.py features prints
+the table).
 """
 
 import os
@@ -12,7 +13,7 @@ import subprocess
 
 import pytest
 
-import feature_counts
+import snapped_walls
 from foamcase import TESTS_DIR
 
 
@@ -38,10 +39,11 @@ def test_unit_cube():
 
 @pytest.fixture(scope="module")
 def counts(tmp_path_factory, env):
-    """The four rows of tests/feature_counts.py (motorBike at (3 4) and
-    the flange, each with its stock .eMesh and with creases only)."""
-    return dict(feature_counts.cases(str(tmp_path_factory.mktemp("features")),
-                                     env))
+    """The four rows of tests/snapped_walls.py features (motorBike at
+    (3 4) and the flange, each with its stock .eMesh and with creases
+    only)."""
+    return dict(snapped_walls.cases(
+        str(tmp_path_factory.mktemp("features")), env))
 
 
 def test_same_points_both_ways(counts):

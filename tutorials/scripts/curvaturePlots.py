@@ -326,11 +326,16 @@ def plot_wall(wall, output, size=(1000, 800), view=None, limits=None,
         ax.scatter(*wall.points.T, c=shown, cmap="viridis", norm=norm, s=6,
                    depthshade=False)
         used = wall.points
+    # True proportions, in a box of the wall's extents (at least a quarter
+    # of the largest, so that a flat wall's axis can be read)
     low, high = used.min(axis=0), used.max(axis=0)
-    centre, half = (low + high) / 2, max((high - low).max() / 2, 1e-300)
-    for setter, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), centre):
-        setter(c - half, c + half)
-    ax.set_box_aspect((1, 1, 1))
+    extent = np.maximum(high - low, max((high - low).max(), 1e-300) / 4)
+    centre = (low + high) / 2
+    for setter, c, e in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), centre,
+                            extent):
+        setter(c - e / 2, c + e / 2)
+    ax.set_box_aspect(extent)
+    ax.locator_params(nbins=4)
     if view:
         ax.view_init(*view)
     ax.set_xlabel("x")

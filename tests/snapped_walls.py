@@ -1,23 +1,30 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Points flagged as features on snapped walls: the mesh's criterion (the
-angle between neighbouring faces' normals above featureAngle, 30 degrees)
-against the geometry's feature edges (surfaceFeatureExtract's .eMesh, a
-point within a fraction f of its mean edge length h of an edge:
-featureEdgeDistance).  Markdown table:
+"""Measurements on the walls of stock snapped cases (markdown tables).
 
-    source etc/bashrc && python3 tests/feature_counts.py
-    source etc/bashrc && python3 tests/feature_counts.py --motorbike-level 4 5
+    source etc/bashrc && python3 tests/snapped_walls.py features
+    source etc/bashrc && python3 tests/snapped_walls.py schemes
+    ... [--motorbike-level 4 5]
 
 Cases: the stock motorBike snapped at surface level (3 4) (or the levels
-given), and the stock flange (mesh/snappyHexMesh/flange), each with the
-tutorial's own .eMesh (which snappyHexMesh snapped to) and, on the same
-mesh, with one extracted again by geometric tests only (geometricTestOnly
-yes: creases only, no edges between regions of the surface).  The wall:
-every patch of the geometry.  The mesh criterion is counted by the
+given; the stock (5 6) takes minutes), and the stock flange
+(mesh/snappyHexMesh/flange).  The wall: every patch of the geometry,
+extracted by surfaceMeshExtract to wall.obj (the same points).
+
+features: points flagged as features by the mesh's criterion (the angle
+between neighbouring faces' normals above featureAngle, 30 degrees)
+against the geometry's feature edges (surfaceFeatureExtract's .eMesh: a
+point within a fraction f of its mean edge length h of an edge,
+featureEdgeDistance), each case with the tutorial's own .eMesh (which
+snappyHexMesh snapped to) and, on the same mesh, with one extracted again
+by geometric tests only (geometricTestOnly yes: creases only, no edges
+between regions of the surface).  The mesh criterion is counted by the
 patchCurvature utility on the case and, per point, by surfaceCurvature on
-the wall extracted by surfaceMeshExtract (the same points); "both" counts
-the points flagged by the two criteria.
+wall.obj; "both" counts the points flagged by the two criteria.
+
+schemes: the constraint value (p = 3, faces) of wall.obj with each area
+scheme, with and without the feature points, and the points each scheme
+finds without a positive area.
 """
 
 import argparse
@@ -29,6 +36,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import foamcase  # noqa: E402
+from conftest import SCHEMES  # noqa: E402
 
 #: Tolerances, as fractions of the point's mean edge length
 FRACTIONS = (0.01, 0.05, 0.1, 0.2)
@@ -91,16 +99,8 @@ def feature_counts(case, geometry, env, wall):
 def cases(work, env, motorbike_level=(3, 4)):
     """(name, counts): each case with its own .eMesh (the one
     snappyHexMesh used), then with creases only, on the same mesh."""
-    level = f"({motorbike_level[0]} {motorbike_level[1]})"
     result = []
-    for name, geometry in ((f"motorBike {level}", "motorBike"),
-                           ("flange (2 2)", "flange")):
-        case = os.path.join(work, geometry)
-        if geometry == "motorBike":
-            foamcase.snapped_motorbike(case, env, motorbike_level,
-                                       timeout=3600)
-        else:
-            foamcase.snapped_flange(case, env)
+    for name, case, geometry in walls(work, env, motorbike_level):
         wall = mesh_features(case, geometry, env)
         result.append((f"{name}, stock .eMesh",
                        feature_counts(case, geometry, env, wall)))
@@ -110,7 +110,42 @@ def cases(work, env, motorbike_level=(3, 4)):
     return result
 
 
-def markdown(rows):
+def walls(work, env, motorbike_level=(3, 4)):
+    """(name, case, geometry) of the snapped cases, meshed."""
+    result = []
+    for name, geometry in ((f"motorBike ({motorbike_level[0]} "
+                            f"{motorbike_level[1]})", "motorBike"),
+                           ("flange (2 2)", "flange")):
+        case = os.path.join(work, geometry)
+        if geometry == "motorBike":
+            foamcase.snapped_motorbike(case, env, motorbike_level,
+                                       timeout=3600)
+        else:
+            foamcase.snapped_flange(case, env)
+        result.append((name, case, geometry))
+    return result
+
+
+def scheme_values(case, env):
+    """Per scheme: the constraint value of wall.obj, without the feature
+    points, and the count of nonPositiveArea points."""
+    result = {}
+    for scheme in SCHEMES:
+        row = {}
+        for label, options in (("all", []), ("no features",
+                                             ["-excludeFeatures"])):
+            _, out = foamcase.run(["surfaceCurvature", "wall.obj", "-scheme",
+                                   scheme, *options], case, env)
+            row[label] = float(out.split("Constraint value")[1]
+                               .split(":")[1].split()[0])
+            flagged = out.split("Flagged points:")[1].split()
+            row["nonPositiveArea"] = int(
+                flagged[flagged.index("nonPositiveArea") + 1])
+        result[scheme] = row
+    return result
+
+
+def features_table(rows):
     head = ("| Wall | points | .eMesh edges | mesh 30 deg | "
             + " | ".join(f".eMesh {f} h" for f in FRACTIONS)
             + " | both at 0.1 h | median distance / h |")
@@ -123,14 +158,33 @@ def markdown(rows):
     return "\n".join(lines)
 
 
+def schemes_table(rows):
+    lines = ["| Wall | scheme | constraint | without features | "
+             "nonPositiveArea points |", "|---|---|---:|---:|---:|"]
+    for label, values in rows:
+        for scheme, v in values.items():
+            lines.append(f"| {label} | {scheme} | {v['all']:.4g} | "
+                         f"{v['no features']:.4g} | {v['nonPositiveArea']} |")
+    return "\n".join(lines)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("table", choices=("features", "schemes"))
     parser.add_argument("--motorbike-level", nargs=2, type=int,
                         default=(3, 4), metavar=("MIN", "MAX"))
     args = parser.parse_args()
     env = foamcase.foam_environment()
-    with tempfile.TemporaryDirectory(prefix="featureCounts.") as work:
-        print(markdown(cases(work, env, tuple(args.motorbike_level))))
+    with tempfile.TemporaryDirectory(prefix="snappedWalls.") as work:
+        level = tuple(args.motorbike_level)
+        if args.table == "features":
+            print(features_table(cases(work, env, level)))
+        else:
+            rows = []
+            for name, case, geometry in walls(work, env, level):
+                mesh_features(case, geometry, env)
+                rows.append((name, scheme_values(case, env)))
+            print(schemes_table(rows))
 
 
 if __name__ == "__main__":
