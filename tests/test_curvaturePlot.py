@@ -231,9 +231,9 @@ def test_wall_from_surfaceCurvature(tmp_path, env):
 
 
 def test_bad_input(moving_run, tmp_path):
-    """A missing path, an unknown quantity, a case with two function
-    objects and no --name, a bad size: one line saying what, exit != 0,
-    no traceback, no picture."""
+    """A missing path, an unknown quantity, a bad size, a binary mesh, a
+    case with two function objects and no --name: one line saying what,
+    exit != 0, no traceback, no picture."""
     png = tmp_path / "bad.png"
     missing = tmp_path / "no" / "such" / "case"
     for args, message in (
@@ -250,6 +250,17 @@ def test_bad_input(moving_run, tmp_path):
         code, out = curvature_plot(*args, "-o", png)
         assert code != 0 and message in out, (args, out)
         assert "Traceback" not in out and not png.exists(), out
+
+    binary = tmp_path / "binary"
+    shutil.copytree(os.path.join(moving_run, "constant"), binary / "constant")
+    shutil.copytree(os.path.join(moving_run, "0.25"), binary / "0.25")
+    points = binary / "0.25" / "polyMesh" / "points"
+    points.write_text(points.read_text().replace("format      ascii;",
+                                                 "format      binary;"))
+    code, out = curvature_plot("wall", binary, "-o", png)
+    assert code != 0 and "points is binary: convert the case with " \
+        "foamFormatConvert" in out, out
+    assert "Traceback" not in out and not png.exists(), out
 
     case = tmp_path / "twoObjects"
     base = os.path.join(moving_run, "postProcessing", "curvature")

@@ -29,11 +29,16 @@ class PlotError(RuntimeError):
 
 
 def _body(path):
-    """The file's text after its FoamFile header."""
-    with open(path) as f:
+    """The file's text after its FoamFile header (ascii files only)."""
+    with open(path, encoding="latin-1") as f:
         text = f.read()
     if "FoamFile" in text:
-        text = text[text.index("}", text.index("FoamFile")) + 1:]
+        end = text.index("}", text.index("FoamFile")) + 1
+        if re.search(r"\bformat\s+binary\s*;", text[:end]):
+            raise PlotError(f"{path} is binary: convert the case with "
+                            "foamFormatConvert (writeFormat ascii), or draw "
+                            "the .vtp (writeVtk yes)")
+        text = text[end:]
     return text
 
 
@@ -52,16 +57,25 @@ def read_faces(polyMesh):
             for m in re.findall(r"\d+\(([^()]*)\)", text)]
 
 
+#: An OpenFOAM word (a patch name: motorBike_frt-fairing:001%1 too)
+_WORD = r"[^\s{}();\"]+"
+
+
+def _keyword(name):
+    """A dictionary keyword name, followed by its block."""
+    return r"(?<![^\s{};])" + re.escape(name) + r"\s*\{"
+
+
 def read_boundary(polyMesh):
     text = _body(os.path.join(polyMesh, "boundary"))
     return {m.group(1): (int(m.group(2)), int(m.group(3))) for m in
-            re.finditer(r"(\w+)\s*\{[^}]*?nFaces\s+(\d+);[^}]*?"
+            re.finditer(r"(" + _WORD + r")\s*\{[^}]*?nFaces\s+(\d+);[^}]*?"
                         r"startFace\s+(\d+);", text)}
 
 
 def read_patch_values(path, patch, size):
     text = _body(path)
-    start = re.search(r"\b" + re.escape(patch) + r"\s*\{", text)
+    start = re.search(_keyword(patch), text)
     block = text[start.end():text.index("}", start.end())]
     match = re.search(r"nonuniform\s+(?:List<scalar>\s*)?(\d+)\s*\((.*?)\)",
                       block, re.S)
@@ -122,9 +136,11 @@ def case_wall(case, time, patches, field):
         nFaces, start = boundary[patch]
         wallFaces += faces[start:start + nFaces]
         values.append(read_patch_values(path, patch, nFaces))
+    where = (" ".join(patches) if len(patches) <= 4
+             else f"{len(patches)} patches")
     return Wall(points, wallFaces, field,
                 face_values=np.concatenate(values),
-                label=f"{field} on {' '.join(patches)}, time {time}")
+                label=f"{field} on {where}, time {time}")
 
 
 def _vtk_array(element):
@@ -277,8 +293,7 @@ def wall_from(source, quantity="totalCurvature", at="faces", name=None,
         _, topoDir = polyMesh_dir(source, t)
         text = _body(os.path.join(source, t, field))
         patches = [p for p in read_boundary(topoDir)
-                   if re.search(r"\b" + re.escape(p) + r"\s*\{[^}]*nonuniform",
-                                text)]
+                   if re.search(_keyword(p) + r"[^}]*nonuniform", text)]
     return case_wall(source, t, patches, field)
 
 
