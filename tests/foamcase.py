@@ -350,19 +350,24 @@ def extract_creases(case, env):
     run(["surfaceFeatureExtract"], case, env)
 
 
+def _copy_tutorial(case, env, tutorial, geometry):
+    """A stock tutorial (its path under tutorials/) copied to case, with
+    its geometry from tutorials/resources/geometry in constant/triSurface."""
+    tutorials = env.get("FOAM_TUTORIALS",
+                        os.path.join(env["WM_PROJECT_DIR"], "tutorials"))
+    shutil.copytree(os.path.join(tutorials, *tutorial), case, symlinks=False)
+    shutil.copy(os.path.join(tutorials, "resources", "geometry", geometry),
+                os.path.join(case, "constant", "triSurface"))
+
+
 def snapped_motorbike(case, env, level=(3, 4), timeout=TIMEOUT):
     """simpleFoam/motorBike of the OpenFOAM tutorials, snappyHexMesh at
     surface level (3 4) (the stock (5 6) less 2), features at the maximum
     level, the refinement box at 2 below it, no layers (about 8 s at (3 4),
     20 s at (4 5)): surfaceFeatureExtract, blockMesh, snappyHexMesh
     -overwrite, each within timeout seconds."""
-    tutorials = env.get("FOAM_TUTORIALS",
-                        os.path.join(env["WM_PROJECT_DIR"], "tutorials"))
-    shutil.copytree(os.path.join(tutorials, "incompressible", "simpleFoam",
-                                 "motorBike"), case, symlinks=False)
-    shutil.copy(os.path.join(tutorials, "resources", "geometry",
-                             "motorBike.obj.gz"),
-                os.path.join(case, "constant", "triSurface"))
+    _copy_tutorial(case, env, ("incompressible", "simpleFoam", "motorBike"),
+                   "motorBike.obj.gz")
     low, high = level
     _edit(os.path.join(case, "system", "snappyHexMeshDict"),
           [("level (5 6);", f"level ({low} {high});"),
@@ -378,13 +383,8 @@ def snapped_motorbike(case, env, level=(3, 4), timeout=TIMEOUT):
 def snapped_flange(case, env):
     """mesh/snappyHexMesh/flange of the OpenFOAM tutorials as it is (its
     surface level (2 2), about 6 s)."""
-    tutorials = env.get("FOAM_TUTORIALS",
-                        os.path.join(env["WM_PROJECT_DIR"], "tutorials"))
-    shutil.copytree(os.path.join(tutorials, "mesh", "snappyHexMesh",
-                                 "flange"), case, symlinks=False)
-    shutil.copy(os.path.join(tutorials, "resources", "geometry",
-                             "flange.stl.gz"),
-                os.path.join(case, "constant", "triSurface"))
+    _copy_tutorial(case, env, ("mesh", "snappyHexMesh", "flange"),
+                   "flange.stl.gz")
     for args in (["blockMesh"], ["surfaceFeatureExtract"],
                  ["snappyHexMesh", "-overwrite"]):
         run(args, case, env)

@@ -40,35 +40,12 @@ Description
 #include "Random.H"
 #include "SortableList.H"
 #include "OFstream.H"
+#include "unitChecks.H"
 
 using namespace Foam;
+using namespace Foam::unitChecks;
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
-
-static label nPassed = 0;
-static label nFailed = 0;
-
-static void check(const string& what, const bool ok)
-{
-    (ok ? nPassed : nFailed)++;
-    Info<< (ok ? "PASS " : "FAIL ") << what.c_str() << nl;
-}
-
-
-static void check
-(
-    const string& what,
-    const scalar expected,
-    const scalar actual,
-    const scalar tolerance = 1e-12
-)
-{
-    const bool ok = mag(expected - actual) <= tolerance*max(1, mag(expected));
-    (ok ? nPassed : nFailed)++;
-    Info<< (ok ? "PASS " : "FAIL ") << what.c_str()
-        << ": expected " << expected << ", got " << actual << nl;
-}
-
 
 //- The distance from p to the segment (a, b), written out independently of
 //  the octree: the foot of the perpendicular, clamped to the segment
@@ -398,8 +375,7 @@ int main(int argc, char *argv[])
     }
 
     testCube(featureFile);
-    Info<< nPassed << " passed, " << nFailed << " failed" << endl;
-    return nFailed ? 1 : 0;
+    return summary();
 }
 
 
