@@ -28,8 +28,10 @@ sys.path.insert(0, os.path.dirname(HERE))
 from surfaces import Mesh  # noqa: E402
 
 
-def gmsh_triangles(add_geometry, mesh_size):
-    """Mesh the surfaces made (and synchronised) by add_geometry().
+def gmsh_triangles(add_geometry, mesh_size, algorithm=6):
+    """Mesh the surfaces made (and synchronised) by add_geometry() with
+    gmsh's 2D algorithm number `algorithm` (6 Frontal-Delaunay, 5 Delaunay,
+    1 MeshAdapt).
 
     Returns (points, triangles) with the used nodes numbered 0..n-1.
     """
@@ -37,7 +39,7 @@ def gmsh_triangles(add_geometry, mesh_size):
     try:
         gmsh.option.setNumber("General.Terminal", 0)
         gmsh.option.setNumber("General.NumThreads", 1)
-        gmsh.option.setNumber("Mesh.Algorithm", 6)
+        gmsh.option.setNumber("Mesh.Algorithm", algorithm)
         gmsh.option.setNumber("Mesh.MeshSizeMin", mesh_size)
         gmsh.option.setNumber("Mesh.MeshSizeMax", mesh_size)
         add_geometry()

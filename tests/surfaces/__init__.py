@@ -346,21 +346,34 @@ def point_kinds(mesh):
     return of_polygon, quads_only
 
 
-def snapped_sphere(case):
+def snapped_sphere(case, cells=8, edit=None, patch="sphere"):
     """Sphere of radius 1 meshed by OpenFOAM's blockMesh and snappyHexMesh
     from the dictionaries of tests/cases/snappedSphere (surface level 2-3,
     so 4-, 5- and 6-point faces), in the new directory `case` (about 2 s;
     OpenFOAM must be on PATH).  Returns the wall patch, its faces reversed
     so that the normals point outward (the patch's point into the sphere,
-    out of the fluid)."""
+    out of the fluid).
+
+    `cells` is the number of background cells per side (8 in the
+    dictionaries); `edit(case)`, if given, may change the copied
+    dictionaries before meshing (another geometry, whose wall patch is then
+    named `patch`)."""
     source = os.path.join(os.path.dirname(os.path.dirname(
         os.path.abspath(__file__))), "cases", "snappedSphere")
     shutil.copytree(source, case)
+    if cells != 8:
+        block_mesh = os.path.join(case, "system", "blockMeshDict")
+        with open(block_mesh) as f:
+            text = f.read()
+        with open(block_mesh, "w") as f:
+            f.write(text.replace("(8 8 8)", f"({cells} {cells} {cells})"))
+    if edit is not None:
+        edit(case)
     for args in (["blockMesh"], ["snappyHexMesh", "-overwrite"],
-                 ["surfaceMeshExtract", "-patches", "(sphere)",
+                 ["surfaceMeshExtract", "-patches", f"({patch})",
                   "patch.obj"]):
         proc = subprocess.run(args, cwd=case, capture_output=True,
-                              text=True, timeout=120)
+                              text=True, timeout=600)
         if proc.returncode != 0:
             raise RuntimeError(f"{args[0]} failed in {case}:\n"
                                + (proc.stdout + proc.stderr)[-3000:])

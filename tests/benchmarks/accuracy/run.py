@@ -1,0 +1,445 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Side-by-side accuracy benchmark of libcurvature and its peers.
+
+    tests/benchmarks/accuracy/run                      # everything
+    tests/benchmarks/accuracy/run --short              # coarsest meshes only
+    tests/benchmarks/accuracy/run --meshes 'torus-*' --estimators 'lib*,CGAL*'
+    tests/benchmarks/accuracy/run --libcurvature 'fitted=-estimator fitted'
+
+(`run` sources etc/bashrc and builds; `python3 run.py` does neither.)
+Every estimator (estimators.py) runs on the same meshes (meshes.py, four
+resolutions each) in the same run.  Writes to --out (default results/ next
+to this script): table.md (also printed), results.json (every number, every
+level and every jet-fitting configuration), convergence_H.png and
+convergence_total.png.  The errors, order and constraint value are those of
+metrics.py.
+
+CGAL's jet fitting runs at every degree (2-4) and ring count (1-4); the
+table shows, per mesh and level, its best configuration (the lowest RMSE of
+total curvature among those that fit every measured point) and the best
+ring count at each degree.
+"""
+
+import argparse
+import datetime
+import fnmatch
+import json
+import os
+import platform
+import shutil
+import subprocess
+import sys
+import tempfile
+import traceback
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+if HERE not in sys.path:
+    sys.path.insert(0, HERE)
+
+import meshes  # noqa: E402  (puts tests/ on sys.path)
+import estimators  # noqa: E402
+import metrics  # noqa: E402
+
+#: The peers of the short form (the tests): fast, and each wired its own way
+SHORT_ESTIMATORS = ("libcurvature *", "VTK*", "libigl*", "trimesh*",
+                    "MeshLab quadric*", "CGAL*", "OpenFOAM faMesh")
+
+
+def machine():
+    """CPU model, cores, OS and Python of this run."""
+    model = platform.processor() or "unknown CPU"
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    model = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    return (f"{model}, {os.cpu_count()} cores, {platform.system()} "
+            f"{platform.release()}, Python {platform.python_version()}")
+
+
+def matches(name, patterns):
+    """Whether the name matches one of the comma-separated fnmatch
+    patterns (case-insensitive); None or empty matches everything."""
+    if not patterns:
+        return True
+    return any(fnmatch.fnmatch(name.lower(), p.strip().lower())
+               for p in patterns.split(",") if p.strip())
+
+
+# ----------------------------------------------------------------------------
+# Measuring
+# ----------------------------------------------------------------------------
+
+def row_masks(family, level):
+    """(row name, point mask) of the rows a mesh gets: its interior points
+    (all on a closed surface) and, if the family asks, its boundary points
+    alone."""
+    n = len(level.points)
+    if family.closed or level.mesh is None:
+        return [("interior", np.ones(n, bool))]
+    boundary = level.mesh.boundary_points()
+    rows = [("interior", ~boundary)]
+    if family.boundary_row:
+        rows.append(("boundary", boundary))
+    return rows
+
+
+def measure(family, level, result, row, mask, h):
+    """The record of one result on one row of one mesh."""
+    record = {"family": family.key, "estimator": result.name,
+              "group": result.group or result.name, "row": row,
+              "config": result.config, "h": h, "seconds": result.seconds}
+    if result.at == "faces":
+        # Faces of measured points only: interior faces touch no boundary
+        # point, a boundary row's faces touch one
+        if row == "interior":
+            keep = np.array([mask[f].all() for f in level.faces])
+        else:
+            keep = np.array([mask[f].any() for f in level.faces])
+        exact = family.exact(result.centres[keep])
+        values = {"H": result.H[keep]}
+        record["n"] = int(keep.sum())
+        record["at"] = "faces"
+        n_items = len(level.faces)
+    else:
+        ok = result.ok if result.ok is not None else np.ones(len(mask), bool)
+        use = mask & ok
+        exact = family.exact(level.points[use])
+        values = {"H": result.H[use]}
+        if result.K is not None:
+            values["K"] = result.K[use]
+        if result.total is not None:
+            values["total"] = result.total[use]
+        record["n"] = int(use.sum())
+        record["n_failed"] = int((mask & ~ok).sum())
+        record["at"] = "points"
+        n_items = len(level.points)
+    for q in metrics.QUANTITIES:
+        if q in values:
+            record[q] = metrics.error_stats(values[q], exact[q],
+                                            q not in family.zero)
+    record["us_per_point"] = 1e6 * result.seconds / n_items
+    if result.at == "points" and result.total is not None \
+            and not family.section and row == "interior":
+        value = metrics.constraint_value(level.points, level.faces,
+                                         result.total)
+        record["constraint"] = value
+        record["exact_constraint"] = metrics.constraint_value(
+            level.points, level.faces, family.exact(level.points)["total"])
+        record["printed_constraint"] = result.printed_constraint
+    return record
+
+
+def best_of(records, group):
+    """Per (family, row, level), the group's best record: the lowest RMSE
+    of total curvature among those that measured every point; and the
+    best at each degree.  Returns new records named after the choice."""
+    chosen = []
+    keys = {(r["family"], r["row"], r["level"]) for r in records
+            if r["group"] == group}
+    for key in sorted(keys):
+        candidates = [r for r in records if r["group"] == group
+                      and (r["family"], r["row"], r["level"]) == key
+                      and r.get("n_failed", 0) == 0 and r["n"] > 0
+                      and np.isfinite(r["total"]["rmse"])]
+        by_degree = {}
+        for r in candidates:
+            by_degree.setdefault(r["config"]["degree"], []).append(r)
+        picks = [(f"{group}, best", candidates)]
+        picks += [(f"{group}, degree {d}", rs)
+                  for d, rs in sorted(by_degree.items())]
+        for name, rs in picks:
+            if rs:
+                best = dict(min(rs, key=lambda r: r["total"]["rmse"]))
+                best["estimator"] = name
+                best["chosen"] = (f"d{best['config']['degree']} "
+                                  f"r{best['config']['rings']}")
+                chosen.append(best)
+    return chosen
+
+
+def run_benchmark(args):
+    """Every selected estimator on every selected mesh and level."""
+    extra = []
+    for item in args.libcurvature or []:
+        name, _, options = item.partition("=")
+        extra.append((f"libcurvature {name.strip()}", options.split()))
+    selected = [e for e in estimators.all_estimators(extra)
+                if matches(e.name, args.estimators)]
+    families = [f for f in meshes.FAMILIES if matches(f.key, args.meshes)]
+    unavailable = {}
+    for e in selected:
+        why = e.available()
+        if why:
+            unavailable[e.name] = why
+    runnable = [e for e in selected if e.name not in unavailable]
+
+    records, failures, mesh_info = [], [], {}
+    with tempfile.TemporaryDirectory(prefix="accuracy.") as scratch:
+        work = args.workdir or scratch
+        os.makedirs(work, exist_ok=True)
+        for family in families:
+            mesh_info[family.key] = {"title": family.title, "levels": []}
+            for n in args.levels:
+                level_dir = os.path.join(work, f"{family.key}-{n}")
+                os.makedirs(level_dir, exist_ok=True)
+                try:
+                    level = family.make(n, level_dir)
+                except Exception as err:  # a mesher failed: say so, go on
+                    failures.append({"family": family.key, "level": n,
+                                     "estimator": None, "error": repr(err)})
+                    print(f"# {family.key} level {n}: mesh failed: {err}",
+                          file=sys.stderr)
+                    continue
+                obj = None
+                if level.mesh is not None:
+                    obj = os.path.join(level_dir, "surface.obj")
+                    level.mesh.write_obj(obj)
+                h = meshes.mean_edge_length(level.points, level.faces)
+                mesh_info[family.key]["levels"].append(
+                    {"level": n, "points": len(level.points),
+                     "faces": len(level.faces), "h": h})
+                print(f"# {family.key} level {n}: {len(level.points)} "
+                      f"points, h = {h:.4g}", file=sys.stderr, flush=True)
+                for e in runnable:
+                    if not e.applies(family):
+                        continue
+                    est_dir = os.path.join(
+                        level_dir, "".join(c if c.isalnum() else "_"
+                                           for c in e.name))
+                    os.makedirs(est_dir, exist_ok=True)
+                    try:
+                        results = e.run(level, obj, est_dir, args.repeat)
+                    except Exception as err:
+                        failures.append({"family": family.key, "level": n,
+                                         "estimator": e.name,
+                                         "error": str(err)[-2000:]})
+                        print(f"#   {e.name} failed: "
+                              f"{str(err).splitlines()[0] if str(err) else repr(err)}",
+                              file=sys.stderr)
+                        if args.debug:
+                            traceback.print_exc()
+                        continue
+                    for result in results:
+                        for row, mask in row_masks(family, level):
+                            record = measure(family, level, result, row,
+                                             mask, h)
+                            record["level"] = n
+                            record["points"] = len(level.points)
+                            records.append(record)
+        for group in {r["group"] for r in records
+                      if r["group"] != r["estimator"]}:
+            records += best_of(records, group)
+    return {"machine": machine(),
+            "date": datetime.datetime.now().isoformat(timespec="seconds"),
+            "command": " ".join(["tests/benchmarks/accuracy/run"]
+                                + sys.argv[1:]),
+            "levels": list(args.levels), "meshes": mesh_info,
+            "unavailable": unavailable, "failures": failures,
+            "records": records}
+
+
+# ----------------------------------------------------------------------------
+# Reporting
+# ----------------------------------------------------------------------------
+
+def fmt(x, digits=3):
+    """A number for the table; '-' for none."""
+    if x is None or (isinstance(x, float) and not np.isfinite(x)):
+        return "-"
+    return f"{x:.{digits}g}"
+
+
+def table_rows(data):
+    """(family, row, estimator) -> its records by level, in the order of
+    the families, then of the estimators as run."""
+    order, rows = [], {}
+    for r in data["records"]:
+        if r["group"] != r["estimator"] and ", " not in r["estimator"]:
+            continue    # a single jet configuration: results.json only
+        key = (r["family"], r["row"], r["estimator"])
+        if key not in rows:
+            order.append(key)
+            rows[key] = {}
+        rows[key][r["level"]] = r
+    family_order = list(data["meshes"])
+    order.sort(key=lambda k: (family_order.index(k[0]),
+                              0 if k[1] == "interior" else 1))
+    return [(key, rows[key]) for key in order]
+
+
+def markdown(data):
+    """The table of the finest level run, the order over all levels."""
+    lines = [
+        f"Machine: {data['machine']}; {data['date']}; command: "
+        f"`{data['command']}`.",
+        "",
+        "Errors at the finest level run (points: its size) over interior "
+        "points (a `boundary` row: the surface's boundary points alone); "
+        "per quantity relative to the exact value where that is nowhere "
+        "zero on the surface (`r`), else absolute (`a`), in the "
+        "order H K κ (κ = k1² + k2²). Order: slope of log RMSE over "
+        "log h across the levels. Time: per point, of the computation "
+        "(surfaceCurvature: its run less that of OpenFOAM's surfaceMeshInfo "
+        "reading the same file; none on sections). Constraint: relative error of f_3 (eqs. 6.1, 6.2) "
+        "against the same aggregate of the exact curvature. faMesh: face "
+        "values of H at face centres. CGAL jet: the best degree d and ring "
+        "count r at that level (lowest RMSE κ fitting every point).",
+        "",
+        "| Mesh | Estimator | points | norm | RMSE H | max H | RMSE K "
+        "| max K | RMSE κ | max κ | order H | order κ | RMSE κ by level "
+        "| µs/point | constraint err. |",
+        "|---|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---:"
+        "|---:|",
+    ]
+    for (family, row, name), by_level in table_rows(data):
+        finest = by_level[max(by_level)]
+        levels = sorted(by_level)
+        hs = [by_level[n]["h"] for n in levels]
+        order = {q: metrics.observed_order(
+            hs, [by_level[n].get(q, {}).get("rmse", np.nan)
+                 for n in levels]) for q in ("H", "total")}
+        title = data["meshes"][family]["title"]
+        mesh = f"{title}{', boundary points' if row == 'boundary' else ''}"
+        label = name + (f" ({finest['chosen']})" if "chosen" in finest
+                        else "")
+        failed = finest.get("n_failed", 0)
+        if failed:
+            label += f" [{failed} points not fitted]"
+        norm = " ".join(finest.get(q, {}).get("norm", "-")
+                        for q in metrics.QUANTITIES)
+        by = " / ".join(fmt(by_level[n].get("total", {}).get("rmse"))
+                        for n in levels) if "total" in finest else "-"
+        constraint = "-"
+        if finest.get("constraint") is not None:
+            constraint = fmt(abs(finest["constraint"]
+                                 / finest["exact_constraint"] - 1), 2)
+        lines.append(
+            f"| {mesh} | {label} | {finest['n']} {finest['at']} | {norm} | "
+            + " | ".join(fmt(finest.get(q, {}).get(s))
+                         for q in metrics.QUANTITIES for s in ("rmse", "max"))
+            + f" | {fmt(order['H'], 2)} | {fmt(order['total'], 2)} | {by} "
+            f"| {fmt(finest['us_per_point'], 2)} | {constraint} |")
+    if data["unavailable"]:
+        lines += ["", "Not run (not available here): " + "; ".join(
+            f"{k}: {v}" for k, v in data["unavailable"].items())]
+    if data["failures"]:
+        lines += ["", "Failed runs:"]
+        for f in data["failures"]:
+            first = f["error"].strip().splitlines()
+            lines.append(f"- {f['family']} level {f['level']}, "
+                         f"{f['estimator'] or 'mesh'}: "
+                         f"{first[0][:200] if first else ''}")
+    return "\n".join(lines) + "\n"
+
+
+def plot(data, quantity, path):
+    """RMSE of one quantity over h, a panel per mesh family (PNG)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    rows = [(k, v) for k, v in table_rows(data)
+            if k[1] == "interior" and quantity in v[max(v)]]
+    families = list(dict.fromkeys(k[0] for k, _ in rows))
+    if not families:
+        return
+    columns = 4
+    nrows = (len(families) + columns - 1) // columns
+    fig, axes = plt.subplots(nrows, columns, figsize=(4.2 * columns,
+                                                      3.4 * nrows),
+                             squeeze=False)
+    names = list(dict.fromkeys(k[2] for k, _ in rows))
+    cmap = plt.get_cmap("tab20")
+    styles = {n: (cmap(i % 20), "o-" if n.startswith("libcurvature")
+                  else "s--") for i, n in enumerate(names)}
+    for ax, family in zip(axes.flat, families):
+        for (fam, _, name), by_level in rows:
+            if fam != family:
+                continue
+            levels = sorted(by_level)
+            h = [by_level[n]["h"] for n in levels]
+            e = [by_level[n][quantity]["rmse"] for n in levels]
+            colour, style = styles[name]
+            ax.loglog(h, e, style, color=colour, label=name, ms=3, lw=1)
+        ax.set_title(data["meshes"][family]["title"], fontsize=7)
+        ax.set_xlabel("mean edge length h", fontsize=7)
+        ax.tick_params(labelsize=6)
+        ax.grid(True, which="both", lw=0.3)
+    for ax in list(axes.flat)[len(families):]:
+        ax.axis("off")
+    label = {"H": "H", "total": "total curvature k1^2 + k2^2"}[quantity]
+    fig.suptitle(f"RMSE of {label} (relative where the exact value is "
+                 f"nowhere zero), interior points", fontsize=9)
+    handles, labels = [], []
+    for ax in axes.flat:
+        for hnd, lab in zip(*ax.get_legend_handles_labels()):
+            if lab not in labels:
+                handles.append(hnd)
+                labels.append(lab)
+    fig.legend(handles, labels, loc="lower center", ncol=5, fontsize=7)
+    fig.tight_layout(rect=(0, 0.04 + 0.015 * (len(labels) // 5), 1, 0.97))
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def parse(argv):
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    parser.add_argument("--short", action="store_true",
+                        help="coarsest level only, one repetition, the "
+                        "peers of SHORT_ESTIMATORS")
+    parser.add_argument("--levels", default=None,
+                        help="comma-separated levels 0-3 (default all)")
+    parser.add_argument("--meshes", default=None,
+                        help="mesh families (fnmatch patterns, commas): "
+                        + " ".join(f.key for f in meshes.FAMILIES))
+    parser.add_argument("--estimators", default=None,
+                        help="estimators by name (fnmatch patterns, commas)")
+    parser.add_argument("--libcurvature", action="append",
+                        metavar="NAME=OPTIONS",
+                        help="one more libcurvature option set (repeatable)")
+    parser.add_argument("--repeat", type=int, default=None,
+                        help="timing repetitions, median (default 3, "
+                        "short 1)")
+    parser.add_argument("--out", default=os.path.join(HERE, "results"),
+                        help="output directory")
+    parser.add_argument("--workdir", default=None,
+                        help="keep the meshes and cases here")
+    parser.add_argument("--no-plot", action="store_true")
+    parser.add_argument("--debug", action="store_true")
+    args = parser.parse_args(argv)
+    if args.levels is None:
+        args.levels = [0] if args.short else list(meshes.LEVELS)
+    else:
+        args.levels = [int(n) for n in args.levels.split(",")]
+    if args.repeat is None:
+        args.repeat = 1 if args.short else 3
+    if args.short and args.estimators is None:
+        args.estimators = ",".join(SHORT_ESTIMATORS)
+    return args
+
+
+def main(argv=None):
+    args = parse(sys.argv[1:] if argv is None else argv)
+    data = run_benchmark(args)
+    os.makedirs(args.out, exist_ok=True)
+    table = markdown(data)
+    with open(os.path.join(args.out, "table.md"), "w") as f:
+        f.write(table)
+    with open(os.path.join(args.out, "results.json"), "w") as f:
+        json.dump(data, f, indent=1, default=float)
+    if not args.no_plot:
+        for q in ("H", "total"):
+            plot(data, q, os.path.join(args.out, f"convergence_{q}.png"))
+    print(table)
+    return data
+
+
+if __name__ == "__main__":
+    main()
