@@ -9,7 +9,8 @@ elsewhere; the table marks which ("r" or "a").  RMSE is the root
 mean square of these errors (eq. 5.8), "max" their largest magnitude.
 
 The observed order is the least-squares slope of log(RMSE) against
-log(h), h the mean edge length, over the levels run.
+log(h), h the mean edge length, over the levels run (none where the errors
+are round-off).
 
 The constraint value is the project's aggregate (README "What is
 computed"): the face value is the mean of the face's points' total
@@ -77,11 +78,15 @@ def constraint_value(points, faces, total, p=P):
     return float(largest * np.sum((values / largest) ** p) ** (1.0 / p))
 
 
+#: Errors below this are round-off: they give no order
+ROUNDOFF = 1e-12
+
+
 def observed_order(h, errors):
     """Least-squares slope of log(error) over log(h); None with fewer than
-    two positive finite errors."""
+    two finite errors above round-off."""
     h, errors = np.asarray(h, float), np.asarray(errors, float)
-    good = np.isfinite(errors) & (errors > 0)
+    good = np.isfinite(errors) & (errors > ROUNDOFF)
     if good.sum() < 2:
         return None
     return float(np.polyfit(np.log(h[good]), np.log(errors[good]), 1)[0])

@@ -1,0 +1,182 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The accuracy benchmark (tests/benchmarks/accuracy) in short form.
+
+The benchmark compares libcurvature with its peers on the same meshes;
+its numbers mean something only if every peer is wired with the project's
+sign convention and units, every row asked for is there, and the
+constraint value it compares is the library's aggregate.  Checked here on
+the smallest meshes that show it (about 20 s):
+
+- on the unit icosphere of 2562 points, every estimator's RMS relative
+  error of H is below 6 % (the worst peer measured there, trimesh's
+  measures over a ball of radius 2h, is 4.1 % off, libigl's quadric over
+  5 rings 2.7 %; a flipped sign is 200 % off, a 2H 100 %, an H/2 50 %),
+  and of K below 15 % where it gives K (trimesh 10.8 %, libigl's quadric
+  5.5 %; K without its area normalisation is off by orders of magnitude);
+- the table has a row per (mesh, estimator) asked for, the open saddle a
+  row of its boundary points alone, a section only libcurvature and faMesh;
+- the aggregate of the benchmark gives the constraint value the utility
+  prints from the same point values (to 1e-12, relative: the same eqs. 6.1
+  and 6.2 summed in another order), and the exact constraint of a regular
+  icosahedron inscribed in a sphere of radius R, whose 20 faces are equal,
+  is 2/R^2 20^(-2/3) (1e-12);
+- the sections, where libcurvature is exact through points on the circle
+  and the meridian (tests/test_patchEdges.py), read back H = 1/(2R) and
+  1/R to 1e-9, so their fields are the wall's points in order.
+"""
+
+import os
+import sys
+
+import numpy as np
+import pytest
+
+TESTS_DIR = os.path.dirname(os.path.abspath(__file__))
+BENCHMARK_DIR = os.path.join(TESTS_DIR, "benchmarks", "accuracy")
+for path in (TESTS_DIR, BENCHMARK_DIR):
+    if path not in sys.path:
+        sys.path.insert(0, path)
+
+import surfaces  # noqa: E402
+import meshes  # noqa: E402
+import metrics  # noqa: E402
+import run as benchmark  # noqa: E402
+
+#: RMS relative error of H every estimator must meet on the 2562-point
+#: unit icosphere
+H_TOLERANCE = 0.06
+#: The same of K where an estimator gives K
+K_TOLERANCE = 0.15
+
+#: The estimators the sphere run asks for: every libcurvature option set
+#: and one of each peer's kinds
+SPHERE_ESTIMATORS = ("libcurvature *,VTK*,libigl*,trimesh*,MeshLab*,"
+                     "CGAL*,OpenFOAM faMesh")
+
+
+@pytest.fixture(scope="module")
+def sphere_run(tmp_path_factory, env):  # env: fails unless sourced
+    """The benchmark on sphere-ico level 2 (2562 points), one repetition."""
+    out = tmp_path_factory.mktemp("accuracy-sphere")
+    return benchmark.main(["--levels", "2", "--meshes", "sphere-ico",
+                           "--estimators", SPHERE_ESTIMATORS, "--repeat", "1",
+                           "--no-plot", "--out", str(out)]), out
+
+
+@pytest.fixture(scope="module")
+def open_run(tmp_path_factory, env):
+    """The short form on the open saddle and the two sections."""
+    out = tmp_path_factory.mktemp("accuracy-open")
+    return benchmark.main(["--short", "--meshes",
+                           "saddle,section-2D,section-wedge",
+                           "--estimators", "libcurvature voronoi,VTK*,"
+                           "OpenFOAM faMesh", "--no-plot",
+                           "--out", str(out)]), out
+
+
+def records(data, **match):
+    return [r for r in data["records"]
+            if all(r[k] == v for k, v in match.items())]
+
+
+def test_every_estimator_ran(sphere_run):
+    """Nothing asked for is missing or failed: libcurvature's option sets
+    (estimators.conf and the schemes its help lists), each peer, and the
+    jet fitting's 12 configurations with the best and the best per
+    degree."""
+    data, _ = sphere_run
+    assert not data["unavailable"], data["unavailable"]
+    assert not data["failures"], data["failures"]
+    names = {r["estimator"] for r in data["records"]}
+    for scheme in ("barycentric", "voronoi", "correctedVoronoi", "GAC",
+                   "SGAC", "default"):
+        assert f"libcurvature {scheme}" in names
+    for peer in ("VTK vtkCurvatures", "libigl cotangent", "libigl quadric",
+                 "trimesh measures (r = 2h)", "MeshLab quadric fitting",
+                 "MeshLab discrete", "OpenFOAM faMesh",
+                 "CGAL jet fitting, best", "CGAL jet fitting, degree 2",
+                 "CGAL jet fitting, degree 4"):
+        assert peer in names, peer
+    jets = [r for r in data["records"] if r["estimator"].startswith("CGAL "
+                                                                   "jet d")]
+    assert len(jets) == 12
+    best = records(data, estimator="CGAL jet fitting, best")[0]
+    assert best["total"]["rmse"] == min(r["total"]["rmse"] for r in jets
+                                        if r["n_failed"] == 0)
+
+
+def test_peers_sign_and_units(sphere_run):
+    """Every estimator's H on the unit sphere (outward normals, H = +1):
+    RMS relative error below H_TOLERANCE; its K, where it gives one,
+    below K_TOLERANCE.  The jet fitting by its best configuration and its
+    best per degree (over 1 ring, degrees 3 and 4 have too few points)."""
+    data, _ = sphere_run
+    rows = [r for r in records(data, family="sphere-ico", row="interior")
+            if not r["estimator"].startswith("CGAL jet d")]
+    assert len(rows) == 6 + 6 + 4 + 1
+    for r in rows:
+        assert r["H"]["norm"] == "r"
+        assert r["H"]["rmse"] < H_TOLERANCE, (r["estimator"], r["H"])
+        if "K" in r:
+            assert r["K"]["rmse"] < K_TOLERANCE, (r["estimator"], r["K"])
+
+
+def test_table_rows(sphere_run, open_run):
+    """The markdown has a row per (mesh, estimator) asked for, the saddle
+    a boundary row, the sections only libcurvature and faMesh."""
+    for data, out in (sphere_run, open_run):
+        with open(os.path.join(out, "table.md")) as f:
+            table = f.read()
+        assert os.path.exists(os.path.join(out, "results.json"))
+        for family, row, name in {(r["family"], r["row"], r["estimator"])
+                                  for r in data["records"]
+                                  if ", " in r["estimator"]
+                                  or r["group"] == r["estimator"]}:
+            title = data["meshes"][family]["title"]
+            if row == "boundary":
+                title += ", boundary points"
+            assert f"| {title} | {name}" in table, (title, name)
+    data, _ = open_run
+    saddle = {r["estimator"] for r in records(data, family="saddle",
+                                              row="boundary")}
+    assert saddle == {"libcurvature voronoi", "VTK vtkCurvatures",
+                      "OpenFOAM faMesh"}
+    for section in ("section-2D", "section-wedge"):
+        assert {r["estimator"] for r in records(data, family=section)} == {
+            "libcurvature voronoi", "OpenFOAM faMesh"}
+
+
+def test_aggregate_is_the_library_s(sphere_run):
+    """The benchmark's aggregate of libcurvature's point values equals the
+    constraint value the utility prints (1e-12 relative)."""
+    data, _ = sphere_run
+    rows = [r for r in data["records"]
+            if r["estimator"].startswith("libcurvature")]
+    assert rows
+    for r in rows:
+        assert r["constraint"] == pytest.approx(r["printed_constraint"],
+                                                rel=1e-12)
+
+
+@pytest.mark.parametrize("R", [1.0, 2.5])
+def test_exact_constraint_of_a_sphere(R):
+    """The regular icosahedron inscribed in a sphere of radius R: 20 equal
+    faces, total curvature 2/R^2 at every point, so each face value is
+    2/R^2 / 20 and f_3 = 2/R^2 20^(-2/3)."""
+    mesh = surfaces.icosphere(0, R)
+    total = meshes.BY_KEY["sphere-ico"].exact(mesh.points)["total"]
+    assert np.allclose(total, 2.0), "the family's sphere has R = 1"
+    total = surfaces.sphere_curvature(mesh.points, R)["total"]
+    value = metrics.constraint_value(mesh.points, mesh.faces, total)
+    assert value == pytest.approx(2.0 / R ** 2 * 20 ** (-2.0 / 3.0),
+                                  rel=1e-12)
+
+
+def test_sections_read_back(open_run):
+    """patchCurvature's fields on the sections are the wall's points:
+    H = 1/(2R) on the 2D cylinder and 1/R on the wedge sphere to 1e-9."""
+    data, _ = open_run
+    for family in ("section-2D", "section-wedge"):
+        r = records(data, family=family, estimator="libcurvature voronoi")[0]
+        assert r["H"]["norm"] == "r"
+        assert r["H"]["max"] < 1e-9, (family, r["H"])
