@@ -21,11 +21,12 @@ side its normals point to; the files' normals are on the fluid's side):
   face, compared at the face centres.
 
 The Python peers take triangles: a polygon is split into the fan of the
-point whose fan's worst triangle is the best (the same points).  Times are of the computation alone where
-the estimator runs in this process or in a program of the benchmark (the
-jet fitting and faMesh); the libcurvature utilities' time is the process's
-wall-clock time less that of the same run on a 20-triangle surface, so it
-includes reading the surface file.
+point whose fan's worst triangle is the best (the same points).  Times are
+of the computation alone where the estimator runs in this process or in a
+program of the benchmark (the jet fitting, faMesh); surfaceCurvature's time
+is its process's wall-clock time less that of OpenFOAM's surfaceMeshInfo
+reading the same file (the topology, the evaluation and the summary
+remain); no time is measured on the sections.
 """
 
 import os
@@ -359,7 +360,7 @@ class Trimesh(Estimator):
         import trimesh
         from trimesh import curvature
         V = np.asarray(level.points, dtype=float)
-        mesh = trimesh.Trimesh(V, triangles(level.points, level.faces), process=False)
+        mesh = trimesh.Trimesh(V, triangles(V, level.faces), process=False)
         radius = 2.0 * meshes.mean_edge_length(V, level.faces)
         start = time.perf_counter()
         area = curvature.sphere_ball_intersection(1.0, radius)
@@ -370,25 +371,37 @@ class Trimesh(Estimator):
         return [from_mean_gauss(self.name, H, K, seconds)]
 
 
+def meshlab_scalars(level, apply, kinds):
+    """The vertex scalars a pymeshlab filter leaves, for each kind: a fresh
+    MeshSet of the mesh's triangles per kind; (values, seconds of each
+    filter call)."""
+    import pymeshlab
+    tris = triangles(level.points, level.faces)
+    values, seconds = {}, []
+    for kind in kinds:
+        ms = pymeshlab.MeshSet()
+        ms.add_mesh(pymeshlab.Mesh(np.asarray(level.points, float), tris))
+        start = time.perf_counter()
+        apply(ms, kind)
+        seconds.append(time.perf_counter() - start)
+        values[kind] = ms.current_mesh().vertex_scalar_array().copy()
+    return values, seconds
+
+
 class MeshLabQuadric(Estimator):
     name = "MeshLab quadric fitting"
     needs = ("pymeshlab",)
 
     def run(self, level, obj, work, repeat):
-        import pymeshlab
-        values, seconds = {}, 0.0
-        for kind in ("Max Curvature", "Min Curvature"):
-            ms = pymeshlab.MeshSet()
-            ms.add_mesh(pymeshlab.Mesh(
-                np.asarray(level.points, float), triangles(level.points, level.faces)))
-            start = time.perf_counter()
+        kinds = ("Max Curvature", "Min Curvature")
+        values, seconds = meshlab_scalars(
+            level, lambda ms, kind:
             ms.compute_curvature_principal_directions_per_vertex(
                 method="Quadric Fitting", curvcolormethod=kind,
-                autoclean=False)
-            seconds = time.perf_counter() - start   # one fit gives both
-            values[kind] = ms.current_mesh().vertex_scalar_array().copy()
-        return [from_principal(self.name, values["Max Curvature"],
-                               values["Min Curvature"], seconds)]
+                autoclean=False), kinds)
+        # One call fits and gives both; the second only shows the other
+        return [from_principal(self.name, *(values[k] for k in kinds),
+                               seconds[0])]
 
 
 class MeshLabDiscrete(Estimator):
@@ -396,19 +409,13 @@ class MeshLabDiscrete(Estimator):
     needs = ("pymeshlab",)
 
     def run(self, level, obj, work, repeat):
-        import pymeshlab
-        values, seconds = {}, 0.0
-        for kind in ("Mean Curvature", "Gaussian Curvature"):
-            ms = pymeshlab.MeshSet()
-            ms.add_mesh(pymeshlab.Mesh(
-                np.asarray(level.points, float), triangles(level.points, level.faces)))
-            start = time.perf_counter()
+        kinds = ("Mean Curvature", "Gaussian Curvature")
+        values, seconds = meshlab_scalars(
+            level, lambda ms, kind:
             ms.compute_scalar_by_discrete_curvature_per_vertex(
-                curvaturetype=kind)
-            seconds += time.perf_counter() - start
-            values[kind] = ms.current_mesh().vertex_scalar_array().copy()
-        return [from_mean_gauss(self.name, values["Mean Curvature"],
-                                values["Gaussian Curvature"], seconds)]
+                curvaturetype=kind), kinds)
+        return [from_mean_gauss(self.name, *(values[k] for k in kinds),
+                                sum(seconds))]
 
 
 # ----------------------------------------------------------------------------
@@ -441,16 +448,6 @@ class CgalJet(Estimator):
                     seconds=seconds[(d, r)], group=self.name,
                     config={"degree": d, "rings": r}))
         return results
-
-
-FA_SCHEMES = """
-ddtSchemes { default Euler; }
-gradSchemes { default Gauss linear; }
-divSchemes { default none; }
-laplacianSchemes { default Gauss linear corrected; }
-interpolationSchemes { default linear; }
-snGradSchemes { default corrected; }
-"""
 
 
 class FaMesh(Estimator):
@@ -486,8 +483,9 @@ class FaMesh(Estimator):
             os.path.join(case, "constant", "faMesh", "faMeshDefinition"),
             "faMeshDefinition",
             f"polyMeshPatches 1({patch});\nboundary\n{{\n{boundary}\n}}")
-        foamcase.write_dict(os.path.join(case, "system", "faSchemes"),
-                            "faSchemes", FA_SCHEMES)
+        # The finite-area schemes: those of the case (foamcase.make_case)
+        shutil.copy(os.path.join(case, "system", "fvSchemes"),
+                    os.path.join(case, "system", "faSchemes"))
         foamcase.write_dict(os.path.join(case, "system", "faSolution"),
                             "faSolution", "")
         csv = os.path.join(work, "faMesh.csv")

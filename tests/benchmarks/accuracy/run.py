@@ -220,8 +220,8 @@ def run_benchmark(args):
                         failures.append({"family": family.key, "level": n,
                                          "estimator": e.name,
                                          "error": str(err)[-2000:]})
-                        print(f"#   {e.name} failed: "
-                              f"{str(err).splitlines()[0] if str(err) else repr(err)}",
+                        lines = str(err).splitlines() or [repr(err)]
+                        print(f"#   {e.name} failed: {lines[0]}",
                               file=sys.stderr)
                         if args.debug:
                             traceback.print_exc()
@@ -287,7 +287,8 @@ def markdown(data):
         "order H K κ (κ = k1² + k2²). Order: slope of log RMSE over "
         "log h across the levels. Time: per point, of the computation "
         "(surfaceCurvature: its run less that of OpenFOAM's surfaceMeshInfo "
-        "reading the same file; none on sections). Constraint: relative error of f_3 (eqs. 6.1, 6.2) "
+        "reading the same file; none on sections). Constraint: relative "
+        "error of f_3 (eqs. 6.1, 6.2) "
         "against the same aggregate of the exact curvature. faMesh: face "
         "values of H at face centres. CGAL jet: the best degree d and ring "
         "count r at that level (lowest RMSE κ fitting every point).",
