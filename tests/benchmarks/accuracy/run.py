@@ -27,8 +27,6 @@ import fnmatch
 import json
 import os
 import platform
-import shutil
-import subprocess
 import sys
 import tempfile
 import traceback
