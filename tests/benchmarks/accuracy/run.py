@@ -338,6 +338,65 @@ def markdown(data):
     return "\n".join(lines) + "\n"
 
 
+def winners(data):
+    """Per mesh (interior points, finest level), the lowest RMSE of H and
+    of total curvature, the best libcurvature option set, and every peer
+    ahead of all of libcurvature's option sets (markdown).  The jet fitting
+    takes part with its best configuration; errors below round-off
+    (metrics.ROUNDOFF) are equal."""
+    lines = [
+        "| Mesh | lowest RMSE H | lowest RMSE κ | best libcurvature (RMSE H, "
+        "κ) | peers ahead of every libcurvature option set (H; κ), "
+        "with the ratio of their RMSE to libcurvature's best |",
+        "|---|---|---|---|---|"]
+    by_family = {}
+    for (family, row, name), by_level in table_rows(data):
+        if row == "interior" and ", degree " not in name:
+            by_family.setdefault(family, []).append(
+                (name, by_level[max(by_level)]))
+    for family, entries in by_family.items():
+        def rmse(entry, q):
+            value = entry[1].get(q, {}).get("rmse")
+            if value is None or not np.isfinite(value):
+                return None
+            return max(value, metrics.ROUNDOFF)
+
+        def best(q, pool):
+            pool = [e for e in pool if rmse(e, q) is not None]
+            return min(pool, key=lambda e: rmse(e, q)) if pool else None
+
+        ours = [e for e in entries if e[0].startswith("libcurvature")]
+        peers = [e for e in entries if not e[0].startswith("libcurvature")]
+        cells = []
+        for q in ("H", "total"):
+            b = best(q, entries)
+            tied = [e[0] for e in entries if b and rmse(e, q) == rmse(b, q)]
+            if not b:
+                cells.append("-")
+            elif rmse(b, q) <= metrics.ROUNDOFF:
+                cells.append("round-off: " + ", ".join(tied))
+            else:
+                cells.append(f"{b[0]} {fmt(rmse(b, q))}")
+        ours_best = {q: best(q, ours) for q in ("H", "total")}
+        cells.append("; ".join(
+            f"{ours_best[q][0].replace('libcurvature ', '')} "
+            f"{fmt(rmse(ours_best[q], q))}" if ours_best[q] else "-"
+            for q in ("H", "total")))
+        ahead = []
+        for q in ("H", "total"):
+            if ours_best[q] is None:
+                ahead.append("-")
+                continue
+            limit = rmse(ours_best[q], q)
+            names = [f"{e[0]} ({rmse(e, q) / limit:.2g})" for e in peers
+                     if rmse(e, q) is not None and rmse(e, q) < limit]
+            ahead.append(", ".join(names) or "none")
+        cells.append("; ".join(ahead))
+        lines.append(f"| {data['meshes'][family]['title']} | "
+                     + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def plot(data, quantity, path):
     """RMSE of one quantity over h, a panel per mesh family (PNG)."""
     import matplotlib
@@ -428,7 +487,7 @@ def main(argv=None):
     args = parse(sys.argv[1:] if argv is None else argv)
     data = run_benchmark(args)
     os.makedirs(args.out, exist_ok=True)
-    table = markdown(data)
+    table = markdown(data) + "\n" + winners(data)
     with open(os.path.join(args.out, "table.md"), "w") as f:
         f.write(table)
     with open(os.path.join(args.out, "results.json"), "w") as f:
