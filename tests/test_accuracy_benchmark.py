@@ -13,6 +13,12 @@ the smallest meshes that show it (about 20 s):
   5 rings 2.7 %; a flipped sign is 200 % off, a 2H 100 %, an H/2 50 %),
   and of K below 15 % where it gives K (trimesh 10.8 %, libigl's quadric
   5.5 %; K without its area normalisation is off by orders of magnitude);
+- on a gmsh torus of 2423 points, where the curvature varies from point
+  to point, every estimator's RMS error of H is below 0.1 and of K below
+  0.15 (the worst, libigl's quadric, 0.070 and 0.100; the jet fitting
+  written in the order of first use in the faces instead of the file's
+  was 0.27 in H): each estimator's values are those of the file's points
+  in the file's order;
 - the table has a row per (mesh, estimator) asked for, the open saddle a
   row of its boundary points alone, a section only libcurvature and faMesh;
 - the aggregate of the benchmark gives the constraint value the utility
@@ -48,6 +54,10 @@ H_TOLERANCE = 0.06
 #: The same of K where an estimator gives K
 K_TOLERANCE = 0.15
 
+#: RMS errors of H and K every estimator must meet on the torus
+TORUS_H_TOLERANCE = 0.1
+TORUS_K_TOLERANCE = 0.15
+
 #: The estimators the sphere run asks for: every libcurvature option set
 #: and one of each peer's kinds
 SPHERE_ESTIMATORS = ("libcurvature *,VTK*,libigl*,trimesh*,MeshLab*,"
@@ -59,6 +69,15 @@ def sphere_run(tmp_path_factory, env):  # env: fails unless sourced
     """The benchmark on sphere-ico level 2 (2562 points), one repetition."""
     out = tmp_path_factory.mktemp("accuracy-sphere")
     return benchmark.main(["--levels", "2", "--meshes", "sphere-ico",
+                           "--estimators", SPHERE_ESTIMATORS, "--repeat", "1",
+                           "--no-plot", "--out", str(out)]), out
+
+
+@pytest.fixture(scope="module")
+def torus_run(tmp_path_factory, env):
+    """The benchmark on torus-frontal level 1 (2423 points)."""
+    out = tmp_path_factory.mktemp("accuracy-torus")
+    return benchmark.main(["--levels", "1", "--meshes", "torus-frontal",
                            "--estimators", SPHERE_ESTIMATORS, "--repeat", "1",
                            "--no-plot", "--out", str(out)]), out
 
@@ -119,6 +138,22 @@ def test_peers_sign_and_units(sphere_run):
         assert r["H"]["rmse"] < H_TOLERANCE, (r["estimator"], r["H"])
         if "K" in r:
             assert r["K"]["rmse"] < K_TOLERANCE, (r["estimator"], r["K"])
+
+
+def test_peers_in_file_order(torus_run):
+    """Every estimator's H and K on the torus within TORUS_H_TOLERANCE
+    and TORUS_K_TOLERANCE (absolute: both vanish somewhere on it)."""
+    data, _ = torus_run
+    assert not data["failures"], data["failures"]
+    rows = [r for r in records(data, family="torus-frontal", row="interior")
+            if not r["estimator"].startswith("CGAL jet d")]
+    assert len(rows) == 6 + 6 + 4 + 1
+    for r in rows:
+        assert r["H"]["norm"] == "a"
+        assert r["H"]["rmse"] < TORUS_H_TOLERANCE, (r["estimator"], r["H"])
+        if "K" in r:
+            assert r["K"]["rmse"] < TORUS_K_TOLERANCE, (r["estimator"],
+                                                        r["K"])
 
 
 def test_table_rows(sphere_run, open_run):

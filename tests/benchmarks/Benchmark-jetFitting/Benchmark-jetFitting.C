@@ -31,7 +31,7 @@ Description
     principal curvatures are the negatives of ours.
 
     Each configuration writes \<prefix\>_d\<degree\>_r\<rings\>.csv with
-    H,K,k1,k2,totalCurvature,ok per point in file order (17 digits) and
+    H,K,k1,k2,totalCurvature,ok per point in the file's order (17 digits) and
     prints one line "jetFitting degree d rings k seconds s fitted n": the
     wall-clock time of gathering the neighbourhoods and fitting, file
     reading and writing excluded.  Not a test: it asserts nothing.
@@ -140,6 +140,8 @@ int main(int argc, char *argv[])
         args.getOrDefault<labelList>("rings", labelList({1, 2, 3, 4}))
     );
 
+    // The patch's local points are numbered by first use in the faces;
+    // the csv rows follow the file
     const pointField& points = surface.localPoints();
     const vectorField& normals = surface.pointNormals();
     const labelListList neighbours(faceNeighbours(surface));
@@ -147,6 +149,11 @@ int main(int argc, char *argv[])
     {
         FatalErrorInFunction
             << "The surface has points outside its faces" << exit(FatalError);
+    }
+    labelList localOf(points.size());
+    forAll(surface.meshPoints(), locali)
+    {
+        localOf[surface.meshPoints()[locali]] = locali;
     }
 
     labelList mark(points.size(), -1);
@@ -203,7 +210,7 @@ int main(int argc, char *argv[])
             OFstream os(csv);
             os.precision(17);
             os  << "H,K,k1,k2,totalCurvature,ok" << nl;
-            forAll(points, pointi)
+            for (const label pointi : localOf)
             {
                 const scalar a = k1[pointi];
                 const scalar b = k2[pointi];

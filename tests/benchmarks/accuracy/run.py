@@ -397,6 +397,57 @@ def winners(data):
     return "\n".join(lines) + "\n"
 
 
+#: The estimator the targets of issue 12 judge
+DEFAULT = "libcurvature default"
+CGAL_BEST = "CGAL jet fitting, best"
+
+
+def targets(data):
+    """The ratios the targets of issue 12 name, per level (markdown): the
+    default's RMSE and max of total curvature over CGAL's best
+    configuration's on the unstructured meshes (target <= 0.8 above the
+    coarsest), its H error over CGAL's best on the snapped sphere (<= 0.8)
+    and over faMesh's on the cube-sphere (<= 1), and its max relative H
+    error on the T-junction pipes (<= 0.02)."""
+    index = {(r["family"], r["row"], r["estimator"], r["level"]): r
+             for r in data["records"]}
+
+    def ratio(family, other, q, stat, level):
+        a = index.get((family, "interior", DEFAULT, level))
+        b = index.get((family, "interior", other, level))
+        if not a or not b or q not in a or q not in b:
+            return None
+        return a[q][stat] / max(b[q][stat], metrics.ROUNDOFF)
+
+    levels = data["levels"]
+    lines = ["| Target | Mesh | " + " | ".join(f"level {n}" for n in levels)
+             + " |", "|---|---|" + "---:|" * len(levels)]
+    checks = [(f"κ {stat} / CGAL best's (<= 0.8)", family, CGAL_BEST,
+               "total", stat)
+              for family in ("sphere-gmsh", "torus-frontal", "torus-delaunay",
+                             "torus-noise0.1", "torus-noise1")
+              for stat in ("rmse", "max")]
+    checks += [(f"H {stat} / CGAL best's (<= 0.8)", "snapped-sphere",
+                CGAL_BEST, "H", stat) for stat in ("rmse", "max")]
+    checks += [("H rmse / faMesh's (<= 1)", "sphere-cube",
+                "OpenFOAM faMesh", "H", "rmse")]
+    for name, family, other, q, stat in checks:
+        if family not in data["meshes"]:
+            continue
+        cells = [fmt(ratio(family, other, q, stat, n), 2) for n in levels]
+        lines.append(f"| {name} | {data['meshes'][family]['title']} | "
+                     + " | ".join(cells) + " |")
+    for family in ("tjunction-collinear", "tjunction-snapped"):
+        if family in data["meshes"]:
+            cells = [fmt(index[(family, "interior", DEFAULT, n)]["H"]["max"],
+                         2) if (family, "interior", DEFAULT, n) in index
+                     else "-" for n in levels]
+            lines.append(f"| max rel. error H (<= 0.02) | "
+                         f"{data['meshes'][family]['title']} | "
+                         + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def plot(data, quantity, path):
     """RMSE of one quantity over h, a panel per mesh family (PNG)."""
     import matplotlib
@@ -470,6 +521,9 @@ def parse(argv):
     parser.add_argument("--workdir", default=None,
                         help="keep the meshes and cases here")
     parser.add_argument("--no-plot", action="store_true")
+    parser.add_argument("--report", metavar="JSON", default=None,
+                        help="write the table and plots of an earlier "
+                        "run's results.json, running nothing")
     parser.add_argument("--debug", action="store_true")
     args = parser.parse_args(argv)
     if args.levels is None:
@@ -485,13 +539,20 @@ def parse(argv):
 
 def main(argv=None):
     args = parse(sys.argv[1:] if argv is None else argv)
-    data = run_benchmark(args)
+    if args.report:
+        with open(args.report) as f:
+            data = json.load(f)
+    else:
+        data = run_benchmark(args)
     os.makedirs(args.out, exist_ok=True)
-    table = markdown(data) + "\n" + winners(data)
+    table = (markdown(data) + "\nWho wins (finest level):\n\n"
+             + winners(data) + "\nThe targets of issue 12 (`"
+             + DEFAULT + "`; ratios in this run):\n\n" + targets(data))
     with open(os.path.join(args.out, "table.md"), "w") as f:
         f.write(table)
-    with open(os.path.join(args.out, "results.json"), "w") as f:
-        json.dump(data, f, indent=1, default=float)
+    if not args.report:
+        with open(os.path.join(args.out, "results.json"), "w") as f:
+            json.dump(data, f, indent=1, default=float)
     if not args.no_plot:
         for q in ("H", "total"):
             plot(data, q, os.path.join(args.out, f"convergence_{q}.png"))
