@@ -453,8 +453,10 @@ def plot(data, quantity, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import NullFormatter
     rows = [(k, v) for k, v in table_rows(data)
-            if k[1] == "interior" and quantity in v[max(v)]]
+            if k[1] == "interior" and quantity in v[max(v)]
+            and ", degree " not in k[2]]
     families = list(dict.fromkeys(k[0] for k, _ in rows))
     if not families:
         return
@@ -465,8 +467,12 @@ def plot(data, quantity, path):
                              squeeze=False)
     names = list(dict.fromkeys(k[2] for k, _ in rows))
     cmap = plt.get_cmap("tab20")
-    styles = {n: (cmap(i % 20), "o-" if n.startswith("libcurvature")
-                  else "s--") for i, n in enumerate(names)}
+    markers = "osD^v<>ph*"
+    styles = {n: dict(color=cmap(i % 20), marker=markers[i % len(markers)],
+                      ls="-" if n.startswith("libcurvature") else "--",
+                      ms=3, lw=1) for i, n in enumerate(names)}
+    if DEFAULT in styles:
+        styles[DEFAULT].update(color="black", ls=":", lw=2, marker="")
     for ax, family in zip(axes.flat, families):
         for (fam, _, name), by_level in rows:
             if fam != family:
@@ -474,11 +480,11 @@ def plot(data, quantity, path):
             levels = sorted(by_level)
             h = [by_level[n]["h"] for n in levels]
             e = [by_level[n][quantity]["rmse"] for n in levels]
-            colour, style = styles[name]
-            ax.loglog(h, e, style, color=colour, label=name, ms=3, lw=1)
+            ax.loglog(h, e, label=name, **styles[name])
         ax.set_title(data["meshes"][family]["title"], fontsize=7)
         ax.set_xlabel("mean edge length h", fontsize=7)
         ax.tick_params(labelsize=6)
+        ax.xaxis.set_minor_formatter(NullFormatter())
         ax.grid(True, which="both", lw=0.3)
     for ax in list(axes.flat)[len(families):]:
         ax.axis("off")
@@ -491,8 +497,9 @@ def plot(data, quantity, path):
             if lab not in labels:
                 handles.append(hnd)
                 labels.append(lab)
-    fig.legend(handles, labels, loc="lower center", ncol=5, fontsize=7)
-    fig.tight_layout(rect=(0, 0.04 + 0.015 * (len(labels) // 5), 1, 0.97))
+    fig.legend(handles, labels, loc="lower center", ncol=5, fontsize=8)
+    fig.tight_layout(rect=(0, 0.02 + 0.012 * (len(labels) // 5 + 1), 1,
+                           0.97))
     fig.savefig(path, dpi=110)
     plt.close(fig)
 
