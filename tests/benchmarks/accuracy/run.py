@@ -10,9 +10,10 @@
 (`run` sources etc/bashrc and builds; `python3 run.py` does neither.)
 Every estimator (estimators.py) runs on the same meshes (meshes.py, four
 resolutions each) in the same run.  Writes to --out (default results/ next
-to this script): table.md (also printed), results.json (every number, every
-level and every jet-fitting configuration), convergence_H.png and
-convergence_total.png.  The errors, order and constraint value are those of
+to this script, results/partial/ for a subset): table.md (also printed:
+the table, who wins per mesh, the ratios of the targets of issue 12),
+results.json (every number, every level and every jet-fitting
+configuration), convergence_H.png and convergence_total.png.  The errors, order and constraint value are those of
 metrics.py.
 
 CGAL's jet fitting runs at every degree (2-4) and ring count (1-4); the
@@ -500,7 +501,7 @@ def plot(data, quantity, path):
     fig.legend(handles, labels, loc="lower center", ncol=5, fontsize=8)
     fig.tight_layout(rect=(0, 0.02 + 0.012 * (len(labels) // 5 + 1), 1,
                            0.97))
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=80)
     plt.close(fig)
 
 
@@ -523,8 +524,10 @@ def parse(argv):
     parser.add_argument("--repeat", type=int, default=None,
                         help="timing repetitions, median (default 3, "
                         "short 1)")
-    parser.add_argument("--out", default=os.path.join(HERE, "results"),
-                        help="output directory")
+    parser.add_argument("--out", default=None,
+                        help="output directory (default results/ next to "
+                        "this script for a complete run, results/partial/ "
+                        "for any subset)")
     parser.add_argument("--workdir", default=None,
                         help="keep the meshes and cases here")
     parser.add_argument("--no-plot", action="store_true")
@@ -539,6 +542,11 @@ def parse(argv):
         args.levels = [int(n) for n in args.levels.split(",")]
     if args.repeat is None:
         args.repeat = 1 if args.short else 3
+    if args.out is None:
+        subset = (args.short or args.levels != list(meshes.LEVELS)
+                  or args.meshes or args.estimators or args.libcurvature)
+        args.out = os.path.join(HERE, "results",
+                                *(["partial"] if subset else []))
     if args.short and args.estimators is None:
         args.estimators = ",".join(SHORT_ESTIMATORS)
     return args
