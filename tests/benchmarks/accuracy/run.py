@@ -13,8 +13,8 @@ resolutions each) in the same run.  Writes to --out (default results/ next
 to this script, results/partial/ for a subset): table.md (also printed:
 the table, who wins per mesh, the ratios of the targets of issue 12),
 results.json (every number, every level and every jet-fitting
-configuration), convergence_H.png and convergence_total.png.  The errors, order and constraint value are those of
-metrics.py.
+configuration), convergence_H.png and convergence_total.png.  The errors,
+order and constraint value are those of metrics.py.
 
 CGAL's jet fitting runs at every degree (2-4) and ring count (1-4); the
 table shows, per mesh and level, its best configuration (the lowest RMSE of
