@@ -398,6 +398,39 @@ def winners(data):
     return "\n".join(lines) + "\n"
 
 
+def matrix(data, quantity):
+    """RMSE of one quantity at the finest level, a row per mesh (interior
+    points), a column per estimator: libcurvature's default and its best
+    option set there (named), each peer, the jet fitting by its best
+    configuration (markdown)."""
+    columns, cells = [DEFAULT, "libcurvature, best"], {}
+    for (family, row, name), by_level in table_rows(data):
+        if row != "interior" or ", degree " in name:
+            continue
+        record = by_level[max(by_level)]
+        value = record.get(quantity, {}).get("rmse")
+        if value is None or not np.isfinite(value):
+            continue
+        if name.startswith("libcurvature"):
+            if name == DEFAULT:
+                cells[(family, DEFAULT)] = fmt(value)
+            best = cells.get((family, "best value"))
+            if best is None or value < best:
+                cells[(family, "best value")] = value
+                cells[(family, "libcurvature, best")] = (
+                    f"{fmt(value)} ({name.replace('libcurvature ', '')})")
+            continue
+        if name not in columns:
+            columns.append(name)
+        cells[(family, name)] = fmt(value)
+    lines = ["| Mesh | " + " | ".join(columns) + " |",
+             "|---|" + "---:|" * len(columns)]
+    for family, info in data["meshes"].items():
+        lines.append(f"| {info['title']} | " + " | ".join(
+            cells.get((family, c), "-") for c in columns) + " |")
+    return "\n".join(lines) + "\n"
+
+
 #: The estimator the targets of issue 12 judge
 DEFAULT = "libcurvature default"
 CGAL_BEST = "CGAL jet fitting, best"
@@ -560,7 +593,12 @@ def main(argv=None):
     else:
         data = run_benchmark(args)
     os.makedirs(args.out, exist_ok=True)
-    table = (markdown(data) + "\nWho wins (finest level):\n\n"
+    table = (markdown(data)
+             + "\nRMSE of κ at the finest level (interior points):\n\n"
+             + matrix(data, "total")
+             + "\nRMSE of H at the finest level (interior points):\n\n"
+             + matrix(data, "H")
+             + "\nWho wins (finest level):\n\n"
              + winners(data) + "\nThe targets of issue 12 (`"
              + DEFAULT + "`; ratios in this run):\n\n" + targets(data))
     with open(os.path.join(args.out, "table.md"), "w") as f:
