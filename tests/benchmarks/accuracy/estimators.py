@@ -151,15 +151,13 @@ def run(args, cwd, env=None):
 class Estimator:
     """Base: a name, where it applies, and how it runs on a mesh."""
     name = ""
-    #: Runs on 2D and wedge sections (through an OpenFOAM case)
+    #: Runs on 2D and wedge sections (through an OpenFOAM case) too
     sections = False
-    #: Runs on surfaces
-    surfaces = True
     #: Python module or program it needs
     needs = ()
 
     def applies(self, family):
-        return self.sections if family.section else self.surfaces
+        return self.sections or not family.section
 
     def available(self):
         """None, or why the estimator cannot run here."""

@@ -47,7 +47,6 @@ class Level:
     faces: Optional[list] = None
     #: Mesh point labels of the wall's points (cases only)
     labels: Optional[np.ndarray] = None
-    note: str = ""
 
 
 @dataclass
@@ -60,7 +59,6 @@ class Family:
     closed: bool = True
     section: bool = False
     boundary_row: bool = False
-    needs: tuple = ()   # tools the generator needs: "openfoam", "gmsh"
     #: Quantities whose exact value is zero somewhere on the surface (their
     #: errors are absolute, the others' relative)
     zero: tuple = ()
@@ -104,9 +102,9 @@ def section_sphere_curvature(points, R=0.5):
 # Helpers
 # ----------------------------------------------------------------------------
 
-def surface_level(mesh, note=""):
+def surface_level(mesh):
     """A Level of a surface mesh."""
-    return Level(mesh=mesh, points=mesh.points, faces=mesh.faces, note=note)
+    return Level(mesh=mesh, points=mesh.points, faces=mesh.faces)
 
 
 def mean_edge_length(points, faces):
@@ -311,8 +309,7 @@ def section_case(level, workdir, wedge):
     local = {p: i for i, p in enumerate(labels)}
     return Level(case=case, patch=patch, points=mesh_points[labels],
                  labels=labels,
-                 faces=[[local[p] for p in f] for f in faces],
-                 note=f"{len(faces)} faces")
+                 faces=[[local[p] for p in f] for f in faces])
 
 
 # ----------------------------------------------------------------------------
@@ -342,9 +339,9 @@ FAMILIES = [
     Family("sphere-ico", "sphere, icosphere (structured triangles)",
            _surface(lambda level: surfaces.icosphere(level + 2)), sphere),
     Family("sphere-cube", "sphere, blockMesh projected cube-sphere (quads)",
-           _surface_in(cube_sphere), sphere, needs=("openfoam",)),
+           _surface_in(cube_sphere), sphere),
     Family("sphere-gmsh", "sphere, gmsh Frontal-Delaunay",
-           _surface(gmsh_sphere), sphere, needs=("gmsh",)),
+           _surface(gmsh_sphere), sphere),
     Family("torus-tri", "torus, structured triangles",
            _surface(lambda level: surfaces.torus_triangles(
                18 * 2 ** level, 18 * 2 ** level)), torus, zero=TORUS_ZERO),
@@ -356,14 +353,14 @@ FAMILIES = [
                9 * 2 ** level, 36 * 2 ** level)), torus, zero=TORUS_ZERO),
     Family("torus-frontal", "torus, gmsh Frontal-Delaunay",
            _surface(lambda level: gmsh_torus(level, 6)), torus,
-           needs=("gmsh",), zero=TORUS_ZERO),
+           zero=TORUS_ZERO),
     Family("torus-delaunay", "torus, gmsh Delaunay",
            _surface(lambda level: gmsh_torus(level, 5)), torus,
-           needs=("gmsh",), zero=TORUS_ZERO),
+           zero=TORUS_ZERO),
     Family("torus-noise0.1", "torus, gmsh Frontal-Delaunay, noise 0.1 % h",
-           _noisy(0.001), torus, needs=("gmsh",), zero=TORUS_ZERO),
+           _noisy(0.001), torus, zero=TORUS_ZERO),
     Family("torus-noise1", "torus, gmsh Frontal-Delaunay, noise 1 % h",
-           _noisy(0.01), torus, needs=("gmsh",), zero=TORUS_ZERO),
+           _noisy(0.01), torus, zero=TORUS_ZERO),
     Family("saddle", "saddle z = (x^2 - y^2)/2 on [-1,1]^2 (eq. 5.1), "
            "triangles", _surface(lambda level: surfaces.saddle(
                10 * 2 ** level + 1)), surfaces.saddle_curvature,
@@ -374,12 +371,10 @@ FAMILIES = [
            surfaces.catenoid_curvature, closed=False, boundary_row=True,
            zero=("H",)),
     Family("snapped-sphere", "sphere, snappyHexMesh level 2-3",
-           _surface_in(lambda level, w: snapped(level, w, False)), sphere,
-           needs=("openfoam",)),
+           _surface_in(lambda level, w: snapped(level, w, False)), sphere),
     Family("snapped-cylinder", "cylinder, snappyHexMesh level 2-3, open",
            _surface_in(lambda level, w: snapped(level, w, True)),
-           cylinder_curvature, closed=False, boundary_row=True,
-           needs=("openfoam",), zero=("K",)),
+           cylinder_curvature, closed=False, boundary_row=True, zero=("K",)),
     Family("tjunction-collinear", "pipe, quads, T-junction on the chord",
            _surface(lambda level: t_junction_pipe(level, False)),
            pipe_curvature, closed=False, zero=("K",)),
@@ -388,11 +383,11 @@ FAMILIES = [
            pipe_curvature, closed=False, zero=("K",)),
     Family("section-2D", "2D cylinder R = 0.5 (empty sides)",
            lambda level, w: section_case(level, w, False),
-           section_cylinder_curvature, section=True, needs=("openfoam",),
+           section_cylinder_curvature, section=True,
            zero=("K",)),
     Family("section-wedge", "sphere R = 0.5 in a 5 degree wedge",
            lambda level, w: section_case(level, w, True),
-           section_sphere_curvature, section=True, needs=("openfoam",)),
+           section_sphere_curvature, section=True),
 ]
 
 BY_KEY = {f.key: f for f in FAMILIES}
