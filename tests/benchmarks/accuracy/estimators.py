@@ -238,12 +238,17 @@ class Libcurvature(Estimator):
         self.name = name
         self.options = list(options)
 
-    @staticmethod
-    def _reading(obj, work, repeat):
+    #: surface file -> the time of reading it, measured once per run
+    _reading_times = {}
+
+    @classmethod
+    def _reading(cls, obj, work, repeat):
         """Median wall-clock time of OpenFOAM's surfaceMeshInfo on the same
         file: start-up and reading the surface, as the utility does."""
-        return statistics.median(run(["surfaceMeshInfo", obj], work)[0]
-                                 for _ in range(repeat))
+        if obj not in cls._reading_times:
+            cls._reading_times[obj] = statistics.median(
+                run(["surfaceMeshInfo", obj], work)[0] for _ in range(repeat))
+        return cls._reading_times[obj]
 
     def run(self, level, obj, work, repeat):
         if level.case is not None:
