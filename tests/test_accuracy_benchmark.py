@@ -46,6 +46,7 @@ for path in (TESTS_DIR, BENCHMARK_DIR):
 import surfaces  # noqa: E402
 import meshes  # noqa: E402
 import metrics  # noqa: E402
+import estimators  # noqa: E402
 import run as benchmark  # noqa: E402
 
 #: RMS relative error of H every estimator must meet on the 2562-point
@@ -132,7 +133,11 @@ def test_peers_sign_and_units(sphere_run):
     data, _ = sphere_run
     rows = [r for r in records(data, family="sphere-ico", row="interior")
             if not r["estimator"].startswith("CGAL jet d")]
-    assert len(rows) == 6 + 6 + 4 + 1
+    # libcurvature's option sets (the help's schemes and estimators), six
+    # Python peers, four CGAL rows, faMesh
+    n_libcurvature = len(estimators.libcurvature_option_sets())
+    assert n_libcurvature >= 6
+    assert len(rows) == n_libcurvature + 6 + 4 + 1
     for r in rows:
         assert r["H"]["norm"] == "r"
         assert r["H"]["rmse"] < H_TOLERANCE, (r["estimator"], r["H"])
@@ -147,7 +152,11 @@ def test_peers_in_file_order(torus_run):
     assert not data["failures"], data["failures"]
     rows = [r for r in records(data, family="torus-frontal", row="interior")
             if not r["estimator"].startswith("CGAL jet d")]
-    assert len(rows) == 6 + 6 + 4 + 1
+    # libcurvature's option sets (the help's schemes and estimators), six
+    # Python peers, four CGAL rows, faMesh
+    n_libcurvature = len(estimators.libcurvature_option_sets())
+    assert n_libcurvature >= 6
+    assert len(rows) == n_libcurvature + 6 + 4 + 1
     for r in rows:
         assert r["H"]["norm"] == "a"
         assert r["H"]["rmse"] < TORUS_H_TOLERANCE, (r["estimator"], r["H"])
