@@ -12,6 +12,7 @@ machine, so bin/setup takes its Debian path.
 """
 
 import os
+import re
 import stat
 import subprocess
 import sys
@@ -25,6 +26,17 @@ NOISE = 500
 
 #: bin/setup's steps: Debian packages, OpenFOAM's sources, lnInclude, Python
 SETUP_STEPS = 4
+
+
+def debian_packages():
+    """The Debian packages bin/setup installs (its debianPackages list)."""
+    with open(os.path.join(REPO_DIR, "bin", "setup")) as f:
+        text = f.read()
+    return re.search(r'debianPackages="([^"]*)"', text).group(1).split()
+
+
+#: The number of packages a machine without any of them installs
+N_DEBIAN_PACKAGES = len(debian_packages())
 
 
 def write_script(path, text):
@@ -102,7 +114,8 @@ def test_noisy_install_stays_in_the_log(tmp_path, prepared):
     code, lines = run(["bin/setup"], clean_environment(tmp_path, fake))
     assert code == 0, lines
     assert len(lines) == SETUP_STEPS, lines
-    assert any(line.startswith("setup: installing 11 Debian packages")
+    assert any(line.startswith(
+        f"setup: installing {N_DEBIAN_PACKAGES} Debian packages")
                and line.endswith(" s)") for line in lines), lines
     log = (tmp_path / "log.setup").read_text()
     # apt-get update and apt-get install
@@ -130,7 +143,7 @@ def test_failing_install_shows_the_log(tmp_path, prepared):
     code, lines = run(["bin/setup"], clean_environment(tmp_path, fake))
     assert code == 100
     assert_failure_shows_log(code, lines, tmp_path / "log.setup",
-                             "installing 11 Debian packages")
+                             f"installing {N_DEBIAN_PACKAGES} Debian packages")
 
 
 def test_bogus_openfoam_dir_fails_clearly(tmp_path, prepared):
