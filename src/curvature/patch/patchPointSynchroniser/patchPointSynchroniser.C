@@ -78,16 +78,11 @@ public:
 
 //- The bundle's values at the given local items, summed over copies on
 //  the coupled patch (item indices shared)
-template<unsigned N>
+template<unsigned N, class Coupling>
 static void sumRows
 (
     fieldBundle& fields,
-    const labelList& local,
-    const labelList& shared,
-    const label nShared,
-    const labelListList& slaves,
-    const labelListList& transformedSlaves,
-    const mapDistribute& slavesMap,
+    const Coupling& c,
     const globalIndexAndTransform& transforms
 )
 {
@@ -97,10 +92,11 @@ static void sumRows
         vectorColumns[v] = fields.scalars.size() + 3*v;
     }
 
-    List<bundleRow<N>> rows(nShared, bundleRow<N>(scalar(0)));
+    const labelList& local = c.local;
+    List<bundleRow<N>> rows(c.nShared, bundleRow<N>(scalar(0)));
     forAll(local, i)
     {
-        bundleRow<N>& row = rows[shared[i]];
+        bundleRow<N>& row = rows[c.shared[i]];
         label c = 0;
         for (const scalarField& f : fields.scalars)
         {
@@ -118,9 +114,9 @@ static void sumRows
     globalMeshData::syncData
     (
         rows,
-        slaves,
-        transformedSlaves,
-        slavesMap,
+        c.slaves,
+        c.transformedSlaves,
+        c.slavesMap,
         transforms,
         rowPlusEq(),
         rowTransform(vectorColumns)
@@ -128,7 +124,7 @@ static void sumRows
 
     forAll(local, i)
     {
-        const bundleRow<N>& row = rows[shared[i]];
+        const bundleRow<N>& row = rows[c.shared[i]];
         label c = 0;
         for (scalarField& f : fields.scalars)
         {
@@ -144,25 +140,16 @@ static void sumRows
 
 
 //- sumRows with the smallest row that holds the bundle
+template<class Coupling>
 static void sumBundle
 (
     fieldBundle& fields,
-    const labelList& local,
-    const labelList& shared,
-    const label nShared,
-    const labelListList& slaves,
-    const labelListList& transformedSlaves,
-    const mapDistribute& slavesMap,
+    const Coupling& c,
     const globalIndexAndTransform& transforms
 )
 {
     const label n = fields.nColumns();
-    #define sumRowsOf(N)                                                      \
-        sumRows<N>                                                            \
-        (                                                                     \
-            fields, local, shared, nShared, slaves, transformedSlaves,        \
-            slavesMap, transforms                                             \
-        )
+    #define sumRowsOf(N) sumRows<N>(fields, c, transforms)
     if (n <= 4) { sumRowsOf(4); }
     else if (n <= 8) { sumRowsOf(8); }
     else if (n <= 16) { sumRowsOf(16); }
@@ -292,39 +279,39 @@ void Foam::patchPointSynchroniser::setEdges(const edgeList& edges)
 }
 
 
+Foam::patchPointSynchroniser::coupling
+Foam::patchPointSynchroniser::couplingOf(const bool edges) const
+{
+    const globalMeshData& gd = mesh_.globalData();
+    if (edges)
+    {
+        return coupling
+        {
+            coupledEdges_, coupledPatchEdges_, gd.coupledPatch().nEdges(),
+            gd.globalEdgeSlaves(), gd.globalEdgeTransformedSlaves(),
+            gd.globalEdgeSlavesMap()
+        };
+    }
+    return coupling
+    {
+        coupledPoints_, coupledPatchPoints_, gd.coupledPatch().nPoints(),
+        gd.globalPointSlaves(), gd.globalPointTransformedSlaves(),
+        gd.globalPointSlavesMap()
+    };
+}
+
+
 void Foam::patchPointSynchroniser::sumCopies(fieldBundle& fields) const
 {
     countPointExchange();
-    const globalMeshData& gd = mesh_.globalData();
-    sumBundle
-    (
-        fields,
-        coupledPoints_,
-        coupledPatchPoints_,
-        gd.coupledPatch().nPoints(),
-        gd.globalPointSlaves(),
-        gd.globalPointTransformedSlaves(),
-        gd.globalPointSlavesMap(),
-        gd.globalTransforms()
-    );
+    sumBundle(fields, couplingOf(false), mesh_.globalData().globalTransforms());
 }
 
 
 void Foam::patchPointSynchroniser::sumEdgeCopies(fieldBundle& fields) const
 {
     countEdgeExchange();
-    const globalMeshData& gd = mesh_.globalData();
-    sumBundle
-    (
-        fields,
-        coupledEdges_,
-        coupledPatchEdges_,
-        gd.coupledPatch().nEdges(),
-        gd.globalEdgeSlaves(),
-        gd.globalEdgeTransformedSlaves(),
-        gd.globalEdgeSlavesMap(),
-        gd.globalTransforms()
-    );
+    sumBundle(fields, couplingOf(true), mesh_.globalData().globalTransforms());
 }
 
 

@@ -46,6 +46,7 @@ SourceFiles
 #include "pointSynchroniser.H"
 #include "polyMesh.H"
 #include "edgeList.H"
+#include "mapDistribute.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -80,6 +81,20 @@ class patchPointSynchroniser
 
 
     // Private Member Functions
+
+        //- How the local points (or edges) lie on the mesh's coupled patch,
+        //  and how globalMeshData couples that patch's items
+        struct coupling
+        {
+            const labelList& local;
+            const labelList& shared;
+            const label nShared;
+            const labelListList& slaves;
+            const labelListList& transformedSlaves;
+            const mapDistribute& slavesMap;
+        };
+
+        coupling couplingOf(const bool edges) const;
 
         //- True for the copy of each point that counts it
         static boolList countedPoints

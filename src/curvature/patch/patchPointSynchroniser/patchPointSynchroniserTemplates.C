@@ -18,10 +18,7 @@ void Foam::patchPointSynchroniser::combineCopies
     const bool edges
 ) const
 {
-    const globalMeshData& gd = mesh_.globalData();
-    const indirectPrimitivePatch& cpp = gd.coupledPatch();
-    const labelList& local = edges ? coupledEdges_ : coupledPoints_;
-    const labelList& shared = edges ? coupledPatchEdges_ : coupledPatchPoints_;
+    const coupling c(couplingOf(edges));
 
     if (edges)
     {
@@ -34,26 +31,20 @@ void Foam::patchPointSynchroniser::combineCopies
 
     // A copy of an item that is not on the surface here takes part with
     // the null value of the operation
-    labelList cppValues(edges ? cpp.nEdges() : cpp.nPoints(), nullValue);
-    forAll(local, i)
+    labelList cppValues(c.nShared, nullValue);
+    forAll(c.local, i)
     {
-        cppValues[shared[i]] = values[local[i]];
+        cppValues[c.shared[i]] = values[c.local[i]];
     }
 
     globalMeshData::syncData
     (
-        cppValues,
-        edges ? gd.globalEdgeSlaves() : gd.globalPointSlaves(),
-        edges
-      ? gd.globalEdgeTransformedSlaves()
-      : gd.globalPointTransformedSlaves(),
-        edges ? gd.globalEdgeSlavesMap() : gd.globalPointSlavesMap(),
-        cop
+        cppValues, c.slaves, c.transformedSlaves, c.slavesMap, cop
     );
 
-    forAll(local, i)
+    forAll(c.local, i)
     {
-        values[local[i]] = cppValues[shared[i]];
+        values[c.local[i]] = cppValues[c.shared[i]];
     }
 }
 
