@@ -5,7 +5,8 @@
     source etc/bashrc && python3 tests/accuracy_table.py            # accuracy
     source etc/bashrc && python3 tests/accuracy_table.py --thesis   # thesis
 
-The first prints, per surface and scheme, the RMSE of the total curvature
+The first prints, per surface and scheme (the thesis's, then the new
+ones: conftest.NEW_SCHEMES), the RMSE of the total curvature
 k1^2 + k2^2 (eq. 5.7-5.8), the max relative error of H (max |H - H_e| /
 max |H_e| on surfaces where H_e vanishes somewhere), the RMSE of H and the
 max |K - K_e|, over interior points (all points on closed surfaces; on the
@@ -22,7 +23,8 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import surfaces  # noqa: E402
-from conftest import MESH_DIR, SCHEMES, run_surface_curvature, write_obj  # noqa: E402,E501
+from conftest import (MESH_DIR, NEW_SCHEMES, SCHEMES,  # noqa: E402
+                      run_surface_curvature, write_obj)
 import thesis_reference as ref  # noqa: E402
 
 
@@ -74,7 +76,7 @@ def accuracy(workdir):
             mask = (~mesh.boundary_points() if interior
                     else np.ones(len(mesh.points), bool))
         exact = exact_fn(mesh.points)
-        for scheme in SCHEMES:
+        for scheme in SCHEMES + NEW_SCHEMES:
             rc, out, csv = run_surface_curvature(path, "-scheme", scheme)
             if rc != 0:
                 raise SystemExit(out)

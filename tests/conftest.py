@@ -29,6 +29,8 @@ if TESTS_DIR not in sys.path:
 import surfaces  # noqa: E402  (needs TESTS_DIR on sys.path)
 
 SCHEMES = ("barycentric", "voronoi", "correctedVoronoi", "GAC", "SGAC")
+#: Schemes that are not the thesis's (its schemes stay as written)
+NEW_SCHEMES = ("consistentGAC",)
 CSV_COLUMNS = ("x", "y", "z", "H", "K", "k1", "k2", "totalCurvature")
 
 #: Seconds one run of the utility may take before the test fails.

@@ -14,7 +14,8 @@ Description
     kernel, the per-point adjoints (eqs. 2.38, 3.7, the unit normal, eqs.
     5.5/5.7), the p-norm, eq. 6.1, the face values and areas, the virtual
     centres' prolongation and restriction, the validFans weights and the
-    section sums.
+    section sums; consistentGAC inside and beyond its blend, and its
+    derivative on both sides of 90 degrees.
 
     Prints one line per check and closes with "N passed, M failed"; exits
     non-zero if any check failed.  Tolerance: |analytic - FD| <= 1e-6 times
@@ -267,6 +268,118 @@ int main(int argc, char *argv[])
                     );
                 }
             }
+        }
+    }
+
+    // consistentGAC's parts inside its blend (95-119 deg) and beyond it,
+    // against central differences; and their derivative across 90 deg,
+    // where the blend starts: it changes from 90 - 1e-3 to 90 + 1e-3 deg
+    // by what Voronoi's does (correctedVoronoi's jumps by order 1 there)
+    {
+        const autoPtr<areaScheme> scheme
+        (
+            areaScheme::New("consistentGAC", dictionary())
+        );
+        // The parts' derivatives with respect to corners 1 and 2
+        const auto dualShares = [&scheme](const scalarList& x)
+        {
+            triple<triple<triangleDual>> c6;
+            for (label m = 0; m < 3; ++m)
+            {
+                c6[0][m] = x[m];
+                c6[1][m] = triangleDual::variable(x[3 + m], m);
+                c6[2][m] = triangleDual::variable(x[6 + m], 3 + m);
+            }
+            return scheme->shares
+            (
+                dualTriangleShape::of(c6[0], c6[1], c6[2])
+            );
+        };
+        const auto derivativesOf = [](const triangleDual& y)
+        {
+            return scalarList(std::initializer_list<scalar>
+                ({y.d[0], y.d[1], y.d[2], y.d[3], y.d[4], y.d[5]}));
+        };
+
+        for (const scalar apex : {95.0, 105.0, 119.0, 135.0, 160.0})
+        {
+            const scalarList x(tiltedTriangle(apex));
+            const dualVertexShares shares(dualShares(x));
+            for (label i = 0; i < 3; ++i)
+            {
+                const scalarList fd
+                (
+                    gradientFD
+                    (
+                        [&scheme, i](const scalarList& y)
+                        {
+                            const auto s = cornersOf<scalar>(y);
+                            return scheme->shares
+                            (
+                                triangleShape::of(s[0], s[1], s[2])
+                            )[i];
+                        },
+                        x
+                    )
+                );
+                check
+                (
+                    "consistentGAC part, apex " + Foam::name(apex)
+                  + ", vertex " + Foam::name(i),
+                    derivativesOf(shares[i]),
+                    SubList<scalar>(fd, 6, 3)
+                );
+            }
+        }
+
+        // Across 90 deg the derivative changes as much as Voronoi's does
+        // (the blend adds no kink)
+        const autoPtr<areaScheme> voronoi
+        (
+            areaScheme::New("voronoi", dictionary())
+        );
+        const auto jump = [&](const areaScheme& sch, const label i)
+        {
+            scalarList change(6);
+            const scalarList x0(tiltedTriangle(90 - 1e-3));
+            const scalarList x1(tiltedTriangle(90 + 1e-3));
+            for (label k = 0; k < 6; ++k)
+            {
+                triple<triple<triangleDual>> c6;
+                for (label m = 0; m < 3; ++m)
+                {
+                    c6[0][m] = x0[m];
+                }
+                change[k] = 0;
+                for (const label side : {0, 1})
+                {
+                    const scalarList& x = side ? x1 : x0;
+                    for (label m = 0; m < 3; ++m)
+                    {
+                        c6[1][m] = triangleDual::variable(x[3 + m], m);
+                        c6[2][m] = triangleDual::variable(x[6 + m], 3 + m);
+                    }
+                    const triangleDual y
+                    (
+                        sch.shares
+                        (
+                            dualTriangleShape::of(c6[0], c6[1], c6[2])
+                        )[i]
+                    );
+                    change[k] += (side ? 1 : -1)*y.d[k];
+                }
+            }
+            return change;
+        };
+        for (label i = 0; i < 3; ++i)
+        {
+            check
+            (
+                "consistentGAC across 90 deg: derivative change = Voronoi's"
+                ", vertex " + Foam::name(i),
+                jump(*scheme, i),
+                jump(*voronoi, i)
+            );
         }
     }
 

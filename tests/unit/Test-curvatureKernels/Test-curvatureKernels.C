@@ -14,7 +14,9 @@ Description
     and pentagons, the virtual centres of polygons (prolongation,
     restriction, Gauss-Bonnet on a cube with a hanging node), the shape
     weights of the fans of a pentagon with a hanging node, and eqs. 2.38
-    and 3.7 on a regular tetrahedron.
+    and 3.7 on a regular tetrahedron; consistentGAC's parts (Voronoi below
+    90 degrees, the blend at 100, the normalised GAC parts at 120 and 150,
+    the sum A at every angle).
 
     Prints one line per check and closes with "N passed, M failed"; exits
     non-zero if any check failed.  Tolerance 1e-12 (relative to 1): the
@@ -26,6 +28,7 @@ Description
 #include "argList.H"
 #include "areaScheme.H"
 #include "GAC.H"
+#include "consistentGAC.H"
 #include "surfaceTopology.H"
 #include "triangleGeometry.H"
 #include "fanWeights.H"
@@ -289,6 +292,119 @@ int main(int argc, char *argv[])
             (1 - t)*areaScheme::voronoiShares(wide)[2]
           + t*areaSchemes::GAC::geometryAdaptiveShares(wide)[2],
             sgac->shares(wide)[2]
+        );
+    }
+
+    // consistentGAC (width 30 deg): t = s^3 (10 - 15 s + 6 s^2), s =
+    // (theta - 90)/30; parts (1 - t) Voronoi + t GAC/sum(GAC).  Isosceles
+    // triangles with unit legs and the apex angle at vertex 2; the GAC
+    // parts are those checked above (100, 120 deg) or eqs. 2.62-2.64 by
+    // hand (150 deg: c^2 = 2 + sqrt 3, cos^2 dC = 1/4, p_A = 1/(c^2 - 1/4)
+    // + c^2/16, p_C = 2 c^2 + sqrt 3/(16 c^2)).  Every part sums to A.
+    {
+        const autoPtr<areaScheme> consistent
+        (
+            areaScheme::New("consistentGAC", dictionary())
+        );
+        const auto checkSum =
+            [&consistent](const string& name, const triangleShape& shape)
+        {
+            const vertexShares share(consistent->shares(shape));
+            check
+            (
+                "consistentGAC, " + name + ": parts sum to A",
+                1,
+                share[0] + share[1] + share[2]
+            );
+        };
+
+        // Below 90 deg: Voronoi's parts (80 deg: every part differs from
+        // A/3 and from the GAC formulas)
+        const triangleShape acute = isosceles(80);
+        checkShares
+        (
+            "consistentGAC", "acute 80", acute,
+            areaScheme::voronoiShares(acute)
+        );
+        checkShares
+        (
+            "consistentGAC", "right", isosceles(90),
+            vertexShares({0.25, 0.25, 0.5})
+        );
+
+        // 100 deg: s = 1/3, t = 17/81
+        {
+            const scalar t = 17.0/81;
+            const scalar voronoiA = 0.19746542181734927;
+            const scalar gacA = 0.19094899074622504;
+            const scalar gacC = 0.6062610003630113;
+            const scalar adaptiveA = gacA/(2*gacA + gacC);
+            const scalar partA = (1 - t)*voronoiA + t*adaptiveA;
+            checkShares
+            (
+                "consistentGAC", "obtuse 100", isosceles(100),
+                vertexShares({partA, partA, 1 - 2*partA})
+            );
+        }
+
+        // 120 deg: t = 1; GAC parts 73/576, 73/576, 289/288 (sum 724/576)
+        checkShares
+        (
+            "consistentGAC", "obtuse 120", isosceles(120),
+            vertexShares({73.0/724, 73.0/724, 289.0/362})
+        );
+
+        // 150 deg: t = 1
+        {
+            const scalar c2 = 2 + ::sqrt(3.0);
+            const scalar gacA = 0.25*(1/(c2 - 0.25) + c2/16);
+            const scalar gacC = 0.5*(2*c2 + ::sqrt(3.0)/(16*c2));
+            const scalar partA = gacA/(2*gacA + gacC);
+            checkShares
+            (
+                "consistentGAC", "obtuse 150", isosceles(150),
+                vertexShares({partA, partA, gacC/(2*gacA + gacC)})
+            );
+        }
+
+        for (const scalar apex : {90.0, 95.0, 100.0, 105.0, 120.0, 150.0})
+        {
+            checkSum("apex " + Foam::name(apex), isosceles(apex));
+        }
+        // Scalene, 110 deg between legs 1 and 2 (t = 0.79)
+        const scalar angle = degToRad(110);
+        checkSum
+        (
+            "scalene 110",
+            triangleShape::of
+            (
+                point(1, 0, 0),
+                point(2*::cos(angle), 2*::sin(angle), 0),
+                point(0, 0, 0)
+            )
+        );
+
+        // The blend weight: 0 up to 90 deg, 1/2 at 90 + width/2, 1 from
+        // 90 + width on; width 10 makes 100 deg the normalised GAC parts
+        const areaSchemes::consistentGAC blend{dictionary()};
+        check("consistentGAC: t(89)", 0, blend.blendWeight(scalar(89)));
+        check("consistentGAC: t(105)", 0.5, blend.blendWeight(scalar(105)));
+        check("consistentGAC: t(120)", 1, blend.blendWeight(scalar(120)));
+        dictionary coeffs;
+        coeffs.add("width", 10);
+        dictionary dict;
+        dict.add("consistentGACCoeffs", coeffs);
+        const autoPtr<areaScheme> narrow
+        (
+            areaScheme::New("consistentGAC", dict)
+        );
+        const scalar gacA = 0.19094899074622504;
+        const scalar gacC = 0.6062610003630113;
+        check
+        (
+            "consistentGAC width 10, obtuse 100: the normalised GAC part",
+            gacC/(2*gacA + gacC),
+            narrow->shares(isosceles(100))[2]
         );
     }
 
