@@ -1,0 +1,379 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "adaptiveJetFit.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+using Foam::scalar;
+using Foam::label;
+
+//- Scale of the smooth positive part, relative to the candidate's
+//  variance (at 0 it adds half of that)
+constexpr scalar smoothing = 0.1;
+
+//- Smooth max(x, 0) on the scale eps: (x + sqrt(x^2 + eps^2))/2, and its
+//  derivatives
+inline scalar positivePart(const scalar x, const scalar eps)
+{
+    return 0.5*(x + ::sqrt(x*x + eps*eps));
+}
+
+inline scalar positivePartDx(const scalar x, const scalar eps)
+{
+    return 0.5*(1 + x/::sqrt(x*x + eps*eps));
+}
+
+inline scalar positivePartDeps(const scalar x, const scalar eps)
+{
+    return 0.5*eps/::sqrt(x*x + eps*eps);
+}
+
+
+//- Squared distance of two second fundamental forms from their H and K
+//  (the frames of different ring sets differ): 2 dH^2 + dK^2/den,
+//  den = P(T, eps) + eps, T = 2 (H1^2 + H2^2) - (K1 + K2) the mean of
+//  k1^2 + k2^2; exact for dk1 = -dk2 at a saddle point, twice it for
+//  dk1 = dk2 at an umbilic; and its derivatives
+struct curvatureDistance
+{
+    scalar value;
+    scalar dH1, dK1, dH2, dK2, dEps;
+
+    curvatureDistance
+    (
+        const scalar H1, const scalar K1,
+        const scalar H2, const scalar K2,
+        const scalar eps
+    )
+    {
+        const scalar T = 2*(H1*H1 + H2*H2) - (K1 + K2);
+        const scalar den = positivePart(T, eps) + eps;
+        const scalar dH = H1 - H2;
+        const scalar dK = K1 - K2;
+        value = 2*dH*dH + dK*dK/den;
+
+        const scalar dDen = -dK*dK/(den*den);
+        const scalar dT = dDen*positivePartDx(T, eps);
+        dH1 = 4*dH + 4*H1*dT;
+        dH2 = -4*dH + 4*H2*dT;
+        dK1 = 2*dK/den - dT;
+        dK2 = -2*dK/den - dT;
+        dEps = dDen*(positivePartDeps(T, eps) + 1);
+    }
+};
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::adaptiveJetFit::adaptiveJetFit
+(
+    const scalar exponent,
+    const scalar threshold,
+    const label redundancy
+)
+:
+    exponent_(exponent),
+    threshold_(threshold),
+    redundancy_(redundancy),
+    H_(0),
+    K_(0),
+    referenceH_(0),
+    referenceK_(0),
+    referenceVariance_(0)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::adaptiveJetFit::estimate
+(
+    const UList<point>& points,
+    const labelUList& rings,
+    const vector& orientation,
+    adaptiveJetFitResult& result
+)
+{
+    result = adaptiveJetFitResult();
+    candidates_.clear();
+
+    // Samples of each ring set (they depend on the rings only)
+    FixedList<label, jetFit::maxRing + 1> perRing(0);
+    forAll(rings, i)
+    {
+        if (rings[i] >= 0 && rings[i] <= jetFit::maxRing)
+        {
+            ++perRing[rings[i]];
+        }
+    }
+
+    label nSamples = perRing[0];
+    label highestDegree = 0;
+    for (label ring = 1; ring <= jetFit::maxRing; ++ring)
+    {
+        nSamples += perRing[ring];
+        if (!perRing[ring])
+        {
+            break;
+        }
+
+        label degree = jetFit::maxDegree;
+        while
+        (
+            degree >= 2
+         && nSamples < jetFit::nCoefficients(degree) + redundancy_
+        )
+        {
+            --degree;
+        }
+        jetFit& fit = fits_[ring - 1];
+        if (degree < 2 || !fit.build(points, rings, orientation, ring, degree))
+        {
+            continue;
+        }
+
+        // The top degree first: its residual is the ring set's noise
+        // estimate (the least model error of its degrees)
+        candidate top;
+        top.ring = ring;
+        top.top = candidates_.size();
+        if (!fit.solve(degree, top.fit))
+        {
+            continue;
+        }
+        const scalar s2 = sqr(fit.scale());
+        top.noise =
+            top.fit.rss/(top.fit.nSamples - jetFit::nCoefficients(degree));
+        top.variance = top.noise*top.fit.variance/s2 + fit.scoreFloor();
+        candidates_.append(top);
+        highestDegree = max(highestDegree, degree);
+
+        for (label d = 2; d < degree; ++d)
+        {
+            candidate c;
+            c.ring = ring;
+            c.top = top.top;
+            c.noise = top.noise;
+            if (fit.solve(d, c.fit))
+            {
+                c.variance = c.noise*c.fit.variance/s2 + fit.scoreFloor();
+                candidates_.append(c);
+            }
+        }
+    }
+
+    if (candidates_.empty())
+    {
+        return false;
+    }
+
+    // The reference: the inverse-variance mean of the highest degree's
+    // fits (the least bias)
+    scalar inverseSum = 0;
+    for (candidate& c : candidates_)
+    {
+        c.reference = c.fit.degree == highestDegree;
+        if (c.reference)
+        {
+            inverseSum += 1/c.variance;
+        }
+    }
+    referenceVariance_ = 1/inverseSum;
+    referenceH_ = 0;
+    referenceK_ = 0;
+    for (const candidate& c : candidates_)
+    {
+        if (c.reference)
+        {
+            referenceH_ += referenceVariance_/c.variance*c.fit.H;
+            referenceK_ += referenceVariance_/c.variance*c.fit.K;
+        }
+    }
+
+    // mse = V + bias^2, bias^2 = P(D - threshold (V_ref + V), 0.1 V)
+    for (candidate& c : candidates_)
+    {
+        const curvatureDistance D
+        (
+            c.fit.H, c.fit.K, referenceH_, referenceK_, referenceVariance_
+        );
+        c.distance = D.value;
+        c.mse =
+            c.variance
+          + positivePart
+            (
+                c.distance - threshold_*(referenceVariance_ + c.variance),
+                smoothing*c.variance
+            );
+    }
+
+    // w_c ~ mse_c^-beta, taken in logarithms
+    scalar largest = -VGREAT;
+    for (const candidate& c : candidates_)
+    {
+        largest = max(largest, -exponent_*::log(c.mse));
+    }
+    scalar weightSum = 0;
+    for (candidate& c : candidates_)
+    {
+        c.weight = ::exp(-exponent_*::log(c.mse) - largest);
+        weightSum += c.weight;
+    }
+
+    H_ = 0;
+    K_ = 0;
+    label dominant = 0;
+    forAll(candidates_, ci)
+    {
+        candidate& c = candidates_[ci];
+        c.weight /= weightSum;
+        H_ += c.weight*c.fit.H;
+        K_ += c.weight*c.fit.K;
+        result.meanDegree += c.weight*c.fit.degree;
+        result.meanRing += c.weight*c.ring;
+        if (c.weight > candidates_[dominant].weight)
+        {
+            dominant = ci;
+        }
+    }
+
+    result.fit = candidates_[dominant].fit;
+    result.fit.score = candidates_[dominant].mse;
+    result.ring = candidates_[dominant].ring;
+    result.nCandidates = candidates_.size();
+    result.fit.H = H_;
+    result.fit.K = K_;
+    const scalar root = ::sqrt(max(H_*H_ - K_, scalar(0)));
+    result.fit.k1 = H_ + root;
+    result.fit.k2 = H_ - root;
+    return true;
+}
+
+
+void Foam::adaptiveJetFit::adjoint
+(
+    const scalar dCdH,
+    const scalar dCdK,
+    const UList<point>& points,
+    UList<vector>& dCdx
+) const
+{
+    const label nCandidates = candidates_.size();
+
+    // dC/d(each candidate's H, K and variance V)
+    scalarList candidateH(nCandidates, Zero);
+    scalarList candidateK(nCandidates, Zero);
+    scalarList dCdVariance(nCandidates, Zero);
+    scalar dCdRefH = 0;
+    scalar dCdRefK = 0;
+    scalar dCdRefVariance = 0;
+
+    forAll(candidates_, ci)
+    {
+        const candidate& c = candidates_[ci];
+
+        // H = sum w_c H_c with w_c = e^(l_c)/sum e^(l), l_c = -beta log
+        // mse_c: dw_c = w_c (dl_c - sum_j w_j dl_j), so
+        // dC/dl_c = w_c (dC/dH (H_c - H) + dC/dK (K_c - K))
+        candidateH[ci] += c.weight*dCdH;
+        candidateK[ci] += c.weight*dCdK;
+        const scalar dCdl =
+            c.weight*(dCdH*(c.fit.H - H_) + dCdK*(c.fit.K - K_));
+        const scalar dCdMse = -exponent_*dCdl/c.mse;
+
+        // mse = V + P(x, 0.1 V), x = D - threshold (V_ref + V)
+        const scalar x =
+            c.distance - threshold_*(referenceVariance_ + c.variance);
+        const scalar Px = positivePartDx(x, smoothing*c.variance);
+        const scalar Peps = positivePartDeps(x, smoothing*c.variance);
+        dCdVariance[ci] +=
+            dCdMse*(1 - threshold_*Px + smoothing*Peps);
+        dCdRefVariance -= dCdMse*threshold_*Px;
+
+        const curvatureDistance D
+        (
+            c.fit.H, c.fit.K, referenceH_, referenceK_, referenceVariance_
+        );
+        const scalar dCdD = dCdMse*Px;
+        candidateH[ci] += dCdD*D.dH1;
+        candidateK[ci] += dCdD*D.dK1;
+        dCdRefH += dCdD*D.dH2;
+        dCdRefK += dCdD*D.dK2;
+        dCdRefVariance += dCdD*D.dEps;
+    }
+
+    // The reference: H_ref = sum (V_ref/V_r) H_r, V_ref = 1/sum (1/V_r);
+    // dV_ref/dV_r = (V_ref/V_r)^2,
+    // dH_ref/dV_r = (V_ref/V_r^2)(V_ref (H_ref/V_ref) ... ) = (V_ref/V_r^2)
+    // (H_ref - H_r)
+    forAll(candidates_, ri)
+    {
+        const candidate& r = candidates_[ri];
+        if (!r.reference)
+        {
+            continue;
+        }
+        const scalar share = referenceVariance_/r.variance;
+        candidateH[ri] += dCdRefH*share;
+        candidateK[ri] += dCdRefK*share;
+        dCdVariance[ri] +=
+            dCdRefVariance*sqr(share)
+          + (dCdRefH*(referenceH_ - r.fit.H) + dCdRefK*(referenceK_ - r.fit.K))
+           *share/r.variance;
+    }
+
+    // V_c = noise variance_c/s^2 + floor, noise = rss_top/(n - m_top);
+    // the seeds of each solve
+    List<jetFitSeed> seeds(nCandidates);
+    forAll(candidates_, ci)
+    {
+        const candidate& c = candidates_[ci];
+        const candidate& top = candidates_[c.top];
+        const jetFit& fit = fits_[c.ring - 1];
+        const scalar s2 = sqr(fit.scale());
+        const label redundant =
+            top.fit.nSamples - jetFit::nCoefficients(top.fit.degree);
+
+        jetFitSeed& seed = seeds[ci];
+        const jetFitSeed curvature
+        (
+            fit.seed(c.fit, candidateH[ci], candidateK[ci], 0)
+        );
+        seed.fit = &c.fit;
+        for (label j = 0; j < seed.dCda.size(); ++j)
+        {
+            seed.dCda[j] += curvature.dCda[j];
+        }
+        seed.dCdVariance += dCdVariance[ci]*c.noise/s2;
+        seeds[c.top].dCdRss += dCdVariance[ci]*c.fit.variance/(s2*redundant);
+        seed.dCdFloor += dCdVariance[ci];
+    }
+
+    // Each ring set's sweep once, with the seeds of its degrees
+    for (label ring = 1; ring <= jetFit::maxRing; ++ring)
+    {
+        DynamicList<jetFitSeed> ringSeeds;
+        forAll(candidates_, ci)
+        {
+            if (candidates_[ci].ring == ring)
+            {
+                ringSeeds.append(seeds[ci]);
+            }
+        }
+        if (ringSeeds.size())
+        {
+            fits_[ring - 1].adjoint(ringSeeds, points, dCdx);
+        }
+    }
+}
+
+// ************************************************************************* //

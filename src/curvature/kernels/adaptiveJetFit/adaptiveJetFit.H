@@ -1,0 +1,204 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+    This file is part of libcurvature, which links to OpenFOAM.  It is free
+    software: you can redistribute it and/or modify it under the terms of the
+    GNU General Public License as published by the Free Software Foundation,
+    either version 3 of the License, or (at your option) any later version.
+
+Class
+    Foam::adaptiveJetFit
+
+Description
+    The degree (2-4) and neighbourhood (1-4 rings) of a jet fit chosen per
+    point from the data: a blend of the fits of every degree and ring that
+    has enough samples, each weighted by its error score (jetFit: the
+    estimated variance of the second fundamental form, from the residuals
+    and the conditioning),
+    \verbatim
+        w_c = score_c^-beta / sum_c' score_c'^-beta
+        H   = sum_c w_c H_c,   K = sum_c w_c K_c
+    \endverbatim
+    (beta = 1: inverse-variance weighting).  Where the surface is clean a
+    high degree has the smallest residuals and wins; where it is noisy the
+    residuals are the noise, whatever the degree, and the smaller variance
+    of a low degree over more samples wins; a stretched or ill-conditioned
+    neighbourhood has a large (B^T B)^-1 and loses.
+
+    A fit is a candidate where its samples exceed its coefficients by at
+    least `redundancy` (default 3: the noise estimate RSS/(n - m) needs a
+    few degrees of freedom): degree 2 needs 9 samples, 3 needs 13, 4 needs
+    18 (a 1-ring of valence 8, a 2-ring of valence 6 for degree 4).  This
+    depends on the rings' sizes (valence), not on positions.  Every ring
+    set is fitted once at its highest candidate degree; the lower degrees
+    come from the same factorisation.
+
+    The blend is a smooth function of the points wherever each candidate
+    is (jetFit: simple smallest covariance eigenvalue), so the exact reverse
+    sweep is the sum of the candidates' (with dC/dscore from the weights'
+    derivative).  It is not differentiable where a candidate appears or
+    disappears: where a frame is rejected (covarianceFrame: no dominant
+    plane, or a normal nearly perpendicular to the orientation) or a
+    solve is rank-deficient.  k1, k2 follow from the blended H and K; the
+    normal and principal directions, residual, condition number, degree
+    and samples are the dominant candidate's (largest weight).
+
+Usage
+    \verbatim
+    adaptiveJetFit fit;
+    adaptiveJetFitResult result;
+    if (fit.estimate(points, rings, orientation, result))
+    {
+        fit.adjoint(dCdH, dCdK, points, dCdx);
+    }
+    \endverbatim
+
+SourceFiles
+    adaptiveJetFit.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef adaptiveJetFit_H
+#define adaptiveJetFit_H
+
+#include "jetFit.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                    Struct adaptiveJetFitResult Declaration
+\*---------------------------------------------------------------------------*/
+
+struct adaptiveJetFitResult
+{
+    //- The blended H, K, k1, k2; the dominant candidate's other values
+    jetFitResult fit;
+
+    //- Weighted means of the candidates' degrees and rings
+    scalar meanDegree = 0;
+    scalar meanRing = 0;
+
+    //- Ring of the dominant candidate, and the candidates' number
+    label ring = 0;
+    label nCandidates = 0;
+};
+
+
+/*---------------------------------------------------------------------------*\
+                        Class adaptiveJetFit Declaration
+\*---------------------------------------------------------------------------*/
+
+class adaptiveJetFit
+{
+public:
+
+    //- One fit in the blend
+    struct candidate
+    {
+        label ring = 0;
+        jetFitResult fit;
+
+        //- Index of its ring set's top-degree candidate
+        label top = 0;
+
+        //- Part of the reference (of the highest degree)
+        bool reference = false;
+
+        //- The ring set's noise estimate rss_top/(n - m_top) (scaled)
+        scalar noise = 0;
+
+        //- Variance, squared distance to the reference, mean squared
+        //  error estimate [1/m^2]
+        scalar variance = 0;
+        scalar distance = 0;
+        scalar mse = 0;
+
+        scalar weight = 0;
+    };
+
+
+private:
+
+    // Private Data
+
+        //- Exponent beta of the mean squared errors in the weights
+        scalar exponent_;
+
+        //- A distance to the reference counts as bias beyond this
+        //  multiple of the variances
+        scalar threshold_;
+
+        //- Samples in excess of the coefficients a candidate needs
+        label redundancy_;
+
+        //- The fits of rings 1-4
+        FixedList<jetFit, jetFit::maxRing> fits_;
+
+        DynamicList<candidate> candidates_;
+
+        //- The blended values
+        scalar H_;
+        scalar K_;
+
+        //- The reference's H, K and variance
+        scalar referenceH_;
+        scalar referenceK_;
+        scalar referenceVariance_;
+
+
+public:
+
+    // Constructors
+
+        //- beta = 2, threshold 1, redundancy 3
+        explicit adaptiveJetFit
+        (
+            const scalar exponent = 2,
+            const scalar threshold = 1,
+            const label redundancy = 3
+        );
+
+
+    // Member Functions
+
+        //- The blend at the centre points[0]; false if no candidate
+        bool estimate
+        (
+            const UList<point>& points,
+            const labelUList& rings,
+            const vector& orientation,
+            adaptiveJetFitResult& result
+        );
+
+        //- Add dC/dx to dCdx from dC/dH and dC/dK, after estimate
+        void adjoint
+        (
+            const scalar dCdH,
+            const scalar dCdK,
+            const UList<point>& points,
+            UList<vector>& dCdx
+        ) const;
+
+        //- The candidates of the last estimate, with their weights
+        const DynamicList<candidate>& candidates() const
+        {
+            return candidates_;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,619 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "jetFit.H"
+#include <Eigen/Core>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+using Foam::label;
+using Foam::scalar;
+
+//- The monomials u^(g-q) v^q (degree g = 0..d, q = 0..g) at (u, v) and,
+//  if du and dv are given, their derivatives
+void monomials
+(
+    const label degree,
+    const scalar u,
+    const scalar v,
+    scalar* phi,
+    scalar* du = nullptr,
+    scalar* dv = nullptr
+)
+{
+    scalar up[Foam::jetFit::maxDegree + 1];
+    scalar vp[Foam::jetFit::maxDegree + 1];
+    up[0] = 1;
+    vp[0] = 1;
+    for (label k = 1; k <= degree; ++k)
+    {
+        up[k] = up[k - 1]*u;
+        vp[k] = vp[k - 1]*v;
+    }
+
+    label j = 0;
+    for (label g = 0; g <= degree; ++g)
+    {
+        for (label q = 0; q <= g; ++q, ++j)
+        {
+            const label p = g - q;
+            phi[j] = up[p]*vp[q];
+            if (du)
+            {
+                du[j] = p ? p*up[p - 1]*vp[q] : 0;
+                dv[j] = q ? q*up[p]*vp[q - 1] : 0;
+            }
+        }
+    }
+}
+
+
+//- Sum of c_j phi_j over m terms
+inline scalar combine(const label m, const scalar* c, const scalar* phi)
+{
+    scalar s = 0;
+    for (label j = 0; j < m; ++j)
+    {
+        s += c[j]*phi[j];
+    }
+    return s;
+}
+
+
+//- The jet's first and second derivatives from the coefficients
+//  (1, u, v, u^2, uv, v^2, ...)
+Foam::curvatureKernels::graphJet jetOf(const scalar* a)
+{
+    Foam::curvatureKernels::graphJet jet;
+    jet.fu = a[1];
+    jet.fv = a[2];
+    jet.fuu = 2*a[3];
+    jet.fuv = a[4];
+    jet.fvv = 2*a[5];
+    return jet;
+}
+
+
+//- Rows of (B^T B)^-1 that the score reads: (a_20, a_11, a_02) weighted so
+//  that sum_k g_k^T (B^T B)^-1 g_k = 4 V(a_20) + 2 V(a_11) + 4 V(a_02)
+constexpr label scoreIndex[3] = {3, 4, 5};
+const scalar scoreWeight[3] = {2, ::sqrt(2.0), 2};
+
+//- Floor of the score, times 1/s^2
+constexpr scalar floorCoefficient = 1e-20;
+
+//- Relative size of a diagonal entry of R below which the column is
+//  dependent on the previous ones
+constexpr scalar rankTolerance = 1e-10;
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::jetFit::jetFit()
+:
+    ringWeights_(1),
+    covarianceNormal_(true),
+    origin_(Zero),
+    scale_(1),
+    weightSum_(0),
+    degree_(0),
+    nColumns_(0),
+    rank_(0)
+{}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+bool Foam::jetFit::factorise
+(
+    const UList<point>& points,
+    const labelUList& rings,
+    const label maxRing,
+    const label degree
+)
+{
+    samples_.clear();
+    weights_.clear();
+    forAll(points, i)
+    {
+        if (rings[i] <= maxRing && ringWeights_[rings[i]] > 0)
+        {
+            samples_.append(i);
+            weights_.append(ringWeights_[rings[i]]);
+        }
+    }
+    return label(samples_.size()) >= nCoefficients(degree);
+}
+
+
+bool Foam::jetFit::assemble(const UList<point>& points, const label degree)
+{
+    const label n = samples_.size();
+    const label M = nCoefficients(degree);
+    degree_ = degree;
+    nColumns_ = M;
+    rank_ = 0;
+    origin_ = points[0];
+
+    // Preconditioning scale: the weighted RMS distance from the centre
+    weightSum_ = 0;
+    scalar sumSqr = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        weightSum_ += weights_[i];
+        sumSqr += weights_[i]*magSqr(points[samples_[i]] - origin_);
+    }
+    scale_ = ::sqrt(sumSqr/weightSum_);
+    if (!(scale_ > 0) || !std::isfinite(scale_))
+    {
+        return false;
+    }
+
+    u_.setSize(n);
+    v_.setSize(n);
+    z_.setSize(n);
+    factor_.setSize(n*M);
+    rotatedHeights_.setSize(n);
+    diagonal_.setSize(M);
+    inverseR_.setSize(M*M);
+    inverseR_ = 0;
+
+    const tensor& R = frame_.axes();
+    scalar phi[nCoefficients(maxDegree)];
+    for (label i = 0; i < n; ++i)
+    {
+        const vector q(R & ((points[samples_[i]] - origin_)/scale_));
+        u_[i] = q.x();
+        v_[i] = q.y();
+        z_[i] = q.z();
+        const scalar root = ::sqrt(weights_[i]);
+        monomials(degree, q.x(), q.y(), phi);
+        for (label j = 0; j < M; ++j)
+        {
+            factor_[j*n + i] = root*phi[j];
+        }
+        rotatedHeights_[i] = root*q.z();
+    }
+
+    // Householder QR, applied to the heights on the way
+    typedef Eigen::Map<Eigen::VectorXd> mapped;
+    mapped y(rotatedHeights_.data(), n);
+    scalar largest = 0;
+    for (label k = 0; k < M; ++k)
+    {
+        mapped x(factor_.data() + k*n + k, n - k);
+        const scalar xNorm = x.norm();
+        const scalar alpha = x(0) > 0 ? -xNorm : xNorm;
+        diagonal_[k] = alpha;
+        largest = max(largest, mag(alpha));
+        if (!(mag(alpha) > rankTolerance*largest))
+        {
+            break;
+        }
+        rank_ = k + 1;
+
+        x(0) -= alpha;
+        const scalar beta = 1/x.squaredNorm();
+        for (label j = k + 1; j < M; ++j)
+        {
+            mapped column(factor_.data() + j*n + k, n - k);
+            column -= (2*beta*x.dot(column))*x;
+        }
+        mapped tail(rotatedHeights_.data() + k, n - k);
+        tail -= (2*beta*x.dot(tail))*x;
+    }
+    if (!std::isfinite(y.squaredNorm()))
+    {
+        rank_ = 0;
+    }
+
+    // R^-1 of the leading rank_ columns, by back substitution; R(i, j)
+    // (i < j) is factor_(i, j), R(k, k) the diagonal
+    const auto Rij = [this, n](const label i, const label j)
+    {
+        return i == j ? diagonal_[i] : factor_[j*n + i];
+    };
+    for (label j = 0; j < rank_; ++j)
+    {
+        inverseR_[j*M + j] = 1/diagonal_[j];
+        for (label i = j - 1; i >= 0; --i)
+        {
+            scalar s = 0;
+            for (label k = i + 1; k <= j; ++k)
+            {
+                s += Rij(i, k)*inverseR_[j*M + k];
+            }
+            inverseR_[j*M + i] = -s/diagonal_[i];
+        }
+    }
+
+    return rank_ >= nCoefficients(2);
+}
+
+
+void Foam::jetFit::normalSolve
+(
+    const label m,
+    const scalar* b,
+    scalar* x
+) const
+{
+    const label M = nColumns_;
+    // w = R^-T b: w_i = sum_{k <= i} Rinv(k, i) b_k
+    scalar w[nCoefficients(maxDegree)];
+    for (label i = 0; i < m; ++i)
+    {
+        scalar s = 0;
+        for (label k = 0; k <= i; ++k)
+        {
+            s += inverseR_[i*M + k]*b[k];
+        }
+        w[i] = s;
+    }
+    // x = R^-1 w: x_i = sum_{k >= i} Rinv(i, k) w_k
+    for (label i = 0; i < m; ++i)
+    {
+        scalar s = 0;
+        for (label k = i; k < m; ++k)
+        {
+            s += inverseR_[k*M + i]*w[k];
+        }
+        x[i] = s;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::jetFit::build
+(
+    const UList<point>& points,
+    const labelUList& rings,
+    const vector& orientation,
+    const label maxRing,
+    const label degree
+)
+{
+    covarianceNormal_ = true;
+    rank_ = 0;
+    if (!factorise(points, rings, maxRing, degree))
+    {
+        return false;
+    }
+    if (!frame_.build(points, samples_, weights_, orientation))
+    {
+        return false;
+    }
+    return assemble(points, degree);
+}
+
+
+bool Foam::jetFit::buildInFrame
+(
+    const UList<point>& points,
+    const labelUList& rings,
+    const vector& frameNormal,
+    const vector& orientation,
+    const label maxRing,
+    const label degree
+)
+{
+    covarianceNormal_ = false;
+    rank_ = 0;
+    if (!factorise(points, rings, maxRing, degree))
+    {
+        return false;
+    }
+    if (!frame_.build(frameNormal, orientation))
+    {
+        return false;
+    }
+    return assemble(points, degree);
+}
+
+
+bool Foam::jetFit::solve(const label degree, jetFitResult& result) const
+{
+    result = jetFitResult();
+    result.degree = degree;
+    result.nSamples = samples_.size();
+    result.coefficients = scalar(0);
+
+    const label n = samples_.size();
+    const label m = nCoefficients(degree);
+    const label M = nColumns_;
+    if (degree < 2 || degree > degree_ || m > rank_)
+    {
+        return false;
+    }
+
+    // a = R^-1 (Q^T y)
+    scalar* a = result.coefficients.data();
+    for (label i = 0; i < m; ++i)
+    {
+        scalar s = 0;
+        for (label k = i; k < m; ++k)
+        {
+            s += inverseR_[k*M + i]*rotatedHeights_[k];
+        }
+        a[i] = s;
+    }
+    scalar rss = 0;
+    for (label i = m; i < n; ++i)
+    {
+        rss += sqr(rotatedHeights_[i]);
+    }
+    result.rss = rss;
+
+    const curvatureKernels::graphJet jet(jetOf(a));
+    scalar H = 0;
+    scalar K = 0;
+    curvatureKernels::graphCurvature(jet, H, K);
+    scalar k1 = 0;
+    scalar k2 = 0;
+    vector normal, d1, d2;
+    curvatureKernels::graphPrincipalFrame(jet, H, K, k1, k2, normal, d1, d2);
+
+    const tensor& R = frame_.axes();
+    const scalar s = scale_;
+    result.H = H/s;
+    result.K = K/sqr(s);
+    result.k1 = k1/s;
+    result.k2 = k2/s;
+    result.normal = R.T() & normal;
+    result.direction1 = R.T() & d1;
+    result.direction2 = R.T() & d2;
+    result.residual = s*::sqrt(rss/weightSum_);
+
+    // ||R||_1 ||R^-1||_1 over the leading m columns
+    scalar normR = 0;
+    scalar normInverse = 0;
+    for (label j = 0; j < m; ++j)
+    {
+        scalar columnR = mag(diagonal_[j]);
+        scalar columnInverse = 0;
+        for (label i = 0; i < j; ++i)
+        {
+            columnR += mag(factor_[j*n + i]);
+        }
+        for (label i = 0; i <= j; ++i)
+        {
+            columnInverse += mag(inverseR_[j*M + i]);
+        }
+        normR = max(normR, columnR);
+        normInverse = max(normInverse, columnInverse);
+    }
+    result.conditionNumber = normR*normInverse;
+
+    // Score: RSS/(n - m) sum_k g_k^T (B^T B)^-1 g_k / s^2, and the floor;
+    // g_k^T (B^T B)^-1 g_k = |R^-T g_k|^2 = w_k^2 |row k of R^-1|^2
+    if (n > m)
+    {
+        scalar variance = 0;
+        for (label c = 0; c < 3; ++c)
+        {
+            const label k = scoreIndex[c];
+            scalar rowSqr = 0;
+            for (label j = k; j < m; ++j)
+            {
+                rowSqr += sqr(inverseR_[j*M + k]);
+            }
+            variance += sqr(scoreWeight[c])*rowSqr;
+        }
+        result.variance = variance;
+        result.score = rss/(n - m)*variance/sqr(s) + scoreFloor();
+    }
+    else
+    {
+        result.score = VGREAT;
+    }
+
+    result.valid =
+        std::isfinite(result.H) && std::isfinite(result.K)
+     && std::isfinite(result.score);
+    return result.valid;
+}
+
+
+Foam::scalar Foam::jetFit::scoreFloor() const
+{
+    return floorCoefficient/sqr(scale_);
+}
+
+
+Foam::jetFitSeed Foam::jetFit::seed
+(
+    const jetFitResult& result,
+    const scalar dCdH,
+    const scalar dCdK,
+    const scalar dCdScore
+) const
+{
+    jetFitSeed seed;
+    seed.fit = &result;
+    if (!result.valid)
+    {
+        return seed;
+    }
+
+    // H = H_s/s, K = K_s/s^2 through the shape operator
+    const scalar s = scale_;
+    const curvatureKernels::graphJet dJet
+    (
+        curvatureKernels::graphCurvatureAdjoint
+        (
+            jetOf(result.coefficients.cdata()), dCdH/s, dCdK/sqr(s)
+        )
+    );
+    seed.dCda[1] = dJet.fu;
+    seed.dCda[2] = dJet.fv;
+    seed.dCda[3] = 2*dJet.fuu;
+    seed.dCda[4] = dJet.fuv;
+    seed.dCda[5] = 2*dJet.fvv;
+
+    // score = rss/(n - m) variance/s^2 + floor
+    const label redundant = result.nSamples - nCoefficients(result.degree);
+    if (dCdScore != 0 && redundant > 0)
+    {
+        seed.dCdRss = dCdScore*result.variance/(redundant*sqr(s));
+        seed.dCdVariance = dCdScore*result.rss/(redundant*sqr(s));
+        seed.dCdFloor = dCdScore;
+    }
+    return seed;
+}
+
+
+void Foam::jetFit::adjoint
+(
+    const jetFitResult& result,
+    const scalar dCdH,
+    const scalar dCdK,
+    const scalar dCdScore,
+    const UList<point>& points,
+    UList<vector>& dCdx,
+    vector* dCdFrameNormal
+) const
+{
+    jetFitSeed one(seed(result, dCdH, dCdK, dCdScore));
+    adjoint(UList<jetFitSeed>(&one, 1), points, dCdx, dCdFrameNormal);
+}
+
+
+void Foam::jetFit::adjoint
+(
+    const UList<jetFitSeed>& seeds,
+    const UList<point>& points,
+    UList<vector>& dCdx,
+    vector* dCdFrameNormal
+) const
+{
+    const label n = samples_.size();
+
+    // dC/d(scaled local coordinates) of each sample
+    dq_.setSize(n);
+    dq_ = Zero;
+    scalar dCdFloor = 0;
+
+    scalar phi[nCoefficients(maxDegree)];
+    scalar du[nCoefficients(maxDegree)];
+    scalar dv[nCoefficients(maxDegree)];
+
+    for (const jetFitSeed& seed : seeds)
+    {
+        if (!seed.fit || !seed.fit->valid)
+        {
+            continue;
+        }
+        const jetFitResult& result = *seed.fit;
+        const label degree = result.degree;
+        const label m = nCoefficients(degree);
+        const scalar* a = result.coefficients.cdata();
+        dCdFloor += seed.dCdFloor;
+
+        // lambda = (B^T B)^-1 dC/da
+        scalar lambda[nCoefficients(maxDegree)];
+        normalSolve(m, seed.dCda.cdata(), lambda);
+
+        // mu_c = (B^T B)^-1 g_c for the variance sum
+        const bool varied = seed.dCdVariance != 0;
+        scalar mu[3][nCoefficients(maxDegree)];
+        if (varied)
+        {
+            for (label c = 0; c < 3; ++c)
+            {
+                scalar g[nCoefficients(maxDegree)] = {};
+                g[scoreIndex[c]] = scoreWeight[c];
+                normalSolve(m, g, mu[c]);
+            }
+        }
+
+        for (label i = 0; i < n; ++i)
+        {
+            const scalar w = weights_[i];
+            monomials(degree, u_[i], v_[i], phi, du, dv);
+
+            const scalar Pa = combine(m, a, phi);
+            const scalar PaU = combine(m, a, du);
+            const scalar PaV = combine(m, a, dv);
+            const scalar Pl = combine(m, lambda, phi);
+            const scalar PlU = combine(m, lambda, du);
+            const scalar PlV = combine(m, lambda, dv);
+            const scalar residual = z_[i] - Pa;
+
+            // dC/dB = r lambda^T - B lambda a^T, dC/dy = B lambda, with
+            // B_ij = sqrt(w_i) phi_j(u_i, v_i), y_i = sqrt(w_i) z_i;
+            // dRSS = 2 r^T dy - 2 r^T dB a (a is optimal)
+            const scalar rssFactor = 2*seed.dCdRss;
+            vector& d = dq_[i];
+            d.x() += w*(residual*(PlU - rssFactor*PaU) - Pl*PaU);
+            d.y() += w*(residual*(PlV - rssFactor*PaV) - Pl*PaV);
+            d.z() += w*(Pl + rssFactor*residual);
+
+            // dt = -2 sum_c (B mu_c)^T dB mu_c
+            if (varied)
+            {
+                for (label c = 0; c < 3; ++c)
+                {
+                    const scalar Pm = combine(m, mu[c], phi);
+                    const scalar f = 2*seed.dCdVariance*w*Pm;
+                    d.x() -= f*combine(m, mu[c], du);
+                    d.y() -= f*combine(m, mu[c], dv);
+                }
+            }
+        }
+    }
+
+    // To the points: q_i = R (p_i - p_0)/s; a rotation omega of the frame
+    // (local components) moves q_i by q_i x omega
+    const scalar s = scale_;
+    const tensor RT(frame_.axes().T());
+    vector torque(Zero);
+    vector dCdOrigin(Zero);
+    for (label i = 0; i < n; ++i)
+    {
+        torque -= vector(u_[i], v_[i], z_[i]) ^ dq_[i];
+        const vector dp((RT & dq_[i])/s);
+        dCdx[samples_[i]] += dp;
+        dCdOrigin -= dp;
+    }
+
+    // The floor 1e-20/s^2, s^2 = sum w_i |p_i - p_0|^2/sum w_i
+    if (dCdFloor != 0)
+    {
+        const scalar factor =
+            -dCdFloor*floorCoefficient/sqr(sqr(s))/weightSum_;
+        for (label i = 0; i < n; ++i)
+        {
+            const vector dp
+            (
+                factor*2*weights_[i]*(points[samples_[i]] - origin_)
+            );
+            dCdx[samples_[i]] += dp;
+            dCdOrigin -= dp;
+        }
+    }
+
+    dCdx[0] += dCdOrigin;
+
+    // The frame's normal turns by omega x e_z: dC/dn (local) = torque x e_z
+    const vector dCdNormal(RT & (torque ^ vector(0, 0, 1)));
+    if (covarianceNormal_)
+    {
+        frame_.adjoint(points, samples_, weights_, dCdNormal, dCdx);
+    }
+    else if (dCdFrameNormal)
+    {
+        *dCdFrameNormal += dCdNormal;
+    }
+}
+
+// ************************************************************************* //

@@ -1,0 +1,369 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+    This file is part of libcurvature, which links to OpenFOAM.  It is free
+    software: you can redistribute it and/or modify it under the terms of the
+    GNU General Public License as published by the Free Software Foundation,
+    either version 3 of the License, or (at your option) any later version.
+
+Class
+    Foam::jetFit
+
+Description
+    Curvature of a surface at a point from a local polynomial (jet) fit of
+    its neighbourhood (Cazals and Pouget, "Estimating differential
+    quantities using polynomial fitting of osculating jets", CAGD 22
+    (2005) 121-146), with the exact reverse sweep of the fit.
+
+    Input, plain arrays: the positions of the neighbourhood's points, the
+    centre first; the ring of each (0 for the centre, 1-4 for its k-rings);
+    an orientation vector, the side the normal must point to (the caller
+    passes e.g. the cotangent area-vector sum turned out of the fluid, as
+    curvatureFields' normal).  Every point is a sample as it is: a snapped
+    hanging node or a polygon's point is just another sample.
+
+    The fit:
+    -# the samples of ring <= maxRing, with a weight per ring (default 1);
+    -# the frame: the covariance normal of the samples (covarianceFrame),
+       or a given normal (buildInFrame);
+    -# local coordinates (u, v, z) = R (p - p_0)/s, s the weighted RMS
+       distance of the samples from the centre p_0 (preconditioning; the
+       result does not depend on s);
+    -# the weighted least-squares fit of z = sum_{i+j<=d} a_ij u^i v^j
+       (d = 2, 3 or 4; (d + 1)(d + 2)/2 coefficients), by Householder QR of
+       the weighted monomial matrix B; one factorisation of degree d gives
+       every lower degree too (the leading columns);
+    -# the shape operator of the fitted graph above p_0's foot,
+       f_u = a_10, f_v = a_01, f_uu = 2 a_20, f_uv = a_11, f_vv = 2 a_02
+       (curvatureKernels::graphCurvature): H, K, k1 >= k2, the principal
+       directions and the unit normal of the fit, which replaces the
+       frame's.
+
+    Sign: H > 0 where the surface bends towards the orientation (is convex
+    seen from the side opposite to it): a sphere with the orientation
+    towards its centre (out of the fluid for a sphere obstacle) has
+    H = +1/R, as curvatureFields.
+
+    Besides the curvature, each fit reports its residual (weighted RMS of
+    the height residuals [m]), the condition number of the solve (of the
+    triangular factor R in the 1-norm, ||R||_1 ||R^-1||_1, within a factor
+    of the number of coefficients of the 2-norm one of B), and an error
+    score: the estimated variance of the second fundamental form
+    [1/m^2],
+    \verbatim
+        score = RSS/(n - m) (4 V(a_20) + 2 V(a_11) + 4 V(a_02)) + 1e-20/s^2
+    \endverbatim
+    with V the diagonal of (B^T B)^-1 (the coefficients' covariance per
+    unit noise).  Misfit of a low degree shows in RSS as noise does, so
+    the score grows with noise, with model error and with poor
+    conditioning (stretched or too few samples); adaptiveJetFit weights
+    fits by it.  It needs n > m; the floor keeps exact fits finite.
+
+    The reverse sweep (adjoint) takes dC/dH, dC/dK (and dC/dscore) of a fit
+    to dC/dx of every neighbourhood point, exactly: the adjoint of the
+    least-squares solve (for a = B^+ y with residual r = y - B a and
+    lambda = (B^T B)^-1 dC/da: dC/dB = r lambda^T - B lambda a^T,
+    dC/dy = B lambda; Golub and Pereyra, SIAM J. Numer. Anal. 10 (1973);
+    with dC/d(RSS) and dC/d(variance) by the envelope theorem and
+    d(B^T B)^-1 = -(B^T B)^-1 (dB^T B + B^T dB)(B^T B)^-1),
+    through the monomials to the local coordinates, through R to the
+    frame's normal (a rotation by omega moves the local coordinates q_i by
+    q_i x omega, so dC/domega = -sum q_i x dC/dq_i, and a rotation about
+    the normal has no effect) and through covarianceFrame to the points.
+    The scale s and the tangents' choice are not differentiated: the
+    results do not depend on them.  It is the derivative of the smooth
+    function the fit is while the covariance's smallest eigenvalue is
+    simple and the samples' selection fixed (it depends on the rings
+    only, not on positions).
+
+    Rejected (valid false, values zero): fewer samples than coefficients,
+    a rejected frame (covarianceFrame), a rank-deficient system (a
+    diagonal entry of R below 1e-10 of the largest), non-finite input.
+
+Usage
+    \verbatim
+    jetFit fit;
+    jetFitResult result;
+    if (fit.build(points, rings, orientation, 3, 4)) // 3 rings, degree 4
+    {
+        fit.solve(4, result);                        // or any degree <= 4
+        fit.adjoint(result, dCdH, dCdK, 0, points, dCdx);
+    }
+    \endverbatim
+
+SourceFiles
+    jetFit.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef jetFit_H
+#define jetFit_H
+
+#include "covarianceFrame.H"
+#include "graphCurvature.H"
+#include "FixedList.H"
+#include "DynamicList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Struct jetFitResult Declaration
+\*---------------------------------------------------------------------------*/
+
+//- One fit's values, and what its reverse sweep needs
+struct jetFitResult
+{
+    bool valid = false;
+    label degree = 0;
+    label nSamples = 0;
+
+    scalar H = 0;
+    scalar K = 0;
+    scalar k1 = 0;
+    scalar k2 = 0;
+
+    //- Unit normal of the fitted surface, towards the orientation
+    vector normal = Zero;
+
+    //- Unit principal directions of k1 and k2 (d1 x d2 = normal)
+    vector direction1 = Zero;
+    vector direction2 = Zero;
+
+    //- Weighted RMS of the height residuals [m]
+    scalar residual = 0;
+
+    //- ||R||_1 ||R^-1||_1 of the solve
+    scalar conditionNumber = 0;
+
+    //- Estimated variance of the second fundamental form [1/m^2]
+    //  (VGREAT where the fit has no redundant sample)
+    scalar score = 0;
+
+    //- Residual sum of squares in the scaled coordinates
+    scalar rss = 0;
+
+    //- 4 V(a_20) + 2 V(a_11) + 4 V(a_02), V the diagonal of (B^T B)^-1,
+    //  in the scaled coordinates
+    scalar variance = 0;
+
+    //- The coefficients in the scaled frame, by degree then power of v
+    FixedList<scalar, 15> coefficients;
+};
+
+
+/*---------------------------------------------------------------------------*\
+                         Struct jetFitSeed Declaration
+\*---------------------------------------------------------------------------*/
+
+//- dC/d(the outputs of one solve), the input of the reverse sweep: the
+//  coefficients, rss and variance in the scaled coordinates, and the
+//  score's floor term 1e-20/s^2
+struct jetFitSeed
+{
+    const jetFitResult* fit = nullptr;
+    FixedList<scalar, 15> dCda = FixedList<scalar, 15>(Zero);
+    scalar dCdRss = 0;
+    scalar dCdVariance = 0;
+    scalar dCdFloor = 0;
+};
+
+
+/*---------------------------------------------------------------------------*\
+                           Class jetFit Declaration
+\*---------------------------------------------------------------------------*/
+
+class jetFit
+{
+public:
+
+    //- The highest degree
+    static constexpr label maxDegree = 4;
+
+    //- The highest ring
+    static constexpr label maxRing = 4;
+
+    //- Coefficients of a jet of this degree
+    static constexpr label nCoefficients(const label degree)
+    {
+        return (degree + 1)*(degree + 2)/2;
+    }
+
+
+private:
+
+    // Private Data
+
+        //- Weight of the samples of each ring
+        FixedList<scalar, maxRing + 1> ringWeights_;
+
+        //- Indices of the samples in the points, and their weights
+        DynamicList<label> samples_;
+        DynamicList<scalar> weights_;
+
+        covarianceFrame frame_;
+
+        //- The frame's normal came from the covariance
+        bool covarianceNormal_;
+
+        point origin_;
+        scalar scale_;
+        scalar weightSum_;
+
+        //- Degree of the factorised system, its columns
+        label degree_;
+        label nColumns_;
+
+        //- Leading columns of full rank
+        label rank_;
+
+        //- Scaled local coordinates of the samples
+        DynamicList<scalar> u_;
+        DynamicList<scalar> v_;
+        DynamicList<scalar> z_;
+
+        //- Householder QR of the weighted monomial matrix (column-major,
+        //  n x nColumns): R above the diagonal, the reflectors below
+        DynamicList<scalar> factor_;
+        DynamicList<scalar> diagonal_;
+
+        //- Q^T y
+        DynamicList<scalar> rotatedHeights_;
+
+        //- R^-1 (nColumns x nColumns, column-major, upper triangular)
+        DynamicList<scalar> inverseR_;
+
+        //- Work space of the reverse sweep: dC/d(local coordinates)
+        mutable DynamicList<vector> dq_;
+
+
+    // Private Member Functions
+
+        //- Select the samples, frame them and factorise
+        bool factorise
+        (
+            const UList<point>& points,
+            const labelUList& rings,
+            const label maxRing,
+            const label degree
+        );
+
+        //- Local coordinates, monomial matrix, QR, R^-1
+        bool assemble(const UList<point>& points, const label degree);
+
+        //- x = R^-1 R^-T b over the leading m coefficients
+        void normalSolve
+        (
+            const label m,
+            const scalar* b,
+            scalar* x
+        ) const;
+
+
+public:
+
+    // Constructors
+
+        //- Uniform ring weights
+        jetFit();
+
+
+    // Member Functions
+
+        //- Set the weight of each ring's samples (index 0: the centre)
+        void setRingWeights(const FixedList<scalar, maxRing + 1>& w)
+        {
+            ringWeights_ = w;
+        }
+
+        //- Select the samples of ring <= maxRing, take their covariance
+        //  frame and factorise the system of this degree; false if the
+        //  fit is rejected
+        bool build
+        (
+            const UList<point>& points,
+            const labelUList& rings,
+            const vector& orientation,
+            const label maxRing,
+            const label degree
+        );
+
+        //- The same in the frame of a given normal (not differentiated
+        //  here: the adjoint returns dC/d(frameNormal))
+        bool buildInFrame
+        (
+            const UList<point>& points,
+            const labelUList& rings,
+            const vector& frameNormal,
+            const vector& orientation,
+            const label maxRing,
+            const label degree
+        );
+
+        //- The fit of this degree (at most the built one); false if
+        //  rejected
+        bool solve(const label degree, jetFitResult& result) const;
+
+        //- The seed of a solve's result from dC/dH, dC/dK and dC/dscore
+        //  (the scale s is not differentiated but in the floor: the rest
+        //  does not depend on it)
+        jetFitSeed seed
+        (
+            const jetFitResult& result,
+            const scalar dCdH,
+            const scalar dCdK,
+            const scalar dCdScore
+        ) const;
+
+        //- Add dC/dx to dCdx (the size of points, as given to build) from
+        //  the seeds of solves of this build; with buildInFrame,
+        //  dC/d(the unit frame normal) (its tangential part) is added to
+        //  dCdFrameNormal instead
+        void adjoint
+        (
+            const UList<jetFitSeed>& seeds,
+            const UList<point>& points,
+            UList<vector>& dCdx,
+            vector* dCdFrameNormal = nullptr
+        ) const;
+
+        //- The same for one result from dC/dH, dC/dK and dC/dscore
+        void adjoint
+        (
+            const jetFitResult& result,
+            const scalar dCdH,
+            const scalar dCdK,
+            const scalar dCdScore,
+            const UList<point>& points,
+            UList<vector>& dCdx,
+            vector* dCdFrameNormal = nullptr
+        ) const;
+
+        //- The score's floor: 1e-20/s^2 [1/m^2]
+        scalar scoreFloor() const;
+
+        //- Number of selected samples
+        label nSamples() const { return samples_.size(); }
+
+        //- The frame
+        const covarianceFrame& frame() const { return frame_; }
+
+        //- The weighted RMS distance of the samples from the centre
+        scalar scale() const { return scale_; }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
