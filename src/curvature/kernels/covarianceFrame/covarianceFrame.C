@@ -55,32 +55,48 @@ bool Foam::covarianceFrame::build
 {
     valid_ = false;
 
-    scalar weightSum = 0;
-    centroid_ = Zero;
-    forAll(indices, i)
-    {
-        centroid_ += weights[i]*points[indices[i]];
-        weightSum += weights[i];
-    }
-    if (!(weightSum > 0))
+    // One pass over the samples, relative to the first (no cancellation
+    // of the positions' magnitude): C = sum w d d^T - W c_d c_d^T
+    if (indices.empty())
     {
         return false;
     }
-    centroid_ /= weightSum;
-
-    Eigen::Matrix3d covariance(Eigen::Matrix3d::Zero());
+    const point& shift = points[indices[0]];
+    scalar W = 0;
+    vector sum(Zero);
+    scalar xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
     forAll(indices, i)
     {
-        const vector d(points[indices[i]] - centroid_);
-        const Eigen::Vector3d e(d.x(), d.y(), d.z());
-        covariance.noalias() += weights[i]*e*e.transpose();
+        const vector d(points[indices[i]] - shift);
+        const scalar w = weights[i];
+        W += w;
+        sum += w*d;
+        xx += w*d.x()*d.x();
+        xy += w*d.x()*d.y();
+        xz += w*d.x()*d.z();
+        yy += w*d.y()*d.y();
+        yz += w*d.y()*d.z();
+        zz += w*d.z()*d.z();
     }
+    if (!(W > 0))
+    {
+        return false;
+    }
+    const vector c(sum/W);
+    centroid_ = shift + c;
+
+    Eigen::Matrix3d covariance;
+    covariance <<
+        xx - W*c.x()*c.x(), xy - W*c.x()*c.y(), xz - W*c.x()*c.z(),
+        xy - W*c.x()*c.y(), yy - W*c.y()*c.y(), yz - W*c.y()*c.z(),
+        xz - W*c.x()*c.z(), yz - W*c.y()*c.z(), zz - W*c.z()*c.z();
     if (!covariance.allFinite())
     {
         return false;
     }
 
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+    solver.computeDirect(covariance);
     const Eigen::Vector3d& l = solver.eigenvalues();
     const Eigen::Matrix3d& e = solver.eigenvectors();
     eigenvalues_ = vector(l(0), l(1), l(2));

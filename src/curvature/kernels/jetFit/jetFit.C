@@ -28,29 +28,68 @@ void monomials
     scalar* dv = nullptr
 )
 {
-    scalar up[Foam::jetFit::maxDegree + 1];
-    scalar vp[Foam::jetFit::maxDegree + 1];
-    up[0] = 1;
-    vp[0] = 1;
-    for (label k = 1; k <= degree; ++k)
+    phi[0] = 1;
+    phi[1] = u;
+    phi[2] = v;
+    phi[3] = u*u;
+    phi[4] = u*v;
+    phi[5] = v*v;
+    if (degree >= 3)
     {
-        up[k] = up[k - 1]*u;
-        vp[k] = vp[k - 1]*v;
+        phi[6] = phi[3]*u;
+        phi[7] = phi[3]*v;
+        phi[8] = phi[4]*v;
+        phi[9] = phi[5]*v;
+    }
+    if (degree >= 4)
+    {
+        phi[10] = phi[6]*u;
+        phi[11] = phi[6]*v;
+        phi[12] = phi[7]*v;
+        phi[13] = phi[8]*v;
+        phi[14] = phi[9]*v;
+    }
+    if (!du)
+    {
+        return;
     }
 
-    label j = 0;
-    for (label g = 0; g <= degree; ++g)
+    // d/du u^p v^q = p u^(p-1) v^q, d/dv = q u^p v^(q-1)
+    du[0] = 0;
+    du[1] = 1;
+    du[2] = 0;
+    du[3] = 2*u;
+    du[4] = v;
+    du[5] = 0;
+    dv[0] = 0;
+    dv[1] = 0;
+    dv[2] = 1;
+    dv[3] = 0;
+    dv[4] = u;
+    dv[5] = 2*v;
+    if (degree >= 3)
     {
-        for (label q = 0; q <= g; ++q, ++j)
-        {
-            const label p = g - q;
-            phi[j] = up[p]*vp[q];
-            if (du)
-            {
-                du[j] = p ? p*up[p - 1]*vp[q] : 0;
-                dv[j] = q ? q*up[p]*vp[q - 1] : 0;
-            }
-        }
+        du[6] = 3*phi[3];
+        du[7] = 2*phi[4];
+        du[8] = phi[5];
+        du[9] = 0;
+        dv[6] = 0;
+        dv[7] = phi[3];
+        dv[8] = 2*phi[4];
+        dv[9] = 3*phi[5];
+    }
+    if (degree >= 4)
+    {
+        du[10] = 4*phi[6];
+        du[11] = 3*phi[7];
+        du[12] = 2*phi[8];
+        du[13] = phi[9];
+        du[14] = 0;
+        dv[10] = 0;
+        dv[11] = phi[6];
+        dv[12] = 2*phi[7];
+        dv[13] = 3*phi[8];
+        dv[14] = 4*phi[9];
     }
 }
 
@@ -90,8 +129,9 @@ const scalar scoreWeight[3] = {2, ::sqrt(2.0), 2};
 constexpr scalar floorCoefficient = 1e-20;
 
 //- Relative size of a diagonal entry of R below which the column is
-//  dependent on the previous ones
-constexpr scalar rankTolerance = 1e-10;
+//  dependent on the previous ones (the normal equations resolve R to
+//  sqrt(machine epsilon) of its largest entry)
+constexpr scalar rankTolerance = 1e-7;
 
 } // End anonymous namespace
 
@@ -121,16 +161,29 @@ bool Foam::jetFit::factorise
     const label degree
 )
 {
-    samples_.clear();
-    weights_.clear();
+    FixedList<scalar, jetFit::maxRing + 1> roots;
+    forAll(roots, ring)
+    {
+        roots[ring] = ::sqrt(ringWeights_[ring]);
+    }
+    samples_.setSize(points.size());
+    weights_.setSize(points.size());
+    weightRoots_.setSize(points.size());
+    label n = 0;
     forAll(points, i)
     {
-        if (rings[i] <= maxRing && ringWeights_[rings[i]] > 0)
+        const label ring = rings[i];
+        if (ring <= maxRing && ringWeights_[ring] > 0)
         {
-            samples_.append(i);
-            weights_.append(ringWeights_[rings[i]]);
+            samples_[n] = i;
+            weights_[n] = ringWeights_[ring];
+            weightRoots_[n] = roots[ring];
+            ++n;
         }
     }
+    samples_.setSize(n);
+    weights_.setSize(n);
+    weightRoots_.setSize(n);
     return label(samples_.size()) >= nCoefficients(degree);
 }
 
@@ -161,78 +214,93 @@ bool Foam::jetFit::assemble(const UList<point>& points, const label degree)
     u_.setSize(n);
     v_.setSize(n);
     z_.setSize(n);
-    factor_.setSize(n*M);
-    rotatedHeights_.setSize(n);
-    diagonal_.setSize(M);
+    heights_.setSize(n);
+    monomials_.setSize(n*M);
+    upper_.setSize(M*M);
+    rhs_.setSize(M);
     inverseR_.setSize(M*M);
     inverseR_ = 0;
 
-    const tensor& R = frame_.axes();
+    // Local coordinates and the weighted monomials B (column-major,
+    // n x M); the frame's rows scaled by 1/s: one multiplication per
+    // coordinate
+    const tensor R(frame_.axes()/scale_);
+    scalar* B = monomials_.data();
     scalar phi[nCoefficients(maxDegree)];
     for (label i = 0; i < n; ++i)
     {
-        const vector q(R & ((points[samples_[i]] - origin_)/scale_));
+        const vector q(R & (points[samples_[i]] - origin_));
         u_[i] = q.x();
         v_[i] = q.y();
         z_[i] = q.z();
-        const scalar root = ::sqrt(weights_[i]);
         monomials(degree, q.x(), q.y(), phi);
-        for (label j = 0; j < M; ++j)
+        const scalar root = weightRoots_[i];
+        for (label k = 0; k < M; ++k)
         {
-            factor_[j*n + i] = root*phi[j];
+            B[k*n + i] = root*phi[k];
         }
-        rotatedHeights_[i] = root*q.z();
+        heights_[i] = root*q.z();
     }
 
-    // Householder QR, applied to the heights on the way
-    typedef Eigen::Map<Eigen::VectorXd> mapped;
-    mapped y(rotatedHeights_.data(), n);
-    scalar largest = 0;
+    // The normal equations N a = g: N = B^T B (upper triangle), g = B^T y
+    // (weighted heights y), by columns
+    typedef Eigen::Map<const Eigen::VectorXd> column;
+    const column y(heights_.cdata(), n);
+    scalar* N = upper_.data();
     for (label k = 0; k < M; ++k)
     {
-        mapped x(factor_.data() + k*n + k, n - k);
-        const scalar xNorm = x.norm();
-        const scalar alpha = x(0) > 0 ? -xNorm : xNorm;
-        diagonal_[k] = alpha;
-        largest = max(largest, mag(alpha));
-        if (!(mag(alpha) > rankTolerance*largest))
+        const column bk(B + k*n, n);
+        for (label j = 0; j <= k; ++j)
+        {
+            N[k*M + j] = column(B + j*n, n).dot(bk);
+        }
+        rhs_[k] = bk.dot(y);
+    }
+
+    // Cholesky N = R^T R in place (R upper, column-major); a column
+    // whose pivot is round-off of the previous ones ends the rank
+    scalar largest = 0;
+    for (label j = 0; j < M; ++j)
+    {
+        scalar* cj = N + j*M;
+        for (label i = 0; i < j; ++i)
+        {
+            const scalar* ci = N + i*M;
+            scalar s = cj[i];
+            for (label k = 0; k < i; ++k)
+            {
+                s -= ci[k]*cj[k];
+            }
+            cj[i] = s/ci[i];
+        }
+        scalar pivot = cj[j];
+        for (label k = 0; k < j; ++k)
+        {
+            pivot -= sqr(cj[k]);
+        }
+        const scalar diagonal = pivot > 0 ? ::sqrt(pivot) : 0;
+        largest = max(largest, diagonal);
+        if (!(diagonal > rankTolerance*largest) || !std::isfinite(diagonal))
         {
             break;
         }
-        rank_ = k + 1;
-
-        x(0) -= alpha;
-        const scalar beta = 1/x.squaredNorm();
-        for (label j = k + 1; j < M; ++j)
-        {
-            mapped column(factor_.data() + j*n + k, n - k);
-            column -= (2*beta*x.dot(column))*x;
-        }
-        mapped tail(rotatedHeights_.data() + k, n - k);
-        tail -= (2*beta*x.dot(tail))*x;
-    }
-    if (!std::isfinite(y.squaredNorm()))
-    {
-        rank_ = 0;
+        cj[j] = diagonal;
+        rank_ = j + 1;
     }
 
-    // R^-1 of the leading rank_ columns, by back substitution; R(i, j)
-    // (i < j) is factor_(i, j), R(k, k) the diagonal
-    const auto Rij = [this, n](const label i, const label j)
-    {
-        return i == j ? diagonal_[i] : factor_[j*n + i];
-    };
+    // R^-1 of the leading rank_ columns, by back substitution
     for (label j = 0; j < rank_; ++j)
     {
-        inverseR_[j*M + j] = 1/diagonal_[j];
+        scalar* inverse = inverseR_.data() + j*M;
+        inverse[j] = 1/N[j*M + j];
         for (label i = j - 1; i >= 0; --i)
         {
             scalar s = 0;
             for (label k = i + 1; k <= j; ++k)
             {
-                s += Rij(i, k)*inverseR_[j*M + k];
+                s += N[k*M + i]*inverse[k];
             }
-            inverseR_[j*M + i] = -s/diagonal_[i];
+            inverse[i] = -s/N[i*M + i];
         }
     }
 
@@ -336,21 +404,19 @@ bool Foam::jetFit::solve(const label degree, jetFitResult& result) const
         return false;
     }
 
-    // a = R^-1 (Q^T y)
+    // a = R^-1 R^-T g, and the residuals
     scalar* a = result.coefficients.data();
-    for (label i = 0; i < m; ++i)
-    {
-        scalar s = 0;
-        for (label k = i; k < m; ++k)
-        {
-            s += inverseR_[k*M + i]*rotatedHeights_[k];
-        }
-        a[i] = s;
-    }
+    normalSolve(m, rhs_.cdata(), a);
     scalar rss = 0;
-    for (label i = m; i < n; ++i)
+    const scalar* B = monomials_.cdata();
+    for (label i = 0; i < n; ++i)
     {
-        rss += sqr(rotatedHeights_[i]);
+        scalar fitted = 0;
+        for (label j = 0; j < m; ++j)
+        {
+            fitted += B[j*n + i]*a[j];
+        }
+        rss += sqr(heights_[i] - fitted);
     }
     result.rss = rss;
 
@@ -379,14 +445,11 @@ bool Foam::jetFit::solve(const label degree, jetFitResult& result) const
     scalar normInverse = 0;
     for (label j = 0; j < m; ++j)
     {
-        scalar columnR = mag(diagonal_[j]);
+        scalar columnR = 0;
         scalar columnInverse = 0;
-        for (label i = 0; i < j; ++i)
-        {
-            columnR += mag(factor_[j*n + i]);
-        }
         for (label i = 0; i <= j; ++i)
         {
+            columnR += mag(upper_[j*M + i]);
             columnInverse += mag(inverseR_[j*M + i]);
         }
         normR = max(normR, columnR);

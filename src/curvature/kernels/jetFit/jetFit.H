@@ -33,9 +33,14 @@ Description
        distance of the samples from the centre p_0 (preconditioning; the
        result does not depend on s);
     -# the weighted least-squares fit of z = sum_{i+j<=d} a_ij u^i v^j
-       (d = 2, 3 or 4; (d + 1)(d + 2)/2 coefficients), by Householder QR of
-       the weighted monomial matrix B; one factorisation of degree d gives
-       every lower degree too (the leading columns);
+       (d = 2, 3 or 4; (d + 1)(d + 2)/2 coefficients) by the normal
+       equations B^T B a = B^T y (B the weighted monomials, y the weighted
+       heights) and their Cholesky factor R; one factorisation of degree d
+       gives every lower degree too (its leading block).  In the scaled
+       coordinates the monomials' condition is small (measured up to 160
+       on 19-point neighbourhoods at degree 4), so the squared condition of
+       the normal equations costs under five of sixteen digits, and the
+       residuals are taken explicitly (not as y^T y - g^T a, which cancels);
     -# the shape operator of the fitted graph above p_0's foot,
        f_u = a_10, f_v = a_01, f_uu = 2 a_20, f_uv = a_11, f_vv = 2 a_02
        (curvatureKernels::graphCurvature): H, K, k1 >= k2, the principal
@@ -202,9 +207,11 @@ private:
         //- Weight of the samples of each ring
         FixedList<scalar, maxRing + 1> ringWeights_;
 
-        //- Indices of the samples in the points, and their weights
+        //- Indices of the samples in the points, their weights and the
+        //  weights' roots
         DynamicList<label> samples_;
         DynamicList<scalar> weights_;
+        DynamicList<scalar> weightRoots_;
 
         covarianceFrame frame_;
 
@@ -227,13 +234,17 @@ private:
         DynamicList<scalar> v_;
         DynamicList<scalar> z_;
 
-        //- Householder QR of the weighted monomial matrix (column-major,
-        //  n x nColumns): R above the diagonal, the reflectors below
-        DynamicList<scalar> factor_;
-        DynamicList<scalar> diagonal_;
+        //- The weighted heights y and monomials B (n x nColumns,
+        //  column-major)
+        DynamicList<scalar> heights_;
+        DynamicList<scalar> monomials_;
 
-        //- Q^T y
-        DynamicList<scalar> rotatedHeights_;
+        //- The normal matrix's Cholesky factor R (B^T B = R^T R, upper
+        //  triangular, column-major)
+        DynamicList<scalar> upper_;
+
+        //- B^T y = sum w phi z
+        DynamicList<scalar> rhs_;
 
         //- R^-1 (nColumns x nColumns, column-major, upper triangular)
         DynamicList<scalar> inverseR_;
@@ -253,7 +264,7 @@ private:
             const label degree
         );
 
-        //- Local coordinates, monomial matrix, QR, R^-1
+        //- Local coordinates, monomials, normal equations, Cholesky, R^-1
         bool assemble(const UList<point>& points, const label degree);
 
         //- x = R^-1 R^-T b over the leading m coefficients

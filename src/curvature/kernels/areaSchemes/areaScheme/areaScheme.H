@@ -28,10 +28,11 @@ Description
         correctedVoronoi | obtuse: 1/2 to the obtuse vertex   | 2.17
         GAC              | obtuse: geometry-adaptive portions | 2.51, 2.62-2.64
         SGAC             | sigmoid blend of the two near 90 deg | 2.5.2
+        consistentGAC    | Voronoi, blended into normalised GAC parts above 90 deg (exact partition) | 2.41, 2.51, 2.62-2.64
     \endtable
 
     A scheme's optional coefficients are read from the sub-dictionary
-    \<scheme\>Coeffs (only SGAC has any).
+    \<scheme\>Coeffs (SGAC and consistentGAC have some).
 
 SourceFiles
     areaScheme.C

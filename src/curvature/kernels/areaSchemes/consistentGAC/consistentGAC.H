@@ -34,6 +34,15 @@ Description
     points (the largest angle changes vertex only where two angles are
     equal and below 90 degrees, inside the Voronoi range).
 
+    The normalised GAC parts are positive (the denominators of eqs.
+    2.62-2.64 are, and the subtracted term of 2.64 is negative for an
+    obtuse C), so every part is positive from 90 + width degrees on.
+    Inside the blend a needle triangle's Voronoi part can be negative, as
+    in voronoi: a wider blend keeps more of Voronoi's accuracy (the signed
+    parts are exact for points on a sphere) and more of its negative
+    parts; the default 30 degrees reaches the normalised GAC parts at 120
+    degrees, the angles of hanging-node polygons' fans.
+
 Usage
     \verbatim
     scheme  consistentGAC;
