@@ -5,11 +5,13 @@
     source etc/bashrc && python3 tests/benchmarks/jetFit/run.py [--repeat 5]
     source etc/bashrc && python3 tests/benchmarks/jetFit/run.py --smoke
 
-On the same neighbourhoods (the 2- and 3-ring of every point) of two torus
-meshes (R = 2, r = 1, 174 x 58 points, about 10^4: structured triangles,
-and the same with every point moved along the surface by up to 0.3 of a
-cell in each parameter, so that the samples are irregular; every point on
-the exact torus), the median time per point of CGAL's fit and of ours at
+On the same neighbourhoods (the 2- and 3-ring of every point) of three
+torus meshes (R = 2, r = 1, 174 x 58 points, about 10^4: structured
+triangles; the same with every point moved along the surface by up to 0.3
+of a cell in each parameter, so that the samples are irregular, every point
+on the exact torus; and that one with Gaussian noise of 0.1 % of the mean
+edge length per coordinate, the analytic values taken where the noisy
+point's distance to the axis says), the median time per point of CGAL's fit and of ours at
 the same degree and rings, value only and (ours) value and gradient, with
 the ratios from the same run, and the RMSE of k1^2 + k2^2 and of H against
 the analytic values, and the largest difference of the two H.  Also the
@@ -129,9 +131,14 @@ def main():
 
     build()
     faces = surfaces.torus_triangles(n_u, n_v).faces
+    jittered = torus_points(n_u, n_v, 0.3)
+    edges = np.array([np.linalg.norm(jittered[a] - jittered[b])
+                      for face in faces for a, b in zip(face, face[1:] + face[:1])])
+    noisy = jittered + 1e-3 * edges.mean() * np.random.default_rng(2).normal(
+        size=jittered.shape)
     meshes = [(f"torus {n_u}x{n_v} triangles", torus_points(n_u, n_v, 0)),
-              (f"the same, jittered 0.3 cell",
-               torus_points(n_u, n_v, 0.3))]
+              ("the same, jittered 0.3 cell", jittered),
+              ("jittered, noise 0.1 % of the edge length", noisy)]
     print(f"Machine: {platform.processor() or platform.machine()}, "
           + next((l.split(":", 1)[1].strip() for l in
                   open("/proc/cpuinfo") if l.startswith("model name")), "?")
