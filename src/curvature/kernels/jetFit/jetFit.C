@@ -197,20 +197,6 @@ bool Foam::jetFit::assemble(const UList<point>& points, const label degree)
     rank_ = 0;
     origin_ = points[0];
 
-    // Preconditioning scale: the weighted RMS distance from the centre
-    weightSum_ = 0;
-    scalar sumSqr = 0;
-    for (label i = 0; i < n; ++i)
-    {
-        weightSum_ += weights_[i];
-        sumSqr += weights_[i]*magSqr(points[samples_[i]] - origin_);
-    }
-    scale_ = ::sqrt(sumSqr/weightSum_);
-    if (!(scale_ > 0) || !std::isfinite(scale_))
-    {
-        return false;
-    }
-
     u_.setSize(n);
     v_.setSize(n);
     z_.setSize(n);
@@ -221,25 +207,42 @@ bool Foam::jetFit::assemble(const UList<point>& points, const label degree)
     inverseR_.setSize(M*M);
     inverseR_ = 0;
 
-    // Local coordinates and the weighted monomials B (column-major,
-    // n x M); the frame's rows scaled by 1/s: one multiplication per
-    // coordinate
-    const tensor R(frame_.axes()/scale_);
-    scalar* B = monomials_.data();
-    scalar phi[nCoefficients(maxDegree)];
+    // Local coordinates R (p - p_0), and the preconditioning scale s: the
+    // weighted RMS distance from the centre (a rotation keeps distances)
+    const tensor& R = frame_.axes();
+    weightSum_ = 0;
+    scalar sumSqr = 0;
     for (label i = 0; i < n; ++i)
     {
         const vector q(R & (points[samples_[i]] - origin_));
         u_[i] = q.x();
         v_[i] = q.y();
         z_[i] = q.z();
-        monomials(degree, q.x(), q.y(), phi);
+        weightSum_ += weights_[i];
+        sumSqr += weights_[i]*magSqr(q);
+    }
+    scale_ = ::sqrt(sumSqr/weightSum_);
+    if (!(scale_ > 0) || !std::isfinite(scale_))
+    {
+        return false;
+    }
+
+    // Scaled by 1/s, and the weighted monomials B (column-major, n x M)
+    const scalar inverseScale = 1/scale_;
+    scalar* B = monomials_.data();
+    scalar phi[nCoefficients(maxDegree)];
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar u = (u_[i] *= inverseScale);
+        const scalar v = (v_[i] *= inverseScale);
+        const scalar z = (z_[i] *= inverseScale);
+        monomials(degree, u, v, phi);
         const scalar root = weightRoots_[i];
         for (label k = 0; k < M; ++k)
         {
             B[k*n + i] = root*phi[k];
         }
-        heights_[i] = root*q.z();
+        heights_[i] = root*z;
     }
 
     // The normal equations N a = g: N = B^T B (upper triangle), g = B^T y
@@ -258,7 +261,9 @@ bool Foam::jetFit::assemble(const UList<point>& points, const label degree)
     }
 
     // Cholesky N = R^T R in place (R upper, column-major); a column
-    // whose pivot is round-off of the previous ones ends the rank
+    // whose pivot is round-off of the previous ones ends the rank.  The
+    // diagonal's reciprocals replace divisions in the inner loops.
+    scalar inverseDiagonal[nCoefficients(maxDegree)];
     scalar largest = 0;
     for (label j = 0; j < M; ++j)
     {
@@ -271,7 +276,7 @@ bool Foam::jetFit::assemble(const UList<point>& points, const label degree)
             {
                 s -= ci[k]*cj[k];
             }
-            cj[i] = s/ci[i];
+            cj[i] = s*inverseDiagonal[i];
         }
         scalar pivot = cj[j];
         for (label k = 0; k < j; ++k)
@@ -285,6 +290,7 @@ bool Foam::jetFit::assemble(const UList<point>& points, const label degree)
             break;
         }
         cj[j] = diagonal;
+        inverseDiagonal[j] = 1/diagonal;
         rank_ = j + 1;
     }
 
@@ -292,7 +298,7 @@ bool Foam::jetFit::assemble(const UList<point>& points, const label degree)
     for (label j = 0; j < rank_; ++j)
     {
         scalar* inverse = inverseR_.data() + j*M;
-        inverse[j] = 1/N[j*M + j];
+        inverse[j] = inverseDiagonal[j];
         for (label i = j - 1; i >= 0; --i)
         {
             scalar s = 0;
@@ -300,7 +306,7 @@ bool Foam::jetFit::assemble(const UList<point>& points, const label degree)
             {
                 s += N[k*M + i]*inverse[k];
             }
-            inverse[i] = -s/N[i*M + i];
+            inverse[i] = -s*inverseDiagonal[i];
         }
     }
 
