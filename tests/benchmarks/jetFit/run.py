@@ -17,8 +17,9 @@ the ratios from the same run, and the RMSE of k1^2 + k2^2 and of H against
 the analytic values, and the largest difference of the two H.  Also the
 adaptive blend (adaptiveJetFit over the 1-3 rings).  Prints a markdown
 table and the machine.  Builds tests/benchmarks/jetFit/Benchmark-jetFit
-with wmake (CGAL, Debian's libcgal-dev) if needed.  --smoke: a 24 x 8
-torus, one repetition (a few seconds once built).
+with wmake (CGAL, Debian's libcgal-dev; about 40 s once) if needed.
+--smoke: a 24 x 8 torus, one round of 0.01 s blocks (seconds once
+built).
 """
 
 import argparse
@@ -104,10 +105,11 @@ def build():
         raise SystemExit(proc.stdout[-3000:] + proc.stderr[-3000:])
 
 
-def run(path, repeat):
+def run(path, repeat, min_seconds):
     """Parsed RESULT and AGREE lines."""
     proc = subprocess.run(["Benchmark-jetFit", "-input", path, "-repeat",
-                           str(repeat)], capture_output=True, text=True)
+                           str(repeat), "-minSeconds", str(min_seconds)],
+                          capture_output=True, text=True)
     if proc.returncode != 0:
         raise SystemExit(proc.stdout + proc.stderr)
     results, agree = {}, {}
@@ -142,7 +144,10 @@ def main():
     print(f"Machine: {platform.processor() or platform.machine()}, "
           + next((l.split(":", 1)[1].strip() for l in
                   open("/proc/cpuinfo") if l.startswith("model name")), "?")
-          + f", {os.cpu_count()} cores; medians of {repeat} runs")
+          + f", {os.cpu_count()} cores, load average "
+          + " ".join(open("/proc/loadavg").read().split()[:3])
+          + f"; medians of {repeat} rounds, CGAL and ours one after the other"
+          " in each round")
     print()
     print("| Mesh | Degree | Rings | CGAL [us/pt] | jetFit [us/pt] "
           "| CGAL/jetFit | jetFit value+gradient [us/pt] | gradient/value "
@@ -155,7 +160,7 @@ def main():
         for name, points in meshes:
             path = os.path.join(work, "input.bin")
             write_input(path, points, faces, 3)
-            results, agree = run(path, repeat)
+            results, agree = run(path, repeat, 0.01 if args.smoke else 0.25)
             for ring in (2, 3):
                 for degree in (2, 3, 4):
                     c = results[(degree, ring, "CGAL")]

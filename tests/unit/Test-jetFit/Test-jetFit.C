@@ -517,6 +517,29 @@ static void checkExactness()
 }
 
 
+//- Relative changes of a result under a rigid motion Q
+static void printInvariance
+(
+    const string& what,
+    const jetFitResult& a,
+    const jetFitResult& b,
+    const tensor& Q
+)
+{
+    const scalar scale = mag(a.k1) + mag(a.k2);
+    Info<< "INVARIANCE " << what.c_str()
+        << " H " << mag(a.H - b.H)/scale
+        << " K " << mag(a.K - b.K)/sqr(scale)
+        << " k1 " << mag(a.k1 - b.k1)/scale
+        << " k2 " << mag(a.k2 - b.k2)/scale
+        << " residual " << mag(a.residual - b.residual)/a.residual
+        << " score " << mag(a.score - b.score)/a.score
+        << " normal " << mag((Q & a.normal) - b.normal)
+        << " direction1 " << 1 - mag((Q & a.direction1) & b.direction1)
+        << nl;
+}
+
+
 //- The same neighbourhood turned and moved by random rigid motions: H, K,
 //  k1, k2, the residual and the score unchanged, the normal and the
 //  principal directions turned with it, for every degree and for the
@@ -549,8 +572,16 @@ static void checkInvariance()
             const scalar angle = rng.position<scalar>(0, 3);
             // Rodrigues
             const vector k(axis/mag(axis));
-            const tensor Kx(0, -k.z(), k.y(), k.z(), 0, -k.x(), -k.y(), k.x(), 0);
-            const tensor Q(tensor::I + ::sin(angle)*Kx + (1 - ::cos(angle))*(Kx & Kx));
+            const tensor Kx
+            (
+                0, -k.z(), k.y(),
+                k.z(), 0, -k.x(),
+                -k.y(), k.x(), 0
+            );
+            const tensor Q
+            (
+                tensor::I + ::sin(angle)*Kx + (1 - ::cos(angle))*(Kx & Kx)
+            );
             const vector shift(rng.position<scalar>(-100, 100), 3.3, -17);
             const pointField moved((Q & points) + shift);
 
@@ -562,33 +593,16 @@ static void checkInvariance()
                 a.solve(degree, ra);
                 b.build(moved, rings, Q & n, 3, degree);
                 b.solve(degree, rb);
-                const scalar scale = mag(ra.k1) + mag(ra.k2);
-                Info<< "INVARIANCE " << surface.name << " degree " << degree
-                    << " H " << mag(ra.H - rb.H)/scale
-                    << " K " << mag(ra.K - rb.K)/sqr(scale)
-                    << " k1 " << mag(ra.k1 - rb.k1)/scale
-                    << " k2 " << mag(ra.k2 - rb.k2)/scale
-                    << " residual " << mag(ra.residual - rb.residual)/ra.residual
-                    << " score " << mag(ra.score - rb.score)/ra.score
-                    << " normal " << mag((Q & ra.normal) - rb.normal)
-                    << " direction1 " << 1 - mag((Q & ra.direction1) & rb.direction1)
-                    << nl;
+                printInvariance
+                (
+                    surface.name + " degree " + Foam::name(degree), ra, rb, Q
+                );
             }
             adaptiveJetFit a, b;
             adaptiveJetFitResult ra, rb;
             a.estimate(points, rings, n, ra);
             b.estimate(moved, rings, Q & n, rb);
-            const scalar scale = mag(ra.fit.k1) + mag(ra.fit.k2);
-            Info<< "INVARIANCE " << surface.name << " adaptive"
-                << " H " << mag(ra.fit.H - rb.fit.H)/scale
-                << " K " << mag(ra.fit.K - rb.fit.K)/sqr(scale)
-                << " k1 " << mag(ra.fit.k1 - rb.fit.k1)/scale
-                << " k2 " << mag(ra.fit.k2 - rb.fit.k2)/scale
-                << " residual " << mag(ra.fit.residual - rb.fit.residual)/ra.fit.residual
-                << " score " << mag(ra.fit.score - rb.fit.score)/ra.fit.score
-                << " normal " << mag((Q & ra.fit.normal) - rb.fit.normal)
-                << " direction1 " << 1 - mag((Q & ra.fit.direction1) & rb.fit.direction1)
-                << nl;
+            printInvariance(surface.name + " adaptive", ra.fit, rb.fit, Q);
         }
     }
 }

@@ -54,7 +54,8 @@ inline List<analyticSurface> testSurfaces()
 {
     const auto sphere = [](scalar t, scalar p)
     {
-        const scalar st = ::sin(t), ct = ::cos(t), sp = ::sin(p), cp = ::cos(p);
+        const scalar st = ::sin(t), ct = ::cos(t);
+        const scalar sp = ::sin(p), cp = ::cos(p);
         surfaceDerivatives d;
         d[0] = vector(st*cp, st*sp, ct);
         d[1] = vector(ct*cp, ct*sp, -st);
@@ -68,7 +69,8 @@ inline List<analyticSurface> testSurfaces()
     const auto torus = [](scalar u, scalar v)
     {
         const scalar R = 2, r = 1;
-        const scalar su = ::sin(u), cu = ::cos(u), sv = ::sin(v), cv = ::cos(v);
+        const scalar su = ::sin(u), cu = ::cos(u);
+        const scalar sv = ::sin(v), cv = ::cos(v);
         const scalar rho = R + r*cv;
         surfaceDerivatives d;
         d[0] = vector(rho*cu, rho*su, r*sv);
@@ -92,7 +94,8 @@ inline List<analyticSurface> testSurfaces()
     };
     const auto catenoid = [](scalar u, scalar t)
     {
-        const scalar ch = ::cosh(u), sh = ::sinh(u), ct = ::cos(t), st = ::sin(t);
+        const scalar ch = ::cosh(u), sh = ::sinh(u);
+        const scalar ct = ::cos(t), st = ::sin(t);
         surfaceDerivatives d;
         d[0] = vector(ch*ct, ch*st, u);
         d[1] = vector(sh*ct, sh*st, 1);

@@ -14,37 +14,57 @@ Class
 
 Description
     The degree (2-4) and neighbourhood (1-4 rings) of a jet fit chosen per
-    point from the data: a blend of the fits of every degree and ring that
-    has enough samples, each weighted by its error score (jetFit: the
-    estimated variance of the second fundamental form, from the residuals
-    and the conditioning),
+    point from the data: a blend of the fits (jetFit) of every degree and
+    ring set that has enough samples, each weighted by an estimate of its
+    mean squared error (MSE) of the second fundamental form,
     \verbatim
-        w_c = score_c^-beta / sum_c' score_c'^-beta
+        w_c = mse_c^-beta / sum_c' mse_c'^-beta              (beta = 2)
         H   = sum_c w_c H_c,   K = sum_c w_c K_c
+        mse_c  = V_c + P(D_c - t (V_ref + V_c), 0.1 V_c)     (t = 1)
     \endverbatim
-    (beta = 1: inverse-variance weighting).  Where the surface is clean a
-    high degree has the smallest residuals and wins; where it is noisy the
-    residuals are the noise, whatever the degree, and the smaller variance
-    of a low degree over more samples wins; a stretched or ill-conditioned
-    neighbourhood has a large (B^T B)^-1 and loses.
+    -# V_c, the variance: sigma^2 (4 V(a_20) + 2 V(a_11) + 4 V(a_02))
+       (jetFit's variance), with the noise estimate sigma^2 = RSS/(n - m)
+       of the ring set's top degree (the least model error of its fits);
+       it grows with noise, with poor conditioning (stretched or few
+       samples) and with the top degree's misfit;
+    -# the bias: D_c, the squared distance of the fit's second fundamental
+       form to a reference, 2 dH^2 + dK^2/(k1^2 + k2^2 + V_ref) (from H
+       and K: the ring sets' frames differ), the reference being the
+       inverse-variance mean of the highest degree's fits (the least
+       bias), less t times the variance of that distance;
+       P(x, e) = (x + sqrt(x^2 + e^2))/2 is a smooth positive part.
+    Where the surface is clean, the fits of a low degree are far from the
+    reference and those of the highest degree on the smallest rings have
+    the least residual: they win; where it is noisy, the distances are
+    within the variances, and the low degrees over many samples win by
+    their variance.  Measured on analytic surfaces with noise of 0, 0.1 %
+    and 1 % of the spacing (tests/test_jetFit.py), the blend's error of
+    k1^2 + k2^2 is within 2.5 times that of the best fixed degree and ring
+    for each case, where every fixed choice is more than 5 times off
+    somewhere.
 
     A fit is a candidate where its samples exceed its coefficients by at
-    least `redundancy` (default 3: the noise estimate RSS/(n - m) needs a
-    few degrees of freedom): degree 2 needs 9 samples, 3 needs 13, 4 needs
-    18 (a 1-ring of valence 8, a 2-ring of valence 6 for degree 4).  This
+    least `redundancy` (default 3: the noise estimate needs a few degrees
+    of freedom): degree 2 needs 9 samples, 3 needs 13, 4 needs 18 (a
+    1-ring of valence 8, a 2-ring of valence 6 for degree 4).  This
     depends on the rings' sizes (valence), not on positions.  Every ring
     set is fitted once at its highest candidate degree; the lower degrees
     come from the same factorisation.
 
     The blend is a smooth function of the points wherever each candidate
-    is (jetFit: simple smallest covariance eigenvalue), so the exact reverse
-    sweep is the sum of the candidates' (with dC/dscore from the weights'
-    derivative).  It is not differentiable where a candidate appears or
-    disappears: where a frame is rejected (covarianceFrame: no dominant
-    plane, or a normal nearly perpendicular to the orientation) or a
-    solve is rank-deficient.  k1, k2 follow from the blended H and K; the
-    normal and principal directions, residual, condition number, degree
-    and samples are the dominant candidate's (largest weight).
+    is (jetFit: a simple smallest covariance eigenvalue), so its exact
+    reverse sweep is the sum of the candidates' sweeps, seeded with dC/dH
+    and dC/dK through the weights, the variances (residuals and
+    conditioning), the distances and the reference.  It is not
+    differentiable where a candidate appears or disappears: where a frame
+    is rejected (covarianceFrame: no dominant plane, or a normal nearly
+    perpendicular to the orientation) or a solve is rank-deficient.
+    Where the fits are nearly exact the weights turn over displacements of
+    order 1e-6 of the spacing (the MSEs are squares of tiny biases): the
+    derivative is exact there but changes fast.  k1, k2 follow from the
+    blended H and K; the normal and principal directions, residual,
+    condition number, degree and samples are the dominant candidate's
+    (largest weight), the score its MSE.
 
 Usage
     \verbatim
@@ -156,7 +176,7 @@ public:
 
     // Constructors
 
-        //- beta = 2, threshold 1, redundancy 3
+        //- beta = 2, threshold t = 1, redundancy 3
         explicit adaptiveJetFit
         (
             const scalar exponent = 2,

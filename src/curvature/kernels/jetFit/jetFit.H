@@ -37,10 +37,12 @@ Description
        equations B^T B a = B^T y (B the weighted monomials, y the weighted
        heights) and their Cholesky factor R; one factorisation of degree d
        gives every lower degree too (its leading block).  In the scaled
-       coordinates the monomials' condition is small (measured up to 160
-       on 19-point neighbourhoods at degree 4), so the squared condition of
-       the normal equations costs under five of sixteen digits, and the
-       residuals are taken explicitly (not as y^T y - g^T a, which cancels);
+       coordinates the monomials are well conditioned (Test-jetFit
+       -check exactness prints the condition number: below 70 at degree
+       4), so the squared condition of the normal equations costs a few
+       of sixteen digits (the exactness test measures 1e-13); the
+       residuals are taken explicitly (not as y^T y - g^T a, which
+       cancels);
     -# the shape operator of the fitted graph above p_0's foot,
        f_u = a_10, f_v = a_01, f_uu = 2 a_20, f_uv = a_11, f_vv = 2 a_02
        (curvatureKernels::graphCurvature): H, K, k1 >= k2, the principal
@@ -78,15 +80,16 @@ Description
     frame's normal (a rotation by omega moves the local coordinates q_i by
     q_i x omega, so dC/domega = -sum q_i x dC/dq_i, and a rotation about
     the normal has no effect) and through covarianceFrame to the points.
-    The scale s and the tangents' choice are not differentiated: the
-    results do not depend on them.  It is the derivative of the smooth
-    function the fit is while the covariance's smallest eigenvalue is
-    simple and the samples' selection fixed (it depends on the rings
-    only, not on positions).
+    The scale s (but in the score's floor) and the tangents' choice are
+    not differentiated: the results do not depend on them.  It is the
+    derivative of the smooth function the fit is while the covariance's
+    smallest eigenvalue is simple and the samples' selection fixed (it
+    depends on the rings only, not on positions).
 
     Rejected (valid false, values zero): fewer samples than coefficients,
     a rejected frame (covarianceFrame), a rank-deficient system (a
-    diagonal entry of R below 1e-10 of the largest), non-finite input.
+    diagonal entry of R below 1e-7 of the largest: the normal equations
+    resolve R to the root of the machine epsilon), non-finite input.
 
 Usage
     \verbatim

@@ -11,10 +11,10 @@ Description
     libcurvature's jet fitting (jetFit, adaptiveJetFit) against CGAL's
     Monge_via_jet_fitting on the same neighbourhoods, side by side in one
     run: per degree (2-4) and ring (2, 3), the median over repeated rounds
-    (CGAL, ours, ours with the gradient, one after the other in each round)
-    of the time per point, value only and (ours) value and gradient, and the
-    errors of H and of k1^2 + k2^2 against the exact values that come with
-    the neighbourhoods.  Not a test: it asserts nothing.  Run by
+    (CGAL, ours, ours with the gradient, one after the other in each round,
+    each for at least 0.25 s) of the time per point, value only and (ours)
+    value and gradient, and the errors of H and of k1^2 + k2^2 against the
+    exact values that come with the neighbourhoods.  Not a test: it asserts nothing.  Run by
     tests/benchmarks/jetFit/run.py, which makes the neighbourhoods.
 
     Input (binary, native endianness): int32 number of points; per point
@@ -27,7 +27,7 @@ Description
     and per configuration the largest |H_ours - H_CGAL| (AGREE).
 
 Usage
-    Benchmark-jetFit -input <file> [-repeat 5]
+    Benchmark-jetFit -input <file> [-repeat 5] [-minSeconds 0.25]
 
 \*---------------------------------------------------------------------------*/
 
@@ -106,31 +106,53 @@ static List<neighbourhood> readNeighbourhoods(const fileName& file)
 
 //- The median wall-clock time of each function over repeated rounds, the
 //  functions run one after the other in every round (so that a change of
-//  the machine's load affects them alike)
+//  the machine's load affects them alike), each repeated within a round
+//  for at least a quarter of a second (calibrated on a first call), so
+//  that the short runs are not one time slice of a shared machine
+static scalar minimumSeconds = 0.25;
+
 static scalarList interleavedMedians
 (
     const label repeat,
     const List<std::function<void()>>& functions
 )
 {
-    List<scalarList> seconds(functions.size(), scalarList(repeat));
+    const auto seconds = [](const std::function<void()>& f, const label n)
+    {
+        const auto start = std::chrono::steady_clock::now();
+        for (label k = 0; k < n; ++k)
+        {
+            f();
+        }
+        return std::chrono::duration<scalar>
+        (
+            std::chrono::steady_clock::now() - start
+        ).count()/n;
+    };
+
+    labelList inner(functions.size());
+    forAll(functions, f)
+    {
+        inner[f] = max
+        (
+            1,
+            label(::ceil(minimumSeconds/max(seconds(functions[f], 1), 1e-9)))
+        );
+    }
+
+    List<scalarList> times(functions.size(), scalarList(repeat));
     for (label r = 0; r < repeat; ++r)
     {
         forAll(functions, f)
         {
-            const auto start = std::chrono::steady_clock::now();
-            functions[f]();
-            seconds[f][r] = std::chrono::duration<scalar>
-            (
-                std::chrono::steady_clock::now() - start
-            ).count();
+            times[f][r] = seconds(functions[f], inner[f]);
         }
     }
     scalarList medians(functions.size());
-    forAll(seconds, f)
+    forAll(times, f)
     {
-        std::sort(seconds[f].begin(), seconds[f].end());
-        medians[f] = seconds[f][repeat/2];
+        std::sort(times[f].begin(), times[f].end());
+        medians[f] = times[f][repeat/2];
     }
     return medians;
 }
@@ -181,7 +203,12 @@ int main(int argc, char *argv[])
     argList::noBanner();
     argList::addOption("input", "file", "Neighbourhoods (from run.py)");
     argList::addOption("repeat", "label", "Repetitions, median taken (5)");
+    argList::addOption
+    (
+        "minSeconds", "scalar", "Least time of a timed block (0.25)"
+    );
     argList args(argc, argv);
+    minimumSeconds = args.getOrDefault<scalar>("minSeconds", 0.25);
 
     const List<neighbourhood> data
     (
@@ -254,7 +281,10 @@ int main(int argc, char *argv[])
                     const neighbourhood& nb = data[i];
                     if
                     (
-                        fit.build(nb.points, nb.rings, nb.orientation, ring, degree)
+                        fit.build
+                        (
+                            nb.points, nb.rings, nb.orientation, ring, degree
+                        )
                      && fit.solve(degree, r)
                     )
                     {
@@ -277,7 +307,10 @@ int main(int argc, char *argv[])
                     const neighbourhood& nb = data[i];
                     if
                     (
-                        fit.build(nb.points, nb.rings, nb.orientation, ring, degree)
+                        fit.build
+                        (
+                            nb.points, nb.rings, nb.orientation, ring, degree
+                        )
                      && fit.solve(degree, r)
                     )
                     {
