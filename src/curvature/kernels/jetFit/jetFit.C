@@ -1,0 +1,688 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "jetFit.H"
+#include <Eigen/Core>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+using Foam::label;
+using Foam::scalar;
+
+//- The monomials u^(g-q) v^q (degree g = 0..d, q = 0..g) at (u, v) and,
+//  if du and dv are given, their derivatives
+void monomials
+(
+    const label degree,
+    const scalar u,
+    const scalar v,
+    scalar* phi,
+    scalar* du = nullptr,
+    scalar* dv = nullptr
+)
+{
+    phi[0] = 1;
+    phi[1] = u;
+    phi[2] = v;
+    phi[3] = u*u;
+    phi[4] = u*v;
+    phi[5] = v*v;
+    if (degree >= 3)
+    {
+        phi[6] = phi[3]*u;
+        phi[7] = phi[3]*v;
+        phi[8] = phi[4]*v;
+        phi[9] = phi[5]*v;
+    }
+    if (degree >= 4)
+    {
+        phi[10] = phi[6]*u;
+        phi[11] = phi[6]*v;
+        phi[12] = phi[7]*v;
+        phi[13] = phi[8]*v;
+        phi[14] = phi[9]*v;
+    }
+    if (!du)
+    {
+        return;
+    }
+
+    // d/du u^p v^q = p u^(p-1) v^q, d/dv = q u^p v^(q-1)
+    du[0] = 0;
+    du[1] = 1;
+    du[2] = 0;
+    du[3] = 2*u;
+    du[4] = v;
+    du[5] = 0;
+    dv[0] = 0;
+    dv[1] = 0;
+    dv[2] = 1;
+    dv[3] = 0;
+    dv[4] = u;
+    dv[5] = 2*v;
+    if (degree >= 3)
+    {
+        du[6] = 3*phi[3];
+        du[7] = 2*phi[4];
+        du[8] = phi[5];
+        du[9] = 0;
+        dv[6] = 0;
+        dv[7] = phi[3];
+        dv[8] = 2*phi[4];
+        dv[9] = 3*phi[5];
+    }
+    if (degree >= 4)
+    {
+        du[10] = 4*phi[6];
+        du[11] = 3*phi[7];
+        du[12] = 2*phi[8];
+        du[13] = phi[9];
+        du[14] = 0;
+        dv[10] = 0;
+        dv[11] = phi[6];
+        dv[12] = 2*phi[7];
+        dv[13] = 3*phi[8];
+        dv[14] = 4*phi[9];
+    }
+}
+
+
+//- Sum of c_j phi_j over m terms
+inline scalar combine(const label m, const scalar* c, const scalar* phi)
+{
+    scalar s = 0;
+    for (label j = 0; j < m; ++j)
+    {
+        s += c[j]*phi[j];
+    }
+    return s;
+}
+
+
+//- The jet's first and second derivatives from the coefficients
+//  (1, u, v, u^2, uv, v^2, ...)
+Foam::curvatureKernels::graphJet jetOf(const scalar* a)
+{
+    Foam::curvatureKernels::graphJet jet;
+    jet.fu = a[1];
+    jet.fv = a[2];
+    jet.fuu = 2*a[3];
+    jet.fuv = a[4];
+    jet.fvv = 2*a[5];
+    return jet;
+}
+
+
+//- Rows of (B^T B)^-1 that the score reads: (a_20, a_11, a_02) weighted so
+//  that sum_k g_k^T (B^T B)^-1 g_k = 4 V(a_20) + 2 V(a_11) + 4 V(a_02)
+constexpr label scoreIndex[3] = {3, 4, 5};
+const scalar scoreWeight[3] = {2, ::sqrt(2.0), 2};
+
+//- Floor of the score, times 1/s^2
+constexpr scalar floorCoefficient = 1e-20;
+
+//- Relative size of a diagonal entry of R below which the column is
+//  dependent on the previous ones (the normal equations resolve R to
+//  sqrt(machine epsilon) of its largest entry)
+constexpr scalar rankTolerance = 1e-7;
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::jetFit::jetFit()
+:
+    ringWeights_(1),
+    covarianceNormal_(true),
+    origin_(Zero),
+    scale_(1),
+    weightSum_(0),
+    degree_(0),
+    nColumns_(0),
+    rank_(0)
+{}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+bool Foam::jetFit::factorise
+(
+    const UList<point>& points,
+    const labelUList& rings,
+    const label maxRing,
+    const label degree
+)
+{
+    FixedList<scalar, jetFit::maxRing + 1> roots;
+    forAll(roots, ring)
+    {
+        roots[ring] = ::sqrt(ringWeights_[ring]);
+    }
+    samples_.setSize(points.size());
+    weights_.setSize(points.size());
+    weightRoots_.setSize(points.size());
+    label n = 0;
+    forAll(points, i)
+    {
+        const label ring = rings[i];
+        if (ring <= maxRing && ringWeights_[ring] > 0)
+        {
+            samples_[n] = i;
+            weights_[n] = ringWeights_[ring];
+            weightRoots_[n] = roots[ring];
+            ++n;
+        }
+    }
+    samples_.setSize(n);
+    weights_.setSize(n);
+    weightRoots_.setSize(n);
+    return label(samples_.size()) >= nCoefficients(degree);
+}
+
+
+bool Foam::jetFit::assemble(const UList<point>& points, const label degree)
+{
+    const label n = samples_.size();
+    const label M = nCoefficients(degree);
+    degree_ = degree;
+    nColumns_ = M;
+    rank_ = 0;
+    origin_ = points[0];
+
+    u_.setSize(n);
+    v_.setSize(n);
+    z_.setSize(n);
+    heights_.setSize(n);
+    monomials_.setSize(n*M);
+    upper_.setSize(M*M);
+    rhs_.setSize(M);
+    inverseR_.setSize(M*M);
+    inverseR_ = 0;
+
+    // Local coordinates R (p - p_0), and the preconditioning scale s: the
+    // weighted RMS distance from the centre (a rotation keeps distances)
+    const tensor& R = frame_.axes();
+    weightSum_ = 0;
+    scalar sumSqr = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        const vector q(R & (points[samples_[i]] - origin_));
+        u_[i] = q.x();
+        v_[i] = q.y();
+        z_[i] = q.z();
+        weightSum_ += weights_[i];
+        sumSqr += weights_[i]*magSqr(q);
+    }
+    scale_ = ::sqrt(sumSqr/weightSum_);
+    if (!(scale_ > 0) || !std::isfinite(scale_))
+    {
+        return false;
+    }
+
+    // Scaled by 1/s, and the weighted monomials B (column-major, n x M)
+    const scalar inverseScale = 1/scale_;
+    scalar* B = monomials_.data();
+    scalar phi[nCoefficients(maxDegree)];
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar u = (u_[i] *= inverseScale);
+        const scalar v = (v_[i] *= inverseScale);
+        const scalar z = (z_[i] *= inverseScale);
+        monomials(degree, u, v, phi);
+        const scalar root = weightRoots_[i];
+        for (label k = 0; k < M; ++k)
+        {
+            B[k*n + i] = root*phi[k];
+        }
+        heights_[i] = root*z;
+    }
+
+    // The normal equations N a = g: N = B^T B (upper triangle), g = B^T y
+    // (weighted heights y), by columns
+    typedef Eigen::Map<const Eigen::VectorXd> column;
+    const column y(heights_.cdata(), n);
+    scalar* N = upper_.data();
+    for (label k = 0; k < M; ++k)
+    {
+        const column bk(B + k*n, n);
+        for (label j = 0; j <= k; ++j)
+        {
+            N[k*M + j] = column(B + j*n, n).dot(bk);
+        }
+        rhs_[k] = bk.dot(y);
+    }
+
+    // Cholesky N = R^T R in place (R upper, column-major); a column
+    // whose pivot is round-off of the previous ones ends the rank.  The
+    // diagonal's reciprocals replace divisions in the inner loops.
+    scalar inverseDiagonal[nCoefficients(maxDegree)];
+    scalar largest = 0;
+    for (label j = 0; j < M; ++j)
+    {
+        scalar* cj = N + j*M;
+        for (label i = 0; i < j; ++i)
+        {
+            const scalar* ci = N + i*M;
+            scalar s = cj[i];
+            for (label k = 0; k < i; ++k)
+            {
+                s -= ci[k]*cj[k];
+            }
+            cj[i] = s*inverseDiagonal[i];
+        }
+        scalar pivot = cj[j];
+        for (label k = 0; k < j; ++k)
+        {
+            pivot -= sqr(cj[k]);
+        }
+        const scalar diagonal = pivot > 0 ? ::sqrt(pivot) : 0;
+        largest = max(largest, diagonal);
+        if (!(diagonal > rankTolerance*largest) || !std::isfinite(diagonal))
+        {
+            break;
+        }
+        cj[j] = diagonal;
+        inverseDiagonal[j] = 1/diagonal;
+        rank_ = j + 1;
+    }
+
+    // R^-1 of the leading rank_ columns, by back substitution
+    for (label j = 0; j < rank_; ++j)
+    {
+        scalar* inverse = inverseR_.data() + j*M;
+        inverse[j] = inverseDiagonal[j];
+        for (label i = j - 1; i >= 0; --i)
+        {
+            scalar s = 0;
+            for (label k = i + 1; k <= j; ++k)
+            {
+                s += N[k*M + i]*inverse[k];
+            }
+            inverse[i] = -s*inverseDiagonal[i];
+        }
+    }
+
+    return rank_ >= nCoefficients(2);
+}
+
+
+void Foam::jetFit::normalSolve
+(
+    const label m,
+    const scalar* b,
+    scalar* x
+) const
+{
+    const label M = nColumns_;
+    // w = R^-T b: w_i = sum_{k <= i} Rinv(k, i) b_k
+    scalar w[nCoefficients(maxDegree)];
+    for (label i = 0; i < m; ++i)
+    {
+        scalar s = 0;
+        for (label k = 0; k <= i; ++k)
+        {
+            s += inverseR_[i*M + k]*b[k];
+        }
+        w[i] = s;
+    }
+    // x = R^-1 w: x_i = sum_{k >= i} Rinv(i, k) w_k
+    for (label i = 0; i < m; ++i)
+    {
+        scalar s = 0;
+        for (label k = i; k < m; ++k)
+        {
+            s += inverseR_[k*M + i]*w[k];
+        }
+        x[i] = s;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::jetFit::build
+(
+    const UList<point>& points,
+    const labelUList& rings,
+    const vector& orientation,
+    const label maxRing,
+    const label degree
+)
+{
+    covarianceNormal_ = true;
+    rank_ = 0;
+    if (!factorise(points, rings, maxRing, degree))
+    {
+        return false;
+    }
+    if (!frame_.build(points, samples_, weights_, orientation))
+    {
+        return false;
+    }
+    return assemble(points, degree);
+}
+
+
+bool Foam::jetFit::buildInFrame
+(
+    const UList<point>& points,
+    const labelUList& rings,
+    const vector& frameNormal,
+    const vector& orientation,
+    const label maxRing,
+    const label degree
+)
+{
+    covarianceNormal_ = false;
+    rank_ = 0;
+    if (!factorise(points, rings, maxRing, degree))
+    {
+        return false;
+    }
+    if (!frame_.build(frameNormal, orientation))
+    {
+        return false;
+    }
+    return assemble(points, degree);
+}
+
+
+bool Foam::jetFit::solve(const label degree, jetFitResult& result) const
+{
+    result = jetFitResult();
+    result.degree = degree;
+    result.nSamples = samples_.size();
+    result.coefficients = scalar(0);
+
+    const label n = samples_.size();
+    const label m = nCoefficients(degree);
+    const label M = nColumns_;
+    if (degree < 2 || degree > degree_ || m > rank_)
+    {
+        return false;
+    }
+
+    // a = R^-1 R^-T g, and the residuals
+    scalar* a = result.coefficients.data();
+    normalSolve(m, rhs_.cdata(), a);
+    scalar rss = 0;
+    const scalar* B = monomials_.cdata();
+    for (label i = 0; i < n; ++i)
+    {
+        scalar fitted = 0;
+        for (label j = 0; j < m; ++j)
+        {
+            fitted += B[j*n + i]*a[j];
+        }
+        rss += sqr(heights_[i] - fitted);
+    }
+    result.rss = rss;
+
+    const curvatureKernels::graphJet jet(jetOf(a));
+    scalar H = 0;
+    scalar K = 0;
+    curvatureKernels::graphCurvature(jet, H, K);
+    scalar k1 = 0;
+    scalar k2 = 0;
+    vector normal, d1, d2;
+    curvatureKernels::graphPrincipalFrame(jet, H, K, k1, k2, normal, d1, d2);
+
+    const tensor& R = frame_.axes();
+    const scalar s = scale_;
+    result.H = H/s;
+    result.K = K/sqr(s);
+    result.k1 = k1/s;
+    result.k2 = k2/s;
+    result.normal = R.T() & normal;
+    result.direction1 = R.T() & d1;
+    result.direction2 = R.T() & d2;
+    result.residual = s*::sqrt(rss/weightSum_);
+
+    // ||R||_1 ||R^-1||_1 over the leading m columns
+    scalar normR = 0;
+    scalar normInverse = 0;
+    for (label j = 0; j < m; ++j)
+    {
+        scalar columnR = 0;
+        scalar columnInverse = 0;
+        for (label i = 0; i <= j; ++i)
+        {
+            columnR += mag(upper_[j*M + i]);
+            columnInverse += mag(inverseR_[j*M + i]);
+        }
+        normR = max(normR, columnR);
+        normInverse = max(normInverse, columnInverse);
+    }
+    result.conditionNumber = normR*normInverse;
+
+    // Score: RSS/(n - m) sum_k g_k^T (B^T B)^-1 g_k / s^2, and the floor;
+    // g_k^T (B^T B)^-1 g_k = |R^-T g_k|^2 = w_k^2 |row k of R^-1|^2
+    if (n > m)
+    {
+        scalar variance = 0;
+        for (label c = 0; c < 3; ++c)
+        {
+            const label k = scoreIndex[c];
+            scalar rowSqr = 0;
+            for (label j = k; j < m; ++j)
+            {
+                rowSqr += sqr(inverseR_[j*M + k]);
+            }
+            variance += sqr(scoreWeight[c])*rowSqr;
+        }
+        result.variance = variance;
+        result.score = rss/(n - m)*variance/sqr(s) + scoreFloor();
+    }
+    else
+    {
+        result.score = VGREAT;
+    }
+
+    result.valid =
+        std::isfinite(result.H) && std::isfinite(result.K)
+     && std::isfinite(result.score);
+    return result.valid;
+}
+
+
+Foam::scalar Foam::jetFit::scoreFloor() const
+{
+    return floorCoefficient/sqr(scale_);
+}
+
+
+Foam::jetFitSeed Foam::jetFit::seed
+(
+    const jetFitResult& result,
+    const scalar dCdH,
+    const scalar dCdK,
+    const scalar dCdScore
+) const
+{
+    jetFitSeed seed;
+    seed.fit = &result;
+    if (!result.valid)
+    {
+        return seed;
+    }
+
+    // H = H_s/s, K = K_s/s^2 through the shape operator
+    const scalar s = scale_;
+    const curvatureKernels::graphJet dJet
+    (
+        curvatureKernels::graphCurvatureAdjoint
+        (
+            jetOf(result.coefficients.cdata()), dCdH/s, dCdK/sqr(s)
+        )
+    );
+    seed.dCda[1] = dJet.fu;
+    seed.dCda[2] = dJet.fv;
+    seed.dCda[3] = 2*dJet.fuu;
+    seed.dCda[4] = dJet.fuv;
+    seed.dCda[5] = 2*dJet.fvv;
+
+    // score = rss/(n - m) variance/s^2 + floor
+    const label redundant = result.nSamples - nCoefficients(result.degree);
+    if (dCdScore != 0 && redundant > 0)
+    {
+        seed.dCdRss = dCdScore*result.variance/(redundant*sqr(s));
+        seed.dCdVariance = dCdScore*result.rss/(redundant*sqr(s));
+        seed.dCdFloor = dCdScore;
+    }
+    return seed;
+}
+
+
+void Foam::jetFit::adjoint
+(
+    const jetFitResult& result,
+    const scalar dCdH,
+    const scalar dCdK,
+    const scalar dCdScore,
+    const UList<point>& points,
+    UList<vector>& dCdx,
+    vector* dCdFrameNormal
+) const
+{
+    jetFitSeed one(seed(result, dCdH, dCdK, dCdScore));
+    adjoint(UList<jetFitSeed>(&one, 1), points, dCdx, dCdFrameNormal);
+}
+
+
+void Foam::jetFit::adjoint
+(
+    const UList<jetFitSeed>& seeds,
+    const UList<point>& points,
+    UList<vector>& dCdx,
+    vector* dCdFrameNormal
+) const
+{
+    const label n = samples_.size();
+
+    // dC/d(scaled local coordinates) of each sample
+    dq_.setSize(n);
+    dq_ = Zero;
+    scalar dCdFloor = 0;
+
+    scalar phi[nCoefficients(maxDegree)];
+    scalar du[nCoefficients(maxDegree)];
+    scalar dv[nCoefficients(maxDegree)];
+
+    for (const jetFitSeed& seed : seeds)
+    {
+        if (!seed.fit || !seed.fit->valid)
+        {
+            continue;
+        }
+        const jetFitResult& result = *seed.fit;
+        const label degree = result.degree;
+        const label m = nCoefficients(degree);
+        const scalar* a = result.coefficients.cdata();
+        dCdFloor += seed.dCdFloor;
+
+        // lambda = (B^T B)^-1 dC/da
+        scalar lambda[nCoefficients(maxDegree)];
+        normalSolve(m, seed.dCda.cdata(), lambda);
+
+        // mu_c = (B^T B)^-1 g_c for the variance sum
+        const bool varied = seed.dCdVariance != 0;
+        scalar mu[3][nCoefficients(maxDegree)];
+        if (varied)
+        {
+            for (label c = 0; c < 3; ++c)
+            {
+                scalar g[nCoefficients(maxDegree)] = {};
+                g[scoreIndex[c]] = scoreWeight[c];
+                normalSolve(m, g, mu[c]);
+            }
+        }
+
+        for (label i = 0; i < n; ++i)
+        {
+            const scalar w = weights_[i];
+            monomials(degree, u_[i], v_[i], phi, du, dv);
+
+            const scalar Pa = combine(m, a, phi);
+            const scalar PaU = combine(m, a, du);
+            const scalar PaV = combine(m, a, dv);
+            const scalar Pl = combine(m, lambda, phi);
+            const scalar PlU = combine(m, lambda, du);
+            const scalar PlV = combine(m, lambda, dv);
+            const scalar residual = z_[i] - Pa;
+
+            // dC/dB = r lambda^T - B lambda a^T, dC/dy = B lambda, with
+            // B_ij = sqrt(w_i) phi_j(u_i, v_i), y_i = sqrt(w_i) z_i;
+            // dRSS = 2 r^T dy - 2 r^T dB a (a is optimal)
+            const scalar rssFactor = 2*seed.dCdRss;
+            vector& d = dq_[i];
+            d.x() += w*(residual*(PlU - rssFactor*PaU) - Pl*PaU);
+            d.y() += w*(residual*(PlV - rssFactor*PaV) - Pl*PaV);
+            d.z() += w*(Pl + rssFactor*residual);
+
+            // dt = -2 sum_c (B mu_c)^T dB mu_c
+            if (varied)
+            {
+                for (label c = 0; c < 3; ++c)
+                {
+                    const scalar Pm = combine(m, mu[c], phi);
+                    const scalar f = 2*seed.dCdVariance*w*Pm;
+                    d.x() -= f*combine(m, mu[c], du);
+                    d.y() -= f*combine(m, mu[c], dv);
+                }
+            }
+        }
+    }
+
+    // To the points: q_i = R (p_i - p_0)/s; a rotation omega of the frame
+    // (local components) moves q_i by q_i x omega
+    const scalar s = scale_;
+    const tensor RT(frame_.axes().T());
+    vector torque(Zero);
+    vector dCdOrigin(Zero);
+    for (label i = 0; i < n; ++i)
+    {
+        torque -= vector(u_[i], v_[i], z_[i]) ^ dq_[i];
+        const vector dp((RT & dq_[i])/s);
+        dCdx[samples_[i]] += dp;
+        dCdOrigin -= dp;
+    }
+
+    // The floor 1e-20/s^2, s^2 = sum w_i |p_i - p_0|^2/sum w_i
+    if (dCdFloor != 0)
+    {
+        const scalar factor =
+            -dCdFloor*floorCoefficient/sqr(sqr(s))/weightSum_;
+        for (label i = 0; i < n; ++i)
+        {
+            const vector dp
+            (
+                factor*2*weights_[i]*(points[samples_[i]] - origin_)
+            );
+            dCdx[samples_[i]] += dp;
+            dCdOrigin -= dp;
+        }
+    }
+
+    dCdx[0] += dCdOrigin;
+
+    // The frame's normal turns by omega x e_z: dC/dn (local) = torque x e_z
+    const vector dCdNormal(RT & (torque ^ vector(0, 0, 1)));
+    if (covarianceNormal_)
+    {
+        frame_.adjoint(points, samples_, weights_, dCdNormal, dCdx);
+    }
+    else if (dCdFrameNormal)
+    {
+        *dCdFrameNormal += dCdNormal;
+    }
+}
+
+// ************************************************************************* //
