@@ -7,7 +7,6 @@ License
 
 #include "surfaceTopology.H"
 #include "curvatureFlags.H"
-#include "EdgeMap.H"
 #include "DynamicList.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -164,39 +163,87 @@ void Foam::surfaceTopology::addCentreTriangles
 
 void Foam::surfaceTopology::findEdges()
 {
-    EdgeMap<label> edgeIndex(2*faces_.size());
-    DynamicList<edge> edges(2*faces_.size());
-    faceEdges_.setSize(faces_.size());
+    // Each side (a, b), a != b, filed under its smaller point (compressed
+    // rows: no hashing, no allocation per edge), then numbered in the order
+    // of that point and, within it, of the side's first appearance
+    labelList nSides(nPoints_ + 1, Zero);
+    for (const face& f : faces_)
+    {
+        forAll(f, i)
+        {
+            const label a = f[i];
+            const label b = f.nextLabel(i);
+            if (a != b)
+            {
+                ++nSides[min(a, b) + 1];
+            }
+        }
+    }
+    for (label pointi = 0; pointi < nPoints_; ++pointi)
+    {
+        nSides[pointi + 1] += nSides[pointi];
+    }
+    labelList otherPoint(nSides[nPoints_]);
+    labelList sideOf(nSides[nPoints_]);
+    labelList fill(SubList<label>(nSides, nPoints_));
 
+    faceEdges_.setSize(faces_.size());
+    label nAllSides = 0;
     forAll(faces_, facei)
     {
         const face& f = faces_[facei];
         labelList& sides = faceEdges_[facei];
         sides.setSize(f.size());
         sides = -1;
-
         forAll(f, i)
         {
-            const edge e(f[i], f.nextLabel(i));
-            if (e.first() == e.second())
+            const label a = f[i];
+            const label b = f.nextLabel(i);
+            if (a != b)
             {
-                continue;
+                const label slot = fill[min(a, b)]++;
+                otherPoint[slot] = max(a, b);
+                sideOf[slot] = nAllSides + i;
             }
+        }
+        nAllSides += f.size();
+    }
 
-            auto iter = edgeIndex.cfind(e);
-            if (iter.found())
+    // The edge of every side, by its global side index
+    labelList sideEdge(nAllSides, -1);
+    DynamicList<edge> edges(nSides[nPoints_]/2 + 1);
+    for (label a = 0; a < nPoints_; ++a)
+    {
+        for (label s = nSides[a]; s < nSides[a + 1]; ++s)
+        {
+            label edgei = -1;
+            for (label t = nSides[a]; t < s; ++t)
             {
-                sides[i] = *iter;
+                if (otherPoint[t] == otherPoint[s])
+                {
+                    edgei = sideEdge[sideOf[t]];
+                    break;
+                }
             }
-            else
+            if (edgei < 0)
             {
-                sides[i] = edges.size();
-                edgeIndex.insert(e, edges.size());
-                edges.append(e);
+                edgei = edges.size();
+                edges.append(edge(a, otherPoint[s]));
             }
+            sideEdge[sideOf[s]] = edgei;
         }
     }
 
+    nAllSides = 0;
+    forAll(faces_, facei)
+    {
+        labelList& sides = faceEdges_[facei];
+        forAll(sides, i)
+        {
+            sides[i] = sideEdge[nAllSides + i];
+        }
+        nAllSides += sides.size();
+    }
     edges_.transfer(edges);
 }
 

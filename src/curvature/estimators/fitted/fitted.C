@@ -1,0 +1,268 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "fitted.H"
+#include "jetFit.H"
+#include "adaptiveJetFit.H"
+#include "curvatureEntries.H"
+#include "resetList.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace curvatureEstimators
+{
+    defineTypeNameAndDebug(fitted, 0);
+    addToRunTimeSelectionTable(curvatureEstimator, fitted, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::curvatureEstimators::fitted::fitted(const dictionary& dict)
+:
+    curvatureEstimator(dict),
+    nRings_(3),
+    degree_(0),
+    surface_(nullptr),
+    rings_(nullptr)
+{
+    const dictionary& coeffs = dict.subOrEmptyDict(typeName + "Coeffs");
+    curvatureEntries::check
+    (
+        coeffs, wordList({"rings", "degree"}), coeffs.name(), true
+    );
+    nRings_ = coeffs.getOrDefault<label>("rings", nRings_);
+    if (nRings_ < 1 || nRings_ > jetFit::maxRing)
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "rings " << nRings_ << " must be 1 to " << jetFit::maxRing
+            << exit(FatalIOError);
+    }
+    const word degree(coeffs.getOrDefault<word>("degree", "auto"));
+    if (degree != "auto")
+    {
+        const wordList valid({"auto", "2", "3", "4"});
+        if (!valid.found(degree))
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "degree " << degree << " must be one of "
+                << flatOutput(valid) << exit(FatalIOError);
+        }
+        degree_ = readLabel(degree);
+    }
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+bool Foam::curvatureEstimators::fitted::fitAt
+(
+    const label pointi,
+    const vector& orientation,
+    scalar& H,
+    scalar& K,
+    const scalar dCdH,
+    const scalar dCdK
+) const
+{
+    const surfaceNeighbourhoods& rings = *rings_;
+    const label first = rings.start(pointi);
+    const label n = rings.start(pointi + 1) - first;
+    const SubList<point> samples(entryPositions_, n, first);
+    const SubList<label> levels(rings.levels(), n, first);
+    const bool reverse = (dCdH != 0 || dCdK != 0);
+
+    if (degree_ == 0)
+    {
+        adaptiveJetFit blend;
+        adaptiveJetFitResult result;
+        if (!blend.estimate(samples, levels, orientation, result))
+        {
+            return false;
+        }
+        H = result.fit.H;
+        K = result.fit.K;
+        if (reverse)
+        {
+            SubList<vector> dCdSamples(dCdEntries_, n, first);
+            blend.adjoint(dCdH, dCdK, samples, dCdSamples);
+        }
+        return true;
+    }
+
+    jetFit fit;
+    jetFitResult result;
+    if
+    (
+        !fit.build(samples, levels, orientation, nRings_, degree_)
+     || !fit.solve(degree_, result)
+    )
+    {
+        return false;
+    }
+    H = result.H;
+    K = result.K;
+    if (reverse)
+    {
+        SubList<vector> dCdSamples(dCdEntries_, n, first);
+        fit.adjoint(result, dCdH, dCdK, 0, samples, dCdSamples);
+    }
+    return true;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::wordList Foam::curvatureEstimators::fitted::keywords() const
+{
+    return wordList({"estimator", typeName + "Coeffs"});
+}
+
+
+Foam::string Foam::curvatureEstimators::fitted::description() const
+{
+    return
+        "jet fits over " + Foam::name(nRings_) + " rings, degree "
+      + (degree_ ? Foam::name(degree_) : word("auto (the blend of 2-4)"));
+}
+
+
+void Foam::curvatureEstimators::fitted::accumulate
+(
+    const curvatureSurface& surface,
+    const surfaceGeometry& geometry,
+    const pointField& points,
+    fieldBundle&
+)
+{
+    surface_ = &surface;
+    const faceList& faces = surface.faces();
+    const label nPoints = surface.nPoints();
+    resetList(area_, nPoints);
+    resetList(normalSum_, nPoints);
+    resetList(degenerate_, nPoints);
+
+    // The barycentric parts of each face
+    forAll(faces, facei)
+    {
+        const face& f = faces[facei];
+        const scalar share = 1.0/f.size();
+        const scalar A = geometry.areas()[facei];
+        for (const label pointi : f)
+        {
+            if (!(A > 0))
+            {
+                degenerate_[pointi] += 1;
+                continue;
+            }
+            area_[pointi] += share*A;
+            normalSum_[pointi] += share*geometry.areaVectors()[facei];
+        }
+    }
+
+    // The neighbourhoods' positions: one exchange
+    rings_ = &surface.neighbourhoods(nRings_, points);
+    rings_->positions(points, entryPositions_);
+}
+
+
+void Foam::curvatureEstimators::fitted::curvatures
+(
+    const boolList& wanted,
+    scalarField& H,
+    scalarField& K
+) const
+{
+    const nodalCurvature& estimate = partialResult();
+    forAll(wanted, pointi)
+    {
+        if
+        (
+            wanted[pointi]
+        && !fitAt(pointi, estimate.normal[pointi], H[pointi], K[pointi])
+        )
+        {
+            // No fit: the base flags the point degenerate
+            H[pointi] = K[pointi] = std::numeric_limits<scalar>::quiet_NaN();
+        }
+    }
+}
+
+
+void Foam::curvatureEstimators::fitted::curvaturesAdjoint
+(
+    const boolList& wanted,
+    const scalarField& dCdH,
+    const scalarField& dCdK,
+    vectorField&,
+    scalarField&,
+    fieldBundle&
+) const
+{
+    // The orientation only picks the fit's side: no dC/dn_M.  Every copy
+    // of a point has its total dC/dH and dC/dK: the counting copy reverses
+    // the fit, once.
+    resetList(dCdEntries_, entryPositions_.size());
+    const boolList& counted = surface_->synchroniser().counted();
+    const nodalCurvature& estimate = result();
+    forAll(wanted, pointi)
+    {
+        if
+        (
+            wanted[pointi] && counted[pointi]
+         && (dCdH[pointi] != 0 || dCdK[pointi] != 0)
+        )
+        {
+            scalar H, K;
+            fitAt
+            (
+                pointi, estimate.normal[pointi], H, K,
+                dCdH[pointi], dCdK[pointi]
+            );
+        }
+    }
+}
+
+
+void Foam::curvatureEstimators::fitted::accumulateAdjoint
+(
+    const curvatureSurface& surface,
+    const surfaceGeometry& geometry,
+    const pointField& points,
+    const scalarField& dCdArea,
+    const vectorField& dCdNormalSum,
+    vectorField& dCdx
+) const
+{
+    // The faces' parts: A_M += |S_f|/n, N_M += S_f/n
+    const faceList& faces = surface.faces();
+    forAll(faces, facei)
+    {
+        const face& f = faces[facei];
+        const scalar A = geometry.areas()[facei];
+        if (!(A > 0))
+        {
+            continue;
+        }
+        const vector& S = geometry.areaVectors()[facei];
+        vector dCdS(Zero);
+        for (const label pointi : f)
+        {
+            dCdS += dCdArea[pointi]*S/A + dCdNormalSum[pointi];
+        }
+        surfaceGeometry::areaVectorAdjoint(f, points, dCdS/f.size(), dCdx);
+    }
+
+    // The fits, through the neighbourhoods' positions
+    rings_->addPositionsAdjoint(dCdEntries_, dCdx);
+}
+
+// ************************************************************************* //

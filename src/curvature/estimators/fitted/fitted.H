@@ -1,0 +1,186 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+    This file is part of libcurvature, which links to OpenFOAM.  It is free
+    software: you can redistribute it and/or modify it under the terms of the
+    GNU General Public License as published by the Free Software Foundation,
+    either version 3 of the License, or (at your option) any later version.
+
+Class
+    Foam::curvatureEstimators::fitted
+
+Description
+    Nodal curvature from a local polynomial (jet) fit of the surface: at
+    each point the positions of its k-ring neighbourhood (surfaceNeighbour-
+    hoods: the same points in serial and in any decomposition, mirrored
+    across symmetry planes, continued across cyclics) are fitted by a
+    graph over the point's covariance frame (jetFit), and H and K are those
+    of the fitted graph (graphCurvature).  The points of the patch are
+    sampled as they are: a snapped hanging node or a polygon's point is
+    just another sample.
+
+    With degree auto (the default) the fit is the blend of every degree
+    (2-4) and ring set (1 to rings) that has enough samples, weighted by
+    each fit's estimated mean squared error (adaptiveJetFit): high order
+    where the surface is clean, many samples where it is noisy.  A fixed
+    degree fits that degree over the rings given.
+
+    A_M and N_M (the node's area and the orientation of the fit's normal,
+    and what the base class needs for the checks, sections and outputs)
+    are the barycentric parts of the faces, S_f/n and |S_f|/n to each of
+    a face's n points.  The reverse sweep is exact: the adjoint of the
+    fits (jetFit, adaptiveJetFit), of the neighbourhoods' positions (their
+    mirrors and transforms) and of the face parts; each point's fit is
+    reversed by the copy that counts it.
+
+Usage
+    \verbatim
+    estimator       fitted;
+    fittedCoeffs
+    {
+        rings       3;      // 1-4
+        degree      auto;   // auto, 2, 3 or 4
+    }
+    \endverbatim
+
+    \table
+        Property   | Description                              | Required | Default
+        rings      | the largest ring of a neighbourhood (1-4) | no      | 3
+        degree     | auto (the blend) or a fixed degree 2-4    | no      | auto
+    \endtable
+
+SourceFiles
+    fitted.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef curvatureEstimators_fitted_H
+#define curvatureEstimators_fitted_H
+
+#include "curvatureEstimator.H"
+#include "surfaceNeighbourhoods.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace curvatureEstimators
+{
+
+/*---------------------------------------------------------------------------*\
+                           Class fitted Declaration
+\*---------------------------------------------------------------------------*/
+
+class fitted
+:
+    public curvatureEstimator
+{
+    // Private Data
+
+        //- The largest ring of a neighbourhood
+        label nRings_;
+
+        //- The fit's degree; 0 for the blend of every degree
+        label degree_;
+
+
+    // The last estimate()
+
+        //- Its surface and the neighbourhoods (which the surface keeps)
+        const curvatureSurface* surface_;
+        const surfaceNeighbourhoods* rings_;
+
+        //- The positions of every point's neighbourhood entries
+        pointField entryPositions_;
+
+        //- dC/d(entry position) of the last gradient()
+        mutable vectorField dCdEntries_;
+
+
+    // Private Member Functions
+
+        //- The fit at point i; false where it has none.  With dCdH or
+        //  dCdK nonzero its adjoint is added to dCdEntries_ too.
+        bool fitAt
+        (
+            const label pointi,
+            const vector& orientation,
+            scalar& H,
+            scalar& K,
+            const scalar dCdH = 0,
+            const scalar dCdK = 0
+        ) const;
+
+
+protected:
+
+    // What the estimator provides (curvatureEstimator)
+
+        virtual void accumulate
+        (
+            const curvatureSurface& surface,
+            const surfaceGeometry& geometry,
+            const pointField& points,
+            fieldBundle& ownSums
+        );
+
+        virtual void curvatures
+        (
+            const boolList& wanted,
+            scalarField& H,
+            scalarField& K
+        ) const;
+
+        virtual void curvaturesAdjoint
+        (
+            const boolList& wanted,
+            const scalarField& dCdH,
+            const scalarField& dCdK,
+            vectorField& dCdUnitNormal,
+            scalarField& dCdArea,
+            fieldBundle& dCdOwnSums
+        ) const;
+
+        virtual void accumulateAdjoint
+        (
+            const curvatureSurface& surface,
+            const surfaceGeometry& geometry,
+            const pointField& points,
+            const scalarField& dCdArea,
+            const vectorField& dCdNormalSum,
+            vectorField& dCdx
+        ) const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("fitted");
+
+
+    // Constructors
+
+        explicit fitted(const dictionary& dict);
+
+
+    // Member Functions
+
+        virtual wordList keywords() const;
+
+        virtual string description() const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace curvatureEstimators
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
