@@ -11,9 +11,11 @@ cannot re-read the pointDisplacement it wrote, so the second piece starts
 from 0.orig at time 0.5; the wall's points are prescribed, so its
 geometry is the restart's.)  The numbers a picture shows are read back
 from the command's --data file and compared with the .dat files, the
-fields and the .vtp read by the tests' own readers (foamcase).  OpenFOAM's
-VTK writer stores Float32: values from a .vtp agree with the fields, the
-.dat and the csv to FLOAT32 relative, the others exactly.
+fields and the .vtp read by the tests' own readers (foamcase).  The .vtp
+holds 17 significant digits (Float64), as the csv does: values from a .vtp
+agree with the csv exactly, with the fields to their 12 digits
+(writePrecision 12 of the tutorial: FIELD_DIGITS relative) and with the
+.dat's statistics to their 7 (DAT_DIGITS); the others exactly.
 """
 
 import os
@@ -28,8 +30,10 @@ import surfaces
 from foamcase import REPO_DIR, read_dat, read_patch_field, run
 
 PLOT = os.path.join(REPO_DIR, "bin", "curvaturePlot")
-#: Float32's relative rounding (2^-23), the .vtp's precision
-FLOAT32 = 2.0**-23
+#: The relative rounding of the tutorial's fields (writePrecision 12)
+FIELD_DIGITS = 1e-11
+#: The relative rounding of the .dat's statistics (7 significant digits)
+DAT_DIGITS = 5e-7
 
 TIMES = [f"{0.05 * k:.2f}".rstrip("0").rstrip(".") for k in range(22)]
 
@@ -170,16 +174,16 @@ def test_history_sources(moving_run, tmp_path):
 def test_wall_from_vtp_and_fields(moving_run, tmp_path, env):
     """At time 0.25 the case's field curvature:totalCurvature, plotted, is
     the field's values read by foamcase (exactly), and so are the .vtp's
-    face values (to FLOAT32); the largest point value of the .vtp is the
-    .dat's max(totalCurvature) at 0.25; the face centres of both are the
-    moved wall's."""
+    face values (to the field's 12 digits: the .vtp has 17); the largest
+    point value of the .vtp is the .dat's max(totalCurvature) at 0.25 (to
+    its 7 digits); the face centres of both are the moved wall's."""
     vtp = os.path.join(moving_run, "postProcessing", "curvature", "0.25",
                        "patchCurvature.vtp")
     field = read_patch_field(os.path.join(moving_run, "0.25",
                                           "curvature:totalCurvature"),
                              "walls")
     results = {}
-    for source, options, rtol in ((vtp, [], FLOAT32),
+    for source, options, rtol in ((vtp, [], FIELD_DIGITS),
                                   (moving_run, ["--time", "0.25"], 0)):
         png, data = tmp_path / "wall.png", tmp_path / "wall.csv"
         code, out = curvature_plot("wall", source, "-o", png, "--data", data,
@@ -192,7 +196,7 @@ def test_wall_from_vtp_and_fields(moving_run, tmp_path, env):
         np.testing.assert_allclose(rows[:, 3], field, rtol=rtol, atol=0)
         results[source] = rows
     np.testing.assert_allclose(results[vtp][:, :3], results[moving_run][:, :3],
-                               rtol=0, atol=4 * FLOAT32)
+                               rtol=0, atol=3 * FIELD_DIGITS)
     radius = np.linalg.norm(results[vtp][:, :3], axis=1)
     assert radius.max() > 2.3   # R(0.25) = 2.4: the moved wall
 
@@ -204,15 +208,14 @@ def test_wall_from_vtp_and_fields(moving_run, tmp_path, env):
                                    "0", "patchCurvature.dat"))
     row = next(r for r in dat if r["Time"] == pytest.approx(0.25))
     assert read_data(data)[1][:, 3].max() == pytest.approx(
-        row["max(totalCurvature)"], rel=FLOAT32)
+        row["max(totalCurvature)"], rel=DAT_DIGITS)
 
 
 def test_wall_from_surfaceCurvature(tmp_path, env):
     """surfaceCurvature's -vtk and -csv of a torus: the .vtp's point values
-    plotted are the csv's, and the csv plot shows every point.  The
-    utility's .vtp has 6 significant digits (the stream's default
-    precision; the function object's follows writePrecision): 5e-6
-    relative."""
+    plotted are the csv's, exactly: both hold 17 significant digits (the
+    .vtp had the stream's default 6 and Float32 before; issue 15, item 5),
+    and the csv plot shows every point."""
     obj = tmp_path / "torus.obj"
     surfaces.torus_quads(16, 8).write_obj(str(obj))
     run(["surfaceCurvature", str(obj), "-vtk", "torus.vtp", "-csv",
@@ -225,8 +228,7 @@ def test_wall_from_surfaceCurvature(tmp_path, env):
         values[source] = read_data(tmp_path / "t.csv")[1]
     assert len(values["torus.csv"]) == 16 * 8
     scale = np.abs(values["torus.csv"][:, 3]).max()
-    np.testing.assert_allclose(values["torus.vtp"], values["torus.csv"],
-                               rtol=5e-6, atol=1e-300)
+    np.testing.assert_array_equal(values["torus.vtp"], values["torus.csv"])
     assert values["torus.csv"][:, 3].std() > 0.1 * scale
 
 

@@ -454,7 +454,12 @@ def test_2D_pitzDaily(tmp_path, env):
     are boundary points (with one-sided estimates: all 950 enter the
     constraint, which was 0; 942 with excludeBoundary); K = 0 everywhere,
     also at those 8 (it was 3.9e6); the straight part of the upper wall has
-    H = 0 to round-off."""
+    H = 0 to round-off.  k1 >= k2 holds at section points too (issue 15,
+    item 5): one of them is 0 and the other the section's 2 H, k1 on a
+    convex and k2 on a concave section (exactly, but at the 8 boundary
+    points, whose one-sided H is round-off on the straight walls): at the
+    step's concave corner (0, -0.0254) k1 = 0 and k2 = -1604.6 (to 0.1,
+    the issue's value), at its convex corner (0, 0) k1 = 2300.1, k2 = 0."""
     case = make_case(tmp_path, "pitzDaily", surfaces.icosphere(0))
     shutil.copy(os.path.join(env["FOAM_TUTORIALS"], "incompressible",
                              "simpleFoam", "pitzDaily", "system",
@@ -483,6 +488,25 @@ def test_2D_pitzDaily(tmp_path, env):
     straight = upper[(x > 0.01) & (x < 0.2)]
     assert len(straight) > 20
     assert np.max(np.abs(fields["pointH"][straight])) < 1e-9
+
+    k1, k2, H = (fields[q][walls] for q in ("pointK1", "pointK2", "pointH"))
+    assert np.all(k1 >= k2)
+    np.testing.assert_allclose(k1 + k2, 2 * H, rtol=1e-12, atol=1e-9)
+    # The 8 boundary points take eq. 5.5 of their one-sided H (round-off
+    # there, 2e-12, gives k1 = k2 = H); the others are exact
+    ring = (fields["pointFlags"][walls].astype(int) & BOUNDARY) == 0
+    assert np.count_nonzero(~ring) == 8
+    assert np.all(k1[ring] >= 0) and np.all(k2[ring] <= 0)
+    assert np.all(k1[ring] * k2[ring] == 0)
+    assert np.any(k1 > 1) and np.any(k2 < -1)
+    xy = read_points(case)[walls, :2]
+    for corner, convex, value in (((0, 0), True, 2300.1),
+                                  ((0, -0.0254), False, -1604.6)):
+        at = np.linalg.norm(xy - corner, axis=1) < 1e-12
+        assert np.count_nonzero(at) == 2      # front and back
+        principal, zero = (k1, k2) if convex else (k2, k1)
+        assert np.all(zero[at] == 0)
+        np.testing.assert_allclose(principal[at], value, atol=0.1)
 
 
 def spline_comparison(case, patches, trailing_edge_distance):

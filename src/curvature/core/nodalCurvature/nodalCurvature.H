@@ -18,7 +18,7 @@ Description
     \vartable
         H              | mean curvature [1/m]
         K              | Gauss curvature [1/m^2]
-        k1, k2         | principal curvatures, k1 >= k2 [1/m] (eq. 5.5)
+        k1, k2         | principal curvatures, k1 >= k2 [1/m] (eq. 5.5; sorted at section points too)
         totalCurvature | k1^2 + k2^2 [1/m^2] (eq. 5.7)
         normal         | unit vertex normal, out of the fluid
         area           | finite-volume area A_M of the point [m^2]

@@ -7,7 +7,6 @@ License
 
 #include "curvatureOutput.H"
 #include "OFstream.H"
-#include "foamVtkSurfaceWriter.H"
 #include "PatchTools.H"
 #include "globalIndex.H"
 
@@ -50,11 +49,47 @@ static tmp<Field<Type>> merged
 }
 
 
+//- One VTK XML DataArray of scalars or vectors, ascii with all 17
+//  significant digits (OpenFOAM's vtk::surfaceWriter stores Float32)
+static void writeDataArray
+(
+    Ostream& os,
+    const word& name,
+    const scalarUList& values
+)
+{
+    os  << "<DataArray type='Float64' Name='" << name.c_str()
+        << "' NumberOfComponents='1' format='ascii'>" << nl;
+    for (const scalar v : values)
+    {
+        os  << v << nl;
+    }
+    os  << "</DataArray>" << nl;
+}
+
+
+static void writeDataArray
+(
+    Ostream& os,
+    const word& name,
+    const vectorField& values
+)
+{
+    os  << "<DataArray type='Float64' Name='" << name.c_str()
+        << "' NumberOfComponents='3' format='ascii'>" << nl;
+    for (const vector& v : values)
+    {
+        os  << v.x() << ' ' << v.y() << ' ' << v.z() << nl;
+    }
+    os  << "</DataArray>" << nl;
+}
+
+
 //- The selected quantities at points (or faces) as VTK arrays of the
-//  merged surface (writer on the master only)
+//  merged surface (os on the master only)
 static void writeVtkArrays
 (
-    vtk::surfaceWriter* writer,
+    Ostream* os,
     const curvatureConstraint& constraint,
     const curvatureQuantity::selection& quantities,
     const bool onPoints,
@@ -79,9 +114,9 @@ static void writeVtkArrays
                     globalPoints, globalFaces
                 )
             );
-            if (writer)
+            if (os)
             {
-                writer->write(q.shortName, values());
+                writeDataArray(*os, q.shortName, values());
             }
         }
         else
@@ -94,16 +129,18 @@ static void writeVtkArrays
                     globalPoints, globalFaces
                 )
             );
-            if (writer)
+            if (os)
             {
-                writer->write(q.shortName, values());
+                writeDataArray(*os, q.shortName, values());
             }
         }
     }
 }
 
 
-//- Write the (merged) surface with the selected quantities
+//- Write the (merged) surface with the selected quantities: VTK XML
+//  PolyData, ascii, Float64 with 17 significant digits, so that the file
+//  holds the numbers the csv and the fields hold
 static void writeMergedVtk
 (
     const fileName& file,
@@ -116,51 +153,73 @@ static void writeMergedVtk
     const globalIndex& globalFaces
 )
 {
-    autoPtr<vtk::surfaceWriter> writer;
+    autoPtr<OFstream> osPtr;
     if (Pstream::master())
     {
-        writer.reset
-        (
-            new vtk::surfaceWriter
-            (
-                points,
-                faces,
-                vtk::formatType::INLINE_ASCII,
-                file.lessExt(),
-                false
-            )
-        );
-        writer->writeGeometry();
+        osPtr.reset(new OFstream(file.lessExt() + ".vtp"));
+        if (!osPtr->good())
+        {
+            FatalErrorInFunction
+                << "Cannot open " << osPtr->name() << " for writing"
+                << exit(FatalError);
+        }
+        Ostream& os = *osPtr;
+        os.precision(17);
+        os  << "<?xml version='1.0'?>" << nl
+            << "<VTKFile type='PolyData' version='1.0'"
+            << " byte_order='LittleEndian' header_type='UInt64'>" << nl
+            << "<PolyData>" << nl
+            << "<Piece NumberOfPoints='" << points.size()
+            << "' NumberOfPolys='" << faces.size() << "'>" << nl;
     }
 
-    const curvatureQuantity::selection pointQuantities
-    (
-        curvatureQuantity::at(curvatureQuantity::location::point, quantities)
-    );
-
-    // VTK wants the cell data first
-    if (writer)
+    if (osPtr)
     {
-        writer->beginCellData(quantities.size() - pointQuantities.size());
+        *osPtr << "<PointData>" << nl;
     }
     writeVtkArrays
     (
-        writer.get(), constraint, quantities, false, uniquePoints,
+        osPtr.get(), constraint, quantities, true, uniquePoints,
         globalPoints, globalFaces
     );
-    if (writer)
+    if (osPtr)
     {
-        writer->beginPointData(pointQuantities.size());
+        *osPtr << "</PointData>" << nl << "<CellData>" << nl;
     }
     writeVtkArrays
     (
-        writer.get(), constraint, quantities, true, uniquePoints,
+        osPtr.get(), constraint, quantities, false, uniquePoints,
         globalPoints, globalFaces
     );
-    if (writer)
+    if (!osPtr)
     {
-        writer->close();
+        return;
     }
+
+    Ostream& os = *osPtr;
+    os  << "</CellData>" << nl << "<Points>" << nl;
+    writeDataArray(os, "Points", points);
+    os  << "</Points>" << nl << "<Polys>" << nl
+        << "<DataArray type='Int64' Name='connectivity' format='ascii'>"
+        << nl;
+    for (const face& f : faces)
+    {
+        forAll(f, fp)
+        {
+            os  << (fp ? " " : "") << f[fp];
+        }
+        os  << nl;
+    }
+    os  << "</DataArray>" << nl
+        << "<DataArray type='Int64' Name='offsets' format='ascii'>" << nl;
+    label offset = 0;
+    for (const face& f : faces)
+    {
+        offset += f.size();
+        os  << offset << nl;
+    }
+    os  << "</DataArray>" << nl << "</Polys>" << nl
+        << "</Piece>" << nl << "</PolyData>" << nl << "</VTKFile>" << nl;
 }
 
 } // End namespace Foam

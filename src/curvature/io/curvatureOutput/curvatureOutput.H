@@ -16,11 +16,14 @@ Description
     Files of a curvature evaluation, shared by the utilities and the
     function object; what they hold is a selection of the table of
     curvatureQuantity, under the quantities' labels:
-    - csv: one row per point, in point order, header x,y,z then the
-      selected point quantities (default H,K,k1,k2,totalCurvature,flags;
-      a vector takes three columns label_x,label_y,label_z)
+    - csv: one row per point, in point order, 17 significant digits,
+      header x,y,z then the selected point quantities (default
+      H,K,k1,k2,totalCurvature,flags; a vector takes three columns
+      label_x,label_y,label_z)
     - VTK (.vtp): the surface with the selected point quantities as point
-      data and face quantities as cell data, for ParaView
+      data and face quantities as cell data, for ParaView: XML PolyData,
+      ascii, Float64 with 17 significant digits like the csv (OpenFOAM's
+      own VTK writer stores Float32)
     The summary the utilities print is curvatureReport's.
 
 SourceFiles

@@ -105,11 +105,13 @@ inline scalar sectionCurvature
 
 //- H, K, k1 >= k2 and the unit normal of a point of a 2D or axisymmetric
 //  section from its completed sums (the node normal sum N_M, the section
-//  sums kappa, L, t) and the orientation (+-1): k1 of the section curve,
-//  k2 = 0 (2D) or of the revolution (axisymmetric; k1 on the axis),
-//  H = (k1 + k2)/2, K = k1 k2; the normal is the section's
-//  (edgeCompletion::sectionNormal of N_M).  False where the section or
-//  the normal vanishes.
+//  sums kappa, L, t) and the orientation (+-1).  The two principal
+//  curvatures are the section curve's k_s and, across it, 0 (2D) or the
+//  revolution's k_r (axisymmetric; k_s on the axis); H = (k_s + k_r)/2,
+//  K = k_s k_r, and k1 = max(k_s, k_r), k2 = min(k_s, k_r) as everywhere:
+//  a concave 2D section (k_s < 0, pitzDaily's step corner) has k1 = 0 and
+//  k2 = k_s.  The normal is the section's (edgeCompletion::sectionNormal
+//  of N_M).  False where the section or the normal vanishes.
 bool sectionPointCurvature
 (
     const edgeCompletion& completion,
