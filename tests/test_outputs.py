@@ -192,6 +192,14 @@ def test_regular_expression_in_postProcess(channel, tmp_path, env):
     ("patches ();", ["patches", "selects no patch", "floor"]),
     ("patches (inlet); fields (H noSuchQuantity);",
      ["noSuchQuantity", "pointNormal", "normalisedTotalCurvature"]),
+    # Without patches, fields names the patches (the positional form)
+    # unless every word is a quantity: a word that is neither is said to be
+    # neither, with both lists (issue 15, item 6)
+    ("fields (foo);", ["foo in the fields entry", "neither a patch nor an"
+                       " output quantity", "Valid patch names", "floor",
+                       "Valid quantities", "pointNormal"]),
+    ("fields (floor foo);", ["foo in the fields entry", "neither a patch",
+                             "bump", "normalisedTotalCurvature"]),
 ])
 def test_bad_entries(channel, tmp_path, env, entry, words):
     """Empty selections and unknown quantities stop at construction with a

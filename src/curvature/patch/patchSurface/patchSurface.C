@@ -8,7 +8,6 @@ License
 #include "patchSurface.H"
 #include "wallPolyPatch.H"
 #include "processorPolyPatch.H"
-#include "OStringStream.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -283,18 +282,28 @@ Foam::labelList Foam::patchSurface::selectPatches
 )
 {
     const bool positional = fieldsArePatches(dict, quantities);
-    OStringStream note;
     if (positional)
     {
-        note
-            << "(read as patches, the positional form of #includeFunc,"
-            << " since not all of its words are output quantities: "
-            << flatOutput(quantities) << ')';
+        // A word that is neither: say so, with both lists
+        for (const wordRe& name : dict.get<wordRes>("fields"))
+        {
+            if (pbm.patchSet(wordRes(one(), name), false, true).empty())
+            {
+                FatalIOErrorInFunction(dict)
+                    << name << " in the fields entry of " << owner.c_str()
+                    << " is neither a patch nor an output quantity (without"
+                    << " a patches entry, fields names the patches, as"
+                    << " #includeFunc patchCurvature(floor) does, unless all"
+                    << " of its words are quantities)" << nl
+                    << "Valid patch names: " << flatOutput(pbm.names()) << nl
+                    << "Valid patch groups: "
+                    << flatOutput(pbm.groupPatchIDs().sortedToc()) << nl
+                    << "Valid quantities: " << flatOutput(quantities) << nl
+                    << exit(FatalIOError);
+            }
+        }
     }
-    return selectPatches
-    (
-        pbm, dict, positional ? "fields" : "patches", owner, note.str()
-    );
+    return selectPatches(pbm, dict, positional ? "fields" : "patches", owner);
 }
 
 
