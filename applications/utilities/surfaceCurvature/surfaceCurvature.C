@@ -40,6 +40,12 @@ Usage
       - \par -flipNormals
         The file's normals point out of the fluid
 
+      - \par -orient
+        Orient the faces consistently first, as surfaceOrient does: each
+        connected part from its first face, a closed part outward
+        (surfaceOrientation.H).  Without it, the points of an edge whose
+        faces disagree are flagged misoriented and stay out.
+
       - \par -csv \<file\>
         One row per point: x,y,z and the selected point quantities
         (default H,K,k1,k2,totalCurvature,flags)
@@ -58,6 +64,7 @@ Usage
 #include "curvatureReport.H"
 #include "curvatureFlags.H"
 #include "curvatureSurface.H"
+#include "surfaceOrientation.H"
 
 using namespace Foam;
 
@@ -78,6 +85,12 @@ int main(int argc, char *argv[])
     (
         "flipNormals",
         "The file's normals point out of the fluid"
+    );
+    argList::addBoolOption
+    (
+        "orient",
+        "Orient the faces consistently first (each part from its first face,"
+        " closed parts outward), as surfaceOrient does"
     );
     argList::addBoolOption
     (
@@ -126,13 +139,24 @@ int main(int argc, char *argv[])
         sigFpe::set();
     }
     const pointField& points = surface.points();
-    const faceList& faces = surface.surfFaces();
+    faceList faces(surface.surfFaces());
 
     if (faces.empty())
     {
         FatalErrorInFunction
             << "The surface " << surfaceFile << " has no faces"
             << exit(FatalError);
+    }
+
+    if (args.found("orient"))
+    {
+        const surfaceOrientation::result r
+        (
+            surfaceOrientation::orient(faces, points)
+        );
+        Info<< "Oriented: " << r.nFlipped << " of " << faces.size()
+            << " faces flipped (" << r.nParts << " connected parts, "
+            << r.nClosedParts << " closed, turned outward)" << nl;
     }
 
     const curvatureSurface curvedSurface

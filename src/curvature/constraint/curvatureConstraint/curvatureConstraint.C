@@ -125,7 +125,9 @@ void Foam::curvatureConstraint::flagFeatures(const curvatureSurface& surface)
     labelList& flags = pointFields_.flags;
     forAll(edges, edgei)
     {
-        if (feature[edgei])
+        // Where the orientation flips the normals disagree by about 180
+        // degrees: the points are misoriented, not on a crease
+        if (feature[edgei] && !topology.misoriented(edgei))
         {
             flags[edges[edgei].first()] |= curvatureFlags::feature;
             flags[edges[edgei].second()] |= curvatureFlags::feature;

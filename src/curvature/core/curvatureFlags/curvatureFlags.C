@@ -24,7 +24,8 @@ const Foam::wordList& Foam::curvatureFlags::names()
         "symmetry",
         "section2D",
         "axisymmetric",
-        "feature"
+        "feature",
+        "misoriented"
     });
     return flagNames;
 }

@@ -30,10 +30,15 @@ Description
         section2D       | on an empty patch: 2D section curve    | no
         axisymmetric    | on a wedge patch: surface of revolution | no
         feature         | on a sharp edge (featureAngle)         | option (excludeFeatures)
+        misoriented     | on an edge its two faces run along in the same direction (a flipped face) | yes
     \endtable
 
-    The last three say how a point on the edge of a patch was completed
-    (edgeCompletion); such a point is not a boundary point.
+    symmetry, section2D and axisymmetric say how a point on the edge of a
+    patch was completed (edgeCompletion); such a point is not a boundary
+    point.  misoriented marks the points of an edge where the orientation
+    of the surface flips (surfaceTopology): the normals there are
+    meaningless, so is the curvature (such an edge is not taken for a
+    feature edge); surfaceCurvature -orient orients the faces.
 
     "Excluded" means the point does not enter the constraint value (and its
     curvature is set to zero where it cannot be computed); boundary points
@@ -72,15 +77,17 @@ enum flag : label
     symmetry        = 1 << 8,
     section2D       = 1 << 9,
     axisymmetric    = 1 << 10,
-    feature         = 1 << 11
+    feature         = 1 << 11,
+    misoriented     = 1 << 12
 };
 
 //- Number of distinct flags
-constexpr label nFlags = 12;
+constexpr label nFlags = 13;
 
 //- Points with these flags never enter the constraint value
 constexpr label alwaysExcluded =
-    nonManifold | isolated | degenerate | nonFinite | nonPositiveArea;
+    nonManifold | isolated | degenerate | nonFinite | nonPositiveArea
+  | misoriented;
 
 //- Points whose curvature is that of a section curve (edgeCompletion)
 constexpr label section = section2D | axisymmetric;

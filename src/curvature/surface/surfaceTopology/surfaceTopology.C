@@ -205,10 +205,13 @@ void Foam::surfaceTopology::countEdges()
 {
     edgeFaceCount_.setSize(edges_.size());
     edgeFaceCount_ = 0;
+    edgeDirectionSum_.setSize(edges_.size());
+    edgeDirectionSum_ = 0;
 
     forAll(faceEdges_, facei)
     {
         // A face counts once on an edge even if it runs along it twice
+        const face& f = faces_[facei];
         const labelList& sides = faceEdges_[facei];
         forAll(sides, i)
         {
@@ -216,6 +219,8 @@ void Foam::surfaceTopology::countEdges()
             if (edgei >= 0 && !SubList<label>(sides, i).found(edgei))
             {
                 ++edgeFaceCount_[edgei];
+                edgeDirectionSum_[edgei] +=
+                    (f[i] == edges_[edgei].first()) ? 1 : -1;
             }
         }
     }
@@ -429,6 +434,10 @@ void Foam::surfaceTopology::setGlobalCounts
         else if (edgeFaceCount_[edgei] > 2)
         {
             flag = curvatureFlags::nonManifold;
+        }
+        else if (misoriented(edgei))
+        {
+            flag = curvatureFlags::misoriented;
         }
         pointFlags_[e.first()] |= flag;
         pointFlags_[e.second()] |= flag;

@@ -82,7 +82,10 @@ Description
     of every quadrilateral, hence is not the default.
 
     Point indices are local (0 .. nPoints-1, virtual points after them);
-    faces keep their orientation, which the triangles inherit.
+    faces keep their orientation, which the triangles inherit.  Where two
+    neighbouring faces disagree (an edge both run along in the same
+    direction: a flipped face in a surface file) the edge's points are
+    flagged misoriented (surfaceOrientation orients a surface).
 
 Usage
     \verbatim
@@ -179,6 +182,12 @@ private:
         //- Number of faces on each edge, as counted here
         labelList edgeFaceCount_;
 
+        //- Of each edge, the sum over its faces here of +1 where a face
+        //  runs along it from first() to second(), -1 the other way: 0 on
+        //  an edge of two consistently oriented faces, +-2 where they run
+        //  the same way (a flipped face)
+        labelList edgeDirectionSum_;
+
         //- Of each face, the edge of each side (point i to i+1; -1 where
         //  the two points are the same)
         labelListList faceEdges_;
@@ -232,7 +241,8 @@ private:
         //  points are the same has no edge)
         void findEdges();
 
-        //- The faces on each edge and the valences, as counted here
+        //- The faces on each edge, their directions along it and the
+        //  valences, as counted here
         void countEdges();
 
 
@@ -289,6 +299,20 @@ public:
         const labelList& edgeFaceCount() const { return edgeFaceCount_; }
         const labelListList& faceEdges() const { return faceEdges_; }
         const labelList& valence() const { return valence_; }
+
+        //- True for an edge of two faces that run along it in the same
+        //  direction: the orientation flips there (its points are flagged
+        //  misoriented).  Judged from the faces a processor holds: the
+        //  faces of patches are oriented out of the mesh, so this happens
+        //  in surface files.
+        bool misoriented(const label edgei) const
+        {
+            // Both faces here: an edge on a processor boundary (one face
+            // here) is not judged
+            return
+                edgeFaceCount_[edgei] == 2
+             && mag(edgeDirectionSum_[edgei]) == 2;
+        }
 
         //- Faces whose fan weights follow their shape (validFans)
         const labelList& weightedFaces() const { return weightedFaces_; }
