@@ -19,10 +19,15 @@ Description
     Discrete curvature of wall patches and the p-norm constraint value, at
     the times selected by the usual time options, in serial or parallel.
     It runs the patchCurvature function object
-    (Foam::functionObjects::patchCurvature) at each time: the fields of
-    that function object (named patchCurvature:H, patchCurvature:pointH,
-    ...) are written into the time directories and its rows to
-    postProcessing/patchCurvature/\<time\>/patchCurvature.dat.
+    (Foam::functionObjects::patchCurvature) at each time, an instance named
+    patchCurvature or by -result: its fields (patchCurvature:H,
+    patchCurvature:pointH, ...; with -result NAME, NAME:H, ...) are written
+    into the time directories and its rows to
+    postProcessing/\<name\>/\<time\>/patchCurvature.dat.  A run's
+    #includeFunc patchCurvature is named patchCurvature too: where its
+    fields were written by another configuration (other patches, scheme,
+    ...), one warning says so before they are replaced; -result keeps
+    both.
 
     A time whose mesh has another topology (a new polyMesh in the time
     directory) rebuilds the patch addressing, and the rows go on in the same
@@ -39,6 +44,11 @@ Usage
       - \par -scheme, -p, -aggregate, -polygons, -excludeBoundary, -fields
         The options every libcurvature utility shares (curvatureOptions.H);
         -fields selects the fields (curvatureQuantity.H)
+
+      - \par -result \<name\>
+        The name of the instance: the first part of the field names (the
+        function object's entry result) and the folder of its rows in
+        postProcessing, default patchCurvature
 
       - \par -noWriteFields
         Do not write the fields
@@ -80,6 +90,13 @@ int main(int argc, char *argv[])
         " (default all wall patches)"
     );
     curvatureOptions::addOptions();
+    argList::addOption
+    (
+        "result",
+        "name",
+        "The instance's name: fields <name>:H, ..., rows in"
+        " postProcessing/<name> (default patchCurvature)"
+    );
     argList::addBoolOption("noWriteFields", "Do not write the fields");
     argList::addBoolOption
     (
@@ -111,6 +128,14 @@ int main(int argc, char *argv[])
         dict.add("region", regionName);
     }
 
+    const word result
+    (
+        args.getOrDefault<word>
+        (
+            "result", functionObjects::patchCurvature::typeName
+        )
+    );
+
     autoPtr<functionObjects::patchCurvature> curvature;
 
     forAll(timeDirs, timei)
@@ -125,12 +150,7 @@ int main(int argc, char *argv[])
         {
             curvature.reset
             (
-                new functionObjects::patchCurvature
-                (
-                    functionObjects::patchCurvature::typeName,
-                    runTime,
-                    dict
-                )
+                new functionObjects::patchCurvature(result, runTime, dict)
             );
         }
         else if

@@ -418,6 +418,12 @@ Foam::wordList Foam::curvatureConstraint::keywords() const
 }
 
 
+Foam::string Foam::curvatureConstraint::featureCriterion() const
+{
+    return "featureAngle " + Foam::name(featureAngle_);
+}
+
+
 void Foam::curvatureConstraint::evaluate
 (
     const curvatureSurface& surface,

@@ -233,6 +233,9 @@ public:
         bool includeBoundary() const { return includeBoundary_; }
         bool excludeFeatures() const { return excludeFeatures_; }
 
+        //- How feature points are found, in words (for reports)
+        string featureCriterion() const;
+
         //- The polygon treatment to build the surface with
         surfaceTopology::polygonTreatment polygons() const
         {

@@ -53,6 +53,7 @@ Foam::functionObjects::patchCurvature::patchCurvature
     writeFields_(true),
     writeVtk_(false),
     warned_(false),
+    warnedReplacing_(false),
     nEvaluations_(0)
 {
     read(dict);
@@ -106,9 +107,15 @@ bool Foam::functionObjects::patchCurvature::read(const dictionary& dict)
             dict.getOrDefault<word>("result", name()),
             patchSurface::fieldsArePatches(dict, curvatureQuantity::names())
           ? curvatureQuantity::defaults()
-          : curvatureQuantity::select(dict, "fields")
+          : curvatureQuantity::select(dict, "fields"),
+            curvatureReport::configuration
+            (
+                *constraint_,
+                patchSurface::patchNames(mesh_.boundaryMesh(), patchIDs_)
+            )
         )
     );
+    warnedReplacing_ = false;
 
     writeFields_ = curvatureEntries::getSwitch(dict, "writeFields", true);
     writeVtk_ = curvatureEntries::getSwitch(dict, "writeVtk", false);
@@ -193,6 +200,33 @@ bool Foam::functionObjects::patchCurvature::write()
     {
         // Nothing evaluated since the last read or topology change
         execute();
+    }
+
+    if (writeFields_ && !warnedReplacing_)
+    {
+        word fieldName;
+        const string other(fields_->replacedConfiguration(fieldName));
+        if (!other.empty())
+        {
+            warnedReplacing_ = true;
+            WarningInFunction
+                << type() << ' ' << name() << " at time "
+                << time_.timeName() << ": replacing the fields "
+                << fields_->name(fields_->quantities().first()) << ", ... in "
+                << time_.timeName() << ", which another configuration wrote"
+                << " (" << fieldName << " has the note: " << other.c_str()
+                << "); these are of: "
+                << curvatureReport::configuration
+                   (
+                       *constraint_,
+                       patchSurface::patchNames
+                       (
+                           mesh_.boundaryMesh(), patchIDs_
+                       )
+                   ).c_str()
+                << ".  To keep both, give this one another result"
+                << " (the utility: -result <name>).  Not repeated." << endl;
+        }
     }
 
     if (writeFields_)

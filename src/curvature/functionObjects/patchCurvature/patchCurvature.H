@@ -38,7 +38,11 @@ Description
     results constraint, min(H), max(H), mean(H), ..., nIncludedPoints,
     nIncludedFaces; and the selected quantities (entry fields, the table of
     Foam::curvatureQuantity) as fields \<result\>:\<quantity\> in the mesh's
-    registry (registeredCurvatureFields), written at write times.  With
+    registry (registeredCurvatureFields), written at write times with the
+    configuration that made them as their header's note; before replacing
+    files of the same names that another configuration wrote (the
+    patchCurvature utility run after a run with other patches), one
+    warning says which, and what.  With
     writeVtk the surface with the quantities is written as
     postProcessing/\<name\>/\<time\>/patchCurvature.vtp, one file merged
     over the processors of a parallel run.
@@ -167,6 +171,10 @@ class patchCurvature
 
         //- A warning about excluded points has been given
         bool warned_;
+
+        //- A warning about replacing another configuration's fields has
+        //  been given
+        bool warnedReplacing_;
 
         //- Number of evaluations since the last read
         label nEvaluations_;

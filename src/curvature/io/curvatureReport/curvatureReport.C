@@ -81,6 +81,27 @@ Foam::string Foam::curvatureReport::exclusionWarning
 }
 
 
+Foam::string Foam::curvatureReport::configuration
+(
+    const curvatureConstraint& c,
+    const UList<word>& patchNames
+)
+{
+    OStringStream os;
+    os  << "patches " << flatOutput(patchNames)
+        << ", " << c.estimator().description().c_str()
+        << ", p " << c.p()
+        << ", aggregate "
+        << curvatureConstraint::aggregateTypeNames[c.aggregate()]
+        << ", includeBoundary " << Switch(c.includeBoundary())
+        << ", polygons "
+        << surfaceTopology::polygonTreatmentNames[c.polygons()]
+        << ", features " << c.featureCriterion().c_str()
+        << ", excludeFeatures " << Switch(c.excludeFeatures());
+    return os.str();
+}
+
+
 void Foam::curvatureReport::writeDatHeader
 (
     const functionObjects::writeFile& file,

@@ -17,7 +17,8 @@ Description
     object, the utilities and the adjoint objective: numbers with all their
     digits, the one rule of when the exclusions deserve a warning and its
     text, the rows of the function object's .dat file and the summary table
-    the utilities print.
+    the utilities print, and the one-line configuration that the written
+    fields carry as their note.
 
     The warning rule: some point carries a flag that always excludes it
     (curvatureFlags::alwaysExcluded), or more than a tenth of the points
@@ -55,6 +56,17 @@ string exclusionWarning
 (
     const curvatureConstraint& constraint,
     const UList<word>& groupNames
+);
+
+//- What made an evaluation's numbers, in one line: the patches, the
+//  estimator (with its scheme), p, the aggregate, includeBoundary,
+//  polygons, how features are found and excludeFeatures.  The note of the
+//  fields a function object writes, so that a later run can tell whether
+//  it is replacing another configuration's fields.
+string configuration
+(
+    const curvatureConstraint& constraint,
+    const UList<word>& patchNames
 );
 
 //- The header of a function object's .dat file: the settings, then the

@@ -43,6 +43,7 @@ FieldType& Foam::registeredCurvatureFields::field
             ),
             patchFieldType
         );
+        fieldPtr->note() = note_;
         mesh_.objectRegistry::store(fieldPtr);
     }
     return *fieldPtr;
@@ -98,11 +99,13 @@ Foam::registeredCurvatureFields::registeredCurvatureFields
 (
     const fvMesh& mesh,
     const word& result,
-    const curvatureQuantity::selection& quantities
+    const curvatureQuantity::selection& quantities,
+    const string& note
 )
 :
     mesh_(mesh),
     result_(result),
+    note_(note),
     quantities_(quantities)
 {}
 
@@ -149,6 +152,58 @@ void Foam::registeredCurvatureFields::store
           : storeFaceValues(q, surface, values());
         }
     }
+}
+
+
+Foam::string Foam::registeredCurvatureFields::replacedConfiguration
+(
+    word& fieldName
+) const
+{
+    // Each processor reads the headers of its own files
+    string other;
+    for (const curvatureQuantity& q : quantities_)
+    {
+        IOobject io
+        (
+            name(q),
+            mesh_.time().timeName(),
+            mesh_,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        );
+        if
+        (
+            isFile(io.objectPath())
+         && io.typeHeaderOk<regIOobject>(false, false, false)
+         && io.note() != note_
+        )
+        {
+            other = io.note().empty() ? string("none") : io.note();
+            fieldName = io.name();
+            break;
+        }
+    }
+
+    // What the master found, or the first processor that found one
+    List<string> found(Pstream::nProcs());
+    found[Pstream::myProcNo()] = other;
+    Pstream::gatherList(found);
+    Pstream::scatterList(found);
+    List<word> names(Pstream::nProcs());
+    names[Pstream::myProcNo()] = fieldName;
+    Pstream::gatherList(names);
+    Pstream::scatterList(names);
+    forAll(found, proci)
+    {
+        if (!found[proci].empty())
+        {
+            fieldName = names[proci];
+            return found[proci];
+        }
+    }
+    return string::null;
 }
 
 

@@ -23,6 +23,14 @@ Description
     cells and on the other patches, as foamToVTK and ParaView show them);
     point quantities are pointFields (zero off the selected patches).
 
+    The fields carry a note in their header: the configuration that made
+    them (curvatureReport::configuration: patches, estimator, aggregate,
+    ...).  Before a caller writes them into a time directory,
+    replacedConfiguration() says whether files of the same names there
+    were written by another configuration (the patchCurvature utility run
+    after a run whose function object has the same name), so that it can
+    warn before replacing them.
+
 SourceFiles
     registeredCurvatureFields.C
 
@@ -53,6 +61,9 @@ class registeredCurvatureFields
 
         //- First part of the names
         word result_;
+
+        //- The configuration that makes the fields: their header's note
+        string note_;
 
         curvatureQuantity::selection quantities_;
 
@@ -89,12 +100,14 @@ public:
 
     // Constructors
 
-        //- The quantities of the selection under result:
+        //- The quantities of the selection under result:, made by the
+        //  configuration note
         registeredCurvatureFields
         (
             const fvMesh& mesh,
             const word& result,
-            const curvatureQuantity::selection& quantities
+            const curvatureQuantity::selection& quantities,
+            const string& note
         );
 
 
@@ -119,6 +132,12 @@ public:
         {
             return quantities_;
         }
+
+        //- The note of the first of the fields' files in the current time
+        //  directory that another configuration wrote (a note that is not
+        //  this one's, or "none" for a file without a note), with the
+        //  field's name; empty if there is none (collective)
+        string replacedConfiguration(word& fieldName) const;
 
         //- Remove every field of every quantity under result: from the
         //  registry (the selection's and any other)
