@@ -22,6 +22,10 @@ between regions of the surface).  The mesh criterion is counted by the
 patchCurvature utility on the case and, per point, by surfaceCurvature on
 wall.obj; "both" counts the points flagged by the two criteria.
 
+"features 0.1" is the library's count with the entry features
+(<geometry>.eMesh) and the default featureDistance 0.1 (the patchCurvature
+utility's -features), which must equal the .eMesh column at 0.1 h.
+
 schemes: the constraint value (p = 3, faces) of wall.obj with each area
 scheme, with and without the feature points, and the points each scheme
 finds without a positive area.
@@ -29,6 +33,7 @@ finds without a positive area.
 
 import argparse
 import os
+import shutil
 import sys
 import tempfile
 
@@ -88,7 +93,14 @@ def feature_counts(case, geometry, env, wall):
     mesh = wall["mesh"][[index[tuple(p)] for p in distance[:, :3]]]
     relative = distance[:, 3] / distance[:, 4]
     near = {f: relative <= f for f in FRACTIONS}
+    # The library's own criterion (entry features, featureDistance 0.1)
+    foamcase.run(["patchCurvature", "-patches", f'("{geometry}.*")',
+                  "-noWriteFields", "-features", f"({geometry}.eMesh)",
+                  "-result", "eMeshFeatures"], case, env)
+    rows, _ = foamcase.read_dat(foamcase.dat_file(case, "eMeshFeatures"))
+    shutil.rmtree(os.path.join(case, "postProcessing", "eMeshFeatures"))
     return {"points": len(distance),
+            "library": int(rows[-1]["n(feature)"]),
             "edges": int(out.split(".eMesh: ")[1].split()[0]),
             "mesh": int(mesh.sum()), "patchCurvature": wall["patchCurvature"],
             "eMesh": {f: int(n.sum()) for f, n in near.items()},
@@ -148,13 +160,14 @@ def scheme_values(case, env):
 def features_table(rows):
     head = ("| Wall | points | .eMesh edges | mesh 30 deg | "
             + " | ".join(f".eMesh {f} h" for f in FRACTIONS)
-            + " | both at 0.1 h | median distance / h |")
-    lines = [head, "|---" + "|---:" * (len(FRACTIONS) + 5) + "|"]
+            + " | both at 0.1 h | median distance / h | features 0.1 |")
+    lines = [head, "|---" + "|---:" * (len(FRACTIONS) + 6) + "|"]
     for label, c in rows:
         lines.append(
             f"| {label} | {c['points']} | {c['edges']} | {c['mesh']} | "
             + " | ".join(str(c["eMesh"][f]) for f in FRACTIONS)
-            + f" | {c['both'][0.1]} | {c['median distance']:.3g} |")
+            + f" | {c['both'][0.1]} | {c['median distance']:.3g}"
+            f" | {c['library']} |")
     return "\n".join(lines)
 
 

@@ -8,9 +8,20 @@ crease the discrete curvature grows without bound under refinement).
 Cases: tutorials/bumpChannel's floor and bump, which meet at x = 1 and
 x = 2 at a crease of asin(0.5/R) = 33.4 degrees (R = 0.908); the stock
 pitzDaily, whose step has two right-angled corners.
+
+Features from the geometry (issue 15, item 3): the stock motorBike
+snapped at surface level (3 4) (foamcase.snapped_motorbike), whose wall
+(2459 points) is coarser than its geometry (20867 .eMesh edges): the
+mesh's 30-degree test flags most of it, the entry features
+(motorBike.eMesh) the points within featureDistance (0.1) of the mean
+length of their edges of an edge, counted as Test-featureEdgeDistance
+counts them on the extracted wall (an implementation of its own: its
+mean edge lengths from OpenFOAM's meshedSurface edges, the library's from
+the surface's edges completed over processors).
 """
 
 import os
+import re
 import shutil
 
 import numpy as np
@@ -102,3 +113,92 @@ def test_features_in_parallel(channel, env, tmp_path):
     rows, names = read_dat(dat_file(case))
     assert rows[-1]["n(feature)"] == 12
     assert_rows_agree(serial, rows[-1], names)
+
+
+@pytest.fixture(scope="module")
+def motorbike(tmp_path_factory, env):
+    """The snapped motorBike (3 4) and its wall extracted to wall.obj."""
+    from foamcase import snapped_motorbike
+    case = snapped_motorbike(
+        os.path.join(str(tmp_path_factory.mktemp("eMesh")), "motorBike"),
+        env)
+    run(["surfaceMeshExtract", "-patches", MOTORBIKE, "wall.obj"], case,
+        env)
+    return case
+
+
+MOTORBIKE = '("motorBike.*")'
+EMESH = ["-features", "(motorBike.eMesh)"]
+
+
+def test_features_from_the_eMesh(motorbike, env):
+    """Without the .eMesh most of the wall is flagged (more than 60 %);
+    with it, fewer than half as many, exactly the points
+    Test-featureEdgeDistance finds within 0.1 of their mean edge length on
+    the extracted wall, also through surfaceCurvature -features; the
+    constraint value only changes where the features are excluded."""
+    mesh = last_row(motorbike, env, "-patches", MOTORBIKE)
+    geometry = last_row(motorbike, env, "-patches", MOTORBIKE, *EMESH)
+    points = mesh["nIncludedPoints"]
+    assert mesh["n(feature)"] > 0.6 * points
+    assert 0 < geometry["n(feature)"] < 0.5 * mesh["n(feature)"]
+    assert geometry["constraint"] == mesh["constraint"]
+    with open(dat_file(motorbike)) as f:
+        assert "features    : within featureDistance 0.1 of the edges of " \
+            "(motorBike.eMesh)" in f.read()
+
+    eMesh = os.path.join("constant", "triSurface", "motorBike.eMesh")
+    _, out = run(["Test-featureEdgeDistance", eMesh, "-surface", "wall.obj",
+                  "-relative", "(0.1)"], motorbike, env)
+    within = re.search(r"within 0.1 x mean edge length: (\d+)", out)
+    assert within, out
+    assert geometry["n(feature)"] == int(within.group(1))
+    _, out = run(["surfaceCurvature", "wall.obj", "-features", f"({eMesh})"],
+                 motorbike, env)
+    flagged = out.split("Flagged points:")[1].split()
+    assert int(flagged[flagged.index("feature") + 1]) == \
+        geometry["n(feature)"]
+
+    excluded = last_row(motorbike, env, "-patches", MOTORBIKE, *EMESH,
+                        "-excludeFeatures")
+    assert excluded["nIncludedPoints"] == points - geometry["n(feature)"]
+    assert excluded["constraint"] != mesh["constraint"]
+
+
+def test_features_from_the_eMesh_in_parallel(motorbike, env, tmp_path):
+    """mpirun -np 2 (simple along x, which cuts the wall) gives the serial
+    .dat row, the flags counted and excluded, and keeps the collective
+    budget (tests/test_collectives.py: the edge lengths travel in the
+    exchange the featureAngle test's edge sums would take)."""
+    from foamcase import assert_rows_agree, decompose, mpirun
+    from test_collectives import DEBUG, assert_bounded
+    case = os.path.join(str(tmp_path), "motorBike")
+    shutil.copytree(motorbike, case)
+    options = ["-patches", MOTORBIKE, *EMESH, "-excludeFeatures"]
+    serial = last_row(case, env, *options)
+    shutil.rmtree(os.path.join(case, "postProcessing"))
+    decompose(case, 2, env)
+    _, out = run(mpirun(2) + ["patchCurvature", *options, *DEBUG,
+                              "-parallel"], case, env)
+    assert_bounded(out)
+    rows, names = read_dat(dat_file(case))
+    assert rows[-1]["n(feature)"] == serial["n(feature)"] > 0
+    assert_rows_agree(serial, rows[-1], names)
+
+
+@pytest.mark.parametrize("options, words", [
+    (EMESH + ["-featureAngle", "40"], ["Both features and featureAngle"]),
+    (["-features", "(noSuch.eMesh)"], ["noSuch.eMesh", "motorBike.eMesh",
+                                       "surfaceFeatureExtract"]),
+    (["-featureDistance", "0.2"], ["featureDistance", "not given"]),
+    (EMESH + ["-featureDistance", "0"], ["featureDistance 0", "> 0"]),
+])
+def test_bad_feature_entries(motorbike, env, options, words):
+    """One criterion at a time, a missing file (the edge files there
+    listed), a tolerance without files or not positive: a FatalIOError at
+    construction."""
+    code, out = run(["patchCurvature", "-patches", MOTORBIKE, "-noWriteFields",
+                     *options], motorbike, env, check=False)
+    assert code != 0 and "FOAM FATAL IO ERROR" in out
+    for word in words:
+        assert word in out, (word, out[-1500:])

@@ -62,7 +62,7 @@ Foam::objectives::objectiveCurvature::objectiveCurvature
 )
 :
     objectiveIncompressible(mesh, dict, adjointSolverName, primalSolverName),
-    constraint_(dict),
+    constraint_(dict, curvatureConstraint::triSurfaceDirectory(mesh.time())),
     bound_(dict.getOrDefault<scalar>("bound", 0)),
     surface_
     (

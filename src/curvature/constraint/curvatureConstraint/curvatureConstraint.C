@@ -13,6 +13,9 @@ License
 #include "featureEdges.H"
 #include "unitConversion.H"
 #include "curvatureEntries.H"
+#include "Time.H"
+#include "OSspecific.H"
+#include "OStringStream.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -37,6 +40,7 @@ constexpr Foam::scalar Foam::curvatureConstraint::defaultP;
 constexpr Foam::curvatureConstraint::aggregateType
 Foam::curvatureConstraint::defaultAggregate;
 constexpr Foam::scalar Foam::curvatureConstraint::defaultFeatureAngle;
+constexpr Foam::scalar Foam::curvatureConstraint::defaultFeatureDistance;
 
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -61,7 +65,11 @@ static FixedList<const scalarField*, 5> statisticsFields
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::curvatureConstraint::curvatureConstraint(const dictionary& dict)
+Foam::curvatureConstraint::curvatureConstraint
+(
+    const dictionary& dict,
+    const fileName& featureDirectory
+)
 :
     estimator_(curvatureEstimator::New(dict)),
     p_(dict.getOrDefault<scalar>("p", defaultP)),
@@ -82,6 +90,10 @@ Foam::curvatureConstraint::curvatureConstraint(const dictionary& dict)
     (
         dict.getOrDefault<scalar>("featureAngle", defaultFeatureAngle)
     ),
+    featureDistance_
+    (
+        dict.getOrDefault<scalar>("featureDistance", defaultFeatureDistance)
+    ),
     excludeFeatures_(curvatureEntries::getSwitch(dict, "excludeFeatures", false)),
     surface_(nullptr),
     totalArea_(0),
@@ -101,16 +113,141 @@ Foam::curvatureConstraint::curvatureConstraint(const dictionary& dict)
             << " number > 0 (the thesis uses p = 3)"
             << exit(FatalIOError);
     }
+    readFeatures(dict, featureDirectory);
+}
+
+
+// * * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
+
+Foam::fileName Foam::curvatureConstraint::triSurfaceDirectory
+(
+    const Time& runTime
+)
+{
+    return runTime.globalPath()/runTime.constant()/"triSurface";
 }
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::curvatureConstraint::flagFeatures(const curvatureSurface& surface)
+void Foam::curvatureConstraint::readFeatures
+(
+    const dictionary& dict,
+    const fileName& directory
+)
+{
+    dict.readIfPresent("features", featureFiles_);
+    if (featureFiles_.empty())
+    {
+        if (dict.found("featureDistance"))
+        {
+            FatalIOErrorInFunction(dict)
+                << "featureDistance is the tolerance of features (edge"
+                << " files), which are not given" << exit(FatalIOError);
+        }
+        return;
+    }
+    if (dict.found("featureAngle"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Both features and featureAngle: feature points are judged"
+            << " by one of them (features, the geometry's edges, replaces"
+            << " the featureAngle test of the mesh)" << exit(FatalIOError);
+    }
+    if (!(featureDistance_ > 0) || !std::isfinite(featureDistance_))
+    {
+        FatalIOErrorInFunction(dict)
+            << "The featureDistance " << featureDistance_ << " must be a"
+            << " finite number > 0, a fraction of the mean edge length"
+            << " (default " << defaultFeatureDistance << ')'
+            << exit(FatalIOError);
+    }
+
+    fileNameList paths(featureFiles_.size());
+    forAll(featureFiles_, i)
+    {
+        fileName file(featureFiles_[i]);
+        file.expand();
+        paths[i] =
+            (file.isAbsolute() || directory.empty()) ? file : directory/file;
+        if (!isFile(paths[i]))
+        {
+            const fileName where(paths[i].path());
+            fileNameList found;
+            for (const fileName& f : readDir(where, fileName::FILE))
+            {
+                if (f.hasExt("eMesh"))
+                {
+                    found.append(f);
+                }
+            }
+            FatalIOErrorInFunction(dict)
+                << "No feature edge file " << paths[i] << " (entry features)"
+                << nl << "Edge files in " << where << ": "
+                << flatOutput(found) << nl
+                << "(surfaceFeatureExtract writes <surface>.eMesh to"
+                << " constant/triSurface)" << exit(FatalIOError);
+        }
+    }
+    featureEdges_.reset(new featureEdgeDistance(paths));
+}
+
+
+void Foam::curvatureConstraint::flagFeatures
+(
+    const curvatureSurface& surface,
+    const pointField& points
+)
 {
     using namespace curvatureKernels;
 
     const surfaceTopology& topology = surface.topology();
+    const edgeList& edges = topology.edges();
+    labelList& flags = pointFields_.flags;
+
+    if (featureEdges_)
+    {
+        // The tolerance: a fraction of the mean length of the point's
+        // edges, each edge counted once over processors
+        const pointSynchroniser& synchroniser = surface.synchroniser();
+        scalarField lengths(topology.nPoints(), Zero);
+        scalarField nEdges(topology.nPoints(), Zero);
+        forAll(edges, edgei)
+        {
+            if (synchroniser.countsEdge(edgei))
+            {
+                const edge& e = edges[edgei];
+                const scalar length = e.mag(points);
+                for (const label pointi : {e.first(), e.second()})
+                {
+                    lengths[pointi] += length;
+                    nEdges[pointi] += 1;
+                }
+            }
+        }
+        fieldBundle edgeLengths;
+        synchroniser.sumCopies(edgeLengths.add(lengths).add(nEdges));
+
+        scalarField tolerance(topology.nPoints(), Zero);
+        forAll(tolerance, pointi)
+        {
+            if (nEdges[pointi] > 0)
+            {
+                tolerance[pointi] =
+                    featureDistance_*lengths[pointi]/nEdges[pointi];
+            }
+        }
+        const boolList near(featureEdges_->within(points, tolerance));
+        forAll(near, pointi)
+        {
+            if (near[pointi])
+            {
+                flags[pointi] |= curvatureFlags::feature;
+            }
+        }
+        return;
+    }
+
     vectorField sums;
     scalarField nFaces;
     edgeNormalSums(topology, geometry_, sums, nFaces);
@@ -121,8 +258,6 @@ void Foam::curvatureConstraint::flagFeatures(const curvatureSurface& surface)
     (
         featureEdges(sums, nFaces, degToRad(featureAngle_))
     );
-    const edgeList& edges = topology.edges();
-    labelList& flags = pointFields_.flags;
     forAll(edges, edgei)
     {
         // Where the orientation flips the normals disagree by about 180
@@ -411,7 +546,7 @@ Foam::wordList Foam::curvatureConstraint::keywords() const
         wordList
         ({
             "p", "aggregate", "includeBoundary", "polygons", "sensitivities",
-            "featureAngle", "excludeFeatures"
+            "featureAngle", "features", "featureDistance", "excludeFeatures"
         })
     );
     return names;
@@ -420,6 +555,19 @@ Foam::wordList Foam::curvatureConstraint::keywords() const
 
 Foam::string Foam::curvatureConstraint::featureCriterion() const
 {
+    if (featureEdges_)
+    {
+        // The names unquoted: the string goes into headers and notes
+        OStringStream os;
+        os  << "within featureDistance " << featureDistance_
+            << " of the edges of (";
+        forAll(featureFiles_, i)
+        {
+            os  << (i ? " " : "") << featureFiles_[i].c_str();
+        }
+        os  << ')';
+        return os.str();
+    }
     return "featureAngle " + Foam::name(featureAngle_);
 }
 
@@ -449,7 +597,7 @@ void Foam::curvatureConstraint::evaluate
     geometry_ = surfaceGeometry(topology.faces(), points);
     estimator_->estimate(surface, geometry_, points, normalsIntoFluid);
     pointFields_ = estimator_->result();
-    flagFeatures(surface);
+    flagFeatures(surface, points);
     estimateBoundary(surface);
     aggregate(surface);
 

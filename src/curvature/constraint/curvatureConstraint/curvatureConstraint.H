@@ -28,12 +28,26 @@ Description
     - points: the nodal total curvature of the included points, each point
               counted once over processors.
 
+    Feature points are those on sharp edges, judged by one of:
+    - the mesh (default): an edge whose two faces' normals differ by more
+      than featureAngle (featureEdges), as snappyHexMesh's
+      resolveFeatureAngle;
+    - the geometry: the feature edges of its .eMesh files (features, as
+      surfaceFeatureExtract writes them and snappyHexMeshDict lists them),
+      a point within featureDistance times the mean length of its edges
+      (over every processor's edges) of one of them (featureEdgeDistance).
+      On a snapped wall coarser than its geometry the mesh's test takes
+      the facets for creases (the motorBike at surface level (3 4): 1857
+      of 2459 points); the geometry's edges do not (914 at 0.1).
+    Where the orientation flips (surfaceTopology::misoriented) an edge is
+    not a feature edge.
+
     One evaluation, and its collectives (pointSynchroniser counts them):
     \table
         Step                                          | Exchanges | Reductions
         per-face geometry (surfaceGeometry)           |           |
         estimator: ring sums completed (one bundle)   | 1         |
-        feature edges (featureEdges)                  | 1 (edges) |
+        features: the edges' normals (featureAngle) or the points' edge lengths (features) | 1 |
         boundary estimate, first pass, with the flags of each point's counting copy | 1 |
         boundary estimate, second pass                | 1         |
         inclusion, statistics, eq. 6.1, aggregate     |           | 4
@@ -58,7 +72,9 @@ Usage
     includeBoundary yes;
     polygons        validFans;
     sensitivities   no;
-    featureAngle    30;
+    featureAngle    30;     // or, from the geometry:
+    // features     (motorBike.eMesh);
+    // featureDistance 0.1;
     excludeFeatures no;
     \endverbatim
 
@@ -72,6 +88,8 @@ Usage
         polygons        | triangulation of polygons (surfaceTopology) | no | validFans
         sensitivities   | also dC/dx (the reverse sweep)      | no  | no
         featureAngle    | crease angle [deg] of a feature point (featureEdges) | no | 30
+        features        | .eMesh files of the geometry's feature edges (relative: in constant/triSurface), instead of featureAngle | no | ()
+        featureDistance | with features: tolerance, a fraction of the point's mean edge length | no | 0.1
         excludeFeatures | feature points stay out of the constraint | no | no
     \endtable
 
@@ -86,6 +104,8 @@ SourceFiles
 #include "curvatureEstimator.H"
 #include "curvatureInclusion.H"
 #include "boundaryEstimate.H"
+#include "featureEdgeDistance.H"
+#include "fileNameList.H"
 #include "Enum.H"
 #include "FixedList.H"
 #include "className.H"
@@ -130,6 +150,7 @@ public:
         static constexpr scalar defaultP = 3;
         static constexpr aggregateType defaultAggregate = aggregateType::faces;
         static constexpr scalar defaultFeatureAngle = 30;
+        static constexpr scalar defaultFeatureDistance = 0.1;
 
 
 private:
@@ -152,6 +173,15 @@ private:
 
         //- Crease angle [deg] above which points are flagged feature
         scalar featureAngle_;
+
+        //- The .eMesh files of features, as given, and their edges (none:
+        //  the featureAngle test)
+        fileNameList featureFiles_;
+        autoPtr<featureEdgeDistance> featureEdges_;
+
+        //- With features: the tolerance as a fraction of the mean edge
+        //  length
+        scalar featureDistance_;
 
         //- Feature points stay out of the constraint value
         bool excludeFeatures_;
@@ -189,9 +219,16 @@ private:
 
     // Private Member Functions
 
-        //- Flag the points on sharp edges (featureEdges; one edge
-        //  exchange)
-        void flagFeatures(const curvatureSurface& surface);
+        //- Flag the points on sharp edges: by the featureAngle test (one
+        //  edge exchange) or near the features' edges (one point exchange)
+        void flagFeatures
+        (
+            const curvatureSurface& surface,
+            const pointField& points
+        );
+
+        //- Read the features' files (relative names in directory)
+        void readFeatures(const dictionary& dict, const fileName& directory);
 
         //- Both passes of the boundary estimate into pointFields_; the
         //  first pass's exchange also gives every copy of a point the
@@ -218,8 +255,20 @@ public:
     // Constructors
 
         //- From the entries of the table above; a bad entry is a
-        //  FatalIOError on dict
-        explicit curvatureConstraint(const dictionary& dict);
+        //  FatalIOError on dict.  Relative names of features are in
+        //  featureDirectory (for a case: triSurfaceDirectory()).
+        explicit curvatureConstraint
+        (
+            const dictionary& dict,
+            const fileName& featureDirectory = fileName::null
+        );
+
+
+    // Static Member Functions
+
+        //- A case's constant/triSurface (where snappyHexMesh finds the
+        //  .eMesh files; the case's, not a processor directory)
+        static fileName triSurfaceDirectory(const Time& runTime);
 
 
     // Member Functions

@@ -77,7 +77,13 @@ bool Foam::functionObjects::patchCurvature::read(const dictionary& dict)
     writeFile::read(dict);
 
     // Checks scheme, p, aggregate, ...; no results until the next execute
-    constraint_.reset(new curvatureConstraint(dict));
+    constraint_.reset
+    (
+        new curvatureConstraint
+        (
+            dict, curvatureConstraint::triSurfaceDirectory(time_)
+        )
+    );
     nEvaluations_ = 0;
 
     // The rest of the entries are the function object base classes' (the

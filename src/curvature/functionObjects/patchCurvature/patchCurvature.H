@@ -84,6 +84,8 @@ Usage
         polygons        | triangulation of polygons (surfaceTopology) | no | validFans
         sensitivities   | also dC/dx (the reverse sweep)      | no  | no
         featureAngle    | crease angle [deg] of a feature point (featureEdges) | no | 30
+        features        | .eMesh files of the geometry's feature edges (relative: in constant/triSurface), instead of featureAngle | no | ()
+        featureDistance | with features: tolerance, a fraction of the point's mean edge length | no | 0.1
         excludeFeatures | feature points stay out of the constraint | no | no
     \endtable
     and the function object entries of OpenFOAM (executeControl,

@@ -11,6 +11,8 @@ License
 #include "curvatureConstraint.H"
 #include "curvatureQuantity.H"
 #include "surfaceTopology.H"
+#include "stringOps.H"
+#include "fileNameList.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -100,6 +102,22 @@ void Foam::curvatureOptions::addOptions()
         "Crease angle that flags a point as on a sharp edge (default "
       + Foam::name(curvatureConstraint::defaultFeatureAngle) + ')'
     );
+    argList::addOption
+    (
+        "features",
+        "list",
+        "Feature points from the geometry's edges instead of -featureAngle:"
+        " .eMesh files, e.g. '(motorBike.eMesh)' (relative names in"
+        " constant/triSurface of a case)"
+    );
+    argList::addOption
+    (
+        "featureDistance",
+        "fraction",
+        "With -features: the tolerance, a fraction of the point's mean edge"
+        " length (default "
+      + Foam::name(curvatureConstraint::defaultFeatureDistance) + ')'
+    );
     argList::addBoolOption
     (
         "sensitivities",
@@ -136,7 +154,7 @@ void Foam::curvatureOptions::addEntries
             dict.add(option, args.get<word>(option));
         }
     }
-    for (const char* option : {"p", "featureAngle"})
+    for (const char* option : {"p", "featureAngle", "featureDistance"})
     {
         if (args.found(option))
         {
@@ -158,6 +176,20 @@ void Foam::curvatureOptions::addEntries
     if (args.found("fields"))
     {
         dict.add("fields", args.getList<word>("fields"));
+    }
+    if (args.found("features"))
+    {
+        // File names with '/' need no quotes: '(a/b.eMesh c.eMesh)'
+        fileNameList files;
+        for
+        (
+            const auto& part
+          : stringOps::splitAny(args["features"], "() \t\n\"")
+        )
+        {
+            files.append(fileName(part.str()));
+        }
+        dict.add("features", files);
     }
 }
 

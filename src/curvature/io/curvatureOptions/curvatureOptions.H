@@ -27,6 +27,8 @@ Description
         -excludeBoundary | includeBoundary no
         -sensitivities   | sensitivities
         -featureAngle \<deg\> | featureAngle
+        -features \<list\>  | features (.eMesh files)
+        -featureDistance \<fraction\> | featureDistance
         -excludeFeatures | excludeFeatures
         -fields \<list\>  | fields (curvatureQuantity names)
     \endtable

@@ -11,6 +11,7 @@ License
 #include "IOmanip.H"
 #include "OStringStream.H"
 #include "Switch.H"
+#include "SHA1.H"
 #include <sstream>
 
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
@@ -87,8 +88,24 @@ Foam::string Foam::curvatureReport::configuration
     const UList<word>& patchNames
 )
 {
+    // OpenFOAM reads a header's note of at most 1024 characters: a long
+    // list of patches (the 63 of a snapped motorBike) is said by its
+    // number, ends and digest
+    OStringStream list;
+    list << flatOutput(patchNames);
+    string patches(list.str());
+    if (patches.size() > maxPatchesLength)
+    {
+        OStringStream shortened;
+        shortened
+            << patchNames.size() << " patches (" << patchNames.first()
+            << " ... " << patchNames.last() << ", SHA1 "
+            << SHA1(patches).str().substr(0, 12).c_str() << ')';
+        patches = shortened.str();
+    }
+
     OStringStream os;
-    os  << "patches " << flatOutput(patchNames)
+    os  << "patches " << patches.c_str()
         << ", " << c.estimator().description().c_str()
         << ", p " << c.p()
         << ", aggregate "
@@ -122,6 +139,7 @@ void Foam::curvatureReport::writeDatHeader
     (
         os, "polygons", surfaceTopology::polygonTreatmentNames[c.polygons()]
     );
+    file.writeHeaderValue(os, "features", c.featureCriterion().c_str());
     file.writeCommented(os, "Time");
     file.writeTabbed(os, "constraint");
     for (const curvatureQuantity& q : curvatureQuantity::statisticsQuantities())

@@ -58,11 +58,16 @@ string exclusionWarning
     const UList<word>& groupNames
 );
 
-//- What made an evaluation's numbers, in one line: the patches, the
-//  estimator (with its scheme), p, the aggregate, includeBoundary,
-//  polygons, how features are found and excludeFeatures.  The note of the
-//  fields a function object writes, so that a later run can tell whether
-//  it is replacing another configuration's fields.
+//- The longest list of patches a configuration spells out
+constexpr std::size_t maxPatchesLength = 256;
+
+//- What made an evaluation's numbers, in one line: the patches (more
+//  than maxPatchesLength characters of them by their number, the first,
+//  the last and a digest), the estimator (with its scheme), p, the
+//  aggregate, includeBoundary, polygons, how features are found and
+//  excludeFeatures.  The note of the fields a function object writes, so
+//  that a later run can tell whether it is replacing another
+//  configuration's fields.
 string configuration
 (
     const curvatureConstraint& constraint,

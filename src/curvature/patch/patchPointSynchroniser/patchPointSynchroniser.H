@@ -119,6 +119,11 @@ public:
         //- True for the copy of each edge that counts it (after setEdges)
         const boolList& countedEdges() const { return countedEdges_; }
 
+        virtual bool countsEdge(const label edgei) const
+        {
+            return countedEdges_[edgei];
+        }
+
         //- The local edges on the coupled patch, and their indices there
         //  (after setEdges)
         const labelList& coupledEdges() const { return coupledEdges_; }

@@ -140,6 +140,11 @@ public:
         //  so that a shared point is counted once
         const boolList& counted() const { return counted_; }
 
+        //- True where this processor counts the edge of the topology in
+        //  sums over a point's edges, so that a shared edge is counted
+        //  once (serial: every edge)
+        virtual bool countsEdge(const label edgei) const { return true; }
+
 
     // Exchanges (each one collective)
 
