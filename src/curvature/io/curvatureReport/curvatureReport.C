@@ -70,8 +70,8 @@ Foam::string Foam::curvatureReport::exclusionWarning
     )
     {
         os  << "  Boundary points (where the surface ends on a patch that"
-            << " is not symmetry, empty, wedge or cyclic) enter with"
-            << " includeBoundary yes.";
+            << " is not symmetry, empty, wedge, cyclic or a cyclicAMI whose"
+            << " sides' points coincide) enter with includeBoundary yes.";
     }
     if (silentGroups.size())
     {

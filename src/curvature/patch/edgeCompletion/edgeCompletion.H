@@ -26,11 +26,14 @@ Description
         empty                   | an extruded curve (2D)     | section2D
         wedge                   | a surface of revolution    | axisymmetric
         cyclic                  | continued on the other side | -
+        cyclicAMI, cyclicACMI   | continued where the sides' points coincide | -
         anything else           | ended: a real boundary     | boundary
     \endtable
     Edges on symmetry, empty and wedge patches are not open: their points
     are not boundary points.  Cyclic patches need nothing here: syncTools
-    already couples their points and edges (translations and rotations).
+    already couples their points and edges (translations and rotations);
+    the points of cyclicAMI seams are coupled by patchPointSynchroniser
+    (cyclicAMISeams) where they coincide after the transform.
 
     Mirror: at a point on a symmetry plane of unit normal m (the plane's
     normal, or for a curved symmetry patch the normal of its faces at the

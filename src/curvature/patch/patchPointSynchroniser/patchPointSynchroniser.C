@@ -11,6 +11,7 @@ License
 #include "syncTools.H"
 #include "FixedList.H"
 #include "vectorTensorTransform.H"
+#include "cyclicAMIPolyPatch.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -76,8 +77,35 @@ public:
 };
 
 
+//- A seam partner's rotation applied to the vector columns of a row
+class rowRotation
+{
+    const labelList& vectorColumns_;
+
+public:
+
+    explicit rowRotation(const labelList& vectorColumns)
+    :
+        vectorColumns_(vectorColumns)
+    {}
+
+    template<unsigned N>
+    void operator()(const tensor& R, bundleRow<N>& row) const
+    {
+        for (const label c : vectorColumns_)
+        {
+            const vector v(R & vector(row[c], row[c + 1], row[c + 2]));
+            row[c] = v.x();
+            row[c + 1] = v.y();
+            row[c + 2] = v.z();
+        }
+    }
+};
+
+
 //- The bundle's values at the given local items, summed over copies on
-//  the coupled patch (item indices shared)
+//  the coupled patch (item indices shared), then with the partners'
+//  across cyclicAMI seams
 template<unsigned N>
 static void sumRows
 (
@@ -88,7 +116,9 @@ static void sumRows
     const labelListList& slaves,
     const labelListList& transformedSlaves,
     const mapDistribute& slavesMap,
-    const globalIndexAndTransform& transforms
+    const globalIndexAndTransform& transforms,
+    const cyclicAMISeams& seams,
+    const bool edges
 )
 {
     labelList vectorColumns(fields.vectors.size());
@@ -97,22 +127,40 @@ static void sumRows
         vectorColumns[v] = fields.scalars.size() + 3*v;
     }
 
-    List<bundleRow<N>> rows(nShared, bundleRow<N>(scalar(0)));
-    forAll(local, i)
+    // A row of the bundle's values at a point (edge) and back
+    const auto toRow = [&fields](const label item, bundleRow<N>& row)
     {
-        bundleRow<N>& row = rows[shared[i]];
         label c = 0;
         for (const scalarField& f : fields.scalars)
         {
-            row[c++] = f[local[i]];
+            row[c++] = f[item];
         }
         for (const vectorField& f : fields.vectors)
         {
-            const vector& v = f[local[i]];
+            const vector& v = f[item];
             row[c++] = v.x();
             row[c++] = v.y();
             row[c++] = v.z();
         }
+    };
+    const auto fromRow = [&fields](const label item, const bundleRow<N>& row)
+    {
+        label c = 0;
+        for (scalarField& f : fields.scalars)
+        {
+            f[item] = row[c++];
+        }
+        for (vectorField& f : fields.vectors)
+        {
+            f[item] = vector(row[c], row[c + 1], row[c + 2]);
+            c += 3;
+        }
+    };
+
+    List<bundleRow<N>> rows(nShared, bundleRow<N>(scalar(0)));
+    forAll(local, i)
+    {
+        toRow(local[i], rows[shared[i]]);
     }
 
     globalMeshData::syncData
@@ -128,17 +176,26 @@ static void sumRows
 
     forAll(local, i)
     {
-        const bundleRow<N>& row = rows[shared[i]];
-        label c = 0;
-        for (scalarField& f : fields.scalars)
-        {
-            f[local[i]] = row[c++];
-        }
-        for (vectorField& f : fields.vectors)
-        {
-            f[local[i]] = vector(row[c], row[c + 1], row[c + 2]);
-            c += 3;
-        }
+        fromRow(local[i], rows[shared[i]]);
+    }
+
+    if (seams.empty(edges))
+    {
+        return;
+    }
+    const labelList& seamItems = seams.items(edges).local;
+    List<bundleRow<N>> seamRows(seamItems.size());
+    forAll(seamItems, i)
+    {
+        toRow(seamItems[i], seamRows[i]);
+    }
+    seams.combinePartners
+    (
+        edges, seamRows, rowPlusEq(), rowRotation(vectorColumns)
+    );
+    forAll(seamItems, i)
+    {
+        fromRow(seamItems[i], seamRows[i]);
     }
 }
 
@@ -153,7 +210,9 @@ static void sumBundle
     const labelListList& slaves,
     const labelListList& transformedSlaves,
     const mapDistribute& slavesMap,
-    const globalIndexAndTransform& transforms
+    const globalIndexAndTransform& transforms,
+    const cyclicAMISeams& seams,
+    const bool edges
 )
 {
     const label n = fields.nColumns();
@@ -161,7 +220,7 @@ static void sumBundle
         sumRows<N>                                                            \
         (                                                                     \
             fields, local, shared, nShared, slaves, transformedSlaves,        \
-            slavesMap, transforms                                             \
+            slavesMap, transforms, seams, edges                               \
         )
     if (n <= 4) { sumRowsOf(4); }
     else if (n <= 8) { sumRowsOf(8); }
@@ -275,19 +334,82 @@ void Foam::patchPointSynchroniser::setEdges(const edgeList& edges)
     coupledEdges_.transfer(local);
     coupledPatchEdges_.transfer(shared);
 
-    // One copy of each edge counts it: the smallest global edge index
-    const globalIndex global(edges.size());
-    labelList owner(edges.size());
-    forAll(owner, edgei)
+    countedEdges_ = electCopies(true, edges.size());
+}
+
+
+Foam::boolList Foam::patchPointSynchroniser::electCopies
+(
+    const bool edges,
+    const label nEdges
+) const
+{
+    // The smallest global index among the copies: a point's mesh point,
+    // an edge's index on its processor
+    const label n = edges ? nEdges : meshPoints_.size();
+    const globalIndex global(edges ? n : mesh_.nPoints());
+    labelList owner(n);
+    forAll(owner, i)
     {
-        owner[edgei] = global.toGlobal(edgei);
+        owner[i] = global.toGlobal(edges ? i : meshPoints_[i]);
     }
     const labelList ownId(owner);
-    combineCopies(owner, minEqOp<label>(), labelMax, true);
-    countedEdges_.setSize(edges.size());
-    forAll(owner, edgei)
+    combineCopies(owner, minEqOp<label>(), labelMax, edges);
+    boolList counted(n);
+    forAll(owner, i)
     {
-        countedEdges_[edgei] = (owner[edgei] == ownId[edgei]);
+        counted[i] = (owner[i] == ownId[i]);
+    }
+    return counted;
+}
+
+
+void Foam::patchPointSynchroniser::setSeams(const edgeList& edges)
+{
+    // The cyclicAMI patch of each point, the same on every copy
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+    Map<label> localPoint(2*meshPoints_.size());
+    forAll(meshPoints_, pointi)
+    {
+        localPoint.insert(meshPoints_[pointi], pointi);
+    }
+    labelList pointPatch(meshPoints_.size(), -1);
+    bool any = false;
+    forAll(pbm, patchi)
+    {
+        if (!isA<cyclicAMIPolyPatch>(pbm[patchi]))
+        {
+            continue;
+        }
+        for (const label meshPointi : pbm[patchi].meshPoints())
+        {
+            const auto iter = localPoint.cfind(meshPointi);
+            if (iter.found())
+            {
+                pointPatch[*iter] = max(pointPatch[*iter], patchi);
+                any = true;
+            }
+        }
+    }
+    if (!returnReduce(any, orOp<bool>()))
+    {
+        return;
+    }
+    combineCopies(pointPatch, maxEqOp<label>(), label(-1));
+
+    seams_ = cyclicAMISeams
+    (
+        mesh_, meshPoints_, edges, pointPatch, counted(), countedEdges_
+    );
+
+    // The two sides of a seam are copies of one point (edge)
+    if (!seams_.empty(false))
+    {
+        setCounted(electCopies(false, edges.size()));
+    }
+    if (!seams_.empty(true))
+    {
+        countedEdges_ = electCopies(true, edges.size());
     }
 }
 
@@ -305,7 +427,9 @@ void Foam::patchPointSynchroniser::sumCopies(fieldBundle& fields) const
         gd.globalPointSlaves(),
         gd.globalPointTransformedSlaves(),
         gd.globalPointSlavesMap(),
-        gd.globalTransforms()
+        gd.globalTransforms(),
+        seams_,
+        false
     );
 }
 
@@ -323,7 +447,9 @@ void Foam::patchPointSynchroniser::sumEdgeCopies(fieldBundle& fields) const
         gd.globalEdgeSlaves(),
         gd.globalEdgeTransformedSlaves(),
         gd.globalEdgeSlavesMap(),
-        gd.globalTransforms()
+        gd.globalTransforms(),
+        seams_,
+        true
     );
 }
 

@@ -21,13 +21,17 @@ Description
     (not hashed at every call) and every field of a bundle in one exchange.
     A master copy combines the values of a point and hands the total back,
     so every copy of a point holds the same total, to the bit; a rotational
-    cyclic rotates the vectors of a bundle.  No whole-mesh addressing
+    cyclic rotates the vectors of a bundle.  Where the surface meets
+    cyclicAMI or cyclicACMI patches (which OpenFOAM does not couple point
+    by point) the points that coincide after the transform are coupled
+    too (cyclicAMISeams, setSeams()): their values are combined within
+    the same exchange, after the sums over processors.  No whole-mesh addressing
     (mesh edges, point-edges) is built: the surface's edges are matched to
     the coupled patch's.
 
     A point is counted by exactly one of its copies: the one with the
     smallest global mesh-point index among the copies that belong to the
-    surface.  A copy on a processor that has the mesh point but no face of
+    surface (the two sides of a matched cyclicAMI seam are copies).  A copy on a processor that has the mesh point but no face of
     the surface never counts, so a point is neither lost nor counted twice,
     whatever the decomposition (a processor with no face of the surface is
     fine).  An edge is counted likewise by one copy (countedEdges()).
@@ -44,6 +48,7 @@ SourceFiles
 #define patchPointSynchroniser_H
 
 #include "pointSynchroniser.H"
+#include "cyclicAMISeams.H"
 #include "polyMesh.H"
 #include "edgeList.H"
 
@@ -78,6 +83,9 @@ class patchPointSynchroniser
         //- True for the copy of each edge that counts it
         boolList countedEdges_;
 
+        //- The matched points and edges of cyclicAMI seams (none without)
+        cyclicAMISeams seams_;
+
 
     // Private Member Functions
 
@@ -87,6 +95,10 @@ class patchPointSynchroniser
             const polyMesh& mesh,
             const labelList& meshPoints
         );
+
+        //- Elect the copy that counts each point (or each of nEdges
+        //  edges), with the coupling as it is (collective)
+        boolList electCopies(const bool edges, const label nEdges) const;
 
 
 public:
@@ -115,6 +127,12 @@ public:
         //  coupled patch's, for sumEdgeCopies, and elect their counting
         //  copies (collective)
         void setEdges(const edgeList& edges);
+
+        //- Couple the points and edges of the surface on cyclicAMI
+        //  patches with their partners on the neighbour patches
+        //  (cyclicAMISeams; after setEdges, collective), and elect the
+        //  counting copies again
+        void setSeams(const edgeList& edges);
 
         //- True for the copy of each edge that counts it (after setEdges)
         const boolList& countedEdges() const { return countedEdges_; }

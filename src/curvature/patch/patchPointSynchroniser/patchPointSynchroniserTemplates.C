@@ -55,6 +55,21 @@ void Foam::patchPointSynchroniser::combineCopies
     {
         values[local[i]] = cppValues[shared[i]];
     }
+
+    // Across cyclicAMI seams, after the processors
+    if (!seams_.empty(edges))
+    {
+        const labelList& seamItems = seams_.items(edges).local;
+        labelList seamValues(labelUIndList(values, seamItems));
+        seams_.combinePartners
+        (
+            edges, seamValues, cop, [](const tensor&, label&) {}
+        );
+        forAll(seamItems, i)
+        {
+            values[seamItems[i]] = seamValues[i];
+        }
+    }
 }
 
 // ************************************************************************* //

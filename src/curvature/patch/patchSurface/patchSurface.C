@@ -129,6 +129,7 @@ Foam::patchSurface::patchSurface
         new patchPointSynchroniser(mesh_, patch.meshPoints())
     );
     synchroniser->setEdges(topology_->edges());
+    synchroniser->setSeams(topology_->edges());
     completion_ = edgeCompletion
     (
         *synchroniser, patchIDs_, topology_->faces(), topology_->edges()

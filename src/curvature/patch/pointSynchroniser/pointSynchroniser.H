@@ -115,6 +115,9 @@ protected:
 
     // Protected Member Functions
 
+        //- Another election of the copies that count
+        void setCounted(const boolList& counted) { counted_ = counted; }
+
         void countPointExchange() const { ++counts_.pointExchanges; }
         void countEdgeExchange() const { ++counts_.edgeExchanges; }
 

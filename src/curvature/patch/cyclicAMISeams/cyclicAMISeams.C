@@ -1,0 +1,290 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "cyclicAMISeams.H"
+#include "cyclicAMIPolyPatch.H"
+#include "globalIndex.H"
+#include "matchPoints.H"
+#include "ListOps.H"
+#include "OStringStream.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+//- Whether the positions of a cyclicAMI patch's neighbour can be brought
+//  to its side as one transform (uniform rotation or translation)
+static bool uniformTransform(const cyclicAMIPolyPatch& pp)
+{
+    return
+        (pp.parallel() || pp.forwardT().size() == 1)
+     && pp.separation().size() <= 1;
+}
+
+} // End namespace Foam
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::cyclicAMISeams::match
+(
+    const polyMesh& mesh,
+    const labelUList& itemPatch,
+    const pointField& positions,
+    const scalarField& tolerances,
+    const boolList& counted,
+    seamItems& items,
+    labelList& nUnmatched
+)
+{
+    const polyBoundaryMesh& pbm = mesh.boundaryMesh();
+
+    // The items here, numbered over processors
+    DynamicList<label> local;
+    forAll(itemPatch, i)
+    {
+        if (itemPatch[i] >= 0)
+        {
+            local.append(i);
+        }
+    }
+    items.local.transfer(local);
+    const labelList& seam = items.local;
+    const globalIndex globalItems(seam.size());
+
+    // Every processor's counted items: the candidates for partners
+    List<pointField> allPositions(Pstream::nProcs());
+    List<labelList> allPatches(Pstream::nProcs());
+    List<labelList> allItems(Pstream::nProcs());
+    {
+        DynamicList<point> p;
+        DynamicList<label> patches;
+        DynamicList<label> ids;
+        forAll(seam, i)
+        {
+            if (counted[seam[i]])
+            {
+                p.append(positions[seam[i]]);
+                patches.append(itemPatch[seam[i]]);
+                ids.append(globalItems.toGlobal(i));
+            }
+        }
+        allPositions[Pstream::myProcNo()] = p;
+        allPatches[Pstream::myProcNo()] = patches;
+        allItems[Pstream::myProcNo()] = ids;
+    }
+    Pstream::gatherList(allPositions);
+    Pstream::scatterList(allPositions);
+    Pstream::gatherList(allPatches);
+    Pstream::scatterList(allPatches);
+    Pstream::gatherList(allItems);
+    Pstream::scatterList(allItems);
+    const pointField candidates
+    (
+        ListListOps::combine<pointField>(allPositions, accessOp<pointField>())
+    );
+    const labelList candidatePatch
+    (
+        ListListOps::combine<labelList>(allPatches, accessOp<labelList>())
+    );
+    const labelList candidateItem
+    (
+        ListListOps::combine<labelList>(allItems, accessOp<labelList>())
+    );
+
+    // Each patch's items against its neighbour's candidates, on its side
+    labelList partnerGlobal(seam.size(), -1);
+    items.rotation.setSize(seam.size(), tensor::I);
+    forAll(pbm, patchi)
+    {
+        if (!isA<cyclicAMIPolyPatch>(pbm[patchi]))
+        {
+            continue;
+        }
+        const cyclicAMIPolyPatch& pp =
+            refCast<const cyclicAMIPolyPatch>(pbm[patchi]);
+        const label nbr = pp.neighbPatchID();
+
+        DynamicList<label> mine;
+        forAll(seam, i)
+        {
+            if (itemPatch[seam[i]] == patchi)
+            {
+                mine.append(i);
+            }
+        }
+
+        labelList from0To1(mine.size(), -1);
+        if (uniformTransform(pp) && mine.size())
+        {
+            DynamicList<label> theirs;
+            forAll(candidatePatch, c)
+            {
+                if (candidatePatch[c] == nbr)
+                {
+                    theirs.append(c);
+                }
+            }
+            pointField nbrPositions(candidates, theirs);
+            pp.transformPosition(nbrPositions);
+
+            pointField minePositions(mine.size());
+            scalarField mineTolerances(mine.size());
+            forAll(mine, k)
+            {
+                minePositions[k] = positions[seam[mine[k]]];
+                mineTolerances[k] =
+                    pp.matchTolerance()*tolerances[seam[mine[k]]];
+            }
+            matchPoints
+            (
+                minePositions, nbrPositions, mineTolerances, false, from0To1
+            );
+            forAll(from0To1, k)
+            {
+                if (from0To1[k] >= 0)
+                {
+                    from0To1[k] = theirs[from0To1[k]];
+                }
+            }
+        }
+
+        const tensor R
+        (
+            pp.parallel() || !uniformTransform(pp)
+          ? tensor::I
+          : pp.forwardT()[0]
+        );
+        forAll(mine, k)
+        {
+            const label i = mine[k];
+            if (from0To1[k] >= 0)
+            {
+                partnerGlobal[i] = candidateItem[from0To1[k]];
+                items.rotation[i] = R;
+            }
+            else if (counted[seam[i]])
+            {
+                ++nUnmatched[patchi];
+            }
+        }
+    }
+
+    // The distribution of the partners' values, where any is matched
+    bool anyMatched = false;
+    for (const label partner : partnerGlobal)
+    {
+        anyMatched = anyMatched || partner >= 0;
+    }
+    if (!returnReduce(anyMatched, orOp<bool>()))
+    {
+        items.local.clear();
+        items.rotation.clear();
+        return;
+    }
+    DynamicList<label> elements;
+    forAll(partnerGlobal, i)
+    {
+        if (partnerGlobal[i] >= 0)
+        {
+            elements.append(partnerGlobal[i]);
+        }
+    }
+    labelList compact(elements);
+    List<Map<label>> compactMap;
+    items.map.reset(new mapDistribute(globalItems, compact, compactMap));
+    items.partner.setSize(seam.size(), -1);
+    label k = 0;
+    forAll(partnerGlobal, i)
+    {
+        if (partnerGlobal[i] >= 0)
+        {
+            items.partner[i] = compact[k++];
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::cyclicAMISeams::cyclicAMISeams
+(
+    const polyMesh& mesh,
+    const labelList& meshPoints,
+    const edgeList& edges,
+    const labelList& pointPatch,
+    const boolList& counted,
+    const boolList& countedEdges
+)
+{
+    const polyBoundaryMesh& pbm = mesh.boundaryMesh();
+    const pointField points(mesh.points(), meshPoints);
+
+    // The shortest edge at each point, and the edges along a seam (both
+    // points on the same patch)
+    scalarField shortest(points.size(), GREAT);
+    labelList edgePatch(edges.size(), -1);
+    pointField midpoints(edges.size());
+    scalarField lengths(edges.size());
+    forAll(edges, edgei)
+    {
+        const edge& e = edges[edgei];
+        lengths[edgei] = e.mag(points);
+        midpoints[edgei] = e.centre(points);
+        shortest[e.first()] = min(shortest[e.first()], lengths[edgei]);
+        shortest[e.second()] = min(shortest[e.second()], lengths[edgei]);
+        if
+        (
+            pointPatch[e.first()] >= 0
+         && pointPatch[e.first()] == pointPatch[e.second()]
+        )
+        {
+            edgePatch[edgei] = pointPatch[e.first()];
+        }
+    }
+
+    labelList nUnmatched(pbm.size(), Zero);
+    match(mesh, pointPatch, points, shortest, counted, points_, nUnmatched);
+    labelList nUnmatchedEdges(pbm.size(), Zero);
+    match
+    (
+        mesh, edgePatch, midpoints, lengths, countedEdges, edges_,
+        nUnmatchedEdges
+    );
+
+    Pstream::listCombineGather(nUnmatched, plusEqOp<label>());
+    Pstream::listCombineScatter(nUnmatched);
+    if (sum(nUnmatched))
+    {
+        OStringStream patches;
+        forAll(nUnmatched, patchi)
+        {
+            if (nUnmatched[patchi])
+            {
+                const cyclicAMIPolyPatch& pp =
+                    refCast<const cyclicAMIPolyPatch>(pbm[patchi]);
+                patches
+                    << ' ' << pp.name() << " (" << nUnmatched[patchi]
+                    << " points, neighbour " << pp.neighbPatchName();
+                if (!uniformTransform(pp))
+                {
+                    patches << ", a transform varying over its faces";
+                }
+                patches << ')';
+            }
+        }
+        WarningInFunction
+            << "Points of the surface on cyclicAMI patches that do not"
+            << " coincide with its points on the neighbour patch after the"
+            << " transform: their rings stay open there, and they take the"
+            << " one-sided estimates of boundary points:"
+            << patches.str().c_str() << endl;
+    }
+}
+
+// ************************************************************************* //
