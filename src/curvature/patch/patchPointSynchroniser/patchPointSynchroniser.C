@@ -37,49 +37,11 @@ struct rowPlusEq
 };
 
 
-//- A coupling's rotation applied to the vector columns of rows
-class rowTransform
-{
-    //- First column of each vector
-    const labelList& vectorColumns_;
-
-public:
-
-    explicit rowTransform(const labelList& vectorColumns)
-    :
-        vectorColumns_(vectorColumns)
-    {}
-
-    template<unsigned N>
-    void operator()
-    (
-        const vectorTensorTransform& vt,
-        const bool forward,
-        List<bundleRow<N>>& rows
-    ) const
-    {
-        if (!vt.hasR())
-        {
-            return;
-        }
-        const tensor R(forward ? vt.R() : vt.R().T());
-        for (bundleRow<N>& row : rows)
-        {
-            for (const label c : vectorColumns_)
-            {
-                const vector v(R & vector(row[c], row[c + 1], row[c + 2]));
-                row[c] = v.x();
-                row[c + 1] = v.y();
-                row[c + 2] = v.z();
-            }
-        }
-    }
-};
-
-
-//- A seam partner's rotation applied to the vector columns of a row
+//- A rotation applied to the vector columns of rows: a seam partner's
+//  (one row), or a coupling's (globalMeshData::syncData, all its rows)
 class rowRotation
 {
+    //- First column of each vector
     const labelList& vectorColumns_;
 
 public:
@@ -98,6 +60,25 @@ public:
             row[c] = v.x();
             row[c + 1] = v.y();
             row[c + 2] = v.z();
+        }
+    }
+
+    template<unsigned N>
+    void operator()
+    (
+        const vectorTensorTransform& vt,
+        const bool forward,
+        List<bundleRow<N>>& rows
+    ) const
+    {
+        if (!vt.hasR())
+        {
+            return;
+        }
+        const tensor R(forward ? vt.R() : vt.R().T());
+        for (bundleRow<N>& row : rows)
+        {
+            operator()(R, row);
         }
     }
 };
@@ -171,7 +152,7 @@ static void sumRows
         slavesMap,
         transforms,
         rowPlusEq(),
-        rowTransform(vectorColumns)
+        rowRotation(vectorColumns)
     );
 
     forAll(local, i)
