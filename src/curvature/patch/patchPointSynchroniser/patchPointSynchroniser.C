@@ -87,16 +87,11 @@ public:
 //- The bundle's values at the given local items, summed over copies on
 //  the coupled patch (item indices shared), then with the partners'
 //  across cyclicAMI seams
-template<unsigned N>
+template<unsigned N, class Coupling>
 static void sumRows
 (
     fieldBundle& fields,
-    const labelList& local,
-    const labelList& shared,
-    const label nShared,
-    const labelListList& slaves,
-    const labelListList& transformedSlaves,
-    const mapDistribute& slavesMap,
+    const Coupling& coupling,
     const globalIndexAndTransform& transforms,
     const cyclicAMISeams& seams,
     const bool edges
@@ -138,18 +133,19 @@ static void sumRows
         }
     };
 
-    List<bundleRow<N>> rows(nShared, bundleRow<N>(scalar(0)));
+    const labelList& local = coupling.local;
+    List<bundleRow<N>> rows(coupling.nShared, bundleRow<N>(scalar(0)));
     forAll(local, i)
     {
-        toRow(local[i], rows[shared[i]]);
+        toRow(local[i], rows[coupling.shared[i]]);
     }
 
     globalMeshData::syncData
     (
         rows,
-        slaves,
-        transformedSlaves,
-        slavesMap,
+        coupling.slaves,
+        coupling.transformedSlaves,
+        coupling.slavesMap,
         transforms,
         rowPlusEq(),
         rowRotation(vectorColumns)
@@ -157,7 +153,7 @@ static void sumRows
 
     forAll(local, i)
     {
-        fromRow(local[i], rows[shared[i]]);
+        fromRow(local[i], rows[coupling.shared[i]]);
     }
 
     if (seams.empty(edges))
@@ -182,27 +178,18 @@ static void sumRows
 
 
 //- sumRows with the smallest row that holds the bundle
+template<class Coupling>
 static void sumBundle
 (
     fieldBundle& fields,
-    const labelList& local,
-    const labelList& shared,
-    const label nShared,
-    const labelListList& slaves,
-    const labelListList& transformedSlaves,
-    const mapDistribute& slavesMap,
+    const Coupling& coupling,
     const globalIndexAndTransform& transforms,
     const cyclicAMISeams& seams,
     const bool edges
 )
 {
     const label n = fields.nColumns();
-    #define sumRowsOf(N)                                                      \
-        sumRows<N>                                                            \
-        (                                                                     \
-            fields, local, shared, nShared, slaves, transformedSlaves,        \
-            slavesMap, transforms, seams, edges                               \
-        )
+    #define sumRowsOf(N) sumRows<N>(fields, coupling, transforms, seams, edges)
     if (n <= 4) { sumRowsOf(4); }
     else if (n <= 8) { sumRowsOf(8); }
     else if (n <= 16) { sumRowsOf(16); }
@@ -395,22 +382,35 @@ void Foam::patchPointSynchroniser::setSeams(const edgeList& edges)
 }
 
 
+Foam::patchPointSynchroniser::coupling
+Foam::patchPointSynchroniser::couplingOf(const bool edges) const
+{
+    const globalMeshData& gd = mesh_.globalData();
+    if (edges)
+    {
+        return coupling
+        {
+            coupledEdges_, coupledPatchEdges_, gd.coupledPatch().nEdges(),
+            gd.globalEdgeSlaves(), gd.globalEdgeTransformedSlaves(),
+            gd.globalEdgeSlavesMap()
+        };
+    }
+    return coupling
+    {
+        coupledPoints_, coupledPatchPoints_, gd.coupledPatch().nPoints(),
+        gd.globalPointSlaves(), gd.globalPointTransformedSlaves(),
+        gd.globalPointSlavesMap()
+    };
+}
+
+
 void Foam::patchPointSynchroniser::sumCopies(fieldBundle& fields) const
 {
     countPointExchange();
-    const globalMeshData& gd = mesh_.globalData();
     sumBundle
     (
-        fields,
-        coupledPoints_,
-        coupledPatchPoints_,
-        gd.coupledPatch().nPoints(),
-        gd.globalPointSlaves(),
-        gd.globalPointTransformedSlaves(),
-        gd.globalPointSlavesMap(),
-        gd.globalTransforms(),
-        seams_,
-        false
+        fields, couplingOf(false), mesh_.globalData().globalTransforms(),
+        seams_, false
     );
 }
 
@@ -418,19 +418,10 @@ void Foam::patchPointSynchroniser::sumCopies(fieldBundle& fields) const
 void Foam::patchPointSynchroniser::sumEdgeCopies(fieldBundle& fields) const
 {
     countEdgeExchange();
-    const globalMeshData& gd = mesh_.globalData();
     sumBundle
     (
-        fields,
-        coupledEdges_,
-        coupledPatchEdges_,
-        gd.coupledPatch().nEdges(),
-        gd.globalEdgeSlaves(),
-        gd.globalEdgeTransformedSlaves(),
-        gd.globalEdgeSlavesMap(),
-        gd.globalTransforms(),
-        seams_,
-        true
+        fields, couplingOf(true), mesh_.globalData().globalTransforms(),
+        seams_, true
     );
 }
 

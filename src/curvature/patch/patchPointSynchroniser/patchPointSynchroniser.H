@@ -25,14 +25,15 @@ Description
     cyclicAMI or cyclicACMI patches (which OpenFOAM does not couple point
     by point) the points that coincide after the transform are coupled
     too (cyclicAMISeams, setSeams()): their values are combined within
-    the same exchange, after the sums over processors.  No whole-mesh addressing
-    (mesh edges, point-edges) is built: the surface's edges are matched to
-    the coupled patch's.
+    the same exchange, after the sums over processors.  No whole-mesh
+    addressing (mesh edges, point-edges) is built: the surface's edges are
+    matched to the coupled patch's.
 
     A point is counted by exactly one of its copies: the one with the
     smallest global mesh-point index among the copies that belong to the
-    surface (the two sides of a matched cyclicAMI seam are copies).  A copy on a processor that has the mesh point but no face of
-    the surface never counts, so a point is neither lost nor counted twice,
+    surface (the two sides of a matched cyclicAMI seam are copies).  A
+    copy on a processor that has the mesh point but no face of the surface
+    never counts, so a point is neither lost nor counted twice,
     whatever the decomposition (a processor with no face of the surface is
     fine).  An edge is counted likewise by one copy (countedEdges()).
 
@@ -51,6 +52,7 @@ SourceFiles
 #include "cyclicAMISeams.H"
 #include "polyMesh.H"
 #include "edgeList.H"
+#include "mapDistribute.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -88,6 +90,20 @@ class patchPointSynchroniser
 
 
     // Private Member Functions
+
+        //- How the local points (or edges) lie on the mesh's coupled patch,
+        //  and how globalMeshData couples that patch's items
+        struct coupling
+        {
+            const labelList& local;
+            const labelList& shared;
+            const label nShared;
+            const labelListList& slaves;
+            const labelListList& transformedSlaves;
+            const mapDistribute& slavesMap;
+        };
+
+        coupling couplingOf(const bool edges) const;
 
         //- True for the copy of each point that counts it
         static boolList countedPoints
