@@ -115,6 +115,9 @@ protected:
 
     // Protected Member Functions
 
+        //- Another election of the copies that count
+        void setCounted(const boolList& counted) { counted_ = counted; }
+
         void countPointExchange() const { ++counts_.pointExchanges; }
         void countEdgeExchange() const { ++counts_.edgeExchanges; }
 
@@ -139,6 +142,11 @@ public:
         //- True where this processor counts the point in global sums,
         //  so that a shared point is counted once
         const boolList& counted() const { return counted_; }
+
+        //- True where this processor counts the edge of the topology in
+        //  sums over a point's edges, so that a shared edge is counted
+        //  once (serial: every edge)
+        virtual bool countsEdge(const label edgei) const { return true; }
 
 
     // Exchanges (each one collective)
