@@ -239,11 +239,12 @@ def test_half_sphere_parallel(tmp_path, env):
 # ----------------------------------------------------------------------------
 
 def annulus_blockMeshDict(R, R_outer, n_arc, n_radial, depth, front_back,
-                          grading=1, n_blocks=4, ends_type="cyclic"):
+                          grading=1, n_blocks=4, ends_type="cyclic",
+                          n_depth=1):
     """Four blocks between a circle of radius R (patch 'cylinder', a wall)
-    and one of radius R_outer (patch 'outer'), one cell thick in z with the
-    patch type front_back on both faces; the arcs carry n_arc cells each
-    (graded by 'grading' along the arc).  With n_blocks < 4 a sector of
+    and one of radius R_outer (patch 'outer'), n_depth cells thick in z
+    (one: a 2D case) with the patch type front_back on both faces; the
+    arcs carry n_arc cells each (graded by 'grading' along the arc).  With n_blocks < 4 a sector of
     n_blocks quarters from 45 degrees, its ends the patches 'start' and
     'end': a rotational cyclic pair or of type ends_type."""
     c = np.cos(np.radians([45, 135, 225, 315]))
@@ -261,7 +262,7 @@ def annulus_blockMeshDict(R, R_outer, n_arc, n_radial, depth, front_back,
         blocks.append(
             f"hex ({v(k, 0, 0)} {v(k, 1, 0)} {v(k + 1, 1, 0)} "
             f"{v(k + 1, 0, 0)} {v(k, 0, 1)} {v(k, 1, 1)} {v(k + 1, 1, 1)} "
-            f"{v(k + 1, 0, 1)}) ({n_radial} {n_arc} 1) "
+            f"{v(k + 1, 0, 1)}) ({n_radial} {n_arc} {n_depth}) "
             f"simpleGrading (1 {grading} 1)")
         for top in (0, 1):
             z = depth * top

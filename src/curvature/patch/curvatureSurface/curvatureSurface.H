@@ -24,14 +24,25 @@ Description
         Concern                            | Owner
         faces, triangles, edges, valences  | topology()
         sums and flags over processors     | synchroniser()
+        one global number per point        | numbering()
         mirrors, sections (patch edges)    | completion()
-        k-ring neighbourhoods              | neighbourhoods() (patch/surfaceNeighbourhoods)
+        k-ring neighbourhoods              | neighbourhoods(k, points)
     \endtable
 
     completeRingSums() is what every ring sum of an estimator needs: the
     other processors' parts (sumCopies), then the mirror images of the
     rings on symmetry planes (edgeCompletion::mirror), for all the fields
     of one bundle in one exchange.
+
+    Points whose faces form more than one fan (two sheets touching at a
+    vertex: their one-ring is two disks, not one) are flagged
+    nonManifold when the surface is built, from the link of each point
+    gathered at its owner over all processors (flagMultipleFans()), as
+    the points of an edge with more than two faces are.
+
+    The k-ring neighbourhoods (surfaceNeighbourhoods) are built on the
+    first request for k rings (collective: every processor asks) and kept
+    with the topology.
 
 SourceFiles
     curvatureSurface.C
@@ -44,7 +55,10 @@ SourceFiles
 #include "surfaceTopology.H"
 #include "pointSynchroniser.H"
 #include "edgeCompletion.H"
+#include "surfacePointNumbering.H"
+#include "surfaceNeighbourhoods.H"
 #include "autoPtr.H"
+#include "PtrList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -65,17 +79,30 @@ protected:
 
         autoPtr<pointSynchroniser> synchroniser_;
 
+        autoPtr<surfacePointNumbering> numbering_;
+
         edgeCompletion completion_;
 
         //- The faces of group g (a patch) are faceGroupStarts_[g] to
         //  faceGroupStarts_[g+1]-1
         labelList faceGroupStarts_;
 
+        //- The neighbourhoods of k rings, built on request
+        mutable PtrList<surfaceNeighbourhoods> neighbourhoods_;
+
 
     // Protected Constructors
 
         //- For a derived surface that sets the members
         curvatureSurface() = default;
+
+
+    // Protected Member Functions
+
+        //- Flag nonManifold the points whose faces form more than one fan
+        //  over all processors (the topology, synchroniser and numbering
+        //  set; collective)
+        void flagMultipleFans();
 
 
 public:
@@ -105,6 +132,8 @@ public:
             return *synchroniser_;
         }
 
+        const surfacePointNumbering& numbering() const { return *numbering_; }
+
         const edgeCompletion& completion() const { return completion_; }
 
         label nPoints() const { return topology_->nPoints(); }
@@ -118,6 +147,15 @@ public:
         //- Complete ring sums: the other copies' parts, then the mirror
         //  images of the rings (one exchange)
         void completeRingSums(fieldBundle& fields) const;
+
+        //- The neighbourhoods of nRings rings of every point, built from
+        //  the current points on the first request (collective: every
+        //  processor must ask) and kept with the topology
+        const surfaceNeighbourhoods& neighbourhoods
+        (
+            const label nRings,
+            const pointField& points
+        ) const;
 };
 
 

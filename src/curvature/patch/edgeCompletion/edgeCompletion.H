@@ -164,7 +164,10 @@ public:
             return kinds_.empty() ? 0 : kinds_[pointi];
         }
 
+        //- The points on symmetry planes, a point once per plane, and
+        //  the unit normal of each one's plane
         const labelList& mirrorPoints() const { return mirrorPoints_; }
+        const vectorField& mirrorNormals() const { return mirrorNormals_; }
         const edgeList& sectionEdges() const { return sectionEdges_; }
         const labelList& closedEdges() const { return closedEdges_; }
 

@@ -144,6 +144,20 @@ public:
             const label nullValue,
             const bool edges = false
         ) const;
+
+        //- Combine values of any type of the copies of each point by the
+        //  given operation, a copy's value carried into the frame of
+        //  another copy by transformOp where a coupling transforms
+        //  (globalMeshData::syncData's transform operation), a copy off
+        //  the surface taking part with nullValue (collective)
+        template<class Type, class CombineOp, class TransformOp>
+        void combineTransformedCopies
+        (
+            List<Type>& values,
+            const CombineOp& cop,
+            const TransformOp& transformOp,
+            const Type& nullValue
+        ) const;
 };
 
 

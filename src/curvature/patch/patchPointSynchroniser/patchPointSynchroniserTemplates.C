@@ -57,4 +57,40 @@ void Foam::patchPointSynchroniser::combineCopies
     }
 }
 
+
+template<class Type, class CombineOp, class TransformOp>
+void Foam::patchPointSynchroniser::combineTransformedCopies
+(
+    List<Type>& values,
+    const CombineOp& cop,
+    const TransformOp& transformOp,
+    const Type& nullValue
+) const
+{
+    countPointExchange();
+    const globalMeshData& gd = mesh_.globalData();
+
+    List<Type> cppValues(gd.coupledPatch().nPoints(), nullValue);
+    forAll(coupledPoints_, i)
+    {
+        cppValues[coupledPatchPoints_[i]] = values[coupledPoints_[i]];
+    }
+
+    globalMeshData::syncData
+    (
+        cppValues,
+        gd.globalPointSlaves(),
+        gd.globalPointTransformedSlaves(),
+        gd.globalPointSlavesMap(),
+        gd.globalTransforms(),
+        cop,
+        transformOp
+    );
+
+    forAll(coupledPoints_, i)
+    {
+        values[coupledPoints_[i]] = cppValues[coupledPatchPoints_[i]];
+    }
+}
+
 // ************************************************************************* //

@@ -137,6 +137,9 @@ Foam::patchSurface::patchSurface
     synchroniser_.reset(synchroniser.ptr());
 
     totalTopologyCounts();
+
+    numbering_.reset(new surfacePointNumbering(patchSynchroniser()));
+    flagMultipleFans();
 }
 
 

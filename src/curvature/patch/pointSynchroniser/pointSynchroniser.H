@@ -98,6 +98,10 @@ public:
             label pointExchanges = 0;
             label edgeExchanges = 0;
             label reductions = 0;
+
+            //- Of the point exchanges, those of positions to and
+            //  derivatives from a halo (surfaceNeighbourhoods)
+            label haloExchanges = 0;
         };
 
 
@@ -169,6 +173,14 @@ public:
     // Counts
 
         const collectiveCounts& counts() const { return counts_; }
+
+        //- Count an exchange with the halo of the k-ring neighbourhoods
+        //  (surfaceNeighbourhoods), made by them: a point exchange
+        void countHaloExchange() const
+        {
+            ++counts_.pointExchanges;
+            ++counts_.haloExchanges;
+        }
 
         void resetCounts() const { counts_ = collectiveCounts(); }
 };

@@ -9,6 +9,7 @@ License
 #include "curvatureFlags.H"
 #include "EdgeMap.H"
 #include "DynamicList.H"
+#include "Map.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -414,7 +415,98 @@ void Foam::surfaceTopology::setGlobalCounts
     {
         valence_ = valence;
     }
+    deriveFlags();
+}
 
+
+Foam::List<Foam::labelPairList> Foam::surfaceTopology::pointLinks() const
+{
+    List<labelPairList> links(nPoints_);
+    labelList nCorners(nPoints_, Zero);
+    for (const face& f : faces_)
+    {
+        for (const label pointi : f)
+        {
+            ++nCorners[pointi];
+        }
+    }
+    forAll(links, pointi)
+    {
+        links[pointi].setSize(nCorners[pointi]);
+    }
+    nCorners = 0;
+    for (const face& f : faces_)
+    {
+        forAll(f, i)
+        {
+            const label pointi = f[i];
+            const label prev = f.prevLabel(i);
+            const label next = f.nextLabel(i);
+            if (prev != pointi && next != pointi)
+            {
+                links[pointi][nCorners[pointi]++] = labelPair(prev, next);
+            }
+        }
+    }
+    forAll(links, pointi)
+    {
+        links[pointi].setSize(nCorners[pointi]);
+    }
+    return links;
+}
+
+
+Foam::label Foam::surfaceTopology::nFans(const UList<labelPair>& link)
+{
+    // Union-find over the neighbours (any labels), each corner joining
+    // its two
+    Map<label> node(2*link.size());
+    DynamicList<label> parent(2*link.size());
+    const auto nodeOf = [&](const label neighbour)
+    {
+        const auto iter = node.cfind(neighbour);
+        if (iter.found())
+        {
+            return *iter;
+        }
+        node.insert(neighbour, parent.size());
+        parent.append(parent.size());
+        return parent.size() - 1;
+    };
+    const auto root = [&](label i)
+    {
+        while (parent[i] != i)
+        {
+            parent[i] = parent[parent[i]];
+            i = parent[i];
+        }
+        return i;
+    };
+
+    label nComponents = 0;
+    for (const labelPair& corner : link)
+    {
+        const label a = root(nodeOf(corner.first()));
+        const label b = root(nodeOf(corner.second()));
+        if (a != b)
+        {
+            parent[max(a, b)] = min(a, b);
+            --nComponents;
+        }
+    }
+    return nComponents + parent.size();
+}
+
+
+void Foam::surfaceTopology::setMultipleFans(const boolUList& multipleFans)
+{
+    multipleFans_ = multipleFans;
+    deriveFlags();
+}
+
+
+void Foam::surfaceTopology::deriveFlags()
+{
     pointFlags_.setSize(nPoints_);
     pointFlags_ = 0;
 
@@ -453,6 +545,14 @@ void Foam::surfaceTopology::setGlobalCounts
             {
                 pointFlags_[pointi] &= ~curvatureFlags::isolated;
             }
+        }
+    }
+
+    forAll(multipleFans_, pointi)
+    {
+        if (multipleFans_[pointi])
+        {
+            pointFlags_[pointi] |= curvatureFlags::nonManifold;
         }
     }
 

@@ -105,6 +105,8 @@ SourceFiles
 #include "DynamicList.H"
 #include "pointField.H"
 #include "Enum.H"
+#include "labelPair.H"
+#include "boolList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -189,6 +191,10 @@ private:
         //- Points of faces with fewer than three distinct points
         labelList degeneratePoints_;
 
+        //- Points whose faces form more than one fan, over all
+        //  processors (setMultipleFans; empty: none known)
+        boolList multipleFans_;
+
         //- Flags that follow from topology (curvatureFlags bits)
         labelList pointFlags_;
 
@@ -234,6 +240,10 @@ private:
 
         //- The faces on each edge and the valences, as counted here
         void countEdges();
+
+        //- The point flags from the edge face counts, the valences, the
+        //  degenerate faces and the points of several fans
+        void deriveFlags();
 
 
 public:
@@ -345,6 +355,24 @@ public:
             const labelUList& edgeFaceCount,
             const labelUList& valence
         );
+
+        //- The link of each point: for each corner of a face at the
+        //  point, its two neighbours along the face (previous, next).
+        //  The faces around a point form fans (disks or open fans) that
+        //  are joined where two corners share a neighbour.
+        List<labelPairList> pointLinks() const;
+
+        //- The number of fans of a point from its link (over all the
+        //  processors' faces at it): the connected components of the
+        //  graph whose nodes are the neighbours and whose edges the
+        //  corners.  One for a manifold point; two where two sheets
+        //  touch at the point.
+        static label nFans(const UList<labelPair>& link);
+
+        //- Mark the points whose faces form more than one fan (decided
+        //  over all processors by the caller): they are flagged
+        //  nonManifold, as the points of an edge with more than two faces
+        void setMultipleFans(const boolUList& multipleFans);
 };
 
 

@@ -1,0 +1,765 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "surfaceNeighbourhoods.H"
+#include "HashTable.H"
+#include "HashSet.H"
+#include "Map.H"
+#include "flipOp.H"
+#include "ops.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+//- Relative size below which a map's rotation and translation are the
+//  identity's round-off (a coupling's transform is far from it)
+static const scalar identityTolerance = 1e-12;
+
+//- Entries of one point closer than this, relative to the point's
+//  largest ring-1 distance, are the same point
+static const scalar imageTolerance = 1e-8;
+
+
+static bool nearIdentity(const tensor& R, const vector& t)
+{
+    return
+        cmptMax(cmptMag(R - tensor::I)) <= identityTolerance
+     && mag(t) <= identityTolerance;
+}
+
+
+//- A ring-1 neighbour b of a point a as a's owner sees it: b's global
+//  number, the map from b's owner's frame to a's owner's
+//  (x = R x_b + t; the identity where not transformed) and b's position
+//  in a's owner's frame
+struct ringNeighbour
+{
+    label globalId = -1;
+    bool transformed = false;
+    tensor R = tensor::I;
+    vector t = Zero;
+    point position = Zero;
+};
+
+
+//- What the owner of a point knows of it: its position, the unit normals
+//  of the symmetry planes through it and its ring-1 neighbours, all in
+//  its frame
+struct ringNode
+{
+    point position = Zero;
+    vectorList planes;
+    List<ringNeighbour> neighbours;
+};
+
+
+// Equality (for the List IO's uniform lists): all members equal
+
+bool operator==(const ringNeighbour& a, const ringNeighbour& b)
+{
+    return
+        a.globalId == b.globalId && a.transformed == b.transformed
+     && a.R == b.R && a.t == b.t && a.position == b.position;
+}
+
+
+bool operator!=(const ringNeighbour& a, const ringNeighbour& b)
+{
+    return !(a == b);
+}
+
+
+bool operator==(const ringNode& a, const ringNode& b)
+{
+    return
+        a.position == b.position && a.planes == b.planes
+     && a.neighbours == b.neighbours;
+}
+
+
+bool operator!=(const ringNode& a, const ringNode& b)
+{
+    return !(a == b);
+}
+
+
+Ostream& operator<<(Ostream& os, const ringNeighbour& nb)
+{
+    os  << nb.globalId << token::SPACE << label(nb.transformed)
+        << token::SPACE << nb.R << token::SPACE << nb.t << token::SPACE
+        << nb.position;
+    return os;
+}
+
+
+Istream& operator>>(Istream& is, ringNeighbour& nb)
+{
+    label transformed;
+    is  >> nb.globalId >> transformed >> nb.R >> nb.t >> nb.position;
+    nb.transformed = transformed;
+    return is;
+}
+
+
+Ostream& operator<<(Ostream& os, const ringNode& node)
+{
+    os  << node.position << token::SPACE << node.planes << token::SPACE
+        << node.neighbours;
+    return os;
+}
+
+
+Istream& operator>>(Istream& is, ringNode& node)
+{
+    is  >> node.position >> node.planes >> node.neighbours;
+    return is;
+}
+
+
+//- True (and the position kept) where no image of the point is there yet
+static bool newImage
+(
+    Map<DynamicList<point>>& images,
+    const label globalId,
+    const point& position,
+    const scalar tolerance
+)
+{
+    DynamicList<point>& known = images(globalId);
+    for (const point& p : known)
+    {
+        if (mag(p - position) <= tolerance)
+        {
+            return false;
+        }
+    }
+    known.append(position);
+    return true;
+}
+
+
+//- The neighbours of a point without repetitions (the copies of the point
+//  on several processors all report their faces' points)
+static List<ringNeighbour> distinctNeighbours
+(
+    const UList<ringNeighbour>& neighbours,
+    const point& centre
+)
+{
+    scalar scale = 0;
+    for (const ringNeighbour& nb : neighbours)
+    {
+        scale = max(scale, mag(nb.position - centre));
+    }
+    Map<DynamicList<point>> images(2*neighbours.size());
+    DynamicList<ringNeighbour> distinct(neighbours.size());
+    for (const ringNeighbour& nb : neighbours)
+    {
+        if (newImage(images, nb.globalId, nb.position, imageTolerance*scale))
+        {
+            distinct.append(nb);
+        }
+    }
+    return List<ringNeighbour>(std::move(distinct));
+}
+
+
+//- An entry while the rings are walked: the map from its point's owner's
+//  frame to the centre's, y = R x + t + sum_a B_a x_a over the anchors
+//  (points of mirror planes, by global number, in their owners' frames),
+//  and its position when built
+struct ringEntry
+{
+    label globalId = -1;
+    tensor R = tensor::I;
+    vector t = Zero;
+    DynamicList<label> anchorIds;
+    DynamicList<tensor> anchorTensors;
+    point position = Zero;
+};
+
+} // End namespace Foam
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
+(
+    const surfaceTopology& topology,
+    const surfacePointNumbering& numbering,
+    const pointSynchroniser& synchroniser,
+    const edgeCompletion& completion,
+    const label nRings,
+    const pointField& points
+)
+:
+    synchroniser_(synchroniser),
+    numbering_(numbering),
+    nRings_(nRings),
+    nPoints_(topology.nPoints()),
+    nHalo_(0)
+{
+    if (nRings_ < 1)
+    {
+        FatalErrorInFunction
+            << "Neighbourhoods of " << nRings_ << " rings: at least one"
+            << abort(FatalError);
+    }
+    const faceList& faces = topology.faces();
+    const labelList& globalIds = numbering.globalIds();
+    const labelList& ownedPoints = numbering.ownedPoints();
+
+    // The ring-1 neighbours of each local point from the local faces, in
+    // the frame of its owner
+    List<List<ringNeighbour>> localNeighbours(nPoints_);
+    {
+        labelListList pointFaces(nPoints_);
+        {
+            labelList nFaces(nPoints_, Zero);
+            for (const face& f : faces)
+            {
+                for (const label pointi : f)
+                {
+                    ++nFaces[pointi];
+                }
+            }
+            forAll(pointFaces, pointi)
+            {
+                pointFaces[pointi].setSize(nFaces[pointi]);
+            }
+            nFaces = 0;
+            forAll(faces, facei)
+            {
+                for (const label pointi : faces[facei])
+                {
+                    pointFaces[pointi][nFaces[pointi]++] = facei;
+                }
+            }
+        }
+
+        DynamicList<label> neighbours;
+        forAll(pointFaces, a)
+        {
+            neighbours.clear();
+            for (const label facei : pointFaces[a])
+            {
+                for (const label b : faces[facei])
+                {
+                    if (b != a && !neighbours.found(b))
+                    {
+                        neighbours.append(b);
+                    }
+                }
+            }
+            const bool aMoved = numbering.transformed(a);
+            List<ringNeighbour>& list = localNeighbours[a];
+            list.setSize(neighbours.size());
+            forAll(neighbours, i)
+            {
+                const label b = neighbours[i];
+                ringNeighbour& nb = list[i];
+                nb.globalId = globalIds[b];
+                nb.position = points[b];
+                if (!aMoved && !numbering.transformed(b))
+                {
+                    continue;
+                }
+
+                // From b's owner's frame to the local one, then to a's
+                // owner's: x = R_a^T (R_b x_b + t_b - t_a)
+                tensor Rb(tensor::I);
+                vector tb(Zero);
+                if (numbering.transformed(b))
+                {
+                    Rb = numbering.rotation(b);
+                    tb = numbering.translation(b);
+                }
+                tensor RaT(tensor::I);
+                vector ta(Zero);
+                if (aMoved)
+                {
+                    RaT = numbering.rotation(a).T();
+                    ta = numbering.translation(a);
+                }
+                nb.R = RaT & Rb;
+                nb.t = RaT & (tb - ta);
+                nb.position = RaT & (points[b] - ta);
+                nb.transformed = !nearIdentity(nb.R, nb.t);
+                if (!nb.transformed)
+                {
+                    nb.R = tensor::I;
+                    nb.t = Zero;
+                }
+            }
+        }
+    }
+
+    // The mirror planes of each local point
+    List<DynamicList<vector>> planes(nPoints_);
+    forAll(completion.mirrorPoints(), i)
+    {
+        planes[completion.mirrorPoints()[i]].append
+        (
+            completion.mirrorNormals()[i]
+        );
+    }
+
+    // Each owner's knowledge of its points
+    List<ringNode> ownedNodes(ownedPoints.size());
+    {
+        const List<List<ringNeighbour>> gathered
+        (
+            numbering.gatherAtOwners(localNeighbours)
+        );
+        forAll(ownedNodes, i)
+        {
+            const label pointi = ownedPoints[i];
+            ringNode& node = ownedNodes[i];
+            node.position = points[pointi];
+            node.planes = planes[pointi];
+            node.neighbours = distinctNeighbours(gathered[i], node.position);
+        }
+    }
+
+    // The nodes of every point within nRings - 1 rings of a local point,
+    // fetched round by round from their owners (the same number of
+    // rounds on every processor)
+    Map<label> nodeIndex(4*nPoints_);
+    DynamicList<ringNode> nodes(ownedNodes.size());
+    forAll(ownedNodes, i)
+    {
+        nodeIndex.insert(numbering.ownedIndex().toGlobal(i), nodes.size());
+        nodes.append(ownedNodes[i]);
+    }
+    {
+        labelHashSet seen(4*nPoints_);
+        DynamicList<label> frontier(nPoints_);
+        for (const label globalId : globalIds)
+        {
+            if (seen.insert(globalId))
+            {
+                frontier.append(globalId);
+            }
+        }
+        for (label round = 0; round < nRings_; ++round)
+        {
+            DynamicList<label> missing(frontier.size());
+            for (const label globalId : frontier)
+            {
+                if (!nodeIndex.found(globalId))
+                {
+                    missing.append(globalId);
+                }
+            }
+            const List<ringNode> fetched
+            (
+                numbering.fetchFromOwners(missing, ownedNodes)
+            );
+            forAll(missing, i)
+            {
+                nodeIndex.insert(missing[i], nodes.size());
+                nodes.append(fetched[i]);
+            }
+            if (round == nRings_ - 1)
+            {
+                break;
+            }
+
+            DynamicList<label> next(frontier.size());
+            for (const label globalId : frontier)
+            {
+                for (const ringNeighbour& nb : nodes[nodeIndex[globalId]].neighbours)
+                {
+                    if (seen.insert(nb.globalId))
+                    {
+                        next.append(nb.globalId);
+                    }
+                }
+            }
+            frontier.transfer(next);
+        }
+    }
+
+    // The local copies of each point held here, the owner's first
+    Map<labelList> copiesOf(2*nPoints_);
+    for (const label pointi : ownedPoints)
+    {
+        copiesOf(globalIds[pointi]).append(pointi);
+    }
+    forAll(globalIds, pointi)
+    {
+        labelList& copies = copiesOf(globalIds[pointi]);
+        if (!copies.found(pointi))
+        {
+            copies.append(pointi);
+        }
+    }
+
+    // The rings of every point, and where each entry's position comes from
+    Map<label> haloIndex;
+    DynamicList<label> haloIds;
+    const auto sourceOf = [&](const label globalId, tensor& R, vector& t)
+    {
+        // The source of a point's owner-frame position, and the map from
+        // the source's frame composed into (R, t) (x_owner =
+        // R_c^T (x_c - t_c) at a transformed local copy c): a copy whose
+        // frame is the map's, so that no round-off enters, else the first
+        const auto local = copiesOf.cfind(globalId);
+        if (local.found())
+        {
+            label chosen = -1;
+            tensor chosenR(R);
+            vector chosenT(t);
+            for (const label c : *local)
+            {
+                tensor Rc(R);
+                vector tc(t);
+                if (numbering.transformed(c))
+                {
+                    Rc = R & numbering.rotation(c).T();
+                    tc = t - (Rc & numbering.translation(c));
+                }
+                if (chosen < 0 || nearIdentity(Rc, tc))
+                {
+                    chosen = c;
+                    chosenR = Rc;
+                    chosenT = tc;
+                    if (nearIdentity(Rc, tc))
+                    {
+                        break;
+                    }
+                }
+            }
+            R = chosenR;
+            t = chosenT;
+            return chosen;
+        }
+        const auto halo = haloIndex.cfind(globalId);
+        if (halo.found())
+        {
+            return nPoints_ + *halo;
+        }
+        haloIndex.insert(globalId, haloIds.size());
+        haloIds.append(globalId);
+        return nPoints_ + haloIds.size() - 1;
+    };
+
+    offsets_.setSize(nPoints_ + 1);
+    ringEnds_.setSize(nPoints_*(nRings_ + 1));
+    // A triangulated surface has 3 l(l + 1) + 1 points within l rings
+    DynamicList<label> levels(nPoints_*(1 + 3*nRings_*(nRings_ + 1)));
+    DynamicList<label> sources(levels.capacity());
+    DynamicList<label> maps(levels.capacity());
+    DynamicList<tensor> rotations;
+    DynamicList<vector> translations;
+    DynamicList<label> anchorStarts;
+    DynamicList<label> anchorSources;
+    DynamicList<tensor> anchorTensors;
+    anchorStarts.append(0);
+
+    DynamicList<ringEntry> entries;
+    Map<DynamicList<point>> images;
+    for (label pointi = 0; pointi < nPoints_; ++pointi)
+    {
+        offsets_[pointi] = sources.size();
+        entries.clear();
+        images.clear();
+
+        const ringNode& centre = nodes[nodeIndex[globalIds[pointi]]];
+        scalar scale = 0;
+        for (const ringNeighbour& nb : centre.neighbours)
+        {
+            scale = max(scale, mag(nb.position - centre.position));
+        }
+        const scalar tolerance = imageTolerance*scale;
+
+        {
+            ringEntry self;
+            self.globalId = globalIds[pointi];
+            if (numbering.transformed(pointi))
+            {
+                self.R = numbering.rotation(pointi);
+                self.t = numbering.translation(pointi);
+            }
+            self.position = points[pointi];
+            newImage(images, self.globalId, self.position, tolerance);
+            entries.append(self);
+        }
+        ringEnds_[pointi*(nRings_ + 1)] = offsets_[pointi] + 1;
+
+        label levelStart = 0;
+        for (label ring = 1; ring <= nRings_; ++ring)
+        {
+            const label levelEnd = entries.size();
+            for (label e = levelStart; e < levelEnd; ++e)
+            {
+                const ringEntry parent(entries[e]);
+                const ringNode& a = nodes[nodeIndex[parent.globalId]];
+
+                // y = R_a x + c_a maps a's owner's frame to the centre's
+                const vector c = parent.position - (parent.R & a.position);
+
+                // Crossing the planes through a: none, each, and both
+                DynamicList<tensor> mirrors(1, tensor::I);
+                const label nPlanes = min(a.planes.size(), label(2));
+                for (label p = 0; p < nPlanes; ++p)
+                {
+                    mirrors.append(tensor::I - 2*sqr(a.planes[p]));
+                }
+                if (nPlanes == 2)
+                {
+                    mirrors.append(mirrors[1] & mirrors[2]);
+                }
+
+                forAll(mirrors, m)
+                {
+                    // The image z -> M z + (I - M) x_a through a
+                    const tensor& M = mirrors[m];
+                    for (const ringNeighbour& nb : a.neighbours)
+                    {
+                        ringEntry child;
+                        child.globalId = nb.globalId;
+                        child.anchorIds = parent.anchorIds;
+                        child.anchorTensors = parent.anchorTensors;
+                        if (m == 0)
+                        {
+                            child.R = parent.R & nb.R;
+                            child.t = (parent.R & nb.t) + parent.t;
+                            child.position = (parent.R & nb.position) + c;
+                        }
+                        else
+                        {
+                            child.R = parent.R & M & nb.R;
+                            child.t = parent.t + (parent.R & M & nb.t);
+                            child.anchorIds.append(parent.globalId);
+                            child.anchorTensors.append
+                            (
+                                parent.R & (tensor::I - M)
+                            );
+                            child.position =
+                                (
+                                    parent.R
+                                  & ((M & nb.position) + ((tensor::I - M) & a.position))
+                                )
+                              + c;
+                        }
+                        if
+                        (
+                            newImage
+                            (
+                                images, child.globalId, child.position,
+                                tolerance
+                            )
+                        )
+                        {
+                            entries.append(child);
+                        }
+                    }
+                }
+            }
+            levelStart = levelEnd;
+            ringEnds_[pointi*(nRings_ + 1) + ring] = offsets_[pointi] + entries.size();
+        }
+
+        // Where each entry's position comes from
+        label ring = 0;
+        forAll(entries, e)
+        {
+            while (offsets_[pointi] + e >= ringEnds_[pointi*(nRings_ + 1) + ring])
+            {
+                ++ring;
+            }
+            ringEntry& entry = entries[e];
+            levels.append(ring);
+            if (e == 0)
+            {
+                // The point itself, exactly
+                sources.append(pointi);
+                maps.append(-1);
+                continue;
+            }
+
+            tensor R(entry.R);
+            vector t(entry.t);
+            sources.append(sourceOf(entry.globalId, R, t));
+
+            DynamicList<label> entryAnchors(entry.anchorIds.size());
+            DynamicList<tensor> entryTensors(entry.anchorIds.size());
+            forAll(entry.anchorIds, i)
+            {
+                // B x_a = B R_c^T x_c - B R_c^T t_c at a transformed copy
+                tensor B(entry.anchorTensors[i]);
+                vector shift(Zero);
+                entryAnchors.append(sourceOf(entry.anchorIds[i], B, shift));
+                entryTensors.append(B);
+                t += shift;
+            }
+
+            if (entryAnchors.empty() && nearIdentity(R, t))
+            {
+                maps.append(-1);
+                continue;
+            }
+            maps.append(rotations.size());
+            rotations.append(R);
+            translations.append(t);
+            anchorSources.append(entryAnchors);
+            anchorTensors.append(entryTensors);
+            anchorStarts.append(anchorSources.size());
+        }
+    }
+    offsets_[nPoints_] = sources.size();
+
+    levels_.transfer(levels);
+    sources_.transfer(sources);
+    maps_.transfer(maps);
+    rotations_.transfer(rotations);
+    translations_.transfer(translations);
+    anchorStarts_.transfer(anchorStarts);
+    anchorSources_.transfer(anchorSources);
+    anchorTensors_.transfer(anchorTensors);
+
+    // The one exchange of positions: the owners' points to the halos
+    nHalo_ = haloIds.size();
+    if (Pstream::parRun())
+    {
+        labelList elements(haloIds);
+        List<Map<label>> compactMap;
+        haloMap_.reset
+        (
+            new mapDistributeBase(numbering.ownedIndex(), elements, compactMap)
+        );
+        haloSlots_.transfer(elements);
+    }
+    else if (nHalo_)
+    {
+        FatalErrorInFunction
+            << "A serial surface with " << nHalo_ << " halo points"
+            << abort(FatalError);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::surfaceNeighbourhoods::positions
+(
+    const pointField& points,
+    pointField& entryPositions
+) const
+{
+    synchroniser_.countHaloExchange();
+
+    pointField halo;
+    if (haloMap_.valid())
+    {
+        List<point> owned(UIndirectList<point>(points, numbering_.ownedPoints()));
+        haloMap_->distribute(owned);
+        halo.setSize(nHalo_);
+        forAll(haloSlots_, h)
+        {
+            halo[h] = owned[haloSlots_[h]];
+        }
+    }
+
+    entryPositions.setSize(nEntries());
+    forAll(sources_, e)
+    {
+        const point& x = sourcePosition(sources_[e], points, halo);
+        const label m = maps_[e];
+        if (m < 0)
+        {
+            entryPositions[e] = x;
+            continue;
+        }
+        point y = (rotations_[m] & x) + translations_[m];
+        for (label a = anchorStarts_[m]; a < anchorStarts_[m + 1]; ++a)
+        {
+            y +=
+                anchorTensors_[a]
+              & sourcePosition(anchorSources_[a], points, halo);
+        }
+        entryPositions[e] = y;
+    }
+}
+
+
+void Foam::surfaceNeighbourhoods::addPositionsAdjoint
+(
+    const vectorField& dCdEntry,
+    vectorField& dCdx
+) const
+{
+    synchroniser_.countHaloExchange();
+
+    // The transposes of the maps, onto the local and halo sources
+    vectorField dCdSource(nPoints_ + nHalo_, Zero);
+    forAll(sources_, e)
+    {
+        const label m = maps_[e];
+        if (m < 0)
+        {
+            dCdSource[sources_[e]] += dCdEntry[e];
+            continue;
+        }
+        dCdSource[sources_[e]] += rotations_[m].T() & dCdEntry[e];
+        for (label a = anchorStarts_[m]; a < anchorStarts_[m + 1]; ++a)
+        {
+            dCdSource[anchorSources_[a]] += anchorTensors_[a].T() & dCdEntry[e];
+        }
+    }
+    for (label pointi = 0; pointi < nPoints_; ++pointi)
+    {
+        dCdx[pointi] += dCdSource[pointi];
+    }
+
+    if (haloMap_.valid())
+    {
+        // The reverse of the positions' exchange, summing at the owners
+        const mapDistributeBase& map = *haloMap_;
+        List<vector> field(map.constructSize(), Zero);
+        forAll(haloSlots_, h)
+        {
+            field[haloSlots_[h]] = dCdSource[nPoints_ + h];
+        }
+        const labelList& ownedPoints = numbering_.ownedPoints();
+        mapDistributeBase::distribute
+        (
+            Pstream::commsTypes::nonBlocking,
+            map.schedule(),
+            ownedPoints.size(),
+            map.constructMap(),
+            map.constructHasFlip(),
+            map.subMap(),
+            map.subHasFlip(),
+            field,
+            plusEqOp<vector>(),
+            flipOp(),
+            vector(Zero)
+        );
+        forAll(ownedPoints, i)
+        {
+            dCdx[ownedPoints[i]] += field[i];
+        }
+    }
+}
+
+
+Foam::tmp<Foam::vectorField> Foam::surfaceNeighbourhoods::positionsAdjoint
+(
+    const vectorField& dCdEntry
+) const
+{
+    auto tdCdx = tmp<vectorField>::New(nPoints_, Zero);
+    addPositionsAdjoint(dCdEntry, tdCdx.ref());
+    synchroniser_.sumCopies(tdCdx.ref());
+    return tdCdx;
+}
+
+// ************************************************************************* //
