@@ -85,7 +85,8 @@ Foam::curvatureConstraint::curvatureConstraint(const dictionary& dict)
     excludeFeatures_(curvatureEntries::getSwitch(dict, "excludeFeatures", false)),
     surface_(nullptr),
     totalArea_(0),
-    value_(0)
+    value_(0),
+    firstNonManifold_(point::max)
 {
     if (!(featureAngle_ > 0 && featureAngle_ < 180))
     {
@@ -444,6 +445,7 @@ void Foam::curvatureConstraint::evaluate
     flagFeatures(surface);
     estimateBoundary(surface);
     aggregate(surface);
+    findFirstNonManifold(surface, points);
 
     if (debug)
     {
@@ -463,6 +465,37 @@ void Foam::curvatureConstraint::evaluate
     {
         pointGradient_.clear();
     }
+}
+
+
+void Foam::curvatureConstraint::findFirstNonManifold
+(
+    const curvatureSurface& surface,
+    const pointField& points
+)
+{
+    firstNonManifold_ = point::max;
+    if (!inclusion_.flagCounts()[curvatureFlags::bit(curvatureFlags::nonManifold)])
+    {
+        return;
+    }
+
+    // Among the counting copies, so that each point is seen once, in the
+    // frame of the copy every decomposition elects
+    const boolList& counted = surface.synchroniser().counted();
+    forAll(counted, pointi)
+    {
+        if
+        (
+            counted[pointi]
+         && (pointFields_.flags[pointi] & curvatureFlags::nonManifold)
+        )
+        {
+            firstNonManifold_ =
+                pointSynchroniser::first(firstNonManifold_, points[pointi]);
+        }
+    }
+    surface.synchroniser().firstPointReduce(firstNonManifold_);
 }
 
 

@@ -37,6 +37,7 @@ Description
         boundary estimate, first pass, with the flags of each point's counting copy | 1 |
         boundary estimate, second pass                | 1         |
         inclusion, statistics, eq. 6.1, aggregate     |           | 4
+        the first nonManifold point, if there is one  |           | 1
     \endtable
     The flags of a point are decided once: every copy of a point computes
     them from the same completed sums, and the first pass of the boundary
@@ -186,6 +187,10 @@ private:
 
         FixedList<statistics, 5> statistics_;
 
+        //- The first nonManifold point in (x, y, z) order (point::max if
+        //  there is none)
+        point firstNonManifold_;
+
 
     // Private Member Functions
 
@@ -201,6 +206,14 @@ private:
         //- The inclusion, eq. 6.1, the aggregate and the statistics, with
         //  their reductions batched
         void aggregate(const curvatureSurface& surface);
+
+        //- Find firstNonManifold_ (one reduction, only where the counts
+        //  say there is such a point)
+        void findFirstNonManifold
+        (
+            const curvatureSurface& surface,
+            const pointField& points
+        );
 
         //- The reverse sweep after evaluate(): the aggregate, eqs. 6.1,
         //  5.7 and 5.5 back to dC/dH and dC/dK, the boundary estimate's
@@ -259,6 +272,11 @@ public:
 
         //- What enters the constraint, and the counts
         const curvatureInclusion& inclusion() const { return inclusion_; }
+
+        //- The first point flagged nonManifold in the order of x, then y,
+        //  then z, over all processors (point::max where there is none):
+        //  where the warning points a user to
+        const point& firstNonManifold() const { return firstNonManifold_; }
 
         const surfaceGeometry& geometry() const { return geometry_; }
 

@@ -72,6 +72,14 @@ Foam::string Foam::curvatureReport::exclusionWarning
             << " is not symmetry, empty, wedge or cyclic) enter with"
             << " includeBoundary yes.";
     }
+    if (inclusion.flagCounts()[curvatureFlags::bit(curvatureFlags::nonManifold)])
+    {
+        const point& p = constraint.firstNonManifold();
+        os  << "  Non-manifold points (an edge of more than two faces, or"
+            << " faces in more than one fan: sheets that touch there) have"
+            << " no curvature of one surface; the first (in x, y, z) is at "
+            << p << '.';
+    }
     if (silentGroups.size())
     {
         os  << "  No point of the patches " << flatOutput(silentGroups)

@@ -8,6 +8,7 @@ License
 #include "pointSynchroniser.H"
 #include "listReduce.H"
 #include "ops.H"
+#include "PstreamReduceOps.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -75,6 +76,30 @@ void Foam::pointSynchroniser::minReduce(List<scalar>& values) const
 {
     ++counts_.reductions;
     listReduce(values, minEqOp<scalar>());
+}
+
+
+void Foam::pointSynchroniser::firstPointReduce(point& p) const
+{
+    ++counts_.reductions;
+    reduce(p, [](const point& a, const point& b) { return first(a, b); });
+}
+
+
+const Foam::point& Foam::pointSynchroniser::first
+(
+    const point& a,
+    const point& b
+)
+{
+    for (direction c = 0; c < point::nComponents; ++c)
+    {
+        if (a[c] != b[c])
+        {
+            return a[c] < b[c] ? a : b;
+        }
+    }
+    return a;
 }
 
 // ************************************************************************* //

@@ -38,6 +38,7 @@ SourceFiles
 
 #include "scalarField.H"
 #include "vectorField.H"
+#include "pointField.H"
 #include "labelList.H"
 #include "boolList.H"
 #include "UPtrList.H"
@@ -168,6 +169,13 @@ public:
         void sumReduce(List<scalar>& values) const;
         void maxReduce(List<scalar>& values) const;
         void minReduce(List<scalar>& values) const;
+
+        //- The first of the points of all processors in the order of
+        //  x, then y, then z (a processor without one gives point::max)
+        void firstPointReduce(point& p) const;
+
+        //- The first of two points in that order
+        static const point& first(const point& a, const point& b);
 
 
     // Counts

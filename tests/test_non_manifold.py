@@ -1,0 +1,187 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Sheets that touch at one point (issue 15, item 1).
+
+A point whose faces form more than one fan (its one-ring is two disks,
+not one) has no curvature of one surface: it is flagged nonManifold
+(decided from its link, gathered at its owner over all processors:
+curvatureSurface::flagMultipleFans), kept out of the constraint, and the
+warning gives the position of the first such point, in surfaceCurvature
+and in the function object (the patchCurvature utility, postProcess),
+serial = parallel.
+
+- Two unit icospheres (level 2) sharing a vertex of valence 6 in one OBJ:
+  without the flag that vertex entered with K = -39.9 and total curvature
+  79.8 (true 2) and the constraint was 0.102 against 0.027 for the same
+  spheres apart; now it is flagged and the constraint is the apart one.
+- A patch of two cubes touching at a corner (two cells cut out of a
+  blockMesh block by subsetMesh): the corner is flagged, serial and
+  mpirun -np 2 with the two cubes on different processors.
+"""
+
+import os
+import re
+import shutil
+import sys
+
+import numpy as np
+import pytest
+
+TESTS_DIR = os.path.dirname(os.path.abspath(__file__))
+if TESTS_DIR not in sys.path:
+    sys.path.insert(0, TESTS_DIR)
+
+import surfaces  # noqa: E402
+from conftest import constraint_value, flagged_counts  # noqa: E402
+from foamcase import (  # noqa: E402
+    assert_rows_agree, dat_file, make_case, mpirun, read_dat,
+    read_internal_field, read_points, run, write_dict)
+
+NON_MANIFOLD = 1 << 1
+WARNING = re.compile(r"the first \(in x, y, z\) is at \(([^)]*)\)")
+
+
+def touching_spheres(vertex, apart=False):
+    """Two unit icospheres (level 2), the second the first moved by twice
+    the given vertex, so that its antipode lands on that vertex: one point
+    of both (or, apart, moved three times as far: no common point)."""
+    one = surfaces.icosphere(2)
+    points = one.points
+    n = len(points)
+    antipode = int(np.argmin(np.linalg.norm(points + points[vertex], axis=1)))
+    other = points + (3 if apart else 2) * points[vertex]
+    if apart:
+        return surfaces.Mesh(
+            np.vstack([points, other]),
+            one.faces + [[i + n for i in f] for f in one.faces])
+    renumber, kept = {}, []
+    for i in range(n):
+        if i == antipode:
+            renumber[i] = vertex
+        else:
+            renumber[i] = n + len(kept)
+            kept.append(i)
+    return surfaces.Mesh(np.vstack([points, other[kept]]),
+                         one.faces + [[renumber[i] for i in f]
+                                      for f in one.faces])
+
+
+def test_touching_spheres(surface_curvature, tmp_path):
+    """The common vertex (valence 6) is flagged nonManifold, its K and
+    total curvature stay what they are (-39.9, 79.8, as the issue
+    measured) but it is out: the constraint is that of the spheres apart
+    to 1e-5 relative (the faces at the vertex take the mean of their two
+    other points) instead of 0.102; the warning names the point and its
+    position (1e-6)."""
+    vertex = 12
+    mesh = touching_spheres(vertex)
+    assert len(mesh.points) == 2 * 162 - 1
+    path = os.path.join(str(tmp_path), "touching.obj")
+    mesh.write_obj(path)
+    code, out, csv = surface_curvature(path)
+    assert code == 0, out
+    assert csv["flags"][vertex].astype(int) & NON_MANIFOLD
+    assert flagged_counts(out)["nonManifold"] == 1
+    assert csv["K"][vertex] == pytest.approx(-39.91, abs=0.01)
+    assert csv["totalCurvature"][vertex] == pytest.approx(79.82, abs=0.01)
+    others = np.delete(csv["flags"].astype(int), vertex)
+    assert not np.any(others & NON_MANIFOLD)
+
+    where = np.array([float(w) for w in WARNING.search(out).group(1).split()])
+    assert np.allclose(where, mesh.points[vertex], atol=1e-6)
+
+    apart_path = os.path.join(str(tmp_path), "apart.obj")
+    touching_spheres(vertex, apart=True).write_obj(apart_path)
+    _, apart_out, _ = surface_curvature(apart_path)
+    assert constraint_value(apart_out) == pytest.approx(0.02713, abs=1e-5)
+    assert constraint_value(out) == pytest.approx(
+        constraint_value(apart_out), rel=1e-5)
+
+
+def touching_cubes_case(root, env):
+    """A 6 x 6 x 6 block of unit cells without the cells [2,3]^3 and
+    [3,4]^3: its patch 'blocks' is two cubes touching at (3 3 3)."""
+    case = make_case(root, "cubes", surfaces.icosphere(0))
+    write_dict(os.path.join(case, "system", "blockMeshDict"), "blockMeshDict",
+               """
+scale 1;
+vertices ((0 0 0) (6 0 0) (6 6 0) (0 6 0) (0 0 6) (6 0 6) (6 6 6) (0 6 6));
+blocks (hex (0 1 2 3 4 5 6 7) (6 6 6) simpleGrading (1 1 1));
+boundary
+(
+    outside { type patch; faces ((0 3 2 1) (4 5 6 7) (0 4 7 3) (1 2 6 5)
+                                 (0 1 5 4) (3 7 6 2)); }
+    blocks { type wall; faces (); }
+);
+""")
+    write_dict(os.path.join(case, "system", "topoSetDict"), "topoSetDict", """
+actions
+(
+    { name fluid; type cellSet; action new; source boxToCell;
+      box (2 2 2) (3 3 3); }
+    { name fluid; type cellSet; action add; source boxToCell;
+      box (3 3 3) (4 4 4); }
+    { name fluid; type cellSet; action invert; }
+);
+""")
+    run(["blockMesh"], case, env)
+    run(["topoSet"], case, env)
+    run(["subsetMesh", "fluid", "-patch", "blocks", "-overwrite"], case, env)
+    return case
+
+
+@pytest.fixture(scope="module")
+def cubes(tmp_path_factory, env):
+    return touching_cubes_case(tmp_path_factory.mktemp("cubes"), env)
+
+
+def run_utility(case, env, n):
+    """The patchCurvature utility on the patch 'blocks' (mpirun -np n
+    after decomposePar, simple along x: the cubes on different
+    processors, so that each sees one fan of the corner); its output, the
+    last .dat row and its columns, the point flags."""
+    shutil.rmtree(os.path.join(case, "postProcessing"), ignore_errors=True)
+    options = ["-patches", "(blocks)"]
+    if n == 1:
+        _, out = run(["patchCurvature", *options], case, env)
+    else:
+        write_dict(os.path.join(case, "system", "decomposeParDict"),
+                   "decomposeParDict", """
+numberOfSubdomains 2;
+method          simple;
+simpleCoeffs { n (2 1 1); delta 0.001; }
+""")
+        run(["decomposePar", "-force"], case, env)
+        _, out = run(mpirun(2) + ["patchCurvature", *options, "-parallel"],
+                     case, env)
+        run(["reconstructPar", "-withZero"], case, env)
+    rows, names = read_dat(dat_file(case))
+    points = read_points(case)
+    flags = read_internal_field(
+        os.path.join(case, "0", "patchCurvature:pointFlags"),
+        len(points)).astype(int)
+    return out, rows[-1], names, flags, points
+
+
+def test_touching_cubes(cubes, env):
+    """The patchCurvature utility (the function object inside): the corner
+    the cubes share, and only it, is flagged nonManifold and out, and the
+    warning gives (3 3 3), serial and mpirun -np 2; the parallel .dat row
+    is the serial one (PARALLEL_RTOL)."""
+    results = [run_utility(cubes, env, n) for n in (1, 2)]
+    for out, row, _, flags, points in results:
+        assert WARNING.search(out).group(1).split() == ["3", "3", "3"], out
+        assert row["n(nonManifold)"] == 1
+        assert row["nIncludedPoints"] == 2 * 8 - 1 - 1
+        corner = int(np.argmin(np.linalg.norm(points - 3.0, axis=1)))
+        assert flags[corner] & NON_MANIFOLD
+        assert np.count_nonzero(flags & NON_MANIFOLD) == 1
+    (_, serial, names, _, _), (_, parallel, _, _, _) = results
+    assert_rows_agree(serial, parallel, names)
+
+
+def test_touching_cubes_post_process(cubes, env):
+    """The function object run by postProcess flags and warns the same."""
+    _, out = run(["postProcess", "-func", "patchCurvature(blocks)"], cubes,
+                 env)
+    assert WARNING.search(out).group(1).split() == ["3", "3", "3"], out
+    assert "nonManifold 1" in out
