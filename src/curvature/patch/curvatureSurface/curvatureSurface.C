@@ -7,6 +7,7 @@ License
 
 #include "curvatureSurface.H"
 #include "curvatureFlags.H"
+#include "SubList.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -31,33 +32,78 @@ Foam::curvatureSurface::curvatureSurface
 
 void Foam::curvatureSurface::flagMultipleFans()
 {
-    // The link of each point in global numbers, assembled at its owner
-    const labelList& globalIds = numbering_->globalIds();
-    List<labelPairList> links(topology_->pointLinks());
-    for (labelPairList& link : links)
+    const surfacePointNumbering& numbering = *numbering_;
+    const labelList& globalIds = numbering.globalIds();
+    const label nPoints = globalIds.size();
+
+    labelList starts;
+    List<labelPair> corners;
+    topology_->pointLinks(starts, corners);
+    const auto link = [&](const label pointi)
     {
-        for (labelPair& corner : link)
+        return SubList<labelPair>
+        (
+            corners, starts[pointi + 1] - starts[pointi], starts[pointi]
+        );
+    };
+
+    // A point with all its faces here: its link is here
+    labelList flags(nPoints, Zero);
+    DynamicList<label> neighbours(32);
+    DynamicList<label> parent(32);
+    bool anyShared = false;
+    for (label pointi = 0; pointi < nPoints; ++pointi)
+    {
+        if (numbering.shared(pointi))
         {
-            corner = labelPair
-            (
-                globalIds[corner.first()], globalIds[corner.second()]
-            );
+            anyShared = true;
+        }
+        else if (surfaceTopology::nFans(link(pointi), neighbours, parent) > 1)
+        {
+            flags[pointi] = curvatureFlags::nonManifold;
         }
     }
-    const List<labelPairList> ownedLinks(numbering_->gatherAtOwners(links));
 
-    labelList flags(topology_->nPoints(), Zero);
-    const labelList& ownedPoints = numbering_->ownedPoints();
-    forAll(ownedPoints, i)
+    // A point with copies elsewhere has its faces on several processors:
+    // its link is assembled at its owner, in global numbers
+    if (anyShared || Pstream::parRun())
     {
-        if (surfaceTopology::nFans(ownedLinks[i]) > 1)
+        List<labelPairList> sharedLinks(nPoints);
+        for (label pointi = 0; pointi < nPoints; ++pointi)
         {
-            flags[ownedPoints[i]] = curvatureFlags::nonManifold;
+            if (numbering.shared(pointi))
+            {
+                labelPairList& shared = sharedLinks[pointi];
+                shared = link(pointi);
+                for (labelPair& corner : shared)
+                {
+                    corner = labelPair
+                    (
+                        globalIds[corner.first()], globalIds[corner.second()]
+                    );
+                }
+            }
+        }
+        const List<labelPairList> ownedLinks
+        (
+            numbering.gatherAtOwners(sharedLinks)
+        );
+        const labelList& ownedPoints = numbering.ownedPoints();
+        forAll(ownedPoints, i)
+        {
+            if
+            (
+                numbering.shared(ownedPoints[i])
+             && surfaceTopology::nFans(ownedLinks[i]) > 1
+            )
+            {
+                flags[ownedPoints[i]] = curvatureFlags::nonManifold;
+            }
         }
     }
     synchroniser_->combineFlags(flags);
 
-    boolList multipleFans(flags.size());
+    boolList multipleFans(nPoints);
     forAll(flags, pointi)
     {
         multipleFans[pointi] = flags[pointi];

@@ -111,6 +111,10 @@ public:
 
         const labelList& meshPoints() const { return meshPoints_; }
 
+        //- The local points on the coupled patch: those that may have
+        //  copies on other processors or across a cyclic
+        const labelList& coupledPoints() const { return coupledPoints_; }
+
         //- Match the surface's edges (over its local points) with the
         //  coupled patch's, for sumEdgeCopies, and elect their counting
         //  copies (collective)

@@ -133,6 +133,12 @@ Foam::surfacePointNumbering::surfacePointNumbering
     ownedPoints_.transfer(ownedPoints);
     owned_ = globalIndex(ownedPoints_.size());
 
+    shared_.setSize(nPoints, false);
+    for (const label pointi : synchroniser.coupledPoints())
+    {
+        shared_[pointi] = true;
+    }
+
     List<ownerRow> rows(nPoints, ownerRowOf(-1));
     forAll(ownedPoints_, i)
     {

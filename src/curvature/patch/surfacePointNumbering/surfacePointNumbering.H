@@ -69,6 +69,10 @@ class surfacePointNumbering
         //- Local point of each owned point (in the order of owned_)
         labelList ownedPoints_;
 
+        //- True for the local points that may have copies elsewhere (on
+        //  the coupled patch; empty: none)
+        boolList shared_;
+
         //- True for the local points whose owner's frame is not theirs
         boolList transformed_;
 
@@ -104,6 +108,13 @@ public:
 
         //- The local point of each owned point
         const labelList& ownedPoints() const { return ownedPoints_; }
+
+        //- True where the point may have copies on other processors or
+        //  across a cyclic
+        bool shared(const label pointi) const
+        {
+            return !shared_.empty() && shared_[pointi];
+        }
 
         //- True where the owner's frame is not the local point's
         bool transformed(const label pointi) const

@@ -16,14 +16,24 @@ Foam::List<Foam::List<Type>> Foam::surfacePointNumbering::gatherAtOwners
     const UList<List<Type>>& pointItems
 ) const
 {
-    // Per processor: the owned indices there and the lists for them
+    // Per other processor: the owned indices there and the lists for
+    // them; the points owned here go straight to their lists
+    List<DynamicList<Type>> gathered(ownedPoints_.size());
     List<DynamicList<label>> sendIndices(Pstream::nProcs());
     List<DynamicList<List<Type>>> sendItems(Pstream::nProcs());
     forAll(pointItems, pointi)
     {
         const label proci = owned_.whichProcID(globalIds_[pointi]);
-        sendIndices[proci].append(owned_.toLocal(proci, globalIds_[pointi]));
-        sendItems[proci].append(pointItems[pointi]);
+        const label owned = owned_.toLocal(proci, globalIds_[pointi]);
+        if (proci == Pstream::myProcNo())
+        {
+            gathered[owned].append(pointItems[pointi]);
+        }
+        else
+        {
+            sendIndices[proci].append(owned);
+            sendItems[proci].append(pointItems[pointi]);
+        }
     }
 
     PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
@@ -38,7 +48,6 @@ Foam::List<Foam::List<Type>> Foam::surfacePointNumbering::gatherAtOwners
     labelList recvSizes;
     buffers.finishedSends(recvSizes);
 
-    List<DynamicList<Type>> gathered(ownedPoints_.size());
     for (label proci = 0; proci < Pstream::nProcs(); ++proci)
     {
         if (!recvSizes[proci])
@@ -71,14 +80,23 @@ Foam::List<Type> Foam::surfacePointNumbering::fetchFromOwners
     const UList<Type>& ownedValues
 ) const
 {
-    // Ask each owner for its points
+    // Ask each other owner for its points; those owned here are here
+    List<Type> result(globalIds.size());
     List<DynamicList<label>> asked(Pstream::nProcs());
     List<DynamicList<label>> askedFor(Pstream::nProcs());
     forAll(globalIds, i)
     {
         const label proci = owned_.whichProcID(globalIds[i]);
-        asked[proci].append(owned_.toLocal(proci, globalIds[i]));
-        askedFor[proci].append(i);
+        const label owned = owned_.toLocal(proci, globalIds[i]);
+        if (proci == Pstream::myProcNo())
+        {
+            result[i] = ownedValues[owned];
+        }
+        else
+        {
+            asked[proci].append(owned);
+            askedFor[proci].append(i);
+        }
     }
 
     PstreamBuffers questions(Pstream::commsTypes::nonBlocking);
@@ -115,7 +133,6 @@ Foam::List<Type> Foam::surfacePointNumbering::fetchFromOwners
     }
     answers.finishedSends();
 
-    List<Type> result(globalIds.size());
     forAll(asked, proci)
     {
         if (asked[proci].empty())

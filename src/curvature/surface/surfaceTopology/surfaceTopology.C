@@ -8,8 +8,8 @@ License
 #include "surfaceTopology.H"
 #include "curvatureFlags.H"
 #include "EdgeMap.H"
+#include "SubList.H"
 #include "DynamicList.H"
-#include "Map.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -419,89 +419,110 @@ void Foam::surfaceTopology::setGlobalCounts
 }
 
 
-Foam::List<Foam::labelPairList> Foam::surfaceTopology::pointLinks() const
+Foam::label Foam::surfaceTopology::nFans
+(
+    const UList<labelPair>& corners,
+    DynamicList<label>& neighbours,
+    DynamicList<label>& parent
+)
 {
-    List<labelPairList> links(nPoints_);
-    labelList nCorners(nPoints_, Zero);
-    for (const face& f : faces_)
-    {
-        for (const label pointi : f)
-        {
-            ++nCorners[pointi];
-        }
-    }
-    forAll(links, pointi)
-    {
-        links[pointi].setSize(nCorners[pointi]);
-    }
-    nCorners = 0;
-    for (const face& f : faces_)
-    {
-        forAll(f, i)
-        {
-            const label pointi = f[i];
-            const label prev = f.prevLabel(i);
-            const label next = f.nextLabel(i);
-            if (prev != pointi && next != pointi)
-            {
-                links[pointi][nCorners[pointi]++] = labelPair(prev, next);
-            }
-        }
-    }
-    forAll(links, pointi)
-    {
-        links[pointi].setSize(nCorners[pointi]);
-    }
-    return links;
-}
-
-
-Foam::label Foam::surfaceTopology::nFans(const UList<labelPair>& link)
-{
-    // Union-find over the neighbours (any labels), each corner joining
-    // its two
-    Map<label> node(2*link.size());
-    DynamicList<label> parent(2*link.size());
+    // Union-find over the neighbours (any labels), each corner joining its
+    // two; a point has few neighbours, so they are found by a linear
+    // search rather than hashed
+    neighbours.clear();
+    parent.clear();
     const auto nodeOf = [&](const label neighbour)
     {
-        const auto iter = node.cfind(neighbour);
-        if (iter.found())
+        label i = neighbours.find(neighbour);
+        if (i < 0)
         {
-            return *iter;
+            i = neighbours.size();
+            neighbours.append(neighbour);
+            parent.append(i);
         }
-        node.insert(neighbour, parent.size());
-        parent.append(parent.size());
-        return parent.size() - 1;
+        return i;
     };
     const auto root = [&](label i)
     {
         while (parent[i] != i)
         {
-            parent[i] = parent[parent[i]];
-            i = parent[i];
+            i = parent[i] = parent[parent[i]];
         }
         return i;
     };
 
-    label nComponents = 0;
-    for (const labelPair& corner : link)
+    label nJoined = 0;
+    for (const labelPair& corner : corners)
     {
         const label a = root(nodeOf(corner.first()));
         const label b = root(nodeOf(corner.second()));
         if (a != b)
         {
             parent[max(a, b)] = min(a, b);
-            --nComponents;
+            ++nJoined;
         }
     }
-    return nComponents + parent.size();
+    return neighbours.size() - nJoined;
+}
+
+
+void Foam::surfaceTopology::pointLinks
+(
+    labelList& starts,
+    List<labelPair>& corners
+) const
+{
+    starts.setSize(nPoints_ + 1);
+    starts = 0;
+    for (const face& f : faces_)
+    {
+        forAll(f, i)
+        {
+            if (f.prevLabel(i) != f[i] && f.nextLabel(i) != f[i])
+            {
+                ++starts[f[i] + 1];
+            }
+        }
+    }
+    for (label pointi = 0; pointi < nPoints_; ++pointi)
+    {
+        starts[pointi + 1] += starts[pointi];
+    }
+    corners.setSize(starts.last());
+    labelList next(SubList<label>(starts, nPoints_));
+    for (const face& f : faces_)
+    {
+        forAll(f, i)
+        {
+            const label prev = f.prevLabel(i);
+            const label after = f.nextLabel(i);
+            if (prev != f[i] && after != f[i])
+            {
+                corners[next[f[i]]++] = labelPair(prev, after);
+            }
+        }
+    }
+}
+
+
+Foam::label Foam::surfaceTopology::nFans(const UList<labelPair>& link)
+{
+    DynamicList<label> neighbours(2*link.size());
+    DynamicList<label> parent(2*link.size());
+    return nFans(link, neighbours, parent);
 }
 
 
 void Foam::surfaceTopology::setMultipleFans(const boolUList& multipleFans)
 {
     multipleFans_ = multipleFans;
-    deriveFlags();
+    forAll(multipleFans_, pointi)
+    {
+        if (multipleFans_[pointi])
+        {
+            pointFlags_[pointi] |= curvatureFlags::nonManifold;
+        }
+    }
 }
 
 

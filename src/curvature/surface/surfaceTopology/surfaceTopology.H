@@ -356,11 +356,12 @@ public:
             const labelUList& valence
         );
 
-        //- The link of each point: for each corner of a face at the
-        //  point, its two neighbours along the face (previous, next).
-        //  The faces around a point form fans (disks or open fans) that
-        //  are joined where two corners share a neighbour.
-        List<labelPairList> pointLinks() const;
+        //- The link of each point, its corners starts[i] ..
+        //  starts[i+1]-1: for each corner of a face at the point, its two
+        //  neighbours along the face (previous, next).  The faces around
+        //  a point form fans (disks or open fans), joined where two
+        //  corners share a neighbour.
+        void pointLinks(labelList& starts, List<labelPair>& corners) const;
 
         //- The number of fans of a point from its link (over all the
         //  processors' faces at it): the connected components of the
@@ -368,6 +369,14 @@ public:
         //  corners.  One for a manifold point; two where two sheets
         //  touch at the point.
         static label nFans(const UList<labelPair>& link);
+
+        //- The same with workspaces, for many points in turn
+        static label nFans
+        (
+            const UList<labelPair>& link,
+            DynamicList<label>& neighbours,
+            DynamicList<label>& parent
+        );
 
         //- Mark the points whose faces form more than one fan (decided
         //  over all processors by the caller): they are flagged
