@@ -6,7 +6,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "surfaceNeighbourhoods.H"
-#include "HashTable.H"
 #include "HashSet.H"
 #include "Map.H"
 #include "flipOp.H"
@@ -122,30 +121,10 @@ Istream& operator>>(Istream& is, ringNode& node)
 }
 
 
-//- True (and the position kept) where no image of the point is there yet
-static bool newImage
-(
-    Map<DynamicList<point>>& images,
-    const label globalId,
-    const point& position,
-    const scalar tolerance
-)
-{
-    DynamicList<point>& known = images(globalId);
-    for (const point& p : known)
-    {
-        if (mag(p - position) <= tolerance)
-        {
-            return false;
-        }
-    }
-    known.append(position);
-    return true;
-}
-
-
 //- The neighbours of a point without repetitions (the copies of the point
-//  on several processors all report their faces' points)
+//  on several processors all report their faces' points): a point once
+//  per image, images closer than imageTolerance of the largest distance
+//  being one
 static List<ringNeighbour> distinctNeighbours
 (
     const UList<ringNeighbour>& neighbours,
@@ -157,11 +136,23 @@ static List<ringNeighbour> distinctNeighbours
     {
         scale = max(scale, mag(nb.position - centre));
     }
-    Map<DynamicList<point>> images(2*neighbours.size());
     DynamicList<ringNeighbour> distinct(neighbours.size());
     for (const ringNeighbour& nb : neighbours)
     {
-        if (newImage(images, nb.globalId, nb.position, imageTolerance*scale))
+        bool repeated = false;
+        for (const ringNeighbour& other : distinct)
+        {
+            if
+            (
+                other.globalId == nb.globalId
+             && mag(other.position - nb.position) <= imageTolerance*scale
+            )
+            {
+                repeated = true;
+                break;
+            }
+        }
+        if (!repeated)
         {
             distinct.append(nb);
         }
@@ -170,18 +161,21 @@ static List<ringNeighbour> distinctNeighbours
 }
 
 
-//- An entry while the rings are walked: the map from its point's owner's
-//  frame to the centre's, y = R x + t + sum_a B_a x_a over the anchors
-//  (points of mirror planes, by global number, in their owners' frames),
-//  and its position when built
+//- An entry while the rings are walked: its point (by a dense index), the
+//  map from the point's owner's frame to the centre's, y = R x + t +
+//  sum_a B_a x_a over its anchors (points of mirror planes, in their
+//  owners' frames; mapped false: the identity), its position when built
+//  and the previous image of the same point at this centre (-1: none)
 struct ringEntry
 {
-    label globalId = -1;
+    label index = -1;
+    bool mapped = false;
     tensor R = tensor::I;
     vector t = Zero;
-    DynamicList<label> anchorIds;
-    DynamicList<tensor> anchorTensors;
     point position = Zero;
+    label anchorStart = 0;
+    label nAnchors = 0;
+    label previousImage = -1;
 };
 
 } // End namespace Foam
@@ -330,12 +324,13 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
     // The nodes of every point within nRings - 1 rings of a local point,
     // fetched round by round from their owners (the same number of
     // rounds on every processor)
+    // (the owned ones first, in their order: the owners' answers)
+    const label nOwned = ownedNodes.size();
     Map<label> nodeIndex(4*nPoints_);
-    DynamicList<ringNode> nodes(ownedNodes.size());
-    forAll(ownedNodes, i)
+    DynamicList<ringNode> nodes(std::move(ownedNodes));
+    for (label i = 0; i < nOwned; ++i)
     {
-        nodeIndex.insert(numbering.ownedIndex().toGlobal(i), nodes.size());
-        nodes.append(ownedNodes[i]);
+        nodeIndex.insert(numbering.ownedIndex().toGlobal(i), i);
     }
     {
         labelHashSet seen(4*nPoints_);
@@ -359,7 +354,10 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
             }
             const List<ringNode> fetched
             (
-                numbering.fetchFromOwners(missing, ownedNodes)
+                numbering.fetchFromOwners
+                (
+                    missing, SubList<ringNode>(nodes, nOwned)
+                )
             );
             forAll(missing, i)
             {
@@ -386,37 +384,75 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
         }
     }
 
+    // Every point met (the nodes and their neighbours) by a dense index,
+    // so that the walk below hashes nothing
+    Map<label> indexOf(4*nodes.size());
+    DynamicList<label> indexNode(nodes.size());
+    DynamicList<label> indexGlobalId(nodes.size());
+    const auto indexOfId = [&](const label globalId)
+    {
+        const auto iter = indexOf.cfind(globalId);
+        if (iter.found())
+        {
+            return *iter;
+        }
+        indexOf.insert(globalId, indexNode.size());
+        indexNode.append(-1);
+        indexGlobalId.append(globalId);
+        return indexNode.size() - 1;
+    };
+    forAllConstIters(nodeIndex, iter)
+    {
+        indexNode[indexOfId(iter.key())] = iter.val();
+    }
+    labelListList neighbourIndices(nodes.size());
+    forAll(nodes, nodei)
+    {
+        const List<ringNeighbour>& neighbours = nodes[nodei].neighbours;
+        labelList& indices = neighbourIndices[nodei];
+        indices.setSize(neighbours.size());
+        forAll(neighbours, i)
+        {
+            indices[i] = indexOfId(neighbours[i].globalId);
+        }
+    }
+    const label nIndices = indexNode.size();
+
     // The local copies of each point held here, the owner's first
-    Map<labelList> copiesOf(2*nPoints_);
+    labelListList copies(nIndices);
     for (const label pointi : ownedPoints)
     {
-        copiesOf(globalIds[pointi]).append(pointi);
+        copies[indexOf[globalIds[pointi]]].append(pointi);
     }
     forAll(globalIds, pointi)
     {
-        labelList& copies = copiesOf(globalIds[pointi]);
-        if (!copies.found(pointi))
+        labelList& pointCopies = copies[indexOf[globalIds[pointi]]];
+        if (!pointCopies.found(pointi))
         {
-            copies.append(pointi);
+            pointCopies.append(pointi);
         }
     }
 
-    // The rings of every point, and where each entry's position comes from
-    Map<label> haloIndex;
+    // Where an entry's position comes from
+    labelList haloOf(nIndices, -1);
     DynamicList<label> haloIds;
-    const auto sourceOf = [&](const label globalId, tensor& R, vector& t)
+    const auto sourceOf = [&](const label index, tensor& R, vector& t)
     {
         // The source of a point's owner-frame position, and the map from
         // the source's frame composed into (R, t) (x_owner =
         // R_c^T (x_c - t_c) at a transformed local copy c): a copy whose
         // frame is the map's, so that no round-off enters, else the first
-        const auto local = copiesOf.cfind(globalId);
-        if (local.found())
+        if (copies[index].size())
         {
+            const labelList& local = copies[index];
+            if (local.size() == 1 && !numbering.transformed(local[0]))
+            {
+                return local[0];
+            }
             label chosen = -1;
             tensor chosenR(R);
             vector chosenT(t);
-            for (const label c : *local)
+            for (const label c : local)
             {
                 tensor Rc(R);
                 vector tc(t);
@@ -440,14 +476,12 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
             t = chosenT;
             return chosen;
         }
-        const auto halo = haloIndex.cfind(globalId);
-        if (halo.found())
+        if (haloOf[index] < 0)
         {
-            return nPoints_ + *halo;
+            haloOf[index] = haloIds.size();
+            haloIds.append(indexGlobalId[index]);
         }
-        haloIndex.insert(globalId, haloIds.size());
-        haloIds.append(globalId);
-        return nPoints_ + haloIds.size() - 1;
+        return nPoints_ + haloOf[index];
     };
 
     offsets_.setSize(nPoints_ + 1);
@@ -463,15 +497,52 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
     DynamicList<tensor> anchorTensors;
     anchorStarts.append(0);
 
+    // The walk: entries of one point, their anchors one after the other;
+    // the images of a point met at this centre (stamp) chained by entry
     DynamicList<ringEntry> entries;
-    Map<DynamicList<point>> images;
+    DynamicList<label> entryAnchors;
+    DynamicList<tensor> entryAnchorTensors;
+    labelList stamp(nIndices, -1);
+    labelList lastImage(nIndices, -1);
+    const auto known = [&]
+    (
+        const label pointi,
+        const label index,
+        const point& position,
+        const scalar tolerance
+    )
+    {
+        if (stamp[index] != pointi)
+        {
+            return false;
+        }
+        for (label e = lastImage[index]; e >= 0; e = entries[e].previousImage)
+        {
+            if (mag(entries[e].position - position) <= tolerance)
+            {
+                return true;
+            }
+        }
+        return false;
+    };
+    const auto add = [&](const label pointi, ringEntry& entry)
+    {
+        entry.previousImage =
+            stamp[entry.index] == pointi ? lastImage[entry.index] : -1;
+        stamp[entry.index] = pointi;
+        lastImage[entry.index] = entries.size();
+        entries.append(entry);
+    };
+
     for (label pointi = 0; pointi < nPoints_; ++pointi)
     {
         offsets_[pointi] = sources.size();
         entries.clear();
-        images.clear();
+        entryAnchors.clear();
+        entryAnchorTensors.clear();
 
-        const ringNode& centre = nodes[nodeIndex[globalIds[pointi]]];
+        const label centreIndex = indexOf[globalIds[pointi]];
+        const ringNode& centre = nodes[indexNode[centreIndex]];
         scalar scale = 0;
         for (const ringNeighbour& nb : centre.neighbours)
         {
@@ -481,15 +552,15 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
 
         {
             ringEntry self;
-            self.globalId = globalIds[pointi];
+            self.index = centreIndex;
             if (numbering.transformed(pointi))
             {
+                self.mapped = true;
                 self.R = numbering.rotation(pointi);
                 self.t = numbering.translation(pointi);
             }
             self.position = points[pointi];
-            newImage(images, self.globalId, self.position, tolerance);
-            entries.append(self);
+            add(pointi, self);
         }
         ringEnds_[pointi*(nRings_ + 1)] = offsets_[pointi] + 1;
 
@@ -500,82 +571,128 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
             for (label e = levelStart; e < levelEnd; ++e)
             {
                 const ringEntry parent(entries[e]);
-                const ringNode& a = nodes[nodeIndex[parent.globalId]];
+                const label nodei = indexNode[parent.index];
+                const ringNode& a = nodes[nodei];
+                const labelList& indices = neighbourIndices[nodei];
+
+                if (!parent.mapped)
+                {
+                    // The neighbours as they are, or by their cyclic
+                    // transform
+                    forAll(a.neighbours, i)
+                    {
+                        const ringNeighbour& nb = a.neighbours[i];
+                        if (known(pointi, indices[i], nb.position, tolerance))
+                        {
+                            continue;
+                        }
+                        ringEntry child;
+                        child.index = indices[i];
+                        child.mapped = nb.transformed;
+                        child.R = nb.R;
+                        child.t = nb.t;
+                        child.position = nb.position;
+                        add(pointi, child);
+                    }
+                }
+
+                if (!parent.mapped && a.planes.empty())
+                {
+                    continue;
+                }
 
                 // y = R_a x + c_a maps a's owner's frame to the centre's
                 const vector c = parent.position - (parent.R & a.position);
 
-                // Crossing the planes through a: none, each, and both
-                DynamicList<tensor> mirrors(1, tensor::I);
+                // Crossing the planes through a: none (unless done above),
+                // each, and both
+                FixedList<tensor, 4> mirrors;
+                mirrors[0] = tensor::I;
                 const label nPlanes = min(a.planes.size(), label(2));
                 for (label p = 0; p < nPlanes; ++p)
                 {
-                    mirrors.append(tensor::I - 2*sqr(a.planes[p]));
+                    mirrors[1 + p] = tensor::I - 2*sqr(a.planes[p]);
                 }
+                label nMirrors = 1 + nPlanes;
                 if (nPlanes == 2)
                 {
-                    mirrors.append(mirrors[1] & mirrors[2]);
+                    mirrors[nMirrors++] = mirrors[1] & mirrors[2];
                 }
 
-                forAll(mirrors, m)
+                for (label m = parent.mapped ? 0 : 1; m < nMirrors; ++m)
                 {
                     // The image z -> M z + (I - M) x_a through a
                     const tensor& M = mirrors[m];
-                    for (const ringNeighbour& nb : a.neighbours)
+                    forAll(a.neighbours, i)
                     {
+                        const ringNeighbour& nb = a.neighbours[i];
+                        const point position =
+                            m == 0
+                          ? (parent.R & nb.position) + c
+                          : (
+                                parent.R
+                              & ((M & nb.position) + ((tensor::I - M) & a.position))
+                            )
+                          + c;
+                        if (known(pointi, indices[i], position, tolerance))
+                        {
+                            continue;
+                        }
+
                         ringEntry child;
-                        child.globalId = nb.globalId;
-                        child.anchorIds = parent.anchorIds;
-                        child.anchorTensors = parent.anchorTensors;
+                        child.index = indices[i];
+                        child.mapped = true;
+                        child.position = position;
+                        child.anchorStart = entryAnchors.size();
+                        for (label k = 0; k < parent.nAnchors; ++k)
+                        {
+                            entryAnchors.append
+                            (
+                                entryAnchors[parent.anchorStart + k]
+                            );
+                            entryAnchorTensors.append
+                            (
+                                entryAnchorTensors[parent.anchorStart + k]
+                            );
+                        }
+                        child.nAnchors = parent.nAnchors;
                         if (m == 0)
                         {
                             child.R = parent.R & nb.R;
                             child.t = (parent.R & nb.t) + parent.t;
-                            child.position = (parent.R & nb.position) + c;
                         }
                         else
                         {
                             child.R = parent.R & M & nb.R;
                             child.t = parent.t + (parent.R & M & nb.t);
-                            child.anchorIds.append(parent.globalId);
-                            child.anchorTensors.append
+                            entryAnchors.append(parent.index);
+                            entryAnchorTensors.append
                             (
                                 parent.R & (tensor::I - M)
                             );
-                            child.position =
-                                (
-                                    parent.R
-                                  & ((M & nb.position) + ((tensor::I - M) & a.position))
-                                )
-                              + c;
+                            ++child.nAnchors;
                         }
-                        if
-                        (
-                            newImage
-                            (
-                                images, child.globalId, child.position,
-                                tolerance
-                            )
-                        )
-                        {
-                            entries.append(child);
-                        }
+                        add(pointi, child);
                     }
                 }
             }
             levelStart = levelEnd;
-            ringEnds_[pointi*(nRings_ + 1) + ring] = offsets_[pointi] + entries.size();
+            ringEnds_[pointi*(nRings_ + 1) + ring] =
+                offsets_[pointi] + entries.size();
         }
 
         // Where each entry's position comes from
         label ring = 0;
         forAll(entries, e)
         {
-            while (offsets_[pointi] + e >= ringEnds_[pointi*(nRings_ + 1) + ring])
+            while
+            (
+                offsets_[pointi] + e >= ringEnds_[pointi*(nRings_ + 1) + ring]
+            )
             {
                 ++ring;
             }
-            ringEntry& entry = entries[e];
+            const ringEntry& entry = entries[e];
             levels.append(ring);
             if (e == 0)
             {
@@ -587,21 +704,26 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
 
             tensor R(entry.R);
             vector t(entry.t);
-            sources.append(sourceOf(entry.globalId, R, t));
-
-            DynamicList<label> entryAnchors(entry.anchorIds.size());
-            DynamicList<tensor> entryTensors(entry.anchorIds.size());
-            forAll(entry.anchorIds, i)
+            sources.append(sourceOf(entry.index, R, t));
+            if (!entry.mapped && R == tensor::I && t == vector::zero)
+            {
+                maps.append(-1);
+                continue;
+            }
+            for (label k = 0; k < entry.nAnchors; ++k)
             {
                 // B x_a = B R_c^T x_c - B R_c^T t_c at a transformed copy
-                tensor B(entry.anchorTensors[i]);
+                tensor B(entryAnchorTensors[entry.anchorStart + k]);
                 vector shift(Zero);
-                entryAnchors.append(sourceOf(entry.anchorIds[i], B, shift));
-                entryTensors.append(B);
+                anchorSources.append
+                (
+                    sourceOf(entryAnchors[entry.anchorStart + k], B, shift)
+                );
+                anchorTensors.append(B);
                 t += shift;
             }
 
-            if (entryAnchors.empty() && nearIdentity(R, t))
+            if (!entry.nAnchors && nearIdentity(R, t))
             {
                 maps.append(-1);
                 continue;
@@ -609,8 +731,6 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
             maps.append(rotations.size());
             rotations.append(R);
             translations.append(t);
-            anchorSources.append(entryAnchors);
-            anchorTensors.append(entryTensors);
             anchorStarts.append(anchorSources.size());
         }
     }

@@ -27,7 +27,14 @@ Foam::List<Foam::List<Type>> Foam::surfacePointNumbering::gatherAtOwners
         const label owned = owned_.toLocal(proci, globalIds_[pointi]);
         if (proci == Pstream::myProcNo())
         {
-            gathered[owned].append(pointItems[pointi]);
+            if (gathered[owned].empty())
+            {
+                gathered[owned] = pointItems[pointi];
+            }
+            else
+            {
+                gathered[owned].append(pointItems[pointi]);
+            }
         }
         else
         {
