@@ -33,7 +33,6 @@ mirrorMesh): 1e-9 is far above those and far below any edge (1e-2).
 import glob
 import os
 import re
-import shutil
 import sys
 
 import numpy as np
@@ -48,7 +47,7 @@ from foamcase import (  # noqa: E402
     extruded_case, mpirun, run, write_dict)
 from test_patchEdges import (  # noqa: E402
     annulus_blockMeshDict, blockMesh_case, bumped_channel_blockMeshDict,
-    half_sphere_case)
+    half_sphere_case, whole_sphere_case)
 from test_polygons import flat_polygon_wall  # noqa: E402
 
 PROGRAM = "Test-surfaceNeighbourhoods"
@@ -282,15 +281,7 @@ def half_and_whole_sphere(tmp_path_factory, env):
     sphere mirrorMesh makes of it, with the whole one's rings."""
     root = tmp_path_factory.mktemp("sphere")
     half = half_sphere_case(root, env)
-    whole = os.path.join(str(root), "whole")
-    shutil.copytree(half, whole)
-    write_dict(os.path.join(whole, "system", "mirrorMeshDict"),
-               "mirrorMeshDict", """
-planeType       pointAndNormal;
-pointAndNormalDict { point (0 0 0); normal (0 0 -1); }
-planeTolerance  1e-6;
-""")
-    run(["mirrorMesh", "-overwrite"], whole, env)
+    whole = whole_sphere_case(half, root, env, "whole")
     _, whole_points = run_rings(whole, env, patch="originalPatch")
     return half, whole_points
 

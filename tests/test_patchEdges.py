@@ -177,6 +177,21 @@ mergeTol        0;
     return case
 
 
+def whole_sphere_case(half, root, env, name="full"):
+    """The half sphere case mirrored by mirrorMesh across z = 0: the whole
+    sphere, its patch 'sides' empty."""
+    full = os.path.join(str(root), name)
+    shutil.copytree(half, full)
+    write_dict(os.path.join(full, "system", "mirrorMeshDict"),
+               "mirrorMeshDict", """
+planeType       pointAndNormal;
+pointAndNormalDict { point (0 0 0); normal (0 0 -1); }
+planeTolerance  1e-6;
+""")
+    run(["mirrorMesh", "-overwrite"], full, env)
+    return full
+
+
 @pytest.mark.parametrize("patch_type", ["symmetryPlane", "symmetry"])
 def test_half_sphere_symmetry_plane(tmp_path, env, patch_type):
     """The half sphere on a symmetryPlane (or a symmetry patch, whose
@@ -186,15 +201,7 @@ def test_half_sphere_symmetry_plane(tmp_path, env, patch_type):
     sums differ in order only); its equator points are flagged symmetry,
     not boundary, and included."""
     half = half_sphere_case(tmp_path, env, patch_type=patch_type)
-    full = os.path.join(str(tmp_path), "full")
-    shutil.copytree(half, full)
-    write_dict(os.path.join(full, "system", "mirrorMeshDict"),
-               "mirrorMeshDict", """
-planeType       pointAndNormal;
-pointAndNormalDict { point (0 0 0); normal (0 0 -1); }
-planeTolerance  1e-6;
-""")
-    run(["mirrorMesh", "-overwrite"], full, env)
+    full = whole_sphere_case(half, tmp_path, env)
     assert read_boundary(full)["sides"][0] == 0
 
     options = ["-patches", "(originalPatch)", "-aggregate", "points"]

@@ -23,12 +23,8 @@ Usage
 
 \*---------------------------------------------------------------------------*/
 
-#include "argList.H"
-#include "Time.H"
-#include "polyMesh.H"
-#include "patchSurface.H"
+#include "programSurface.H"
 #include "curvatureConstraint.H"
-#include "MeshedSurfaces.H"
 #include "IOmanip.H"
 #include <chrono>
 #include <algorithm>
@@ -70,84 +66,21 @@ int main(int argc, char *argv[])
     argList::addNote("Cost of the k-ring neighbourhoods");
     argList::noBanner();
     argList::noFunctionObjects();
-    argList::addOption("surface", "file", "A surface file (serial)");
-    argList::addOption
-    (
-        "patches", "list", "The case's patches (default: the wall patches)"
-    );
+    programSurface::addOptions();
     argList::addOption("repeat", "label", "Repetitions, median taken (7)");
 
     #include "setRootCase.H"
 
     const label repeat = args.getOrDefault<label>("repeat", 7);
-
-    autoPtr<Time> runTimePtr;
-    autoPtr<polyMesh> meshPtr;
-    autoPtr<meshedSurface> filePtr;
-    labelList patchIDs;
-    if (args.found("surface"))
-    {
-        filePtr.reset(new meshedSurface(args.get<fileName>("surface")));
-    }
-    else
-    {
-        runTimePtr.reset(new Time(Time::controlDictName, args));
-        meshPtr.reset
-        (
-            new polyMesh
-            (
-                IOobject
-                (
-                    polyMesh::defaultRegion,
-                    runTimePtr->timeName(),
-                    *runTimePtr,
-                    IOobject::MUST_READ
-                )
-            )
-        );
-        dictionary dict;
-        if (args.found("patches"))
-        {
-            dict.add("patches", args.get<wordRes>("patches"));
-        }
-        patchIDs = patchSurface::selectPatches
-        (
-            meshPtr->boundaryMesh(), dict, "patches", "Benchmark-neighbourhoods"
-        );
-    }
-
-    const auto newSurface = [&]() -> autoPtr<curvatureSurface>
-    {
-        if (filePtr.valid())
-        {
-            return autoPtr<curvatureSurface>
-            (
-                new curvatureSurface
-                (
-                    filePtr->surfFaces(), filePtr->points().size()
-                )
-            );
-        }
-        return autoPtr<curvatureSurface>
-        (
-            new patchSurface(*meshPtr, patchIDs)
-        );
-    };
-    const auto pointsOf = [&](const curvatureSurface& surface)
-    {
-        if (filePtr.valid())
-        {
-            return pointField(filePtr->points());
-        }
-        return pointField
-        (
-            dynamic_cast<const patchSurface&>(surface).points()
-        );
-    };
+    const programSurface input(args);
+    const auto newSurface = [&]() { return input.build(); };
 
     autoPtr<curvatureSurface> surface(newSurface());
-    const pointField points(pointsOf(*surface));
+    const pointField points(input.points(*surface));
     const label nTotal = surface->numbering().ownedIndex().size();
+
+    // A case's writePrecision would set every digit
+    Sout.precision(4);
 
     // One evaluation of the constraint value, the reference
     curvatureConstraint constraint(dictionary::null);
@@ -155,7 +88,7 @@ int main(int argc, char *argv[])
     (
         repeat,
         [](){},
-        [&]() { constraint.evaluate(*surface, points, !filePtr.valid()); }
+        [&]() { constraint.evaluate(*surface, points, input.isFile()); }
     );
     const scalar surfaceSeconds = medianSeconds
     (

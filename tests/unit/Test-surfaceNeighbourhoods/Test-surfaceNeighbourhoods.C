@@ -39,11 +39,7 @@ Description
 
 \*---------------------------------------------------------------------------*/
 
-#include "argList.H"
-#include "Time.H"
-#include "polyMesh.H"
-#include "patchSurface.H"
-#include "MeshedSurfaces.H"
+#include "programSurface.H"
 #include "Random.H"
 #include "OFstream.H"
 #include "unitChecks.H"
@@ -144,11 +140,7 @@ int main(int argc, char *argv[])
     argList::addNote("Checks of the k-ring neighbourhoods of a surface");
     argList::noBanner();
     argList::noFunctionObjects();
-    argList::addOption("surface", "file", "A surface file (serial)");
-    argList::addOption
-    (
-        "patches", "list", "The case's patches (default: the wall patches)"
-    );
+    programSurface::addOptions();
     argList::addOption("rings", "k", "The number of rings (default 2)");
     argList::addOption("write", "file", "Write every point's rings");
 
@@ -156,52 +148,9 @@ int main(int argc, char *argv[])
 
     const label nRings = args.getOrDefault<label>("rings", 2);
 
-    autoPtr<Time> runTimePtr;
-    autoPtr<polyMesh> meshPtr;
-    autoPtr<curvatureSurface> surfacePtr;
-    pointField points;
-    if (args.found("surface"))
-    {
-        const meshedSurface surface(args.get<fileName>("surface"));
-        points = surface.points();
-        surfacePtr.reset
-        (
-            new curvatureSurface(surface.surfFaces(), points.size())
-        );
-    }
-    else
-    {
-        runTimePtr.reset(new Time(Time::controlDictName, args));
-        meshPtr.reset
-        (
-            new polyMesh
-            (
-                IOobject
-                (
-                    polyMesh::defaultRegion,
-                    runTimePtr->timeName(),
-                    *runTimePtr,
-                    IOobject::MUST_READ
-                )
-            )
-        );
-        dictionary dict;
-        if (args.found("patches"))
-        {
-            dict.add("patches", args.get<wordRes>("patches"));
-        }
-        const labelList patchIDs
-        (
-            patchSurface::selectPatches
-            (
-                meshPtr->boundaryMesh(), dict, "patches",
-                "Test-surfaceNeighbourhoods"
-            )
-        );
-        patchSurface* surface = new patchSurface(*meshPtr, patchIDs);
-        points = surface->points();
-        surfacePtr.reset(surface);
-    }
+    const programSurface input(args);
+    const autoPtr<curvatureSurface> surfacePtr(input.build());
+    const pointField points(input.points(*surfacePtr));
     const curvatureSurface& surface = *surfacePtr;
     const pointSynchroniser& synchroniser = surface.synchroniser();
     const surfaceNeighbourhoods& rings = surface.neighbourhoods(nRings, points);
@@ -355,14 +304,14 @@ int main(int argc, char *argv[])
         );
     }
 
-    if (meshPtr.valid())
+    if (input.mesh())
     {
         check
         (
             "no whole-mesh edge addressing",
             !returnReduce
             (
-                meshPtr->hasEdges() || meshPtr->hasPointEdges(),
+                input.mesh()->hasEdges() || input.mesh()->hasPointEdges(),
                 orOp<bool>()
             )
         );
