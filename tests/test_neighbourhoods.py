@@ -14,7 +14,7 @@ addressing) and writes every point's rings, which are compared here:
   triangulated saddle), k = 1 .. 4;
 - serial with mpirun -np 2 and -np 3, simple and hierarchical
   decompositions that cut through the rings (each parallel run has halo
-  entries);
+  entries), and with a processor that has no face of the patch;
 - a half sphere on a symmetryPlane (mirrored rings) with the whole sphere
   (mirrorMesh), serial and -np 2;
 - a floor cut by a translational cyclic pair with the uncut floor, and a
@@ -44,7 +44,8 @@ if TESTS_DIR not in sys.path:
 
 import surfaces  # noqa: E402
 from foamcase import (  # noqa: E402
-    extruded_case, mpirun, run, write_dict)
+    FOAM_HEADER, extruded_case, make_case, mpirun, read_boundary,
+    read_label_list, run, write_dict)
 from test_patchEdges import (  # noqa: E402
     annulus_blockMeshDict, blockMesh_case, bumped_channel_blockMeshDict,
     half_sphere_case, whole_sphere_case)
@@ -268,6 +269,36 @@ def test_serial_equals_parallel(serial_case, env, method, n):
                             n=int(np.prod(n)))
     assert len(counted(parallel)) == len(serial)
     assert "H" in kinds(parallel)
+    assert_same_rings(counted(parallel), serial)
+
+
+def test_processor_without_faces(tmp_path, env):
+    """A processor that holds no face of the patch (the outer layer of a
+    two-layer extrusion, decomposed by hand) takes part in every exchange
+    with nothing: the other one has the serial rings."""
+    case = make_case(tmp_path, "torus", surfaces.torus_quads(12, 8),
+                     layers=2)
+    run(["extrudeMesh"], case, env)
+    _, serial = run_rings(case, env, patch="originalPatch")
+    owner = read_label_list(os.path.join(case, "constant", "polyMesh",
+                                         "owner"))
+    nFaces, start = read_boundary(case)["originalPatch"]
+    decomposition = np.ones(owner.max() + 1, dtype=int)
+    decomposition[owner[start:start + nFaces]] = 0
+    with open(os.path.join(case, "constant", "cellDecomposition"), "w") as f:
+        f.write(FOAM_HEADER.format("cellDecomposition").replace(
+            "class dictionary", "class labelList")
+            + f"{len(decomposition)}\n(\n" + "\n".join(map(str, decomposition))
+            + "\n)\n")
+    write_dict(os.path.join(case, "system", "decomposeParDict"),
+               "decomposeParDict", """
+numberOfSubdomains 2;
+method          manual;
+manualCoeffs { dataFile "cellDecomposition"; }
+""")
+    run(["decomposePar", "-force"], case, env)
+    _, parallel = run_rings(case, env, patch="originalPatch", n=2)
+    assert len(parallel) == len(serial)
     assert_same_rings(counted(parallel), serial)
 
 

@@ -18,8 +18,10 @@ Description
     points, edges and faceEdges are the surface's), its surfaceTopology (a
     point shared by two of the patches uses the faces of both) with the
     edge face counts and valences totalled over processors, its
-    patchPointSynchroniser and the completion of its edges on symmetry,
-    empty and wedge patches (edgeCompletion).  It also owns the order of
+    patchPointSynchroniser, the global numbering of its points
+    (surfacePointNumbering: copies across processors and cyclics one
+    point) and the completion of its edges on symmetry, empty and wedge
+    patches (edgeCompletion).  It also owns the order of
     its faces: those of each selected patch in turn (patchStarts()).
     Built once, from surface-sized and coupled-patch-sized lists only (no
     whole-mesh edge addressing); the positions are read from the mesh at
