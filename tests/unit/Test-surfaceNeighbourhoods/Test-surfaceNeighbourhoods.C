@@ -128,7 +128,7 @@ static void writeRings
               : rings.isMapped(e) ? 'T'
               : rings.isHalo(e) ? 'H'
               : 'L';
-            os  << "ring " << rings.levels()[e] << ' ' << y[e].x() << ' '
+            os  << "ring " << rings.ring(pointi, e) << ' ' << y[e].x() << ' '
                 << y[e].y() << ' ' << y[e].z() << ' ' << kind << nl;
         }
     }
@@ -181,15 +181,12 @@ int main(int argc, char *argv[])
         const label self = rings.start(pointi);
         selfFirst =
             selfFirst && y[self] == points[pointi]
-         && rings.levels()[self] == 0 && !rings.isMapped(self);
-        for (label e = self; e < rings.start(pointi + 1); ++e)
+         && rings.ringEnd(pointi, 0) == self + 1 && !rings.isMapped(self);
+        for (label ring = 1; ring <= nRings; ++ring)
         {
-            const label ring = rings.levels()[e];
             ringByRing =
                 ringByRing
-             && (e == self || ring >= rings.levels()[e - 1])
-             && e < rings.ringEnd(pointi, ring)
-             && (ring == 0 || e >= rings.ringEnd(pointi, ring - 1));
+             && rings.ringEnd(pointi, ring) >= rings.ringEnd(pointi, ring - 1);
         }
         ringByRing =
             ringByRing

@@ -487,9 +487,8 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
     offsets_.setSize(nPoints_ + 1);
     ringEnds_.setSize(nPoints_*(nRings_ + 1));
     // A triangulated surface has 3 l(l + 1) + 1 points within l rings
-    DynamicList<label> levels(nPoints_*(1 + 3*nRings_*(nRings_ + 1)));
-    DynamicList<label> sources(levels.capacity());
-    DynamicList<label> maps(levels.capacity());
+    DynamicList<label> sources(nPoints_*(1 + 3*nRings_*(nRings_ + 1)));
+    DynamicList<label> maps(sources.capacity());
     DynamicList<tensor> rotations;
     DynamicList<vector> translations;
     DynamicList<label> anchorStarts;
@@ -682,18 +681,9 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
         }
 
         // Where each entry's position comes from
-        label ring = 0;
         forAll(entries, e)
         {
-            while
-            (
-                offsets_[pointi] + e >= ringEnds_[pointi*(nRings_ + 1) + ring]
-            )
-            {
-                ++ring;
-            }
             const ringEntry& entry = entries[e];
-            levels.append(ring);
             if (e == 0)
             {
                 // The point itself, exactly
@@ -736,7 +726,6 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
     }
     offsets_[nPoints_] = sources.size();
 
-    levels_.transfer(levels);
     sources_.transfer(sources);
     maps_.transfer(maps);
     rotations_.transfer(rotations);

@@ -118,9 +118,6 @@ class surfaceNeighbourhoods
         //- The end of ring l of point i: ringEnds_[i*(nRings_ + 1) + l]
         labelList ringEnds_;
 
-        //- Ring of each entry
-        labelList levels_;
-
         //- Source of each entry: a local point (< nPoints) or the halo
         //  point sources_[e] - nPoints
         labelList sources_;
@@ -200,8 +197,16 @@ public:
             return ringEnds_[pointi*(nRings_ + 1) + ring];
         }
 
-        //- The ring of each entry
-        const labelList& levels() const { return levels_; }
+        //- The ring of entry e of point i
+        label ring(const label pointi, const label entryi) const
+        {
+            label l = 0;
+            while (entryi >= ringEnd(pointi, l))
+            {
+                ++l;
+            }
+            return l;
+        }
 
         //- The source of an entry: a local point, or nPoints() + the
         //  index of a halo point
