@@ -97,7 +97,8 @@ Foam::curvatureConstraint::curvatureConstraint
     excludeFeatures_(curvatureEntries::getSwitch(dict, "excludeFeatures", false)),
     surface_(nullptr),
     totalArea_(0),
-    value_(0)
+    value_(0),
+    firstNonManifold_(point::max)
 {
     if (!(featureAngle_ > 0 && featureAngle_ < 180))
     {
@@ -600,6 +601,7 @@ void Foam::curvatureConstraint::evaluate
     flagFeatures(surface, points);
     estimateBoundary(surface);
     aggregate(surface);
+    findFirstNonManifold(surface, points);
 
     if (debug)
     {
@@ -619,6 +621,37 @@ void Foam::curvatureConstraint::evaluate
     {
         pointGradient_.clear();
     }
+}
+
+
+void Foam::curvatureConstraint::findFirstNonManifold
+(
+    const curvatureSurface& surface,
+    const pointField& points
+)
+{
+    firstNonManifold_ = point::max;
+    if (!inclusion_.flagCounts()[curvatureFlags::bit(curvatureFlags::nonManifold)])
+    {
+        return;
+    }
+
+    // Among the counting copies, so that each point is seen once, in the
+    // frame of the copy every decomposition elects
+    const boolList& counted = surface.synchroniser().counted();
+    forAll(counted, pointi)
+    {
+        if
+        (
+            counted[pointi]
+         && (pointFields_.flags[pointi] & curvatureFlags::nonManifold)
+        )
+        {
+            firstNonManifold_ =
+                pointSynchroniser::first(firstNonManifold_, points[pointi]);
+        }
+    }
+    surface.synchroniser().firstPointReduce(firstNonManifold_);
 }
 
 

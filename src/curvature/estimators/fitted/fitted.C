@@ -77,7 +77,14 @@ bool Foam::curvatureEstimators::fitted::fitAt
     const label first = rings.start(pointi);
     const label n = rings.start(pointi + 1) - first;
     const SubList<point> samples(entryPositions_, n, first);
-    const SubList<label> levels(rings.levels(), n, first);
+    labelList levels(n);
+    for (label l = 0, e = 0; l <= nRings_; ++l)
+    {
+        for (; e < rings.ringEnd(pointi, l) - first; ++e)
+        {
+            levels[e] = l;
+        }
+    }
     const bool reverse = (dCdH != 0 || dCdK != 0);
 
     if (degree_ == 0)

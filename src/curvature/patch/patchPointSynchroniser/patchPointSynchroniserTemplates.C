@@ -63,4 +63,40 @@ void Foam::patchPointSynchroniser::combineCopies
     }
 }
 
+
+template<class Type, class CombineOp, class TransformOp>
+void Foam::patchPointSynchroniser::combineTransformedCopies
+(
+    List<Type>& values,
+    const CombineOp& cop,
+    const TransformOp& transformOp,
+    const Type& nullValue
+) const
+{
+    countPointExchange();
+    const coupling c(couplingOf(false));
+
+    List<Type> cppValues(c.nShared, nullValue);
+    forAll(c.local, i)
+    {
+        cppValues[c.shared[i]] = values[c.local[i]];
+    }
+
+    globalMeshData::syncData
+    (
+        cppValues,
+        c.slaves,
+        c.transformedSlaves,
+        c.slavesMap,
+        mesh_.globalData().globalTransforms(),
+        cop,
+        transformOp
+    );
+
+    forAll(c.local, i)
+    {
+        values[c.local[i]] = cppValues[c.shared[i]];
+    }
+}
+
 // ************************************************************************* //

@@ -7,6 +7,7 @@ License
 
 #include "surfaceTopology.H"
 #include "curvatureFlags.H"
+#include "SubList.H"
 #include "DynamicList.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -466,7 +467,119 @@ void Foam::surfaceTopology::setGlobalCounts
     {
         valence_ = valence;
     }
+    deriveFlags();
+}
 
+
+Foam::label Foam::surfaceTopology::nFans
+(
+    const UList<labelPair>& corners,
+    DynamicList<label>& neighbours,
+    DynamicList<label>& parent
+)
+{
+    // Union-find over the neighbours (any labels), each corner joining its
+    // two; a point has few neighbours, so they are found by a linear
+    // search rather than hashed
+    neighbours.clear();
+    parent.clear();
+    const auto nodeOf = [&](const label neighbour)
+    {
+        label i = neighbours.find(neighbour);
+        if (i < 0)
+        {
+            i = neighbours.size();
+            neighbours.append(neighbour);
+            parent.append(i);
+        }
+        return i;
+    };
+    const auto root = [&](label i)
+    {
+        while (parent[i] != i)
+        {
+            i = parent[i] = parent[parent[i]];
+        }
+        return i;
+    };
+
+    label nJoined = 0;
+    for (const labelPair& corner : corners)
+    {
+        const label a = root(nodeOf(corner.first()));
+        const label b = root(nodeOf(corner.second()));
+        if (a != b)
+        {
+            parent[max(a, b)] = min(a, b);
+            ++nJoined;
+        }
+    }
+    return neighbours.size() - nJoined;
+}
+
+
+void Foam::surfaceTopology::pointLinks
+(
+    labelList& starts,
+    List<labelPair>& corners
+) const
+{
+    starts.setSize(nPoints_ + 1);
+    starts = 0;
+    for (const face& f : faces_)
+    {
+        forAll(f, i)
+        {
+            if (f.prevLabel(i) != f[i] && f.nextLabel(i) != f[i])
+            {
+                ++starts[f[i] + 1];
+            }
+        }
+    }
+    for (label pointi = 0; pointi < nPoints_; ++pointi)
+    {
+        starts[pointi + 1] += starts[pointi];
+    }
+    corners.setSize(starts.last());
+    labelList next(SubList<label>(starts, nPoints_));
+    for (const face& f : faces_)
+    {
+        forAll(f, i)
+        {
+            const label prev = f.prevLabel(i);
+            const label after = f.nextLabel(i);
+            if (prev != f[i] && after != f[i])
+            {
+                corners[next[f[i]]++] = labelPair(prev, after);
+            }
+        }
+    }
+}
+
+
+Foam::label Foam::surfaceTopology::nFans(const UList<labelPair>& link)
+{
+    DynamicList<label> neighbours(2*link.size());
+    DynamicList<label> parent(2*link.size());
+    return nFans(link, neighbours, parent);
+}
+
+
+void Foam::surfaceTopology::setMultipleFans(const boolUList& multipleFans)
+{
+    multipleFans_ = multipleFans;
+    forAll(multipleFans_, pointi)
+    {
+        if (multipleFans_[pointi])
+        {
+            pointFlags_[pointi] |= curvatureFlags::nonManifold;
+        }
+    }
+}
+
+
+void Foam::surfaceTopology::deriveFlags()
+{
     pointFlags_.setSize(nPoints_);
     pointFlags_ = 0;
 
@@ -509,6 +622,14 @@ void Foam::surfaceTopology::setGlobalCounts
             {
                 pointFlags_[pointi] &= ~curvatureFlags::isolated;
             }
+        }
+    }
+
+    forAll(multipleFans_, pointi)
+    {
+        if (multipleFans_[pointi])
+        {
+            pointFlags_[pointi] |= curvatureFlags::nonManifold;
         }
     }
 

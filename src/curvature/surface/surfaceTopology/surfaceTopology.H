@@ -108,6 +108,8 @@ SourceFiles
 #include "DynamicList.H"
 #include "pointField.H"
 #include "Enum.H"
+#include "labelPair.H"
+#include "boolList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -198,6 +200,10 @@ private:
         //- Points of faces with fewer than three distinct points
         labelList degeneratePoints_;
 
+        //- Points whose faces form more than one fan, over all
+        //  processors (setMultipleFans; empty: none known)
+        boolList multipleFans_;
+
         //- Flags that follow from topology (curvatureFlags bits)
         labelList pointFlags_;
 
@@ -244,6 +250,10 @@ private:
         //- The faces on each edge, their directions along it and the
         //  valences, as counted here
         void countEdges();
+
+        //- The point flags from the edge face counts, the valences, the
+        //  degenerate faces and the points of several fans
+        void deriveFlags();
 
 
 public:
@@ -369,6 +379,33 @@ public:
             const labelUList& edgeFaceCount,
             const labelUList& valence
         );
+
+        //- The link of each point, its corners starts[i] ..
+        //  starts[i+1]-1: for each corner of a face at the point, its two
+        //  neighbours along the face (previous, next).  The faces around
+        //  a point form fans (disks or open fans), joined where two
+        //  corners share a neighbour.
+        void pointLinks(labelList& starts, List<labelPair>& corners) const;
+
+        //- The number of fans of a point from its link (over all the
+        //  processors' faces at it): the connected components of the
+        //  graph whose nodes are the neighbours and whose edges the
+        //  corners.  One for a manifold point; two where two sheets
+        //  touch at the point.
+        static label nFans(const UList<labelPair>& link);
+
+        //- The same with workspaces, for many points in turn
+        static label nFans
+        (
+            const UList<labelPair>& link,
+            DynamicList<label>& neighbours,
+            DynamicList<label>& parent
+        );
+
+        //- Mark the points whose faces form more than one fan (decided
+        //  over all processors by the caller): they are flagged
+        //  nonManifold, as the points of an edge with more than two faces
+        void setMultipleFans(const boolUList& multipleFans);
 };
 
 
