@@ -165,6 +165,46 @@ def test_seams_in_parallel(pipe, env, tmp_path, pieces):
             (n, a, b)
 
 
+def test_fitted_rings_across_seams(pipe, env, tmp_path):
+    """estimator fitted: the 3-ring neighbourhoods continue across the
+    seams (rotated by the seam's transform), so every seam point has the
+    H of the interior points at its x (1e-10: the same samples, rotated)
+    and no point lacks a fit (within 1 % of the cylinder's H away from
+    the rims); mpirun -np 2 with every partner on the other
+    processor gives the serial .dat row (PARALLEL_RTOL, 1e-12 absolute)."""
+    fitted = ["-estimator", "fitted"]
+    serial, names, out = last_row(pipe, env, *fitted)
+    assert UNMATCHED not in out
+    assert serial["nIncludedPoints"] == 255
+    wall, xyz, _, seam = wall_geometry(pipe)
+    n = len(read_points(pipe))
+    H = read_internal_field(os.path.join(pipe, "0", "patchCurvature:pointH"),
+                            n)[wall]
+    for i in np.flatnonzero(seam):
+        ring = (np.abs(xyz[:, 0] - xyz[i, 0]) < 1e-9) & ~seam
+        np.testing.assert_allclose(H[ring], H[i], rtol=1e-10)
+    # One-sided fits at the rims are less accurate (-0.93 next to them)
+    inner = seam & (xyz[:, 0] > 1) & (xyz[:, 0] < 9)
+    assert H[inner] == pytest.approx(-1, rel=0.01)
+
+    case = os.path.join(str(tmp_path), "decomposed")
+    shutil.copytree(pipe, case)
+    decompose(case, 2, env)
+    path = os.path.join(case, "system", "decomposeParDict")
+    with open(path) as f:
+        text = f.read()
+    with open(path, "w") as f:
+        f.write(re.sub(r"n \(2 1 1\)", "n (1 2 1)", text))
+    run(["decomposePar", "-force"], case, env)
+    for proc in ("processor0", "processor1"):
+        os.makedirs(os.path.join(case, proc, "0"), exist_ok=True)
+    row, _, _ = last_row(case, env, *fitted, parallel=2)
+    for name in names[1:]:
+        a, b = serial[name], row[name]
+        assert abs(a - b) <= PARALLEL_RTOL * max(abs(a), abs(b)) + 1e-12, \
+            (name, a, b)
+
+
 def test_seam_sensitivities(pipe, env, tmp_path):
     """dC/dx at seam points against central differences of the constraint
     value, each seam point moved together with its partner (the same

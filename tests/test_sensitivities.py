@@ -214,12 +214,14 @@ def write_points(case, time, points):
 
 
 def check_case_gradient(case, env, patches, candidates, n_points=3,
-                        seed=5):
+                        seed=5, options=()):
     """The pointSensitivity of patchCurvature at time 0 against central
     differences of its .dat constraint over moved copies of the mesh (one
-    time directory each, one run of the utility)."""
+    time directory each, one run of the utility); options are added to
+    both runs."""
     from foamcase import dat_file, read_dat
-    run(["patchCurvature", "-patches", patches, "-sensitivities"], case, env)
+    run(["patchCurvature", "-patches", patches, "-sensitivities",
+         *options], case, env)
     points = read_points(case)
     gradient = point_vectors(
         os.path.join(case, "0", "patchCurvature:pointSensitivity"),
@@ -234,7 +236,7 @@ def check_case_gradient(case, env, patches, candidates, n_points=3,
         moved[k, c] += s * STEP
         write_points(case, str(t), moved)
     run(["patchCurvature", "-patches", patches, "-noZero",
-         "-noWriteFields"], case, env)
+         "-noWriteFields", *options], case, env)
     values = [r["constraint"] for r in read_dat(dat_file(case))[0]]
     assert len(values) == len(moves)
     scale = np.abs(gradient).max()

@@ -46,17 +46,28 @@ Foam::curvatureEstimators::fitted::fitted(const dictionary& dict)
             << "rings " << nRings_ << " must be 1 to " << jetFit::maxRing
             << exit(FatalIOError);
     }
-    const word degree(coeffs.getOrDefault<word>("degree", "auto"));
-    if (degree != "auto")
+    // degree is the word auto or a number (a label token, as written)
+    token degree(word("auto"));
+    if (coeffs.found("degree"))
     {
-        const wordList valid({"auto", "2", "3", "4"});
-        if (!valid.found(degree))
+        coeffs.lookup("degree") >> degree;
+    }
+    const bool isAuto = degree.isWord() && degree.wordToken() == "auto";
+    if (!isAuto)
+    {
+        if
+        (
+            !degree.isLabel()
+         || degree.labelToken() < 2
+         || degree.labelToken() > 4
+        )
         {
             FatalIOErrorInFunction(coeffs)
                 << "degree " << degree << " must be one of "
-                << flatOutput(valid) << exit(FatalIOError);
+                << flatOutput(wordList({"auto", "2", "3", "4"}))
+                << exit(FatalIOError);
         }
-        degree_ = readLabel(degree);
+        degree_ = degree.labelToken();
     }
 }
 

@@ -6,6 +6,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "curvatureOptions.H"
+#include "IStringStream.H"
 #include "areaScheme.H"
 #include "cotangent.H"
 #include "curvatureConstraint.H"
@@ -50,6 +51,13 @@ void Foam::curvatureOptions::addOptions()
         "name",
         "Curvature estimator: " + spaced(curvatureEstimator::names())
       + " (default " + curvatureEstimator::defaultName + ')'
+    );
+    argList::addOption
+    (
+        "estimatorCoeffs",
+        "dict",
+        "The estimator's coefficients, as <estimator>Coeffs in a dictionary,"
+        " e.g. -estimatorCoeffs '{rings 2; degree 4;}' for fitted"
     );
     argList::addOption
     (
@@ -160,6 +168,21 @@ void Foam::curvatureOptions::addEntries
         {
             dict.add(option, args.get<scalar>(option));
         }
+    }
+    if (args.found("estimatorCoeffs"))
+    {
+        // '{rings 2; degree 4;}' or 'rings 2; degree 4;': the entries
+        string text(stringOps::trim(args["estimatorCoeffs"]));
+        if (text.size() > 1 && text.front() == '{' && text.back() == '}')
+        {
+            text = text.substr(1, text.size() - 2);
+        }
+        IStringStream is(text);
+        const word estimator
+        (
+            dict.getOrDefault<word>("estimator", curvatureEstimator::defaultName)
+        );
+        dict.add(word(estimator + "Coeffs"), dictionary(is));
     }
     if (args.found("excludeBoundary"))
     {

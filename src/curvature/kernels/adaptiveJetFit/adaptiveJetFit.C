@@ -142,11 +142,18 @@ bool Foam::adaptiveJetFit::estimate
         }
 
         // The top degree first: its residual is the ring set's noise
-        // estimate (the least model error of its degrees)
+        // estimate (the least model error of its degrees).  Where the
+        // samples do not determine it (a rim's points on a few lines
+        // across it) the next lower degree of the same factorisation is
+        // the top.
         candidate top;
         top.ring = ring;
         top.top = candidates_.size();
-        if (!fit.solve(degree, top.fit))
+        while (degree >= 2 && !fit.solve(degree, top.fit))
+        {
+            --degree;
+        }
+        if (degree < 2)
         {
             continue;
         }

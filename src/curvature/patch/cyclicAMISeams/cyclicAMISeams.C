@@ -100,6 +100,7 @@ void Foam::cyclicAMISeams::match
     // Each patch's items against its neighbour's candidates, on its side
     labelList partnerGlobal(seam.size(), -1);
     items.rotation.setSize(seam.size(), tensor::I);
+    items.translation.setSize(seam.size(), Zero);
     forAll(pbm, patchi)
     {
         if (!isA<cyclicAMIPolyPatch>(pbm[patchi]))
@@ -160,6 +161,12 @@ void Foam::cyclicAMISeams::match
           ? tensor::I
           : pp.forwardT()[0]
         );
+        // The transform is affine: its translation is the image of 0
+        pointField origin(1, Zero);
+        if (uniformTransform(pp))
+        {
+            pp.transformPosition(origin);
+        }
         forAll(mine, k)
         {
             const label i = mine[k];
@@ -167,6 +174,7 @@ void Foam::cyclicAMISeams::match
             {
                 partnerGlobal[i] = candidateItem[from0To1[k]];
                 items.rotation[i] = R;
+                items.translation[i] = origin[0];
             }
             else if (counted[seam[i]])
             {
@@ -185,6 +193,7 @@ void Foam::cyclicAMISeams::match
     {
         items.local.clear();
         items.rotation.clear();
+        items.translation.clear();
         return;
     }
     DynamicList<label> elements;

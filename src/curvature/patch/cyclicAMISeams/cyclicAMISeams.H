@@ -55,6 +55,8 @@ SourceFiles
 #include "mapDistribute.H"
 #include "edgeList.H"
 #include "tensorField.H"
+#include "vectorField.H"
+#include "vectorTensorTransform.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -84,6 +86,11 @@ public:
             //- Of each item, the rotation of its partner's vectors to
             //  this side
             tensorField rotation;
+
+            //- Of each item, the translation that, after the rotation,
+            //  carries its partner's position to this side
+            //  (cyclicAMIPolyPatch::transformPosition x -> R x + t)
+            vectorField translation;
 
             //- The distribution of the items' values to the items that
             //  are their partners
@@ -165,6 +172,18 @@ public:
             List<Type>& itemValues,
             const CombineOp& cop,
             const TransformOp& top
+        ) const;
+
+        //- Combine the value of each point of the seams (one per item of
+        //  items(false)) with its partner's, carried to this side by
+        //  transformOp(vectorTensorTransform, true, List<Type>&) first, as
+        //  globalMeshData::syncData transforms positions (collective)
+        template<class Type, class CombineOp, class TransformOp>
+        void combineTransformedPartners
+        (
+            List<Type>& itemValues,
+            const CombineOp& cop,
+            const TransformOp& transformOp
         ) const;
 };
 

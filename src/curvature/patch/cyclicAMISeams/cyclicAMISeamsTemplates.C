@@ -38,4 +38,42 @@ void Foam::cyclicAMISeams::combinePartners
     }
 }
 
+
+template<class Type, class CombineOp, class TransformOp>
+void Foam::cyclicAMISeams::combineTransformedPartners
+(
+    List<Type>& itemValues,
+    const CombineOp& cop,
+    const TransformOp& transformOp
+) const
+{
+    const seamItems& s = points_;
+    if (!s.map)
+    {
+        return;
+    }
+
+    List<Type> distributed(itemValues);
+    s.map->distribute(distributed);
+
+    List<Type> value(1);
+    forAll(s.local, i)
+    {
+        if (s.partner[i] >= 0)
+        {
+            value[0] = distributed[s.partner[i]];
+            const bool rotates =
+                cmptMax(cmptMag(s.rotation[i] - tensor::I)) > SMALL;
+            transformOp
+            (
+                vectorTensorTransform(s.translation[i], s.rotation[i], rotates),
+                true,
+                value
+            );
+            cop(itemValues[i], value[0]);
+        }
+    }
+}
+
+
 // ************************************************************************* //

@@ -143,6 +143,10 @@ public:
         //  copies on other processors or across a cyclic
         const labelList& coupledPoints() const { return coupledPoints_; }
 
+        //- The matched points and edges of cyclicAMI seams (after
+        //  setSeams)
+        const cyclicAMISeams& seams() const { return seams_; }
+
         //- Match the surface's edges (over its local points) with the
         //  coupled patch's, for sumEdgeCopies, and elect their counting
         //  copies (collective)
@@ -191,8 +195,9 @@ public:
         //- Combine values of any type of the copies of each point by the
         //  given operation, a copy's value carried into the frame of
         //  another copy by transformOp where a coupling transforms
-        //  (globalMeshData::syncData's transform operation), a copy off
-        //  the surface taking part with nullValue (collective)
+        //  (globalMeshData::syncData's transform operation), then across
+        //  cyclicAMI seams with the seam's transform, a copy off the
+        //  surface taking part with nullValue (collective)
         template<class Type, class CombineOp, class TransformOp>
         void combineTransformedCopies
         (

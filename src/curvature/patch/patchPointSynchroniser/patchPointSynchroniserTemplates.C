@@ -97,6 +97,18 @@ void Foam::patchPointSynchroniser::combineTransformedCopies
     {
         values[c.local[i]] = cppValues[c.shared[i]];
     }
+
+    // Across cyclicAMI seams, after the processors
+    if (!seams_.empty(false))
+    {
+        const labelList& seamPoints = seams_.items(false).local;
+        List<Type> seamValues(UIndirectList<Type>(values, seamPoints));
+        seams_.combineTransformedPartners(seamValues, cop, transformOp);
+        forAll(seamPoints, i)
+        {
+            values[seamPoints[i]] = seamValues[i];
+        }
+    }
 }
 
 // ************************************************************************* //

@@ -138,6 +138,11 @@ Foam::surfacePointNumbering::surfacePointNumbering
     {
         shared_[pointi] = true;
     }
+    // The two sides of a matched cyclicAMI seam are copies of one point
+    for (const label pointi : synchroniser.seams().items(false).local)
+    {
+        shared_[pointi] = true;
+    }
 
     List<ownerRow> rows(nPoints, ownerRowOf(-1));
     forAll(ownedPoints_, i)

@@ -70,7 +70,7 @@ class surfacePointNumbering
         labelList ownedPoints_;
 
         //- True for the local points that may have copies elsewhere (on
-        //  the coupled patch; empty: none)
+        //  the coupled patch or a cyclicAMI seam; empty: none)
         boolList shared_;
 
         //- True for the local points whose owner's frame is not theirs

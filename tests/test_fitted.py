@@ -1,0 +1,159 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The fitted estimator (estimator fitted: jet fits over k-ring
+neighbourhoods, degree auto) on analytic surfaces, its dC/dx against
+finite differences, and serial = mpirun -np 2.
+
+Accuracy limits are the values measured with the default coefficients
+(3 rings, degree auto) times about 1.5, stated per surface, so a change of
+the fit that loses accuracy fails.  The unstructured torus is where the
+fit is meant to win: its total-curvature RMSE must also stay below 0.3
+times that of the cotangent estimator with the Voronoi areas (measured
+0.0101 against 0.0663), the ratio the accuracy benchmark reports.  On
+coarse structured tori the cotangent schemes are ahead (their errors
+cancel on a regular grid); that is measured by the benchmark, not here.
+"""
+
+import os
+
+import numpy as np
+import pytest
+
+import surfaces
+from conftest import MESH_DIR, flagged_counts
+from foamcase import (
+    PARALLEL_RTOL, dat_file, decompose, extruded_case, mpirun, read_dat,
+    read_points, rel_diff, run,
+)
+from test_sensitivities import (
+    FD_RTOL, MESHES, check_case_gradient, check_gradient, point_vectors,
+)
+
+FITTED = ["-estimator", "fitted"]
+TORUS = os.path.join(MESH_DIR, "torus_unstructured.obj")
+
+
+def rmse(a, b):
+    return float(np.sqrt(np.mean((a - b) ** 2)))
+
+
+def errors(surface_curvature, path, exact_of, options):
+    """RMSE of H and of the total curvature over the unflagged points."""
+    code, out, csv = surface_curvature(path, *options)
+    assert code == 0, out
+    points = np.column_stack([csv["x"], csv["y"], csv["z"]])
+    exact = exact_of(points)
+    kept = csv["flags"] == 0
+    assert kept.sum() > 0.7 * len(kept)
+    return (rmse(csv["H"][kept], exact["H"][kept]),
+            rmse(csv["totalCurvature"][kept], exact["total"][kept]), out)
+
+
+def test_unstructured_torus_ahead_of_cotangent(surface_curvature):
+    """gmsh torus (2160 points): measured RMSE of H 3.27e-3 and of the
+    total curvature 1.01e-2 (voronoi 1.16e-2 and 6.63e-2)."""
+    h, total, out = errors(surface_curvature, TORUS,
+                           surfaces.torus_curvature, FITTED)
+    _, voronoi, _ = errors(surface_curvature, TORUS,
+                           surfaces.torus_curvature, ["-scheme", "voronoi"])
+    assert h < 5e-3 and total < 1.5e-2, (h, total)
+    assert total < 0.3 * voronoi, (total, voronoi)
+    assert flagged_counts(out)["degenerate"] == 0
+    assert "jet fits over 3 rings" in out
+
+
+@pytest.mark.parametrize("name, mesh, exact_of, h_limit, total_limit", [
+    # measured 6.6e-4 / 1.0e-3 (interior points; boundary points flagged)
+    ("saddle", lambda: surfaces.saddle(16), surfaces.saddle_curvature,
+     1e-3, 1.5e-3),
+    # measured 2.8e-3 / 3.4e-3
+    ("catenoid", lambda: surfaces.catenoid(24, 32),
+     surfaces.catenoid_curvature, 4.2e-3, 5.2e-3),
+    # measured 1.4e-3 / 5.5e-3
+    ("sphere", lambda: surfaces.read_obj(
+        os.path.join(MESH_DIR, "sphere_unstructured.obj")),
+     surfaces.sphere_curvature, 2e-3, 8e-3),
+])
+def test_analytic_surfaces(surface_curvature, tmp_path, name, mesh,
+                           exact_of, h_limit, total_limit):
+    path = str(tmp_path / f"{name}.obj")
+    mesh().write_obj(path, precision=17)
+    h, total, _ = errors(surface_curvature, path, exact_of, FITTED)
+    assert h < h_limit and total < total_limit, (h, total)
+
+
+@pytest.mark.parametrize("degree", ["auto", "2", "4"])
+def test_coefficients(surface_curvature, tmp_path, degree):
+    """fittedCoeffs through -estimatorCoeffs: each degree runs and says
+    itself; a ring count outside 1-4 stops at construction naming the
+    range, and an unknown coefficient is named."""
+    path = str(tmp_path / "torus.obj")
+    surfaces.torus_triangles(30, 15).write_obj(path, precision=17)
+    code, out, csv = surface_curvature(
+        path, *FITTED, "-estimatorCoeffs", f"{{rings 2; degree {degree};}}")
+    assert code == 0, out
+    assert "jet fits over 2 rings, degree " + (
+        "auto" if degree == "auto" else degree) in out
+    assert np.all(np.isfinite(csv["H"]))
+
+    for bad, named in (("{rings 7;}", "rings 7 must be 1 to 4"),
+                       ("{degree 5;}", "degree 5 must be one of"),
+                       ("{degree best;}", "degree best must be one of"),
+                       ("{ring 2;}", "ring")):
+        code, out, _ = surface_curvature(path, *FITTED, "-estimatorCoeffs",
+                                         bad, csv=False)
+        assert code != 0 and named in out, out
+
+
+@pytest.mark.parametrize("aggregate", ["faces", "points"])
+@pytest.mark.parametrize("kind", sorted(MESHES))
+def test_gradient_matches_finite_differences(surface_curvature, tmp_path,
+                                             kind, aggregate):
+    """The adjoint of the fits, of the neighbourhoods' positions and of
+    the faces' parts against central differences (1e-6 of max |dC/dx|,
+    as every estimator), on jittered triangles, quads, polygons and an
+    open saddle."""
+    worst = check_gradient(surface_curvature, tmp_path, MESHES[kind](),
+                           FITTED + ["-aggregate", aggregate])
+    assert worst <= FD_RTOL, worst
+
+
+def test_gradient_half_sphere_symmetry(tmp_path, env):
+    """Rings mirrored across a symmetryPlane: their adjoint reaches the
+    wall's points near the plane."""
+    from test_patchEdges import half_sphere_case, patch_points
+    case = half_sphere_case(tmp_path, env)
+    wall, _ = patch_points(case, "originalPatch")
+    points = read_points(case)
+    near_plane = wall[points[wall, 2] < 0.3]
+    worst = check_case_gradient(case, env, "(originalPatch)", near_plane,
+                                options=FITTED)
+    assert worst <= FD_RTOL, worst
+
+
+def test_serial_equals_parallel(tmp_path, env):
+    """patchCurvature -estimator fitted: mpirun -np 2 gives the serial
+    constraint and dC/dx (3-ring neighbourhoods cross the processor
+    boundary) to PARALLEL_RTOL."""
+    mesh = surfaces.torus_quads(16, 10)
+    rng = np.random.default_rng(11)
+    mesh = surfaces.Mesh(mesh.points + 0.01 * rng.standard_normal(
+        mesh.points.shape), mesh.faces)
+    case = extruded_case(tmp_path, "torus", mesh, env)
+    arguments = ["patchCurvature", "-patches", "(originalPatch)",
+                 "-sensitivities", *FITTED]
+    run(arguments, case, env)
+    points = read_points(case)
+    field = os.path.join(case, "0", "patchCurvature:pointSensitivity")
+    serial = point_vectors(field, len(points))
+    serial_value = read_dat(dat_file(case))[0][-1]["constraint"]
+    assert np.abs(serial).max() > 0
+
+    decompose(case, 2, env)
+    os.remove(field)
+    run(mpirun(2) + arguments + ["-parallel"], case, env)
+    run(["reconstructPar", "-withZero", "-fields",
+         "(patchCurvature:pointSensitivity)"], case, env)
+    parallel = point_vectors(field, len(points))
+    parallel_value = read_dat(dat_file(case))[0][-1]["constraint"]
+    assert parallel_value == pytest.approx(serial_value, rel=PARALLEL_RTOL)
+    assert rel_diff(parallel, serial) <= PARALLEL_RTOL
