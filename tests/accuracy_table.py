@@ -6,7 +6,8 @@
     source etc/bashrc && python3 tests/accuracy_table.py --thesis   # thesis
 
 The first prints, per surface and scheme (the thesis's, then the new
-ones: conftest.NEW_SCHEMES), the RMSE of the total curvature
+ones: conftest.NEW_SCHEMES, then the fitted estimator with its
+defaults: ESTIMATES), the RMSE of the total curvature
 k1^2 + k2^2 (eq. 5.7-5.8), the max relative error of H (max |H - H_e| /
 max |H_e| on surfaces where H_e vanishes somewhere), the RMSE of H and the
 max |K - K_e|, over interior points (all points on closed surfaces; on the
@@ -63,6 +64,13 @@ def cases(workdir):
     ]
 
 
+#: The rows of each surface: the cotangent estimator with each area scheme,
+#: then the fitted estimator with its defaults (3 rings, degree auto)
+ESTIMATES = ([(scheme, ["-scheme", scheme])
+              for scheme in SCHEMES + NEW_SCHEMES]
+             + [("fitted", ["-estimator", "fitted"])])
+
+
 def accuracy(workdir):
     """Print the accuracy table."""
     print("| Surface | Scheme | RMSE total curvature | max rel. error H "
@@ -76,8 +84,8 @@ def accuracy(workdir):
             mask = (~mesh.boundary_points() if interior
                     else np.ones(len(mesh.points), bool))
         exact = exact_fn(mesh.points)
-        for scheme in SCHEMES + NEW_SCHEMES:
-            rc, out, csv = run_surface_curvature(path, "-scheme", scheme)
+        for scheme, options in ESTIMATES:
+            rc, out, csv = run_surface_curvature(path, *options)
             if rc != 0:
                 raise SystemExit(out)
             e_tot = (csv["totalCurvature"] - exact["total"])[mask]
