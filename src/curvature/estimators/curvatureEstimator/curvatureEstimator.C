@@ -70,6 +70,32 @@ void Foam::curvatureEstimator::sectionPointAdjoint
 }
 
 
+// * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
+
+void Foam::curvatureEstimator::curvaturesOf
+(
+    curvatureEstimator& member,
+    const boolList& wanted,
+    scalarField& H,
+    scalarField& K
+) const
+{
+    member.orientation_ = orientation_;
+    member.result_ = result_;
+    member.area_ = area_;
+    member.normalSum_ = normalSum_;
+    member.curvatures(wanted, H, K);
+    forAll(wanted, pointi)
+    {
+        if (wanted[pointi])
+        {
+            member.result_.H[pointi] = H[pointi];
+            member.result_.K[pointi] = K[pointi];
+        }
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::curvatureEstimator::curvatureEstimator(const dictionary&)

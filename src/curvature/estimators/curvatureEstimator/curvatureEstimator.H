@@ -163,6 +163,91 @@ protected:
         const nodalCurvature& partialResult() const { return result_; }
 
 
+    // For an estimator made of others (curvatureEstimators::blended): the
+    // steps of a member estimator, which it holds
+
+        //- The member's accumulate(); its own sums added to ownSums
+        static void accumulateOf
+        (
+            curvatureEstimator& member,
+            const curvatureSurface& surface,
+            const surfaceGeometry& geometry,
+            const pointField& points,
+            fieldBundle& ownSums
+        )
+        {
+            member.accumulate(surface, geometry, points, ownSums);
+        }
+
+        //- The member's part of the ring sums from its accumulate()
+        static const scalarField& areaOf(const curvatureEstimator& member)
+        {
+            return member.area_;
+        }
+        static const vectorField& normalSumOf
+        (
+            const curvatureEstimator& member
+        )
+        {
+            return member.normalSum_;
+        }
+        static const scalarField& degenerateOf
+        (
+            const curvatureEstimator& member
+        )
+        {
+            return member.degenerate_;
+        }
+
+        //- The member's curvatures() with this estimator's completed A_M
+        //  and N_M, orientation and partial result (the member's A_M and
+        //  N_M must be these, or unused by it), its H and K kept in its
+        //  result for its curvaturesAdjoint()
+        void curvaturesOf
+        (
+            curvatureEstimator& member,
+            const boolList& wanted,
+            scalarField& H,
+            scalarField& K
+        ) const;
+
+        //- The member's curvaturesAdjoint() after curvaturesOf()
+        static void curvaturesAdjointOf
+        (
+            const curvatureEstimator& member,
+            const boolList& wanted,
+            const scalarField& dCdH,
+            const scalarField& dCdK,
+            vectorField& dCdUnitNormal,
+            scalarField& dCdArea,
+            fieldBundle& dCdOwnSums
+        )
+        {
+            member.curvaturesAdjoint
+            (
+                wanted, dCdH, dCdK, dCdUnitNormal, dCdArea, dCdOwnSums
+            );
+        }
+
+        //- The member's accumulateAdjoint()
+        static void accumulateAdjointOf
+        (
+            const curvatureEstimator& member,
+            const curvatureSurface& surface,
+            const surfaceGeometry& geometry,
+            const pointField& points,
+            const scalarField& dCdArea,
+            const vectorField& dCdNormalSum,
+            vectorField& dCdx
+        )
+        {
+            member.accumulateAdjoint
+            (
+                surface, geometry, points, dCdArea, dCdNormalSum, dCdx
+            );
+        }
+
+
     // What an estimator provides
 
         //- This processor's part of the ring sums over the local points

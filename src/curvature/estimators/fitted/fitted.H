@@ -171,6 +171,23 @@ public:
         virtual wordList keywords() const;
 
         virtual string description() const;
+
+        label nRings() const { return nRings_; }
+
+
+    // The last estimate(), for an estimator made of this one (blended)
+
+        //- The neighbourhoods and their entries' positions
+        const surfaceNeighbourhoods& neighbourhoods() const
+        {
+            return *rings_;
+        }
+        const pointField& entryPositions() const { return entryPositions_; }
+
+        //- dC/d(entry position) of the last curvaturesAdjoint(), which
+        //  accumulateAdjoint() takes to the points: where the owner adds
+        //  the adjoint of what it computed from the entries
+        vectorField& entryAdjoint() const { return dCdEntries_; }
 };
 
 
