@@ -6,8 +6,8 @@
     source etc/bashrc && python3 tests/accuracy_table.py --thesis   # thesis
 
 The first prints, per surface and scheme (the thesis's, then the new
-ones: conftest.NEW_SCHEMES, then the fitted estimator with its
-defaults: ESTIMATES), the RMSE of the total curvature
+ones: conftest.NEW_SCHEMES, then the fitted and the blended estimators
+with their defaults: ESTIMATES), the RMSE of the total curvature
 k1^2 + k2^2 (eq. 5.7-5.8), the max relative error of H (max |H - H_e| /
 max |H_e| on surfaces where H_e vanishes somewhere), the RMSE of H and the
 max |K - K_e|, over interior points (all points on closed surfaces; on the
@@ -65,10 +65,12 @@ def cases(workdir):
 
 
 #: The rows of each surface: the cotangent estimator with each area scheme,
-#: then the fitted estimator with its defaults (3 rings, degree auto)
+#: then the fitted estimator with its defaults (3 rings, degree auto) and
+#: the blend of the fit and the cotangent (voronoi) with its defaults
 ESTIMATES = ([(scheme, ["-scheme", scheme])
               for scheme in SCHEMES + NEW_SCHEMES]
-             + [("fitted", ["-estimator", "fitted"])])
+             + [("fitted", ["-estimator", "fitted"]),
+                ("blended", ["-estimator", "blended"])])
 
 
 def accuracy(workdir):

@@ -134,13 +134,20 @@ def test_serial_equals_parallel(tmp_path, env):
     """patchCurvature -estimator fitted: mpirun -np 2 gives the serial
     constraint and dC/dx (3-ring neighbourhoods cross the processor
     boundary) to PARALLEL_RTOL."""
+    check_serial_equals_parallel(tmp_path, env, FITTED)
+
+
+def check_serial_equals_parallel(tmp_path, env, options):
+    """patchCurvature -sensitivities with options on a jittered torus of
+    quads, serial and mpirun -np 2: the same constraint and dC/dx to
+    PARALLEL_RTOL."""
     mesh = surfaces.torus_quads(16, 10)
     rng = np.random.default_rng(11)
     mesh = surfaces.Mesh(mesh.points + 0.01 * rng.standard_normal(
         mesh.points.shape), mesh.faces)
     case = extruded_case(tmp_path, "torus", mesh, env)
     arguments = ["patchCurvature", "-patches", "(originalPatch)",
-                 "-sensitivities", *FITTED]
+                 "-sensitivities", *options]
     run(arguments, case, env)
     points = read_points(case)
     field = os.path.join(case, "0", "patchCurvature:pointSensitivity")

@@ -23,7 +23,6 @@ namespace curvatureEstimators
 }
 }
 
-const Foam::scalar Foam::curvatureEstimators::blended::alpha = 3.6;
 const Foam::scalar Foam::curvatureEstimators::blended::flatness = 1e-4;
 
 
@@ -81,6 +80,25 @@ Foam::dictionary Foam::curvatureEstimators::blended::cotangentDict
     dict.add("estimator", cotangent::typeName);
     dict.add("scheme", coeffs.getOrDefault<word>("scheme", "voronoi"));
     return dict;
+}
+
+
+Foam::scalar Foam::curvatureEstimators::blended::lattice
+(
+    const label n1,
+    const label n2
+)
+{
+    // mean xi xi^T over ring 2 / over ring 1 of the lattice
+    if (n1 == 6 && n2 == 12)
+    {
+        return 3.5;
+    }
+    if (n1 == 8 && n2 == 16)
+    {
+        return 11.0/3.0;
+    }
+    return 3.6;
 }
 
 
@@ -145,7 +163,7 @@ bool Foam::curvatureEstimators::blended::indicator
     }
 
     // The non-smooth asymmetry, the anisotropy
-    const vector d = b - alpha*a;
+    const vector d = b - lattice(n1, n2)*a;
     const scalar dn = d & normal;
     const vector dt = d - dn*normal;
     const scalar I2 = magSqr(dt)/s2;
@@ -179,7 +197,7 @@ bool Foam::curvatureEstimators::blended::indicator
     {
         vectorField& dCdy = *dCdEntries;
         vector dCdx(Zero);
-        const vector dCda = -alpha*dCdd/n1;
+        const vector dCda = -lattice(n1, n2)*dCdd/n1;
         for (label e = e0 + 1; e < e1; ++e)
         {
             dCdy[e] += dCda;
@@ -203,8 +221,8 @@ Foam::curvatureEstimators::blended::blended(const dictionary& dict)
 :
     curvatureEstimator(dict),
     coeffs_(checkedCoeffs(dict)),
-    lower_(coeffs_.getOrDefault<scalar>("lower", 1e-5)),
-    upper_(coeffs_.getOrDefault<scalar>("upper", 1e-4)),
+    lower_(coeffs_.getOrDefault<scalar>("lower", 2e-6)),
+    upper_(coeffs_.getOrDefault<scalar>("upper", 2e-5)),
     fit_(fittedDict(coeffs_)),
     cot_(cotangentDict(coeffs_)),
     surface_(nullptr)

@@ -30,15 +30,17 @@ Description
     \verbatim
         a   = mean_{ring 1} y_j - x,   b = mean_{ring 2} y_j - x
         s^2 = mean_{ring 2} |y_j - x|^2
-        I^2 = |(1 - n n).(b - alpha a)|^2/s^2        (alpha = 3.6)
+        I^2 = |(1 - n n).(b - alpha a)|^2/s^2
         u   = H_c^2 - K_c = (k1 - k2)^2/4,   v = H_c^2,   e = 1e-4/s^2
         rho = u^2/(u^2 + v^2 + e^2)
         g   = I^2 rho
         w   = S((g - lower)/(upper - lower)),   S(t) = 3 t^2 - 2 t^3 on [0, 1]
     \endverbatim
     The ring centroids' offsets a and b grow with the square of the ring's
-    radius on a smoothly graded lattice (b = alpha a within a few per cent
-    for the square and the hexagonal lattice: alpha 3.67 and 3.5), so I is
+    radius on a smoothly graded lattice, b = alpha a to second order with
+    alpha the ratio of mean xi xi^T over ring 2 and ring 1 of the lattice:
+    11/3 for the square (quads: 8 and 16 points in rings 1 and 2), 7/2
+    for the triangular (triangles: 6 and 12), 3.6 otherwise.  So I is
     the part of the ring's asymmetry that is not smooth: measured below
     0.002 on the structured tori, triangles and quads, and the interior of
     the catenoid, 0.04 median (0.009 at the tenth percentile) on the gmsh
@@ -63,8 +65,8 @@ Usage
         scheme      voronoi;    // the cotangent's area scheme
         rings       3;          // the fit's rings (2-4)
         degree      auto;       // the fit's degree: auto, 2, 3 or 4
-        lower       1e-5;       // w = 0 for g <= lower
-        upper       1e-4;       // w = 1 for g >= upper
+        lower       2e-6;       // w = 0 for g <= lower
+        upper       2e-5;       // w = 1 for g >= upper
     }
     \endverbatim
 
@@ -73,8 +75,8 @@ Usage
         scheme   | the cotangent's area scheme (areaScheme)       | no       | voronoi
         rings    | the fit's largest ring (2-4; ring 2 enters w)  | no       | 3
         degree   | the fit's degree: auto or 2-4 (fitted)         | no       | auto
-        lower    | g below which w = 0 (>= 0)                     | no       | 1e-5
-        upper    | g above which w = 1 (> lower)                  | no       | 1e-4
+        lower    | g below which w = 0 (>= 0)                     | no       | 2e-6
+        upper    | g above which w = 1 (> lower)                  | no       | 2e-5
     \endtable
 
 SourceFiles
@@ -105,8 +107,6 @@ class blended
 {
     // Private Data
 
-        //- The ratio of the ring centroids' offsets on a lattice
-        static const scalar alpha;
 
         //- The anisotropy's curvature floor times s^2
         static const scalar flatness;
@@ -165,6 +165,10 @@ class blended
             vector* dCdNormal = nullptr,
             vectorField* dCdEntries = nullptr
         ) const;
+
+        //- alpha: the ratio of the ring centroids' offsets on the lattice
+        //  whose rings 1 and 2 have n1 and n2 points
+        static scalar lattice(const label n1, const label n2);
 
         //- w(g) and dw/dg
         scalar weight(const scalar g, scalar& dwdg) const;

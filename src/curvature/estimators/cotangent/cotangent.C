@@ -186,7 +186,10 @@ void Foam::curvatureEstimators::cotangent::curvaturesAdjoint
         }
         const scalar A = area_[pointi];
 
+        // Added to, as the contract says (an owner estimator, blended,
+        // has its own part of dC/dn_M there)
         scalar dCdAreaOfH;
+        vector dCdUnitNormalOfH;
         meanCurvatureAdjoint
         (
             laplacian_[pointi],
@@ -194,9 +197,10 @@ void Foam::curvatureEstimators::cotangent::curvaturesAdjoint
             A,
             dCdH[pointi],
             dCdLaplacian_[pointi],
-            dCdUnitNormal[pointi],
+            dCdUnitNormalOfH,
             dCdAreaOfH
         );
+        dCdUnitNormal[pointi] += dCdUnitNormalOfH;
 
         scalar dCdAreaOfK;
         gaussCurvatureAdjoint

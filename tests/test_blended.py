@@ -1,0 +1,164 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The blended estimator (estimator blended: per point w H_fit + (1 - w)
+H_cot, K likewise, the cotangent with the Voronoi areas; w a C1 function
+of the ring's non-smooth asymmetry and the curvature's anisotropy) on
+analytic surfaces, against its two parts, its dC/dx against finite
+differences, its coefficients, and serial = mpirun -np 2.
+
+Accuracy limits are the values measured with the default coefficients
+(3 rings, degree auto, scheme voronoi, lower 2e-6, upper 2e-5) times
+about 1.5, stated per test.  The blend must follow the better of its two
+parts where the benchmark says which one that is: the cotangent on the
+structured torus of quads (36 x 36: total-curvature RMSE 8.32e-3 for
+both, fitted 5.0e-2) and on spheres (every inscribed mesh: gmsh 1.88e-4,
+fitted 5.46e-3), the fit on the gmsh torus (1.02e-2, fitted 1.01e-2,
+voronoi 6.63e-2).  On the structured saddle and catenoid the fit is
+better and the blend follows the cotangent (a known limit of the weight:
+its ring asymmetry is smooth there): their limits are the cotangent's.
+"""
+
+import os
+
+import numpy as np
+import pytest
+
+import surfaces
+from conftest import MESH_DIR, flagged_counts
+from test_fitted import (
+    TORUS, check_serial_equals_parallel, errors,
+)
+from test_sensitivities import (
+    FD_RTOL, MESHES, check_case_gradient, check_gradient,
+)
+
+BLENDED = ["-estimator", "blended"]
+VORONOI = ["-scheme", "voronoi"]
+FITTED = ["-estimator", "fitted"]
+#: a transition over every point (0 < w < 1 nearly everywhere), so that
+#: the weight's derivative enters the gradient
+SMOOTH = BLENDED + ["-estimatorCoeffs", "{lower 0; upper 1e-2;}"]
+
+
+def test_structured_torus_follows_cotangent(surface_curvature, tmp_path):
+    """36 x 36 quads: measured total-curvature RMSE 8.32e-3, the same as
+    voronoi's to 3 digits (fitted 5.0e-2)."""
+    path = str(tmp_path / "torus.obj")
+    surfaces.torus_quads(36, 36).write_obj(path, precision=17)
+    h, total, out = errors(surface_curvature, path,
+                           surfaces.torus_curvature, BLENDED)
+    _, voronoi, _ = errors(surface_curvature, path,
+                           surfaces.torus_curvature, VORONOI)
+    _, fitted, _ = errors(surface_curvature, path,
+                          surfaces.torus_curvature, FITTED)
+    assert total < 1.05 * voronoi, (total, voronoi)
+    assert total < 0.3 * fitted, (total, fitted)
+    assert h < 2.7e-3 and total < 1.25e-2, (h, total)
+    assert "blend of jet fits over 3 rings" in out
+    assert "area scheme voronoi" in out
+
+
+def test_unstructured_torus_follows_fit(surface_curvature):
+    """gmsh torus (2160 points): measured RMSE of H 3.28e-3 and of the
+    total curvature 1.02e-2 (fitted 3.27e-3 and 1.01e-2, voronoi 1.16e-2
+    and 6.63e-2)."""
+    h, total, out = errors(surface_curvature, TORUS,
+                           surfaces.torus_curvature, BLENDED)
+    _, fitted, _ = errors(surface_curvature, TORUS,
+                          surfaces.torus_curvature, FITTED)
+    _, voronoi, _ = errors(surface_curvature, TORUS,
+                           surfaces.torus_curvature, VORONOI)
+    assert total < 1.1 * fitted, (total, fitted)
+    assert total < 0.3 * voronoi, (total, voronoi)
+    assert h < 5e-3 and total < 1.5e-2, (h, total)
+    assert flagged_counts(out)["degenerate"] == 0
+
+
+@pytest.mark.parametrize("name, mesh, exact_of, h_limit, total_limit", [
+    # measured 4.70e-5 / 1.88e-4 (voronoi 4.75e-5 / 1.90e-4, fitted
+    # 1.37e-3 / 5.46e-3)
+    ("sphere", lambda: surfaces.read_obj(
+        os.path.join(MESH_DIR, "sphere_unstructured.obj")),
+     surfaces.sphere_curvature, 7e-5, 2.8e-4),
+    # measured 1.67e-5 / 6.67e-5 (voronoi the same, fitted 9.1e-4 /
+    # 3.64e-3)
+    ("icosphere", lambda: surfaces.icosphere(3), surfaces.sphere_curvature,
+     2.5e-5, 1e-4),
+    # measured 1.05e-3 / 1.02e-2 (interior points; voronoi 1.10e-3 /
+    # 1.05e-2, fitted 6.6e-4 / 1.0e-3)
+    ("saddle", lambda: surfaces.saddle(16), surfaces.saddle_curvature,
+     1.6e-3, 1.5e-2),
+    # measured 3.11e-3 / 8.96e-3 (voronoi 3.07e-3 / 8.93e-3, fitted
+    # 2.81e-3 / 3.43e-3)
+    ("catenoid", lambda: surfaces.catenoid(24, 32),
+     surfaces.catenoid_curvature, 4.7e-3, 1.35e-2),
+])
+def test_analytic_surfaces(surface_curvature, tmp_path, name, mesh,
+                           exact_of, h_limit, total_limit):
+    path = str(tmp_path / f"{name}.obj")
+    mesh().write_obj(path, precision=17)
+    h, total, _ = errors(surface_curvature, path, exact_of, BLENDED)
+    assert h < h_limit and total < total_limit, (h, total)
+
+
+def test_coefficients(surface_curvature, tmp_path):
+    """blendedCoeffs through -estimatorCoeffs: the members' coefficients
+    reach them (their descriptions say so); a bad value stops at
+    construction naming the valid ones, an unknown keyword is named."""
+    path = str(tmp_path / "torus.obj")
+    surfaces.torus_triangles(30, 15).write_obj(path, precision=17)
+    code, out, csv = surface_curvature(
+        path, *BLENDED, "-estimatorCoeffs",
+        "{scheme consistentGAC; rings 2; degree 4; lower 1e-6; upper 1e-5;}")
+    assert code == 0, out
+    assert "jet fits over 2 rings, degree 4" in out
+    assert "area scheme consistentGAC" in out
+    assert "weight lower 1e-06 upper 1e-05" in out
+    assert np.all(np.isfinite(csv["H"]))
+
+    for bad, named in (("{rings 1;}", "rings 1 must be 2 to 4"),
+                       ("{rings 5;}", "rings 5 must be 2 to 4"),
+                       ("{degree 5;}", "degree 5 must be one of"),
+                       ("{scheme nearest;}", "voronoi"),
+                       ("{lower 1e-4; upper 1e-5;}",
+                        "must be 0 <= lower < upper"),
+                       ("{lower -1;}", "must be 0 <= lower < upper"),
+                       ("{weight 1;}", "weight")):
+        code, out, _ = surface_curvature(path, *BLENDED, "-estimatorCoeffs",
+                                         bad, csv=False)
+        assert code != 0 and named in out, (bad, out)
+
+
+@pytest.mark.parametrize("options", [BLENDED, SMOOTH],
+                         ids=["default", "transition"])
+@pytest.mark.parametrize("kind", sorted(MESHES))
+def test_gradient_matches_finite_differences(surface_curvature, tmp_path,
+                                             kind, options):
+    """The reverse sweep (the fit's and the cotangent's seeded by w and
+    1 - w, and dC/dw through the ring entries, H_cot, K_cot and n_M)
+    against central differences (1e-6 of max |dC/dx|, as every
+    estimator), with the default weight and with a transition over every
+    point, on jittered triangles, quads, polygons and an open saddle."""
+    worst = check_gradient(surface_curvature, tmp_path, MESHES[kind](),
+                           options)
+    assert worst <= FD_RTOL, worst
+
+
+def test_gradient_half_sphere_symmetry(tmp_path, env):
+    """Rings mirrored across a symmetryPlane enter the weight: their
+    adjoint reaches the wall's points near the plane."""
+    from test_patchEdges import half_sphere_case, patch_points
+    from foamcase import read_points
+    case = half_sphere_case(tmp_path, env)
+    wall, _ = patch_points(case, "originalPatch")
+    points = read_points(case)
+    near_plane = wall[points[wall, 2] < 0.3]
+    worst = check_case_gradient(case, env, "(originalPatch)", near_plane,
+                                options=SMOOTH)
+    assert worst <= FD_RTOL, worst
+
+
+def test_serial_equals_parallel(tmp_path, env):
+    """patchCurvature -estimator blended (with a transition over every
+    point): mpirun -np 2 gives the serial constraint and dC/dx to
+    PARALLEL_RTOL."""
+    check_serial_equals_parallel(tmp_path, env, SMOOTH)
