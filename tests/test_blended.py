@@ -36,7 +36,7 @@ VORONOI = ["-scheme", "voronoi"]
 FITTED = ["-estimator", "fitted"]
 #: a transition over every point (0 < w < 1 nearly everywhere), so that
 #: the weight's derivative enters the gradient
-SMOOTH = BLENDED + ["-estimatorCoeffs", "{lower 0; upper 1e-2;}"]
+SMOOTH = BLENDED + ["-estimatorCoeffs", "{lower 1e-12; upper 1e12;}"]
 
 
 def test_structured_torus_follows_cotangent(surface_curvature, tmp_path):
@@ -120,8 +120,8 @@ def test_coefficients(surface_curvature, tmp_path):
                        ("{degree 5;}", "degree 5 must be one of"),
                        ("{scheme nearest;}", "voronoi"),
                        ("{lower 1e-4; upper 1e-5;}",
-                        "must be 0 <= lower < upper"),
-                       ("{lower -1;}", "must be 0 <= lower < upper"),
+                        "must be 0 < lower < upper"),
+                       ("{lower -1;}", "must be 0 < lower < upper"),
                        ("{weight 1;}", "weight")):
         code, out, _ = surface_curvature(path, *BLENDED, "-estimatorCoeffs",
                                          bad, csv=False)

@@ -24,6 +24,8 @@ namespace curvatureEstimators
 }
 
 const Foam::scalar Foam::curvatureEstimators::blended::flatness = 1e-4;
+const Foam::scalar
+    Foam::curvatureEstimators::blended::resolutionFloor = 1e-12;
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -104,12 +106,14 @@ Foam::scalar Foam::curvatureEstimators::blended::lattice
 
 Foam::scalar Foam::curvatureEstimators::blended::weight
 (
-    const scalar g,
-    scalar& dwdg
+    const scalar r,
+    scalar& dwdr
 ) const
 {
-    const scalar t = (g - lower_)/(upper_ - lower_);
-    dwdg = (t > 0 && t < 1) ? 6*t*(1 - t)/(upper_ - lower_) : 0;
+    // S of log r between log lower and log upper
+    const scalar span = log(upper_/lower_);
+    const scalar t = log((r + VSMALL)/lower_)/span;
+    dwdr = (t > 0 && t < 1) ? 6*t*(1 - t)/(span*(r + VSMALL)) : 0;
     return curvatureKernels::smoothStep(t);
 }
 
@@ -120,8 +124,8 @@ bool Foam::curvatureEstimators::blended::indicator
     const vector& normal,
     const scalar H,
     const scalar K,
-    scalar& g,
-    const scalar dCdg,
+    scalar& r,
+    const scalar dCdr,
     scalar* dCdH,
     scalar* dCdK,
     vector* dCdNormal,
@@ -172,14 +176,24 @@ bool Foam::curvatureEstimators::blended::indicator
     const scalar e = flatness/s2;
     const scalar D = u*u + v*v + e*e;
     const scalar rho = u*u/D;
-    g = I2*rho;
+    const scalar g = I2*rho;
 
-    if (dCdg == 0)
+    // The resolution: c = s^2 (k1^2 + k2^2)
+    const scalar c = s2*(4*H*H - 2*K);
+    const scalar Q = pow4(c) + resolutionFloor;
+    r = g/Q;
+
+    if (dCdr == 0)
     {
         return true;
     }
 
     // The reverse sweep
+    const scalar dCdg = dCdr/Q;
+    const scalar dCdc = -dCdr*g*4*pow3(c)/sqr(Q);
+    *dCdH += dCdc*8*H*s2;
+    *dCdK -= dCdc*2*s2;
+
     const scalar dCdI2 = dCdg*rho;
     const scalar dCdrho = dCdg*I2;
     const scalar dCdu = dCdrho*2*u*(D - u*u)/sqr(D);
@@ -189,7 +203,8 @@ bool Foam::curvatureEstimators::blended::indicator
     *dCdK -= dCdu;
 
     const vector dCddt = dCdI2*2*dt/s2;
-    const scalar dCds2 = -dCdI2*I2/s2 - dCde*e/s2;
+    const scalar dCds2 =
+        -dCdI2*I2/s2 - dCde*e/s2 + dCdc*(4*H*H - 2*K);
     const vector dCdd = dCddt - (dCddt & normal)*normal;
     *dCdNormal -= (dCddt & normal)*d + dn*dCddt;
 
@@ -221,17 +236,17 @@ Foam::curvatureEstimators::blended::blended(const dictionary& dict)
 :
     curvatureEstimator(dict),
     coeffs_(checkedCoeffs(dict)),
-    lower_(coeffs_.getOrDefault<scalar>("lower", 2e-6)),
-    upper_(coeffs_.getOrDefault<scalar>("upper", 2e-5)),
+    lower_(coeffs_.getOrDefault<scalar>("lower", 1e-2)),
+    upper_(coeffs_.getOrDefault<scalar>("upper", 1e-1)),
     fit_(fittedDict(coeffs_)),
     cot_(cotangentDict(coeffs_)),
     surface_(nullptr)
 {
-    if (!(lower_ >= 0) || !(upper_ > lower_))
+    if (!(lower_ > 0) || !(upper_ > lower_))
     {
         FatalIOErrorInFunction(coeffs_)
             << "lower " << lower_ << " and upper " << upper_
-            << " must be 0 <= lower < upper" << exit(FatalIOError);
+            << " must be 0 < lower < upper" << exit(FatalIOError);
     }
 }
 
@@ -288,51 +303,32 @@ void Foam::curvatureEstimators::blended::curvatures
     resetList(Kfit_, nPoints);
     resetList(w_, nPoints);
     curvaturesOf(cot_, wanted, Hcot_, Kcot_);
+    curvaturesOf(fit_, wanted, Hfit_, Kfit_);
 
-    // The weights; the fit only where it counts
+    // The weights, from the fit's curvature (the cotangent's is the one
+    // in doubt); w = 0 without a fit
     const nodalCurvature& estimate = partialResult();
     withFit_.setSize(nPoints);
     withFit_ = false;
-    forAll(wanted, pointi)
-    {
-        scalar g;
-        if
-        (
-            wanted[pointi]
-         && std::isfinite(Hcot_[pointi]) && std::isfinite(Kcot_[pointi])
-         && indicator
-            (
-                pointi, estimate.normal[pointi],
-                Hcot_[pointi], Kcot_[pointi], g
-            )
-        )
-        {
-            scalar dwdg;
-            w_[pointi] = weight(g, dwdg);
-            withFit_[pointi] = w_[pointi] > 0;
-        }
-    }
-    curvaturesOf(fit_, withFit_, Hfit_, Kfit_);
-
     forAll(wanted, pointi)
     {
         if (!wanted[pointi])
         {
             continue;
         }
-        if
-        (
-            withFit_[pointi]
-         && !(std::isfinite(Hfit_[pointi]) && std::isfinite(Kfit_[pointi]))
-        )
-        {
-            // No fit: the cotangent's value
-            withFit_[pointi] = false;
-            w_[pointi] = 0;
-        }
-        const scalar w = w_[pointi];
+        scalar r;
+        withFit_[pointi] =
+            std::isfinite(Hfit_[pointi]) && std::isfinite(Kfit_[pointi])
+         && indicator
+            (
+                pointi, estimate.normal[pointi],
+                Hfit_[pointi], Kfit_[pointi], r
+            );
         if (withFit_[pointi])
         {
+            scalar dwdr;
+            const scalar w = weight(r, dwdr);
+            w_[pointi] = w;
             H[pointi] = w*Hfit_[pointi] + (1 - w)*Hcot_[pointi];
             K[pointi] = w*Kfit_[pointi] + (1 - w)*Kcot_[pointi];
         }
@@ -360,52 +356,55 @@ void Foam::curvatureEstimators::blended::curvaturesAdjoint
     scalarField dCdKfit(nPoints, Zero);
     scalarField dCdHcot(nPoints, Zero);
     scalarField dCdKcot(nPoints, Zero);
-    forAll(wanted, pointi)
-    {
-        if (wanted[pointi])
-        {
-            const scalar w = w_[pointi];
-            dCdHfit[pointi] = w*dCdH[pointi];
-            dCdKfit[pointi] = w*dCdK[pointi];
-            dCdHcot[pointi] = (1 - w)*dCdH[pointi];
-            dCdKcot[pointi] = (1 - w)*dCdK[pointi];
-        }
-    }
-
-    // The fits (their entries' adjoint reset and filled)
-    curvaturesAdjointOf
-    (
-        fit_, withFit_, dCdHfit, dCdKfit, dCdUnitNormal, dCdArea, dCdOwnSums
-    );
 
     // The weights: dC/dw to the entries (the counting copy, as the fits),
-    // and to H_cot, K_cot and n_M (every copy, as the cotangent's)
+    // to H_fit, K_fit (the fits' seeds) and n_M (every copy)
     const nodalCurvature& estimate = result();
     const boolList& counted = surface_->synchroniser().counted();
-    vectorField& dCdEntries = fit_.entryAdjoint();
+    vectorField dCdEntries(fit_.entryPositions().size(), Zero);
     forAll(wanted, pointi)
     {
-        if (!wanted[pointi] || !withFit_[pointi])
+        if (!wanted[pointi])
         {
             continue;
         }
+        if (!withFit_[pointi])
+        {
+            dCdHcot[pointi] = dCdH[pointi];
+            dCdKcot[pointi] = dCdK[pointi];
+            continue;
+        }
+        const scalar w = w_[pointi];
+        dCdHfit[pointi] = w*dCdH[pointi];
+        dCdKfit[pointi] = w*dCdK[pointi];
+        dCdHcot[pointi] = (1 - w)*dCdH[pointi];
+        dCdKcot[pointi] = (1 - w)*dCdK[pointi];
+
         const vector& n = estimate.normal[pointi];
-        scalar g, dwdg;
-        indicator(pointi, n, Hcot_[pointi], Kcot_[pointi], g);
-        weight(g, dwdg);
+        scalar r, dwdr;
+        indicator(pointi, n, Hfit_[pointi], Kfit_[pointi], r);
+        weight(r, dwdr);
         const scalar dCdw =
             dCdH[pointi]*(Hfit_[pointi] - Hcot_[pointi])
           + dCdK[pointi]*(Kfit_[pointi] - Kcot_[pointi]);
-        if (dwdg*dCdw != 0)
+        if (dwdr*dCdw != 0)
         {
             indicator
             (
-                pointi, n, Hcot_[pointi], Kcot_[pointi], g, dCdw*dwdg,
-                &dCdHcot[pointi], &dCdKcot[pointi], &dCdUnitNormal[pointi],
+                pointi, n, Hfit_[pointi], Kfit_[pointi], r, dCdw*dwdr,
+                &dCdHfit[pointi], &dCdKfit[pointi], &dCdUnitNormal[pointi],
                 counted[pointi] ? &dCdEntries : nullptr
             );
         }
     }
+
+    // The fits (their entries' adjoint reset and filled), then the
+    // weights' part of it
+    curvaturesAdjointOf
+    (
+        fit_, withFit_, dCdHfit, dCdKfit, dCdUnitNormal, dCdArea, dCdOwnSums
+    );
+    fit_.entryAdjoint() += dCdEntries;
 
     curvaturesAdjointOf
     (

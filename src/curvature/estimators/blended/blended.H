@@ -111,10 +111,13 @@ class blended
         //- The anisotropy's curvature floor times s^2
         static const scalar flatness;
 
+        //- Added to c^4 (the flat surface's)
+        static const scalar resolutionFloor;
+
         //- The coefficients (blendedCoeffs), checked
         dictionary coeffs_;
 
-        //- g below which w = 0, above which w = 1
+        //- r below which w = 0, above which w = 1
         scalar lower_;
         scalar upper_;
 
@@ -148,8 +151,8 @@ class blended
         static dictionary fittedDict(const dictionary& coeffs);
         static dictionary cotangentDict(const dictionary& coeffs);
 
-        //- g at point i from the fit's entries and the cotangent's H, K
-        //  and unit normal; with dCdg nonzero its adjoint is added to
+        //- r at point i from the fit's entries and the cotangent's H, K
+        //  and unit normal; with dCdr nonzero its adjoint is added to
         //  dCdH, dCdK, dCdNormal and (with dCdEntries non-null) to the
         //  entries' adjoint.  False without ring 2.
         bool indicator
@@ -158,8 +161,8 @@ class blended
             const vector& normal,
             const scalar H,
             const scalar K,
-            scalar& g,
-            const scalar dCdg = 0,
+            scalar& r,
+            const scalar dCdr = 0,
             scalar* dCdH = nullptr,
             scalar* dCdK = nullptr,
             vector* dCdNormal = nullptr,
@@ -170,8 +173,8 @@ class blended
         //  whose rings 1 and 2 have n1 and n2 points
         static scalar lattice(const label n1, const label n2);
 
-        //- w(g) and dw/dg
-        scalar weight(const scalar g, scalar& dwdg) const;
+        //- w(r) and dw/dr
+        scalar weight(const scalar r, scalar& dwdr) const;
 
 
 protected:
