@@ -1,17 +1,18 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The blended estimator (estimator blended: per point w H_fit + (1 - w)
 H_cot, K likewise, the cotangent with the Voronoi areas; w a C1 function
-of the ring's non-smooth asymmetry and the curvature's anisotropy) on
+of the ring's non-smooth asymmetry, the fit's anisotropy and the
+resolution, blended.H) on
 analytic surfaces, against its two parts, its dC/dx against finite
 differences, its coefficients, and serial = mpirun -np 2.
 
 Accuracy limits are the values measured with the default coefficients
-(3 rings, degree auto, scheme voronoi, lower 2e-6, upper 2e-5) times
+(3 rings, degree auto, scheme voronoi, lower 1e-2, upper 1e-1) times
 about 1.5, stated per test.  The blend must follow the better of its two
 parts where the benchmark says which one that is: the cotangent on the
 structured torus of quads (36 x 36: total-curvature RMSE 8.32e-3 for
 both, fitted 5.0e-2) and on spheres (every inscribed mesh: gmsh 1.88e-4,
-fitted 5.46e-3), the fit on the gmsh torus (1.02e-2, fitted 1.01e-2,
+fitted 5.46e-3), the fit on the gmsh torus (1.10e-2, fitted 1.01e-2,
 voronoi 6.63e-2).  On the structured saddle and catenoid the fit is
 better and the blend follows the cotangent (a known limit of the weight:
 its ring asymmetry is smooth there): their limits are the cotangent's.
@@ -58,8 +59,8 @@ def test_structured_torus_follows_cotangent(surface_curvature, tmp_path):
 
 
 def test_unstructured_torus_follows_fit(surface_curvature):
-    """gmsh torus (2160 points): measured RMSE of H 3.28e-3 and of the
-    total curvature 1.02e-2 (fitted 3.27e-3 and 1.01e-2, voronoi 1.16e-2
+    """gmsh torus (2160 points): measured RMSE of H 3.36e-3 and of the
+    total curvature 1.10e-2 (fitted 3.27e-3 and 1.01e-2, voronoi 1.16e-2
     and 6.63e-2)."""
     h, total, out = errors(surface_curvature, TORUS,
                            surfaces.torus_curvature, BLENDED)
@@ -67,15 +68,15 @@ def test_unstructured_torus_follows_fit(surface_curvature):
                           surfaces.torus_curvature, FITTED)
     _, voronoi, _ = errors(surface_curvature, TORUS,
                            surfaces.torus_curvature, VORONOI)
-    assert total < 1.1 * fitted, (total, fitted)
+    assert total < 1.2 * fitted, (total, fitted)
     assert total < 0.3 * voronoi, (total, voronoi)
-    assert h < 5e-3 and total < 1.5e-2, (h, total)
+    assert h < 5e-3 and total < 1.65e-2, (h, total)
     assert flagged_counts(out)["degenerate"] == 0
 
 
 @pytest.mark.parametrize("name, mesh, exact_of, h_limit, total_limit", [
-    # measured 4.70e-5 / 1.88e-4 (voronoi 4.75e-5 / 1.90e-4, fitted
-    # 1.37e-3 / 5.46e-3)
+    # measured 4.75e-5 / 1.90e-4 (voronoi the same, fitted 1.37e-3 /
+    # 5.46e-3)
     ("sphere", lambda: surfaces.read_obj(
         os.path.join(MESH_DIR, "sphere_unstructured.obj")),
      surfaces.sphere_curvature, 7e-5, 2.8e-4),

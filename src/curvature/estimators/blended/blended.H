@@ -20,42 +20,64 @@ Description
         H = w H_fit + (1 - w) H_cot,    K = w K_fit + (1 - w) K_cot
     \endverbatim
     The cotangent estimate is the better one where its errors cancel: on
-    a structured grid (its one-ring the smooth image of a regular lattice)
-    and wherever the surface is umbilic (a sphere: it is nearly exact on
-    any inscribed mesh).  Its error does not vanish with the spacing on an
-    irregular ring where the principal curvatures differ; there the fit
-    wins.  w measures both, from the ring 1 and 2 entries y_j of the fit's
-    neighbourhood of point x (the same points in serial and in parallel)
-    and the cotangent's H_c, K_c and unit normal n:
+    a structured grid (its one-ring the smooth image of a regular
+    lattice), wherever the surface is umbilic (a sphere: it is nearly
+    exact on any inscribed mesh), and on coarse meshes, where the fit's
+    error (of high order in the spacing) is still large.  Its error does
+    not vanish with the spacing on an irregular ring where the principal
+    curvatures differ; there the fit wins once the mesh resolves the
+    curvature.  w measures the three, from the ring 1 and 2 entries y_j of
+    the fit's neighbourhood of point x (the same points in serial and in
+    parallel), the fit's H_f, K_f and the unit normal n (the cotangent's
+    n_M):
     \verbatim
         a   = mean_{ring 1} y_j - x,   b = mean_{ring 2} y_j - x
         s^2 = mean_{ring 2} |y_j - x|^2
         I^2 = |(1 - n n).(b - alpha a)|^2/s^2
-        u   = H_c^2 - K_c = (k1 - k2)^2/4,   v = H_c^2,   e = 1e-4/s^2
+        u   = H_f^2 - K_f = (k1 - k2)^2/4,   v = H_f^2,   e = 1e-4/s^2
         rho = u^2/(u^2 + v^2 + e^2)
-        g   = I^2 rho
-        w   = S((g - lower)/(upper - lower)),   S(t) = 3 t^2 - 2 t^3 on [0, 1]
+        c   = s^2 (4 H_f^2 - 2 K_f) = s^2 (k1^2 + k2^2)
+        r   = I^2 rho/(c^4 + 1e-12)
+        w   = S(log(r/lower)/log(upper/lower)),  S(t) = 3 t^2 - 2 t^3 on [0, 1]
     \endverbatim
-    The ring centroids' offsets a and b grow with the square of the ring's
-    radius on a smoothly graded lattice, b = alpha a to second order with
-    alpha the ratio of mean xi xi^T over ring 2 and ring 1 of the lattice:
-    11/3 for the square (quads: 8 and 16 points in rings 1 and 2), 7/2
-    for the triangular (triangles: 6 and 12), 3.6 otherwise.  So I is
-    the part of the ring's asymmetry that is not smooth: measured below
-    0.002 on the structured tori, triangles and quads, and the interior of
+    I, the ring's asymmetry that is not smooth: the ring centroids'
+    offsets a and b grow with the square of the ring's radius on a
+    smoothly graded lattice, b = alpha a to second order, with alpha the
+    ratio of mean xi xi^T over ring 2 and over ring 1 of the lattice:
+    11/3 for the square (quads: 8 and 16 points in rings 1 and 2), 7/2 for
+    the triangular (triangles: 6 and 12), 3.6 otherwise.  Measured below
+    0.002 on the structured tori (triangles and quads, 36 x 36) and inside
     the catenoid, 0.04 median (0.009 at the tenth percentile) on the gmsh
-    torus, up to 0.4 at a ring cut by an open boundary.  rho is the
-    anisotropy of the curvature (0 where umbilic, 1 on a minimal surface).
+    torus, up to 0.4 at a ring cut by an open boundary.  rho, the
+    anisotropy of the curvature (0 where umbilic, 1 on a minimal
+    surface).  c, the ring's radius in radii of curvature squared: the
+    fit's error falls as about c^2 where the cotangent's stays (the gmsh
+    tori of the accuracy benchmark), so r compares the cotangent's error
+    to the fit's.  The fit's curvature enters w, not the cotangent's: the
+    cotangent's is the one in doubt (at a bad ring it can look umbilic).
     A point without a fit (too few samples) or without ring 2 has w = 0.
 
     A_M and N_M are the cotangent's (they pair with its Laplacian): the
     node's area and unit normal are those of the cotangent estimator.  w
-    is a C1 function of the points (the fit's neighbourhood entries, the
-    cotangent's H, K and normal), and the reverse sweep is exact: the
-    fit's and the cotangent's sweeps seeded with w dC/dH and
-    (1 - w) dC/dH (K likewise), plus dC/dw (H_fit - H_cot) dC/dH +
-    (K_fit - K_cot) dC/dK through g to the entries, H_c, K_c and n.  The
-    fit is evaluated only where w > 0.
+    is a C1 function of the points (the entries, H_f, K_f and n), and the
+    reverse sweep is exact: the fit's and the cotangent's sweeps seeded
+    with w dC/dH and (1 - w) dC/dH (K likewise), plus dC/dw = (H_f - H_c)
+    dC/dH + (K_f - K_c) dC/dK through r to the entries (the counting copy
+    of a point, as the fit), H_f, K_f (the fit's seeds) and n_M.  Both
+    estimators are evaluated at every point.
+
+    Measured (total-curvature RMSE, the accuracy benchmark's meshes,
+    levels 0-3): within 1.35 times the better of the two on 47 of the 64
+    meshes (spheres, structured, stretched, gmsh and noisy tori, the
+    T-junction pipes), never worse than the worse; behind the better
+    where the weight follows the one that is
+    behind there: the cotangent on the structured saddle (6 to 130 times
+    the fit's error) and catenoid (1.5 to 15), and at the finest level of
+    the cube-sphere, the structured triangles' torus (3.4) and the snapped
+    sphere (6.3), where the fit's high order has overtaken; the fit on the
+    snapped cylinder (levels 0-2, 6 to 330 times: the cotangent is nearly
+    exact on a cylinder) and the snapped T-junction (levels 0-1, 8 and 90);
+    1.8 on the coarsest stretched torus.
 
 Usage
     \verbatim
@@ -65,8 +87,8 @@ Usage
         scheme      voronoi;    // the cotangent's area scheme
         rings       3;          // the fit's rings (2-4)
         degree      auto;       // the fit's degree: auto, 2, 3 or 4
-        lower       2e-6;       // w = 0 for g <= lower
-        upper       2e-5;       // w = 1 for g >= upper
+        lower       1e-2;       // w = 0 for r <= lower
+        upper       1e-1;       // w = 1 for r >= upper
     }
     \endverbatim
 
@@ -75,8 +97,8 @@ Usage
         scheme   | the cotangent's area scheme (areaScheme)       | no       | voronoi
         rings    | the fit's largest ring (2-4; ring 2 enters w)  | no       | 3
         degree   | the fit's degree: auto or 2-4 (fitted)         | no       | auto
-        lower    | g below which w = 0 (>= 0)                     | no       | 2e-6
-        upper    | g above which w = 1 (> lower)                  | no       | 2e-5
+        lower    | r below which w = 0 (> 0)                      | no       | 1e-2
+        upper    | r above which w = 1 (> lower)                  | no       | 1e-1
     \endtable
 
 SourceFiles
@@ -138,7 +160,7 @@ class blended
         mutable scalarField Hcot_;
         mutable scalarField Kcot_;
 
-        //- Points with a fit (w > 0 there)
+        //- Points with a fit and a weight
         mutable boolList withFit_;
 
 
