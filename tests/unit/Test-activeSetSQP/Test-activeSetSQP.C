@@ -307,11 +307,17 @@ autoPtr<updateMethod> newMethod
 
 //- The KKT point reached: x, f, c and the multipliers of the subproblem
 //  at x
-void printResult(activeSetSQP& method, const problem& p, const scalarField& x)
+void printResult
+(
+    activeSetSQP& method,
+    const problem& p,
+    const scalarField& x,
+    const string& name
+)
 {
     setValues(method, p, x);
     method.returnCorrection();
-    Info<< "result " << p.name.c_str() << ' ' << method.nCycles()
+    Info<< "result " << name.c_str() << ' ' << method.nCycles()
         << " x" << row(x).c_str()
         << " f " << p.objective.value(x)
         << " c" << row(constraintValues(p, x)).c_str()
@@ -361,7 +367,7 @@ int main(int argc, char *argv[])
             ++runTime;
             cycle(refCast<activeSetSQP>(method()), p, x, k, p.name);
         }
-        printResult(refCast<activeSetSQP>(method()), p, x);
+        printResult(refCast<activeSetSQP>(method()), p, x, p.name);
 
         // The same run, written after three cycles and continued by a new
         // method reading <time>/uniform/updateMethodDict
@@ -381,7 +387,7 @@ int main(int argc, char *argv[])
                 }
                 cycle(refCast<activeSetSQP>(method()), p, x, k, name);
             }
-            printResult(refCast<activeSetSQP>(method()), p, x);
+            printResult(refCast<activeSetSQP>(method()), p, x, name);
         }
     }
 
