@@ -218,17 +218,43 @@ def test_restart_continues_the_run(results, name):
         assert np.abs(ia["x"] - ib["x"]).max() <= 1e-12, k
 
 
-def test_superlinear_on_the_quadratics(results):
-    """The active sets are found and the quadratic objectives solved within
-    8 cycles: |x - x*| <= 1e-8 from there on (measured: 3 cycles with
-    linear constraints, 7 in the disk; steepest descent at a fixed step
-    would take hundreds)."""
+def errors(results, name):
+    x_star = np.asarray(PROBLEMS[name][2])
+    return [np.abs(it["x"] - x_star).max()
+            for it in results["iterates"][name]]
+
+
+def test_steps_within_the_trust_region(results):
+    """No step changes a variable by more than the first step did (0.1,
+    which maxAllowedDisplacement sized): maxStepRatio 1."""
+    for name in PROBLEMS:
+        xs = np.array([it["x"] for it in results["iterates"][name]])
+        steps = np.abs(np.diff(xs, axis=0)).max(axis=1)
+        assert steps.max() <= 0.1 * (1 + 1e-9), (name, steps.max())
+        assert steps[0] == pytest.approx(0.1, rel=1e-12)
+
+
+def test_superlinear_near_the_solution(results):
+    """Once the KKT point is within 0.2 (two of the largest steps), the
+    quadratic objectives reach it to 1e-8 within 3 cycles (measured: 2 with
+    linear constraints, 3 in the disk); steepest descent at a fixed step
+    would take hundreds."""
     for name in ("quadratic1Active", "quadratic1Infeasible",
                  "quadratic2Mixed", "disk2Active", "quadratic5D3"):
-        x_star = np.asarray(PROBLEMS[name][2])
-        errors = [np.abs(it["x"] - x_star).max()
-                  for it in results["iterates"][name]]
-        assert max(errors[8:]) <= KKT_TOL, (name, errors[:8])
+        e = errors(results, name)
+        near = next(k for k, v in enumerate(e) if v <= 0.2)
+        assert max(e[near + 3:]) <= KKT_TOL, (name, e[near:near + 5])
+
+
+def test_without_trust_region(results, env):
+    """maxStepRatio 0: the full quasi-Newton steps after the first solve
+    the five-variable quadratic within 8 cycles."""
+    _, out = run([results["exe"], "-problem", "quadratic5D3", "-coeffs",
+                  "maxStepRatio 0;"], results["case"], env)
+    x_star = np.asarray(PROBLEMS["quadratic5D3"][2])
+    e = [np.abs(parse_fields(l.split()[3:])["x"] - x_star).max()
+         for l in out.splitlines() if l.startswith("iterate quadratic5D3 ")]
+    assert len(e) > 20 and max(e[8:]) <= KKT_TOL, e[:10]
 
 
 def test_steps_descend_the_merit_function(results):
@@ -262,6 +288,7 @@ def test_history_file(results):
     ("etaHesian 1;", "Unknown entry etaHesian"),
     ("etaHessian -1;", "etaHessian -1 must be > 0"),
     ("dampingThreshold 1;", "dampingThreshold 1 must lie in [0, 1)"),
+    ("maxStepRatio -1;", "maxStepRatio -1 must be >= 0"),
 ])
 def test_bad_coefficients(results, env, coeffs, message):
     """A misspelt or out-of-range coefficient stops at construction with a

@@ -115,6 +115,35 @@ def test_gradient_matches_finite_differences(surface_curvature, tmp_path,
     assert worst <= FD_RTOL, worst
 
 
+#: The mesh-independent aggregates (curvatureAggregate) and the options
+#: they need (KS: rho of units 1/kappa; these meshes have kappa of order 1)
+MESH_INDEPENDENT = {"mean": [], "pointMean": [], "integral": [],
+                    "KS": ["-rho", "2"]}
+
+
+@pytest.mark.parametrize("aggregate", ["mean", "integral", "KS"])
+@pytest.mark.parametrize("kind", sorted(MESHES))
+def test_gradient_of_face_aggregates(surface_curvature, tmp_path, kind,
+                                     aggregate):
+    """The face aggregates differ from the thesis's only after the face
+    values and areas (dC/dkappa_f, dC/dS_f): one scheme suffices."""
+    options = ["-aggregate", aggregate] + MESH_INDEPENDENT[aggregate]
+    worst = check_gradient(surface_curvature, tmp_path, MESHES[kind](),
+                           options)
+    assert worst <= FD_RTOL, worst
+
+
+@pytest.mark.parametrize("scheme", SCHEMES)
+@pytest.mark.parametrize("kind", sorted(MESHES))
+def test_gradient_of_point_mean(surface_curvature, tmp_path, kind, scheme):
+    """pointMean also depends on the vertex areas A_M, whose derivative
+    runs through each scheme's parts in the estimator's reverse sweep."""
+    options = ["-scheme", scheme, "-aggregate", "pointMean"]
+    worst = check_gradient(surface_curvature, tmp_path, MESHES[kind](),
+                           options)
+    assert worst <= FD_RTOL, worst
+
+
 @pytest.mark.parametrize("kind", ["open", "polygons"])
 def test_gradient_without_boundary_points(surface_curvature, tmp_path, kind):
     """-excludeBoundary: the boundary points' one-sided estimates stay out
@@ -214,12 +243,14 @@ def write_points(case, time, points):
 
 
 def check_case_gradient(case, env, patches, candidates, n_points=3,
-                        seed=5):
+                        seed=5, options=(), step=STEP):
     """The pointSensitivity of patchCurvature at time 0 against central
     differences of its .dat constraint over moved copies of the mesh (one
     time directory each, one run of the utility)."""
     from foamcase import dat_file, read_dat
-    run(["patchCurvature", "-patches", patches, "-sensitivities"], case, env)
+    options = list(options)
+    run(["patchCurvature", "-patches", patches, "-sensitivities"] + options,
+        case, env)
     points = read_points(case)
     gradient = point_vectors(
         os.path.join(case, "0", "patchCurvature:pointSensitivity"),
@@ -231,17 +262,17 @@ def check_case_gradient(case, env, patches, candidates, n_points=3,
     moves = [(k, c, s) for k in chosen for c in range(3) for s in (1, -1)]
     for t, (k, c, s) in enumerate(moves, start=1):
         moved = points.copy()
-        moved[k, c] += s * STEP
+        moved[k, c] += s * step
         write_points(case, str(t), moved)
     run(["patchCurvature", "-patches", patches, "-noZero",
-         "-noWriteFields"], case, env)
+         "-noWriteFields"] + options, case, env)
     values = [r["constraint"] for r in read_dat(dat_file(case))[0]]
     assert len(values) == len(moves)
     scale = np.abs(gradient).max()
     worst = 0.0
     for i in range(0, len(moves), 2):
         k, c, _ = moves[i]
-        fd = (values[i] - values[i + 1]) / (2 * STEP)
+        fd = (values[i] - values[i + 1]) / (2 * step)
         worst = max(worst, abs(fd - gradient[k, c]) / scale)
     return worst
 
@@ -251,26 +282,42 @@ def shutil_rm(path):
     shutil.rmtree(path, ignore_errors=True)
 
 
-def test_gradient_half_sphere_symmetry(tmp_path, env):
-    """The mirrored ring of points on a symmetryPlane, and its neighbours."""
+@pytest.mark.parametrize("aggregate", ["mean", "pointMean"])
+def test_gradient_half_sphere_symmetry(tmp_path, env, aggregate):
+    """The mirrored ring of points on a symmetryPlane, and its neighbours
+    (pointMean: the mirrored vertex areas too)."""
     from test_patchEdges import half_sphere_case, patch_points
     case = half_sphere_case(tmp_path, env)
     wall, _ = patch_points(case, "originalPatch")
     points = read_points(case)
     near_plane = wall[points[wall, 2] < 0.3]
-    worst = check_case_gradient(case, env, "(originalPatch)", near_plane)
+    worst = check_case_gradient(case, env, "(originalPatch)", near_plane,
+                                options=["-aggregate", aggregate])
     assert worst <= FD_RTOL, worst
 
 
-def test_gradient_2D_cylinder(tmp_path, env):
-    """Section points of a 2D case (graded, so the spacing is uneven)."""
+@pytest.mark.parametrize("aggregate", ["mean", "pointMean"])
+def test_gradient_2D_cylinder(tmp_path, env, aggregate):
+    """Section points of a 2D case (graded, so the spacing is uneven).
+    pointMean reads their vertex areas, of the strip's rectangles split
+    into right triangles: exactly on the 90 degree switch of SGAC, where
+    the parts are not twice differentiable and central differences have an
+    error of order h (measured 2.4e-5 at h = 1e-6, 2.4e-6 at 1e-7), so it
+    is checked with voronoi's smooth parts, and h = 1e-7 (the strip's
+    large third derivatives: 7.7e-6 at 1e-6, 8.7e-8 at 1e-7)."""
     from test_patchEdges import (annulus_blockMeshDict, blockMesh_case,
                                  patch_points)
     case = blockMesh_case(
         tmp_path, "cylinder",
         annulus_blockMeshDict(0.5, 2.0, 8, 4, 0.1, "empty", 3), env)
     wall, _ = patch_points(case, "cylinder")
-    worst = check_case_gradient(case, env, "(cylinder)", wall)
+    options = ["-aggregate", aggregate]
+    step = STEP
+    if aggregate == "pointMean":
+        options += ["-scheme", "voronoi"]
+        step = 1e-7
+    worst = check_case_gradient(case, env, "(cylinder)", wall,
+                                options=options, step=step)
     assert worst <= FD_RTOL, worst
 
 

@@ -37,7 +37,8 @@ void Foam::objectives::objectiveCurvature::checkEntries
     wordList own
     ({
         "type", "weight", "integrationStartTime", "integrationEndTime",
-        "patches", "bound"
+        "patches", "bound", "relativeBound", "maxTotalCurvature",
+        "minRadius", "biasCorrection"
     });
     own.append(constraint_.keywords());
 
@@ -56,6 +57,95 @@ void Foam::objectives::objectiveCurvature::checkEntries
 }
 
 
+void Foam::objectives::objectiveCurvature::readBound(const dictionary& dict)
+{
+    const wordList kinds
+    ({
+        "bound", "relativeBound", "maxTotalCurvature", "minRadius"
+    });
+    wordList given;
+    for (const word& kind : kinds)
+    {
+        if (dict.found(kind))
+        {
+            given.append(kind);
+        }
+    }
+    if (given.size() > 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "The " << type() << " objective " << objectiveName()
+            << " takes one bound, not " << flatOutput(given) << nl
+            << "Give one of " << flatOutput(kinds) << exit(FatalIOError);
+    }
+
+    const word kind(given.size() ? given[0] : word("bound"));
+    boundEntry_ = dict.getOrDefault<scalar>(kind, 0);
+    if (kind != "bound" && !(boundEntry_ > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << kind << ' ' << boundEntry_ << " must be > 0" << exit(FatalIOError);
+    }
+
+    kind_ =
+        kind == "bound" ? boundKind::fixed
+      : kind == "relativeBound" ? boundKind::relative
+      : boundKind::physical;
+    if (kind == "minRadius")
+    {
+        boundEntry_ = 1/sqr(boundEntry_);
+    }
+
+    const wordList corrections({"maxRatio", "none"});
+    const word correction
+    (
+        dict.getOrDefault<word>("biasCorrection", corrections[0])
+    );
+    if (!corrections.found(correction))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Unknown biasCorrection " << correction << nl
+            << "Valid: " << flatOutput(corrections) << exit(FatalIOError);
+    }
+    maxRatio_ = correction == "maxRatio";
+    if
+    (
+        kind_ == boundKind::physical
+     && !maxRatio_
+     && !constraint_.aggregate().inCurvatureUnits()
+    )
+    {
+        FatalIOErrorInFunction(dict)
+            << "The aggregate " << constraint_.aggregate().type()
+            << " is not a curvature: a bound " << kind
+            << " needs biasCorrection maxRatio (or the aggregates mean,"
+            << " pointMean, KS)" << exit(FatalIOError);
+    }
+}
+
+
+void Foam::objectives::objectiveCurvature::readInitialValue()
+{
+    IOobject header
+    (
+        "curvatureBound" + objectiveName(),
+        mesh_.time().timeName(),
+        "uniform",
+        mesh_,
+        IOobject::READ_IF_PRESENT,
+        IOobject::NO_WRITE
+    );
+    if (header.typeHeaderOk<IOdictionary>(false))
+    {
+        initialValue_ = IOdictionary(header).get<scalar>("initialValue");
+        Info<< type() << " objective " << objectiveName()
+            << ": relativeBound of the initial value "
+            << curvatureOutput::exact(initialValue_).c_str()
+            << " (read from " << header.objectPath() << ")" << endl;
+    }
+}
+
+
 void Foam::objectives::objectiveCurvature::evaluate(const bool gradient)
 {
     constraint_.evaluate
@@ -66,7 +156,44 @@ void Foam::objectives::objectiveCurvature::evaluate(const bool gradient)
         false,
         gradient
     );
-    J_ = constraint_.value() - bound_;
+
+    const scalar value = constraint_.value();
+    switch (kind_)
+    {
+        case boundKind::fixed:
+        {
+            bound_ = boundEntry_;
+            break;
+        }
+        case boundKind::relative:
+        {
+            if (initialValue_ < 0)
+            {
+                initialValue_ = value;
+            }
+            bound_ = boundEntry_*initialValue_;
+            break;
+        }
+        case boundKind::physical:
+        {
+            const scalar largest = constraint_.maximum();
+            bound_ =
+                maxRatio_ && largest > 0
+              ? boundEntry_*value/largest
+              : boundEntry_;
+            if (gradient)
+            {
+                Info<< type() << " objective " << objectiveName()
+                    << ": C = " << curvatureOutput::exact(value).c_str()
+                    << ", max kappa_f = "
+                    << curvatureOutput::exact(largest).c_str()
+                    << ", kappa_max = " << boundEntry_ << ", bound "
+                    << curvatureOutput::exact(bound_).c_str() << endl;
+            }
+            break;
+        }
+    }
+    J_ = value - bound_;
 }
 
 
@@ -82,7 +209,11 @@ Foam::objectives::objectiveCurvature::objectiveCurvature
 :
     objectiveIncompressible(mesh, dict, adjointSolverName, primalSolverName),
     constraint_(dict),
-    bound_(dict.getOrDefault<scalar>("bound", 0)),
+    kind_(boundKind::fixed),
+    boundEntry_(0),
+    maxRatio_(true),
+    initialValue_(-1),
+    bound_(0),
     surface_
     (
         mesh,
@@ -96,12 +227,18 @@ Foam::objectives::objectiveCurvature::objectiveCurvature
     )
 {
     checkEntries(dict);
+    readBound(dict);
+    if (kind_ == boundKind::relative)
+    {
+        readInitialValue();
+    }
 
     // A geometric value: no averaging over primal iterations
     computeMeanFields_ = false;
 
     evaluate(false);
-    Info<< type() << " objective " << objectiveName() << ": f_p = "
+    Info<< type() << " objective " << objectiveName() << ": "
+        << constraint_.aggregate().description().c_str() << " = "
         << curvatureOutput::exact(constraint_.value()).c_str()
         << ", bound " << bound_ << ", "
         << constraint_.nIncludedPoints() << " points and "
@@ -124,6 +261,31 @@ Foam::scalar Foam::objectives::objectiveCurvature::J()
 {
     evaluate(false);
     return J_;
+}
+
+
+void Foam::objectives::objectiveCurvature::writeMeanValue() const
+{
+    objectiveIncompressible::writeMeanValue();
+
+    if (kind_ == boundKind::relative)
+    {
+        IOdictionary dict
+        (
+            IOobject
+            (
+                "curvatureBound" + objectiveName(),
+                mesh_.time().timeName(),
+                "uniform",
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            )
+        );
+        dict.add<scalar>("initialValue", initialValue_);
+        dict.regIOobject::write();
+    }
 }
 
 

@@ -13,18 +13,47 @@ Class
     Foam::objectives::objectiveCurvature
 
 Description
-    The curvature constraint value of the thesis as an objective of
-    OpenFOAM's adjoint optimisation (adjointOptimisationFoam):
+    The curvature constraint value as an objective of OpenFOAM's adjoint
+    optimisation (adjointOptimisationFoam):
     \f[
-        J = f_p - \kappa_{max}
+        J = C - b
     \f]
-    with f_p the p-norm of the total curvature of the selected patches
-    (eqs. 5.14, 6.2, computed by Foam::curvatureConstraint on the surface of
-    the patches, Foam::patchSurface) and kappa_max the entry bound.  As a
-    constraint (an adjoint solver with isConstraint true) v1912's SQP and
-    constraintProjection drive J to 0 (they treat every constraint as an
-    equality), so f_p <= kappa_max is held as an active constraint; as an
-    objective (bound 0) J = f_p is minimised.
+    with C the aggregate (curvatureAggregate; by default the area-weighted
+    L^p mean of the face total curvature kappa = k1^2 + k2^2) of the
+    selected patches, computed by Foam::curvatureConstraint on the surface
+    of the patches (Foam::patchSurface), and b its bound, given one of
+    four ways:
+
+    - bound: b itself, in the aggregate's units;
+    - relativeBound beta: b = beta C_0, C_0 the value at the first
+      evaluation (stored in \<time\>/uniform/curvatureBound\<name\> for a
+      continued run);
+    - maxTotalCurvature kappa_max, or minRadius r (kappa_max = 1/r^2): the
+      physical limit kappa <= kappa_max on every face.  1/r^2 is exactly
+      "no principal curvature above 1/r" where one principal curvature
+      vanishes (2D sections, cylinders, extrusions) and holds the radius
+      to r sqrt 2 where both are equal (k1 = k2: kappa = 2 k^2).  An
+      aggregate is not the maximum M = max_f kappa_f it stands for: the L^p
+      mean and the KS aggregate fall short of it (the L^3 mean by a factor
+      0.63 for a profile falling linearly to zero, see
+      curvatureAggregates::mean), the integral has other units.  So with
+      biasCorrection maxRatio (the default) the bound is scaled by the
+      ratio of the design being evaluated,
+          b = kappa_max C/M,   J = C (1 - kappa_max/M),
+      whose sign is that of M - kappa_max: J <= 0 exactly where no face
+      exceeds kappa_max.  The gradient holds the ratio fixed (dJ/dx =
+      dC/dx), as the adaptive normalisation of stress-constrained topology
+      optimisation does (Le, Norato, Bruns, Ha and Tortorelli, Struct.
+      Multidisc. Optim. 41, 2010, 605-620); the ratio follows the design
+      from cycle to cycle.  With biasCorrection none, b = kappa_max bounds
+      the aggregate itself (for mean, pointMean, KS only): a weaker
+      constraint, the maximum may exceed kappa_max by the aggregate's
+      bias.
+
+    As a constraint (an adjoint solver with isConstraint true) J <= 0;
+    with the activeSetSQP update method it is held as the inequality it is,
+    v1912's SQP and constraintProjection drive J to 0 (an equality).  As
+    an objective (no bound) J = C is minimised.
 
     Its sensitivities do not go through the face multipliers of v1912's
     objectives (they stay zero): the adjoint solver adjointCurvature takes
@@ -34,7 +63,8 @@ Description
 
     The value is recomputed from the mesh points whenever the framework
     asks (after each primal iteration, and before the sensitivities), so it
-    follows the mesh movement.
+    follows the mesh movement.  Each computation of the sensitivities logs
+    C, M and b.
 
 Usage
     In an adjointCurvature solver of optimisationDict:
@@ -50,10 +80,10 @@ Usage
                 weight          1;
                 patches         (lower upper);
                 scheme          SGAC;
+                aggregate       mean;
                 p               3;
-                aggregate       faces;
                 includeBoundary yes;
-                bound           40;
+                minRadius       0.1;    // or maxTotalCurvature, relativeBound, bound
             }
         }
     }
@@ -66,11 +96,16 @@ Usage
         patches         | patch names, regular expressions, groups | no | all wall patches
         estimator       | curvature estimator                  | no  | cotangent
         scheme          | area scheme (barycentric voronoi correctedVoronoi GAC SGAC) | no | SGAC
-        p               | p-norm exponent, > 0                 | no  | 3
-        aggregate       | faces or points                      | no  | faces
+        aggregate       | mean pointMean integral KS faces points | no | mean
+        p               | exponent of the aggregate, > 0       | no  | 3
         includeBoundary | boundary points (one-sided estimates) enter the constraint | no | yes
-        bound           | kappa_max: J = f_p - bound           | no  | 0
+        bound           | b: J = C - bound                     | no  | 0
+        relativeBound   | b = relativeBound C_0, > 0           | no  |
+        maxTotalCurvature | kappa_max [1/m^2], > 0             | no  |
+        minRadius       | r [m]: kappa_max = 1/r^2, > 0        | no  |
+        biasCorrection  | maxRatio or none (with kappa_max)    | no  | maxRatio
     \endtable
+    At most one of bound, relativeBound, maxTotalCurvature and minRadius.
     The entries are those of the patchCurvature function object; an
     unknown entry is a FatalIOError.
 
@@ -106,17 +141,45 @@ class objectiveCurvature
 :
     public objectiveIncompressible
 {
+public:
+
+    // Public Data Types
+
+        enum class boundKind { fixed, relative, physical };
+
+
+private:
+
     // Private Data
 
         curvatureConstraint constraint_;
 
-        //- kappa_max
+        //- How the bound is given
+        boundKind kind_;
+
+        //- The entry of the bound's kind (bound, relativeBound,
+        //  maxTotalCurvature; minRadius as 1/r^2)
+        scalar boundEntry_;
+
+        //- Scale the physical bound by C/M of the design
+        bool maxRatio_;
+
+        //- C_0 of relativeBound (negative until known)
+        scalar initialValue_;
+
+        //- b of the last evaluation
         scalar bound_;
 
         patchSurface surface_;
 
 
     // Private Member Functions
+
+        //- Read the bound's entries (one kind at most)
+        void readBound(const dictionary& dict);
+
+        //- The initial value of relativeBound of a continued run
+        void readInitialValue();
 
         //- Evaluate the constraint on the current mesh points
         void evaluate(const bool gradient);
@@ -149,8 +212,11 @@ public:
 
     // Member Functions
 
-        //- J = f_p - bound on the current mesh points
+        //- J = C - b on the current mesh points
         virtual scalar J();
+
+        //- The objective's files, and C_0 of relativeBound for restarts
+        virtual void writeMeanValue() const;
 
         //- dJ/dx of each local point of surface() on the current mesh
         //  points (complete on every copy of a point shared by processors)
@@ -162,6 +228,7 @@ public:
         //- The evaluator, with the results of the last evaluation
         const curvatureConstraint& constraint() const { return constraint_; }
 
+        //- b of the last evaluation
         scalar bound() const { return bound_; }
 };
 

@@ -169,7 +169,7 @@ std::vector<problem> problems()
                 linear(vec({0, 0, 0, 0, 1}), 3),
                 linear(vec({-1, 0, 0, 0, 0}), 10)
             },
-            scalarField(5, Zero), false, 40
+            scalarField(5, Zero), false, 60
         },
         // Rosenbrock in the unit disk (active) and in the disk of radius 2
         // (inactive: the minimum (1, 1)), with the line search

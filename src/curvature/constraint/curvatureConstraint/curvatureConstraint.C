@@ -8,7 +8,6 @@ License
 #include "curvatureConstraint.H"
 #include "curvatureFlags.H"
 #include "faceInterpolation.H"
-#include "pNormAggregate.H"
 #include "principalCurvatures.H"
 #include "featureEdges.H"
 #include "boundaryEstimate.H"
@@ -16,26 +15,12 @@ License
 #include "PstreamReduceOps.H"
 #include "BitOps.H"
 
-// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
-
-const Foam::Enum<Foam::curvatureConstraint::aggregateType>
-Foam::curvatureConstraint::aggregateTypeNames
-({
-    { aggregateType::faces, "faces" },
-    { aggregateType::points, "points" },
-});
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::curvatureConstraint::curvatureConstraint(const dictionary& dict)
 :
     estimator_(curvatureEstimator::New(dict)),
-    p_(dict.getOrDefault<scalar>("p", 3)),
-    aggregate_
-    (
-        aggregateTypeNames.getOrDefault("aggregate", dict, aggregateType::faces)
-    ),
+    aggregate_(curvatureAggregate::New(dict)),
     includeBoundary_(dict.getOrDefault<bool>("includeBoundary", true)),
     polygons_
     (
@@ -60,13 +45,6 @@ Foam::curvatureConstraint::curvatureConstraint(const dictionary& dict)
             << " and 180 degrees (default 30, as snappyHexMesh's)"
             << exit(FatalIOError);
     }
-    if (!(p_ > 0) || !std::isfinite(p_))
-    {
-        FatalIOErrorInFunction(dict)
-            << "The p-norm exponent p = " << p_ << " must be a finite"
-            << " number > 0 (the thesis uses p = 3)"
-            << exit(FatalIOError);
-    }
 }
 
 
@@ -75,11 +53,12 @@ Foam::curvatureConstraint::curvatureConstraint(const dictionary& dict)
 Foam::wordList Foam::curvatureConstraint::keywords() const
 {
     wordList names(estimator_->keywords());
+    names.append(aggregate_->keywords());
     names.append
     (
         wordList
         ({
-            "p", "aggregate", "includeBoundary", "polygons", "sensitivities",
+            "includeBoundary", "polygons", "sensitivities",
             "featureAngle", "excludeFeatures"
         })
     );
@@ -165,15 +144,14 @@ void Foam::curvatureConstraint::evaluate
     }
     const scalar totalArea = gSum(faceAreas_);
 
-    normalisedTotalCurvature_ = areaNormalise
-    (
-        faceValues(pointFields_.totalCurvature), faceAreas_, totalArea
-    );
+    const scalarField faceTotal(faceValues(pointFields_.totalCurvature));
+    normalisedTotalCurvature_ = areaNormalise(faceTotal, faceAreas_, totalArea);
 
-    value_ =
-        aggregate_ == aggregateType::faces
-      ? pNorm(normalisedTotalCurvature_, faceIncluded_, p_)
-      : pNorm(pointFields_.totalCurvature, pointIncluded_, p_);
+    value_ = aggregate_->value
+    (
+        {faceTotal, faceAreas_, faceIncluded_},
+        {pointFields_.totalCurvature, pointFields_.area, pointIncluded_}
+    );
 
     if (!std::isfinite(value_))
     {
@@ -207,39 +185,19 @@ void Foam::curvatureConstraint::computeGradient
     const labelList& flags = pointFields_.flags;
     const label excluded = excludedMask();
 
-    // The aggregate (eqs. 5.14, 6.1) back to the nodal total curvature and
-    // the face areas
-    scalarField dCdTotal(topology.nPoints(), Zero);
-    scalarField dCdFaceAreas(faces.size(), Zero);
-    if (aggregate_ == aggregateType::faces)
-    {
-        const scalarField dCdNormalised
-        (
-            pNormGradient
-            (
-                normalisedTotalCurvature_, faceIncluded_, p_, value_
-            )
-        );
-        scalarField dCdFaceValues;
-        areaNormaliseAdjoint
-        (
-            dCdNormalised,
-            faceValues(pointFields_.totalCurvature),
-            faceAreas_,
-            gSum(faceAreas_),
-            dCdFaceValues,
-            dCdFaceAreas
-        );
-        pointToFaceAdjoint(faces, dCdFaceValues, flags, excluded, dCdTotal);
-    }
-    else
-    {
-        dCdTotal =
-            pNormGradient
-            (
-                pointFields_.totalCurvature, pointIncluded_, p_, value_
-            );
-    }
+    // The aggregate back to the nodal total curvature, the face areas and
+    // the vertex areas
+    curvatureAggregate::adjoints dCd;
+    aggregate_->gradient
+    (
+        {faceValues(pointFields_.totalCurvature)(), faceAreas_, faceIncluded_},
+        {pointFields_.totalCurvature, pointFields_.area, pointIncluded_},
+        value_,
+        dCd
+    );
+    scalarField dCdTotal(dCd.pointValues);
+    pointToFaceAdjoint(faces, dCd.faceValues, flags, excluded, dCdTotal);
+    const scalarField& dCdFaceAreas = dCd.faceAreas;
 
     // Eqs. 5.5, 5.7
     scalarField dCdH(dCdTotal.size(), Zero);
@@ -269,6 +227,7 @@ void Foam::curvatureConstraint::computeGradient
         pointFields_,
         dCdH,
         dCdK,
+        dCd.pointAreas,
         pointGradient_
     );
 
@@ -404,6 +363,16 @@ Foam::tmp<Foam::scalarField> Foam::curvatureConstraint::faceValues
         pointValues,
         pointFields_.flags,
         excludedMask()
+    );
+}
+
+
+Foam::scalar Foam::curvatureConstraint::maximum() const
+{
+    return aggregate_->maximum
+    (
+        {faceValues(pointFields_.totalCurvature)(), faceAreas_, faceIncluded_},
+        {pointFields_.totalCurvature, pointFields_.area, pointIncluded_}
     );
 }
 

@@ -13,18 +13,19 @@ Class
     Foam::curvatureConstraint
 
 Description
-    From the points of a surface to the single constraint value of the
-    thesis, and every field on the way: nodal curvature by an estimator,
-    face values by interpolation, area normalisation (eq. 6.1) and the
-    p-norm aggregate (eqs. 5.14, 6.2) of the total curvature k1^2 + k2^2.
-    The patchCurvature function object, the utilities and the tests all go
+    From the points of a surface to the single constraint value, and every
+    field on the way: nodal curvature by an estimator, face values by
+    interpolation, area normalisation (eq. 6.1) and an aggregate
+    (curvatureAggregate) of the total curvature k1^2 + k2^2.  The
+    patchCurvature function object, the utilities and the tests all go
     through this class.
 
-    The aggregate runs over
-    - faces:  the area-normalised face total curvature (eq. 6.1), faces
-              with at least one included point;
-    - points: the nodal total curvature of the included points, each point
-              counted once over processors.
+    The aggregate (entry aggregate, curvatureAggregate) runs over the face
+    total curvature of the faces with at least one included point, or the
+    nodal total curvature of the included points, each point counted once
+    over processors.  The default, mean, is the area-weighted L^p mean over
+    faces, which does not depend on the mesh; the thesis's p-norms are
+    faces (of eq. 6.1) and points.
     A point is included unless it carries an excluding flag
     (curvatureFlags); boundary points of an open surface (a wall meeting an
     inlet) take a one-sided estimate (boundaryEstimate) and are included
@@ -39,8 +40,8 @@ Usage
     \verbatim
     estimator       cotangent;  // optional
     scheme          SGAC;
+    aggregate       mean;
     p               3;
-    aggregate       faces;
     includeBoundary yes;
     polygons        validFans;
     sensitivities   no;
@@ -52,8 +53,8 @@ Usage
         Property        | Description                         | Required | Default
         estimator       | curvature estimator                 | no  | cotangent
         scheme          | area scheme of the cotangent estimator | no | SGAC
-        p               | p-norm exponent, > 0                | no  | 3
-        aggregate       | faces or points                     | no  | faces
+        aggregate       | mean pointMean integral KS faces points (curvatureAggregate) | no | mean
+        p               | exponent of mean, pointMean, faces, points, > 0 | no | 3
         includeBoundary | boundary points (one-sided estimates) enter the constraint | no | yes
         polygons        | triangulation of polygons (surfaceTopology) | no | validFans
         sensitivities   | also dC/dx (the reverse sweep)      | no  | no
@@ -70,7 +71,7 @@ SourceFiles
 #define curvatureConstraint_H
 
 #include "curvatureEstimator.H"
-#include "Enum.H"
+#include "curvatureAggregate.H"
 #include "FixedList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -88,10 +89,6 @@ public:
 
     // Public Data Types
 
-        enum class aggregateType { faces, points };
-
-        static const Enum<aggregateType> aggregateTypeNames;
-
         //- Minimum, maximum and mean of a quantity
         typedef FixedList<scalar, 3> statistics;
 
@@ -102,9 +99,7 @@ private:
 
         autoPtr<curvatureEstimator> estimator_;
 
-        scalar p_;
-
-        aggregateType aggregate_;
+        autoPtr<curvatureAggregate> aggregate_;
 
         bool includeBoundary_;
 
@@ -211,8 +206,7 @@ public:
         wordList keywords() const;
 
         const curvatureEstimator& estimator() const { return *estimator_; }
-        scalar p() const { return p_; }
-        aggregateType aggregate() const { return aggregate_; }
+        const curvatureAggregate& aggregate() const { return *aggregate_; }
         bool includeBoundary() const { return includeBoundary_; }
 
         //- The polygon treatment to build the surfaceTopology with
@@ -235,8 +229,12 @@ public:
 
     // Results of the last evaluate()
 
-        //- The constraint value f_p (eq. 6.2); never NaN
+        //- The constraint value (the aggregate's); never NaN
         scalar value() const { return value_; }
+
+        //- The largest included face or point value the aggregate runs
+        //  over (collective): the maximum it stands for
+        scalar maximum() const;
 
         const curvatureFields& pointFields() const { return pointFields_; }
 

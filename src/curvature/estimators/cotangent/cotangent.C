@@ -258,24 +258,28 @@ void Foam::curvatureEstimators::cotangent::gradient
     const curvatureFields& result,
     const scalarField& dCdH,
     const scalarField& dCdK,
+    const scalarField& dCdArea,
     vectorField& dCdx
 ) const
 {
     using namespace curvatureKernels;
 
-    // Every copy of a point computed H and K from the same completed sums:
-    // the adjoint of those sums is the total over the copies
+    // Every copy of a point computed H, K and A_M from the same completed
+    // sums: the adjoint of those sums is the total over the copies
     scalarField dCdHTotal(dCdH);
     scalarField dCdKTotal(dCdK);
+    scalarField dCdAreaTotal(dCdArea);
     synchroniser.sumCopies(dCdHTotal);
     synchroniser.sumCopies(dCdKTotal);
+    synchroniser.sumCopies(dCdAreaTotal);
 
     // Adjoints of the per-point sums (eqs. 2.38, 3.7, n_M = N_M/|N_M|;
     // the section's at the points of 2D and axisymmetric sections)
     const label nPoints = topology.nPoints();
     const scalar orientation = normalsIntoFluid ? -1 : 1;
     const patchEdges& edges = synchroniser.edges();
-    scalarField dCdArea(nPoints, Zero);
+    // A_M is the completed area sum itself
+    scalarField dCdAreaSum(nPoints, Zero);
     vectorField dCdNormalSum(nPoints, Zero);
     vectorField dCdLaplacian(nPoints, Zero);
     scalarField dCdAngleSum(nPoints, Zero);
@@ -285,13 +289,14 @@ void Foam::curvatureEstimators::cotangent::gradient
     // The dependence on a point's own position, counted by one copy
     vectorField dCdOwnPosition(nPoints, Zero);
 
-    forAll(dCdArea, pointi)
+    forAll(dCdAreaSum, pointi)
     {
         if (!std::isfinite(result.H[pointi]) || !(result.area[pointi] > 0))
         {
             // No curvature computed there: the point's values are constants
             continue;
         }
+        dCdAreaSum[pointi] = dCdAreaTotal[pointi];
         if (result.flags[pointi] & curvatureFlags::section)
         {
             vector dCdPoint;
@@ -339,12 +344,12 @@ void Foam::curvatureEstimators::cotangent::gradient
             dCdAngleSum[pointi],
             dCdAreaOfK
         );
-        dCdArea[pointi] = dCdAreaOfH + dCdAreaOfK;
+        dCdAreaSum[pointi] += dCdAreaOfH + dCdAreaOfK;
     }
 
     // The mirror images of the rings: every local part of a sum entered
     // it also mirrored (the copies' parts entered it once: no sum here)
-    edges.mirror(dCdArea);
+    edges.mirror(dCdAreaSum);
     edges.mirror(dCdNormalSum);
     edges.mirror(dCdLaplacian);
     edges.mirror(dCdAngleSum);
@@ -358,7 +363,7 @@ void Foam::curvatureEstimators::cotangent::gradient
     vectorField dCdNormalExt;
     vectorField dCdLaplacianExt;
     scalarField dCdAngleExt;
-    topology.prolong(dCdArea, dCdAreaExt);
+    topology.prolong(dCdAreaSum, dCdAreaExt);
     topology.prolong(dCdNormalSum, dCdNormalExt);
     topology.prolong(dCdLaplacian, dCdLaplacianExt);
     topology.prolong(dCdAngleSum, dCdAngleExt);

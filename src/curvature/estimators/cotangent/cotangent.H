@@ -159,6 +159,7 @@ public:
             const curvatureFields& result,
             const scalarField& dCdH,
             const scalarField& dCdK,
+            const scalarField& dCdArea,
             vectorField& dCdx
         ) const;
 

@@ -175,9 +175,10 @@ public:
             curvatureFields& result
         ) = 0;
 
-        //- The derivative dC/dx of a function C of the nodal H and K, from
-        //  dC/dH and dC/dK (each processor's part at its copies of a
-        //  point; zero where C does not depend on it), after estimate()
+        //- The derivative dC/dx of a function C of the nodal H, K and
+        //  areas A_M, from dC/dH, dC/dK and dC/dA (each processor's part
+        //  at its copies of a point; zero where C does not depend on it),
+        //  after estimate()
         //  with the same topology, synchroniser and orientation.  dC/dx is
         //  complete and the same on every copy of a point.  At a switch
         //  (an area scheme's branch, a clamp) it is the derivative of the
@@ -190,6 +191,7 @@ public:
             const curvatureFields& result,
             const scalarField& dCdH,
             const scalarField& dCdK,
+            const scalarField& dCdArea,
             vectorField& dCdx
         ) const = 0;
 };

@@ -142,12 +142,9 @@ void Foam::functionObjects::patchCurvature::writeFileHeader(Ostream& os)
 
     writeHeader(os, "Patch curvature and the p-norm constraint value");
     writeHeaderValue(os, "Patches", flatOutput(patchNames));
-    writeHeaderValue(os, "p", constraint_->p());
     writeHeaderValue
     (
-        os,
-        "aggregate",
-        curvatureConstraint::aggregateTypeNames[constraint_->aggregate()]
+        os, "aggregate", constraint_->aggregate().description()
     );
     writeHeaderValue
     (
@@ -508,8 +505,7 @@ bool Foam::functionObjects::patchCurvature::execute()
 
     Log << type() << ' ' << name() << " execute:" << nl
         << "    constraint value = " << curvatureOutput::exact(c.value()).c_str()
-        << "  (p = " << c.p() << ", "
-        << curvatureConstraint::aggregateTypeNames[c.aggregate()] << ", "
+        << "  (" << c.aggregate().description().c_str() << ", "
         << c.nIncludedPoints() << " points, " << c.nIncludedFaces()
         << " faces included)" << endl;
 

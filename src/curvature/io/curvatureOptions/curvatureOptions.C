@@ -9,6 +9,7 @@ License
 #include "areaScheme.H"
 #include "curvatureQuantity.H"
 #include "surfaceTopology.H"
+#include "curvatureAggregate.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -46,13 +47,21 @@ void Foam::curvatureOptions::addOptions()
         "name",
         "Area scheme: " + spaced(areaScheme::names()) + " (default SGAC)"
     );
-    argList::addOption("p", "value", "p-norm exponent > 0 (default 3)");
+    argList::addOption
+    (
+        "p",
+        "value",
+        "Exponent > 0 of the mean, pointMean, faces and points aggregates"
+        " (default 3)"
+    );
     argList::addOption
     (
         "aggregate",
-        "faces|points",
-        "What the p-norm runs over (default faces)"
+        "name",
+        "The constraint value: " + spaced(curvatureAggregate::names())
+      + " (default " + curvatureAggregate::defaultType + ')'
     );
+    argList::addOption("rho", "value", "Sharpness of the KS aggregate");
     argList::addOption
     (
         "polygons",
@@ -114,7 +123,7 @@ void Foam::curvatureOptions::addEntries
             dict.add(option, args.get<word>(option));
         }
     }
-    for (const char* option : {"p", "featureAngle"})
+    for (const char* option : {"p", "featureAngle", "rho"})
     {
         if (args.found(option))
         {

@@ -21,7 +21,8 @@ Description
         Option           | Entry
         -scheme \<name\>   | scheme
         -p \<value\>       | p
-        -aggregate \<faces\|points\> | aggregate
+        -aggregate \<name\> | aggregate (curvatureAggregate)
+        -rho \<value\>     | rho (of the KS aggregate)
         -polygons \<name\>    | polygons
         -excludeBoundary | includeBoundary no
         -sensitivities   | sensitivities

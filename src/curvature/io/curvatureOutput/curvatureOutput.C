@@ -204,9 +204,8 @@ void Foam::curvatureOutput::printSummary
             << setw(16) << s[1] << setw(16) << s[2] << nl;
     }
 
-    os  << nl << "Constraint value (p-norm, p = " << constraint.p()
-        << ", over "
-        << curvatureConstraint::aggregateTypeNames[constraint.aggregate()]
+    os  << nl << "Constraint value ("
+        << constraint.aggregate().description().c_str()
         << "): " << exact(constraint.value()).c_str() << nl;
 
     // As the function object warns: most points out, or every one

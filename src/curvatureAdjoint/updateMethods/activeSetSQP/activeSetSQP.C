@@ -37,7 +37,8 @@ void Foam::activeSetSQP::checkCoefficients() const
     const wordList valid
     ({
         "etaHessian", "scaleFirstHessian", "dampingThreshold",
-        "elasticFactor", "meritMargin", "activeDesignVariables"
+        "elasticFactor", "meritMargin", "maxStepRatio",
+        "activeDesignVariables"
     });
     const dictionary coeffs(dict_.subOrEmptyDict(type()));
     for (const entry& e : coeffs)
@@ -61,6 +62,12 @@ void Foam::activeSetSQP::checkCoefficients() const
         FatalIOErrorInFunction(coeffs)
             << "dampingThreshold " << dampingThreshold_
             << " must lie in [0, 1) (default 0.2)" << exit(FatalIOError);
+    }
+    if (!(maxStepRatio_ >= 0))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "maxStepRatio " << maxStepRatio_ << " must be >= 0 (0: no"
+            << " trust region; default 1)" << exit(FatalIOError);
     }
     if (!(elasticFactor_ > 0) || !(meritMargin_ >= 0))
     {
@@ -164,6 +171,11 @@ void Foam::activeSetSQP::updateHessian()
     }
     const scalarField r(theta*y + (1 - theta)*Bs);
     const scalar sr = globalSum(s*r);
+    if (!(sBs > 0) || !(sr > 0) || !std::isfinite(sr))
+    {
+        // Steps at round-off (converged): nothing reliable to learn
+        return;
+    }
 
     for (label i = 0; i < n; ++i)
     {
@@ -175,42 +187,50 @@ void Foam::activeSetSQP::updateHessian()
 }
 
 
+Foam::scalar Foam::activeSetSQP::largestChange(const scalarField& step) const
+{
+    scalar result = step.size() ? max(mag(step)) : 0;
+    if (globalSum_)
+    {
+        reduce(result, maxOp<scalar>());
+    }
+    return result;
+}
+
+
 void Foam::activeSetSQP::solveSubproblem()
 {
     using namespace optimisationKernels;
 
+    const label n = activeDesignVars_.size();
     const label nConstraints = constraintDerivatives_.size();
     const scalarField g(objectiveDerivatives_, activeDesignVars_);
-
-    scalarSquareMatrix factor(Hessian_);
-    if (!choleskyDecompose(factor))
-    {
-        // Round-off after many damped updates: restart from the scaled
-        // identity of the same trace
-        scalar trace = 0;
-        for (label i = 0; i < Hessian_.n(); ++i)
-        {
-            trace += Hessian_(i, i);
-        }
-        WarningInFunction
-            << "The Hessian approximation is not positive definite: reset"
-            << " to its mean diagonal" << endl;
-        Hessian_ = SquareMatrix<scalar>(Hessian_.n(), I);
-        Hessian_ *= max(trace/Hessian_.n(), SMALL);
-        factor = Hessian_;
-        choleskyDecompose(factor);
-    }
-
-    const scalarField Wg(choleskySolve(factor, g));
     PtrList<scalarField> a(nConstraints);
-    PtrList<scalarField> Wa(nConstraints);
     forAll(a, i)
     {
         a.set
         (
             i, new scalarField(constraintDerivatives_[i], activeDesignVars_)
         );
-        Wa.set(i, new scalarField(choleskySolve(factor, a[i])));
+    }
+
+    {
+        scalarSquareMatrix factor(Hessian_);
+        if (!choleskyDecompose(factor))
+        {
+            // Round-off after many damped updates: restart from the
+            // scaled identity of the same trace
+            scalar trace = 0;
+            for (label i = 0; i < n; ++i)
+            {
+                trace += Hessian_(i, i);
+            }
+            WarningInFunction
+                << "The Hessian approximation is not positive definite:"
+                << " reset to its mean diagonal" << endl;
+            Hessian_ = SquareMatrix<scalar>(n, I);
+            Hessian_ *= max(trace/n, SMALL);
+        }
     }
 
     // A first step that the framework scales afterwards (to
@@ -219,20 +239,12 @@ void Foam::activeSetSQP::solveSubproblem()
     // makes it cross a bound it did not see
     const bool direction = counter_ == 0 && !initialEtaSet_;
 
-    // The dual: 1/2 lamda^T (A W A^T) lamda - lamda^T (c - A W g)
-    scalarSquareMatrix AWA(nConstraints, Zero);
-    scalarField rhs(nConstraints);
+    scalarField c(nConstraints);
     scalarField upper(nConstraints);
     const scalar magG = sqrt(globalSum(g*g));
     forAll(a, i)
     {
-        for (label j = 0; j < nConstraints; ++j)
-        {
-            AWA(i, j) = globalSum(a[i]*Wa[j]);
-        }
-        const scalar c = direction ? 0 : cValues_[i];
-        rhs[i] = c - globalSum(a[i]*Wg);
-
+        c[i] = direction ? 0 : cValues_[i];
         const scalar magA = sqrt(globalSum(a[i]*a[i]));
         upper[i] = magA > 0 ? elasticFactor_*max(magG, SMALL)/magA : 0;
         if (direction && cValues_[i] < 0)
@@ -248,19 +260,100 @@ void Foam::activeSetSQP::solveSubproblem()
         }
     }
 
-    scalarField lamdas;
-    if (boundedQP(AWA, rhs, upper, lamdas) < 0)
+    // The subproblem with the Hessian B + shift I, through its dual:
+    // 1/2 lamda^T (A W A^T) lamda - lamda^T (c - A W g), W = (B + shift I)^-1
+    scalarField step;
+    label dualSteps = 0;
+    auto solve = [&](const scalar shift)
+    {
+        scalarSquareMatrix factor(Hessian_);
+        for (label i = 0; i < n; ++i)
+        {
+            factor(i, i) += shift;
+        }
+        choleskyDecompose(factor);
+
+        const scalarField Wg(choleskySolve(factor, g));
+        PtrList<scalarField> Wa(nConstraints);
+        forAll(a, i)
+        {
+            Wa.set(i, new scalarField(choleskySolve(factor, a[i])));
+        }
+        scalarSquareMatrix AWA(nConstraints, Zero);
+        scalarField rhs(nConstraints);
+        forAll(a, i)
+        {
+            for (label j = 0; j < nConstraints; ++j)
+            {
+                AWA(i, j) = globalSum(a[i]*Wa[j]);
+            }
+            rhs[i] = c[i] - globalSum(a[i]*Wg);
+        }
+
+        dualSteps = boundedQP(AWA, rhs, upper, lamdas_);
+        step = -Wg;
+        forAll(Wa, i)
+        {
+            step -= lamdas_[i]*Wa[i];
+        }
+        return largestChange(step);
+    };
+
+    // The trust region: no step larger than the first (Levenberg-
+    // Marquardt, Nocedal-Wright section 4.3 with the subproblem's
+    // constraints): the smallest shift that brings the step within
+    // maxStep_, to 2 %
+    shift_ = 0;
+    if (solve(0) > maxStep_ && maxStep_ > 0)
+    {
+        scalar trace = 0;
+        for (label i = 0; i < n; ++i)
+        {
+            trace += Hessian_(i, i);
+        }
+        const scalar scale = max(trace/n, SMALL);
+        scalar lower = 0;
+        scalar upperShift = 1e-6*scale;
+        while (solve(upperShift) > maxStep_ && upperShift < 1e12*scale)
+        {
+            lower = upperShift;
+            upperShift *= 10;
+        }
+        for
+        (
+            label iter = 0;
+            iter < 40 && (lower == 0 || upperShift > 1.02*lower);
+            ++iter
+        )
+        {
+            const scalar middle =
+                lower > 0 ? sqrt(lower*upperShift) : 0.1*upperShift;
+            if (solve(middle) > maxStep_)
+            {
+                lower = middle;
+            }
+            else
+            {
+                upperShift = middle;
+            }
+        }
+        shift_ = upperShift;
+        const scalar length = solve(shift_);
+        if (length > maxStep_)
+        {
+            // The restoration alone is longer than the trust region: the
+            // part of it that fits
+            Info<< type() << ": the restoration step " << length
+                << " exceeds the largest change " << maxStep_
+                << ": scaled to it" << endl;
+            step *= maxStep_/length;
+        }
+    }
+    if (dualSteps < 0)
     {
         WarningInFunction
             << "The dual subproblem did not converge; its last iterate is"
             << " used" << endl;
-    }
-    lamdas_ = lamdas;
-
-    scalarField step(-Wg);
-    forAll(Wa, i)
-    {
-        step -= lamdas_[i]*Wa[i];
     }
     step *= etaHessian_;
 
@@ -268,7 +361,13 @@ void Foam::activeSetSQP::solveSubproblem()
     correction_.rmap(step, activeDesignVars_);
 
     // What the subproblem predicts, for the log
-    Info<< type() << ": multipliers " << flatOutput(lamdas_) << nl;
+    Info<< type() << ": multipliers " << flatOutput(lamdas_)
+        << ", largest change " << largestChange(step);
+    if (maxStep_ > 0)
+    {
+        Info<< " (at most " << maxStep_ << ", shift " << shift_ << ')';
+    }
+    Info<< nl;
     forAll(a, i)
     {
         const scalar predicted = cValues_[i] + globalSum(a[i]*step);
@@ -308,6 +407,7 @@ void Foam::activeSetSQP::readFromDict()
         optMethodIODict_.readEntry("correctionOld", correctionOld_);
         optMethodIODict_.readEntry("lamdas", lamdas_);
         optMethodIODict_.readEntry("mu", mu_);
+        optMethodIODict_.readEntry("maxStep", maxStep_);
         optMethodIODict_.readEntry("counter", counter_);
 
         correction_ = correctionOld_;
@@ -335,6 +435,7 @@ Foam::activeSetSQP::activeSetSQP(const fvMesh& mesh, const dictionary& dict)
     ),
     elasticFactor_(coeffsDict().getOrDefault<scalar>("elasticFactor", 1e4)),
     meritMargin_(coeffsDict().getOrDefault<scalar>("meritMargin", 0.1)),
+    maxStepRatio_(coeffsDict().getOrDefault<scalar>("maxStepRatio", 1)),
     activeDesignVars_
     (
         coeffsDict().getOrDefault<labelList>
@@ -343,6 +444,8 @@ Foam::activeSetSQP::activeSetSQP(const fvMesh& mesh, const dictionary& dict)
         )
     ),
     mu_(0),
+    maxStep_(-1),
+    shift_(0),
     counter_(0),
     historyFolder_
     (
@@ -383,6 +486,13 @@ void Foam::activeSetSQP::computeCorrection()
                 << objectiveDerivatives_.size() << exit(FatalError);
         }
         updateHessian();
+    }
+
+    // The trust region from the first step, which maxAllowedDisplacement
+    // (or eta) sized
+    if (counter_ == 1 && maxStep_ < 0)
+    {
+        maxStep_ = maxStepRatio_*largestChange(correctionOld_);
     }
 
     solveSubproblem();
@@ -436,6 +546,7 @@ void Foam::activeSetSQP::write()
     optMethodIODict_.add<scalarField>("correctionOld", correctionOld_, true);
     optMethodIODict_.add<scalarField>("lamdas", lamdas_, true);
     optMethodIODict_.add<scalar>("mu", mu_, true);
+    optMethodIODict_.add<scalar>("maxStep", maxStep_, true);
     optMethodIODict_.add<label>("counter", counter_, true);
 
     updateMethod::write();

@@ -77,7 +77,16 @@ Description
 
     Steps.  As in v1912's SQP, the framework scales the first cycle's step
     to maxAllowedDisplacement, and later steps are etaHessian times the
-    subproblem's solution.  Since any positive factor multiplies the first
+    subproblem's solution, which is kept within a trust region: no design
+    variable changes by more than maxStepRatio times the first step's
+    largest change, by the smallest shift B + nu I that achieves it
+    (Levenberg-Marquardt; the subproblem's constraints are still met, so a
+    violated constraint is still restored, unless its restoration alone is
+    longer, which is then shortened to fit).  So maxAllowedDisplacement
+    bounds every cycle's step, not the first alone: the Newton step of an
+    objective that is nearly linear over the allowed displacements (the
+    sbend's losses: 20 times the first step) would otherwise leave the
+    region where its model holds.  Since any positive factor multiplies the first
     step, it is a direction: the steepest descent of the objective with
     the violated constraints held from growing (a_i^T d <= 0), the
     satisfied ones left out; the restoration of a violated constraint
@@ -107,6 +116,7 @@ Usage
                 dampingThreshold    0.2;
                 elasticFactor       1e4;
                 meritMargin         0.1;
+                maxStepRatio        1;
             }
         }
         meshMovement
@@ -125,6 +135,7 @@ Usage
         dampingThreshold  | Powell's damping: s^T y >= t s^T B s   | no  | 0.2
         elasticFactor     | u_i/(|g|/|a_i|), multipliers' bounds   | no  | 1e4
         meritMargin       | mu = (1 + margin) max lambda at least  | no  | 0.1
+        maxStepRatio      | largest change of a step / the first step's (0: none) | no | 1
         activeDesignVariables | the design variables that move     | no  | all
     \endtable
     The optimisationDict's updateMethod entries eta and globalSum are read
@@ -176,6 +187,9 @@ class activeSetSQP
 
             scalar meritMargin_;
 
+            //- Largest change of a step relative to the first step's
+            scalar maxStepRatio_;
+
             //- The design variables that move (all if empty)
             labelList activeDesignVars_;
 
@@ -198,6 +212,13 @@ class activeSetSQP
             //- Penalty of the l1 merit function
             scalar mu_;
 
+            //- Largest change of a design variable in a step (negative
+            //  until the first step is known)
+            scalar maxStep_;
+
+            //- Shift of the Hessian that kept the last step within it
+            scalar shift_;
+
             //- Subproblems solved
             label counter_;
 
@@ -219,8 +240,12 @@ class activeSetSQP
         //- Damped BFGS update of the Lagrangian's Hessian
         void updateHessian();
 
-        //- The subproblem through its dual: lamdas_ and correction_
+        //- The subproblem through its dual, within the trust region:
+        //  lamdas_ and correction_
         void solveSubproblem();
+
+        //- max |step_i| over all design variables
+        scalar largestChange(const scalarField& step) const;
 
         //- sum_i max(0, c_i)
         scalar violation() const;

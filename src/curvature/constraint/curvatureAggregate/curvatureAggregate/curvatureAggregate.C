@@ -1,0 +1,114 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "curvatureAggregate.H"
+#include "PstreamReduceOps.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(curvatureAggregate, 0);
+    defineRunTimeSelectionTable(curvatureAggregate, dictionary);
+}
+
+const Foam::word Foam::curvatureAggregate::defaultType("mean");
+
+
+// * * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
+
+Foam::scalar Foam::curvatureAggregate::readExponent(const dictionary& dict)
+{
+    const scalar p = dict.getOrDefault<scalar>("p", 3);
+    if (!(p > 0) || !std::isfinite(p))
+    {
+        FatalIOErrorInFunction(dict)
+            << "The exponent p = " << p << " must be a finite number > 0"
+            << " (the thesis uses p = 3)" << exit(FatalIOError);
+    }
+    return p;
+}
+
+
+Foam::scalar Foam::curvatureAggregate::largest(const samples& s)
+{
+    scalar result = 0;
+    forAll(s.values, i)
+    {
+        if (s.included[i])
+        {
+            result = max(result, mag(s.values[i]));
+        }
+    }
+    return returnReduce(result, maxOp<scalar>());
+}
+
+
+Foam::scalar Foam::curvatureAggregate::includedArea(const samples& s)
+{
+    scalar sum = 0;
+    forAll(s.areas, i)
+    {
+        if (s.included[i])
+        {
+            sum += s.areas[i];
+        }
+    }
+    return returnReduce(sum, sumOp<scalar>());
+}
+
+
+// * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
+
+Foam::autoPtr<Foam::curvatureAggregate> Foam::curvatureAggregate::New
+(
+    const dictionary& dict
+)
+{
+    const word name(dict.getOrDefault<word>("aggregate", defaultType));
+
+    auto cstrIter = dictionaryConstructorTablePtr_->cfind(name);
+
+    if (!cstrIter.found())
+    {
+        FatalIOErrorInLookup
+        (
+            dict,
+            "aggregate",
+            name,
+            *dictionaryConstructorTablePtr_
+        ) << exit(FatalIOError);
+    }
+
+    return cstrIter()(dict);
+}
+
+
+Foam::wordList Foam::curvatureAggregate::names()
+{
+    return dictionaryConstructorTablePtr_->sortedToc();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::wordList Foam::curvatureAggregate::keywords() const
+{
+    return wordList({"aggregate", "p"});
+}
+
+
+Foam::scalar Foam::curvatureAggregate::maximum
+(
+    const samples& faces,
+    const samples& points
+) const
+{
+    return largest(overPoints() ? points : faces);
+}
+
+// ************************************************************************* //
