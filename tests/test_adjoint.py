@@ -263,3 +263,258 @@ def test_tutorial_sbendCurvature(tmp_path, env):
         assert os.path.getsize(os.path.join(case, picture)) > 1000
     run(["./Allclean"], case, env)
     assert not os.path.exists(os.path.join(case, "optimisation"))
+
+
+# ----------------------------------------------------------------------------
+# Bounds given physically or relative to the start, and activeSetSQP
+# ----------------------------------------------------------------------------
+
+#: minRadius of the bounded constraint [m]: kappa_max = 1/r^2 = 2.78 1/m^2,
+#: below the walls' largest face total curvature (3.72 1/m^2)
+MIN_RADIUS = 0.6
+#: relativeBound of the other
+RELATIVE = 0.9
+
+BOUND_SOLVERS = {
+    "curv": ("false", "aggregate mean;"),
+    "radius": ("true", f"aggregate mean; minRadius {MIN_RADIUS};"),
+    "relative": ("true", f"aggregate pointMean; relativeBound {RELATIVE};"),
+}
+
+
+def bound_entry(name, isConstraint, entries):
+    return f"""
+            {name}
+            {{
+                active          true;
+                type            incompressible;
+                solver          adjointCurvature;
+                isConstraint    {isConstraint};
+                objectives
+                {{
+                    type            incompressible;
+                    objectiveNames
+                    {{
+                        {name}Curvature
+                        {{
+                            type            curvature;
+                            weight          1;
+                            patches         (lower upper);
+                            {entries}
+                        }}
+                    }}
+                }}
+            }}"""
+
+
+def objective_history(case, name):
+    """(cycle, J) rows of the objective file of solver name."""
+    path = os.path.join(case, "optimisation", "objective", "0",
+                        f"{name}Curvature{name}")
+    return np.loadtxt(path, ndmin=2)
+
+
+@pytest.fixture(scope="module")
+def bounds(tmp_path_factory, env):
+    """Two cycles (one update by activeSetSQP) with a curvature objective
+    and two constraints, minRadius and relativeBound; then one more cycle
+    continued from the last time."""
+    root = str(tmp_path_factory.mktemp("bounds"))
+    case = os.path.join(root, "sbend")
+    shutil.copytree(TUTORIAL, case)
+    run(["./Allrun.pre", "2", "3"], case, env)
+    path = os.path.join(case, "system", "optimisationDict")
+    with open(path) as f:
+        text = f.read()
+    text = replace_block(text, "adjointSolvers", "".join(
+        bound_entry(name, *settings)
+        for name, settings in BOUND_SOLVERS.items()))
+    text = re.sub(r"method\s+SQP;", "method  activeSetSQP;", text)
+    with open(path, "w") as f:
+        f.write(text)
+    for field in ("Ua", "pa"):
+        os.remove(os.path.join(case, "0", field))
+    _, log = run(["adjointOptimisationFoam"], case, env)
+
+    # The walls at time 0 by the utility: the mean, the largest face
+    # value, the pointMean
+    _, out = run(["patchCurvature", "-patches", "(lower upper)", "-time",
+                  "0"], case, env)
+    mean = constraint_values(out)[0]
+    from foamcase import read_boundary, read_patch_field
+    boundary = read_boundary(case)
+    largest = max(read_patch_field(
+        os.path.join(case, "0", "patchCurvature:totalCurvature"), patch,
+        boundary[patch][0]).max() for patch in ("lower", "upper"))
+    _, out = run(["patchCurvature", "-patches", "(lower upper)", "-time",
+                  "0", "-aggregate", "pointMean", "-noWriteFields"], case,
+                 env)
+    pointMean = constraint_values(out)[0]
+
+    # Continued: one more cycle from the last time
+    control = os.path.join(case, "system", "controlDict")
+    with open(control) as f:
+        text = f.read()
+    text = re.sub(r"startFrom\s+\w+;", "startFrom latestTime;", text)
+    text = re.sub(r"endTime\s+\S+;", "endTime 3;", text)
+    with open(control, "w") as f:
+        f.write(text)
+    _, continued = run(["adjointOptimisationFoam"], case, env)
+    return dict(case=case, log=log, continued=continued, mean=mean,
+                largest=largest, pointMean=pointMean)
+
+
+def test_minRadius_bounds_the_largest_face(bounds):
+    """minRadius r: J = C (1 - kappa_max/M) with kappa_max = 1/r^2, C the
+    L^3 mean and M the largest face total curvature of the walls (both by
+    the patchCurvature utility), to 1e-9: J <= 0 exactly where no face
+    exceeds 1/r^2.  The log reports M."""
+    kappa_max = 1 / MIN_RADIUS**2
+    J = objective_history(bounds["case"], "radius")[0, 1]
+    expected = bounds["mean"] * (1 - kappa_max / bounds["largest"])
+    assert J == pytest.approx(expected, rel=1e-9)
+    assert bounds["largest"] > kappa_max and J > 0
+    logged = [float(m) for m in re.findall(
+        r"radiusCurvature: C = \S+, max kappa_f = (\S+)", bounds["log"])]
+    assert logged and logged[0] == pytest.approx(bounds["largest"],
+                                                 rel=1e-12)
+
+
+def test_relativeBound_and_its_restart(bounds):
+    """relativeBound beta: J = C - beta C_0 with C_0 the value at the first
+    evaluation (the pointMean at time 0), stored in <time>/uniform and read
+    by the continued run, whose J is C - beta C_0 with the same C_0."""
+    C0 = bounds["pointMean"]
+    history = objective_history(bounds["case"], "relative")
+    assert history[0, 1] == pytest.approx((1 - RELATIVE) * C0, rel=1e-9)
+    stored = os.path.join(bounds["case"], "2", "uniform",
+                          "curvatureBoundrelativeCurvature")
+    with open(stored) as f:
+        value = float(re.search(r"initialValue\s+(\S+);", f.read()).group(1))
+    assert value == pytest.approx(C0, rel=1e-14)
+    match = re.search(r"relativeBound of the initial value (\S+) \(read",
+                      bounds["continued"])
+    assert match and float(match.group(1)) == pytest.approx(C0, rel=1e-14)
+
+
+def test_activeSetSQP_in_adjointOptimisationFoam(bounds):
+    """v1912's optimisationManager selects activeSetSQP from optimisationDict
+    (libs curvatureAdjoint), solves a subproblem per update with two
+    constraints, multipliers >= 0, and continues from updateMethodDict."""
+    for log in (bounds["log"], bounds["continued"]):
+        assert "updateMethod type : activeSetSQP" in log
+    multipliers = re.findall(r"activeSetSQP: multipliers \((\S+) (\S+)\)",
+                             bounds["log"] + bounds["continued"])
+    assert len(multipliers) == 2
+    assert all(float(m) >= 0 for pair in multipliers for m in pair)
+    assert os.path.isfile(os.path.join(bounds["case"], "2", "uniform",
+                                       "updateMethodDict"))
+    assert "Setting eta value" not in bounds["continued"]
+
+
+@pytest.mark.parametrize("entries,message", [
+    ("minRadius 0.1; bound 1;", "takes one bound"),
+    ("minRadius -1;", "minRadius -1 must be > 0"),
+    ("maxTotalCurvature 10; aggregate integral; biasCorrection none;",
+     "is not a curvature"),
+    ("minRadius 0.1; biasCorrection max;", "Unknown biasCorrection"),
+])
+def test_bad_bounds(tmp_path, env, entries, message):
+    """Contradictory or invalid bounds stop at construction."""
+    case = os.path.join(str(tmp_path), "sbend")
+    shutil.copytree(TUTORIAL, case)
+    run(["./Allrun.pre", "1", "1"], case, env)
+    path = os.path.join(case, "system", "optimisationDict")
+    with open(path) as f:
+        text = f.read()
+    text = text.replace("bound           0.032;", entries)
+    with open(path, "w") as f:
+        f.write(text)
+    code, out = run(["adjointOptimisationFoam"], case, env, check=False)
+    assert code != 0 and message in out, out[-2000:]
+
+
+def bounds_report(path):
+    """Per run of boundsComparison.txt: cycles, losses, max face total
+    curvature, kappa_max."""
+    result = {}
+    with open(path) as f:
+        for line in f:
+            tokens = line.split()
+            if len(tokens) == 6 and not line.startswith("#") and \
+                    tokens[1].isdigit():
+                run_ = result.setdefault(tokens[0], dict(
+                    cycles=[], losses=[], largest=[], kappa_max=None))
+                run_["cycles"].append(int(tokens[1]))
+                run_["losses"].append(float(tokens[2]))
+                run_["largest"].append(float(tokens[3]))
+                if tokens[4] != "-":
+                    run_["kappa_max"] = float(tokens[4])
+    return result
+
+
+def test_tutorial_bounds_short(tmp_path, env):
+    """tutorials/sbendCurvature/Allrun.bounds in a short form (3 cycles of
+    5 iterations from 20, the runs losses, above, below, aboveSQP): the
+    bound above the start is never reached and the run is the losses
+    alone to 1e-12 (an inactive constraint changes nothing, in
+    adjointOptimisationFoam); the bound below is pushed towards (the
+    largest face curvature falls); v1912's SQP, an equality, raises the
+    curvature of the bound above towards it.  Table and plot written."""
+    case = os.path.join(str(tmp_path), "sbendCurvature")
+    shutil.copytree(TUTORIAL, case)
+    import subprocess
+    proc = subprocess.run(
+        ["./Allrun.bounds", "3", "5", "20", "losses above below aboveSQP"],
+        cwd=case, env=env, capture_output=True, text=True, timeout=900)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    root = os.path.join(case, "bounds")
+    report = bounds_report(os.path.join(root, "boundsComparison.txt"))
+    assert sorted(report) == ["above", "aboveSQP", "below", "losses"]
+    losses, above = report["losses"], report["above"]
+    assert len(losses["cycles"]) == 3
+    np.testing.assert_allclose(above["losses"], losses["losses"], rtol=1e-12)
+    assert max(above["largest"]) < above["kappa_max"]
+    below = report["below"]
+    assert below["largest"][0] > below["kappa_max"]
+    assert below["largest"][-1] < below["largest"][0]
+    sqp = report["aboveSQP"]
+    assert sqp["largest"][-1] > sqp["largest"][0]
+    assert os.path.getsize(os.path.join(root, "boundsComparison.png")) > 1000
+    run(["./Allclean"], case, env)
+    assert not os.path.exists(root)
+
+
+def test_refined_copy_keeps_the_curvature(tmp_path, env):
+    """The refined copy of Allrun.bounds (refineMesh in x and y, the new
+    wall points on splines through the old ones): a valid mesh, and the
+    walls' largest face total curvature and L^3 mean within 1.5 % of the
+    stock mesh's (measured 1.1 % and 0.6 %: the finer faces resolve the
+    peak better); without the splines the polygon's corners would double
+    the nodal curvature."""
+    import sys
+    sys.path.insert(0, TUTORIAL)
+    import compareBounds
+    case = os.path.join(str(tmp_path), "sbendCurvature")
+    shutil.copytree(TUTORIAL, case)
+    run(["./Allrun.pre", "1", "1"], case, env)
+    original = os.path.join(str(tmp_path), "original")
+    shutil.copytree(case, original)
+    run(["refineMesh", "-all", "-overwrite"], case, env)
+    run(["python3", os.path.join(case, "compareBounds.py"), "refine", case,
+         original], case, env)
+    _, check = run(["checkMesh"], case, env, check=False)
+    assert "Zero or negative cell volume" not in check
+    assert "incorrectly oriented" not in check
+    values = {}
+    for name, path in (("stock", original), ("refined", case)):
+        _, out = run(["patchCurvature", "-patches", "(lower upper)",
+                      "-time", "0"], path, env)
+        walls = compareBounds.walls_at(path, "0")
+        values[name] = (constraint_values(out)[0],
+                        max(v.max() for _, v in walls.values()),
+                        sum(len(v) for _, v in walls.values()))
+    assert values["refined"][2] == 2 * values["stock"][2]
+    for k in (0, 1):
+        assert values["refined"][k] == pytest.approx(values["stock"][k],
+                                                     rel=0.015)

@@ -40,8 +40,10 @@ def last_row(case, env, *options):
 def test_bump_creases_are_features(channel, env):
     """The points of the two crease lines (x = 1, x = 2: 2 x 6) and only
     they are flagged; excluded, the constraint value drops from the creases'
-    0.45 to the smooth bump's (below 0.05)."""
-    row = last_row(channel, env, "-patches", "(floor bump)")
+    0.45 to the smooth bump's (below 0.05).  The numbers are those of the
+    thesis's aggregate, selected by name (faces)."""
+    row = last_row(channel, env, "-patches", "(floor bump)",
+                   "-aggregate", "faces")
     assert row["n(feature)"] == 12
     points = read_points(channel)
     flags = read_internal_field(
@@ -54,7 +56,7 @@ def test_bump_creases_are_features(channel, env):
     assert row["constraint"] > 0.4
 
     excluded = last_row(channel, env, "-patches", "(floor bump)",
-                        "-excludeFeatures")
+                        "-excludeFeatures", "-aggregate", "faces")
     assert excluded["nIncludedPoints"] == row["nIncludedPoints"] - 12
     assert excluded["constraint"] < 0.05
 
@@ -73,16 +75,17 @@ def test_feature_angle(channel, env):
 def test_pitzDaily_step_corners(tmp_path, env):
     """The stock pitzDaily: the step's two corners (on both empty planes,
     4 points) are features, and without them the constraint falls from
-    3670 to 6.4 (the step's corners carried it)."""
+    3670 to 6.4 (the step's corners carried it; the thesis's aggregate
+    faces, selected by name)."""
     tutorial = os.path.join(os.environ.get(
         "FOAM_TUTORIALS", os.path.join(env["WM_PROJECT_DIR"], "tutorials")),
         "incompressible", "simpleFoam", "pitzDaily")
     case = os.path.join(str(tmp_path), "pitzDaily")
     shutil.copytree(tutorial, case)
     run(["blockMesh"], case, env)
-    row = last_row(case, env)
+    row = last_row(case, env, "-aggregate", "faces")
     assert row["n(feature)"] == 4
-    excluded = last_row(case, env, "-excludeFeatures")
+    excluded = last_row(case, env, "-excludeFeatures", "-aggregate", "faces")
     assert excluded["constraint"] < 0.01 * row["constraint"]
     assert read_boundary(case)["upperWall"][0] > 0
 

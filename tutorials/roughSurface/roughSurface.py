@@ -62,7 +62,9 @@ def write_obj(path, points, faces):
 def evaluate(points, faces, gradient=False):
     """(C, dC/dx per point or None, total curvature per point)."""
     write_obj("surface.obj", points, faces)
-    args = ["surfaceCurvature", "surface.obj", "-csv", "surface.csv"]
+    # The thesis's aggregate (section 5.4 uses its p-norm over faces)
+    args = ["surfaceCurvature", "surface.obj", "-csv", "surface.csv",
+            "-aggregate", "faces"]
     if gradient:
         args.append("-gradient")
     out = subprocess.run(args, check=True, capture_output=True,

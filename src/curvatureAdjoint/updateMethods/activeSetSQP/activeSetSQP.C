@@ -361,8 +361,12 @@ void Foam::activeSetSQP::solveSubproblem()
     correction_.rmap(step, activeDesignVars_);
 
     // What the subproblem predicts, for the log
-    Info<< type() << ": multipliers " << flatOutput(lamdas_)
-        << ", largest change " << largestChange(step);
+    Info<< type() << ": multipliers (";
+    forAll(lamdas_, i)
+    {
+        Info<< (i ? " " : "") << lamdas_[i];
+    }
+    Info<< "), largest change " << largestChange(step);
     if (maxStep_ > 0)
     {
         Info<< " (at most " << maxStep_ << ", shift " << shift_ << ')';
@@ -374,7 +378,8 @@ void Foam::activeSetSQP::solveSubproblem()
         Info<< "    constraint " << i << ": c = " << cValues_[i]
             << ", linearised after the step " << predicted
             << (lamdas_[i] > 0 ? ", active" : ", inactive")
-            << (lamdas_[i] >= upper[i] ? " (elastic bound)" : "") << nl;
+            << (upper[i] > 0 && lamdas_[i] >= upper[i] ? " (elastic bound)" : "")
+            << nl;
     }
     Info<< endl;
 }
