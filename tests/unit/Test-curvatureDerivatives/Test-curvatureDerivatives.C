@@ -13,8 +13,9 @@ Description
     scheme's fractions (acute, obtuse, inside SGAC's band), the element
     kernel, the per-point adjoints (eqs. 2.38, 3.7, the unit normal, eqs.
     5.5/5.7), the p-norm, eq. 6.1, the face values and areas, the virtual
-    centres' prolongation and restriction, the validFans weights and the
-    section sums.
+    centres' prolongation and restriction, the validFans weights, the
+    section sums, and every aggregate's derivatives with respect to the
+    face and point values and areas (curvatureAggregate).
 
     Prints one line per check and closes with "N passed, M failed"; exits
     non-zero if any check failed.  Tolerance: |analytic - FD| <= 1e-6 times
@@ -28,6 +29,7 @@ Description
 #include "cotangentElement.H"
 #include "principalCurvatures.H"
 #include "pNormAggregate.H"
+#include "curvatureAggregate.H"
 #include "faceInterpolation.H"
 #include "fanWeights.H"
 #include "sectionCurvature.H"
@@ -564,6 +566,79 @@ int main(int argc, char *argv[])
             }
         }
         check("section sums", analytic, gradientFD(f, x));
+    }
+
+    // Every aggregate: dC/d(face values, face areas, point values, point
+    // areas) on random samples, one face and one point left out
+    {
+        Random rnd(17);
+        const label nFaces = 7;
+        const label nPoints = 6;
+        scalarList x(2*nFaces + 2*nPoints);
+        forAll(x, i)
+        {
+            x[i] = 0.2 + rnd.sample01<scalar>();
+        }
+        boolList facesIn(nFaces, true);
+        boolList pointsIn(nPoints, true);
+        facesIn[2] = false;
+        pointsIn[4] = false;
+
+        for (const word& name : curvatureAggregate::names())
+        {
+            dictionary dict;
+            dict.add("aggregate", name);
+            dict.add("p", 3.5);
+            dict.add("rho", 2.0);
+            autoPtr<curvatureAggregate> aggregate(curvatureAggregate::New(dict));
+
+            auto valueOf = [&](const scalarList& y)
+            {
+                const scalarField faceValues(SubList<scalar>(y, nFaces, 0));
+                const scalarField faceAreas(SubList<scalar>(y, nFaces, nFaces));
+                const scalarField pointValues
+                (
+                    SubList<scalar>(y, nPoints, 2*nFaces)
+                );
+                const scalarField pointAreas
+                (
+                    SubList<scalar>(y, nPoints, 2*nFaces + nPoints)
+                );
+                return aggregate->value
+                (
+                    {faceValues, faceAreas, facesIn},
+                    {pointValues, pointAreas, pointsIn}
+                );
+            };
+
+            const scalarField faceValues(SubList<scalar>(x, nFaces, 0));
+            const scalarField faceAreas(SubList<scalar>(x, nFaces, nFaces));
+            const scalarField pointValues(SubList<scalar>(x, nPoints, 2*nFaces));
+            const scalarField pointAreas
+            (
+                SubList<scalar>(x, nPoints, 2*nFaces + nPoints)
+            );
+            curvatureAggregate::adjoints dC;
+            aggregate->gradient
+            (
+                {faceValues, faceAreas, facesIn},
+                {pointValues, pointAreas, pointsIn},
+                valueOf(x),
+                dC
+            );
+            scalarList analytic(x.size());
+            forAll(dC.faceValues, i)
+            {
+                analytic[i] = dC.faceValues[i];
+                analytic[nFaces + i] = dC.faceAreas[i];
+            }
+            forAll(dC.pointValues, i)
+            {
+                analytic[2*nFaces + i] = dC.pointValues[i];
+                analytic[2*nFaces + nPoints + i] = dC.pointAreas[i];
+            }
+            check("aggregate " + name, analytic, gradientFD(valueOf, x));
+        }
     }
 
     Info<< nl << nPassed << " passed, " << nFailed << " failed" << endl;
