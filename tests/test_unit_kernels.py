@@ -19,7 +19,8 @@ def test_kernels_on_hand_worked_cases():
 def test_kernel_derivatives_against_finite_differences():
     """Every check of Test-curvatureDerivatives passes: each kernel's
     derivative (the element, each scheme's fractions at 60, 89.3, 100 and
-    120 degrees, the per-point adjoints, every aggregate (dC/d face and point values and areas), the virtual
+    120 degrees, the per-point adjoints, every aggregate's derivatives
+    with respect to the face and point values and areas, the virtual
     centres, the validFans weights, the section sums) against central
     differences, 1e-6 relative (their error is near 1e-10 there)."""
     exe = shutil.which("Test-curvatureDerivatives")
