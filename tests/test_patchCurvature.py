@@ -225,7 +225,8 @@ def test_controlDict_function_and_results(tmp_path, env):
                          env, functions)
     _, out = run(["postProcess"], case, env)
     rows, names = read_dat(dat_file(case, "curvature"))
-    value, _ = surface_curvature(case, env)
+    # The dictionary's aggregate, the thesis's, selected by name
+    value, _ = surface_curvature(case, env, "-aggregate", "faces")
     assert rows[0]["constraint"] == pytest.approx(value, rel=1e-10)
     assert "constraint value" in out
     assert os.path.isfile(os.path.join(case, "postProcessing", "curvature",

@@ -35,7 +35,8 @@ Description
     control point, then the x, y, z derivatives (17 digits).
 
 Usage
-    In optimisationDict, as a constraint (f_p <= bound, held active by SQP)
+    In optimisationDict, as a constraint (J = C - bound <= 0: an inequality
+    with the activeSetSQP update method, an equality with v1912's SQP)
     or, with isConstraint false, as an objective:
     \verbatim
     adjointSolvers

@@ -16,8 +16,9 @@ Group
     grpFieldFunctionObjects
 
 Description
-    Discrete curvature of wall patches and the p-norm curvature constraint
-    value of the thesis, during a run (serial or decomposed, on a moving
+    Discrete curvature of wall patches and the curvature constraint value
+    (an aggregate, by default the area-weighted L^3 mean of the face total
+    curvature; the thesis's p-norm is aggregate faces), during a run (serial or decomposed, on a moving
     mesh) or afterwards (postProcess, the patchCurvature utility).
 
     The selected patches form one surface: a point shared by two selected
@@ -90,8 +91,8 @@ Usage
         libs            (curvature);
         patches         (wall ".*Body");
         scheme          SGAC;
+        aggregate       mean;
         p               3;
-        aggregate       faces;
         writeFields     yes;
         executeControl  timeStep;
         writeControl    writeTime;
@@ -108,8 +109,9 @@ Usage
         result          | first part of the field names        | no  | the function object's name
         estimator       | curvature estimator                  | no  | cotangent
         scheme          | area scheme (barycentric voronoi correctedVoronoi GAC SGAC) | no | SGAC
-        p               | p-norm exponent, > 0                 | no  | 3
-        aggregate       | faces or points                      | no  | faces
+        aggregate       | mean pointMean integral KS faces points (curvatureAggregate) | no | mean
+        p               | exponent of mean, pointMean, faces, points, > 0 | no | 3
+        rho             | sharpness of KS [1/kappa], > 0       | KS  |
         includeBoundary | boundary points (one-sided estimates) enter the constraint | no | yes
         polygons        | validFans centroid centroidQuads fanAverage (surfaceTopology) | no | validFans
         sensitivities   | also dC/dx: pointSensitivity, normalSensitivity | no | no
