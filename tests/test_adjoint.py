@@ -46,6 +46,19 @@ SOLVERS = {
 
 
 def solver_entry(name, isConstraint, patches, p, bound):
+    return adjoint_solver_entry(
+        name, isConstraint,
+        f"""patches         {patches};
+                            scheme          SGAC;
+                            p               {p};
+                            aggregate       faces;
+                            includeBoundary yes;
+                            bound           {bound};""")
+
+
+def adjoint_solver_entry(name, isConstraint, entries):
+    """An adjointCurvature solver with one curvature objective, named
+    <name>Curvature, of these entries."""
     return f"""
             {name}
             {{
@@ -62,12 +75,7 @@ def solver_entry(name, isConstraint, patches, p, bound):
                         {{
                             type            curvature;
                             weight          1;
-                            patches         {patches};
-                            scheme          SGAC;
-                            p               {p};
-                            aggregate       faces;
-                            includeBoundary yes;
-                            bound           {bound};
+                            {entries}
                         }}
                     }}
                 }}
@@ -276,35 +284,12 @@ MIN_RADIUS = 0.6
 RELATIVE = 0.9
 
 BOUND_SOLVERS = {
-    "curv": ("false", "aggregate mean;"),
-    "radius": ("true", f"aggregate mean; minRadius {MIN_RADIUS};"),
-    "relative": ("true", f"aggregate pointMean; relativeBound {RELATIVE};"),
+    "curv": ("false", "patches (lower upper); aggregate mean;"),
+    "radius": ("true", "patches (lower upper); aggregate mean; "
+               f"minRadius {MIN_RADIUS};"),
+    "relative": ("true", "patches (lower upper); aggregate pointMean; "
+                 f"relativeBound {RELATIVE};"),
 }
-
-
-def bound_entry(name, isConstraint, entries):
-    return f"""
-            {name}
-            {{
-                active          true;
-                type            incompressible;
-                solver          adjointCurvature;
-                isConstraint    {isConstraint};
-                objectives
-                {{
-                    type            incompressible;
-                    objectiveNames
-                    {{
-                        {name}Curvature
-                        {{
-                            type            curvature;
-                            weight          1;
-                            patches         (lower upper);
-                            {entries}
-                        }}
-                    }}
-                }}
-            }}"""
 
 
 def objective_history(case, name):
@@ -327,7 +312,7 @@ def bounds(tmp_path_factory, env):
     with open(path) as f:
         text = f.read()
     text = replace_block(text, "adjointSolvers", "".join(
-        bound_entry(name, *settings)
+        adjoint_solver_entry(name, *settings)
         for name, settings in BOUND_SOLVERS.items()))
     text = re.sub(r"method\s+SQP;", "method  activeSetSQP;", text)
     with open(path, "w") as f:

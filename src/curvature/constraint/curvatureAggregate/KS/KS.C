@@ -89,10 +89,7 @@ void Foam::curvatureAggregates::KS::gradient
     adjoints& result
 ) const
 {
-    result.faceValues = scalarField(faces.values.size(), Zero);
-    result.faceAreas = scalarField(faces.values.size(), Zero);
-    result.pointValues = scalarField(points.values.size(), Zero);
-    result.pointAreas = scalarField(points.values.size(), Zero);
+    zeroAdjoints(faces, points, result);
 
     const scalar area = includedArea(faces);
     if (!(area > 0))

@@ -62,6 +62,20 @@ Foam::scalar Foam::curvatureAggregate::includedArea(const samples& s)
 }
 
 
+void Foam::curvatureAggregate::zeroAdjoints
+(
+    const samples& faces,
+    const samples& points,
+    adjoints& result
+)
+{
+    result.faceValues = scalarField(faces.values.size(), Zero);
+    result.faceAreas = scalarField(faces.values.size(), Zero);
+    result.pointValues = scalarField(points.values.size(), Zero);
+    result.pointAreas = scalarField(points.values.size(), Zero);
+}
+
+
 // * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
 
 Foam::autoPtr<Foam::curvatureAggregate> Foam::curvatureAggregate::New

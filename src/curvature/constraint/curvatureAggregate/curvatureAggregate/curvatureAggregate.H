@@ -116,6 +116,14 @@ protected:
         //- Sum of the included samples' areas over all processors
         static scalar includedArea(const samples& s);
 
+        //- The four adjoints sized as the samples, zero
+        static void zeroAdjoints
+        (
+            const samples& faces,
+            const samples& points,
+            adjoints& result
+        );
+
 
 public:
 

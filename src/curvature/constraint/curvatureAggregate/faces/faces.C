@@ -66,6 +66,7 @@ void Foam::curvatureAggregates::faces::gradient
 {
     using namespace curvatureKernels;
 
+    zeroAdjoints(faces, points, result);
     const scalar totalArea = gSum(faces.areas);
     const scalarField dCdNormalised
     (
@@ -86,8 +87,6 @@ void Foam::curvatureAggregates::faces::gradient
         result.faceValues,
         result.faceAreas
     );
-    result.pointValues = scalarField(points.values.size(), Zero);
-    result.pointAreas = scalarField(points.values.size(), Zero);
 }
 
 // ************************************************************************* //

@@ -63,10 +63,7 @@ void Foam::curvatureAggregates::integral::gradient
     adjoints& result
 ) const
 {
-    result.faceValues = scalarField(faces.values.size(), Zero);
-    result.faceAreas = scalarField(faces.values.size(), Zero);
-    result.pointValues = scalarField(points.values.size(), Zero);
-    result.pointAreas = scalarField(points.values.size(), Zero);
+    zeroAdjoints(faces, points, result);
     forAll(faces.values, facei)
     {
         if (faces.included[facei])

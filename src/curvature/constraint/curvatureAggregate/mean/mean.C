@@ -75,10 +75,7 @@ void Foam::curvatureAggregates::mean::gradient
     adjoints& result
 ) const
 {
-    result.faceValues = scalarField(faces.values.size(), Zero);
-    result.faceAreas = scalarField(faces.values.size(), Zero);
-    result.pointValues = scalarField(points.values.size(), Zero);
-    result.pointAreas = scalarField(points.values.size(), Zero);
+    zeroAdjoints(faces, points, result);
     if (!(value > 0))
     {
         return;

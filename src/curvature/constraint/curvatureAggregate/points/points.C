@@ -56,14 +56,12 @@ void Foam::curvatureAggregates::points::gradient
     adjoints& result
 ) const
 {
-    result.faceValues = scalarField(faces.values.size(), Zero);
-    result.faceAreas = scalarField(faces.values.size(), Zero);
+    zeroAdjoints(faces, points, result);
     result.pointValues =
         curvatureKernels::pNormGradient
         (
             points.values, points.included, p_, value
         );
-    result.pointAreas = scalarField(points.values.size(), Zero);
 }
 
 // ************************************************************************* //
