@@ -176,16 +176,19 @@ def point_vectors(path, n):
                      re.findall(r"\(([^()]*)\)", body)[:n]], dtype=float)
 
 
+@pytest.mark.parametrize("aggregate", ["mean", "pointMean"])
 @pytest.mark.parametrize("n", [2])
-def test_function_object_sensitivities(tmp_path, env, n):
+def test_function_object_sensitivities(tmp_path, env, n, aggregate):
     """patchCurvature -sensitivities writes dC/dx as a pointVectorField
     equal to surfaceCurvature's gradient (matched by coordinates), and
     mpirun -np 2 gives the serial field to 1e-10 (points on the processor
-    boundary included)."""
+    boundary included; pointMean: their vertex areas' part summed over the
+    copies)."""
     mesh = jittered(surfaces.torus_quads(12, 8))
     case = extruded_case(tmp_path, "torus", mesh, env)
-    run(["patchCurvature", "-patches", "(originalPatch)", "-sensitivities"],
-        case, env)
+    options = ["-aggregate", aggregate]
+    run(["patchCurvature", "-patches", "(originalPatch)", "-sensitivities"]
+        + options, case, env)
     points = read_points(case)
     field = os.path.join(case, "0", "patchCurvature:pointSensitivity")
     serial = point_vectors(field, len(points))
@@ -193,8 +196,8 @@ def test_function_object_sensitivities(tmp_path, env, n):
                                        "patchCurvature:normalSensitivity"))
 
     csv = os.path.join(case, "gradient.csv")
-    run(["surfaceCurvature", "surface.obj", "-gradient", "-csv", csv],
-        case, env)
+    run(["surfaceCurvature", "surface.obj", "-gradient", "-csv", csv]
+        + options, case, env)
     data = np.genfromtxt(csv, delimiter=",", names=True)
     key = {tuple(np.round(p, 9)): i for i, p in enumerate(points)}
     index = [key[tuple(np.round(p, 9))]
@@ -209,7 +212,7 @@ def test_function_object_sensitivities(tmp_path, env, n):
         if os.path.exists(stale):
             os.remove(stale)
     run(mpirun(n) + ["patchCurvature", "-patches", "(originalPatch)",
-                     "-sensitivities", "-parallel"], case, env)
+                     "-sensitivities", "-parallel"] + options, case, env)
     os.remove(field)
     run(["reconstructPar", "-withZero", "-fields",
          "(patchCurvature:pointSensitivity)"], case, env)
