@@ -480,16 +480,20 @@ void Foam::activeSetSQP::computeCorrection()
         if
         (
             constraintDerivatives_.size() != lamdas_.size()
-         || objectiveDerivatives_.size() != correctionOld_.size()
+         || objectiveDerivatives_.size() != correction_.size()
         )
         {
             FatalErrorInFunction
                 << type() << " was started with " << lamdas_.size()
-                << " constraints and " << correctionOld_.size()
+                << " constraints and " << correction_.size()
                 << " design variables, now there are "
                 << constraintDerivatives_.size() << " and "
                 << objectiveDerivatives_.size() << exit(FatalError);
         }
+        // The step applied since: the framework's eta, a line search
+        // (updateOldCorrection) and shapeOptimisation::update() all leave
+        // it in correction_
+        correctionOld_ = correction_;
         updateHessian();
     }
 
@@ -513,7 +517,6 @@ void Foam::activeSetSQP::computeCorrection()
     {
         constraintDerivativesOld_[i] = constraintDerivatives_[i];
     }
-    correctionOld_ = correction_;
     ++counter_;
 }
 
@@ -530,13 +533,6 @@ Foam::scalar Foam::activeSetSQP::meritFunctionDirectionalDerivative()
 }
 
 
-void Foam::activeSetSQP::updateOldCorrection(const scalarField& oldCorrection)
-{
-    updateMethod::updateOldCorrection(oldCorrection);
-    correctionOld_ = oldCorrection;
-}
-
-
 void Foam::activeSetSQP::write()
 {
     optMethodIODict_.add<SquareMatrix<scalar>>("Hessian", Hessian_, true);
@@ -548,7 +544,8 @@ void Foam::activeSetSQP::write()
     (
         "constraintDerivativesOld", constraintDerivativesOld_, true
     );
-    optMethodIODict_.add<scalarField>("correctionOld", correctionOld_, true);
+    // The step as applied (after the framework's eta and line search)
+    optMethodIODict_.add<scalarField>("correctionOld", correction_, true);
     optMethodIODict_.add<scalarField>("lamdas", lamdas_, true);
     optMethodIODict_.add<scalar>("mu", mu_, true);
     optMethodIODict_.add<scalar>("maxStep", maxStep_, true);

@@ -286,9 +286,6 @@ public:
         //- Its derivative along the correction: g^T d - mu sum_i max(0, c_i)
         virtual scalar meritFunctionDirectionalDerivative();
 
-        //- The step as applied (framework's eta, line search)
-        virtual void updateOldCorrection(const scalarField& oldCorrection);
-
         //- The state for restarts, and a line of the history file
         virtual void write();
 
