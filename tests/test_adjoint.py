@@ -403,6 +403,7 @@ def test_activeSetSQP_in_adjointOptimisationFoam(bounds):
     ("maxTotalCurvature 10; aggregate integral; biasCorrection none;",
      "is not a curvature"),
     ("minRadius 0.1; biasCorrection max;", "Unknown biasCorrection"),
+    ("relativeBound 0.9; biasCorrection none;", "biasCorrection applies"),
 ])
 def test_bad_bounds(tmp_path, env, entries, message):
     """Contradictory or invalid bounds stop at construction."""

@@ -108,6 +108,13 @@ void Foam::objectives::objectiveCurvature::readBound(const dictionary& dict)
             << "Valid: " << flatOutput(corrections) << exit(FatalIOError);
     }
     maxRatio_ = correction == "maxRatio";
+    if (dict.found("biasCorrection") && kind_ != boundKind::physical)
+    {
+        FatalIOErrorInFunction(dict)
+            << "biasCorrection applies to the physical bounds"
+            << " maxTotalCurvature and minRadius, not to " << kind
+            << exit(FatalIOError);
+    }
     if
     (
         kind_ == boundKind::physical
