@@ -268,12 +268,14 @@ def report(root):
     import matplotlib.pyplot as plt
     styles = {"losses": "k-", "above": "b-", "below": "r-",
               "aboveSQP": "b--", "belowSQP": "r--", "belowRefined": "m:"}
+    # The losses alone drawn wide and light: "above" runs on top of it
+    widths = {"losses": dict(lw=6, alpha=0.3)}
     fig, ax = plt.subplots(3, 1, figsize=(8, 11))
     for name, d in data.items():
         ax[0].plot(d["cycles"], d["losses"], styles[name], marker="o",
-                   label=LABELS[name])
+                   label=LABELS[name], **widths.get(name, {}))
         ax[1].plot(d["cycles"], d["largest"], styles[name], marker="o",
-                   label=LABELS[name])
+                   label=LABELS[name], **widths.get(name, {}))
     for name in ("above", "below"):
         if name in data:
             ax[1].axhline(data[name]["kappa_max"], color=styles[name][0],
@@ -293,7 +295,7 @@ def report(root):
             ax[2].plot(c0[o0, 0], v0[o0], color="0.6", lw=3,
                        label="start")
         ax[2].plot(c1[order, 0], v1[order], styles[name],
-                   label=f"{LABELS[name]}, after")
+                   label=f"{LABELS[name]}, after", **widths.get(name, {}))
     ax[2].set_xlabel("x (lower wall)")
     ax[2].set_ylabel("total curvature k1^2 + k2^2")
     for a in ax:
