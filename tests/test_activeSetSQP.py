@@ -3,7 +3,9 @@
 with known KKT points, outside CFD: tests/unit/Test-activeSetSQP selects it
 from v1912's updateMethod table on a one-cell blockMesh case and drives it
 as steadyOptimisation does (first step scaled to a largest change of 0.1,
-the method's merit function in an Armijo line search for Rosenbrock).
+as maxAllowedDisplacement would, and later steps within the method's trust
+region of that size; the method's merit function in an Armijo line search
+for Rosenbrock).
 
 The problems (c_i <= 0):
 - the quadratic (x-2)^2 + (y-1)^2 with x + y <= 2 (active: KKT (1.5, 0.5),
@@ -18,9 +20,9 @@ The problems (c_i <= 0):
   angle) and in the disk of radius 2 (inactive: (1, 1)).
 
 Tolerances: the method is a quasi-Newton SQP, superlinear near the
-solution; after the stated iterations the iterates sit at the KKT point to
-round-off of the Lagrangian's gradient (measured 1e-13 to 6e-13 in x, c and
-lambda).  Required: x and lambda within 1e-8, c within 1e-9 of feasible,
+solution; after the stated iterations (30 to 200) the iterates sit at the
+KKT point to round-off of the Lagrangian's gradient (measured 5e-14 to
+8e-13 in x, c and lambda).  Required: x and lambda within 1e-8, c within 1e-9 of feasible,
 |lambda_i c_i| <= 1e-9, and the Lagrangian's gradient below 1e-7, far
 above that round-off and far below any wrong active set (an error of 1e-2
 or more).  An inactive constraint must change nothing: the iterates with
