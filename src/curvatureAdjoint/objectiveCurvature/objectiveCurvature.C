@@ -6,7 +6,8 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "objectiveCurvature.H"
-#include "curvatureOutput.H"
+#include "curvatureReport.H"
+#include "curvatureEntries.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -33,27 +34,17 @@ void Foam::objectives::objectiveCurvature::checkEntries
     const dictionary& dict
 ) const
 {
-    // The framework's own entries of an objective, then ours
+    // The rest of the entries are the adjoint framework's
     wordList own
     ({
-        "type", "weight", "integrationStartTime", "integrationEndTime",
-        "patches", "bound", "relativeBound", "maxTotalCurvature",
-        "minRadius", "biasCorrection"
+        "patches", "bound", "relativeBound", "maxTotalCurvature", "minRadius",
+        "biasCorrection"
     });
     own.append(constraint_.keywords());
-
-    const wordHashSet valid(own);
-    for (const entry& e : dict)
-    {
-        if (!valid.found(e.keyword()))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Unknown entry " << e.keyword() << " in the " << type()
-                << " objective " << objectiveName() << nl
-                << "Valid entries: " << flatOutput(own) << nl
-                << exit(FatalIOError);
-        }
-    }
+    curvatureEntries::check
+    (
+        dict, own, type() + " objective " + objectiveName(), false
+    );
 }
 
 
@@ -119,11 +110,11 @@ void Foam::objectives::objectiveCurvature::readBound(const dictionary& dict)
     (
         kind_ == boundKind::physical
      && !maxRatio_
-     && !constraint_.aggregate().inCurvatureUnits()
+     && !constraint_.aggregator().inCurvatureUnits()
     )
     {
         FatalIOErrorInFunction(dict)
-            << "The aggregate " << constraint_.aggregate().type()
+            << "The aggregate " << constraint_.aggregator().type()
             << " is not a curvature: a bound " << kind
             << " needs biasCorrection maxRatio (or the aggregates mean,"
             << " pointMean, KS)" << exit(FatalIOError);
@@ -147,7 +138,7 @@ void Foam::objectives::objectiveCurvature::readInitialValue()
         initialValue_ = IOdictionary(header).get<scalar>("initialValue");
         Info<< type() << " objective " << objectiveName()
             << ": relativeBound of the initial value "
-            << curvatureOutput::exact(initialValue_).c_str()
+            << curvatureReport::fullPrecision(initialValue_).c_str()
             << " (read from " << header.objectPath() << ")" << endl;
     }
 }
@@ -155,14 +146,7 @@ void Foam::objectives::objectiveCurvature::readInitialValue()
 
 void Foam::objectives::objectiveCurvature::evaluate(const bool gradient)
 {
-    constraint_.evaluate
-    (
-        surface_.topology(),
-        surface_.points(),
-        surface_.synchroniser(),
-        false,
-        gradient
-    );
+    constraint_.evaluate(surface_, surface_.points(), false, gradient);
 
     const scalar value = constraint_.value();
     switch (kind_)
@@ -191,11 +175,11 @@ void Foam::objectives::objectiveCurvature::evaluate(const bool gradient)
             if (gradient)
             {
                 Info<< type() << " objective " << objectiveName()
-                    << ": C = " << curvatureOutput::exact(value).c_str()
+                    << ": C = " << curvatureReport::fullPrecision(value).c_str()
                     << ", max kappa_f = "
-                    << curvatureOutput::exact(largest).c_str()
+                    << curvatureReport::fullPrecision(largest).c_str()
                     << ", kappa_max = " << boundEntry_ << ", bound "
-                    << curvatureOutput::exact(bound_).c_str() << endl;
+                    << curvatureReport::fullPrecision(bound_).c_str() << endl;
             }
             break;
         }
@@ -245,13 +229,14 @@ Foam::objectives::objectiveCurvature::objectiveCurvature
 
     evaluate(false);
     Info<< type() << " objective " << objectiveName() << ": "
-        << constraint_.aggregate().description().c_str() << " = "
-        << curvatureOutput::exact(constraint_.value()).c_str()
+        << constraint_.aggregator().description().c_str() << " = "
+        << curvatureReport::fullPrecision(constraint_.value()).c_str()
         << ", bound " << bound_ << ", "
-        << constraint_.nIncludedPoints() << " points and "
-        << constraint_.nIncludedFaces() << " faces included" << endl;
+        << constraint_.inclusion().nIncludedPoints() << " points and "
+        << constraint_.inclusion().nIncludedFaces() << " faces included"
+        << endl;
 
-    if (constraint_.nIncludedFaces() == 0)
+    if (constraint_.inclusion().nIncludedFaces() == 0)
     {
         WarningInFunction
             << type() << " objective " << objectiveName()

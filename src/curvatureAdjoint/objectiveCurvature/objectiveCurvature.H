@@ -94,20 +94,30 @@ Usage
         type            | curvature                            | yes |
         weight          | weight of the objective              | yes |
         patches         | patch names, regular expressions, groups | no | all wall patches
-        estimator       | curvature estimator                  | no  | cotangent
-        scheme          | area scheme (barycentric voronoi correctedVoronoi GAC SGAC) | no | SGAC
-        aggregate       | mean pointMean integral KS faces points | no | mean
-        p               | exponent of the aggregate, > 0       | no  | 3
-        includeBoundary | boundary points (one-sided estimates) enter the constraint | no | yes
         bound           | b: J = C - bound                     | no  | 0
         relativeBound   | b = relativeBound C_0, > 0           | no  |
         maxTotalCurvature | kappa_max [1/m^2], > 0             | no  |
         minRadius       | r [m]: kappa_max = 1/r^2, > 0        | no  |
         biasCorrection  | maxRatio or none (with kappa_max)    | no  | maxRatio
     \endtable
-    At most one of bound, relativeBound, maxTotalCurvature and minRadius.
-    The entries are those of the patchCurvature function object; an
-    unknown entry is a FatalIOError.
+    At most one of bound, relativeBound, maxTotalCurvature and minRadius;
+    and the entries of Foam::curvatureConstraint (the same table):
+    \table
+        Property        | Description                         | Required | Default
+        estimator       | curvature estimator                 | no  | cotangent
+        scheme          | area scheme of the cotangent estimator | no | SGAC
+        aggregate       | mean pointMean integral KS faces points (curvatureAggregate) | no | mean
+        p               | exponent of mean, pointMean, faces, points, > 0 | no | 3
+        rho             | sharpness of KS [1/kappa], > 0      | KS  |
+        includeBoundary | boundary points (one-sided estimates) enter the constraint | no | yes
+        polygons        | triangulation of polygons (surfaceTopology) | no | validFans
+        sensitivities   | also dC/dx (the reverse sweep)      | no  | no
+        featureAngle    | crease angle [deg] of a feature point (featureEdges) | no | 30
+        excludeFeatures | feature points stay out of the constraint | no | no
+    \endtable
+    The other entries of an objective (integrationStartTime, ...) are the
+    adjoint framework's; a misspelt entry is a FatalIOError
+    (curvatureEntries).
 
 See also
     Foam::adjointCurvature

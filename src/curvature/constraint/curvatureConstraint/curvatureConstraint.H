@@ -14,10 +14,12 @@ Class
 
 Description
     From the points of a surface to the single constraint value, and every
-    field on the way: nodal curvature by an estimator, face values by
-    interpolation, area normalisation (eq. 6.1) and an aggregate
-    (curvatureAggregate) of the total curvature k1^2 + k2^2.  The
-    patchCurvature function object, the utilities and the tests all go
+    field on the way: nodal curvature by an estimator, the one-sided
+    estimate at boundary points, feature points, one inclusion decision
+    (curvatureInclusion), face values, area normalisation (eq. 6.1) and an
+    aggregate (curvatureAggregate) of the total curvature k1^2 + k2^2, with
+    the statistics of the included points.  The patchCurvature function
+    object, the utilities, the adjoint objective and the tests all go
     through this class.
 
     The aggregate (entry aggregate, curvatureAggregate) runs over the face
@@ -25,13 +27,26 @@ Description
     nodal total curvature of the included points, each point counted once
     over processors.  The default, mean, is the area-weighted L^p mean over
     faces, which does not depend on the mesh; the thesis's p-norms are
-    faces (of eq. 6.1) and points.
-    A point is included unless it carries an excluding flag
-    (curvatureFlags); boundary points of an open surface (a wall meeting an
-    inlet) take a one-sided estimate (boundaryEstimate) and are included
-    unless includeBoundary is no.  The flags of a point shared by processors are
-    those its counting copy decided (pointSynchroniser::counted), so every
-    copy and every decomposition agree.
+    faces (of eq. 6.1) and points.  Its two reductions travel with the
+    statistics' (localMaxima with the maxima, localSums alone).
+
+    One evaluation, and its collectives (pointSynchroniser counts them):
+    \table
+        Step                                          | Exchanges | Reductions
+        per-face geometry (surfaceGeometry)           |           |
+        estimator: ring sums completed (one bundle)   | 1         |
+        feature edges (featureEdges)                  | 1 (edges) |
+        boundary estimate, first pass, with the flags of each point's counting copy | 1 |
+        boundary estimate, second pass                | 1         |
+        inclusion, statistics, eq. 6.1, aggregate     |           | 4
+    \endtable
+    The flags of a point are decided once: every copy of a point computes
+    them from the same completed sums, and the first pass of the boundary
+    estimate gives every copy those of its counting copy (where a rotation
+    of a cyclic could make round-off differ), so every decomposition
+    agrees.  Each later step reads the estimator's result, never changing
+    it: the boundary estimate and the features make fields of their own,
+    merged into pointFields().
 
     The outputs (nodal and face quantities) are listed, with their
     accessors, in the one table of curvatureQuantity.
@@ -55,6 +70,7 @@ Usage
         scheme          | area scheme of the cotangent estimator | no | SGAC
         aggregate       | mean pointMean integral KS faces points (curvatureAggregate) | no | mean
         p               | exponent of mean, pointMean, faces, points, > 0 | no | 3
+        rho             | sharpness of KS [1/kappa], > 0      | KS  |
         includeBoundary | boundary points (one-sided estimates) enter the constraint | no | yes
         polygons        | triangulation of polygons (surfaceTopology) | no | validFans
         sensitivities   | also dC/dx (the reverse sweep)      | no  | no
@@ -71,8 +87,11 @@ SourceFiles
 #define curvatureConstraint_H
 
 #include "curvatureEstimator.H"
+#include "curvatureInclusion.H"
+#include "boundaryEstimate.H"
 #include "curvatureAggregate.H"
 #include "FixedList.H"
+#include "className.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -87,10 +106,27 @@ class curvatureConstraint
 {
 public:
 
+    //- Name and debug switch (debug 1: the collectives of each evaluation)
+    ClassName("curvatureConstraint");
+
+
     // Public Data Types
 
-        //- Minimum, maximum and mean of a quantity
-        typedef FixedList<scalar, 3> statistics;
+        //- Minimum, maximum and mean of a quantity over the included points
+        struct statistics
+        {
+            scalar min = 0;
+            scalar max = 0;
+            scalar mean = 0;
+        };
+
+        //- The nodal quantities with statistics, in this order
+        static const wordList statisticsNames;
+
+
+    // Defaults of the entries
+
+        static constexpr scalar defaultFeatureAngle = 30;
 
 
 private:
@@ -118,76 +154,65 @@ private:
 
     // Results of the last evaluate()
 
-        //- The topology of the last evaluate(), which the caller keeps
-        const surfaceTopology* topology_;
+        //- The surface of the last evaluate(), which the caller keeps
+        const curvatureSurface* surface_;
 
-        curvatureFields pointFields_;
+        //- The per-face geometry of the last evaluation
+        surfaceGeometry geometry_;
+
+        //- The estimator's result with the boundary estimate and the
+        //  feature flags merged in
+        nodalCurvature pointFields_;
+
+        boundaryEstimate boundary_;
+
+        curvatureInclusion inclusion_;
+
+        //- sum(S_f) over all processors
+        scalar totalArea_;
 
         //- Eq. 6.1 of the face total curvature
         scalarField normalisedTotalCurvature_;
 
-        //- Bitwise or of the flags of each face's points
-        labelList faceFlags_;
-
         //- dC/dx of each point (with sensitivities)
         vectorField pointGradient_;
 
-        //- Of each boundary point, the number of values its one-sided
-        //  estimate averages, in each of the two passes (boundaryEstimate)
-        FixedList<scalarField, 2> boundaryCount_;
-
-        scalarField faceAreas_;
-
-        boolList faceIncluded_;
-
-        //- Points counted here and not excluded
-        boolList pointIncluded_;
-
         scalar value_;
 
-        //- Number of points with each flag, over all processors
-        labelList flagCounts_;
+        //- The aggregate's maxima and sums over all processors, which its
+        //  gradient reuses
+        scalarList aggregateMaxima_;
+        scalarList aggregateSums_;
 
-        label nIncludedPoints_;
-        label nIncludedFaces_;
+        //- The largest value the aggregate runs over
+        scalar maximum_;
+
+        FixedList<statistics, 5> statistics_;
 
 
     // Private Member Functions
 
-        //- The one-sided estimate at boundary points (boundaryEstimate)
-        void estimateBoundary
-        (
-            const surfaceTopology& topology,
-            const pointSynchroniser& synchroniser
-        );
+        //- Flag the points on sharp edges (featureEdges; one edge
+        //  exchange)
+        void flagFeatures(const curvatureSurface& surface);
 
-        //- Its adjoint: dC/dH, dC/dK of the estimated points handed to
-        //  the points they took their values from
-        void estimateBoundaryAdjoint
-        (
-            const surfaceTopology& topology,
-            const pointSynchroniser& synchroniser,
-            scalarField& dCdH,
-            scalarField& dCdK
-        ) const;
+        //- Both passes of the boundary estimate into pointFields_; the
+        //  first pass's exchange also gives every copy of a point the
+        //  flags of its counting copy
+        void estimateBoundary(const curvatureSurface& surface);
 
-        //- Flag the points on sharp edges (featureEdges)
-        void flagFeatures
-        (
-            const surfaceTopology& topology,
-            const pointField& points,
-            const pointSynchroniser& synchroniser
-        );
+        //- The inclusion, eq. 6.1, the aggregate and the statistics, with
+        //  their reductions batched
+        void aggregate(const curvatureSurface& surface);
 
         //- The reverse sweep after evaluate(): the aggregate, eqs. 6.1,
-        //  5.7 and 5.5 back to dC/dH and dC/dK, the estimator's sweep to
-        //  dC/dx, and the face areas' own part
+        //  5.7 and 5.5 back to dC/dH and dC/dK, the boundary estimate's
+        //  adjoint, the estimator's sweep to dC/dx, and the face areas'
+        //  own part
         void computeGradient
         (
-            const surfaceTopology& topology,
-            const pointField& points,
-            const pointSynchroniser& synchroniser,
-            const bool normalsIntoFluid
+            const curvatureSurface& surface,
+            const pointField& points
         );
 
 
@@ -206,10 +231,11 @@ public:
         wordList keywords() const;
 
         const curvatureEstimator& estimator() const { return *estimator_; }
-        const curvatureAggregate& aggregate() const { return *aggregate_; }
+        const curvatureAggregate& aggregator() const { return *aggregate_; }
         bool includeBoundary() const { return includeBoundary_; }
+        bool excludeFeatures() const { return excludeFeatures_; }
 
-        //- The polygon treatment to build the surfaceTopology with
+        //- The polygon treatment to build the surface with
         surfaceTopology::polygonTreatment polygons() const
         {
             return polygons_;
@@ -219,9 +245,8 @@ public:
         //  (pointGradient()) with sensitivities or gradient
         void evaluate
         (
-            const surfaceTopology& topology,
+            const curvatureSurface& surface,
             const pointField& points,
-            const pointSynchroniser& synchroniser,
             const bool normalsIntoFluid,
             const bool gradient = false
         );
@@ -233,24 +258,24 @@ public:
         scalar value() const { return value_; }
 
         //- The largest included face or point value the aggregate runs
-        //  over (collective): the maximum it stands for
-        scalar maximum() const;
+        //  over, all processors: the maximum it stands for
+        scalar maximum() const { return maximum_; }
 
-        const curvatureFields& pointFields() const { return pointFields_; }
+        const nodalCurvature& pointFields() const { return pointFields_; }
+
+        //- What enters the constraint, and the counts
+        const curvatureInclusion& inclusion() const { return inclusion_; }
+
+        const surfaceGeometry& geometry() const { return geometry_; }
 
         //- Face values of nodal values: the mean over each face's
-        //  included points (section 6.2; zero where there is none)
+        //  usable points (section 6.2; zero where there is none)
         tmp<scalarField> faceValues(const scalarUList& pointValues) const;
 
         const scalarField& normalisedTotalCurvature() const
         {
             return normalisedTotalCurvature_;
         }
-
-        const labelList& faceFlags() const { return faceFlags_; }
-
-        //- The flags that keep a point out of the constraint value
-        label excludedMask() const;
 
         //- Whether evaluate() computes dC/dx
         bool sensitivities() const { return sensitivities_; }
@@ -266,16 +291,10 @@ public:
         //  displacement (zero at points without curvature)
         tmp<scalarField> normalSensitivity() const;
 
-        const boolList& faceIncluded() const { return faceIncluded_; }
-        const boolList& pointIncluded() const { return pointIncluded_; }
-
-        const labelList& flagCounts() const { return flagCounts_; }
-        label nIncludedPoints() const { return nIncludedPoints_; }
-        label nIncludedFaces() const { return nIncludedFaces_; }
-
-        //- Min, max, mean of nodal values over the included points of
-        //  all processors (zeros where there is none)
-        statistics pointStatistics(const scalarUList& values) const;
+        //- Min, max, mean of the nodal quantity of this name
+        //  (statisticsNames) over the included points of all processors
+        //  (zeros where there is none)
+        const statistics& pointStatistics(const word& name) const;
 };
 
 

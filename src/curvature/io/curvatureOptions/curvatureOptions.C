@@ -6,10 +6,12 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "curvatureOptions.H"
+#include "curvatureAggregate.H"
 #include "areaScheme.H"
+#include "cotangent.H"
+#include "curvatureConstraint.H"
 #include "curvatureQuantity.H"
 #include "surfaceTopology.H"
-#include "curvatureAggregate.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -43,9 +45,17 @@ void Foam::curvatureOptions::addOptions()
     );
     argList::addOption
     (
+        "estimator",
+        "name",
+        "Curvature estimator: " + spaced(curvatureEstimator::names())
+      + " (default " + curvatureEstimator::defaultName + ')'
+    );
+    argList::addOption
+    (
         "scheme",
         "name",
-        "Area scheme: " + spaced(areaScheme::names()) + " (default SGAC)"
+        "Area scheme: " + spaced(areaScheme::names())
+      + " (default " + curvatureEstimators::cotangent::defaultScheme + ')'
     );
     argList::addOption
     (
@@ -85,7 +95,8 @@ void Foam::curvatureOptions::addOptions()
     (
         "featureAngle",
         "degrees",
-        "Crease angle that flags a point as on a sharp edge (default 30)"
+        "Crease angle that flags a point as on a sharp edge (default "
+      + Foam::name(curvatureConstraint::defaultFeatureAngle) + ')'
     );
     argList::addBoolOption
     (
@@ -116,7 +127,7 @@ void Foam::curvatureOptions::addEntries
     dictionary& dict
 )
 {
-    for (const char* option : {"scheme", "aggregate", "polygons"})
+    for (const char* option : {"estimator", "scheme", "aggregate", "polygons"})
     {
         if (args.found(option))
         {
@@ -130,9 +141,18 @@ void Foam::curvatureOptions::addEntries
             dict.add(option, args.get<scalar>(option));
         }
     }
-    dict.add("includeBoundary", !args.found("excludeBoundary"));
-    dict.add("sensitivities", args.found("sensitivities"));
-    dict.add("excludeFeatures", args.found("excludeFeatures"));
+    if (args.found("excludeBoundary"))
+    {
+        dict.add("includeBoundary", Switch(false));
+    }
+    if (args.found("sensitivities"))
+    {
+        dict.add("sensitivities", Switch(true));
+    }
+    if (args.found("excludeFeatures"))
+    {
+        dict.add("excludeFeatures", Switch(true));
+    }
     if (args.found("fields"))
     {
         dict.add("fields", args.getList<word>("fields"));

@@ -23,6 +23,7 @@ Description
         -p \<value\>       | p
         -aggregate \<name\> | aggregate (curvatureAggregate)
         -rho \<value\>     | rho (of the KS aggregate)
+        -estimator \<name\>   | estimator
         -polygons \<name\>    | polygons
         -excludeBoundary | includeBoundary no
         -sensitivities   | sensitivities
@@ -32,6 +33,8 @@ Description
     \endtable
     The utilities' headers refer here instead of repeating the list.
     Options not given leave the entry out, so the library's defaults apply.
+    An estimator of a library of one's own is loaded with OpenFOAM's -lib
+    option (-lib curvatureTestEstimators -estimator barycentricRing).
 
 SourceFiles
     curvatureOptions.C

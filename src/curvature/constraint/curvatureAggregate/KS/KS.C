@@ -6,7 +6,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "KS.H"
-#include "PstreamReduceOps.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -40,44 +39,57 @@ Foam::curvatureAggregates::KS::KS(const dictionary& dict)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::wordList Foam::curvatureAggregates::KS::keywords() const
-{
-    wordList names(curvatureAggregate::keywords());
-    names.append("rho");
-    return names;
-}
-
-
 Foam::string Foam::curvatureAggregates::KS::description() const
 {
     return "area-weighted KS over faces, rho = " + Foam::name(rho_);
 }
 
 
-Foam::scalar Foam::curvatureAggregates::KS::value
+void Foam::curvatureAggregates::KS::localMaxima
 (
     const samples& faces,
-    const samples&
+    const samples&,
+    DynamicList<scalar>& maxima
 ) const
 {
-    const scalar area = includedArea(faces);
-    if (!(area > 0))
-    {
-        return 0;
-    }
-    const scalar shift = largest(faces);
+    maxima.append(largest(faces));
+}
 
+
+void Foam::curvatureAggregates::KS::localSums
+(
+    const samples& faces,
+    const samples&,
+    const scalarUList& maxima,
+    DynamicList<scalar>& sums
+) const
+{
+    // Shifted by the largest value, which cannot overflow
     scalar sum = 0;
     forAll(faces.values, facei)
     {
         if (faces.included[facei])
         {
-            sum += faces.areas[facei]*exp(rho_*(faces.values[facei] - shift));
+            sum += faces.areas[facei]*exp(rho_*(faces.values[facei] - maxima[0]));
         }
     }
-    reduce(sum, sumOp<scalar>());
+    sums.append(includedArea(faces));
+    sums.append(sum);
+}
 
-    return shift + log(sum/area)/rho_;
+
+Foam::scalar Foam::curvatureAggregates::KS::value
+(
+    const scalarUList& maxima,
+    const scalarUList& sums
+) const
+{
+    const scalar area = sums[0];
+    if (!(area > 0) || !(sums[1] > 0))
+    {
+        return 0;
+    }
+    return maxima[0] + log(sums[1]/area)/rho_;
 }
 
 
@@ -85,35 +97,29 @@ void Foam::curvatureAggregates::KS::gradient
 (
     const samples& faces,
     const samples& points,
+    const scalarUList& maxima,
+    const scalarUList& sums,
     const scalar,
+    const pointSynchroniser&,
     adjoints& result
 ) const
 {
     zeroAdjoints(faces, points, result);
-
-    const scalar area = includedArea(faces);
-    if (!(area > 0))
+    const scalar area = sums[0];
+    if (!(area > 0) || !(sums[1] > 0))
     {
         return;
     }
-    const scalar shift = largest(faces);
-    scalarField weights(faces.values.size(), Zero);
-    forAll(faces.values, facei)
-    {
-        if (faces.included[facei])
-        {
-            weights[facei] = exp(rho_*(faces.values[facei] - shift));
-        }
-    }
-    const scalar sum = gSum(scalarField(faces.areas*weights));
 
-    // dC/dkappa_f = S_f w_f/sum, dC/dS_f = (w_f/sum - 1/A)/rho
+    // w_f = exp(rho (kappa_f - M)), E = sum S w: dC/dkappa_f = S_f w_f/E,
+    // dC/dS_f = (w_f/E - 1/A)/rho
     forAll(faces.values, facei)
     {
         if (faces.included[facei])
         {
-            result.faceValues[facei] = faces.areas[facei]*weights[facei]/sum;
-            result.faceAreas[facei] = (weights[facei]/sum - 1/area)/rho_;
+            const scalar w = exp(rho_*(faces.values[facei] - maxima[0]));
+            result.faceValues[facei] = faces.areas[facei]*w/sums[1];
+            result.faceAreas[facei] = (w/sums[1] - 1/area)/rho_;
         }
     }
 }

@@ -6,7 +6,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "curvatureAggregate.H"
-#include "PstreamReduceOps.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -44,7 +43,7 @@ Foam::scalar Foam::curvatureAggregate::largest(const samples& s)
             result = max(result, mag(s.values[i]));
         }
     }
-    return returnReduce(result, maxOp<scalar>());
+    return result;
 }
 
 
@@ -58,7 +57,7 @@ Foam::scalar Foam::curvatureAggregate::includedArea(const samples& s)
             sum += s.areas[i];
         }
     }
-    return returnReduce(sum, sumOp<scalar>());
+    return sum;
 }
 
 
@@ -110,13 +109,30 @@ Foam::wordList Foam::curvatureAggregate::names()
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::wordList Foam::curvatureAggregate::keywords() const
+Foam::scalar Foam::curvatureAggregate::evaluate
+(
+    const samples& faces,
+    const samples& points,
+    const pointSynchroniser& synchroniser,
+    scalarList& maxima,
+    scalarList& sums
+) const
 {
-    return wordList({"aggregate", "p"});
+    DynamicList<scalar> localMaximaList;
+    localMaxima(faces, points, localMaximaList);
+    maxima.transfer(localMaximaList);
+    synchroniser.maxReduce(maxima);
+
+    DynamicList<scalar> localSumsList;
+    localSums(faces, points, maxima, localSumsList);
+    sums.transfer(localSumsList);
+    synchroniser.sumReduce(sums);
+
+    return value(maxima, sums);
 }
 
 
-Foam::scalar Foam::curvatureAggregate::maximum
+Foam::scalar Foam::curvatureAggregate::localMaximum
 (
     const samples& faces,
     const samples& points
@@ -124,5 +140,6 @@ Foam::scalar Foam::curvatureAggregate::maximum
 {
     return largest(overPoints() ? points : faces);
 }
+
 
 // ************************************************************************* //

@@ -39,10 +39,15 @@ Description
     total curvature (the mean over each face's included points, section
     6.2), area and whether they enter; of the local points their total
     curvature, vertex area A_M and whether they enter (a point shared by
-    processors on its counting copy only).  Sums run over all processors,
-    so any decomposition gives the serial value.  gradient() returns dC/d
-    of each of these four arrays, and the caller takes them back to the
-    points (faceInterpolation, the estimator's reverse sweep).
+    processors on its counting copy only).  The value takes two
+    reductions over processors, which the caller batches with its own
+    (curvatureConstraint::aggregate): localMaxima(), reduced by their
+    maximum, then localSums() given those maxima, reduced by their sum,
+    then value() of both; evaluate() does the same for a caller with no
+    reductions of its own.  So any decomposition gives the serial value.
+    gradient() returns dC/d of each of the four arrays from the same
+    reduced maxima and sums, and the caller takes them back to the points
+    (faceInterpolation, the estimator's reverse sweep).
 
 Usage
     \verbatim
@@ -61,6 +66,8 @@ SourceFiles
 
 #include "scalarField.H"
 #include "boolList.H"
+#include "DynamicList.H"
+#include "pointSynchroniser.H"
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
@@ -91,6 +98,10 @@ public:
 
             //- Whether each enters the aggregate
             const boolUList& included;
+
+            //- Faces: sum(S_f) over every face of all processors (eq.
+            //  6.1's normalisation); points: unused
+            const scalar totalArea;
         };
 
         //- dC/d of each input (zero where C does not depend on it)
@@ -110,10 +121,10 @@ protected:
         //- The exponent p (default 3) of dict; p <= 0 is a FatalIOError
         static scalar readExponent(const dictionary& dict);
 
-        //- max |value| over the included samples of all processors
+        //- This processor's max |value| over the included samples
         static scalar largest(const samples& s);
 
-        //- Sum of the included samples' areas over all processors
+        //- This processor's sum of the included samples' areas
         static scalar includedArea(const samples& s);
 
         //- The four adjoints sized as the samples, zero
@@ -170,10 +181,6 @@ public:
 
     // Member Functions
 
-        //- The dictionary keywords aggregates read: aggregate, p (and
-        //  those of the aggregate)
-        virtual wordList keywords() const;
-
         //- One line saying what is aggregated, for logs (no parentheses)
         virtual string description() const = 0;
 
@@ -184,26 +191,63 @@ public:
         //  maximum), so that a bound on the maximum bounds it directly
         virtual bool inCurvatureUnits() const = 0;
 
-        //- The constraint value (collective); 0 where nothing is included
-        virtual scalar value
+        //- This processor's parts of the maxima the value needs,
+        //  appended (the caller reduces them by their maximum)
+        virtual void localMaxima
         (
             const samples& faces,
-            const samples& points
+            const samples& points,
+            DynamicList<scalar>& maxima
         ) const = 0;
 
-        //- dC/d(faces' values, areas, points' values, areas) at value C
-        //  (collective)
+        //- Given those maxima over all processors (in the same order),
+        //  this processor's parts of the sums, appended (the caller
+        //  reduces them by their sum)
+        virtual void localSums
+        (
+            const samples& faces,
+            const samples& points,
+            const scalarUList& maxima,
+            DynamicList<scalar>& sums
+        ) const = 0;
+
+        //- The constraint value from the reduced maxima and sums; 0 where
+        //  nothing is included
+        virtual scalar value
+        (
+            const scalarUList& maxima,
+            const scalarUList& sums
+        ) const = 0;
+
+        //- dC/d(faces' values, areas, points' values, areas) at value C,
+        //  from the same reduced maxima and sums (collective only where
+        //  the aggregate's own adjoint sums over processors: faces)
         virtual void gradient
         (
             const samples& faces,
             const samples& points,
+            const scalarUList& maxima,
+            const scalarUList& sums,
             const scalar value,
+            const pointSynchroniser& synchroniser,
             adjoints& result
         ) const = 0;
 
-        //- The largest included value of the samples it runs over, all
-        //  processors: the maximum it stands for
-        scalar maximum(const samples& faces, const samples& points) const;
+        //- The value with the two reductions done here (collective), for
+        //  callers with no reductions to batch; maxima and sums are set
+        //  for gradient()
+        scalar evaluate
+        (
+            const samples& faces,
+            const samples& points,
+            const pointSynchroniser& synchroniser,
+            scalarList& maxima,
+            scalarList& sums
+        ) const;
+
+        //- This processor's largest included value of the samples it runs
+        //  over: the maximum it stands for (to be reduced by the caller)
+        scalar localMaximum(const samples& faces, const samples& points) const;
 };
 
 

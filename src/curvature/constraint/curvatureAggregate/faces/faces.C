@@ -39,20 +39,56 @@ Foam::string Foam::curvatureAggregates::faces::description() const
 }
 
 
-Foam::scalar Foam::curvatureAggregates::faces::value
+void Foam::curvatureAggregates::faces::localMaxima
 (
     const samples& faces,
-    const samples&
+    const samples&,
+    DynamicList<scalar>& maxima
 ) const
 {
     using namespace curvatureKernels;
 
-    return pNorm
+    maxima.append
     (
-        areaNormalise(faces.values, faces.areas, gSum(faces.areas)),
-        faces.included,
-        p_
+        pNormLargest
+        (
+            areaNormalise(faces.values, faces.areas, faces.totalArea)(),
+            faces.included
+        )
     );
+}
+
+
+void Foam::curvatureAggregates::faces::localSums
+(
+    const samples& faces,
+    const samples&,
+    const scalarUList& maxima,
+    DynamicList<scalar>& sums
+) const
+{
+    using namespace curvatureKernels;
+
+    sums.append
+    (
+        pNormSum
+        (
+            areaNormalise(faces.values, faces.areas, faces.totalArea)(),
+            faces.included,
+            p_,
+            maxima[0]
+        )
+    );
+}
+
+
+Foam::scalar Foam::curvatureAggregates::faces::value
+(
+    const scalarUList& maxima,
+    const scalarUList& sums
+) const
+{
+    return curvatureKernels::pNormValue(maxima[0], sums[0], p_);
 }
 
 
@@ -60,19 +96,21 @@ void Foam::curvatureAggregates::faces::gradient
 (
     const samples& faces,
     const samples& points,
+    const scalarUList&,
+    const scalarUList&,
     const scalar value,
+    const pointSynchroniser& synchroniser,
     adjoints& result
 ) const
 {
     using namespace curvatureKernels;
 
     zeroAdjoints(faces, points, result);
-    const scalar totalArea = gSum(faces.areas);
     const scalarField dCdNormalised
     (
         pNormGradient
         (
-            areaNormalise(faces.values, faces.areas, totalArea),
+            areaNormalise(faces.values, faces.areas, faces.totalArea)(),
             faces.included,
             p_,
             value
@@ -83,7 +121,8 @@ void Foam::curvatureAggregates::faces::gradient
         dCdNormalised,
         faces.values,
         faces.areas,
-        totalArea,
+        faces.totalArea,
+        synchroniser,
         result.faceValues,
         result.faceAreas
     );

@@ -84,17 +84,35 @@ public:
 
         virtual bool inCurvatureUnits() const { return false; }
 
-        virtual scalar value
+        virtual void localMaxima
         (
             const samples& faces,
-            const samples& points
+            const samples& points,
+            DynamicList<scalar>& maxima
+        ) const;
+
+        virtual void localSums
+        (
+            const samples& faces,
+            const samples& points,
+            const scalarUList& maxima,
+            DynamicList<scalar>& sums
+        ) const;
+
+        virtual scalar value
+        (
+            const scalarUList& maxima,
+            const scalarUList& sums
         ) const;
 
         virtual void gradient
         (
             const samples& faces,
             const samples& points,
+            const scalarUList& maxima,
+            const scalarUList& sums,
             const scalar value,
+            const pointSynchroniser& synchroniser,
             adjoints& result
         ) const;
 };

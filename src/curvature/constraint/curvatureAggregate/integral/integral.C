@@ -6,7 +6,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "integral.H"
-#include "PstreamReduceOps.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -37,10 +36,21 @@ Foam::string Foam::curvatureAggregates::integral::description() const
 }
 
 
-Foam::scalar Foam::curvatureAggregates::integral::value
+void Foam::curvatureAggregates::integral::localMaxima
+(
+    const samples&,
+    const samples&,
+    DynamicList<scalar>&
+) const
+{}
+
+
+void Foam::curvatureAggregates::integral::localSums
 (
     const samples& faces,
-    const samples&
+    const samples&,
+    const scalarUList&,
+    DynamicList<scalar>& sums
 ) const
 {
     scalar sum = 0;
@@ -51,7 +61,17 @@ Foam::scalar Foam::curvatureAggregates::integral::value
             sum += faces.areas[facei]*faces.values[facei];
         }
     }
-    return returnReduce(sum, sumOp<scalar>());
+    sums.append(sum);
+}
+
+
+Foam::scalar Foam::curvatureAggregates::integral::value
+(
+    const scalarUList&,
+    const scalarUList& sums
+) const
+{
+    return sums[0];
 }
 
 
@@ -59,7 +79,10 @@ void Foam::curvatureAggregates::integral::gradient
 (
     const samples& faces,
     const samples& points,
+    const scalarUList&,
+    const scalarUList&,
     const scalar,
+    const pointSynchroniser&,
     adjoints& result
 ) const
 {

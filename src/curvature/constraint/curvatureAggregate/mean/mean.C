@@ -6,7 +6,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "mean.H"
-#include "PstreamReduceOps.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -38,32 +37,57 @@ Foam::string Foam::curvatureAggregates::mean::description() const
 }
 
 
-Foam::scalar Foam::curvatureAggregates::mean::value
+void Foam::curvatureAggregates::mean::localMaxima
 (
     const samples& faces,
-    const samples& points
+    const samples& points,
+    DynamicList<scalar>& maxima
 ) const
 {
+    maxima.append(largest(over(faces, points)));
+}
+
+
+void Foam::curvatureAggregates::mean::localSums
+(
+    const samples& faces,
+    const samples& points,
+    const scalarUList& maxima,
+    DynamicList<scalar>& sums
+) const
+{
+    // The area, and sum S (kappa/M)^p: scaled by the largest value, the
+    // same number without overflow
     const samples& s = over(faces, points);
-    const scalar area = includedArea(s);
-    const scalar largestValue = largest(s);
-    if (!(area > 0) || !(largestValue > 0))
+    const scalar largestValue = maxima[0];
+    scalar sum = 0;
+    if (largestValue > 0)
+    {
+        forAll(s.values, i)
+        {
+            if (s.included[i])
+            {
+                sum += s.areas[i]*::pow(mag(s.values[i])/largestValue, p_);
+            }
+        }
+    }
+    sums.append(includedArea(s));
+    sums.append(sum);
+}
+
+
+Foam::scalar Foam::curvatureAggregates::mean::value
+(
+    const scalarUList& maxima,
+    const scalarUList& sums
+) const
+{
+    const scalar area = sums[0];
+    if (!(area > 0) || !(maxima[0] > 0))
     {
         return 0;
     }
-
-    // Scaled by the largest value: the same number without overflow
-    scalar sum = 0;
-    forAll(s.values, i)
-    {
-        if (s.included[i])
-        {
-            sum += s.areas[i]*::pow(mag(s.values[i])/largestValue, p_);
-        }
-    }
-    reduce(sum, sumOp<scalar>());
-
-    return largestValue*::pow(sum/area, 1/p_);
+    return maxima[0]*::pow(sums[1]/area, 1/p_);
 }
 
 
@@ -71,7 +95,10 @@ void Foam::curvatureAggregates::mean::gradient
 (
     const samples& faces,
     const samples& points,
+    const scalarUList&,
+    const scalarUList& sums,
     const scalar value,
+    const pointSynchroniser&,
     adjoints& result
 ) const
 {
@@ -89,7 +116,7 @@ void Foam::curvatureAggregates::mean::gradient
 
     // C^p = sum S kappa^p/A: dC = S/A (kappa/C)^(p-1) dkappa
     // + C/(p A) ((kappa/C)^p - 1) dS
-    const scalar area = includedArea(s);
+    const scalar area = sums[0];
     forAll(s.values, i)
     {
         if (s.included[i])

@@ -38,13 +38,42 @@ Foam::string Foam::curvatureAggregates::points::description() const
 }
 
 
-Foam::scalar Foam::curvatureAggregates::points::value
+void Foam::curvatureAggregates::points::localMaxima
 (
     const samples&,
-    const samples& points
+    const samples& points,
+    DynamicList<scalar>& maxima
 ) const
 {
-    return curvatureKernels::pNorm(points.values, points.included, p_);
+    maxima.append(curvatureKernels::pNormLargest(points.values, points.included));
+}
+
+
+void Foam::curvatureAggregates::points::localSums
+(
+    const samples&,
+    const samples& points,
+    const scalarUList& maxima,
+    DynamicList<scalar>& sums
+) const
+{
+    sums.append
+    (
+        curvatureKernels::pNormSum
+        (
+            points.values, points.included, p_, maxima[0]
+        )
+    );
+}
+
+
+Foam::scalar Foam::curvatureAggregates::points::value
+(
+    const scalarUList& maxima,
+    const scalarUList& sums
+) const
+{
+    return curvatureKernels::pNormValue(maxima[0], sums[0], p_);
 }
 
 
@@ -52,7 +81,10 @@ void Foam::curvatureAggregates::points::gradient
 (
     const samples& faces,
     const samples& points,
+    const scalarUList&,
+    const scalarUList&,
     const scalar value,
+    const pointSynchroniser&,
     adjoints& result
 ) const
 {

@@ -1,0 +1,612 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "edgeCompletion.H"
+#include "SubField.H"
+#include "curvatureFlags.H"
+#include "patchPointSynchroniser.H"
+#include "globalMeshData.H"
+#include "symmetryPlanePolyPatch.H"
+#include "symmetryPolyPatch.H"
+#include "emptyPolyPatch.H"
+#include "wedgePolyPatch.H"
+#include "processorPolyPatch.H"
+#include "EdgeMap.H"
+#include "bitSet.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+namespace Foam
+{
+
+//- The role of a patch at the edge of the surface: a curvatureFlags bit,
+//  or 0 where the wall just ends (or continues through a coupling)
+static label patchRole(const polyPatch& pp)
+{
+    if (isA<symmetryPlanePolyPatch>(pp) || isA<symmetryPolyPatch>(pp))
+    {
+        return curvatureFlags::symmetry;
+    }
+    if (isA<emptyPolyPatch>(pp))
+    {
+        return curvatureFlags::section2D;
+    }
+    if (isA<wedgePolyPatch>(pp))
+    {
+        return curvatureFlags::axisymmetric;
+    }
+    return 0;
+}
+
+
+//- The unit normal of a planar patch over all processors; an empty patch
+//  (front and back in one) by the magnitudes of the components, as
+//  polyMesh finds the empty direction
+static vector planeNormal(const polyPatch& pp)
+{
+    vector n =
+        isA<emptyPolyPatch>(pp)
+      ? gSum(cmptMag(pp.faceAreas()))
+      : gSum(pp.faceAreas());
+    const scalar magN = mag(n);
+    return magN > VSMALL ? n/magN : vector::zero;
+}
+
+} // End namespace Foam
+
+
+void Foam::edgeCompletion::findAxis(const polyBoundaryMesh& pbm)
+{
+    // The first wedge plane and the one that makes the largest angle with it
+    label first = -1;
+    label second = -1;
+    scalar largest = 0;
+    vectorField normals(pbm.size(), Zero);
+    forAll(pbm, patchi)
+    {
+        if (!isA<wedgePolyPatch>(pbm[patchi]))
+        {
+            continue;
+        }
+        normals[patchi] = planeNormal(pbm[patchi]);
+        if (first < 0)
+        {
+            first = patchi;
+        }
+        else if (mag(normals[first] ^ normals[patchi]) > largest)
+        {
+            largest = mag(normals[first] ^ normals[patchi]);
+            second = patchi;
+        }
+    }
+    hasAxis_ = (second >= 0 && largest > 1e-8);
+    if (!hasAxis_)
+    {
+        return;
+    }
+
+    const vector& n1 = normals[first];
+    const vector& n2 = normals[second];
+    const scalar d1 = gAverage(pbm[first].faceCentres() & n1);
+    const scalar d2 = gAverage(pbm[second].faceCentres() & n2);
+
+    // The line where the planes n1.x = d1 and n2.x = d2 meet
+    axis_ = (n1 ^ n2)/largest;
+    axisPoint_ = (d1*(n2 ^ axis_) - d2*(n1 ^ axis_))/largest;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::edgeCompletion::edgeCompletion()
+:
+    hasAxis_(false),
+    axis_(Zero),
+    axisPoint_(Zero)
+{}
+
+
+Foam::edgeCompletion::edgeCompletion
+(
+    const labelList& kinds,
+    const List<vectorList>& planes,
+    const tensorField& rotations,
+    const labelList& mirrorPoints,
+    const vectorField& mirrorNormals,
+    const vector& axis,
+    const point& axisPoint
+)
+:
+    kinds_(kinds),
+    mirrorPoints_(mirrorPoints),
+    mirrorNormals_(mirrorNormals),
+    planes_(planes),
+    rotations_(rotations),
+    hasAxis_(mag(axis) > 0),
+    axis_(hasAxis_ ? axis/mag(axis) : axis),
+    axisPoint_(axisPoint)
+{}
+
+
+Foam::edgeCompletion::edgeCompletion
+(
+    const patchPointSynchroniser& synchroniser,
+    const labelUList& patchIDs,
+    const faceList& faces,
+    const edgeList& edges
+)
+:
+    edgeCompletion()
+{
+    const polyMesh& mesh = synchroniser.mesh();
+    const labelList& meshPoints = synchroniser.meshPoints();
+    const polyBoundaryMesh& pbm = mesh.boundaryMesh();
+
+    const labelHashSet selected(patchIDs);
+
+    findAxis(pbm);
+
+    labelList roles(pbm.size(), Zero);
+    vectorField normals(pbm.size(), Zero);
+    bool any = false;
+    forAll(pbm, patchi)
+    {
+        const polyPatch& pp = pbm[patchi];
+        if (selected.found(patchi) || isA<processorPolyPatch>(pp))
+        {
+            continue;
+        }
+        roles[patchi] = patchRole(pp);
+        if (roles[patchi] == curvatureFlags::axisymmetric && !hasAxis_)
+        {
+            // A single wedge plane: nothing to revolve about
+            roles[patchi] = 0;
+        }
+        if (roles[patchi] && !isA<symmetryPolyPatch>(pp))
+        {
+            normals[patchi] = planeNormal(pp);
+        }
+        any = any || roles[patchi];
+    }
+    if (!any)
+    {
+        return;
+    }
+
+    // Addressing of the surface only (no whole-mesh lists): its points by
+    // mesh point, its edges by their local points
+    const label nPoints = meshPoints.size();
+    Map<label> localPoint(2*nPoints);
+    forAll(meshPoints, pointi)
+    {
+        localPoint.insert(meshPoints[pointi], pointi);
+    }
+    EdgeMap<label> localEdge(2*edges.size());
+    forAll(edges, edgei)
+    {
+        localEdge.insert(edges[edgei], edgei);
+    }
+
+    // Another processor may hold a face of such a patch at a surface edge
+    // where it has no surface face: the edge is then on the coupled patch,
+    // where the surface's points are marked for every processor
+    const globalMeshData& gd = mesh.globalData();
+    const indirectPrimitivePatch& cpp = gd.coupledPatch();
+    const Map<label>& cppPoint = cpp.meshPointMap();
+    labelList cppOnSurface(cpp.nPoints(), Zero);
+    forAll(meshPoints, pointi)
+    {
+        const auto iter = cppPoint.cfind(meshPoints[pointi]);
+        if (iter.found())
+        {
+            cppOnSurface[*iter] = 1;
+        }
+    }
+    globalMeshData::syncData
+    (
+        cppOnSurface,
+        gd.globalPointSlaves(),
+        gd.globalPointTransformedSlaves(),
+        gd.globalPointSlavesMap(),
+        maxEqOp<label>()
+    );
+
+    // The patch of each surface edge on such a patch (the largest index
+    // where there are two), and of each coupled-patch edge
+    labelList edgePatch(edges.size(), -1);
+    labelList cppEdgePatch(cpp.nEdges(), -1);
+    forAll(pbm, patchi)
+    {
+        if (!roles[patchi])
+        {
+            continue;
+        }
+        for (const face& f : pbm[patchi])
+        {
+            forAll(f, fp)
+            {
+                const label a = f[fp];
+                const label b = f.nextLabel(fp);
+                const auto localA = localPoint.cfind(a);
+                const auto localB = localPoint.cfind(b);
+                if (localA.found() && localB.found())
+                {
+                    const auto edgeIter =
+                        localEdge.cfind(edge(*localA, *localB));
+                    if (edgeIter.found())
+                    {
+                        edgePatch[*edgeIter] =
+                            max(edgePatch[*edgeIter], patchi);
+                    }
+                }
+                const auto cppA = cppPoint.cfind(a);
+                const auto cppB = cppPoint.cfind(b);
+                if
+                (
+                    cppA.found() && cppB.found()
+                 && cppOnSurface[*cppA] && cppOnSurface[*cppB]
+                )
+                {
+                    for (const label cppEdgei : cpp.pointEdges()[*cppA])
+                    {
+                        if (cpp.edges()[cppEdgei].otherVertex(*cppA) == *cppB)
+                        {
+                            cppEdgePatch[cppEdgei] =
+                                max(cppEdgePatch[cppEdgei], patchi);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    globalMeshData::syncData
+    (
+        cppEdgePatch,
+        gd.globalEdgeSlaves(),
+        gd.globalEdgeTransformedSlaves(),
+        gd.globalEdgeSlavesMap(),
+        maxEqOp<label>()
+    );
+    const labelList& cppEdgeOf = synchroniser.coupledPatchEdges();
+    forAll(synchroniser.coupledEdges(), i)
+    {
+        label& patchi = edgePatch[synchroniser.coupledEdges()[i]];
+        patchi = max(patchi, cppEdgePatch[cppEdgeOf[i]]);
+    }
+
+    // The (up to two) patches of each point, from its edges on them
+    labelList lowPatch(nPoints, labelMax);
+    labelList highPatch(nPoints, -1);
+    EdgeMap<label> sectionEdgeIndex;
+    forAll(edges, edgei)
+    {
+        const label patchi = edgePatch[edgei];
+        if (patchi < 0)
+        {
+            continue;
+        }
+        if (roles[patchi] != curvatureFlags::symmetry)
+        {
+            sectionEdgeIndex.insert(edges[edgei], sectionEdgeIndex.size());
+        }
+        for (const label pointi : {edges[edgei].first(), edges[edgei].second()})
+        {
+            lowPatch[pointi] = min(lowPatch[pointi], patchi);
+            highPatch[pointi] = max(highPatch[pointi], patchi);
+        }
+    }
+    // A section edge is on one face, which runs along it in the direction
+    // of the section curve's (the surface's boundary) orientation
+    sectionEdges_.setSize(sectionEdgeIndex.size());
+    for (const face& f : faces)
+    {
+        forAll(f, fp)
+        {
+            const edge e(f[fp], f.nextLabel(fp));
+            const auto iter = sectionEdgeIndex.cfind(e);
+            if (iter.found())
+            {
+                sectionEdges_[*iter] = e;
+            }
+        }
+    }
+
+    synchroniser.combineCopies(lowPatch, minEqOp<label>(), labelMax);
+    synchroniser.combineCopies(highPatch, maxEqOp<label>(), label(-1));
+
+    // Normals of curved symmetry patches at their points, over processors
+    vectorField lowNormal(nPoints, Zero);
+    vectorField highNormal(nPoints, Zero);
+    const vectorField& faceAreas = mesh.faceAreas();
+    forAll(pbm, patchi)
+    {
+        const polyPatch& pp = pbm[patchi];
+        if (!roles[patchi] || !isA<symmetryPolyPatch>(pp))
+        {
+            continue;
+        }
+        forAll(pp, i)
+        {
+            for (const label meshPointi : pp[i])
+            {
+                const auto iter = localPoint.cfind(meshPointi);
+                if (!iter.found())
+                {
+                    continue;
+                }
+                const label pointi = *iter;
+                if (lowPatch[pointi] == patchi)
+                {
+                    lowNormal[pointi] += faceAreas[pp.start() + i];
+                }
+                if (highPatch[pointi] == patchi)
+                {
+                    highNormal[pointi] += faceAreas[pp.start() + i];
+                }
+            }
+        }
+    }
+    fieldBundle planeNormals;
+    synchroniser.sumCopies(planeNormals.add(lowNormal).add(highNormal));
+
+    kinds_.setSize(nPoints, Zero);
+    planes_.setSize(nPoints);
+    bitSet unresolved(nPoints);
+    DynamicList<label> mirrorPoints;
+    DynamicList<vector> mirrorNormals;
+    for (label pointi = 0; pointi < nPoints; ++pointi)
+    {
+        const label slots[2] = {lowPatch[pointi], highPatch[pointi]};
+        const vector slotNormals[2] = {lowNormal[pointi], highNormal[pointi]};
+        for (label sloti = 0; sloti < 2; ++sloti)
+        {
+            const label patchi = slots[sloti];
+            if
+            (
+                patchi < 0 || patchi == labelMax
+             || (sloti == 1 && patchi == slots[0])
+            )
+            {
+                continue;
+            }
+            vector m =
+                isA<symmetryPolyPatch>(pbm[patchi])
+              ? slotNormals[sloti]
+              : normals[patchi];
+            const scalar magM = mag(m);
+            if (!(magM > VSMALL))
+            {
+                // A curved symmetry patch without a face here
+                unresolved.set(pointi);
+                continue;
+            }
+            m /= magM;
+
+            if
+            (
+                roles[patchi] == curvatureFlags::axisymmetric
+             && !(kinds_[pointi] & curvatureFlags::axisymmetric)
+            )
+            {
+                if (rotations_.empty())
+                {
+                    rotations_.setSize(nPoints, tensor::I);
+                }
+                rotations_[pointi] =
+                    refCast<const wedgePolyPatch>(pbm[patchi]).faceT();
+            }
+            kinds_[pointi] |= roles[patchi];
+            planes_[pointi].append(m);
+            if (roles[patchi] == curvatureFlags::symmetry)
+            {
+                mirrorPoints.append(pointi);
+                mirrorNormals.append(m);
+            }
+        }
+    }
+    mirrorPoints_.transfer(mirrorPoints);
+    mirrorNormals_.transfer(mirrorNormals);
+
+    DynamicList<label> closedEdges;
+    forAll(edges, edgei)
+    {
+        const edge& e = edges[edgei];
+        const label patchi = edgePatch[edgei];
+        if
+        (
+            patchi >= 0
+         && !(
+                roles[patchi] == curvatureFlags::symmetry
+             && (unresolved.test(e.first()) || unresolved.test(e.second()))
+            )
+        )
+        {
+            closedEdges.append(edgei);
+        }
+    }
+    closedEdges_.transfer(closedEdges);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::edgeCompletion::mirror(scalarField& values) const
+{
+    for (const label pointi : mirrorPoints_)
+    {
+        values[pointi] *= 2;
+    }
+}
+
+
+void Foam::edgeCompletion::mirror(vectorField& values) const
+{
+    forAll(mirrorPoints_, i)
+    {
+        const vector& m = mirrorNormals_[i];
+        vector& v = values[mirrorPoints_[i]];
+
+        // v + (I - 2 m m) v
+        v = 2*(v - (v & m)*m);
+    }
+}
+
+
+Foam::label Foam::edgeCompletion::sectionBasis
+(
+    const label pointi,
+    vectorList& basis
+) const
+{
+    // The span of the plane normals (Gram-Schmidt)
+    const vectorList& normals = planes_[pointi];
+    basis.setSize(normals.size());
+    label nBasis = 0;
+    for (const vector& m : normals)
+    {
+        vector b(m);
+        for (label i = 0; i < nBasis; ++i)
+        {
+            b -= (b & basis[i])*basis[i];
+        }
+        const scalar magB = mag(b);
+        if (magB > 1e-12)
+        {
+            basis[nBasis++] = b/magB;
+        }
+    }
+    basis.setSize(nBasis);
+    return nBasis;
+}
+
+
+Foam::vector Foam::edgeCompletion::sectionNormal
+(
+    const label pointi,
+    const vector& v,
+    const vector& t
+) const
+{
+    if (planes_.empty())
+    {
+        return v;
+    }
+
+    vector result(rotations_.empty() ? v : (rotations_[pointi] & v));
+
+    vectorList basis;
+    sectionBasis(pointi, basis);
+    for (const vector& b : basis)
+    {
+        result -= (result & b)*b;
+    }
+
+    // Within the one section plane: normal to the section's tangent
+    if (basis.size() == 1)
+    {
+        const vector tInPlane = t - (t & basis[0])*basis[0];
+        const scalar magT = mag(tInPlane);
+        if (magT > VSMALL)
+        {
+            result -= (result & tInPlane)/sqr(magT)*tInPlane;
+        }
+    }
+    return result;
+}
+
+
+void Foam::edgeCompletion::sectionNormalAdjoint
+(
+    const label pointi,
+    const vector& v,
+    const vector& t,
+    const vector& dCdNormal,
+    vector& dCdv,
+    vector& dCdt
+) const
+{
+    dCdt = Zero;
+    if (planes_.empty())
+    {
+        dCdv = dCdNormal;
+        return;
+    }
+
+    vectorList basis;
+    sectionBasis(pointi, basis);
+    const auto planeProjection = [&basis](vector u)
+    {
+        for (const vector& b : basis)
+        {
+            u -= (u & b)*b;
+        }
+        return u;
+    };
+
+    // n = u - (u . tau^) tau^ with u = P R v and tau = P t (one plane), or
+    // n = u (two planes); P symmetric, tau^ in the plane
+    vector dCdu(dCdNormal);
+    if (basis.size() == 1)
+    {
+        const vector u(planeProjection(rotations_.empty() ? v : (rotations_[pointi] & v)));
+        const vector tau(planeProjection(t));
+        const scalar magT = mag(tau);
+        if (magT > VSMALL)
+        {
+            const vector unitTau = tau/magT;
+            dCdu = dCdNormal - (dCdNormal & unitTau)*unitTau;
+            const vector dCdUnitTau =
+                -((dCdNormal & unitTau)*u + (u & unitTau)*dCdNormal);
+            dCdt = planeProjection
+            (
+                (dCdUnitTau - (dCdUnitTau & unitTau)*unitTau)/magT
+            );
+        }
+    }
+    dCdv = planeProjection(dCdu);
+    if (!rotations_.empty())
+    {
+        dCdv = dCdv & rotations_[pointi];
+    }
+}
+
+
+Foam::scalar Foam::edgeCompletion::radial
+(
+    const point& p,
+    vector& unitRadial
+) const
+{
+    vector d = p - axisPoint_;
+    d -= (d & axis_)*axis_;
+    const scalar r = mag(d);
+    unitRadial = r > VSMALL ? d/r : vector::zero;
+    return r;
+}
+
+
+Foam::vector Foam::edgeCompletion::radialAdjoint
+(
+    const point& p,
+    const scalar dCdr,
+    const vector& dCdUnitRadial
+) const
+{
+    vector unitRadial;
+    const scalar r = radial(p, unitRadial);
+    if (!(r > VSMALL))
+    {
+        return Zero;
+    }
+    // d = (I - a a)(p - o), r = |d|, e_r = d/r
+    vector dCdd =
+        dCdr*unitRadial
+      + (dCdUnitRadial - (dCdUnitRadial & unitRadial)*unitRadial)/r;
+    return dCdd - (dCdd & axis_)*axis_;
+}
+
+// ************************************************************************* //

@@ -1,0 +1,221 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+    This file is part of libcurvature, which links to OpenFOAM.  It is free
+    software: you can redistribute it and/or modify it under the terms of the
+    GNU General Public License as published by the Free Software Foundation,
+    either version 3 of the License, or (at your option) any later version.
+
+Class
+    Foam::edgeCompletion
+
+Description
+    Where the edge of a surface made of patches of a polyMesh lies on a
+    patch that does not end the wall but stands for more of it.  Built once
+    per topology (by patchSurface); the serial surface files have
+    none (the default constructor).
+
+    Each open edge of the surface lies on exactly one other boundary patch
+    (the other boundary face at that mesh edge); its type decides:
+    \table
+        Patch type              | The surface there is       | Point flag
+        symmetryPlane, symmetry | half of its mirror image   | symmetry
+        empty                   | an extruded curve (2D)     | section2D
+        wedge                   | a surface of revolution    | axisymmetric
+        cyclic                  | continued on the other side | -
+        anything else           | ended: a real boundary     | boundary
+    \endtable
+    Edges on symmetry, empty and wedge patches are not open: their points
+    are not boundary points.  Cyclic patches need nothing here: syncTools
+    already couples their points and edges (translations and rotations).
+
+    Mirror: at a point on a symmetry plane of unit normal m (the plane's
+    normal, or for a curved symmetry patch the normal of its faces at the
+    point) the rest of the ring is the mirror image of the ring, so every
+    point sum completes as a scalar s -> 2 s and a vector
+    v -> v + (I - 2 m m) v.  Linear and symmetric: its own adjoint.  A point
+    on two symmetry planes takes both in turn, which is exact for
+    perpendicular planes (a quarter model).  Where no processor holding the
+    point has a face of a curved symmetry patch at it, its normal is
+    unknown: the point is not mirrored and its edges there stay open.
+
+    Sections: the section edges (on empty and wedge patches) carry the
+    section curve's curvature (curvatureKernels::sectionCurvature); the
+    normal of a point lies in every symmetry, empty and wedge plane through
+    it and is normal to the section's tangent (sectionNormal()).  The faces
+    of a wedge lie between its planes, so their normals lie in its centre
+    plane: at a point of a wedge plane they are rotated by the half wedge
+    angle into that plane (projecting them would shorten their radial part
+    by the cosine of that angle).  A wedge point gets the revolution
+    curvature about the axis of the mesh's wedge patches (the line where
+    two of their planes meet).
+
+    Up to two such patches per point are kept (a point on three is rare).
+
+SourceFiles
+    edgeCompletion.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef patchEdges_H
+#define patchEdges_H
+
+#include "polyMesh.H"
+#include "patchPointSynchroniser.H"
+#include "edgeList.H"
+#include "vectorList.H"
+#include "tensorField.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class edgeCompletion Declaration
+\*---------------------------------------------------------------------------*/
+
+class edgeCompletion
+{
+    // Private Data
+
+        //- curvatureFlags bits symmetry, section2D, axisymmetric of each
+        //  point (empty where there is none anywhere)
+        labelList kinds_;
+
+        //- Mirror planes: a point and the unit normal of one of its planes
+        labelList mirrorPoints_;
+        vectorField mirrorNormals_;
+
+        //- Unit normals of the planes each point's normal lies in
+        List<vectorList> planes_;
+
+        //- Rotation from the wedge's centre plane to the point's wedge
+        //  plane (wedgePolyPatch::faceT), where there are wedge points
+        tensorField rotations_;
+
+        //- Surface edges on empty and wedge patches, oriented as their
+        //  face runs along them (consistently along a section curve)
+        edgeList sectionEdges_;
+
+        //- Surface edges that are not open (mirror and section edges)
+        labelList closedEdges_;
+
+        //- The axis of the wedge patches: direction and a point
+        bool hasAxis_;
+        vector axis_;
+        point axisPoint_;
+
+
+    // Private Member Functions
+
+        //- Find the axis where two wedge planes meet (collective)
+        void findAxis(const polyBoundaryMesh& pbm);
+
+        //- An orthonormal basis of the span of the point's plane normals
+        label sectionBasis(const label pointi, vectorList& basis) const;
+
+
+public:
+
+    // Constructors
+
+        //- None: a surface without such edges
+        edgeCompletion();
+
+        //- From its parts, without a mesh (the kernel tests): each point's
+        //  kind (curvatureFlags bits) and plane normals, the rotations of
+        //  wedge points (or none), the mirror planes, the wedge axis (a
+        //  zero direction: none)
+        edgeCompletion
+        (
+            const labelList& kinds,
+            const List<vectorList>& planes,
+            const tensorField& rotations,
+            const labelList& mirrorPoints,
+            const vectorField& mirrorNormals,
+            const vector& axis,
+            const point& axisPoint
+        );
+
+        //- The surface of the patches patchIDs of the synchroniser's mesh,
+        //  whose local points are the synchroniser's meshPoints and whose
+        //  faces and edges (local points) are faces and edges, the
+        //  synchroniser's edges set (collective).  Only surface-sized
+        //  and coupled-patch-sized lists are built.
+        edgeCompletion
+        (
+            const patchPointSynchroniser& synchroniser,
+            const labelUList& patchIDs,
+            const faceList& faces,
+            const edgeList& edges
+        );
+
+
+    // Member Functions
+
+        //- The curvatureFlags bits of a point (symmetry, section2D,
+        //  axisymmetric)
+        label kind(const label pointi) const
+        {
+            return kinds_.empty() ? 0 : kinds_[pointi];
+        }
+
+        const labelList& mirrorPoints() const { return mirrorPoints_; }
+        const edgeList& sectionEdges() const { return sectionEdges_; }
+        const labelList& closedEdges() const { return closedEdges_; }
+
+        //- Complete point sums by the mirror images of the rings
+        void mirror(scalarField& values) const;
+        void mirror(vectorField& values) const;
+
+        //- The section curve's normal direction at a point from the node
+        //  normal v of the faces and the section tangent t
+        //  (curvatureKernels::accumulateSection): v rotated into the
+        //  point's wedge plane (wedge points), without its components
+        //  normal to the point's planes and, where there is one plane only
+        //  (elsewhere the planes fix it), along t.  Linear in v.
+        vector sectionNormal
+        (
+            const label pointi,
+            const vector& v,
+            const vector& t
+        ) const;
+
+        //- The adjoint of sectionNormal: dC/dv and dC/dt from dC/dn
+        void sectionNormalAdjoint
+        (
+            const label pointi,
+            const vector& v,
+            const vector& t,
+            const vector& dCdNormal,
+            vector& dCdv,
+            vector& dCdt
+        ) const;
+
+        //- Distance of p from the wedge axis, and the unit vector from the
+        //  axis to p (zero on the axis)
+        scalar radial(const point& p, vector& unitRadial) const;
+
+        //- The adjoint of radial: dC/dp from dC/dr and dC/d(unit radial)
+        vector radialAdjoint
+        (
+            const point& p,
+            const scalar dCdr,
+            const vector& dCdUnitRadial
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

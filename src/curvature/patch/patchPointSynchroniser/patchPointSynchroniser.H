@@ -1,0 +1,164 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+    This file is part of libcurvature, which links to OpenFOAM.  It is free
+    software: you can redistribute it and/or modify it under the terms of the
+    GNU General Public License as published by the Free Software Foundation,
+    either version 3 of the License, or (at your option) any later version.
+
+Class
+    Foam::patchPointSynchroniser
+
+Description
+    The pointSynchroniser of a surface made of boundary faces of a polyMesh
+    (one patch or several), whose local points are the mesh points
+    meshPoints: sums and flags are completed over processors and coupled
+    patches on the mesh's coupled patch (globalMeshData), as syncTools
+    does, but with the surface's coupled points and edges looked up once
+    (not hashed at every call) and every field of a bundle in one exchange.
+    A master copy combines the values of a point and hands the total back,
+    so every copy of a point holds the same total, to the bit; a rotational
+    cyclic rotates the vectors of a bundle.  No whole-mesh addressing
+    (mesh edges, point-edges) is built: the surface's edges are matched to
+    the coupled patch's.
+
+    A point is counted by exactly one of its copies: the one with the
+    smallest global mesh-point index among the copies that belong to the
+    surface.  A copy on a processor that has the mesh point but no face of
+    the surface never counts, so a point is neither lost nor counted twice,
+    whatever the decomposition (a processor with no face of the surface is
+    fine).  An edge is counted likewise by one copy (countedEdges()).
+
+    In serial (or without shared points) everything reduces to the
+    pointSynchroniser base.
+
+SourceFiles
+    patchPointSynchroniser.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef patchPointSynchroniser_H
+#define patchPointSynchroniser_H
+
+#include "pointSynchroniser.H"
+#include "polyMesh.H"
+#include "edgeList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                   Class patchPointSynchroniser Declaration
+\*---------------------------------------------------------------------------*/
+
+class patchPointSynchroniser
+:
+    public pointSynchroniser
+{
+    // Private Data
+
+        const polyMesh& mesh_;
+
+        //- Mesh point of each local point of the surface
+        const labelList meshPoints_;
+
+        //- The local points on the coupled patch, and their indices there
+        labelList coupledPoints_;
+        labelList coupledPatchPoints_;
+
+        //- The local edges on the coupled patch, and their indices there
+        labelList coupledEdges_;
+        labelList coupledPatchEdges_;
+
+        //- True for the copy of each edge that counts it
+        boolList countedEdges_;
+
+
+    // Private Member Functions
+
+        //- True for the copy of each point that counts it
+        static boolList countedPoints
+        (
+            const polyMesh& mesh,
+            const labelList& meshPoints
+        );
+
+
+public:
+
+    // Constructors
+
+        //- For the surface whose local points are these mesh points
+        patchPointSynchroniser
+        (
+            const polyMesh& mesh,
+            const labelList& meshPoints
+        );
+
+
+    //- Destructor
+    virtual ~patchPointSynchroniser() = default;
+
+
+    // Member Functions
+
+        const polyMesh& mesh() const { return mesh_; }
+
+        const labelList& meshPoints() const { return meshPoints_; }
+
+        //- Match the surface's edges (over its local points) with the
+        //  coupled patch's, for sumEdgeCopies, and elect their counting
+        //  copies (collective)
+        void setEdges(const edgeList& edges);
+
+        //- True for the copy of each edge that counts it (after setEdges)
+        const boolList& countedEdges() const { return countedEdges_; }
+
+        //- The local edges on the coupled patch, and their indices there
+        //  (after setEdges)
+        const labelList& coupledEdges() const { return coupledEdges_; }
+        const labelList& coupledPatchEdges() const
+        {
+            return coupledPatchEdges_;
+        }
+
+        virtual void sumCopies(fieldBundle& fields) const;
+
+        virtual void sumEdgeCopies(fieldBundle& fields) const;
+
+        virtual void combineFlags(labelList& flags) const;
+
+        //- Combine integer values of the copies of each point (or, with
+        //  edges, of each edge) by the given operation, whose null value
+        //  a copy off the surface takes part with (collective)
+        template<class CombineOp>
+        void combineCopies
+        (
+            labelList& values,
+            const CombineOp& cop,
+            const label nullValue,
+            const bool edges = false
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "patchPointSynchroniserTemplates.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

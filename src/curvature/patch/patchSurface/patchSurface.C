@@ -1,0 +1,343 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "patchSurface.H"
+#include "wallPolyPatch.H"
+#include "processorPolyPatch.H"
+#include "OStringStream.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(patchSurface, 0);
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::patchSurface::totalTopologyCounts()
+{
+    const patchPointSynchroniser& synchroniser = patchSynchroniser();
+    surfaceTopology& topology = *topology_;
+    const edgeList& edges = topology.edges();
+
+    // Faces on each edge, over all processors
+    labelList edgeFaceCount(topology.edgeFaceCount());
+    synchroniser.combineCopies(edgeFaceCount, plusEqOp<label>(), 0, true);
+    for (const label edgei : completion_.closedEdges())
+    {
+        // The other half (mirror) or the unresolved direction (section)
+        edgeFaceCount[edgei] = 2;
+    }
+
+    // A polygon's virtual centre or diagonals are neighbours of its
+    // face's points on the one processor that has the face; an edge
+    // counts once, at its counting copy
+    const boolList& countedEdge = synchroniser.countedEdges();
+    labelList valence(topology.extraNeighbours());
+    forAll(edges, edgei)
+    {
+        if (countedEdge[edgei])
+        {
+            ++valence[edges[edgei].first()];
+            ++valence[edges[edgei].second()];
+        }
+    }
+    synchroniser.combineCopies(valence, plusEqOp<label>(), 0);
+
+    // The other half (mirror) or the next layer (section) doubles the
+    // neighbours off the plane
+    labelList nOnPlane(topology.nPoints(), Zero);
+    for (const label edgei : completion_.closedEdges())
+    {
+        if (countedEdge[edgei])
+        {
+            ++nOnPlane[edges[edgei].first()];
+            ++nOnPlane[edges[edgei].second()];
+        }
+    }
+    synchroniser.combineCopies(nOnPlane, plusEqOp<label>(), 0);
+    forAll(valence, pointi)
+    {
+        if (completion_.kind(pointi))
+        {
+            valence[pointi] = 2*valence[pointi] - nOnPlane[pointi];
+        }
+    }
+
+    topology.setGlobalCounts(edgeFaceCount, valence);
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::patchSurface::patchSurface
+(
+    const polyMesh& mesh,
+    const labelList& patchIDs,
+    const surfaceTopology::polygonTreatment polygons
+)
+:
+    curvatureSurface(),
+    mesh_(mesh),
+    patchIDs_(patchIDs)
+{
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+
+    DynamicList<label> faceLabels;
+    faceGroupStarts_.setSize(patchIDs_.size() + 1);
+    forAll(patchIDs_, i)
+    {
+        faceGroupStarts_[i] = faceLabels.size();
+        const polyPatch& pp = pbm[patchIDs_[i]];
+        forAll(pp, facei)
+        {
+            faceLabels.append(pp.start() + facei);
+        }
+    }
+    faceGroupStarts_.last() = faceLabels.size();
+    faceLabels_.transfer(faceLabels);
+
+    patch_.reset
+    (
+        new indirectPrimitivePatch
+        (
+            IndirectList<face>(mesh_.faces(), faceLabels_),
+            mesh_.points()
+        )
+    );
+    const indirectPrimitivePatch& patch = *patch_;
+
+    topology_.reset
+    (
+        new surfaceTopology
+        (
+            patch.localFaces(),
+            patch.nPoints(),
+            patch.edges(),
+            patch.faceEdges(),
+            polygons
+        )
+    );
+
+    autoPtr<patchPointSynchroniser> synchroniser
+    (
+        new patchPointSynchroniser(mesh_, patch.meshPoints())
+    );
+    synchroniser->setEdges(topology_->edges());
+    completion_ = edgeCompletion
+    (
+        *synchroniser, patchIDs_, topology_->faces(), topology_->edges()
+    );
+    synchroniser_.reset(synchroniser.ptr());
+
+    totalTopologyCounts();
+}
+
+
+// * * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
+
+Foam::labelList Foam::patchSurface::selectPatches
+(
+    const polyBoundaryMesh& pbm,
+    const dictionary& dict,
+    const word& keyword,
+    const string& owner,
+    const string& note
+)
+{
+    labelHashSet selected;
+
+    wordRes patchNames;
+    if (dict.readIfPresent(keyword, patchNames))
+    {
+        if (patchNames.empty())
+        {
+            FatalIOErrorInFunction(dict)
+                << "The " << keyword << " entry of " << owner.c_str()
+                << " selects no patch" << nl
+                << "Valid patch names: " << flatOutput(pbm.names()) << nl
+                << "Valid patch groups: "
+                << flatOutput(pbm.groupPatchIDs().sortedToc()) << nl
+                << exit(FatalIOError);
+        }
+        for (const wordRe& patchName : patchNames)
+        {
+            const labelHashSet matched
+            (
+                pbm.patchSet(wordRes(one(), patchName), false, true)
+            );
+            if (matched.empty())
+            {
+                FatalIOErrorInFunction(dict)
+                    << "No patch matches " << patchName << " in the "
+                    << keyword << " entry of " << owner.c_str();
+                if (!note.empty())
+                {
+                    FatalIOError << ' ' << note.c_str();
+                }
+                FatalIOError
+                    << nl << "Valid patch names: "
+                    << flatOutput(pbm.names()) << nl
+                    << "Valid patch groups: "
+                    << flatOutput(pbm.groupPatchIDs().sortedToc()) << nl
+                    << exit(FatalIOError);
+            }
+            selected |= matched;
+        }
+    }
+    else
+    {
+        forAll(pbm, patchi)
+        {
+            if (isA<wallPolyPatch>(pbm[patchi]))
+            {
+                selected.insert(patchi);
+            }
+        }
+        if (selected.empty())
+        {
+            FatalIOErrorInFunction(dict)
+                << "There is no wall patch; select the patches with a"
+                << " patches entry" << nl << "Valid patch names: "
+                << flatOutput(pbm.names()) << nl
+                << exit(FatalIOError);
+        }
+    }
+
+    // Never the processor patches
+    DynamicList<label> patchIDs(selected.size());
+    label nFaces = 0;
+    for (const label patchi : selected.sortedToc())
+    {
+        if (!isA<processorPolyPatch>(pbm[patchi]))
+        {
+            patchIDs.append(patchi);
+            nFaces += pbm[patchi].size();
+        }
+    }
+
+    if (returnReduce(nFaces, sumOp<label>()) == 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "The patches selected by " << owner.c_str()
+            << ' ' << flatOutput(patchSurface::patchNames(pbm, patchIDs)) << " have no face"
+            << nl
+            << "Patches with faces: ";
+        for (label patchi = 0; patchi < pbm.nNonProcessor(); ++patchi)
+        {
+            if (returnReduce(pbm[patchi].size(), sumOp<label>()))
+            {
+                FatalIOError << pbm[patchi].name() << ' ';
+            }
+        }
+        FatalIOError << nl << exit(FatalIOError);
+    }
+
+    return labelList(std::move(patchIDs));
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::patchSurface::fieldsArePatches
+(
+    const dictionary& dict,
+    const wordList& quantities
+)
+{
+    if (dict.found("patches") || !dict.found("fields"))
+    {
+        return false;
+    }
+    if (dict.found("field"))
+    {
+        // #includeFunc patchCurvature(wall) adds field and fields
+        return true;
+    }
+
+    // #includeFunc patchCurvature(floor,bump) adds fields only: they are
+    // patches unless every one is an output quantity
+    for (const wordRe& name : dict.get<wordRes>("fields"))
+    {
+        if (name.isPattern() || !quantities.found(name))
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+
+Foam::labelList Foam::patchSurface::selectPatches
+(
+    const polyBoundaryMesh& pbm,
+    const dictionary& dict,
+    const wordList& quantities,
+    const string& owner
+)
+{
+    const bool positional = fieldsArePatches(dict, quantities);
+    OStringStream note;
+    if (positional)
+    {
+        note
+            << "(read as patches, the positional form of #includeFunc,"
+            << " since not all of its words are output quantities: "
+            << flatOutput(quantities) << ')';
+    }
+    return selectPatches
+    (
+        pbm, dict, positional ? "fields" : "patches", owner, note.str()
+    );
+}
+
+
+Foam::wordList Foam::patchSurface::patchNames
+(
+    const polyBoundaryMesh& pbm,
+    const labelUList& patchIDs
+)
+{
+    wordList names(patchIDs.size());
+    forAll(patchIDs, i)
+    {
+        names[i] = pbm[patchIDs[i]].name();
+    }
+    return names;
+}
+
+
+Foam::wordList Foam::patchSurface::patchNames() const
+{
+    return patchNames(mesh_.boundaryMesh(), patchIDs_);
+}
+
+
+void Foam::patchSurface::reportMeshAddressing() const
+{
+    if (debug)
+    {
+        const bool built =
+            returnReduce
+            (
+                mesh_.hasEdges() || mesh_.hasPointEdges(),
+                orOp<bool>()
+            );
+        Info<< "patchSurface: whole-mesh edge addressing built: "
+            << (built ? "yes" : "no") << endl;
+    }
+}
+
+
+Foam::tmp<Foam::pointField> Foam::patchSurface::points() const
+{
+    return tmp<pointField>::New(mesh_.points(), meshPoints());
+}
+
+// ************************************************************************* //
