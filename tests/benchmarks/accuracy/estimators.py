@@ -254,8 +254,10 @@ class Libcurvature(Estimator):
         if level.case is not None:
             return [self._run_case(level, work, repeat)]
         csv = os.path.join(work, "libcurvature.csv")
-        _, out = run(["surfaceCurvature", obj, *self.options, "-csv", csv],
-                     work)
+        # The printed constraint is the thesis's aggregate, which the
+        # benchmark computes for every peer (metrics.constraint_value)
+        _, out = run(["surfaceCurvature", obj, *self.options, "-csv", csv,
+                      "-aggregate", "faces"], work)
         data = read_csv(csv)
         seconds = statistics.median(
             run(["surfaceCurvature", obj, *self.options], work)[0]
