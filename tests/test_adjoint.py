@@ -170,9 +170,10 @@ def sbend(tmp_path_factory, env):
 
     differences = {}
     for name, settings in SOLVERS.items():
+        # The solvers' aggregate, the thesis's, selected by name
         _, pc = run(["patchCurvature", "-patches", settings["patches"],
-                     "-p", str(settings["p"]), "-noZero",
-                     "-noWriteFields"], fd, env)
+                     "-p", str(settings["p"]), "-aggregate", "faces",
+                     "-noZero", "-noWriteFields"], fd, env)
         values = constraint_values(pc)
         sample = 0
         result = {}
@@ -212,7 +213,7 @@ def test_confined_directions_and_values(sbend):
     assert "Found 1 adjoint solvers acting as constraints" in sbend["log"]
     for log in (sbend["log"], sbend["logParallel"]):
         fp = {m.group(1): float(m.group(2)) for m in re.finditer(
-            r"curvature objective (\w+): f_p = (\S+), bound", log)}
+            r"curvature objective (\w+): C = (\S+), bound", log)}
         assert fp["curvCons" + "Curvature"] > 0
         values = re.findall(r"curvCons" + r"Curvature : (\S+)", log)
         assert float(values[-1]) == pytest.approx(
@@ -360,7 +361,8 @@ def test_minRadius_bounds_the_largest_face(bounds):
     assert J == pytest.approx(expected, rel=1e-9)
     assert bounds["largest"] > kappa_max and J > 0
     logged = [float(m) for m in re.findall(
-        r"radiusCurvature: C = \S+, max kappa_f = (\S+)", bounds["log"])]
+        r"radiusCurvature: C = \S+, max kappa_f = ([^,\s]+)",
+        bounds["log"])]
     assert logged and logged[0] == pytest.approx(bounds["largest"],
                                                  rel=1e-12)
 

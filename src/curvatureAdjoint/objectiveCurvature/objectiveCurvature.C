@@ -228,10 +228,10 @@ Foam::objectives::objectiveCurvature::objectiveCurvature
     computeMeanFields_ = false;
 
     evaluate(false);
-    Info<< type() << " objective " << objectiveName() << ": "
-        << constraint_.aggregator().description().c_str() << " = "
+    Info<< type() << " objective " << objectiveName() << ": C = "
         << curvatureReport::fullPrecision(constraint_.value()).c_str()
-        << ", bound " << bound_ << ", "
+        << ", bound " << bound_ << " ("
+        << constraint_.aggregator().description().c_str() << "), "
         << constraint_.inclusion().nIncludedPoints() << " points and "
         << constraint_.inclusion().nIncludedFaces() << " faces included"
         << endl;

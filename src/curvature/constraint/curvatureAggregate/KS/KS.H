@@ -30,8 +30,8 @@ Description
     weighted one never exceeds M and falls short of it by at most
     ln(1/phi)/rho, phi the area fraction where kappa_f is within
     1/rho of M.  rho has the units of 1/kappa (kappa in 1/m^2: rho in m^2):
-    rho = 20/kappa_max makes C about 0.1 kappa_max below a peak that
-    covers a twentieth of the surface.
+    with rho = 20/kappa_max, C falls short of a peak that covers a
+    twentieth of the surface by at most ln(20)/20 = 0.15 kappa_max.
 
 Usage
     \verbatim
