@@ -286,6 +286,25 @@ def test_history_file(results):
     assert (rows[:, -3] == (lambdas > 0).sum(axis=1)).all()
 
 
+def test_contradicting_constraints_take_the_elastic_mode(results):
+    """x <= 1 and x >= 2 together: every subproblem after the first is
+    infeasible and takes the elastic bounds (the l1-penalised subproblem),
+    the steps stay finite, and the iterates reach (2, 0), the point of
+    least violation nearest the objective's minimum (3, 0), to 1e-8;
+    feasible subproblems (every other problem) never take them."""
+    iterates = results["iterates"]["infeasiblePair"]
+    assert all(it["elastic"][0] == 1 for it in iterates[1:])
+    assert all(np.isfinite(it["x"]).all() for it in iterates)
+    x = results["final"]["infeasiblePair"]["x"]
+    assert np.abs(x - np.array([2.0, 0.0])).max() <= KKT_TOL, x
+    for name in PROBLEMS:
+        assert all(it["elastic"][0] == 0 for it in iterates_of(results, name))
+
+
+def iterates_of(results, name):
+    return results["iterates"][name]
+
+
 @pytest.mark.parametrize("coeffs,message", [
     ("etaHesian 1;", "Unknown entry etaHesian"),
     ("etaHessian -1;", "etaHessian -1 must be > 0"),

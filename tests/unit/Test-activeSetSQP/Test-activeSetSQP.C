@@ -171,6 +171,14 @@ std::vector<problem> problems()
             },
             scalarField(5, Zero), false, 60
         },
+        // Contradicting constraints x <= 1 and x >= 2: the elastic mode;
+        // the least violation (both together: 1 on [1, 2]) nearest the
+        // objective's minimum (3, 0) is (2, 0)
+        {
+            "infeasiblePair", quadratic(vec({3, 0})),
+            {linear(vec({1, 0}), 1), linear(vec({-1, 0}), -2)},
+            vec({0, 1}), false, 40
+        },
         // Rosenbrock in the unit disk (active) and in the disk of radius 2
         // (inactive: the minimum (1, 1)), with the line search
         {"rosenbrock", rosenbrock(), {}, vec({-1.2, 1}), true, 200},
@@ -283,7 +291,8 @@ void cycle
         << " f " << p.objective.value(x)
         << " c" << row(constraintValues(p, x)).c_str()
         << " lambda" << row(method.multipliers()).c_str()
-        << " slope " << slope << " step " << step << endl;
+        << " slope " << slope << " step " << step
+        << " elastic " << label(method.elasticMode()) << endl;
 
     const scalarField applied(step*direction);
     method.updateOldCorrection(applied);

@@ -239,15 +239,19 @@ void Foam::activeSetSQP::solveSubproblem()
     // makes it cross a bound it did not see
     const bool direction = counter_ == 0 && !initialEtaSet_;
 
+    // The multipliers' bounds: none, but zero for the constraints the
+    // subproblem leaves out; and the elastic bounds, for subproblems whose
+    // linearised constraints contradict each other
     scalarField c(nConstraints);
-    scalarField upper(nConstraints);
+    scalarField upper(nConstraints, GREAT);
+    scalarField elastic(nConstraints);
     const scalar magG = sqrt(globalSum(g*g));
     forAll(a, i)
     {
         c[i] = direction ? 0 : cValues_[i];
         const scalar magA = sqrt(globalSum(a[i]*a[i]));
-        upper[i] = magA > 0 ? elasticFactor_*max(magG, SMALL)/magA : 0;
-        if (direction && cValues_[i] < 0)
+        elastic[i] = magA > 0 ? elasticFactor_*max(magG, SMALL)/magA : 0;
+        if (!(magA > 0) || (direction && cValues_[i] < 0))
         {
             upper[i] = 0;
         }
@@ -261,10 +265,12 @@ void Foam::activeSetSQP::solveSubproblem()
     }
 
     // The subproblem with the Hessian B + shift I, through its dual:
-    // 1/2 lamda^T (A W A^T) lamda - lamda^T (c - A W g), W = (B + shift I)^-1
+    // 1/2 lamda^T (A W A^T) lamda - lamda^T (c - A W g), W = (B + shift I)^-1,
+    // the multipliers bounded by bounds
     scalarField step;
     label dualSteps = 0;
-    auto solve = [&](const scalar shift)
+    scalarField rhs(nConstraints);
+    auto solve = [&](const scalar shift, const scalarField& bounds)
     {
         scalarSquareMatrix factor(Hessian_);
         for (label i = 0; i < n; ++i)
@@ -280,7 +286,6 @@ void Foam::activeSetSQP::solveSubproblem()
             Wa.set(i, new scalarField(choleskySolve(factor, a[i])));
         }
         scalarSquareMatrix AWA(nConstraints, Zero);
-        scalarField rhs(nConstraints);
         forAll(a, i)
         {
             for (label j = 0; j < nConstraints; ++j)
@@ -290,7 +295,7 @@ void Foam::activeSetSQP::solveSubproblem()
             rhs[i] = c[i] - globalSum(a[i]*Wg);
         }
 
-        dualSteps = boundedQP(AWA, rhs, upper, lamdas_);
+        dualSteps = boundedQP(AWA, rhs, bounds, lamdas_);
         step = -Wg;
         forAll(Wa, i)
         {
@@ -299,13 +304,54 @@ void Foam::activeSetSQP::solveSubproblem()
         return largestChange(step);
     };
 
-    // The trust region: no step larger than the first (Levenberg-
-    // Marquardt, Nocedal-Wright section 4.3 with the subproblem's
-    // constraints): the smallest shift that brings the step within
-    // maxStep_, to 2 %
-    shift_ = 0;
-    if (solve(0) > maxStep_ && maxStep_ > 0)
+    // The quasi-Newton step.  A feasible subproblem meets its linearised
+    // constraints but for the dual's regularisation (1e-13 of its scale:
+    // boundedQP); an infeasible one misses them by the size of the dual's
+    // right-hand side, and takes the elastic bounds: the l1-penalised
+    // subproblem
+    scalar length = solve(0, upper);
+    elasticMode_ = false;
+    forAll(a, i)
     {
+        const scalar change = globalSum(a[i]*step);
+        const scalar scale = mag(c[i]) + mag(change) + mag(rhs[i]);
+        if (upper[i] > 0 && c[i] + change > 1e-6*scale + VSMALL)
+        {
+            elasticMode_ = true;
+        }
+    }
+    scalarField bounds(elasticMode_ ? min(upper, elastic)() : upper);
+    if (elasticMode_)
+    {
+        length = solve(0, bounds);
+    }
+
+    // The trust region: no step larger than the first (Levenberg-
+    // Marquardt, Nocedal-Wright section 4.3, with the subproblem's
+    // constraints): the smallest shift that brings the step within
+    // maxStep_, to 2 %.  Its subproblems are l1-penalised with the exact
+    // penalty of the quasi-Newton step, u = (1 + meritMargin) max(its
+    // multipliers, |g|/|a_i|) (section 18.5): as the shift grows a
+    // restoration that does not fit is traded against the objective at
+    // that rate, and the multipliers stay those of the model
+    shift_ = 0;
+    if (length > maxStep_ && maxStep_ > 0)
+    {
+        if (!elasticMode_)
+        {
+            const scalar largest = lamdas_.size() ? max(lamdas_) : 0;
+            forAll(a, i)
+            {
+                const scalar magA = sqrt(globalSum(a[i]*a[i]));
+                if (upper[i] > 0 && magA > 0)
+                {
+                    bounds[i] =
+                        (1 + meritMargin_)
+                       *max(largest, max(magG, SMALL)/magA);
+                }
+            }
+        }
+
         scalar trace = 0;
         for (label i = 0; i < n; ++i)
         {
@@ -314,7 +360,11 @@ void Foam::activeSetSQP::solveSubproblem()
         const scalar scale = max(trace/n, SMALL);
         scalar lower = 0;
         scalar upperShift = 1e-6*scale;
-        while (solve(upperShift) > maxStep_ && upperShift < 1e12*scale)
+        while
+        (
+            solve(upperShift, bounds) > maxStep_
+         && upperShift < 1e12*scale
+        )
         {
             lower = upperShift;
             upperShift *= 10;
@@ -328,7 +378,7 @@ void Foam::activeSetSQP::solveSubproblem()
         {
             const scalar middle =
                 lower > 0 ? sqrt(lower*upperShift) : 0.1*upperShift;
-            if (solve(middle) > maxStep_)
+            if (solve(middle, bounds) > maxStep_)
             {
                 lower = middle;
             }
@@ -338,14 +388,11 @@ void Foam::activeSetSQP::solveSubproblem()
             }
         }
         shift_ = upperShift;
-        const scalar length = solve(shift_);
+        length = solve(shift_, bounds);
         if (length > maxStep_)
         {
-            // The restoration alone is longer than the trust region: the
-            // part of it that fits
-            Info<< type() << ": the restoration step " << length
-                << " exceeds the largest change " << maxStep_
-                << ": scaled to it" << endl;
+            // Not even the penalised steepest descent fits: the part of it
+            // that does
             step *= maxStep_/length;
         }
     }
@@ -378,7 +425,8 @@ void Foam::activeSetSQP::solveSubproblem()
         Info<< "    constraint " << i << ": c = " << cValues_[i]
             << ", linearised after the step " << predicted
             << (lamdas_[i] > 0 ? ", active" : ", inactive")
-            << (upper[i] > 0 && lamdas_[i] >= upper[i] ? " (elastic bound)" : "")
+            << (elasticMode_ ? " (elastic: the linearised constraints"
+                " contradict each other)" : "")
             << nl;
     }
     Info<< endl;
@@ -451,6 +499,7 @@ Foam::activeSetSQP::activeSetSQP(const fvMesh& mesh, const dictionary& dict)
     mu_(0),
     maxStep_(-1),
     shift_(0),
+    elasticMode_(false),
     counter_(0),
     historyFolder_
     (

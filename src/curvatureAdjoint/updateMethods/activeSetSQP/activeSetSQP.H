@@ -38,9 +38,10 @@ Description
     slackness holds to round-off (lambda_i > 0 only where c_i + a_i^T d = 0),
     and a constraint that is inactive in the subproblem has lambda_i = 0 and
     does not steer: the step, the Hessian update and the merit function are
-    those of the problem without it.  The bounds u_i = elasticFactor
-    |g|/|a_i| only bind where the linearised constraints contradict each
-    other; the step then minimises the l1-penalised subproblem
+    those of the problem without it.  The multipliers are bounded above
+    only where the linearised constraints contradict each other (the
+    subproblem's solution then violates them): with u_i = elasticFactor
+    |g|/|a_i| the step minimises the l1-penalised subproblem
     g^T d + 1/2 d^T B d + sum_i u_i max(0, c_i + a_i^T d) (the elastic mode
     of Fletcher's Sl1QP; Nocedal and Wright, Numerical Optimization, 2nd
     ed., 2006, section 18.5).
@@ -133,7 +134,7 @@ Usage
         etaHessian        | factor of the steps after the first    | no  | 1
         scaleFirstHessian | B_0 = (y^T y/y^T s) I at the first update | no | true
         dampingThreshold  | Powell's damping: s^T y >= t s^T B s   | no  | 0.2
-        elasticFactor     | u_i/(|g|/|a_i|), multipliers' bounds   | no  | 1e4
+        elasticFactor     | u_i/(|g|/|a_i|), the multipliers' bounds of an infeasible subproblem | no | 1e4
         meritMargin       | mu = (1 + margin) max lambda at least  | no  | 0.1
         maxStepRatio      | largest change of a step / the first step's (0: none) | no | 1
         activeDesignVariables | the design variables that move     | no  | all
@@ -219,6 +220,9 @@ class activeSetSQP
             //- Shift of the Hessian that kept the last step within it
             scalar shift_;
 
+            //- Whether the last subproblem took the elastic bounds
+            bool elasticMode_;
+
             //- Subproblems solved
             label counter_;
 
@@ -294,6 +298,11 @@ public:
 
         //- Subproblems solved
         label nCycles() const { return counter_; }
+
+        //- Whether the last subproblem's linearised constraints
+        //  contradicted each other (its multipliers took the elastic
+        //  bounds)
+        bool elasticMode() const { return elasticMode_; }
 };
 
 
