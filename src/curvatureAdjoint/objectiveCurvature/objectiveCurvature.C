@@ -199,7 +199,7 @@ Foam::objectives::objectiveCurvature::objectiveCurvature
 )
 :
     objectiveIncompressible(mesh, dict, adjointSolverName, primalSolverName),
-    constraint_(dict),
+    constraint_(dict, curvatureConstraint::triSurfaceDirectory(mesh.time())),
     kind_(boundKind::fixed),
     boundEntry_(0),
     maxRatio_(true),

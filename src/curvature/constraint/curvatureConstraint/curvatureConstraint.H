@@ -30,15 +30,30 @@ Description
     faces (of eq. 6.1) and points.  Its two reductions travel with the
     statistics' (localMaxima with the maxima, localSums alone).
 
+    Feature points are those on sharp edges, judged by one of:
+    - the mesh (default): an edge whose two faces' normals differ by more
+      than featureAngle (featureEdges), as snappyHexMesh's
+      resolveFeatureAngle;
+    - the geometry: the feature edges of its .eMesh files (features, as
+      surfaceFeatureExtract writes them and snappyHexMeshDict lists them),
+      a point within featureDistance times the mean length of its edges
+      (over every processor's edges) of one of them (featureEdgeDistance).
+      On a snapped wall coarser than its geometry the mesh's test takes
+      the facets for creases (the motorBike at surface level (3 4): 1857
+      of 2459 points); the geometry's edges do not (914 at 0.1).
+    Where the orientation flips (surfaceTopology::misoriented) an edge is
+    not a feature edge.
+
     One evaluation, and its collectives (pointSynchroniser counts them):
     \table
         Step                                          | Exchanges | Reductions
         per-face geometry (surfaceGeometry)           |           |
         estimator: ring sums completed (one bundle)   | 1         |
-        feature edges (featureEdges)                  | 1 (edges) |
+        features: the edges' normals (featureAngle) or the points' edge lengths (features) | 1 |
         boundary estimate, first pass, with the flags of each point's counting copy | 1 |
         boundary estimate, second pass                | 1         |
         inclusion, statistics, eq. 6.1, aggregate     |           | 4
+        the first nonManifold point, if there is one  |           | 1
     \endtable
     The flags of a point are decided once: every copy of a point computes
     them from the same completed sums, and the first pass of the boundary
@@ -60,7 +75,9 @@ Usage
     includeBoundary yes;
     polygons        validFans;
     sensitivities   no;
-    featureAngle    30;
+    featureAngle    30;     // or, from the geometry:
+    // features     (motorBike.eMesh);
+    // featureDistance 0.1;
     excludeFeatures no;
     \endverbatim
 
@@ -75,6 +92,8 @@ Usage
         polygons        | triangulation of polygons (surfaceTopology) | no | validFans
         sensitivities   | also dC/dx (the reverse sweep)      | no  | no
         featureAngle    | crease angle [deg] of a feature point (featureEdges) | no | 30
+        features        | .eMesh files of the geometry's feature edges (relative: in constant/triSurface), instead of featureAngle | no | ()
+        featureDistance | with features: tolerance, a fraction of the point's mean edge length | no | 0.1
         excludeFeatures | feature points stay out of the constraint | no | no
     \endtable
 
@@ -90,6 +109,9 @@ SourceFiles
 #include "curvatureInclusion.H"
 #include "boundaryEstimate.H"
 #include "curvatureAggregate.H"
+#include "featureEdgeDistance.H"
+#include "fileNameList.H"
+#include "Enum.H"
 #include "FixedList.H"
 #include "className.H"
 
@@ -127,6 +149,7 @@ public:
     // Defaults of the entries
 
         static constexpr scalar defaultFeatureAngle = 30;
+        static constexpr scalar defaultFeatureDistance = 0.1;
 
 
 private:
@@ -147,6 +170,15 @@ private:
 
         //- Crease angle [deg] above which points are flagged feature
         scalar featureAngle_;
+
+        //- The .eMesh files of features, as given, and their edges (none:
+        //  the featureAngle test)
+        fileNameList featureFiles_;
+        autoPtr<featureEdgeDistance> featureEdges_;
+
+        //- With features: the tolerance as a fraction of the mean edge
+        //  length
+        scalar featureDistance_;
 
         //- Feature points stay out of the constraint value
         bool excludeFeatures_;
@@ -189,12 +221,23 @@ private:
 
         FixedList<statistics, 5> statistics_;
 
+        //- The first nonManifold point in (x, y, z) order (point::max if
+        //  there is none)
+        point firstNonManifold_;
+
 
     // Private Member Functions
 
-        //- Flag the points on sharp edges (featureEdges; one edge
-        //  exchange)
-        void flagFeatures(const curvatureSurface& surface);
+        //- Flag the points on sharp edges: by the featureAngle test (one
+        //  edge exchange) or near the features' edges (one point exchange)
+        void flagFeatures
+        (
+            const curvatureSurface& surface,
+            const pointField& points
+        );
+
+        //- Read the features' files (relative names in directory)
+        void readFeatures(const dictionary& dict, const fileName& directory);
 
         //- Both passes of the boundary estimate into pointFields_; the
         //  first pass's exchange also gives every copy of a point the
@@ -204,6 +247,14 @@ private:
         //- The inclusion, eq. 6.1, the aggregate and the statistics, with
         //  their reductions batched
         void aggregate(const curvatureSurface& surface);
+
+        //- Find firstNonManifold_ (one reduction, only where the counts
+        //  say there is such a point)
+        void findFirstNonManifold
+        (
+            const curvatureSurface& surface,
+            const pointField& points
+        );
 
         //- The reverse sweep after evaluate(): the aggregate, eqs. 6.1,
         //  5.7 and 5.5 back to dC/dH and dC/dK, the boundary estimate's
@@ -221,8 +272,20 @@ public:
     // Constructors
 
         //- From the entries of the table above; a bad entry is a
-        //  FatalIOError on dict
-        explicit curvatureConstraint(const dictionary& dict);
+        //  FatalIOError on dict.  Relative names of features are in
+        //  featureDirectory (for a case: triSurfaceDirectory()).
+        explicit curvatureConstraint
+        (
+            const dictionary& dict,
+            const fileName& featureDirectory = fileName::null
+        );
+
+
+    // Static Member Functions
+
+        //- A case's constant/triSurface (where snappyHexMesh finds the
+        //  .eMesh files; the case's, not a processor directory)
+        static fileName triSurfaceDirectory(const Time& runTime);
 
 
     // Member Functions
@@ -234,6 +297,9 @@ public:
         const curvatureAggregate& aggregator() const { return *aggregate_; }
         bool includeBoundary() const { return includeBoundary_; }
         bool excludeFeatures() const { return excludeFeatures_; }
+
+        //- How feature points are found, in words (for reports)
+        string featureCriterion() const;
 
         //- The polygon treatment to build the surface with
         surfaceTopology::polygonTreatment polygons() const
@@ -265,6 +331,11 @@ public:
 
         //- What enters the constraint, and the counts
         const curvatureInclusion& inclusion() const { return inclusion_; }
+
+        //- The first point flagged nonManifold in the order of x, then y,
+        //  then z, over all processors (point::max where there is none):
+        //  where the warning points a user to
+        const point& firstNonManifold() const { return firstNonManifold_; }
 
         const surfaceGeometry& geometry() const { return geometry_; }
 

@@ -53,6 +53,7 @@ Foam::functionObjects::patchCurvature::patchCurvature
     writeFields_(true),
     writeVtk_(false),
     warned_(false),
+    warnedReplacing_(false),
     nEvaluations_(0)
 {
     read(dict);
@@ -76,7 +77,13 @@ bool Foam::functionObjects::patchCurvature::read(const dictionary& dict)
     writeFile::read(dict);
 
     // Checks scheme, p, aggregate, ...; no results until the next execute
-    constraint_.reset(new curvatureConstraint(dict));
+    constraint_.reset
+    (
+        new curvatureConstraint
+        (
+            dict, curvatureConstraint::triSurfaceDirectory(time_)
+        )
+    );
     nEvaluations_ = 0;
 
     // The rest of the entries are the function object base classes' (the
@@ -106,9 +113,15 @@ bool Foam::functionObjects::patchCurvature::read(const dictionary& dict)
             dict.getOrDefault<word>("result", name()),
             patchSurface::fieldsArePatches(dict, curvatureQuantity::names())
           ? curvatureQuantity::defaults()
-          : curvatureQuantity::select(dict, "fields")
+          : curvatureQuantity::select(dict, "fields"),
+            curvatureReport::configuration
+            (
+                *constraint_,
+                patchSurface::patchNames(mesh_.boundaryMesh(), patchIDs_)
+            )
         )
     );
+    warnedReplacing_ = false;
 
     writeFields_ = curvatureEntries::getSwitch(dict, "writeFields", true);
     writeVtk_ = curvatureEntries::getSwitch(dict, "writeVtk", false);
@@ -192,6 +205,33 @@ bool Foam::functionObjects::patchCurvature::write()
     {
         // Nothing evaluated since the last read or topology change
         execute();
+    }
+
+    if (writeFields_ && !warnedReplacing_)
+    {
+        word fieldName;
+        const string other(fields_->replacedConfiguration(fieldName));
+        if (!other.empty())
+        {
+            warnedReplacing_ = true;
+            WarningInFunction
+                << type() << ' ' << name() << " at time "
+                << time_.timeName() << ": replacing the fields "
+                << fields_->name(fields_->quantities().first()) << ", ... in "
+                << time_.timeName() << ", which another configuration wrote"
+                << " (" << fieldName << " has the note: " << other.c_str()
+                << "); these are of: "
+                << curvatureReport::configuration
+                   (
+                       *constraint_,
+                       patchSurface::patchNames
+                       (
+                           mesh_.boundaryMesh(), patchIDs_
+                       )
+                   ).c_str()
+                << ".  To keep both, give this one another result"
+                << " (the utility: -result <name>).  Not repeated." << endl;
+        }
     }
 
     if (writeFields_)

@@ -12,6 +12,8 @@ License
 #include "curvatureConstraint.H"
 #include "curvatureQuantity.H"
 #include "surfaceTopology.H"
+#include "stringOps.H"
+#include "fileNameList.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -98,6 +100,22 @@ void Foam::curvatureOptions::addOptions()
         "Crease angle that flags a point as on a sharp edge (default "
       + Foam::name(curvatureConstraint::defaultFeatureAngle) + ')'
     );
+    argList::addOption
+    (
+        "features",
+        "list",
+        "Feature points from the geometry's edges instead of -featureAngle:"
+        " .eMesh files, e.g. '(motorBike.eMesh)' (relative names in"
+        " constant/triSurface of a case)"
+    );
+    argList::addOption
+    (
+        "featureDistance",
+        "fraction",
+        "With -features: the tolerance, a fraction of the point's mean edge"
+        " length (default "
+      + Foam::name(curvatureConstraint::defaultFeatureDistance) + ')'
+    );
     argList::addBoolOption
     (
         "sensitivities",
@@ -134,7 +152,7 @@ void Foam::curvatureOptions::addEntries
             dict.add(option, args.get<word>(option));
         }
     }
-    for (const char* option : {"p", "featureAngle", "rho"})
+    for (const char* option : {"p", "featureAngle", "featureDistance", "rho"})
     {
         if (args.found(option))
         {
@@ -156,6 +174,20 @@ void Foam::curvatureOptions::addEntries
     if (args.found("fields"))
     {
         dict.add("fields", args.getList<word>("fields"));
+    }
+    if (args.found("features"))
+    {
+        // File names with '/' need no quotes: '(a/b.eMesh c.eMesh)'
+        fileNameList files;
+        for
+        (
+            const auto& part
+          : stringOps::splitAny(args["features"], "() \t\n\"")
+        )
+        {
+            files.append(fileName(part.str()));
+        }
+        dict.add("features", files);
     }
 }
 

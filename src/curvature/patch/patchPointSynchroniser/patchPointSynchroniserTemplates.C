@@ -46,6 +46,57 @@ void Foam::patchPointSynchroniser::combineCopies
     {
         values[c.local[i]] = cppValues[c.shared[i]];
     }
+
+    // Across cyclicAMI seams, after the processors
+    if (!seams_.empty(edges))
+    {
+        const labelList& seamItems = seams_.items(edges).local;
+        labelList seamValues(labelUIndList(values, seamItems));
+        seams_.combinePartners
+        (
+            edges, seamValues, cop, [](const tensor&, label&) {}
+        );
+        forAll(seamItems, i)
+        {
+            values[seamItems[i]] = seamValues[i];
+        }
+    }
+}
+
+
+template<class Type, class CombineOp, class TransformOp>
+void Foam::patchPointSynchroniser::combineTransformedCopies
+(
+    List<Type>& values,
+    const CombineOp& cop,
+    const TransformOp& transformOp,
+    const Type& nullValue
+) const
+{
+    countPointExchange();
+    const coupling c(couplingOf(false));
+
+    List<Type> cppValues(c.nShared, nullValue);
+    forAll(c.local, i)
+    {
+        cppValues[c.shared[i]] = values[c.local[i]];
+    }
+
+    globalMeshData::syncData
+    (
+        cppValues,
+        c.slaves,
+        c.transformedSlaves,
+        c.slavesMap,
+        mesh_.globalData().globalTransforms(),
+        cop,
+        transformOp
+    );
+
+    forAll(c.local, i)
+    {
+        values[c.local[i]] = cppValues[c.shared[i]];
+    }
 }
 
 // ************************************************************************* //

@@ -7,7 +7,7 @@ License
 
 #include "surfaceTopology.H"
 #include "curvatureFlags.H"
-#include "EdgeMap.H"
+#include "SubList.H"
 #include "DynamicList.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -164,39 +164,87 @@ void Foam::surfaceTopology::addCentreTriangles
 
 void Foam::surfaceTopology::findEdges()
 {
-    EdgeMap<label> edgeIndex(2*faces_.size());
-    DynamicList<edge> edges(2*faces_.size());
-    faceEdges_.setSize(faces_.size());
+    // Each side (a, b), a != b, filed under its smaller point (compressed
+    // rows: no hashing, no allocation per edge), then numbered in the order
+    // of that point and, within it, of the side's first appearance
+    labelList nSides(nPoints_ + 1, Zero);
+    for (const face& f : faces_)
+    {
+        forAll(f, i)
+        {
+            const label a = f[i];
+            const label b = f.nextLabel(i);
+            if (a != b)
+            {
+                ++nSides[min(a, b) + 1];
+            }
+        }
+    }
+    for (label pointi = 0; pointi < nPoints_; ++pointi)
+    {
+        nSides[pointi + 1] += nSides[pointi];
+    }
+    labelList otherPoint(nSides[nPoints_]);
+    labelList sideOf(nSides[nPoints_]);
+    labelList fill(SubList<label>(nSides, nPoints_));
 
+    faceEdges_.setSize(faces_.size());
+    label nAllSides = 0;
     forAll(faces_, facei)
     {
         const face& f = faces_[facei];
         labelList& sides = faceEdges_[facei];
         sides.setSize(f.size());
         sides = -1;
-
         forAll(f, i)
         {
-            const edge e(f[i], f.nextLabel(i));
-            if (e.first() == e.second())
+            const label a = f[i];
+            const label b = f.nextLabel(i);
+            if (a != b)
             {
-                continue;
+                const label slot = fill[min(a, b)]++;
+                otherPoint[slot] = max(a, b);
+                sideOf[slot] = nAllSides + i;
             }
+        }
+        nAllSides += f.size();
+    }
 
-            auto iter = edgeIndex.cfind(e);
-            if (iter.found())
+    // The edge of every side, by its global side index
+    labelList sideEdge(nAllSides, -1);
+    DynamicList<edge> edges(nSides[nPoints_]/2 + 1);
+    for (label a = 0; a < nPoints_; ++a)
+    {
+        for (label s = nSides[a]; s < nSides[a + 1]; ++s)
+        {
+            label edgei = -1;
+            for (label t = nSides[a]; t < s; ++t)
             {
-                sides[i] = *iter;
+                if (otherPoint[t] == otherPoint[s])
+                {
+                    edgei = sideEdge[sideOf[t]];
+                    break;
+                }
             }
-            else
+            if (edgei < 0)
             {
-                sides[i] = edges.size();
-                edgeIndex.insert(e, edges.size());
-                edges.append(e);
+                edgei = edges.size();
+                edges.append(edge(a, otherPoint[s]));
             }
+            sideEdge[sideOf[s]] = edgei;
         }
     }
 
+    nAllSides = 0;
+    forAll(faces_, facei)
+    {
+        labelList& sides = faceEdges_[facei];
+        forAll(sides, i)
+        {
+            sides[i] = sideEdge[nAllSides + i];
+        }
+        nAllSides += sides.size();
+    }
     edges_.transfer(edges);
 }
 
@@ -205,10 +253,13 @@ void Foam::surfaceTopology::countEdges()
 {
     edgeFaceCount_.setSize(edges_.size());
     edgeFaceCount_ = 0;
+    edgeDirectionSum_.setSize(edges_.size());
+    edgeDirectionSum_ = 0;
 
     forAll(faceEdges_, facei)
     {
         // A face counts once on an edge even if it runs along it twice
+        const face& f = faces_[facei];
         const labelList& sides = faceEdges_[facei];
         forAll(sides, i)
         {
@@ -216,6 +267,8 @@ void Foam::surfaceTopology::countEdges()
             if (edgei >= 0 && !SubList<label>(sides, i).found(edgei))
             {
                 ++edgeFaceCount_[edgei];
+                edgeDirectionSum_[edgei] +=
+                    (f[i] == edges_[edgei].first()) ? 1 : -1;
             }
         }
     }
@@ -414,7 +467,119 @@ void Foam::surfaceTopology::setGlobalCounts
     {
         valence_ = valence;
     }
+    deriveFlags();
+}
 
+
+Foam::label Foam::surfaceTopology::nFans
+(
+    const UList<labelPair>& corners,
+    DynamicList<label>& neighbours,
+    DynamicList<label>& parent
+)
+{
+    // Union-find over the neighbours (any labels), each corner joining its
+    // two; a point has few neighbours, so they are found by a linear
+    // search rather than hashed
+    neighbours.clear();
+    parent.clear();
+    const auto nodeOf = [&](const label neighbour)
+    {
+        label i = neighbours.find(neighbour);
+        if (i < 0)
+        {
+            i = neighbours.size();
+            neighbours.append(neighbour);
+            parent.append(i);
+        }
+        return i;
+    };
+    const auto root = [&](label i)
+    {
+        while (parent[i] != i)
+        {
+            i = parent[i] = parent[parent[i]];
+        }
+        return i;
+    };
+
+    label nJoined = 0;
+    for (const labelPair& corner : corners)
+    {
+        const label a = root(nodeOf(corner.first()));
+        const label b = root(nodeOf(corner.second()));
+        if (a != b)
+        {
+            parent[max(a, b)] = min(a, b);
+            ++nJoined;
+        }
+    }
+    return neighbours.size() - nJoined;
+}
+
+
+void Foam::surfaceTopology::pointLinks
+(
+    labelList& starts,
+    List<labelPair>& corners
+) const
+{
+    starts.setSize(nPoints_ + 1);
+    starts = 0;
+    for (const face& f : faces_)
+    {
+        forAll(f, i)
+        {
+            if (f.prevLabel(i) != f[i] && f.nextLabel(i) != f[i])
+            {
+                ++starts[f[i] + 1];
+            }
+        }
+    }
+    for (label pointi = 0; pointi < nPoints_; ++pointi)
+    {
+        starts[pointi + 1] += starts[pointi];
+    }
+    corners.setSize(starts.last());
+    labelList next(SubList<label>(starts, nPoints_));
+    for (const face& f : faces_)
+    {
+        forAll(f, i)
+        {
+            const label prev = f.prevLabel(i);
+            const label after = f.nextLabel(i);
+            if (prev != f[i] && after != f[i])
+            {
+                corners[next[f[i]]++] = labelPair(prev, after);
+            }
+        }
+    }
+}
+
+
+Foam::label Foam::surfaceTopology::nFans(const UList<labelPair>& link)
+{
+    DynamicList<label> neighbours(2*link.size());
+    DynamicList<label> parent(2*link.size());
+    return nFans(link, neighbours, parent);
+}
+
+
+void Foam::surfaceTopology::setMultipleFans(const boolUList& multipleFans)
+{
+    multipleFans_ = multipleFans;
+    forAll(multipleFans_, pointi)
+    {
+        if (multipleFans_[pointi])
+        {
+            pointFlags_[pointi] |= curvatureFlags::nonManifold;
+        }
+    }
+}
+
+
+void Foam::surfaceTopology::deriveFlags()
+{
     pointFlags_.setSize(nPoints_);
     pointFlags_ = 0;
 
@@ -429,6 +594,10 @@ void Foam::surfaceTopology::setGlobalCounts
         else if (edgeFaceCount_[edgei] > 2)
         {
             flag = curvatureFlags::nonManifold;
+        }
+        else if (misoriented(edgei))
+        {
+            flag = curvatureFlags::misoriented;
         }
         pointFlags_[e.first()] |= flag;
         pointFlags_[e.second()] |= flag;
@@ -453,6 +622,14 @@ void Foam::surfaceTopology::setGlobalCounts
             {
                 pointFlags_[pointi] &= ~curvatureFlags::isolated;
             }
+        }
+    }
+
+    forAll(multipleFans_, pointi)
+    {
+        if (multipleFans_[pointi])
+        {
+            pointFlags_[pointi] |= curvatureFlags::nonManifold;
         }
     }
 
