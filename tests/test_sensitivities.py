@@ -249,7 +249,8 @@ def check_case_gradient(case, env, patches, candidates, n_points=3,
                         seed=5, options=(), step=STEP):
     """The pointSensitivity of patchCurvature at time 0 against central
     differences of its .dat constraint over moved copies of the mesh (one
-    time directory each, one run of the utility)."""
+    time directory each, one run of the utility); options are added to
+    both runs."""
     from foamcase import dat_file, read_dat
     options = list(options)
     run(["patchCurvature", "-patches", patches, "-sensitivities"] + options,

@@ -115,9 +115,7 @@ Foam::string Foam::curvatureReport::configuration
     OStringStream os;
     os  << "patches " << patches.c_str()
         << ", " << c.estimator().description().c_str()
-        << ", p " << c.p()
-        << ", aggregate "
-        << curvatureConstraint::aggregateTypeNames[c.aggregate()]
+        << ", aggregate " << c.aggregator().description().c_str()
         << ", includeBoundary " << Switch(c.includeBoundary())
         << ", polygons "
         << surfaceTopology::polygonTreatmentNames[c.polygons()]
