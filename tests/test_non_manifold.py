@@ -65,6 +65,9 @@ def touching_spheres(vertex, apart=False):
                                       for f in one.faces])
 
 
+THESIS_AGGREGATE = ("-aggregate", "faces")
+
+
 def test_touching_spheres(surface_curvature, tmp_path):
     """The common vertex (valence 6) is flagged nonManifold, its K and
     total curvature stay what they are (-39.9, 79.8, as the issue
@@ -77,7 +80,8 @@ def test_touching_spheres(surface_curvature, tmp_path):
     assert len(mesh.points) == 2 * 162 - 1
     path = os.path.join(str(tmp_path), "touching.obj")
     mesh.write_obj(path)
-    code, out, csv = surface_curvature(path)
+    # The thesis's aggregate, by name: the issue's numbers are its
+    code, out, csv = surface_curvature(path, *THESIS_AGGREGATE)
     assert code == 0, out
     assert csv["flags"][vertex].astype(int) & NON_MANIFOLD
     assert flagged_counts(out)["nonManifold"] == 1
@@ -91,7 +95,7 @@ def test_touching_spheres(surface_curvature, tmp_path):
 
     apart_path = os.path.join(str(tmp_path), "apart.obj")
     touching_spheres(vertex, apart=True).write_obj(apart_path)
-    _, apart_out, _ = surface_curvature(apart_path)
+    _, apart_out, _ = surface_curvature(apart_path, *THESIS_AGGREGATE)
     assert constraint_value(apart_out) == pytest.approx(0.02713, abs=1e-5)
     assert constraint_value(out) == pytest.approx(
         constraint_value(apart_out), rel=1e-5)

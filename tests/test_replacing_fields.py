@@ -69,7 +69,8 @@ def test_run_writes_its_configuration(pitzDaily):
     lower = note(field(pitzDaily, "patchCurvature(lowerWall):pointH"))
     assert both.startswith("patches 2(upperWall lowerWall), cotangent")
     assert lower.startswith("patches 1(lowerWall), cotangent")
-    for words in ("area scheme SGAC", "p 3", "aggregate faces",
+    for words in ("area scheme SGAC",
+                  "aggregate area-weighted L^3 mean over faces",
                   "featureAngle 30"):
         assert words in both and words in lower
 
