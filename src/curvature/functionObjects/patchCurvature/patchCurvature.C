@@ -169,8 +169,7 @@ bool Foam::functionObjects::patchCurvature::execute()
     Log << type() << ' ' << name() << " execute:" << nl
         << "    constraint value = "
         << curvatureReport::fullPrecision(c.value()).c_str()
-        << "  (p = " << c.p() << ", "
-        << curvatureConstraint::aggregateTypeNames[c.aggregate()] << ", "
+        << "  (" << c.aggregator().description().c_str() << ", "
         << inclusion.nIncludedPoints() << " points, "
         << inclusion.nIncludedFaces() << " faces included";
     if (inclusion.nExcludedPoints())
