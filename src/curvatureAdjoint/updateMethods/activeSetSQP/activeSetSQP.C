@@ -329,28 +329,16 @@ void Foam::activeSetSQP::solveSubproblem()
     // The trust region: no step larger than the first (Levenberg-
     // Marquardt, Nocedal-Wright section 4.3, with the subproblem's
     // constraints): the smallest shift that brings the step within
-    // maxStep_, to 2 %.  Its subproblems are l1-penalised with the exact
-    // penalty of the quasi-Newton step, u = (1 + meritMargin) max(its
-    // multipliers, |g|/|a_i|) (section 18.5): as the shift grows a
-    // restoration that does not fit is traded against the objective at
-    // that rate, and the multipliers stay those of the model
+    // maxStep_, to 2 %.  Its subproblems are elastic (the multipliers
+    // bounded by u_i = elasticFactor |g|/|a_i|): as the shift grows, a
+    // restoration needs ever larger multipliers to fit, and a bound of the
+    // order of the quasi-Newton step's multipliers stalls it short of the
+    // bound (measured on the sbend, bound below the start: 1.4 % over it
+    // after six cycles, against held within 1.3 % from cycle 4 with u_i)
     shift_ = 0;
     if (length > maxStep_ && maxStep_ > 0)
     {
-        if (!elasticMode_)
-        {
-            const scalar largest = lamdas_.size() ? max(lamdas_) : 0;
-            forAll(a, i)
-            {
-                const scalar magA = sqrt(globalSum(a[i]*a[i]));
-                if (upper[i] > 0 && magA > 0)
-                {
-                    bounds[i] =
-                        (1 + meritMargin_)
-                       *max(largest, max(magG, SMALL)/magA);
-                }
-            }
-        }
+        bounds = min(upper, elastic);
 
         scalar trace = 0;
         for (label i = 0; i < n; ++i)

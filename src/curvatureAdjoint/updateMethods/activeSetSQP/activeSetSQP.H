@@ -40,8 +40,9 @@ Description
     does not steer: the step, the Hessian update and the merit function are
     those of the problem without it.  The multipliers are bounded above
     only where the linearised constraints contradict each other (the
-    subproblem's solution then violates them): with u_i = elasticFactor
-    |g|/|a_i| the step minimises the l1-penalised subproblem
+    subproblem's solution then violates them) and in the trust region's
+    shifted subproblems: with u_i = elasticFactor |g|/|a_i| the step
+    minimises the l1-penalised subproblem
     g^T d + 1/2 d^T B d + sum_i u_i max(0, c_i + a_i^T d) (the elastic mode
     of Fletcher's Sl1QP; Nocedal and Wright, Numerical Optimization, 2nd
     ed., 2006, section 18.5).
