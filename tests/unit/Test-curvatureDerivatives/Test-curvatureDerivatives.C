@@ -13,9 +13,11 @@ Description
     scheme's fractions (acute, obtuse, inside SGAC's band), the element
     kernel, the per-point adjoints (eqs. 2.38, 3.7, the unit normal, eqs.
     5.5/5.7), the p-norm, eq. 6.1, the face values and areas, the virtual
-    centres' prolongation and restriction, the validFans weights and the
+    centres' prolongation and restriction, the validFans weights, the
     section sums; consistentGAC inside and beyond its blend, and its
-    derivative on both sides of 90 degrees.
+    derivative on both sides of 90 degrees; every aggregate's derivatives
+    with respect to the face and point values and areas
+    (curvatureAggregate).
 
     Prints one line per check and closes with "N passed, M failed"; exits
     non-zero if any check failed.  Tolerance: |analytic - FD| <= 1e-6 times
@@ -29,6 +31,7 @@ Description
 #include "cotangentElement.H"
 #include "principalCurvatures.H"
 #include "pNormAggregate.H"
+#include "curvatureAggregate.H"
 #include "faceInterpolation.H"
 #include "fanWeights.H"
 #include "sectionCurvature.H"
@@ -1013,6 +1016,91 @@ int main(int argc, char *argv[])
             analytic[12 + i] = dK[i];
         }
         check("boundary estimate, both passes", analytic, gradientFD(C, x));
+    }
+
+    // Every aggregate: dC/d(face values, face areas, point values, point
+    // areas) on random samples, one face and one point left out; the face
+    // areas also enter eq. 6.1's total (of the faces aggregate)
+    {
+        Random rnd(17);
+        const label nFaces = 7;
+        const label nPoints = 6;
+        scalarList x(2*nFaces + 2*nPoints);
+        forAll(x, i)
+        {
+            x[i] = 0.2 + rnd.sample01<scalar>();
+        }
+        boolList facesIn(nFaces, true);
+        boolList pointsIn(nPoints, true);
+        facesIn[2] = false;
+        pointsIn[4] = false;
+        const pointSynchroniser serial(nPoints);
+
+        for (const word& name : curvatureAggregate::names())
+        {
+            dictionary dict;
+            dict.add("aggregate", name);
+            dict.add("p", 3.5);
+            dict.add("rho", 2.0);
+            autoPtr<curvatureAggregate> aggregate
+            (
+                curvatureAggregate::New(dict)
+            );
+
+            // The samples of y: face values, face areas, point values,
+            // point areas
+            auto part = [&](const scalarList& y, const label k)
+            {
+                const label n = k < 2 ? nFaces : nPoints;
+                const label start = k < 2 ? k*nFaces : 2*nFaces + (k - 2)*n;
+                return scalarField(SubList<scalar>(y, n, start));
+            };
+            scalarList maxima, sums;
+            auto valueOf = [&](const scalarList& y)
+            {
+                const scalarField faceValues(part(y, 0));
+                const scalarField faceAreas(part(y, 1));
+                const scalarField pointValues(part(y, 2));
+                const scalarField pointAreas(part(y, 3));
+                return aggregate->evaluate
+                (
+                    {faceValues, faceAreas, facesIn, sum(faceAreas)},
+                    {pointValues, pointAreas, pointsIn, 0},
+                    serial,
+                    maxima,
+                    sums
+                );
+            };
+
+            const scalar value = valueOf(x);
+            const scalarField faceValues(part(x, 0));
+            const scalarField faceAreas(part(x, 1));
+            const scalarField pointValues(part(x, 2));
+            const scalarField pointAreas(part(x, 3));
+            curvatureAggregate::adjoints dC;
+            aggregate->gradient
+            (
+                {faceValues, faceAreas, facesIn, sum(faceAreas)},
+                {pointValues, pointAreas, pointsIn, 0},
+                maxima,
+                sums,
+                value,
+                serial,
+                dC
+            );
+            scalarList analytic(x.size());
+            forAll(dC.faceValues, i)
+            {
+                analytic[i] = dC.faceValues[i];
+                analytic[nFaces + i] = dC.faceAreas[i];
+            }
+            forAll(dC.pointValues, i)
+            {
+                analytic[2*nFaces + i] = dC.pointValues[i];
+                analytic[2*nFaces + nPoints + i] = dC.pointAreas[i];
+            }
+            check("aggregate " + name, analytic, gradientFD(valueOf, x));
+        }
     }
 
     Info<< nl << nPassed << " passed, " << nFailed << " failed" << endl;

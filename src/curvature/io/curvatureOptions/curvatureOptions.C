@@ -6,6 +6,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "curvatureOptions.H"
+#include "curvatureAggregate.H"
 #include "IStringStream.H"
 #include "areaScheme.H"
 #include "cotangent.H"
@@ -70,20 +71,17 @@ void Foam::curvatureOptions::addOptions()
     (
         "p",
         "value",
-        "p-norm exponent > 0 (default "
-      + Foam::name(curvatureConstraint::defaultP) + ')'
+        "Exponent > 0 of the mean, pointMean, faces and points aggregates"
+        " (default 3)"
     );
     argList::addOption
     (
         "aggregate",
-        "faces|points",
-        "What the p-norm runs over (default "
-      + curvatureConstraint::aggregateTypeNames
-        [
-            curvatureConstraint::defaultAggregate
-        ]
-      + ')'
+        "name",
+        "The constraint value: " + spaced(curvatureAggregate::names())
+      + " (default " + curvatureAggregate::defaultType + ')'
     );
+    argList::addOption("rho", "value", "Sharpness of the KS aggregate");
     argList::addOption
     (
         "polygons",
@@ -162,7 +160,7 @@ void Foam::curvatureOptions::addEntries
             dict.add(option, args.get<word>(option));
         }
     }
-    for (const char* option : {"p", "featureAngle", "featureDistance"})
+    for (const char* option : {"p", "featureAngle", "featureDistance", "rho"})
     {
         if (args.found(option))
         {

@@ -115,9 +115,7 @@ Foam::string Foam::curvatureReport::configuration
     OStringStream os;
     os  << "patches " << patches.c_str()
         << ", " << c.estimator().description().c_str()
-        << ", p " << c.p()
-        << ", aggregate "
-        << curvatureConstraint::aggregateTypeNames[c.aggregate()]
+        << ", aggregate " << c.aggregator().description().c_str()
         << ", includeBoundary " << Switch(c.includeBoundary())
         << ", polygons "
         << surfaceTopology::polygonTreatmentNames[c.polygons()]
@@ -135,13 +133,9 @@ void Foam::curvatureReport::writeDatHeader
     const UList<word>& patchNames
 )
 {
-    file.writeHeader(os, "Patch curvature and the p-norm constraint value");
+    file.writeHeader(os, "Patch curvature and the constraint value");
     file.writeHeaderValue(os, "Patches", flatOutput(patchNames));
-    file.writeHeaderValue(os, "p", c.p());
-    file.writeHeaderValue
-    (
-        os, "aggregate", curvatureConstraint::aggregateTypeNames[c.aggregate()]
-    );
+    file.writeHeaderValue(os, "aggregate", c.aggregator().description());
     file.writeHeaderValue(os, "includeBoundary", Switch(c.includeBoundary()));
     file.writeHeaderValue
     (
@@ -226,9 +220,8 @@ void Foam::curvatureReport::printSummary
             << setw(16) << s.max << setw(16) << s.mean << nl;
     }
 
-    os  << nl << "Constraint value (p-norm, p = " << constraint.p()
-        << ", over "
-        << curvatureConstraint::aggregateTypeNames[constraint.aggregate()]
+    os  << nl << "Constraint value ("
+        << constraint.aggregator().description().c_str()
         << "): " << fullPrecision(constraint.value()).c_str() << nl;
 
     const string warning
