@@ -2,7 +2,7 @@
 """The blended estimator (estimator blended: per point w H_fit + (1 - w)
 H_cot, K likewise, the cotangent with the Voronoi areas; w a C1 function
 of the ring's non-smooth asymmetry, the fit's anisotropy and the
-resolution, blended.H) on
+resolution, blendedCurvature.H) on
 analytic surfaces, against its two parts, its dC/dx against finite
 differences, its coefficients, and serial = mpirun -np 2.
 

@@ -10,7 +10,7 @@ License
     either version 3 of the License, or (at your option) any later version.
 
 Class
-    Foam::curvatureEstimators::blended
+    Foam::curvatureEstimators::blendedCurvature
 
 Description
     Per point, the blend of the jet fits (fitted) and the cotangent
@@ -102,12 +102,12 @@ Usage
     \endtable
 
 SourceFiles
-    blended.C
+    blendedCurvature.C
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef curvatureEstimators_blended_H
-#define curvatureEstimators_blended_H
+#ifndef curvatureEstimators_blendedCurvature_H
+#define curvatureEstimators_blendedCurvature_H
 
 #include "fitted.H"
 #include "cotangent.H"
@@ -120,10 +120,10 @@ namespace curvatureEstimators
 {
 
 /*---------------------------------------------------------------------------*\
-                           Class blended Declaration
+                      Class blendedCurvature Declaration
 \*---------------------------------------------------------------------------*/
 
-class blended
+class blendedCurvature
 :
     public curvatureEstimator
 {
@@ -247,7 +247,7 @@ public:
 
     // Constructors
 
-        explicit blended(const dictionary& dict);
+        explicit blendedCurvature(const dictionary& dict);
 
 
     // Member Functions

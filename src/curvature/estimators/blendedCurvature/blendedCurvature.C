@@ -5,7 +5,7 @@ License
     SPDX-License-Identifier: GPL-3.0-or-later
 \*---------------------------------------------------------------------------*/
 
-#include "blended.H"
+#include "blendedCurvature.H"
 #include "fanWeights.H"
 #include "jetFit.H"
 #include "curvatureEntries.H"
@@ -18,19 +18,19 @@ namespace Foam
 {
 namespace curvatureEstimators
 {
-    defineTypeNameAndDebug(blended, 0);
-    addToRunTimeSelectionTable(curvatureEstimator, blended, dictionary);
+    defineTypeNameAndDebug(blendedCurvature, 0);
+    addToRunTimeSelectionTable(curvatureEstimator, blendedCurvature, dictionary);
 }
 }
 
-const Foam::scalar Foam::curvatureEstimators::blended::flatness = 1e-4;
+const Foam::scalar Foam::curvatureEstimators::blendedCurvature::flatness = 1e-4;
 const Foam::scalar
-    Foam::curvatureEstimators::blended::resolutionFloor = 1e-12;
+    Foam::curvatureEstimators::blendedCurvature::resolutionFloor = 1e-12;
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::dictionary Foam::curvatureEstimators::blended::checkedCoeffs
+Foam::dictionary Foam::curvatureEstimators::blendedCurvature::checkedCoeffs
 (
     const dictionary& dict
 )
@@ -54,7 +54,7 @@ Foam::dictionary Foam::curvatureEstimators::blended::checkedCoeffs
 }
 
 
-Foam::dictionary Foam::curvatureEstimators::blended::fittedDict
+Foam::dictionary Foam::curvatureEstimators::blendedCurvature::fittedDict
 (
     const dictionary& coeffs
 )
@@ -73,7 +73,7 @@ Foam::dictionary Foam::curvatureEstimators::blended::fittedDict
 }
 
 
-Foam::dictionary Foam::curvatureEstimators::blended::cotangentDict
+Foam::dictionary Foam::curvatureEstimators::blendedCurvature::cotangentDict
 (
     const dictionary& coeffs
 )
@@ -85,7 +85,7 @@ Foam::dictionary Foam::curvatureEstimators::blended::cotangentDict
 }
 
 
-Foam::scalar Foam::curvatureEstimators::blended::lattice
+Foam::scalar Foam::curvatureEstimators::blendedCurvature::lattice
 (
     const label n1,
     const label n2
@@ -104,7 +104,7 @@ Foam::scalar Foam::curvatureEstimators::blended::lattice
 }
 
 
-Foam::scalar Foam::curvatureEstimators::blended::weight
+Foam::scalar Foam::curvatureEstimators::blendedCurvature::weight
 (
     const scalar r,
     scalar& dwdr
@@ -118,7 +118,7 @@ Foam::scalar Foam::curvatureEstimators::blended::weight
 }
 
 
-bool Foam::curvatureEstimators::blended::indicator
+bool Foam::curvatureEstimators::blendedCurvature::indicator
 (
     const label pointi,
     const vector& normal,
@@ -232,7 +232,10 @@ bool Foam::curvatureEstimators::blended::indicator
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::curvatureEstimators::blended::blended(const dictionary& dict)
+Foam::curvatureEstimators::blendedCurvature::blendedCurvature
+(
+    const dictionary& dict
+)
 :
     curvatureEstimator(dict),
     coeffs_(checkedCoeffs(dict)),
@@ -253,13 +256,13 @@ Foam::curvatureEstimators::blended::blended(const dictionary& dict)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::wordList Foam::curvatureEstimators::blended::keywords() const
+Foam::wordList Foam::curvatureEstimators::blendedCurvature::keywords() const
 {
     return wordList({"estimator", typeName + "Coeffs"});
 }
 
 
-Foam::string Foam::curvatureEstimators::blended::description() const
+Foam::string Foam::curvatureEstimators::blendedCurvature::description() const
 {
     return
         "blend of " + fit_.description() + " and "
@@ -268,7 +271,7 @@ Foam::string Foam::curvatureEstimators::blended::description() const
 }
 
 
-void Foam::curvatureEstimators::blended::accumulate
+void Foam::curvatureEstimators::blendedCurvature::accumulate
 (
     const curvatureSurface& surface,
     const surfaceGeometry& geometry,
@@ -289,7 +292,7 @@ void Foam::curvatureEstimators::blended::accumulate
 }
 
 
-void Foam::curvatureEstimators::blended::curvatures
+void Foam::curvatureEstimators::blendedCurvature::curvatures
 (
     const boolList& wanted,
     scalarField& H,
@@ -341,7 +344,7 @@ void Foam::curvatureEstimators::blended::curvatures
 }
 
 
-void Foam::curvatureEstimators::blended::curvaturesAdjoint
+void Foam::curvatureEstimators::blendedCurvature::curvaturesAdjoint
 (
     const boolList& wanted,
     const scalarField& dCdH,
@@ -413,7 +416,7 @@ void Foam::curvatureEstimators::blended::curvaturesAdjoint
 }
 
 
-void Foam::curvatureEstimators::blended::accumulateAdjoint
+void Foam::curvatureEstimators::blendedCurvature::accumulateAdjoint
 (
     const curvatureSurface& surface,
     const surfaceGeometry& geometry,
