@@ -129,14 +129,14 @@ mergeTol        0;
     return case
 
 
-def extruded_case(root, name, mesh, env, functions=""):
+def extruded_case(root, name, mesh, env, functions="", timeout=TIMEOUT):
     """make_case, then extrudeMesh."""
     case = make_case(root, name, mesh, functions)
-    run(["extrudeMesh"], case, env)
+    run(["extrudeMesh"], case, env, timeout=timeout)
     return case
 
 
-def decompose(case, n, env):
+def decompose(case, n, env, timeout=TIMEOUT):
     """decomposePar with the simple method into n pieces along x."""
     write_dict(os.path.join(case, "system", "decomposeParDict"),
                "decomposeParDict", f"""
@@ -144,7 +144,7 @@ numberOfSubdomains {n};
 method          simple;
 simpleCoeffs {{ n ({n} 1 1); delta 0.001; }}
 """)
-    run(["decomposePar", "-force"], case, env)
+    run(["decomposePar", "-force"], case, env, timeout=timeout)
 
 
 # ----------------------------------------------------------------------------
