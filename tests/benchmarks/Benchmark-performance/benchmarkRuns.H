@@ -24,6 +24,12 @@ Description
     are repeated until there are at least minRepeat of them and they took
     minSeconds together, or maxRepeat were made.
 
+    Profiling: where the environment variable BENCHMARK_PERF_CONTROL names
+    the control fifo of "perf record --control fifo:<file> -D -1", the
+    timed runs alone are recorded ("enable" is written to it after the
+    warm-up, "disable" after the last run): tests/benchmarks/performance/
+    profile.py uses it.
+
 SourceFiles
     benchmarkRuns.H
 
@@ -40,6 +46,7 @@ SourceFiles
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -60,6 +67,18 @@ struct repeatPolicy
     label maxRepeat = 51;
     scalar minSeconds = 1;
 };
+
+
+//- Write a command to perf's control fifo, if there is one
+inline void perfControl(const char* command)
+{
+    const char* fifo = std::getenv("BENCHMARK_PERF_CONTROL");
+    if (fifo && *fifo)
+    {
+        std::ofstream control(fifo);
+        control << command << std::endl;
+    }
+}
 
 
 //- The median seconds of timed(), each run after an untimed before();
@@ -88,6 +107,7 @@ inline scalar medianSeconds
     };
 
     once();
+    perfControl("enable");
     std::vector<scalar> seconds;
     scalar total = 0;
     while
@@ -99,6 +119,7 @@ inline scalar medianSeconds
         seconds.push_back(once());
         total += seconds.back();
     }
+    perfControl("disable");
     nRuns = seconds.size();
     std::sort(seconds.begin(), seconds.end());
     const std::size_t n = seconds.size();
