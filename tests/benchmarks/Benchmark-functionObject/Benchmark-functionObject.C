@@ -37,8 +37,11 @@ Description
      (or "functionObject-np<n>"), "seconds": <median execute()>, "repeat",
      "peak_rss_bytes", "input_rss_bytes" (the mesh read), "processors",
      "kernel_seconds", "kernel_repeat", "value", "kernel_value",
-     "relative_difference"}
+     "relative_difference", "mesh_edges_built"}
     \endverbatim
+    mesh_edges_built says whether whole-mesh edge addressing (the mesh's
+    edges or pointEdges) exists after both phases: a patch computation
+    must not build it (issue 14).
     Run by tests/benchmarks/performance/run.py on cases it extrudes from
     the benchmark's surfaces.  Not a test: it asserts nothing.
 
@@ -197,6 +200,11 @@ int main(int argc, char *argv[])
         (
             "relative_difference",
             mag(value - kernelValue)/max(mag(kernelValue), VSMALL)
+        )
+       .add
+        (
+            "mesh_edges_built",
+            returnReduce(mesh.hasEdges() || mesh.hasPointEdges(), orOp<bool>())
         );
     Info<< row.str().c_str() << endl;
 

@@ -192,6 +192,12 @@ public:
         return *this;
     }
 
+    jsonRow& add(const std::string& name, const bool value)
+    {
+        key(name) << (value ? "true" : "false");
+        return *this;
+    }
+
     jsonRow& addNull(const std::string& name)
     {
         key(name) << "null";

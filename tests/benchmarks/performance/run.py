@@ -547,6 +547,11 @@ def target_rows(rows, cases):
                 TARGETS["functionObject/kernel"],
                 note="moving points; the kernel on the same patch in the "
                      "same process")
+            built = row.get("mesh_edges_built")
+            out.append(("whole-mesh edges or pointEdges built", case.name,
+                        "yes" if built else "no", "no",
+                        "no" if built else "yes",
+                        "after the function object and the kernel"))
     for kind in kinds:
         case = first(kind, ["topology", "cotangent-value"])
         if case:
