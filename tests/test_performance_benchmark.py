@@ -69,8 +69,8 @@ def test_every_method_once_in_well_formed_rows(quick_run):
     """results.json is a list of rows with case, faces, method, seconds,
     peak_rss_bytes; every method of the issue appears exactly once on the
     case torus-tri-<faces>; a row has a positive time and memory, or is
-    missing with a reason, which only the estimators this build lacks may
-    be."""
+    missing with a reason, which only the fitted and default estimators
+    may be, and only where this build's estimator table lacks them."""
     code, output, rows, _ = quick_run
     assert rows is not None, output[-3000:]
     assert isinstance(rows, list)
@@ -88,13 +88,11 @@ def test_every_method_once_in_well_formed_rows(quick_run):
         if row["seconds"] is None:
             assert family in ("fitted", "default"), row
             assert family not in built, row
-            assert row["missing"], row
+            assert row["peak_rss_bytes"] is None and row["missing"], row
         else:
             assert isinstance(row["seconds"], float) and row["seconds"] > 0
             assert isinstance(row["peak_rss_bytes"], int)
             assert row["peak_rss_bytes"] > 0, row
-            if family in ("fitted", "default"):
-                assert family in built, row
 
 
 def test_fast_paths_equal_the_reference_path(quick_run):

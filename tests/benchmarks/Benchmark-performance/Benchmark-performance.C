@@ -29,9 +29,10 @@ Description
     \endtable
     where \<e\> is an estimator of the run-time table (cotangent, with the
     area scheme of -scheme, SGAC by default; fitted, default, ... where
-    they are built: -estimators lists them).  An estimator that is not in
-    the table gives a row with seconds null and the reason under
-    "missing".
+    they are built: -estimators lists them).  An estimator this build
+    cannot construct and whose name is not in the table gives a row with
+    seconds and peak_rss_bytes null and the reason under "missing"; a bad
+    entry of one that is in the table is an error.
 
     Each method is run once untimed, then repeated (benchmarkRuns); the
     output is one JSON line:
@@ -74,6 +75,7 @@ SourceFiles
 #include "cotangentProbe.H"
 #include "benchmarkRuns.H"
 
+#include <cctype>
 #include <fstream>
 
 using namespace Foam;
@@ -171,6 +173,49 @@ static void writeCsv
 }
 
 
+//- Construct the constraint of these entries; the error's message (on one
+//  line, with the estimators of this build) if it cannot be
+static std::string constructionError
+(
+    const dictionary& dict,
+    autoPtr<curvatureConstraint>& constraint
+)
+{
+    const bool ioThrows = FatalIOError.throwExceptions();
+    const bool throws = FatalError.throwExceptions();
+    std::string message;
+    try
+    {
+        constraint.reset(new curvatureConstraint(dict));
+    }
+    catch (const Foam::error& err)
+    {
+        message = err.message();
+    }
+    FatalIOError.throwExceptions(ioThrows);
+    FatalError.throwExceptions(throws);
+    if (message.empty())
+    {
+        return message;
+    }
+    std::string built;
+    for (const word& name : curvatureEstimator::names())
+    {
+        built += (built.empty() ? "" : " ") + name;
+    }
+    std::string oneLine;
+    for (const char c : message)
+    {
+        const bool blank = std::isspace(static_cast<unsigned char>(c));
+        if (!blank || (!oneLine.empty() && oneLine.back() != ' '))
+        {
+            oneLine += blank ? ' ' : c;
+        }
+    }
+    return oneLine + " (estimators of this build: " + built + ")";
+}
+
+
 int main(int argc, char *argv[])
 {
     argList::addNote
@@ -219,16 +264,57 @@ int main(int argc, char *argv[])
     policy.minSeconds =
         args.getOrDefault<scalar>("minSeconds", policy.minSeconds);
 
+    // <estimator>-value, <estimator>-gradient: the constraint is made
+    // first, so that a missing estimator costs no surface
+    const auto dash = method.rfind('-');
+    const bool hasStep = (dash != std::string::npos);
+    const word family(hasStep ? method.substr(0, dash) : std::string());
+    const word step(hasStep ? method.substr(dash + 1) : std::string());
+    const bool estimatorMethod = (step == "value" || step == "gradient");
+    autoPtr<curvatureConstraint> constraint;
+    std::string whyMissing;
+    if (estimatorMethod)
+    {
+        dictionary dict;
+        if (args.found("entries"))
+        {
+            dict = dictionary(IStringStream(args["entries"])());
+        }
+        dict.set("estimator", family);
+        if (family == "cotangent")
+        {
+            dict.set("scheme", args.getOrDefault<word>("scheme", "SGAC"));
+        }
+        whyMissing = constructionError(dict, constraint);
+        // Missing is for an estimator this build lacks, not a bad entry
+        if (!whyMissing.empty() && curvatureEstimator::names().found(family))
+        {
+            FatalErrorInFunction
+                << whyMissing.c_str() << exit(FatalError);
+        }
+    }
+    else if (method != "topology" && method != "probe")
+    {
+        FatalErrorInFunction
+            << "Unknown method " << method << ": topology, probe, "
+            << "<estimator>-value or <estimator>-gradient with the estimators "
+            << curvatureEstimator::names() << exit(FatalError);
+    }
+
     // The surface: the caller's arrays
     pointField points;
     faceList faces;
     word kind;
+    label nFaces = 0;
+    label nPoints = 0;
     if (args.found("surface"))
     {
         const meshedSurface surface(args.get<fileName>("surface"));
         points = surface.points();
         faces = surface.surfFaces();
         kind = args.getOrDefault<word>("kind", "unstructured");
+        nFaces = faces.size();
+        nPoints = points.size();
     }
     else
     {
@@ -238,22 +324,33 @@ int main(int argc, char *argv[])
             FatalErrorInFunction
                 << "-torus " << kind << ": tri or quad" << exit(FatalError);
         }
-        makeTorus
-        (
-            kind == "tri", args.get<label>("nu"), args.get<label>("nv"),
-            points, faces
-        );
+        const label nu = args.get<label>("nu");
+        const label nv = args.get<label>("nv");
+        if (whyMissing.empty())
+        {
+            makeTorus(kind == "tri", nu, nv, points, faces);
+        }
+        nFaces = (kind == "tri" ? 2 : 1)*nu*nv;
+        nPoints = nu*nv;
+    }
+
+    benchmarkRuns::jsonRow row;
+    row.add("case", "torus-" + kind + "-" + std::to_string(nFaces))
+       .add("faces", nFaces)
+       .add("points", nPoints)
+       .add("method", method);
+    if (!whyMissing.empty())
+    {
+        row.addNull("seconds")
+           .addNull("peak_rss_bytes")
+           .add("missing", whyMissing);
+        Info<< row.str().c_str() << endl;
+        return 0;
     }
     if (args.found("write"))
     {
         writeObj(args.get<fileName>("write"), points, faces);
     }
-
-    benchmarkRuns::jsonRow row;
-    row.add("case", "torus-" + kind + "-" + std::to_string(faces.size()))
-       .add("faces", faces.size())
-       .add("points", points.size())
-       .add("method", method);
     const std::int64_t inputBytes = benchmarkRuns::statusBytes("VmRSS");
 
     scalar seconds = 0;
@@ -263,11 +360,6 @@ int main(int argc, char *argv[])
     bool hasValue = false;
     scalarField H, K, totalCurvature;
 
-    // <estimator>-value, <estimator>-gradient
-    const auto dash = method.rfind('-');
-    const bool hasStep = (dash != std::string::npos);
-    const word family(hasStep ? method.substr(0, dash) : std::string());
-    const word step(hasStep ? method.substr(dash + 1) : std::string());
 
     if (method == "topology")
     {
@@ -297,37 +389,9 @@ int main(int argc, char *argv[])
             nRuns
         );
     }
-    else if (step == "value" || step == "gradient")
+    else
     {
-        if (!curvatureEstimator::names().found(family))
-        {
-            std::string built;
-            for (const word& name : curvatureEstimator::names())
-            {
-                built += (built.empty() ? "" : " ") + name;
-            }
-            row.addNull("seconds").addNull("peak_rss_bytes")
-               .add
-                (
-                    "missing",
-                    "no estimator " + family + " in this build (estimators: "
-                  + built + ")"
-                );
-            Info<< row.str().c_str() << endl;
-            return 0;
-        }
-        dictionary dict;
-        if (args.found("entries"))
-        {
-            dict = dictionary(IStringStream(args["entries"])());
-        }
-        dict.set("estimator", family);
-        if (family == "cotangent")
-        {
-            dict.set("scheme", args.getOrDefault<word>("scheme", "SGAC"));
-        }
         const curvatureSurface surface(faces, points.size());
-        curvatureConstraint constraint(dict);
         const bool gradient = (step == "gradient");
         seconds = benchmarkRuns::medianSeconds
         (
@@ -336,22 +400,15 @@ int main(int argc, char *argv[])
             [&]()
             {
                 // A surface file's normals point into the fluid
-                constraint.evaluate(surface, points, true, gradient);
+                constraint->evaluate(surface, points, true, gradient);
             },
             nRuns
         );
-        value = constraint.value();
+        value = constraint->value();
         hasValue = true;
-        H = constraint.pointFields().H;
-        K = constraint.pointFields().K;
-        totalCurvature = constraint.pointFields().totalCurvature;
-    }
-    else
-    {
-        FatalErrorInFunction
-            << "Unknown method " << method << ": topology, probe, "
-            << "<estimator>-value or <estimator>-gradient with the estimators "
-            << curvatureEstimator::names() << exit(FatalError);
+        H = constraint->pointFields().H;
+        K = constraint->pointFields().K;
+        totalCurvature = constraint->pointFields().totalCurvature;
     }
 
     if (args.found("csv") && H.size())

@@ -166,7 +166,24 @@ public:
 
     jsonRow& add(const std::string& name, const std::string& value)
     {
-        key(name) << '"' << value << '"';
+        std::ostringstream& os = key(name);
+        os << '"';
+        for (const char c : value)
+        {
+            if (c == '"' || c == '\\')
+            {
+                os << '\\' << c;
+            }
+            else if (static_cast<unsigned char>(c) < 0x20)
+            {
+                os << ' ';
+            }
+            else
+            {
+                os << c;
+            }
+        }
+        os << '"';
         return *this;
     }
 

@@ -10,7 +10,7 @@ that each process's peak memory is its method's:
 | method | program | what is timed |
 | --- | --- | --- |
 | cotangent-value, -gradient | Benchmark-performance | curvatureConstraint::evaluate, SGAC (and dC/dx) |
-| fitted-*, default-* | Benchmark-performance | the same with `estimator fitted;` / `estimator default;`, where the estimator table has them (else a row with seconds null and why) |
+| fitted-*, default-* | Benchmark-performance | the same with `estimator fitted;` / `estimator default;`, where this build has them (else a row with seconds null and the driver's reason) |
 | probe | Benchmark-performance | cotangentProbe, the fused pass: the cotangent limit |
 | topology | Benchmark-performance | building curvatureSurface |
 | vtk-mean-gauss, libigl-cot | peers.py | vtkCurvatures mean + Gauss; libigl's cotmatrix, massmatrix, gaussian_curvature |
@@ -200,16 +200,13 @@ class Benchmark:
                               *case.driver_args(), *self.policy, *extra])
         return self.add(json_line(out))
 
-    def kernels(self, case, check):
+    def kernels(self, case, check, wanted):
         obj_needed = case.faces <= max(self.args.cgal_max_faces,
                                        self.args.fo_max_faces) or check
         for family in FAMILIES:
             for step in ("value", "gradient"):
                 method = f"{family}-{step}"
-                if family not in self.estimators:
-                    self.add(missing(
-                        case, method, f"no estimator {family} in this build "
-                        f"(estimators: {' '.join(self.estimators)})"))
+                if method not in wanted:
                     continue
                 extra = []
                 if method == "cotangent-value":
@@ -219,10 +216,13 @@ class Benchmark:
                         extra += ["-csv", os.path.join(case.dir, "value.csv")]
                 self.driver(case, method, *extra)
         for method in ("probe", "topology"):
-            self.driver(case, method)
+            if method in wanted:
+                self.driver(case, method)
 
-    def peers(self, case):
+    def peers(self, case, wanted):
         for method in ("vtk-mean-gauss", "libigl-cot"):
+            if method not in wanted:
+                continue
             out, _ = run_process([sys.executable,
                                   os.path.join(HERE, "peers.py"),
                                   "--method", method, *case.peer_args(),
@@ -340,9 +340,9 @@ class Benchmark:
         wanted = set(self.args.methods or METHODS)
         if wanted & {m for m in METHODS if m.split("-")[0] in FAMILIES
                      or m in ("probe", "topology")}:
-            self.kernels(case, check)
+            self.kernels(case, check, wanted)
         if wanted & {"vtk-mean-gauss", "libigl-cot"}:
-            self.peers(case)
+            self.peers(case, wanted)
         if "cgal-jet" in wanted:
             self.cgal(case)
         if wanted & {"functionObject", "functionObject-np2"}:
