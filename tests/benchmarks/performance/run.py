@@ -201,7 +201,7 @@ class Benchmark:
         return self.add(json_line(out))
 
     def kernels(self, case, check, wanted):
-        obj_needed = case.faces <= max(self.args.cgal_max_faces,
+        obj_needed = case.nominal <= max(self.args.cgal_max_faces,
                                        self.args.fo_max_faces) or check
         for family in FAMILIES:
             for step in ("value", "gradient"):
@@ -230,12 +230,20 @@ class Benchmark:
                                   "--min-seconds", str(self.args.min_seconds)])
             self.add(json_line(out))
 
+    def ensure_obj(self, case):
+        """The case's OBJ, written by the driver if no method wrote it."""
+        if not os.path.exists(case.obj):
+            run_process(["Benchmark-performance", "-method", "probe",
+                         *case.driver_args(), "-repeat", "1", "-minSeconds",
+                         "0", "-write", case.obj])
+
     def cgal(self, case):
-        if case.faces > self.args.cgal_max_faces:
+        if case.nominal > self.args.cgal_max_faces:
             self.add(missing(case, "cgal-jet", "not run above "
                              f"{self.args.cgal_max_faces} faces (its time "
                              "per point is that of the smaller cases)"))
             return
+        self.ensure_obj(case)
         seconds, peaks = [], []
         while not seconds or (sum(seconds) < self.args.min_seconds
                               and len(seconds) < self.args.repeat):
@@ -257,15 +265,17 @@ class Benchmark:
         for row in self.rows:
             if row["case"] == case.name and row.get("points"):
                 return row["points"]
-        return None
+        with open(case.obj) as f:
+            return sum(1 for line in f if line.startswith("v "))
 
     def function_object(self, case):
-        if case.faces > self.args.fo_max_faces:
+        if case.nominal > self.args.fo_max_faces:
             for method in ("functionObject", "functionObject-np2"):
                 self.add(missing(case, method, "not run above "
                                  f"{self.args.fo_max_faces} faces (the "
                                  "extruded case's mesh)"))
             return
+        self.ensure_obj(case)
         root = os.path.join(case.dir, "case")
         timeout = self.args.case_timeout
         if not os.path.exists(os.path.join(root, "torus", "constant",
@@ -336,7 +346,7 @@ class Benchmark:
 
     def run_case(self, case):
         self.log(f"{case.name}:")
-        check = case.faces <= self.args.check_max_faces
+        check = case.nominal <= self.args.check_max_faces
         wanted = set(self.args.methods or METHODS)
         if wanted & {m for m in METHODS if m.split("-")[0] in FAMILIES
                      or m in ("probe", "topology")}:
@@ -661,12 +671,17 @@ def main(argv=None):
                         help="at least this many timed runs (5)")
     parser.add_argument("--min-seconds", type=float, default=1.0,
                         help="runs until together this long (1 s)")
+    # The limits are on the sizes asked for (a gmsh torus of about 10^6
+    # faces has a few more)
     parser.add_argument("--unstructured-max-faces", type=parse_size,
-                        default=10 ** 6)
-    parser.add_argument("--cgal-max-faces", type=parse_size, default=10 ** 6)
-    parser.add_argument("--fo-max-faces", type=parse_size, default=10 ** 6)
+                        default=10 ** 6, help="gmsh's tori (1e6)")
+    parser.add_argument("--cgal-max-faces", type=parse_size, default=10 ** 6,
+                        help="CGAL's jet fitting (1e6)")
+    parser.add_argument("--fo-max-faces", type=parse_size, default=10 ** 6,
+                        help="the function object's cases (1e6)")
     parser.add_argument("--check-max-faces", type=parse_size,
-                        default=10 ** 6)
+                        default=10 ** 6,
+                        help="the checks against surfaceCurvature (1e6)")
     parser.add_argument("--case-timeout", type=float, default=TIMEOUT,
                         help="seconds for extrudeMesh, decomposePar")
     parser.add_argument("--work", default=os.path.join(TESTS_DIR, "output",
