@@ -6,6 +6,8 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "curvatureSurface.H"
+#include "curvatureFlags.H"
+#include "SubList.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -18,9 +20,96 @@ Foam::curvatureSurface::curvatureSurface
 :
     topology_(new surfaceTopology(faces, nPoints, polygons)),
     synchroniser_(new pointSynchroniser(nPoints)),
+    numbering_(new surfacePointNumbering(nPoints)),
     completion_(),
     faceGroupStarts_({0, faces.size()})
-{}
+{
+    flagMultipleFans();
+}
+
+
+// * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
+
+void Foam::curvatureSurface::flagMultipleFans()
+{
+    const surfacePointNumbering& numbering = *numbering_;
+    const labelList& globalIds = numbering.globalIds();
+    const label nPoints = globalIds.size();
+
+    labelList starts;
+    List<labelPair> corners;
+    topology_->pointLinks(starts, corners);
+    const auto link = [&](const label pointi)
+    {
+        return SubList<labelPair>
+        (
+            corners, starts[pointi + 1] - starts[pointi], starts[pointi]
+        );
+    };
+
+    // A point with all its faces here: its link is here
+    labelList flags(nPoints, Zero);
+    DynamicList<label> neighbours(32);
+    DynamicList<label> parent(32);
+    bool anyShared = false;
+    for (label pointi = 0; pointi < nPoints; ++pointi)
+    {
+        if (numbering.shared(pointi))
+        {
+            anyShared = true;
+        }
+        else if (surfaceTopology::nFans(link(pointi), neighbours, parent) > 1)
+        {
+            flags[pointi] = curvatureFlags::nonManifold;
+        }
+    }
+
+    // A point with copies elsewhere has its faces on several processors:
+    // its link is assembled at its owner, in global numbers
+    if (anyShared || Pstream::parRun())
+    {
+        List<labelPairList> sharedLinks(nPoints);
+        for (label pointi = 0; pointi < nPoints; ++pointi)
+        {
+            if (numbering.shared(pointi))
+            {
+                labelPairList& shared = sharedLinks[pointi];
+                shared = link(pointi);
+                for (labelPair& corner : shared)
+                {
+                    corner = labelPair
+                    (
+                        globalIds[corner.first()], globalIds[corner.second()]
+                    );
+                }
+            }
+        }
+        const List<labelPairList> ownedLinks
+        (
+            numbering.gatherAtOwners(sharedLinks)
+        );
+        const labelList& ownedPoints = numbering.ownedPoints();
+        forAll(ownedPoints, i)
+        {
+            if
+            (
+                numbering.shared(ownedPoints[i])
+             && surfaceTopology::nFans(ownedLinks[i]) > 1
+            )
+            {
+                flags[ownedPoints[i]] = curvatureFlags::nonManifold;
+            }
+        }
+    }
+    synchroniser_->combineFlags(flags);
+
+    boolList multipleFans(nPoints);
+    forAll(flags, pointi)
+    {
+        multipleFans[pointi] = flags[pointi];
+    }
+    topology_->setMultipleFans(multipleFans);
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -36,6 +125,32 @@ void Foam::curvatureSurface::completeRingSums(fieldBundle& fields) const
     {
         completion_.mirror(values);
     }
+}
+
+
+const Foam::surfaceNeighbourhoods& Foam::curvatureSurface::neighbourhoods
+(
+    const label nRings,
+    const pointField& points
+) const
+{
+    if (nRings >= neighbourhoods_.size())
+    {
+        neighbourhoods_.setSize(nRings + 1);
+    }
+    if (!neighbourhoods_.set(nRings))
+    {
+        neighbourhoods_.set
+        (
+            nRings,
+            new surfaceNeighbourhoods
+            (
+                *topology_, *numbering_, *synchroniser_, completion_,
+                nRings, points
+            )
+        );
+    }
+    return neighbourhoods_[nRings];
 }
 
 // ************************************************************************* //

@@ -82,7 +82,10 @@ Description
     of every quadrilateral, hence is not the default.
 
     Point indices are local (0 .. nPoints-1, virtual points after them);
-    faces keep their orientation, which the triangles inherit.
+    faces keep their orientation, which the triangles inherit.  Where two
+    neighbouring faces disagree (an edge both run along in the same
+    direction: a flipped face in a surface file) the edge's points are
+    flagged misoriented (surfaceOrientation orients a surface).
 
 Usage
     \verbatim
@@ -105,6 +108,8 @@ SourceFiles
 #include "DynamicList.H"
 #include "pointField.H"
 #include "Enum.H"
+#include "labelPair.H"
+#include "boolList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -179,6 +184,12 @@ private:
         //- Number of faces on each edge, as counted here
         labelList edgeFaceCount_;
 
+        //- Of each edge, the sum over its faces here of +1 where a face
+        //  runs along it from first() to second(), -1 the other way: 0 on
+        //  an edge of two consistently oriented faces, +-2 where they run
+        //  the same way (a flipped face)
+        labelList edgeDirectionSum_;
+
         //- Of each face, the edge of each side (point i to i+1; -1 where
         //  the two points are the same)
         labelListList faceEdges_;
@@ -188,6 +199,10 @@ private:
 
         //- Points of faces with fewer than three distinct points
         labelList degeneratePoints_;
+
+        //- Points whose faces form more than one fan, over all
+        //  processors (setMultipleFans; empty: none known)
+        boolList multipleFans_;
 
         //- Flags that follow from topology (curvatureFlags bits)
         labelList pointFlags_;
@@ -232,8 +247,13 @@ private:
         //  points are the same has no edge)
         void findEdges();
 
-        //- The faces on each edge and the valences, as counted here
+        //- The faces on each edge, their directions along it and the
+        //  valences, as counted here
         void countEdges();
+
+        //- The point flags from the edge face counts, the valences, the
+        //  degenerate faces and the points of several fans
+        void deriveFlags();
 
 
 public:
@@ -290,6 +310,20 @@ public:
         const labelListList& faceEdges() const { return faceEdges_; }
         const labelList& valence() const { return valence_; }
 
+        //- True for an edge of two faces that run along it in the same
+        //  direction: the orientation flips there (its points are flagged
+        //  misoriented).  Judged from the faces a processor holds: the
+        //  faces of patches are oriented out of the mesh, so this happens
+        //  in surface files.
+        bool misoriented(const label edgei) const
+        {
+            // Both faces here: an edge on a processor boundary (one face
+            // here) is not judged
+            return
+                edgeFaceCount_[edgei] == 2
+             && mag(edgeDirectionSum_[edgei]) == 2;
+        }
+
         //- Faces whose fan weights follow their shape (validFans)
         const labelList& weightedFaces() const { return weightedFaces_; }
 
@@ -345,6 +379,33 @@ public:
             const labelUList& edgeFaceCount,
             const labelUList& valence
         );
+
+        //- The link of each point, its corners starts[i] ..
+        //  starts[i+1]-1: for each corner of a face at the point, its two
+        //  neighbours along the face (previous, next).  The faces around
+        //  a point form fans (disks or open fans), joined where two
+        //  corners share a neighbour.
+        void pointLinks(labelList& starts, List<labelPair>& corners) const;
+
+        //- The number of fans of a point from its link (over all the
+        //  processors' faces at it): the connected components of the
+        //  graph whose nodes are the neighbours and whose edges the
+        //  corners.  One for a manifold point; two where two sheets
+        //  touch at the point.
+        static label nFans(const UList<labelPair>& link);
+
+        //- The same with workspaces, for many points in turn
+        static label nFans
+        (
+            const UList<labelPair>& link,
+            DynamicList<label>& neighbours,
+            DynamicList<label>& parent
+        );
+
+        //- Mark the points whose faces form more than one fan (decided
+        //  over all processors by the caller): they are flagged
+        //  nonManifold, as the points of an edge with more than two faces
+        void setMultipleFans(const boolUList& multipleFans);
 };
 
 
