@@ -28,8 +28,9 @@ Description
         probe               | cotangentProbe: one fused pass over the points' rings (H, K, total curvature)
     \endtable
     where \<e\> is an estimator of the run-time table (cotangent, with the
-    area scheme of -scheme, SGAC by default; fitted, default, ... where
-    they are built: -estimators lists them).  An estimator this build
+    area scheme of -scheme, SGAC by default; fitted, ... where they are
+    built: -estimators lists them), or default: no estimator entry, the
+    library's default estimator and scheme as a user gets them.  An estimator this build
     cannot construct and whose name is not in the table gives a row with
     seconds and peak_rss_bytes null and the reason under "missing"; a bad
     entry of one that is in the table is an error.
@@ -280,7 +281,11 @@ int main(int argc, char *argv[])
         {
             dict = dictionary(IStringStream(args["entries"])());
         }
-        dict.set("estimator", family);
+        // default: the library's default estimator, as a user gets it
+        if (family != "default")
+        {
+            dict.set("estimator", family);
+        }
         if (family == "cotangent")
         {
             dict.set("scheme", args.getOrDefault<word>("scheme", "SGAC"));

@@ -10,7 +10,7 @@ that each process's peak memory is its method's:
 | method | program | what is timed |
 | --- | --- | --- |
 | cotangent-value, -gradient | Benchmark-performance | curvatureConstraint::evaluate, SGAC (and dC/dx) |
-| fitted-*, default-* | Benchmark-performance | the same with `estimator fitted;` / `estimator default;`, where this build has them (else a row with seconds null and the driver's reason) |
+| fitted-*, default-* | Benchmark-performance | the same with `estimator fitted;` / no estimator entry (the library's default) |
 | probe | Benchmark-performance | cotangentProbe, the fused pass: the cotangent limit |
 | topology | Benchmark-performance | building curvatureSurface |
 | vtk-mean-gauss, libigl-cot | peers.py | vtkCurvatures mean + Gauss; libigl's cotmatrix, massmatrix, gaussian_curvature |
@@ -59,7 +59,8 @@ METHODS = ("cotangent-value", "cotangent-gradient", "fitted-value",
            "functionObject", "functionObject-np2")
 
 #: The libcurvature estimators the benchmark times, by the name the
-#: estimator table (Benchmark-performance -estimators) gives them
+#: estimator table (Benchmark-performance -estimators) gives them; default
+#: is the library's default estimator (no estimator entry)
 FAMILIES = ("cotangent", "fitted", "default")
 
 DEFAULT_SIZES = (10 ** 4, 10 ** 5, 10 ** 6, 10 ** 7)
