@@ -8,7 +8,6 @@ License
 #include "curvatureConstraint.H"
 #include "curvatureFlags.H"
 #include "faceInterpolation.H"
-#include "pNormAggregate.H"
 #include "principalCurvatures.H"
 #include "featureEdges.H"
 #include "unitConversion.H"
@@ -24,21 +23,11 @@ namespace Foam
     defineTypeNameAndDebug(curvatureConstraint, 0);
 }
 
-const Foam::Enum<Foam::curvatureConstraint::aggregateType>
-Foam::curvatureConstraint::aggregateTypeNames
-({
-    { aggregateType::faces, "faces" },
-    { aggregateType::points, "points" },
-});
-
 const Foam::wordList Foam::curvatureConstraint::statisticsNames
 ({
     "H", "K", "k1", "k2", "totalCurvature"
 });
 
-constexpr Foam::scalar Foam::curvatureConstraint::defaultP;
-constexpr Foam::curvatureConstraint::aggregateType
-Foam::curvatureConstraint::defaultAggregate;
 constexpr Foam::scalar Foam::curvatureConstraint::defaultFeatureAngle;
 constexpr Foam::scalar Foam::curvatureConstraint::defaultFeatureDistance;
 
@@ -72,11 +61,7 @@ Foam::curvatureConstraint::curvatureConstraint
 )
 :
     estimator_(curvatureEstimator::New(dict)),
-    p_(dict.getOrDefault<scalar>("p", defaultP)),
-    aggregate_
-    (
-        aggregateTypeNames.getOrDefault("aggregate", dict, defaultAggregate)
-    ),
+    aggregate_(curvatureAggregate::New(dict)),
     includeBoundary_(curvatureEntries::getSwitch(dict, "includeBoundary", true)),
     polygons_
     (
@@ -98,6 +83,7 @@ Foam::curvatureConstraint::curvatureConstraint
     surface_(nullptr),
     totalArea_(0),
     value_(0),
+    maximum_(0),
     firstNonManifold_(point::max)
 {
     if (!(featureAngle_ > 0 && featureAngle_ < 180))
@@ -106,13 +92,6 @@ Foam::curvatureConstraint::curvatureConstraint
             << "The featureAngle " << featureAngle_ << " must lie between 0"
             << " and 180 degrees (default " << defaultFeatureAngle
             << ", as snappyHexMesh's)" << exit(FatalIOError);
-    }
-    if (!(p_ > 0) || !std::isfinite(p_))
-    {
-        FatalIOErrorInFunction(dict)
-            << "The p-norm exponent p = " << p_ << " must be a finite"
-            << " number > 0 (the thesis uses p = 3)"
-            << exit(FatalIOError);
     }
     readFeatures(dict, featureDirectory);
 }
@@ -412,24 +391,40 @@ void Foam::curvatureConstraint::aggregate(const curvatureSurface& surface)
         faceValues(pointFields_.totalCurvature), geometry_.areas(), totalArea_
     );
 
-    const bool overFaces = (aggregate_ == aggregateType::faces);
-    const scalarField& values =
-        overFaces ? normalisedTotalCurvature_ : pointFields_.totalCurvature;
-    const boolList& included =
-        overFaces ? inclusion_.faceIncluded() : pointIncluded;
+    const scalarField faceTotal(faceValues(pointFields_.totalCurvature));
+    const curvatureAggregate::samples faceSamples
+    {
+        faceTotal, geometry_.areas(), inclusion_.faceIncluded(), totalArea_
+    };
+    const curvatureAggregate::samples pointSamples
+    {
+        pointFields_.totalCurvature, pointFields_.area, pointIncluded, 0
+    };
 
-    // Maxima: the aggregate's largest, the statistics' maxima and minima
-    scalarList maxima(1, pNormLargest(values, included));
+    // Maxima: the aggregate's, the largest value it stands for, the
+    // statistics' maxima and minima
+    DynamicList<scalar> aggregateMaxima;
+    aggregate_->localMaxima(faceSamples, pointSamples, aggregateMaxima);
+    const label nAggregate = aggregateMaxima.size();
+    scalarList maxima(aggregateMaxima);
+    maxima.append(aggregate_->localMaximum(faceSamples, pointSamples));
     for (label q = 0; q < 5; ++q)
     {
         maxima.append(localMax[q]);
         maxima.append(-localMin[q]);
     }
     synchroniser.maxReduce(maxima);
+    aggregateMaxima_ = SubList<scalar>(maxima, nAggregate);
+    maximum_ = maxima[nAggregate];
 
-    scalarList pNormSums(1, pNormSum(values, included, p_, maxima[0]));
-    synchroniser.sumReduce(pNormSums);
-    value_ = pNormValue(maxima[0], pNormSums[0], p_);
+    DynamicList<scalar> aggregateSums;
+    aggregate_->localSums
+    (
+        faceSamples, pointSamples, aggregateMaxima_, aggregateSums
+    );
+    aggregateSums_.transfer(aggregateSums);
+    synchroniser.sumReduce(aggregateSums_);
+    value_ = aggregate_->value(aggregateMaxima_, aggregateSums_);
     if (!std::isfinite(value_))
     {
         // Unreachable by construction (non-finite points are excluded);
@@ -444,8 +439,8 @@ void Foam::curvatureConstraint::aggregate(const curvatureSurface& surface)
         s = statistics();
         if (nIncluded)
         {
-            s.min = -maxima[2 + 2*q];
-            s.max = maxima[1 + 2*q];
+            s.min = -maxima[nAggregate + 2 + 2*q];
+            s.max = maxima[nAggregate + 1 + 2*q];
             s.mean = sums[statisticsSlot + q]/nIncluded;
         }
     }
@@ -465,42 +460,26 @@ void Foam::curvatureConstraint::computeGradient
     const labelList& flags = pointFields_.flags;
     const boolList& usable = inclusion_.pointUsable();
 
-    // The aggregate (eqs. 5.14, 6.1) back to the nodal total curvature and
-    // the face areas
-    scalarField dCdTotal(surface.nPoints(), Zero);
-    scalarField dCdFaceAreas(faces.size(), Zero);
-    if (aggregate_ == aggregateType::faces)
-    {
-        const scalarField dCdNormalised
-        (
-            pNormGradient
-            (
-                normalisedTotalCurvature_, inclusion_.faceIncluded(), p_,
-                value_
-            )
-        );
-        scalarField dCdFaceValues;
-        areaNormaliseAdjoint
-        (
-            dCdNormalised,
-            faceValues(pointFields_.totalCurvature),
-            geometry_.areas(),
-            totalArea_,
-            synchroniser,
-            dCdFaceValues,
-            dCdFaceAreas
-        );
-        pointToFaceAdjoint(faces, dCdFaceValues, usable, dCdTotal);
-    }
-    else
-    {
-        dCdTotal =
-            pNormGradient
-            (
-                pointFields_.totalCurvature, inclusion_.pointIncluded(), p_,
-                value_
-            );
-    }
+    // The aggregate back to the nodal total curvature, the face areas and
+    // the vertex areas
+    const scalarField faceTotal(faceValues(pointFields_.totalCurvature));
+    curvatureAggregate::adjoints dCd;
+    aggregate_->gradient
+    (
+        {faceTotal, geometry_.areas(), inclusion_.faceIncluded(), totalArea_},
+        {
+            pointFields_.totalCurvature, pointFields_.area,
+            inclusion_.pointIncluded(), 0
+        },
+        aggregateMaxima_,
+        aggregateSums_,
+        value_,
+        synchroniser,
+        dCd
+    );
+    scalarField dCdTotal(dCd.pointValues);
+    pointToFaceAdjoint(faces, dCd.faceValues, usable, dCdTotal);
+    const scalarField& dCdFaceAreas = dCd.faceAreas;
 
     // Eqs. 5.5, 5.7 at the merged values
     scalarField dCdH(dCdTotal.size(), Zero);
@@ -526,7 +505,8 @@ void Foam::curvatureConstraint::computeGradient
 
     estimator_->gradient
     (
-        surface, geometry_, points, dCdH, dCdK, scalarField(), pointGradient_
+        surface, geometry_, points, dCdH, dCdK, dCd.pointAreas,
+        pointGradient_
     );
 
     // The face areas' part: this processor's faces, completed over copies
@@ -546,8 +526,9 @@ Foam::wordList Foam::curvatureConstraint::keywords() const
     (
         wordList
         ({
-            "p", "aggregate", "includeBoundary", "polygons", "sensitivities",
-            "featureAngle", "features", "featureDistance", "excludeFeatures"
+            "aggregate", "p", "rho", "includeBoundary", "polygons",
+            "sensitivities", "featureAngle", "features", "featureDistance",
+            "excludeFeatures"
         })
     );
     return names;

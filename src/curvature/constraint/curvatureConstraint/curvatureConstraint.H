@@ -13,20 +13,22 @@ Class
     Foam::curvatureConstraint
 
 Description
-    From the points of a surface to the single constraint value of the
-    thesis, and every field on the way: nodal curvature by an estimator,
-    the one-sided estimate at boundary points, feature points, one
-    inclusion decision (curvatureInclusion), face values, area
-    normalisation (eq. 6.1) and the p-norm aggregate (eqs. 5.14, 6.2) of
-    the total curvature k1^2 + k2^2, with the statistics of the included
-    points.  The patchCurvature function object, the utilities, the
-    adjoint objective and the tests all go through this class.
+    From the points of a surface to the single constraint value, and every
+    field on the way: nodal curvature by an estimator, the one-sided
+    estimate at boundary points, feature points, one inclusion decision
+    (curvatureInclusion), face values, area normalisation (eq. 6.1) and an
+    aggregate (curvatureAggregate) of the total curvature k1^2 + k2^2, with
+    the statistics of the included points.  The patchCurvature function
+    object, the utilities, the adjoint objective and the tests all go
+    through this class.
 
-    The aggregate runs over
-    - faces:  the area-normalised face total curvature (eq. 6.1), faces
-              with at least one included point;
-    - points: the nodal total curvature of the included points, each point
-              counted once over processors.
+    The aggregate (entry aggregate, curvatureAggregate) runs over the face
+    total curvature of the faces with at least one included point, or the
+    nodal total curvature of the included points, each point counted once
+    over processors.  The default, mean, is the area-weighted L^p mean over
+    faces, which does not depend on the mesh; the thesis's p-norms are
+    faces (of eq. 6.1) and points.  Its two reductions travel with the
+    statistics' (localMaxima with the maxima, localSums alone).
 
     Feature points are those on sharp edges, judged by one of:
     - the mesh (default): an edge whose two faces' normals differ by more
@@ -68,8 +70,8 @@ Usage
     \verbatim
     estimator       cotangent;  // optional
     scheme          SGAC;
+    aggregate       mean;
     p               3;
-    aggregate       faces;
     includeBoundary yes;
     polygons        validFans;
     sensitivities   no;
@@ -83,8 +85,9 @@ Usage
         Property        | Description                         | Required | Default
         estimator       | curvature estimator                 | no  | cotangent
         scheme          | area scheme of the cotangent estimator | no | SGAC
-        p               | p-norm exponent, > 0                | no  | 3
-        aggregate       | faces or points                     | no  | faces
+        aggregate       | mean pointMean integral KS faces points (curvatureAggregate) | no | mean
+        p               | exponent of mean, pointMean, faces, points, > 0 | no | 3
+        rho             | sharpness of KS [1/kappa], > 0      | KS  |
         includeBoundary | boundary points (one-sided estimates) enter the constraint | no | yes
         polygons        | triangulation of polygons (surfaceTopology) | no | validFans
         sensitivities   | also dC/dx (the reverse sweep)      | no  | no
@@ -105,6 +108,7 @@ SourceFiles
 #include "curvatureEstimator.H"
 #include "curvatureInclusion.H"
 #include "boundaryEstimate.H"
+#include "curvatureAggregate.H"
 #include "featureEdgeDistance.H"
 #include "fileNameList.H"
 #include "Enum.H"
@@ -130,10 +134,6 @@ public:
 
     // Public Data Types
 
-        enum class aggregateType { faces, points };
-
-        static const Enum<aggregateType> aggregateTypeNames;
-
         //- Minimum, maximum and mean of a quantity over the included points
         struct statistics
         {
@@ -148,8 +148,6 @@ public:
 
     // Defaults of the entries
 
-        static constexpr scalar defaultP = 3;
-        static constexpr aggregateType defaultAggregate = aggregateType::faces;
         static constexpr scalar defaultFeatureAngle = 30;
         static constexpr scalar defaultFeatureDistance = 0.1;
 
@@ -160,9 +158,7 @@ private:
 
         autoPtr<curvatureEstimator> estimator_;
 
-        scalar p_;
-
-        aggregateType aggregate_;
+        autoPtr<curvatureAggregate> aggregate_;
 
         bool includeBoundary_;
 
@@ -214,6 +210,14 @@ private:
         vectorField pointGradient_;
 
         scalar value_;
+
+        //- The aggregate's maxima and sums over all processors, which its
+        //  gradient reuses
+        scalarList aggregateMaxima_;
+        scalarList aggregateSums_;
+
+        //- The largest value the aggregate runs over
+        scalar maximum_;
 
         FixedList<statistics, 5> statistics_;
 
@@ -290,8 +294,7 @@ public:
         wordList keywords() const;
 
         const curvatureEstimator& estimator() const { return *estimator_; }
-        scalar p() const { return p_; }
-        aggregateType aggregate() const { return aggregate_; }
+        const curvatureAggregate& aggregator() const { return *aggregate_; }
         bool includeBoundary() const { return includeBoundary_; }
         bool excludeFeatures() const { return excludeFeatures_; }
 
@@ -317,8 +320,12 @@ public:
 
     // Results of the last evaluate()
 
-        //- The constraint value f_p (eq. 6.2); never NaN
+        //- The constraint value (the aggregate's); never NaN
         scalar value() const { return value_; }
+
+        //- The largest included face or point value the aggregate runs
+        //  over, all processors: the maximum it stands for
+        scalar maximum() const { return maximum_; }
 
         const nodalCurvature& pointFields() const { return pointFields_; }
 

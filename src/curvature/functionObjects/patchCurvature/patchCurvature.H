@@ -17,7 +17,8 @@ Group
 
 Description
     Discrete curvature of wall patches and the curvature constraint value
-    of the thesis, during a run (serial or decomposed, on a moving mesh) or
+    (an aggregate, by default the area-weighted L^3 mean of the face total
+    curvature; the thesis's p-norm is aggregate faces), during a run (serial or decomposed, on a moving mesh) or
     afterwards (postProcess, the patchCurvature utility).  The selected
     patches form one surface (patchSurface): a point shared by two of them
     uses the faces of both.  Foam::curvatureConstraint computes everything
@@ -55,8 +56,8 @@ Usage
         libs            (curvature);
         patches         (wall ".*Body");
         scheme          SGAC;
+        aggregate       mean;
         p               3;
-        aggregate       faces;
         writeFields     yes;
         executeControl  timeStep;
         writeControl    writeTime;
@@ -78,8 +79,9 @@ Usage
         Property        | Description                         | Required | Default
         estimator       | curvature estimator                 | no  | cotangent
         scheme          | area scheme of the cotangent estimator | no | SGAC
-        p               | p-norm exponent, > 0                | no  | 3
-        aggregate       | faces or points                     | no  | faces
+        aggregate       | mean pointMean integral KS faces points (curvatureAggregate) | no | mean
+        p               | exponent of mean, pointMean, faces, points, > 0 | no | 3
+        rho             | sharpness of KS [1/kappa], > 0      | KS  |
         includeBoundary | boundary points (one-sided estimates) enter the constraint | no | yes
         polygons        | triangulation of polygons (surfaceTopology) | no | validFans
         sensitivities   | also dC/dx (the reverse sweep)      | no  | no

@@ -6,6 +6,8 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "curvatureOptions.H"
+#include "curvatureAggregate.H"
+#include "IStringStream.H"
 #include "areaScheme.H"
 #include "cotangent.H"
 #include "curvatureConstraint.H"
@@ -53,6 +55,13 @@ void Foam::curvatureOptions::addOptions()
     );
     argList::addOption
     (
+        "estimatorCoeffs",
+        "dict",
+        "The estimator's coefficients, as <estimator>Coeffs in a dictionary,"
+        " e.g. -estimatorCoeffs '{rings 2; degree 4;}' for fitted"
+    );
+    argList::addOption
+    (
         "scheme",
         "name",
         "Area scheme: " + spaced(areaScheme::names())
@@ -62,20 +71,17 @@ void Foam::curvatureOptions::addOptions()
     (
         "p",
         "value",
-        "p-norm exponent > 0 (default "
-      + Foam::name(curvatureConstraint::defaultP) + ')'
+        "Exponent > 0 of the mean, pointMean, faces and points aggregates"
+        " (default 3)"
     );
     argList::addOption
     (
         "aggregate",
-        "faces|points",
-        "What the p-norm runs over (default "
-      + curvatureConstraint::aggregateTypeNames
-        [
-            curvatureConstraint::defaultAggregate
-        ]
-      + ')'
+        "name",
+        "The constraint value: " + spaced(curvatureAggregate::names())
+      + " (default " + curvatureAggregate::defaultType + ')'
     );
+    argList::addOption("rho", "value", "Sharpness of the KS aggregate");
     argList::addOption
     (
         "polygons",
@@ -154,12 +160,27 @@ void Foam::curvatureOptions::addEntries
             dict.add(option, args.get<word>(option));
         }
     }
-    for (const char* option : {"p", "featureAngle", "featureDistance"})
+    for (const char* option : {"p", "featureAngle", "featureDistance", "rho"})
     {
         if (args.found(option))
         {
             dict.add(option, args.get<scalar>(option));
         }
+    }
+    if (args.found("estimatorCoeffs"))
+    {
+        // '{rings 2; degree 4;}' or 'rings 2; degree 4;': the entries
+        string text(stringOps::trim(args["estimatorCoeffs"]));
+        if (text.size() > 1 && text.front() == '{' && text.back() == '}')
+        {
+            text = text.substr(1, text.size() - 2);
+        }
+        IStringStream is(text);
+        const word estimator
+        (
+            dict.getOrDefault<word>("estimator", curvatureEstimator::defaultName)
+        );
+        dict.add(word(estimator + "Coeffs"), dictionary(is));
     }
     if (args.found("excludeBoundary"))
     {
