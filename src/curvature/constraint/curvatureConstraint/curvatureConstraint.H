@@ -13,20 +13,22 @@ Class
     Foam::curvatureConstraint
 
 Description
-    From the points of a surface to the single constraint value of the
-    thesis, and every field on the way: nodal curvature by an estimator,
-    the one-sided estimate at boundary points, feature points, one
-    inclusion decision (curvatureInclusion), face values, area
-    normalisation (eq. 6.1) and the p-norm aggregate (eqs. 5.14, 6.2) of
-    the total curvature k1^2 + k2^2, with the statistics of the included
-    points.  The patchCurvature function object, the utilities, the
-    adjoint objective and the tests all go through this class.
+    From the points of a surface to the single constraint value, and every
+    field on the way: nodal curvature by an estimator, the one-sided
+    estimate at boundary points, feature points, one inclusion decision
+    (curvatureInclusion), face values, area normalisation (eq. 6.1) and an
+    aggregate (curvatureAggregate) of the total curvature k1^2 + k2^2, with
+    the statistics of the included points.  The patchCurvature function
+    object, the utilities, the adjoint objective and the tests all go
+    through this class.
 
-    The aggregate runs over
-    - faces:  the area-normalised face total curvature (eq. 6.1), faces
-              with at least one included point;
-    - points: the nodal total curvature of the included points, each point
-              counted once over processors.
+    The aggregate (entry aggregate, curvatureAggregate) runs over the face
+    total curvature of the faces with at least one included point, or the
+    nodal total curvature of the included points, each point counted once
+    over processors.  The default, mean, is the area-weighted L^p mean over
+    faces, which does not depend on the mesh; the thesis's p-norms are
+    faces (of eq. 6.1) and points.  Its two reductions travel with the
+    statistics' (localMaxima with the maxima, localSums alone).
 
     Feature points are those on sharp edges, judged by one of:
     - the mesh (default): an edge whose two faces' normals differ by more
@@ -51,6 +53,7 @@ Description
         boundary estimate, first pass, with the flags of each point's counting copy | 1 |
         boundary estimate, second pass                | 1         |
         inclusion, statistics, eq. 6.1, aggregate     |           | 4
+        the first nonManifold point, if there is one  |           | 1
     \endtable
     The flags of a point are decided once: every copy of a point computes
     them from the same completed sums, and the first pass of the boundary
@@ -67,8 +70,8 @@ Usage
     \verbatim
     estimator       cotangent;  // optional
     scheme          SGAC;
+    aggregate       mean;
     p               3;
-    aggregate       faces;
     includeBoundary yes;
     polygons        validFans;
     sensitivities   no;
@@ -82,8 +85,9 @@ Usage
         Property        | Description                         | Required | Default
         estimator       | curvature estimator                 | no  | cotangent
         scheme          | area scheme of the cotangent estimator | no | SGAC
-        p               | p-norm exponent, > 0                | no  | 3
-        aggregate       | faces or points                     | no  | faces
+        aggregate       | mean pointMean integral KS faces points (curvatureAggregate) | no | mean
+        p               | exponent of mean, pointMean, faces, points, > 0 | no | 3
+        rho             | sharpness of KS [1/kappa], > 0      | KS  |
         includeBoundary | boundary points (one-sided estimates) enter the constraint | no | yes
         polygons        | triangulation of polygons (surfaceTopology) | no | validFans
         sensitivities   | also dC/dx (the reverse sweep)      | no  | no
@@ -104,6 +108,7 @@ SourceFiles
 #include "curvatureEstimator.H"
 #include "curvatureInclusion.H"
 #include "boundaryEstimate.H"
+#include "curvatureAggregate.H"
 #include "featureEdgeDistance.H"
 #include "fileNameList.H"
 #include "Enum.H"
@@ -129,10 +134,6 @@ public:
 
     // Public Data Types
 
-        enum class aggregateType { faces, points };
-
-        static const Enum<aggregateType> aggregateTypeNames;
-
         //- Minimum, maximum and mean of a quantity over the included points
         struct statistics
         {
@@ -147,8 +148,6 @@ public:
 
     // Defaults of the entries
 
-        static constexpr scalar defaultP = 3;
-        static constexpr aggregateType defaultAggregate = aggregateType::faces;
         static constexpr scalar defaultFeatureAngle = 30;
         static constexpr scalar defaultFeatureDistance = 0.1;
 
@@ -159,9 +158,7 @@ private:
 
         autoPtr<curvatureEstimator> estimator_;
 
-        scalar p_;
-
-        aggregateType aggregate_;
+        autoPtr<curvatureAggregate> aggregate_;
 
         bool includeBoundary_;
 
@@ -214,7 +211,19 @@ private:
 
         scalar value_;
 
+        //- The aggregate's maxima and sums over all processors, which its
+        //  gradient reuses
+        scalarList aggregateMaxima_;
+        scalarList aggregateSums_;
+
+        //- The largest value the aggregate runs over
+        scalar maximum_;
+
         FixedList<statistics, 5> statistics_;
+
+        //- The first nonManifold point in (x, y, z) order (point::max if
+        //  there is none)
+        point firstNonManifold_;
 
 
     // Private Member Functions
@@ -238,6 +247,14 @@ private:
         //- The inclusion, eq. 6.1, the aggregate and the statistics, with
         //  their reductions batched
         void aggregate(const curvatureSurface& surface);
+
+        //- Find firstNonManifold_ (one reduction, only where the counts
+        //  say there is such a point)
+        void findFirstNonManifold
+        (
+            const curvatureSurface& surface,
+            const pointField& points
+        );
 
         //- The reverse sweep after evaluate(): the aggregate, eqs. 6.1,
         //  5.7 and 5.5 back to dC/dH and dC/dK, the boundary estimate's
@@ -277,8 +294,7 @@ public:
         wordList keywords() const;
 
         const curvatureEstimator& estimator() const { return *estimator_; }
-        scalar p() const { return p_; }
-        aggregateType aggregate() const { return aggregate_; }
+        const curvatureAggregate& aggregator() const { return *aggregate_; }
         bool includeBoundary() const { return includeBoundary_; }
         bool excludeFeatures() const { return excludeFeatures_; }
 
@@ -304,13 +320,22 @@ public:
 
     // Results of the last evaluate()
 
-        //- The constraint value f_p (eq. 6.2); never NaN
+        //- The constraint value (the aggregate's); never NaN
         scalar value() const { return value_; }
+
+        //- The largest included face or point value the aggregate runs
+        //  over, all processors: the maximum it stands for
+        scalar maximum() const { return maximum_; }
 
         const nodalCurvature& pointFields() const { return pointFields_; }
 
         //- What enters the constraint, and the counts
         const curvatureInclusion& inclusion() const { return inclusion_; }
+
+        //- The first point flagged nonManifold in the order of x, then y,
+        //  then z, over all processors (point::max where there is none):
+        //  where the warning points a user to
+        const point& firstNonManifold() const { return firstNonManifold_; }
 
         const surfaceGeometry& geometry() const { return geometry_; }
 

@@ -46,17 +46,28 @@ Foam::curvatureEstimators::fitted::fitted(const dictionary& dict)
             << "rings " << nRings_ << " must be 1 to " << jetFit::maxRing
             << exit(FatalIOError);
     }
-    const word degree(coeffs.getOrDefault<word>("degree", "auto"));
-    if (degree != "auto")
+    // degree is the word auto or a number (a label token, as written)
+    token degree(word("auto"));
+    if (coeffs.found("degree"))
     {
-        const wordList valid({"auto", "2", "3", "4"});
-        if (!valid.found(degree))
+        coeffs.lookup("degree") >> degree;
+    }
+    const bool isAuto = degree.isWord() && degree.wordToken() == "auto";
+    if (!isAuto)
+    {
+        if
+        (
+            !degree.isLabel()
+         || degree.labelToken() < 2
+         || degree.labelToken() > 4
+        )
         {
             FatalIOErrorInFunction(coeffs)
                 << "degree " << degree << " must be one of "
-                << flatOutput(valid) << exit(FatalIOError);
+                << flatOutput(wordList({"auto", "2", "3", "4"}))
+                << exit(FatalIOError);
         }
-        degree_ = readLabel(degree);
+        degree_ = degree.labelToken();
     }
 }
 
@@ -77,7 +88,14 @@ bool Foam::curvatureEstimators::fitted::fitAt
     const label first = rings.start(pointi);
     const label n = rings.start(pointi + 1) - first;
     const SubList<point> samples(entryPositions_, n, first);
-    const SubList<label> levels(rings.levels(), n, first);
+    labelList levels(n);
+    for (label l = 0, e = 0; l <= nRings_; ++l)
+    {
+        for (; e < rings.ringEnd(pointi, l) - first; ++e)
+        {
+            levels[e] = l;
+        }
+    }
     const bool reverse = (dCdH != 0 || dCdK != 0);
 
     if (degree_ == 0)

@@ -38,6 +38,7 @@ SourceFiles
 
 #include "scalarField.H"
 #include "vectorField.H"
+#include "pointField.H"
 #include "labelList.H"
 #include "boolList.H"
 #include "UPtrList.H"
@@ -98,6 +99,10 @@ public:
             label pointExchanges = 0;
             label edgeExchanges = 0;
             label reductions = 0;
+
+            //- Of the point exchanges, those of positions to and
+            //  derivatives from a halo (surfaceNeighbourhoods)
+            label haloExchanges = 0;
         };
 
 
@@ -173,10 +178,25 @@ public:
         void maxReduce(List<scalar>& values) const;
         void minReduce(List<scalar>& values) const;
 
+        //- The first of the points of all processors in the order of
+        //  x, then y, then z (a processor without one gives point::max)
+        void firstPointReduce(point& p) const;
+
+        //- The first of two points in that order
+        static const point& first(const point& a, const point& b);
+
 
     // Counts
 
         const collectiveCounts& counts() const { return counts_; }
+
+        //- Count an exchange with the halo of the k-ring neighbourhoods
+        //  (surfaceNeighbourhoods), made by them: a point exchange
+        void countHaloExchange() const
+        {
+            ++counts_.pointExchanges;
+            ++counts_.haloExchanges;
+        }
 
         void resetCounts() const { counts_ = collectiveCounts(); }
 };

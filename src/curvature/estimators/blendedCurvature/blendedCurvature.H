@@ -1,0 +1,273 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+    This file is part of libcurvature, which links to OpenFOAM.  It is free
+    software: you can redistribute it and/or modify it under the terms of the
+    GNU General Public License as published by the Free Software Foundation,
+    either version 3 of the License, or (at your option) any later version.
+
+Class
+    Foam::curvatureEstimators::blendedCurvature
+
+Description
+    Per point, the blend of the jet fits (fitted) and the cotangent
+    estimator (cotangent, area scheme voronoi by default) by a smooth
+    weight w in [0, 1]:
+    \verbatim
+        H = w H_fit + (1 - w) H_cot,    K = w K_fit + (1 - w) K_cot
+    \endverbatim
+    The cotangent estimate is the better one where its errors cancel: on
+    a structured grid (its one-ring the smooth image of a regular
+    lattice), wherever the surface is umbilic (a sphere: it is nearly
+    exact on any inscribed mesh), and on coarse meshes, where the fit's
+    error (of high order in the spacing) is still large.  Its error does
+    not vanish with the spacing on an irregular ring where the principal
+    curvatures differ; there the fit wins once the mesh resolves the
+    curvature.  w measures the three, from the ring 1 and 2 entries y_j of
+    the fit's neighbourhood of point x (the same points in serial and in
+    parallel), the fit's H_f, K_f and the unit normal n (the cotangent's
+    n_M):
+    \verbatim
+        a   = mean_{ring 1} y_j - x,   b = mean_{ring 2} y_j - x
+        s^2 = mean_{ring 2} |y_j - x|^2
+        I^2 = |(1 - n n).(b - alpha a)|^2/s^2
+        u   = H_f^2 - K_f = (k1 - k2)^2/4,   v = H_f^2,   e = 1e-4/s^2
+        rho = u^2/(u^2 + v^2 + e^2)
+        c   = s^2 (4 H_f^2 - 2 K_f) = s^2 (k1^2 + k2^2)
+        r   = I^2 rho/(c^4 + 1e-12)
+        w   = S(log(r/lower)/log(upper/lower)),  S(t) = 3 t^2 - 2 t^3 on [0, 1]
+    \endverbatim
+    I, the ring's asymmetry that is not smooth: the ring centroids'
+    offsets a and b grow with the square of the ring's radius on a
+    smoothly graded lattice, b = alpha a to second order, with alpha the
+    ratio of mean xi xi^T over ring 2 and over ring 1 of the lattice:
+    11/3 for the square (quads: 8 and 16 points in rings 1 and 2), 7/2 for
+    the triangular (triangles: 6 and 12), 3.6 otherwise.  Measured below
+    0.002 on the structured tori (triangles and quads, 36 x 36) and inside
+    the catenoid, 0.04 median (0.009 at the tenth percentile) on the gmsh
+    torus, up to 0.4 at a ring cut by an open boundary.  rho, the
+    anisotropy of the curvature (0 where umbilic, 1 on a minimal
+    surface).  c, the ring's radius in radii of curvature squared: the
+    fit's error falls as about c^2 where the cotangent's stays (the gmsh
+    tori of the accuracy benchmark), so r compares the cotangent's error
+    to the fit's.  The fit's curvature enters w, not the cotangent's: the
+    cotangent's is the one in doubt (at a bad ring it can look umbilic).
+    A point without a fit (too few samples) or without ring 2 has w = 0.
+
+    A_M and N_M are the cotangent's (they pair with its Laplacian): the
+    node's area and unit normal are those of the cotangent estimator.  w
+    is a C1 function of the points (the entries, H_f, K_f and n), and the
+    reverse sweep is exact: the fit's and the cotangent's sweeps seeded
+    with w dC/dH and (1 - w) dC/dH (K likewise), plus dC/dw = (H_f - H_c)
+    dC/dH + (K_f - K_c) dC/dK through r to the entries (the counting copy
+    of a point, as the fit), H_f, K_f (the fit's seeds) and n_M.  Both
+    estimators are evaluated at every point.
+
+    Measured (total-curvature RMSE, the accuracy benchmark's meshes,
+    levels 0-3): within 1.35 times the better of the two on 47 of the 64
+    meshes (spheres, structured, stretched, gmsh and noisy tori, the
+    T-junction pipes), never worse than the worse; behind the better
+    where the weight follows the one that is
+    behind there: the cotangent on the structured saddle (6 to 130 times
+    the fit's error) and catenoid (1.5 to 15), and at the finest level of
+    the cube-sphere, the structured triangles' torus (3.4) and the snapped
+    sphere (6.3), where the fit's high order has overtaken; the fit on the
+    snapped cylinder (levels 0-2, 6 to 330 times: the cotangent is nearly
+    exact on a cylinder) and the snapped T-junction (levels 0-1, 8 and 90);
+    1.8 on the coarsest stretched torus.
+
+Usage
+    \verbatim
+    estimator       blended;
+    blendedCoeffs
+    {
+        scheme      voronoi;    // the cotangent's area scheme
+        rings       3;          // the fit's rings (2-4)
+        degree      auto;       // the fit's degree: auto, 2, 3 or 4
+        lower       1e-2;       // w = 0 for r <= lower
+        upper       1e-1;       // w = 1 for r >= upper
+    }
+    \endverbatim
+
+    \table
+        Property | Description                                   | Required | Default
+        scheme   | the cotangent's area scheme (areaScheme)       | no       | voronoi
+        rings    | the fit's largest ring (2-4; ring 2 enters w)  | no       | 3
+        degree   | the fit's degree: auto or 2-4 (fitted)         | no       | auto
+        lower    | r below which w = 0 (> 0)                      | no       | 1e-2
+        upper    | r above which w = 1 (> lower)                  | no       | 1e-1
+    \endtable
+
+SourceFiles
+    blendedCurvature.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef curvatureEstimators_blendedCurvature_H
+#define curvatureEstimators_blendedCurvature_H
+
+#include "fitted.H"
+#include "cotangent.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace curvatureEstimators
+{
+
+/*---------------------------------------------------------------------------*\
+                      Class blendedCurvature Declaration
+\*---------------------------------------------------------------------------*/
+
+class blendedCurvature
+:
+    public curvatureEstimator
+{
+    // Private Data
+
+
+        //- The anisotropy's curvature floor times s^2
+        static const scalar flatness;
+
+        //- Added to c^4 (the flat surface's)
+        static const scalar resolutionFloor;
+
+        //- The coefficients (blendedCoeffs), checked
+        dictionary coeffs_;
+
+        //- r below which w = 0, above which w = 1
+        scalar lower_;
+        scalar upper_;
+
+        //- The two estimators, run on this one's sums and normals
+        //  (their steps change their state in the const steps)
+        mutable fitted fit_;
+        mutable cotangent cot_;
+
+
+    // The last estimate()
+
+        const curvatureSurface* surface_;
+
+        //- The weight, and the two estimates
+        mutable scalarField w_;
+        mutable scalarField Hfit_;
+        mutable scalarField Kfit_;
+        mutable scalarField Hcot_;
+        mutable scalarField Kcot_;
+
+        //- Points with a fit and a weight
+        mutable boolList withFit_;
+
+
+    // Private Member Functions
+
+        //- blendedCoeffs of dict, its keywords and rings checked
+        static dictionary checkedCoeffs(const dictionary& dict);
+
+        //- The construction dictionaries of the members
+        static dictionary fittedDict(const dictionary& coeffs);
+        static dictionary cotangentDict(const dictionary& coeffs);
+
+        //- r at point i from the fit's entries and the cotangent's H, K
+        //  and unit normal; with dCdr nonzero its adjoint is added to
+        //  dCdH, dCdK, dCdNormal and (with dCdEntries non-null) to the
+        //  entries' adjoint.  False without ring 2.
+        bool indicator
+        (
+            const label pointi,
+            const vector& normal,
+            const scalar H,
+            const scalar K,
+            scalar& r,
+            const scalar dCdr = 0,
+            scalar* dCdH = nullptr,
+            scalar* dCdK = nullptr,
+            vector* dCdNormal = nullptr,
+            vectorField* dCdEntries = nullptr
+        ) const;
+
+        //- alpha: the ratio of the ring centroids' offsets on the lattice
+        //  whose rings 1 and 2 have n1 and n2 points
+        static scalar lattice(const label n1, const label n2);
+
+        //- w(r) and dw/dr
+        scalar weight(const scalar r, scalar& dwdr) const;
+
+
+protected:
+
+    // What the estimator provides (curvatureEstimator)
+
+        virtual void accumulate
+        (
+            const curvatureSurface& surface,
+            const surfaceGeometry& geometry,
+            const pointField& points,
+            fieldBundle& ownSums
+        );
+
+        virtual void curvatures
+        (
+            const boolList& wanted,
+            scalarField& H,
+            scalarField& K
+        ) const;
+
+        virtual void curvaturesAdjoint
+        (
+            const boolList& wanted,
+            const scalarField& dCdH,
+            const scalarField& dCdK,
+            vectorField& dCdUnitNormal,
+            scalarField& dCdArea,
+            fieldBundle& dCdOwnSums
+        ) const;
+
+        virtual void accumulateAdjoint
+        (
+            const curvatureSurface& surface,
+            const surfaceGeometry& geometry,
+            const pointField& points,
+            const scalarField& dCdArea,
+            const vectorField& dCdNormalSum,
+            vectorField& dCdx
+        ) const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("blended");
+
+
+    // Constructors
+
+        explicit blendedCurvature(const dictionary& dict);
+
+
+    // Member Functions
+
+        virtual wordList keywords() const;
+
+        virtual string description() const;
+
+        //- The weight of the fit at each point in the last estimate()
+        const scalarField& weights() const { return w_; }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace curvatureEstimators
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
