@@ -124,6 +124,19 @@ private:
         );
 
 
+        //- Combine the value of each item of items(edges) with its
+        //  partner's, transformOfItem(i, value) carrying the partner's
+        //  value to item i's side first (collective)
+        template<class Type, class CombineOp, class ItemTransform>
+        void combineWithPartners
+        (
+            const bool edges,
+            List<Type>& itemValues,
+            const CombineOp& cop,
+            const ItemTransform& transformOfItem
+        ) const;
+
+
 public:
 
     // Constructors

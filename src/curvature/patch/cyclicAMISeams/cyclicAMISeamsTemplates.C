@@ -7,13 +7,13 @@ License
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-template<class Type, class CombineOp, class TransformOp>
-void Foam::cyclicAMISeams::combinePartners
+template<class Type, class CombineOp, class ItemTransform>
+void Foam::cyclicAMISeams::combineWithPartners
 (
     const bool edges,
     List<Type>& itemValues,
     const CombineOp& cop,
-    const TransformOp& top
+    const ItemTransform& transformOfItem
 ) const
 {
     const seamItems& s = items(edges);
@@ -32,10 +32,28 @@ void Foam::cyclicAMISeams::combinePartners
         if (s.partner[i] >= 0)
         {
             Type value(distributed[s.partner[i]]);
-            top(s.rotation[i], value);
+            transformOfItem(i, value);
             cop(itemValues[i], value);
         }
     }
+}
+
+
+template<class Type, class CombineOp, class TransformOp>
+void Foam::cyclicAMISeams::combinePartners
+(
+    const bool edges,
+    List<Type>& itemValues,
+    const CombineOp& cop,
+    const TransformOp& top
+) const
+{
+    const seamItems& s = items(edges);
+    combineWithPartners
+    (
+        edges, itemValues, cop,
+        [&](const label i, Type& value) { top(s.rotation[i], value); }
+    );
 }
 
 
@@ -47,32 +65,25 @@ void Foam::cyclicAMISeams::combineTransformedPartners
     const TransformOp& transformOp
 ) const
 {
-    const seamItems& s = points_;
-    if (!s.map)
-    {
-        return;
-    }
-
-    List<Type> distributed(itemValues);
-    s.map->distribute(distributed);
-
-    List<Type> value(1);
-    forAll(s.local, i)
-    {
-        if (s.partner[i] >= 0)
+    // transformOp takes lists, as globalMeshData::syncData's does
+    List<Type> one(1);
+    combineWithPartners
+    (
+        false, itemValues, cop,
+        [&](const label i, Type& value)
         {
-            value[0] = distributed[s.partner[i]];
-            const bool rotates =
-                cmptMax(cmptMag(s.rotation[i] - tensor::I)) > SMALL;
+            const tensor& R = points_.rotation[i];
+            const bool rotates = cmptMax(cmptMag(R - tensor::I)) > SMALL;
+            one[0] = value;
             transformOp
             (
-                vectorTensorTransform(s.translation[i], s.rotation[i], rotates),
+                vectorTensorTransform(points_.translation[i], R, rotates),
                 true,
-                value
+                one
             );
-            cop(itemValues[i], value[0]);
+            value = one[0];
         }
-    }
+    );
 }
 
 
