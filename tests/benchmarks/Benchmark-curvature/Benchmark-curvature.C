@@ -16,7 +16,12 @@ Description
     it asserts nothing.  Run by tests/benchmarks/run.sh.
 
 Usage
-    Benchmark-curvature [-n 300] [-repeat 7]
+    Benchmark-curvature [-n 300] [-repeat 7] [-schemes '(barycentric SGAC)']
+        [-kinds '(triangles)'] [-valueOnly]
+
+    -schemes, -kinds and -valueOnly narrow the run (to profile one row, or
+    to alternate two builds quickly); the ratio to barycentric needs the
+    barycentric row.
 
 \*---------------------------------------------------------------------------*/
 
@@ -27,6 +32,7 @@ Usage
 #include "mathematicalConstants.H"
 #include "IOmanip.H"
 #include <chrono>
+#include <ctime>
 #include <algorithm>
 #include <functional>
 
@@ -34,17 +40,33 @@ using namespace Foam;
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+// The process's CPU time instead of the wall clock (-cpuTime): on a busy
+// machine the time a process waits for a core is not its cost
+static bool cpuClock = false;
+
+static scalar now()
+{
+    if (cpuClock)
+    {
+        timespec t;
+        clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+        return t.tv_sec + 1e-9*t.tv_nsec;
+    }
+    return std::chrono::duration<scalar>
+    (
+        std::chrono::steady_clock::now().time_since_epoch()
+    ).count();
+}
+
+
 static scalar medianSeconds(const label repeat, const std::function<void()>& f)
 {
     List<scalar> seconds(repeat);
     for (scalar& s : seconds)
     {
-        const auto start = std::chrono::steady_clock::now();
+        const scalar start = now();
         f();
-        s = std::chrono::duration<scalar>
-        (
-            std::chrono::steady_clock::now() - start
-        ).count();
+        s = now() - start;
     }
     std::sort(seconds.begin(), seconds.end());
     return seconds[repeat/2];
@@ -57,10 +79,30 @@ int main(int argc, char *argv[])
     argList::noBanner();
     argList::addOption("n", "label", "Quads per side of the torus (300)");
     argList::addOption("repeat", "label", "Repetitions, median taken (7)");
+    argList::addOption("schemes", "wordList", "Area schemes to run (all)");
+    argList::addOption
+    (
+        "kinds", "wordList", "Faces to run: triangles, quads (both)"
+    );
+    argList::addBoolOption("valueOnly", "Without the dC/dx rows");
+    argList::addBoolOption
+    (
+        "cpuTime", "The process's CPU time, not the wall clock"
+    );
     argList args(argc, argv);
 
     const label n = args.getOrDefault<label>("n", 300);
     const label repeat = args.getOrDefault<label>("repeat", 7);
+    const wordList schemes
+    (
+        args.getOrDefault<wordList>("schemes", areaScheme::names())
+    );
+    const wordList kinds
+    (
+        args.getOrDefault<wordList>("kinds", wordList({"triangles", "quads"}))
+    );
+    const bool valueOnly = args.found("valueOnly");
+    cpuClock = args.found("cpuTime");
     using constant::mathematical::twoPi;
 
     pointField points(n*n);
@@ -96,6 +138,10 @@ int main(int argc, char *argv[])
     {
         const faceList& faces = *facesPtr;
         const word kind(facesPtr == &quads ? "quads" : "triangles");
+        if (!kinds.found(kind))
+        {
+            continue;
+        }
         const scalar topologySeconds = medianSeconds
         (
             repeat,
@@ -107,11 +153,15 @@ int main(int argc, char *argv[])
         scalar barycentricSeconds = 0;
         List<Tuple2<word, scalar>> rows;
         List<scalar> gradientRatios;
-        for (const word& scheme : areaScheme::names())
+        for (const word& scheme : schemes)
         {
             scalar valueSeconds = 0;
             for (const bool sensitivities : {false, true})
             {
+                if (sensitivities && valueOnly)
+                {
+                    continue;
+                }
                 dictionary dict;
                 dict.add("scheme", scheme);
                 dict.add("sensitivities", Switch(sensitivities));

@@ -228,8 +228,8 @@ void Foam::curvatureConstraint::flagFeatures
         return;
     }
 
-    vectorField sums;
-    scalarField nFaces;
+    vectorField& sums = edgeNormalSums_;
+    scalarField& nFaces = edgeFaceCounts_;
     edgeNormalSums(topology, geometry_, sums, nFaces);
     fieldBundle edgeSums;
     surface.synchroniser().sumEdgeCopies(edgeSums.add(sums).add(nFaces));
@@ -386,15 +386,16 @@ void Foam::curvatureConstraint::aggregate(const curvatureSurface& surface)
     inclusion_.setCounts(sums);
     totalArea_ = sums[areaSlot];
 
+    faceTotalCurvature_ = faceValues(pointFields_.totalCurvature);
     normalisedTotalCurvature_ = areaNormalise
     (
-        faceValues(pointFields_.totalCurvature), geometry_.areas(), totalArea_
+        faceTotalCurvature_, geometry_.areas(), totalArea_
     );
 
-    const scalarField faceTotal(faceValues(pointFields_.totalCurvature));
     const curvatureAggregate::samples faceSamples
     {
-        faceTotal, geometry_.areas(), inclusion_.faceIncluded(), totalArea_
+        faceTotalCurvature_, geometry_.areas(), inclusion_.faceIncluded(),
+        totalArea_
     };
     const curvatureAggregate::samples pointSamples
     {
@@ -462,11 +463,13 @@ void Foam::curvatureConstraint::computeGradient
 
     // The aggregate back to the nodal total curvature, the face areas and
     // the vertex areas
-    const scalarField faceTotal(faceValues(pointFields_.totalCurvature));
     curvatureAggregate::adjoints dCd;
     aggregate_->gradient
     (
-        {faceTotal, geometry_.areas(), inclusion_.faceIncluded(), totalArea_},
+        {
+            faceTotalCurvature_, geometry_.areas(), inclusion_.faceIncluded(),
+            totalArea_
+        },
         {
             pointFields_.totalCurvature, pointFields_.area,
             inclusion_.pointIncluded(), 0
@@ -576,7 +579,7 @@ void Foam::curvatureConstraint::evaluate
     surface_ = &surface;
     surface.synchroniser().resetCounts();
 
-    geometry_ = surfaceGeometry(topology.faces(), points);
+    geometry_.update(topology.faces(), points);
     estimator_->estimate(surface, geometry_, points, normalsIntoFluid);
     pointFields_ = estimator_->result();
     flagFeatures(surface, points);

@@ -203,6 +203,15 @@ private:
         //- sum(S_f) over all processors
         scalar totalArea_;
 
+        //- Per edge, the sum of its faces' unit normals and their number
+        //  (the crease test; kept so that an evaluation allocates neither)
+        vectorField edgeNormalSums_;
+        scalarField edgeFaceCounts_;
+
+        //- The face total curvature (the mean of its points'), which the
+        //  aggregate and its gradient read
+        scalarField faceTotalCurvature_;
+
         //- Eq. 6.1 of the face total curvature
         scalarField normalisedTotalCurvature_;
 

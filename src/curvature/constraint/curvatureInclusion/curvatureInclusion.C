@@ -52,26 +52,25 @@ Foam::curvatureInclusion::curvatureInclusion
         {
             ++nPoints_;
             nIncludedPoints_ += pointIncluded_[pointi];
-            for (label bit = 0; bit < curvatureFlags::nFlags; ++bit)
+            // Over the set bits only: most points have none
+            for
+            (
+                unsigned bits =
+                    unsigned(pointFlags[pointi])
+                  & ((1u << curvatureFlags::nFlags) - 1u);
+                bits;
+                bits &= bits - 1u
+            )
             {
-                if (pointFlags[pointi] & (1 << bit))
-                {
-                    ++flagCounts_[bit];
-                }
+                ++flagCounts_[__builtin_ctz(bits)];
             }
         }
     }
 
-    forAll(faces, facei)
-    {
-        label flags = 0;
-        for (const label pointi : faces[facei])
-        {
-            flags |= pointFlags[pointi];
-        }
-        faceFlags_[facei] = flags;
-    }
-    faceIncluded_ = curvatureKernels::includedFaces(faces, pointUsable_);
+    curvatureKernels::includedFaces
+    (
+        faces, pointUsable_, pointFlags, faceIncluded_, faceFlags_
+    );
 
     forAll(groupFaces_, groupi)
     {

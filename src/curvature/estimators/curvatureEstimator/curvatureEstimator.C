@@ -190,7 +190,8 @@ void Foam::curvatureEstimator::estimate
     surface.completeRingSums(sums);
 
     // A mirror doubles the count of invalid elements: still > 0
-    boolList wanted(nPoints, false);
+    boolList& wanted = wanted_;
+    resetList(wanted, nPoints);
     estimated_.setSize(nPoints);
     estimated_ = false;
     estimatedFromRings_.setSize(nPoints);
@@ -217,8 +218,10 @@ void Foam::curvatureEstimator::estimate
         wanted[pointi] = !(flags[pointi] & curvatureFlags::section);
     }
 
-    scalarField H(nPoints, Zero);
-    scalarField K(nPoints, Zero);
+    scalarField& H = wantedH_;
+    scalarField& K = wantedK_;
+    resetList(H, nPoints);
+    resetList(K, nPoints);
     curvatures(wanted, H, K);
 
     for (label pointi = 0; pointi < nPoints; ++pointi)

@@ -118,6 +118,12 @@ private:
         //- Those of them whose value curvatures() gave (not sections)
         boolList estimatedFromRings_;
 
+        //- curvatures()'s arguments, kept between evaluations so that an
+        //  evaluation allocates none of them
+        boolList wanted_;
+        scalarField wantedH_;
+        scalarField wantedK_;
+
 
     // Private Member Functions
 

@@ -8,6 +8,7 @@ License
 #include "boundaryEstimate.H"
 #include "curvatureFlags.H"
 #include "resetList.H"
+#include <algorithm>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -68,7 +69,15 @@ void Foam::boundaryEstimate::accumulate
     scalarField& count = count_[p];
     resetList(count, nPoints);
 
-    for (const face& f : faces)
+    // A closed wall has no target: the faces need not be visited (the
+    // sums still go to the caller, whose exchange every processor joins)
+    bool anyTarget = false;
+    for (label pointi = 0; pointi < nPoints && !anyTarget; ++pointi)
+    {
+        anyTarget = isTarget(p, flags[pointi], pointi);
+    }
+
+    for (const face& f : (anyTarget ? faces : UList<face>()))
     {
         for (const label b : f)
         {
@@ -137,7 +146,12 @@ void Foam::boundaryEstimate::adjoint
         fieldBundle targets;
         synchroniser.sumCopies(targets.add(dCdHTarget).add(dCdKTarget));
 
-        for (const face& f : faces)
+        const bool anyTarget =
+            std::find_if
+            (
+                count.begin(), count.end(), [](scalar c) { return c > 0; }
+            ) != count.end();
+        for (const face& f : (anyTarget ? faces : UList<face>()))
         {
             for (const label b : f)
             {

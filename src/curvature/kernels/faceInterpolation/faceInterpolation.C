@@ -9,25 +9,29 @@ License
 
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
 
-Foam::boolList Foam::curvatureKernels::includedFaces
+void Foam::curvatureKernels::includedFaces
 (
     const UList<face>& faces,
-    const boolUList& pointUsable
+    const boolUList& pointUsable,
+    const labelUList& pointFlags,
+    boolList& included,
+    labelList& faceFlags
 )
 {
-    boolList included(faces.size(), false);
+    included.setSize(faces.size());
+    faceFlags.setSize(faces.size());
     forAll(faces, facei)
     {
+        bool anyUsable = false;
+        label flags = 0;
         for (const label pointi : faces[facei])
         {
-            if (pointUsable[pointi])
-            {
-                included[facei] = true;
-                break;
-            }
+            anyUsable = anyUsable || pointUsable[pointi];
+            flags |= pointFlags[pointi];
         }
+        included[facei] = anyUsable;
+        faceFlags[facei] = flags;
     }
-    return included;
 }
 
 
@@ -73,7 +77,11 @@ Foam::tmp<Foam::scalarField> Foam::curvatureKernels::areaNormalise
     if (totalArea > 0)
     {
         // Eq. 6.1
-        tnormalised.ref() = scalarField(faceValues)*faceAreas/totalArea;
+        scalarField& normalised = tnormalised.ref();
+        forAll(normalised, facei)
+        {
+            normalised[facei] = faceValues[facei]*faceAreas[facei]/totalArea;
+        }
     }
     return tnormalised;
 }

@@ -41,11 +41,15 @@ namespace Foam
 namespace curvatureKernels
 {
 
-//- True for the faces with at least one usable point
-boolList includedFaces
+//- True for the faces with at least one usable point, and each face's
+//  flags (the union of its points'), in one pass over the faces
+void includedFaces
 (
     const UList<face>& faces,
-    const boolUList& pointUsable
+    const boolUList& pointUsable,
+    const labelUList& pointFlags,
+    boolList& included,
+    labelList& faceFlags
 );
 
 //- Mean over each face of the values of its usable points (zero on a

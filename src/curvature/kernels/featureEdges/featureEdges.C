@@ -24,10 +24,12 @@ void Foam::curvatureKernels::edgeNormalSums
     nFaces = Zero;
 
     const labelListList& faceEdges = topology.faceEdges();
+    const scalarField& areas = geometry.areas();
     forAll(faceEdges, facei)
     {
-        const scalar areaMag = mag(geometry.areaVectors()[facei]);
-        if (!std::isgreater(areaMag, scalar(0)))
+        // Zero where not finite
+        const scalar areaMag = areas[facei];
+        if (!(areaMag > 0))
         {
             continue;
         }

@@ -42,7 +42,7 @@ Foam::scalar Foam::curvatureKernels::pNormSum
         {
             if (included[i])
             {
-                sum += ::pow(mag(values[i])/largest, p);
+                sum += ratioPower(mag(values[i])/largest, p);
             }
         }
     }
@@ -69,7 +69,7 @@ Foam::tmp<Foam::scalarField> Foam::curvatureKernels::pNormGradient
         if (included[i])
         {
             gradient[i] =
-                sign(values[i])*::pow(mag(values[i])/value, p - 1);
+                sign(values[i])*ratioPower(mag(values[i])/value, p - 1);
         }
     }
     return tgradient;

@@ -45,6 +45,30 @@ namespace curvatureKernels
 // with m the largest |x_i| of all processors (scaled so that no power
 // overflows) and S = sum (|x_i|/m)^p over all processors
 
+//- x^p for x >= 0; by repeated squaring where p is a whole number up to
+//  64 (p = 2, 3, 4, ... of eq. 5.14 are the usual choices), which is about
+//  ten times cheaper than pow and differs from it by a few ulp at most
+inline scalar ratioPower(const scalar x, const scalar p)
+{
+    if (p >= 1 && p <= 64 && p == ::floor(p))
+    {
+        unsigned n = static_cast<unsigned>(p);
+        scalar result = 1;
+        scalar base = x;
+        while (n)
+        {
+            if (n & 1u)
+            {
+                result *= base;
+            }
+            base *= base;
+            n >>= 1;
+        }
+        return result;
+    }
+    return ::pow(x, p);
+}
+
 //- This processor's largest |x_i| (0 if none)
 scalar pNormLargest(const scalarUList& values, const boolUList& included);
 

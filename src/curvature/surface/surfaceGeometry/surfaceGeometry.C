@@ -14,10 +14,21 @@ Foam::surfaceGeometry::surfaceGeometry
     const UList<face>& faces,
     const pointField& points
 )
-:
-    areaVectors_(faces.size()),
-    areas_(faces.size())
 {
+    update(faces, points);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::surfaceGeometry::update
+(
+    const UList<face>& faces,
+    const pointField& points
+)
+{
+    areaVectors_.setSize(faces.size());
+    areas_.setSize(faces.size());
     forAll(faces, facei)
     {
         areaVectors_[facei] = faces[facei].areaNormal(points);
@@ -26,8 +37,6 @@ Foam::surfaceGeometry::surfaceGeometry
     }
 }
 
-
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::surfaceGeometry::areaVectorAdjoint
 (

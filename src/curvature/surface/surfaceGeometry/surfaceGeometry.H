@@ -76,6 +76,10 @@ public:
 
     // Member Functions
 
+        //- The geometry at moved points, in the storage of the last (an
+        //  evaluation of a moving mesh allocates nothing here)
+        void update(const UList<face>& faces, const pointField& points);
+
         label size() const { return areas_.size(); }
 
         const vectorField& areaVectors() const { return areaVectors_; }

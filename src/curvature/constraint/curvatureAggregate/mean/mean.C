@@ -7,6 +7,7 @@ License
 
 #include "mean.H"
 #include "addToRunTimeSelectionTable.H"
+#include "pNormAggregate.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -67,7 +68,12 @@ void Foam::curvatureAggregates::mean::localSums
         {
             if (s.included[i])
             {
-                sum += s.areas[i]*::pow(mag(s.values[i])/largestValue, p_);
+                sum +=
+                    s.areas[i]
+                   *curvatureKernels::ratioPower
+                    (
+                        mag(s.values[i])/largestValue, p_
+                    );
             }
         }
     }
@@ -116,6 +122,7 @@ void Foam::curvatureAggregates::mean::gradient
 
     // C^p = sum S kappa^p/A: dC = S/A (kappa/C)^(p-1) dkappa
     // + C/(p A) ((kappa/C)^p - 1) dS
+    using curvatureKernels::ratioPower;
     const scalar area = sums[0];
     forAll(s.values, i)
     {
@@ -123,8 +130,8 @@ void Foam::curvatureAggregates::mean::gradient
         {
             const scalar ratio = mag(s.values[i])/value;
             dCdValues[i] =
-                sign(s.values[i])*s.areas[i]/area*::pow(ratio, p_ - 1);
-            dCdAreas[i] = value/(p_*area)*(::pow(ratio, p_) - 1);
+                sign(s.values[i])*s.areas[i]/area*ratioPower(ratio, p_ - 1);
+            dCdAreas[i] = value/(p_*area)*(ratioPower(ratio, p_) - 1);
         }
     }
 }
