@@ -439,4 +439,17 @@ void Foam::curvatureEstimators::blendedCurvature::accumulateAdjoint
     );
 }
 
+
+void Foam::curvatureEstimators::blendedCurvature::diagnose
+(
+    pointDiagnostics& diagnostics
+) const
+{
+    fit_.fitDiagnostics(withFit_, result().normal, diagnostics);
+    forAll(withFit_, pointi)
+    {
+        diagnostics.fittedShare[pointi] = withFit_[pointi] ? w_[pointi] : 0;
+    }
+}
+
 // ************************************************************************* //

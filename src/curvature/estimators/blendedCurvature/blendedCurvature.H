@@ -238,6 +238,9 @@ protected:
             vectorField& dCdx
         ) const;
 
+        //- The fit's diagnostics, its share the weight w
+        virtual void diagnose(pointDiagnostics& diagnostics) const;
+
 
 public:
 

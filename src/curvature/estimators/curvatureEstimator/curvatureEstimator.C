@@ -153,6 +153,7 @@ void Foam::curvatureEstimator::estimate
 
     // Patch convention: the node normal points out of the fluid
     orientation_ = normalsIntoFluid ? -1 : 1;
+    diagnosed_ = false;
 
     const edgeCompletion& completion = surface.completion();
     const label nPoints = surface.nPoints();
@@ -272,6 +273,30 @@ void Foam::curvatureEstimator::estimate
         result_.k2[pointi] = k2;
         result_.totalCurvature[pointi] = totalCurvature(k1, k2);
     }
+}
+
+
+void Foam::curvatureEstimator::pointDiagnostics::reset(const label n)
+{
+    resetList(fittedShare, n);
+    resetList(fitDegree, n);
+    resetList(fitRings, n);
+    resetList(fitResidual, n);
+    resetList(direction1, n);
+    resetList(direction2, n);
+}
+
+
+const Foam::curvatureEstimator::pointDiagnostics&
+Foam::curvatureEstimator::diagnostics() const
+{
+    if (!diagnosed_)
+    {
+        diagnostics_.reset(result_.size());
+        diagnose(diagnostics_);
+        diagnosed_ = true;
+    }
+    return diagnostics_;
 }
 
 

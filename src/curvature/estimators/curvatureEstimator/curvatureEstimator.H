@@ -83,6 +83,31 @@ namespace Foam
 
 class curvatureEstimator
 {
+public:
+
+    // Public Classes
+
+        //- Why a point's value is what it is, for the user (written with the
+        //  fields on request, never read by the constraint): the share of a
+        //  jet fit in the value (0 for the cotangent estimator, 1 for fitted,
+        //  the weight for blended), the fit's degree and largest ring (the
+        //  candidates' weighted means under degree auto), its RMS height
+        //  residual [m], and the unit principal directions of k1 >= k2 where
+        //  the estimator has a shape operator (zero elsewhere)
+        struct pointDiagnostics
+        {
+            scalarField fittedShare;
+            scalarField fitDegree;
+            scalarField fitRings;
+            scalarField fitResidual;
+            vectorField direction1;
+            vectorField direction2;
+
+            //- n points of zeros
+            void reset(const label n);
+        };
+
+
 protected:
 
     // Protected Data: the base's ring sums, which accumulate() fills with
@@ -123,6 +148,10 @@ private:
         boolList wanted_;
         scalarField wantedH_;
         scalarField wantedK_;
+
+        //- The last estimate()'s diagnostics, made on the first request
+        mutable pointDiagnostics diagnostics_;
+        mutable bool diagnosed_ = false;
 
 
     // Private Member Functions
@@ -167,6 +196,15 @@ protected:
         //- The estimate so far (flags, the unit normals and areas are set
         //  when curvatures() is called)
         const nodalCurvature& partialResult() const { return result_; }
+
+        //- The points whose value curvatures() gave
+        const boolList& estimatedFromRings() const
+        {
+            return estimatedFromRings_;
+        }
+
+        //- Fill the diagnostics of the last estimate() (sized, zero)
+        virtual void diagnose(pointDiagnostics&) const {}
 
 
     // For an estimator made of others (curvatureEstimators::blended): the
@@ -370,6 +408,10 @@ public:
 
         //- The points of the last estimate() with a curvature value
         const boolList& estimated() const { return estimated_; }
+
+        //- The diagnostics of the last estimate(); the first request after
+        //  it makes them (a fitted estimator fits again: write time only)
+        const pointDiagnostics& diagnostics() const;
 
         //- dC/dx of a function C of the result's H, K and A_M, from dC/dH,
         //  dC/dK and dC/dA_M (each processor's part at its copies of a

@@ -74,6 +74,30 @@ Foam::curvatureEstimators::fitted::fitted(const dictionary& dict)
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+namespace Foam
+{
+
+//- A fit's entries of the diagnostics of point i
+static void setDiagnostics
+(
+    const label pointi,
+    const jetFitResult& fit,
+    const scalar degree,
+    const scalar rings,
+    curvatureEstimator::pointDiagnostics& diagnostics
+)
+{
+    diagnostics.fittedShare[pointi] = 1;
+    diagnostics.fitDegree[pointi] = degree;
+    diagnostics.fitRings[pointi] = rings;
+    diagnostics.fitResidual[pointi] = fit.residual;
+    diagnostics.direction1[pointi] = fit.direction1;
+    diagnostics.direction2[pointi] = fit.direction2;
+}
+
+} // End namespace Foam
+
+
 bool Foam::curvatureEstimators::fitted::fitAt
 (
     const label pointi,
@@ -81,7 +105,8 @@ bool Foam::curvatureEstimators::fitted::fitAt
     scalar& H,
     scalar& K,
     const scalar dCdH,
-    const scalar dCdK
+    const scalar dCdK,
+    pointDiagnostics* diagnostics
 ) const
 {
     const surfaceNeighbourhoods& rings = *rings_;
@@ -113,6 +138,14 @@ bool Foam::curvatureEstimators::fitted::fitAt
             SubList<vector> dCdSamples(dCdEntries_, n, first);
             blend.adjoint(dCdH, dCdK, samples, dCdSamples);
         }
+        if (diagnostics)
+        {
+            setDiagnostics
+            (
+                pointi, result.fit, result.meanDegree, result.meanRing,
+                *diagnostics
+            );
+        }
         return true;
     }
 
@@ -133,7 +166,20 @@ bool Foam::curvatureEstimators::fitted::fitAt
         SubList<vector> dCdSamples(dCdEntries_, n, first);
         fit.adjoint(result, dCdH, dCdK, 0, samples, dCdSamples);
     }
+    if (diagnostics)
+    {
+        setDiagnostics(pointi, result, degree_, nRings_, *diagnostics);
+    }
     return true;
+}
+
+
+void Foam::curvatureEstimators::fitted::diagnose
+(
+    pointDiagnostics& diagnostics
+) const
+{
+    fitDiagnostics(estimatedFromRings(), result().normal, diagnostics);
 }
 
 
@@ -281,6 +327,24 @@ void Foam::curvatureEstimators::fitted::accumulateAdjoint
 
     // The fits, through the neighbourhoods' positions
     rings_->addPositionsAdjoint(dCdEntries_, dCdx);
+}
+
+
+void Foam::curvatureEstimators::fitted::fitDiagnostics
+(
+    const boolList& fittedPoints,
+    const vectorField& orientations,
+    pointDiagnostics& diagnostics
+) const
+{
+    forAll(fittedPoints, pointi)
+    {
+        scalar H, K;
+        if (fittedPoints[pointi])
+        {
+            fitAt(pointi, orientations[pointi], H, K, 0, 0, &diagnostics);
+        }
+    }
 }
 
 // ************************************************************************* //

@@ -103,7 +103,8 @@ class fitted
     // Private Member Functions
 
         //- The fit at point i; false where it has none.  With dCdH or
-        //  dCdK nonzero its adjoint is added to dCdEntries_ too.
+        //  dCdK nonzero its adjoint is added to dCdEntries_ too; with
+        //  diagnostics, the fit's entries of point i are set.
         bool fitAt
         (
             const label pointi,
@@ -111,7 +112,8 @@ class fitted
             scalar& H,
             scalar& K,
             const scalar dCdH = 0,
-            const scalar dCdK = 0
+            const scalar dCdK = 0,
+            pointDiagnostics* diagnostics = nullptr
         ) const;
 
 
@@ -154,6 +156,9 @@ protected:
             vectorField& dCdx
         ) const;
 
+        //- Share 1, the fit's degree, rings, residual and directions
+        virtual void diagnose(pointDiagnostics& diagnostics) const;
+
 
 public:
 
@@ -173,6 +178,15 @@ public:
         virtual string description() const;
 
         label nRings() const { return nRings_; }
+
+        //- The fits' diagnostics (share 1) at the fitted points of the
+        //  last estimate, each fit oriented as given (the blend's)
+        void fitDiagnostics
+        (
+            const boolList& fittedPoints,
+            const vectorField& orientations,
+            pointDiagnostics& diagnostics
+        ) const;
 
 
     // The last estimate(), for an estimator made of this one (blended)

@@ -33,6 +33,14 @@ static tmp<scalarField> view(const scalarField& values)
     return tmp<scalarField>(values);
 }
 
+static const curvatureEstimator::pointDiagnostics& diagnosticsOf
+(
+    const curvatureConstraint& c
+)
+{
+    return c.estimator().diagnostics();
+}
+
 //- The quantities of the table (or of a selection) for which the
 //  predicate holds, in order
 template<class Predicate, class Quantities>
@@ -70,6 +78,7 @@ const Foam::UList<Foam::curvatureQuantity>& Foam::curvatureQuantity::table()
     const label perArea = -2;
     const label dimless = 0;
     const label area = 2;
+    const label length = 1;
     // dC/dx of a constraint of dimensions 1/m^2, and per area
     const label perVolume = -3;
     const label perLength5 = -5;
@@ -198,6 +207,54 @@ const Foam::UList<Foam::curvatureQuantity>& Foam::curvatureQuantity::table()
             [](const C& c)
             {
                 return tmp<vectorField>(c.pointFields().normal);
+            },
+            false, nullptr
+        },
+        {
+            "pointFittedShare", "fittedShare", point, dimless, false, false,
+            "share of a jet fit in the value: 0 cotangent, 1 fitted, w blended",
+            [](const C& c) { return view(diagnosticsOf(c).fittedShare); },
+            nullptr,
+            false, nullptr
+        },
+        {
+            "pointFitDegree", "fitDegree", point, dimless, false, false,
+            "degree of the fit (weighted mean over degree auto's fits)",
+            [](const C& c) { return view(diagnosticsOf(c).fitDegree); },
+            nullptr,
+            false, nullptr
+        },
+        {
+            "pointFitRings", "fitRings", point, dimless, false, false,
+            "largest ring of the fit (weighted mean under degree auto)",
+            [](const C& c) { return view(diagnosticsOf(c).fitRings); },
+            nullptr,
+            false, nullptr
+        },
+        {
+            "pointFitResidual", "fitResidual", point, length, false, false,
+            "RMS height residual of the fit",
+            [](const C& c) { return view(diagnosticsOf(c).fitResidual); },
+            nullptr,
+            false, nullptr
+        },
+        {
+            "pointDirection1", "direction1", point, dimless, false, false,
+            "unit principal direction of k1 (fitted, blended; else 0)",
+            nullptr,
+            [](const C& c)
+            {
+                return tmp<vectorField>(diagnosticsOf(c).direction1);
+            },
+            false, nullptr
+        },
+        {
+            "pointDirection2", "direction2", point, dimless, false, false,
+            "unit principal direction of k2 (fitted, blended; else 0)",
+            nullptr,
+            [](const C& c)
+            {
+                return tmp<vectorField>(diagnosticsOf(c).direction2);
             },
             false, nullptr
         },

@@ -35,11 +35,19 @@ Description
         pointIncluded            | point | scalar | no  | 1 where the point enters the constraint
         pointArea                | point | scalar | no  | finite-volume area A_M [m^2]
         pointNormal              | point | vector | no  | unit node normal, out of the fluid
+        pointFittedShare         | point | scalar | no  | share of a jet fit in the value: 0 cotangent, 1 fitted, w blended
+        pointFitDegree           | point | scalar | no  | the fit's degree (weighted mean under degree auto; 0 without a fit)
+        pointFitRings            | point | scalar | no  | the fit's largest ring (weighted mean under degree auto)
+        pointFitResidual         | point | scalar | no  | RMS height residual of the fit [m]
+        pointDirection1, pointDirection2 | point | vector | no | unit principal directions of k1 >= k2 (fitted, blended; zero elsewhere)
         pointSensitivity         | point | vector | sensitivities | dC/dx of the constraint value [1/m^3]
         normalSensitivity        | face  | scalar | sensitivities | mean over the face's points of dC/dx . n_M/A_M [1/m^5]
     \endtable
     The last two come from the reverse sweep: they are written when the
-    entry sensitivities is on (and only then may they be selected).
+    entry sensitivities is on (and only then may they be selected).  The
+    fit's diagnostics and directions are the estimator's (curvatureEstimator
+    ::pointDiagnostics), made only when selected: at write times, a fitted
+    estimator fits once more.
     Face values are the mean over the face's included points (section 6.2);
     a face with no included point has zero.  The short name of a quantity is
     its short name in files that say the location otherwise (csv columns,
