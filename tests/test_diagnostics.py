@@ -126,15 +126,12 @@ def test_serial_equals_parallel(tmp_path, env):
     """patchCurvature -estimator fitted -fields (pointDirection1
     pointFitDegree): the fits' diagnostics are the same in serial and
     mpirun -np 2 (each point's k-rings are), to PARALLEL_RTOL."""
-    from foamcase import (PARALLEL_RTOL, decompose, extruded_case, mpirun,
-                          read_points, rel_diff, run)
+    from foamcase import (PARALLEL_RTOL, decompose, mpirun, read_points,
+                          rel_diff, run)
+    from test_fitted import jittered_torus_case
     from test_sensitivities import point_vectors
 
-    mesh = surfaces.torus_quads(16, 10)
-    rng = np.random.default_rng(5)
-    mesh = surfaces.Mesh(mesh.points + 0.01 * rng.standard_normal(
-        mesh.points.shape), mesh.faces)
-    case = extruded_case(tmp_path, "torus", mesh, env)
+    case = jittered_torus_case(tmp_path, env, seed=5)
     arguments = ["patchCurvature", "-patches", "(originalPatch)",
                  "-estimator", "fitted", "-fields",
                  "(pointDirection1 pointFitDegree)"]

@@ -137,15 +137,21 @@ def test_serial_equals_parallel(tmp_path, env):
     check_serial_equals_parallel(tmp_path, env, FITTED)
 
 
+def jittered_torus_case(tmp_path, env, seed):
+    """An extruded case of a 16 x 10 quad torus whose points are jittered
+    by 0.01 (no symmetry a decomposition could hide behind)."""
+    mesh = surfaces.torus_quads(16, 10)
+    rng = np.random.default_rng(seed)
+    mesh = surfaces.Mesh(mesh.points + 0.01 * rng.standard_normal(
+        mesh.points.shape), mesh.faces)
+    return extruded_case(tmp_path, "torus", mesh, env)
+
+
 def check_serial_equals_parallel(tmp_path, env, options):
     """patchCurvature -sensitivities with options on a jittered torus of
     quads, serial and mpirun -np 2: the same constraint and dC/dx to
     PARALLEL_RTOL."""
-    mesh = surfaces.torus_quads(16, 10)
-    rng = np.random.default_rng(11)
-    mesh = surfaces.Mesh(mesh.points + 0.01 * rng.standard_normal(
-        mesh.points.shape), mesh.faces)
-    case = extruded_case(tmp_path, "torus", mesh, env)
+    case = jittered_torus_case(tmp_path, env, seed=11)
     arguments = ["patchCurvature", "-patches", "(originalPatch)",
                  "-sensitivities", *options]
     run(arguments, case, env)

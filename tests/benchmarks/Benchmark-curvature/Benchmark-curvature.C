@@ -44,6 +44,10 @@ using namespace Foam;
 // machine the time a process waits for a core is not its cost
 static bool cpuClock = false;
 
+// The fastest run instead of the median (-fastest): what other jobs on a
+// busy machine add is never negative, so the minimum compares builds best
+static bool fastest = false;
+
 static scalar now()
 {
     if (cpuClock)
@@ -69,7 +73,7 @@ static scalar medianSeconds(const label repeat, const std::function<void()>& f)
         s = now() - start;
     }
     std::sort(seconds.begin(), seconds.end());
-    return seconds[repeat/2];
+    return fastest ? seconds[0] : seconds[repeat/2];
 }
 
 
@@ -89,6 +93,7 @@ int main(int argc, char *argv[])
     (
         "cpuTime", "The process's CPU time, not the wall clock"
     );
+    argList::addBoolOption("fastest", "The fastest run, not the median");
     argList args(argc, argv);
 
     const label n = args.getOrDefault<label>("n", 300);
@@ -103,6 +108,7 @@ int main(int argc, char *argv[])
     );
     const bool valueOnly = args.found("valueOnly");
     cpuClock = args.found("cpuTime");
+    fastest = args.found("fastest");
     using constant::mathematical::twoPi;
 
     pointField points(n*n);

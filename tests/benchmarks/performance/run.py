@@ -656,6 +656,32 @@ def parse_size(text):
     return int(float(text))
 
 
+class RecordedCase:
+    """A case of an earlier run, known by its rows only."""
+
+    def __init__(self, name, faces):
+        self.name, self.faces = name, faces
+        self.kind = name.split("-")[1]
+        self.nominal = 10 ** round(math.log10(faces))
+
+
+def merge_earlier_rows(bench, cases, path):
+    """The rows of path whose (case, method) this run did not remake go
+    before this run's, and their cases into cases (smallest first)."""
+    with open(path) as f:
+        earlier = json.load(f)
+    remade = {(r["case"], r["method"]) for r in bench.rows}
+    kept = [r for r in earlier if (r["case"], r["method"]) not in remade]
+    bench.rows[:0] = kept
+    known = {c.name for c in cases}
+    for row in kept:
+        if row["case"] not in known:
+            known.add(row["case"])
+            cases.append(RecordedCase(row["case"], row["faces"]))
+    order = {kind: i for i, kind in enumerate(torus.KINDS)}
+    cases.sort(key=lambda c: (c.nominal, order.get(c.kind, 99), c.faces))
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(
         description="The performance benchmark of issue 14")
@@ -689,6 +715,10 @@ def main(argv=None):
                                                        "performance"),
                         help="meshes and cases (kept between runs)")
     parser.add_argument("--out", default=os.path.join(HERE, "results.json"))
+    parser.add_argument("--merge", action="store_true",
+                        help="keep the rows of --out that this run does not "
+                             "remake (a size run on its own, e.g. --sizes "
+                             "1e7, added to the earlier sizes' rows)")
     args = parser.parse_args(argv)
     if args.quick:
         if args.sizes == list(DEFAULT_SIZES):
@@ -708,6 +738,8 @@ def main(argv=None):
             cases.append(case)
             bench.run_case(case)
 
+    if args.merge and os.path.exists(args.out):
+        merge_earlier_rows(bench, cases, args.out)
     names = [c.name for c in cases]
     with open(args.out, "w") as f:
         json.dump(bench.rows, f, indent=1)

@@ -352,6 +352,12 @@ public:
         //  usable points (section 6.2; zero where there is none)
         tmp<scalarField> faceValues(const scalarUList& pointValues) const;
 
+        //- faceValues() of the total curvature, as the aggregate took it
+        const scalarField& faceTotalCurvature() const
+        {
+            return faceTotalCurvature_;
+        }
+
         const scalarField& normalisedTotalCurvature() const
         {
             return normalisedTotalCurvature_;

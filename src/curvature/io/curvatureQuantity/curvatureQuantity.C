@@ -115,10 +115,7 @@ const Foam::UList<Foam::curvatureQuantity>& Foam::curvatureQuantity::table()
         {
             "totalCurvature", "totalCurvature", face, perArea, true, false,
             "k1^2 + k2^2",
-            [](const C& c)
-            {
-                return c.faceValues(c.pointFields().totalCurvature);
-            },
+            [](const C& c) { return view(c.faceTotalCurvature()); },
             nullptr,
             false, nullptr
         },
