@@ -153,3 +153,32 @@ def test_probe_is_not_another_scheme(tmp_path):
     sgac = driver_csv(tmp_path, "sgac", "-method", "cotangent-value",
                       "-scheme", "SGAC")
     assert relative(probe["H"], sgac["H"]) > 1e3 * PROBE_RTOL
+
+
+def test_merge_keeps_the_earlier_rows(quick_run, tmp_path):
+    """--merge: a second size run on its own (two methods) is added to the
+    earlier run's rows, which are kept as they were, and the tables show
+    both cases; without --merge the file holds the new run alone."""
+    _, output, rows, out = quick_run
+    assert rows is not None, output[-3000:]
+    merged = tmp_path / "results.json"
+    merged.write_text(out.read_text())
+    command = [sys.executable, os.path.join(BENCH_DIR, "run.py"), "--sizes",
+               str(2 * FACES), "--kinds", "tri", "--quick", "--methods",
+               "probe", "topology", "--work", str(tmp_path / "work"),
+               "--out", str(merged)]
+    proc = subprocess.run(command + ["--merge"], capture_output=True,
+                          text=True, timeout=600)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    after = json.loads(merged.read_text())
+    new = [r for r in after if r["case"] != rows[0]["case"]]
+    assert sorted(r["method"] for r in new) == ["probe", "topology"]
+    assert [r for r in after if r["case"] == rows[0]["case"]] == rows
+    table = merged.with_suffix(".md").read_text()
+    assert rows[0]["case"] in table and new[0]["case"] in table
+
+    proc = subprocess.run(command, capture_output=True, text=True,
+                          timeout=600)
+    assert proc.returncode == 0, proc.stdout[-3000:]
+    alone = json.loads(merged.read_text())
+    assert {r["case"] for r in alone} == {new[0]["case"]}
