@@ -161,7 +161,7 @@ int main(int argc, char *argv[])
 
     const curvatureSurface curvedSurface
     (
-        faces, points.size(), constraint.polygons()
+        faces, points, constraint.polygons()
     );
     constraint.evaluate(curvedSurface, points, !args.found("flipNormals"));
 

@@ -6,6 +6,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "curvatureConstraint.H"
+#include "hangingNodeInterpolation.H"
 #include "curvatureFlags.H"
 #include "faceInterpolation.H"
 #include "principalCurvatures.H"
@@ -258,7 +259,9 @@ void Foam::curvatureConstraint::estimateBoundary
 {
     using namespace curvatureKernels;
 
-    const faceList& faces = surface.faces();
+    // The conforming faces: next to a T-junction the estimate is that of
+    // the conforming mesh (the nodes are interpolated afterwards)
+    const faceList& faces = surface.topology().conformingFaces();
     const pointSynchroniser& synchroniser = surface.synchroniser();
     const boolList& counted = synchroniser.counted();
     nodalCurvature& fields = pointFields_;
@@ -499,21 +502,42 @@ void Foam::curvatureConstraint::computeGradient
         );
     }
 
+    // The hanging nodes' values come from their chords' ends (the part
+    // of the chord parameters is local, completed with the areas' below)
+    vectorField localPart(surface.nPoints(), Zero);
+    interpolateHangingNodesAdjoint
+    (
+        surface.topology().hanging(), points, pointFields_, dCdH, dCdK,
+        localPart
+    );
+
     // The boundary estimate's targets take their values from others: what
     // is left at the estimator's values
-    boundary_.adjoint(faces, flags, synchroniser, dCdH, dCdK);
+    boundary_.adjoint
+    (
+        surface.topology().conformingFaces(), flags, synchroniser, dCdH, dCdK
+    );
 
     estimator_->gradient
     (
-        surface, geometry_, points, dCdH, dCdK, dCd.pointAreas,
+        surface, estimatorGeometry(), points, dCdH, dCdK, dCd.pointAreas,
         pointGradient_
     );
 
     // The face areas' part: this processor's faces, completed over copies
-    vectorField areaPart(surface.nPoints(), Zero);
+    vectorField& areaPart = localPart;
     geometry_.addAreaGradient(faces, points, dCdFaceAreas, areaPart);
     synchroniser.sumCopies(areaPart);
     pointGradient_ += areaPart;
+}
+
+
+const Foam::surfaceGeometry&
+Foam::curvatureConstraint::estimatorGeometry() const
+{
+    return
+        surface_->topology().hanging().empty()
+      ? geometry_ : conformingGeometry_;
 }
 
 
@@ -577,10 +601,26 @@ void Foam::curvatureConstraint::evaluate
     surface.synchroniser().resetCounts();
 
     geometry_ = surfaceGeometry(topology.faces(), points);
-    estimator_->estimate(surface, geometry_, points, normalsIntoFluid);
+    if (topology.hanging().empty())
+    {
+        conformingGeometry_ = surfaceGeometry();
+    }
+    else
+    {
+        conformingGeometry_ =
+            surfaceGeometry(topology.conformingFaces(), points);
+    }
+    estimator_->estimate
+    (
+        surface, estimatorGeometry(), points, normalsIntoFluid
+    );
     pointFields_ = estimator_->result();
     flagFeatures(surface, points);
     estimateBoundary(surface);
+    curvatureKernels::interpolateHangingNodes
+    (
+        topology.hanging(), points, pointFields_
+    );
     aggregate(surface);
     findFirstNonManifold(surface, points);
 

@@ -63,6 +63,16 @@ Description
     it: the boundary estimate and the features make fields of their own,
     merged into pointFields().
 
+    Collinear hanging nodes (T-junctions: surfaceTopology::hanging()) are
+    no samples: the estimator and the boundary estimate run on the
+    conforming faces, and each node then takes the values interpolated
+    along its chord (curvatureKernels::interpolateHangingNodes), so the
+    points of a mesh with T-junctions get the values of the conforming
+    mesh.  Features, face values, eq. 6.1 and the aggregate stay on the
+    faces as given; a node enters its faces' values but not the point
+    aggregates or the statistics (curvatureInclusion).  The reverse sweep
+    runs the interpolation's adjoint before the boundary estimate's.
+
     The outputs (nodal and face quantities) are listed, with their
     accessors, in the one table of curvatureQuantity.
 
@@ -192,6 +202,10 @@ private:
         //- The per-face geometry of the last evaluation
         surfaceGeometry geometry_;
 
+        //- The same of the conforming faces, where the surface has
+        //  collinear hanging nodes (empty otherwise)
+        surfaceGeometry conformingGeometry_;
+
         //- The estimator's result with the boundary estimate and the
         //  feature flags merged in
         nodalCurvature pointFields_;
@@ -227,6 +241,10 @@ private:
 
 
     // Private Member Functions
+
+        //- The geometry the estimator runs on: of the conforming faces
+        //  where there are hanging nodes, else of the faces
+        const surfaceGeometry& estimatorGeometry() const;
 
         //- Flag the points on sharp edges: by the featureAngle test (one
         //  edge exchange) or near the features' edges (one point exchange)

@@ -47,7 +47,11 @@ Foam::curvatureInclusion::curvatureInclusion
     forAll(pointFlags, pointi)
     {
         pointUsable_[pointi] = !(pointFlags[pointi] & excludedMask_);
-        pointIncluded_[pointi] = counted[pointi] && pointUsable_[pointi];
+        // A hanging node enters its faces' values, not the point
+        // aggregates: it is not a vertex of the wall's shape
+        pointIncluded_[pointi] =
+            counted[pointi] && pointUsable_[pointi]
+        && !(pointFlags[pointi] & curvatureFlags::hangingNode);
         if (counted[pointi])
         {
             ++nPoints_;

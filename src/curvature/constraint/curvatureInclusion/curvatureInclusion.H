@@ -21,7 +21,7 @@ Description
         Item           | Meaning
         excludedMask   | flags that keep a point out (curvatureFlags::alwaysExcluded, boundary with includeBoundary no, feature with excludeFeatures yes)
         pointUsable    | no excluded flag: its values enter its faces'
-        pointIncluded  | usable and counted here (each point once)
+        pointIncluded  | usable, counted here (each point once) and no hangingNode (interpolated: it enters its faces only)
         faceIncluded   | at least one usable point
         faceFlags      | bitwise or of the face's points' flags
         counts         | over all processors: points (each once), included points and faces, points with each flag, and faces and included faces of each face group (patch)

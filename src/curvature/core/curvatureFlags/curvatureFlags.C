@@ -25,7 +25,8 @@ const Foam::wordList& Foam::curvatureFlags::names()
         "section2D",
         "axisymmetric",
         "feature",
-        "misoriented"
+        "misoriented",
+        "hangingNode"
     });
     return flagNames;
 }

@@ -31,6 +31,7 @@ Description
         axisymmetric    | on a wedge patch: surface of revolution | no
         feature         | on a sharp edge (featureAngle)         | option (excludeFeatures)
         misoriented     | on an edge its two faces run along in the same direction (a flipped face) | yes
+        hangingNode     | a collinear hanging node (T-junction): interpolated along its chord | from points
     \endtable
 
     symmetry, section2D and axisymmetric say how a point on the edge of a
@@ -39,6 +40,11 @@ Description
     of the surface flips (surfaceTopology): the normals there are
     meaningless, so is the curvature (such an edge is not taken for a
     feature edge); surfaceCurvature -orient orients the faces.
+    hangingNode marks a point on the straight edge of a coarse face
+    (hangingNodes): no estimator sees it, its values are interpolated
+    along its chord, and it enters its faces' values but not the point
+    aggregates and statistics (it has no area of its own: counting it
+    would count its chord's points twice).
 
     "Excluded" means the point does not enter the constraint value (and its
     curvature is set to zero where it cannot be computed); boundary points
@@ -78,11 +84,12 @@ enum flag : label
     section2D       = 1 << 9,
     axisymmetric    = 1 << 10,
     feature         = 1 << 11,
-    misoriented     = 1 << 12
+    misoriented     = 1 << 12,
+    hangingNode     = 1 << 13
 };
 
 //- Number of distinct flags
-constexpr label nFlags = 13;
+constexpr label nFlags = 14;
 
 //- Points with these flags never enter the constraint value
 constexpr label alwaysExcluded =

@@ -201,7 +201,8 @@ void Foam::curvatureEstimator::estimate
         {
             flags[pointi] |= curvatureFlags::degenerate;
         }
-        if (flags[pointi] & curvatureFlags::noCurvature)
+        // A hanging node is no sample: the constraint interpolates it
+        if (flags[pointi] & (curvatureFlags::noCurvature | curvatureFlags::hangingNode))
         {
             continue;
         }

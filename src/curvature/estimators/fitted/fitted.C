@@ -162,7 +162,8 @@ void Foam::curvatureEstimators::fitted::accumulate
 )
 {
     surface_ = &surface;
-    const faceList& faces = surface.faces();
+    // The conforming faces: no hanging node is a sample
+    const faceList& faces = surface.topology().conformingFaces();
     const label nPoints = surface.nPoints();
     resetList(area_, nPoints);
     resetList(normalSum_, nPoints);
@@ -261,7 +262,7 @@ void Foam::curvatureEstimators::fitted::accumulateAdjoint
 ) const
 {
     // The faces' parts: A_M += |S_f|/n, N_M += S_f/n
-    const faceList& faces = surface.faces();
+    const faceList& faces = surface.topology().conformingFaces();
     forAll(faces, facei)
     {
         const face& f = faces[facei];

@@ -18,7 +18,8 @@ bool Foam::boundaryEstimate::isSource
     const label pointi
 ) const
 {
-    if (flags & curvatureFlags::alwaysExcluded)
+    // A hanging node is interpolated after the estimate, from its chord
+    if (flags & (curvatureFlags::alwaysExcluded | curvatureFlags::hangingNode))
     {
         return false;
     }
@@ -39,7 +40,7 @@ bool Foam::boundaryEstimate::isTarget
 {
     return
         (flags & curvatureFlags::boundary)
-     && !(flags & curvatureFlags::alwaysExcluded)
+     && !(flags & (curvatureFlags::alwaysExcluded | curvatureFlags::hangingNode))
      && (p == fromInterior || !estimatedBy(fromInterior, pointi));
 }
 

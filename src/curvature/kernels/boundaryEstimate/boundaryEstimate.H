@@ -33,6 +33,12 @@ Description
     of its faces that have one; one with neither (a strip one face wide)
     keeps its ring estimate.
 
+    Hanging nodes (curvatureFlags::hangingNode) are neither targets nor
+    sources: the caller gives the conforming faces (no node is in one) and
+    interpolates the nodes afterwards from their chords' final values, so
+    a boundary point next to a T-junction gets the estimate of the
+    conforming mesh.
+
     The estimate is a field of its own (H(), K() at its targets): the
     estimator's values it reads are not changed.  Each pass is
     accumulate() (this processor's sums, added to a bundle that the caller

@@ -205,7 +205,7 @@ void Foam::curvatureKernels::fanWeightsAdjoint
     Map<label> local;
     forAll(weightedFaces, facei)
     {
-        const face& f = topology.faces()[weightedFaces[facei]];
+        const face& f = topology.conformingFaces()[weightedFaces[facei]];
         const labelListList& fans = faceFans[facei];
         const labelList faceTris(faceTriangles(fans, local));
 

@@ -28,7 +28,60 @@ Foam::curvatureSurface::curvatureSurface
 }
 
 
+Foam::curvatureSurface::curvatureSurface
+(
+    const UList<face>& faces,
+    const pointField& points,
+    const surfaceTopology::polygonTreatment polygons
+)
+:
+    curvatureSurface(faces, points.size(), polygons)
+{
+    findHangingNodes(points);
+}
+
+
 // * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
+
+void Foam::curvatureSurface::findHangingNodes(const pointField& points)
+{
+    const surfacePointNumbering& numbering = *numbering_;
+    boolList allowed(points.size());
+    forAll(allowed, pointi)
+    {
+        allowed[pointi] = !numbering.shared(pointi);
+    }
+    const hangingNodes nodes(topology_->faces(), points, allowed);
+
+    // The nodes left alone, each counted once over its copies
+    labelList rejected(points.size(), Zero);
+    for (const label pointi : nodes.rejected())
+    {
+        rejected[pointi] = 1;
+    }
+    synchroniser_->combineFlags(rejected);
+    const boolList& counted = synchroniser_->counted();
+    label nRejected = 0;
+    forAll(rejected, pointi)
+    {
+        nRejected += (rejected[pointi] && counted[pointi]);
+    }
+    reduce(nRejected, sumOp<label>());
+    if (nRejected)
+    {
+        WarningInFunction
+            << nRejected << " collinear hanging node(s) left regular points"
+            << " of their faces: on a processor boundary, or their faces do"
+            << " not merge into one polygon (their values are not those of"
+            << " the conforming mesh)" << endl;
+    }
+
+    if (!nodes.empty())
+    {
+        topology_->setHangingNodes(nodes);
+    }
+}
+
 
 void Foam::curvatureSurface::flagMultipleFans()
 {

@@ -40,6 +40,14 @@ Description
     gathered at its owner over all processors (flagMultipleFans()), as
     the points of an edge with more than two faces are.
 
+    Collinear hanging nodes (T-junctions, hangingNodes) are found once,
+    from the points the surface is built with, and kept while the points
+    move, as the topology: the estimators then sum over the conforming
+    faces (surfaceTopology::conformingFaces) and the constraint
+    interpolates the nodes.  A node on a processor boundary (its faces not
+    all on one processor) is left a regular point in every decomposition
+    (so serial and parallel runs differ there, and only there); the
+    number of such nodes is warned of once, when the surface is built.
     The k-ring neighbourhoods (surfaceNeighbourhoods) are built on the
     first request for k rings (collective: every processor asks) and kept
     with the topology.
@@ -99,6 +107,13 @@ protected:
 
     // Protected Member Functions
 
+        //- Find the collinear hanging nodes from these points (the
+        //  surface's points when it is built) and hand them to the
+        //  topology; a node shared with another processor is left alone,
+        //  and such nodes are counted over processors and warned of once
+        //  (collective)
+        void findHangingNodes(const pointField& points);
+
         //- Flag nonManifold the points whose faces form more than one fan
         //  over all processors (the topology, synchroniser and numbering
         //  set; collective)
@@ -110,10 +125,22 @@ public:
     // Constructors
 
         //- A serial surface of these faces over points 0 .. nPoints-1
+        //  (no hanging nodes looked for: there are no points)
         curvatureSurface
         (
             const UList<face>& faces,
             const label nPoints,
+            const surfaceTopology::polygonTreatment polygons
+              = surfaceTopology::defaultPolygons
+        );
+
+        //- A serial surface of these faces over these points, its
+        //  collinear hanging nodes found from them (kept while the points
+        //  move)
+        curvatureSurface
+        (
+            const UList<face>& faces,
+            const pointField& points,
             const surfaceTopology::polygonTreatment polygons
               = surfaceTopology::defaultPolygons
         );

@@ -140,6 +140,7 @@ Foam::patchSurface::patchSurface
 
     numbering_.reset(new surfacePointNumbering(patchSynchroniser()));
     flagMultipleFans();
+    findHangingNodes(patch.localPoints());
 }
 
 

@@ -205,7 +205,8 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
             << "Neighbourhoods of " << nRings_ << " rings: at least one"
             << abort(FatalError);
     }
-    const faceList& faces = topology.faces();
+    // The conforming faces: a hanging node is in no ring
+    const faceList& faces = topology.conformingFaces();
     const labelList& globalIds = numbering.globalIds();
     const labelList& ownedPoints = numbering.ownedPoints();
 

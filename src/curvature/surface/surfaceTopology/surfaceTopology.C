@@ -51,7 +51,7 @@ void Foam::surfaceTopology::addFanTriangles
     labelListList* fans
 ) const
 {
-    const face& f = faces_[facei];
+    const face& f = conformingFaces()[facei];
     const label n = f.size();
 
     if (n == 3 && f[0] != f[1] && f[1] != f[2] && f[0] != f[2])
@@ -138,7 +138,7 @@ void Foam::surfaceTopology::addCentreTriangles
     DynamicList<label>& degeneratePoints
 )
 {
-    const face& f = faces_[facei];
+    const face& f = conformingFaces()[facei];
     const label n = f.size();
     const label centre = nPoints_ + virtualFace_.size();
 
@@ -345,17 +345,12 @@ void Foam::surfaceTopology::triangulate()
         }
     }
 
-    DynamicList<triFace> triangles(2*faces_.size());
-    DynamicList<scalar> weights(2*faces_.size());
-    DynamicList<label> triangleFace(2*faces_.size());
-    DynamicList<label> degeneratePoints;
-    DynamicList<label> weightedFaces;
-    DynamicList<labelListList> faceFans;
-
-    forAll(faces_, facei)
+    // The faces as given are counted; the estimators' triangles are those
+    // of the conforming faces (the faces themselves without hanging nodes)
+    nTriangleFaces_ = nQuadFaces_ = nPolygonFaces_ = 0;
+    for (const face& f : faces_)
     {
-        const label n = faces_[facei].size();
-
+        const label n = f.size();
         if (n == 3)
         {
             ++nTriangleFaces_;
@@ -368,10 +363,26 @@ void Foam::surfaceTopology::triangulate()
         {
             ++nPolygonFaces_;
         }
+    }
+
+    const faceList& faces = conformingFaces();
+    virtualFace_.clear();
+    virtualWeights_.clear();
+
+    DynamicList<triFace> triangles(2*faces_.size());
+    DynamicList<scalar> weights(2*faces_.size());
+    DynamicList<label> triangleFace(2*faces_.size());
+    DynamicList<label> degeneratePoints;
+    DynamicList<label> weightedFaces;
+    DynamicList<labelListList> faceFans;
+
+    forAll(faces, facei)
+    {
+        const label n = faces[facei].size();
 
         if (n < 3)
         {
-            degeneratePoints.append(faces_[facei]);
+            degeneratePoints.append(faces[facei]);
         }
         else if (hasCentre(n))
         {
@@ -411,7 +422,7 @@ void Foam::surfaceTopology::triangulate()
     extraNeighbours_ = 0;
     for (const label facei : virtualFace_)
     {
-        for (const label pointi : faces_[facei])
+        for (const label pointi : faces[facei])
         {
             ++extraNeighbours_[pointi];
         }
@@ -419,9 +430,9 @@ void Foam::surfaceTopology::triangulate()
     for (const label facei : weightedFaces_)
     {
         // The other points of the face but the two along its edges
-        for (const label pointi : faces_[facei])
+        for (const label pointi : faces[facei])
         {
-            extraNeighbours_[pointi] += faces_[facei].size() - 3;
+            extraNeighbours_[pointi] += faces[facei].size() - 3;
         }
     }
 
@@ -444,7 +455,7 @@ void Foam::surfaceTopology::restrictFlags(labelList& flags) const
 {
     forAll(virtualFace_, v)
     {
-        for (const label pointi : faces_[virtualFace_[v]])
+        for (const label pointi : conformingFaces()[virtualFace_[v]])
         {
             flags[pointi] |= flags[nPoints_ + v];
         }
@@ -565,6 +576,24 @@ Foam::label Foam::surfaceTopology::nFans(const UList<labelPair>& link)
 }
 
 
+void Foam::surfaceTopology::setHangingNodes(const hangingNodes& nodes)
+{
+    const labelList extraBefore(extraNeighbours_);
+    hangingNodes_ = nodes;
+    triangulate();
+
+    // The valences change only by the diagonals of the conforming faces
+    // (extraNeighbours); the edge counts, totals over processors where
+    // they were set so, are those of the faces as given (a hanging node
+    // stays a neighbour along its edges in the count of lowValence)
+    forAll(valence_, pointi)
+    {
+        valence_[pointi] += extraNeighbours_[pointi] - extraBefore[pointi];
+    }
+    deriveFlags();
+}
+
+
 void Foam::surfaceTopology::setMultipleFans(const boolUList& multipleFans)
 {
     multipleFans_ = multipleFans;
@@ -574,6 +603,13 @@ void Foam::surfaceTopology::setMultipleFans(const boolUList& multipleFans)
         {
             pointFlags_[pointi] |= curvatureFlags::nonManifold;
         }
+    }
+
+    // A hanging node is in no triangle by design: it is not isolated
+    for (const label pointi : hangingNodes_.nodes())
+    {
+        pointFlags_[pointi] &= ~curvatureFlags::isolated;
+        pointFlags_[pointi] |= curvatureFlags::hangingNode;
     }
 }
 
@@ -633,11 +669,18 @@ void Foam::surfaceTopology::deriveFlags()
         }
     }
 
+    // A hanging node is in no triangle by design: it is not isolated
+    for (const label pointi : hangingNodes_.nodes())
+    {
+        pointFlags_[pointi] &= ~curvatureFlags::isolated;
+        pointFlags_[pointi] |= curvatureFlags::hangingNode;
+    }
+
     forAll(pointFlags_, pointi)
     {
         if
         (
-            !(pointFlags_[pointi] & curvatureFlags::isolated)
+            !(pointFlags_[pointi] & (curvatureFlags::isolated | curvatureFlags::hangingNode))
          && valence_[pointi] <= 3
         )
         {

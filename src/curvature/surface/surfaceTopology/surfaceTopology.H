@@ -81,6 +81,15 @@ Description
     every treatment but centroidQuads, which changes the thesis's values
     of every quadrilateral, hence is not the default.
 
+    Collinear hanging nodes (T-junctions; hangingNodes, set by the
+    surface that has the points: setHangingNodes) are not vertices of the
+    wall's shape: the triangles, the virtual centres and the weighted fans
+    are made of the conforming faces (conformingFaces(): the coarse face
+    without the node, its fine faces merged), so no estimator sees a node
+    as a sample.  faces(), edges() and the edge counts stay those of the
+    faces as given (face values, features and boundary edges are of the
+    real faces); a node is flagged hangingNode, not isolated.
+
     Point indices are local (0 .. nPoints-1, virtual points after them);
     faces keep their orientation, which the triangles inherit.  Where two
     neighbouring faces disagree (an edge both run along in the same
@@ -110,6 +119,7 @@ SourceFiles
 #include "Enum.H"
 #include "labelPair.H"
 #include "boolList.H"
+#include "hangingNodes.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -153,22 +163,28 @@ private:
         //- Faces as given (local point indices)
         faceList faces_;
 
-        //- Triangles of all faces, each once (virtual centres included)
+        //- The collinear hanging nodes and the conforming faces, which
+        //  the triangles are made of (none: the faces as given)
+        hangingNodes hangingNodes_;
+
+        //- Triangles of all conforming faces, each once (virtual centres
+        //  included)
         triFaceList triangles_;
 
         //- Weight of each triangle in its face's average
         scalarList triangleWeights_;
 
-        //- Face of each triangle
+        //- Conforming face of each triangle
         labelList triangleFace_;
 
-        //- Face of each virtual centre point
+        //- Conforming face of each virtual centre point
         labelList virtualFace_;
 
         //- Weights w_i of the face's points (face order) in each centre
         List<scalarList> virtualWeights_;
 
-        //- Faces whose fans are weighted by their shape (validFans)
+        //- Conforming faces whose fans are weighted by their shape
+        //  (validFans)
         labelList weightedFaces_;
 
         //- Of each weighted face, its fans' triangles (n fans of n-2)
@@ -288,6 +304,19 @@ public:
         label nFaces() const { return faces_.size(); }
         const faceList& faces() const { return faces_; }
 
+        //- The faces every estimator sums over: the faces as given, but
+        //  where there are collinear hanging nodes (setHangingNodes) the
+        //  conforming faces they refine (fewer faces, none with a node)
+        const faceList& conformingFaces() const
+        {
+            return
+                hangingNodes_.empty()
+              ? faces_ : hangingNodes_.conformingFaces();
+        }
+
+        //- The collinear hanging nodes (setHangingNodes; none by default)
+        const hangingNodes& hanging() const { return hangingNodes_; }
+
         //- Number of virtual centre points
         label nVirtualPoints() const { return virtualFace_.size(); }
 
@@ -401,6 +430,12 @@ public:
             DynamicList<label>& neighbours,
             DynamicList<label>& parent
         );
+
+        //- Treat these collinear hanging nodes: the triangles (and
+        //  weights, centres, fans) are made again of the conforming faces,
+        //  the nodes flagged hangingNode instead of isolated.  The faces,
+        //  edges and edge counts stay those of the faces as given.
+        void setHangingNodes(const hangingNodes& nodes);
 
         //- Mark the points whose faces form more than one fan (decided
         //  over all processors by the caller): they are flagged

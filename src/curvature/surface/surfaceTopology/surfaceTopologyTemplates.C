@@ -16,7 +16,7 @@ void Foam::surfaceTopology::restrictSums(List<Type>& values) const
     forAll(virtualFace_, v)
     {
         const Type& centreValue = values[nPoints_ + v];
-        const face& f = faces_[virtualFace_[v]];
+        const face& f = conformingFaces()[virtualFace_[v]];
         const scalarList& w = virtualWeights_[v];
         forAll(f, i)
         {
@@ -42,7 +42,7 @@ void Foam::surfaceTopology::prolong
 
     forAll(virtualFace_, v)
     {
-        const face& f = faces_[virtualFace_[v]];
+        const face& f = conformingFaces()[virtualFace_[v]];
         const scalarList& w = virtualWeights_[v];
         Type centre(Zero);
         forAll(f, i)

@@ -1,0 +1,354 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+\*---------------------------------------------------------------------------*/
+
+#include "hangingNodes.H"
+#include "DynamicList.H"
+#include "HashTable.H"
+#include "Hash.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+// Far above round-off of a midpoint (1e-16) and far below any curved
+// wall's sagitta at a resolution anyone meshes (1e-8 of the chord is the
+// sagitta of a chord of 2.8e-4 rad on a circle)
+const Foam::scalar Foam::hangingNodes::collinearTolerance = 1e-8;
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+//- The position of point in a polygon (-1 if absent), and its count
+static label findCorner(const UList<label>& poly, const label pointi, label& n)
+{
+    label at = -1;
+    n = 0;
+    forAll(poly, i)
+    {
+        if (poly[i] == pointi)
+        {
+            at = i;
+            ++n;
+        }
+    }
+    return at;
+}
+
+
+//- The union of polygons whose shared edges run opposite ways: what is
+//  left of their half-edges as one cycle from start; false where that is
+//  not one simple cycle through every point of the polygons
+static bool mergePolygons
+(
+    const UList<DynamicList<label>>& polys,
+    const labelUList& which,
+    const label start,
+    DynamicList<label>& merged
+)
+{
+    HashTable<label, labelPair, Hash<labelPair>> halfEdges;
+    DynamicList<label> allPoints;
+    for (const label q : which)
+    {
+        const DynamicList<label>& poly = polys[q];
+        forAll(poly, i)
+        {
+            const labelPair e(poly[i], poly[(i + 1) % poly.size()]);
+            const labelPair opposite(e.second(), e.first());
+            if (!halfEdges.erase(opposite))
+            {
+                halfEdges.insert(e, 1);
+            }
+            if (!allPoints.found(poly[i]))
+            {
+                allPoints.append(poly[i]);
+            }
+        }
+    }
+
+    // Each point of the cycle has one outgoing half-edge
+    HashTable<label, label, Hash<label>> next;
+    forAllConstIters(halfEdges, iter)
+    {
+        if (!next.insert(iter.key().first(), iter.key().second()))
+        {
+            return false;
+        }
+    }
+    merged.clear();
+    label pointi = start;
+    do
+    {
+        const auto iter = next.cfind(pointi);
+        if (!iter.found() || merged.size() > next.size())
+        {
+            return false;
+        }
+        merged.append(pointi);
+        pointi = *iter;
+    }
+    while (pointi != start);
+
+    return merged.size() == next.size() && merged.size() == allPoints.size();
+}
+
+} // End namespace Foam
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+bool Foam::hangingNodes::search
+(
+    const UList<face>& faces,
+    const pointField& points,
+    const boolUList& excluded,
+    label& failed
+)
+{
+    // Sizes the compiler sees non-negative (no -Walloc-size-larger-than)
+    const label nFaces = max(faces.size(), label(0));
+    const label nPoints = max(points.size(), label(0));
+
+    List<DynamicList<label>> polys(nFaces);
+    forAll(faces, facei)
+    {
+        polys[facei] = faces[facei];
+    }
+    boolList alive(nFaces, true);
+    boolList mergedPoly(nFaces, false);
+
+    // The polygons at each point, the merged ones appended (stale entries
+    // are skipped)
+    List<DynamicList<label>> pointPolys(nPoints);
+    forAll(faces, facei)
+    {
+        for (const label pointi : faces[facei])
+        {
+            pointPolys[pointi].append(facei);
+        }
+    }
+
+    boolList dropped(nPoints, false);
+    DynamicList<label> nodes;
+    DynamicList<labelPair> ends;
+    DynamicList<label> straight;
+    DynamicList<label> others;
+    DynamicList<label> merged;
+
+    bool changed = true;
+    while (changed)
+    {
+        changed = false;
+        forAll(polys, q)
+        {
+            if (!alive[q])
+            {
+                continue;
+            }
+            const DynamicList<label>& poly = polys[q];
+            const label n = poly.size();
+            for (label i = 0; i < n && alive[q]; ++i)
+            {
+                const label h = poly[i];
+                const label a = poly[(i + n - 1) % n];
+                const label b = poly[(i + 1) % n];
+                if
+                (
+                    excluded[h] || dropped[h]
+                 || !collinear(points[a], points[h], points[b])
+                )
+                {
+                    continue;
+                }
+
+                // In a merged face only a point of no other face is taken
+                // (a node on an open end between two fine faces): a
+                // point that a merge leaves straight but that has faces of
+                // its own (the centre of a quad refined 2 x 2) is a vertex
+                if (mergedPoly[q])
+                {
+                    bool alone = true;
+                    for (const label p : pointPolys[h])
+                    {
+                        label count = 0;
+                        if (p != q && alive[p] && findCorner(polys[p], h, count) >= 0)
+                        {
+                            alone = false;
+                        }
+                    }
+                    if (!alone)
+                    {
+                        continue;
+                    }
+                }
+
+                // The faces of h: those it is straight in, the others
+                straight.clear();
+                others.clear();
+                for (const label p : pointPolys[h])
+                {
+                    label count = 0;
+                    const label at = findCorner(polys[p], h, count);
+                    if (!alive[p] || at < 0 || straight.found(p) || others.found(p))
+                    {
+                        continue;
+                    }
+                    const DynamicList<label>& pp = polys[p];
+                    const label m = pp.size();
+                    if (count > 1 || m < 4)
+                    {
+                        // h twice in a face, or a face left with 2 points
+                        failed = h;
+                        return false;
+                    }
+                    const bool onChord = collinear
+                    (
+                        points[pp[(at + m - 1) % m]], points[h],
+                        points[pp[(at + 1) % m]]
+                    );
+                    (onChord ? straight : others).append(p);
+                }
+
+                if (others.size() > 1)
+                {
+                    if (!mergePolygons(polys, others, h, merged))
+                    {
+                        failed = h;
+                        return false;
+                    }
+                    polys[others[0]] = merged;
+                    mergedPoly[others[0]] = true;
+                    for (label k = 1; k < others.size(); ++k)
+                    {
+                        alive[others[k]] = false;
+                        polys[others[k]].clear();
+                    }
+                    for (const label pointi : merged)
+                    {
+                        pointPolys[pointi].append(others[0]);
+                    }
+                    straight.append(others[0]);
+                }
+                else if (others.size() == 1)
+                {
+                    straight.append(others[0]);
+                }
+
+                for (const label p : straight)
+                {
+                    label count = 0;
+                    const label at = findCorner(polys[p], h, count);
+                    if (polys[p].size() < 4)
+                    {
+                        failed = h;
+                        return false;
+                    }
+                    polys[p].remove(at);
+                }
+
+                dropped[h] = true;
+                nodes.append(h);
+                ends.append(labelPair(a, b));
+                changed = true;
+                break;
+            }
+        }
+    }
+
+    nodes_.transfer(nodes);
+    chordEnds_.transfer(ends);
+    conformingFaces_.clear();
+    if (nodes_.size())
+    {
+        DynamicList<face> conforming(nFaces);
+        forAll(polys, q)
+        {
+            if (alive[q])
+            {
+                conforming.append(face(polys[q]));
+            }
+        }
+        conformingFaces_.transfer(conforming);
+    }
+
+    // Collinear points left alone
+    DynamicList<label> rejected;
+    forAll(polys, q)
+    {
+        const DynamicList<label>& poly = polys[q];
+        const label n = poly.size();
+        forAll(poly, i)
+        {
+            const label h = poly[i];
+            if
+            (
+                excluded[h] && !rejected.found(h)
+             && collinear
+                (
+                    points[poly[(i + n - 1) % n]], points[h],
+                    points[poly[(i + 1) % n]]
+                )
+            )
+            {
+                rejected.append(h);
+            }
+        }
+    }
+    rejected_.transfer(rejected);
+    return true;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::hangingNodes::hangingNodes
+(
+    const UList<face>& faces,
+    const pointField& points,
+    const boolUList& allowed
+)
+{
+    boolList excluded(max(points.size(), label(0)));
+    forAll(excluded, pointi)
+    {
+        excluded[pointi] = !allowed[pointi];
+    }
+
+    // A node whose faces do not merge is left alone and the search made
+    // again without it (each round excludes one more point: it ends)
+    label failed = -1;
+    while (!search(faces, points, excluded, failed))
+    {
+        excluded[failed] = true;
+    }
+}
+
+
+// * * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
+
+bool Foam::hangingNodes::collinear
+(
+    const point& a,
+    const point& h,
+    const point& b
+)
+{
+    const vector chord = b - a;
+    const scalar length2 = magSqr(chord);
+    if (!(length2 > 0))
+    {
+        return false;
+    }
+    const scalar t = ((h - a) & chord)/length2;
+    const vector off = (h - a) - t*chord;
+    return
+        t > collinearTolerance && t < 1 - collinearTolerance
+     && magSqr(off) < sqr(collinearTolerance)*length2;
+}
+
+// ************************************************************************* //

@@ -1,0 +1,158 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+    This file is part of libcurvature, which links to OpenFOAM.  It is free
+    software: you can redistribute it and/or modify it under the terms of the
+    GNU General Public License as published by the Free Software Foundation,
+    either version 3 of the License, or (at your option) any later version.
+
+Class
+    Foam::hangingNodes
+
+Description
+    The collinear hanging nodes of a surface (T-junctions, as refinement
+    leaves them) and the conforming faces they refine.  A collinear hanging
+    node is not a vertex of the wall's shape: it lies on the straight edge
+    (the chord) of a coarse face.  Every estimator is to see the conforming
+    faces instead, and the node takes its values interpolated along its
+    chord (curvatureKernels::interpolateHangingNodes).
+
+    A point h is a collinear hanging node where, in a face, it lies on the
+    segment between its two neighbours a and b in that face: its distance
+    to the line ab below collinearTolerance times |b - a|, and its
+    parameter t = (h - a).(b - a)/|b - a|^2 strictly between
+    collinearTolerance and 1 - collinearTolerance.  Then
+    - h is dropped from that face (the coarse face becomes the conforming
+      face it is);
+    - its other faces (the fine faces, which share the edges from h) are
+      merged into their union, h dropped: the half-edges of the faces
+      cancel in pairs, and what is left must be one simple cycle through
+      every point of the faces but h;
+    and the search goes on on the faces so changed, so that a point that
+    becomes collinear in a merged face is found too: the second hanging
+    node of a split quad on an open end ('top' of t_junction_pipe) has two
+    fine faces with right angles at it and lies on the chord of their
+    union.  A point of a straight patch edge of a structured mesh has two
+    right-angled corners in two faces and no face whose chord it is on,
+    so it is never taken.  Nodes on one chord (1:4 refinement) are found
+    one after the other: each node's chord ends are points of the faces at
+    the time it is found, so they are either kept points or nodes found
+    later, and the interpolation runs in the reverse order of nodes().
+
+    Where the faces do not merge into one simple polygon (a point of the
+    fine faces would vanish inside the union: a quad refined 2 x 2 whose
+    four edges all have hanging nodes), where a face would keep fewer than
+    3 points, or where the caller does not allow the point (on a
+    processor boundary, where its faces are not all here), the point is
+    not treated (rejected()): it stays a regular point of its faces, as
+    before (validFans handles it as a polygon's point).
+
+    Decided once, from the points the surface is built with, and kept while
+    the points move, as the topology is: the sensitivities stay those of
+    one smooth function of the points (a moving mesh keeps its T-junctions
+    as it keeps its faces).
+
+SourceFiles
+    hangingNodes.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef hangingNodes_H
+#define hangingNodes_H
+
+#include "faceList.H"
+#include "pointField.H"
+#include "labelPair.H"
+#include "boolList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class hangingNodes Declaration
+\*---------------------------------------------------------------------------*/
+
+class hangingNodes
+{
+    // Private Data
+
+        //- The nodes in the order they were found
+        labelList nodes_;
+
+        //- The chord ends (a, b) of each node
+        List<labelPair> chordEnds_;
+
+        //- The faces with the nodes dropped and the fine faces merged
+        //  (empty where there is no node)
+        faceList conformingFaces_;
+
+        //- Collinear points not treated (not allowed, or not mergeable)
+        labelList rejected_;
+
+
+    // Private Member Functions
+
+        //- One search over the faces with the points of excluded left
+        //  alone; false (and the point to exclude in failed) where a
+        //  node's faces do not merge
+        bool search
+        (
+            const UList<face>& faces,
+            const pointField& points,
+            const boolUList& excluded,
+            label& failed
+        );
+
+
+public:
+
+    // Static Data
+
+        //- Relative distance to the chord of a collinear point
+        static const scalar collinearTolerance;
+
+
+    // Constructors
+
+        //- None
+        hangingNodes() = default;
+
+        //- Find the nodes among the points with allowed true
+        hangingNodes
+        (
+            const UList<face>& faces,
+            const pointField& points,
+            const boolUList& allowed
+        );
+
+
+    // Static Member Functions
+
+        //- True where h lies on the segment from a to b (tolerances above)
+        static bool collinear(const point& a, const point& h, const point& b);
+
+
+    // Member Functions
+
+        bool empty() const { return nodes_.empty(); }
+        const labelList& nodes() const { return nodes_; }
+        const List<labelPair>& chordEnds() const { return chordEnds_; }
+        const faceList& conformingFaces() const { return conformingFaces_; }
+        const labelList& rejected() const { return rejected_; }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

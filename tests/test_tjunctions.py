@@ -1,0 +1,267 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""T-junctions (issue 12, item 3): a collinear hanging node is not a vertex
+of the wall's shape.  Its faces are treated as the conforming faces they
+refine (surface/hangingNodes) and its values are interpolated along its
+chord (kernels/hangingNodeInterpolation), so a mesh with T-junctions gives
+the values of the conforming mesh, whatever the estimator.
+
+The mesh is the accuracy benchmark's t_junction_pipe (R = 1, normals
+towards the axis, H = -1/2): 24 quads around, one pentagon whose fifth
+point is a hanging node on the chord of its top edge, above it two fine
+quads that share it and a second collinear node ('top') on the open end.
+The conforming pipe is the same pipe without the split (the same points
+but those two).  Before this treatment every estimator gave H = 0 at the
+hanging node and about -0.66 at its two chord ends.
+"""
+
+import os
+import sys
+
+import numpy as np
+import pytest
+
+import surfaces
+
+TESTS_DIR = os.path.dirname(os.path.abspath(__file__))
+BENCHMARK_DIR = os.path.join(TESTS_DIR, "benchmarks", "accuracy")
+if BENCHMARK_DIR not in sys.path:
+    sys.path.insert(0, BENCHMARK_DIR)
+
+import meshes  # noqa: E402
+
+#: The issue's target: every interior point within 2 % of -1/(2R)
+H_EXACT = -0.5
+H_RTOL = 0.02
+
+#: The estimators of the issue's target (the default is cotangent SGAC)
+ESTIMATORS = {
+    "SGAC": [],
+    "voronoi": ["-scheme", "voronoi"],
+    "fitted": ["-estimator", "fitted"],
+    "blended": ["-estimator", "blended"],
+}
+
+#: Equality with the conforming mesh at the points both have: the same
+#: points and the same (conforming) faces, only the order of the faces and
+#: so of the sums differs (round-off, measured below 1e-13 for the
+#: cotangent; the fits solve the same least-squares problems with their
+#: samples in another order: measured below 1e-11)
+CONFORMING_ATOL = 1e-9
+
+
+def pipes(level=0, snap=False):
+    """(T-junction pipe, conforming pipe, hanging, top) for one level."""
+    mesh = meshes.t_junction_pipe(level, snap)
+    n_points = len(mesh.points)
+    hanging, top = n_points - 2, n_points - 1
+    faces, merged = [], []
+    for f in mesh.faces:
+        f = list(f)
+        if hanging in f and top in f:
+            merged.append(f)
+        elif hanging in f:
+            faces.append([p for p in f if p != hanging])
+        else:
+            faces.append(f)
+    # The two fine quads' union without the two nodes: the coarse quad
+    faces.append(_union_quad(*merged, hanging, top))
+    conforming = surfaces.Mesh(mesh.points[:hanging], faces)
+    return mesh, conforming, hanging, top
+
+
+def chord_ends(mesh, hanging, top):
+    """The hanging node's neighbours in the pentagon (its chord's ends)."""
+    coarse = [f for f in mesh.faces if hanging in f and top not in f][0]
+    k = list(coarse).index(hanging)
+    return [coarse[k - 1], coarse[(k + 1) % len(coarse)]]
+
+
+def _union_quad(a, b, hanging, top):
+    """The quad both fine faces refine, oriented as they are: walk the
+    union's boundary (half-edges that are not shared), the nodes dropped."""
+    half = set()
+    for f in (a, b):
+        for i in range(len(f)):
+            e = (f[i], f[(i + 1) % len(f)])
+            if (e[1], e[0]) in half:
+                half.remove((e[1], e[0]))
+            else:
+                half.add(e)
+    nxt = dict(half)
+    start = next(p for p in nxt if p not in (hanging, top))
+    cycle, p = [], start
+    while True:
+        if p not in (hanging, top):
+            cycle.append(p)
+        p = nxt[p]
+        if p == start:
+            break
+    assert len(cycle) == 4
+    return cycle
+
+
+def run(surface_curvature, tmp_path, mesh, name, options):
+    path = os.path.join(str(tmp_path), name + ".obj")
+    mesh.write_obj(path, precision=17)
+    code, out, table = surface_curvature(path, *options)
+    assert code == 0, out
+    return out, table
+
+
+def interior(mesh):
+    z = mesh.points[:, 2]
+    return (z > 1e-9) & (z < z.max() - 1e-9)
+
+
+def flag_counts(out):
+    line = [l for l in out.splitlines() if l.startswith("Flagged points:")]
+    if not line:
+        return {}
+    words = line[0].split(":", 1)[1].split()
+    return {name: int(n) for name, n in zip(words[::2], words[1::2])}
+
+
+@pytest.mark.parametrize("estimator", sorted(ESTIMATORS))
+def test_collinear_pipe_is_the_conforming_pipe(surface_curvature, tmp_path,
+                                               estimator):
+    """Every interior point as close to H = -1/2 as the conforming pipe's
+    worst, and within 2 % with the cotangent (before: 0 at the node, -0.66
+    at its chord ends: 100 % and 32 % off), the values those of the
+    conforming pipe at every point both have (CONFORMING_ATOL), the hanging
+    node's the interpolation of its chord ends (t = 1/2 here: their
+    mean, to round-off), and both nodes flagged hangingNode."""
+    mesh, conforming, hanging, top = pipes()
+    options = ESTIMATORS[estimator]
+    out, t = run(surface_curvature, tmp_path, mesh, "tjunction", options)
+    _, c = run(surface_curvature, tmp_path, conforming, "conforming",
+               options)
+
+    # The conforming pipe's own error (24 around: 0.3 % with the
+    # cotangent, 3.0 % with the fits, whose 3-rings span 90 degrees of
+    # the pipe here; 2 % is met at level 1 by all, test_finer_level)
+    inner = interior(mesh)
+    error = np.abs(t["H"][inner] / H_EXACT - 1)
+    own = np.abs(c["H"][interior(conforming)] / H_EXACT - 1)
+    assert error.max() <= own.max() + CONFORMING_ATOL, (estimator,
+                                                         error.max())
+    if estimator in ("SGAC", "voronoi"):
+        assert error.max() < H_RTOL, (estimator, error.max())
+
+    for q in ("H", "K", "k1", "k2", "totalCurvature"):
+        assert np.abs(t[q][:hanging] - c[q]).max() < CONFORMING_ATOL, q
+
+    ends = chord_ends(mesh, hanging, top)
+    for q in ("H", "K"):
+        assert abs(t[q][hanging] - t[q][ends].mean()) < 1e-12, q
+
+    counts = flag_counts(out)
+    assert counts.get("hangingNode") == 2, out
+    assert counts.get("degenerate", 0) == 0, out
+
+
+@pytest.mark.parametrize("estimator", ["fitted", "blended"])
+def test_snapped_pipe_unchanged(surface_curvature, tmp_path, estimator):
+    """A snapped hanging node lies on the cylinder, not on a chord: it is a
+    genuine vertex (no hangingNode flag) and fitted and blended keep every
+    interior point within 2 % of -1/2 at level 1, as before (at level 0
+    the fits' 3-rings give 3.05 % everywhere, on the conforming pipe too)."""
+    mesh, _, _, _ = pipes(level=1, snap=True)
+    out, t = run(surface_curvature, tmp_path, mesh, "snapped",
+                 ESTIMATORS[estimator])
+    error = np.abs(t["H"][interior(mesh)] / H_EXACT - 1)
+    assert error.max() < H_RTOL, error.max()
+    assert flag_counts(out)["hangingNode"] == 0, out
+
+
+@pytest.mark.parametrize("estimator", sorted(ESTIMATORS))
+def test_finer_level(surface_curvature, tmp_path, estimator):
+    """Level 1 (48 around): every interior point within 2 % of -1/2 with
+    every estimator (before: 100 % at the node, whatever the level)."""
+    mesh, _, _, _ = pipes(level=1)
+    out, t = run(surface_curvature, tmp_path, mesh, "tjunction1",
+                 ESTIMATORS[estimator])
+    error = np.abs(t["H"][interior(mesh)] / H_EXACT - 1)
+    assert error.max() < H_RTOL, error.max()
+    assert flag_counts(out).get("hangingNode") == 2, out
+
+
+#: dC/dx against central differences: the tolerance and step of
+#: tests/test_sensitivities.py (1e-6 of max |dC/dx|, h = 1e-6)
+FD_RTOL = 1e-6
+STEP = 1e-6
+
+
+def jittered_pipe(amount=0.02, seed=7):
+    """The T-junction pipe with its points moved by 2 % of an edge (fixed
+    seed), as tests/test_sensitivities.py's meshes, so that no triangle
+    has a right angle (where SGAC switches branch and central differences
+    straddle them), and the two nodes put back on their chords, at
+    t = 0.4 and 0.45 (not the midpoints, so that t's part is general)."""
+    mesh, _, hanging, top = pipes()
+    rng = np.random.default_rng(seed)
+    h = 2 * np.pi / 24
+    P = mesh.points + amount * h * rng.uniform(-1, 1, mesh.points.shape)
+    a, b = chord_ends(mesh, hanging, top)
+    P[hanging] = P[a] + 0.4 * (P[b] - P[a])
+    fine = [f for f in mesh.faces if hanging in f and top in f]
+    d, c = [p for f in fine for p in f if p not in (hanging, top)
+            and abs(mesh.points[p, 2] - mesh.points[top, 2]) < 1e-12]
+    P[top] = P[d] + 0.45 * (P[c] - P[d])
+    return surfaces.Mesh(P, mesh.faces), hanging, top
+
+
+@pytest.mark.parametrize("estimator", ["voronoi", "SGAC", "fitted"])
+def test_gradient_on_the_tjunction(surface_curvature, tmp_path, estimator):
+    """dC/dx of the default aggregate on the T-junction pipe against
+    central differences of the printed value.  surfaceCurvature finds the
+    hanging nodes again at every run (a run in an OpenFOAM case keeps them
+    while the points move), so the steps keep them collinear: the nodes
+    and their chord ends are moved along their chords (which checks the
+    chord parameter's derivative and the interpolation's adjoint), the
+    other points of the nodes' faces and two far points in every
+    direction."""
+    mesh, hanging, top = jittered_pipe()
+    P = mesh.points
+    options = ESTIMATORS[estimator]
+    path = os.path.join(str(tmp_path), "surface.obj")
+    mesh.write_obj(path, precision=17)
+    code, out, table = surface_curvature(path, *options, "-gradient")
+    assert code == 0, out
+    assert flag_counts(out).get("hangingNode") == 2, out
+    gradient = np.stack([table["dCdx"], table["dCdy"], table["dCdz"]],
+                        axis=1)
+    scale = np.abs(gradient).max()
+    assert scale > 0
+
+    fine = [f for f in mesh.faces if hanging in f and top in f]
+    ends = chord_ends(mesh, hanging, top)
+    top_ends = [p for f in fine for p in f if p not in (hanging, top)
+                and abs(pipes()[0].points[p, 2] - pipes()[0].points[top, 2])
+                < 1e-12]
+    chord = P[ends[1]] - P[ends[0]]
+    chord /= np.linalg.norm(chord)
+    top_chord = P[top_ends[1]] - P[top_ends[0]]
+    top_chord /= np.linalg.norm(top_chord)
+
+    moves = [(hanging, chord), (ends[0], chord), (ends[1], chord),
+             (top, top_chord), (top_ends[0], top_chord)]
+    for p in (0, 5):
+        for c in range(3):
+            moves.append((p, np.eye(3)[c]))
+
+    worst = 0.0
+    for p, direction in moves:
+        values = []
+        for sign in (1, -1):
+            points = np.array(P, dtype=float)
+            points[p] += sign * STEP * direction
+            surfaces.Mesh(points, mesh.faces).write_obj(path, precision=17)
+            code, out, _ = surface_curvature(path, *options, csv=False)
+            assert code == 0, out
+            assert flag_counts(out).get("hangingNode") == 2, out
+            values.append(float(
+                [l for l in out.splitlines()
+                 if l.startswith("Constraint value")][0].split(":")[-1]))
+        fd = (values[0] - values[1]) / (2 * STEP)
+        worst = max(worst, abs(fd - gradient[p] @ direction) / scale)
+    assert worst < FD_RTOL, worst
