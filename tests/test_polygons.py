@@ -387,24 +387,45 @@ def test_cylinder_snapped_hanging_node(surface_curvature, tmp_dir,
     assert np.abs(csv_f["H"][sel] - 0.5).max() > 0.3
 
 
-@pytest.mark.parametrize("polygons", ["validFans", "centroid"])
+#: Measured on the collinear cylinder (SGAC): polygons -> max |H - 1/2| at
+#: the hanging nodes, treated as T-junctions.  Left regular points of their
+#: pentagons (before the treatment) they had H = -0.15 (validFans), -0.19
+#: (centroid), -0.17 (fan average): off by 0.65-0.69.
+CYLINDER_COLLINEAR = {"validFans": 0.046, "centroid": 0.061,
+                      "fanAverage": 0.037}
+
+
+@pytest.mark.parametrize("polygons", sorted(CYLINDER_COLLINEAR))
 def test_cylinder_collinear_hanging_node(surface_curvature, tmp_dir,
                                          polygons):
-    """Hanging nodes on the chord (hexRef8 before snapping): the wall really
-    has a groove of depth 1 - cos(pi/16) = 0.019 along the fine row there,
-    so H at a hanging node is negative for any estimator (-0.15 validFans,
-    -0.19 centroid, -0.17 fan average).  What the polygon treatment must
-    get right: no zero-area triangle (nothing flagged degenerate) and K
-    bounded, |K| < 0.2 at the points of the pentagons (measured 0.080
-    validFans, 0.097 centroid), where the fan average gives K up to 28."""
+    """Hanging nodes on the chord (hexRef8 before snapping) are T-junctions
+    (hangingNodes): all 16 found and flagged hangingNode, their coarse faces
+    quadrilaterals again and their fine faces merged, so whatever the
+    polygon treatment no zero-area triangle is made (nothing degenerate;
+    the fan average gave K up to 28 at the pentagons' points when the
+    nodes were regular points), |K| < 0.2 at the points of the pentagons,
+    and each node's H is the mean of its chord ends' (t = 1/2), within
+    1.2 times CYLINDER_COLLINEAR of 1/2 (0.65 off without the treatment,
+    the groove of depth 1 - cos(pi/16) that the node's faces make)."""
     csv, sel, hanging, out = cylinder_values(surface_curvature, tmp_dir,
                                              False, "-polygons", polygons)
     assert_regular_hanging_nodes(out)
+    assert flag_counts(out)["hangingNode"] == len(hanging), out
+    flags = csv["flags"].astype(int)
+    assert np.all(flags[hanging] & (1 << 13)), flags[hanging]
     assert np.abs(csv["K"][sel]).max() < 0.2
-    assert np.all(np.isfinite(csv["H"][hanging]))
-    csv_f, _, _, _ = cylinder_values(surface_curvature, tmp_dir, False,
-                                     "-polygons", "fanAverage")
-    assert np.abs(csv_f["K"][sel]).max() > 10
+    mesh, _ = hanging_cylinder(False)
+    P = mesh.points
+    H = csv["H"]
+    z1 = P[hanging[0], 2]
+    coarse = np.flatnonzero(np.isclose(P[:, 2], z1))
+    coarse = np.setdiff1d(coarse, hanging)
+    for h in hanging:
+        ends = coarse[np.argsort(np.linalg.norm(P[coarse] - P[h], axis=1))[:2]]
+        assert np.allclose(P[ends].mean(axis=0), P[h], atol=1e-12)
+        assert H[h] == pytest.approx(H[ends].mean(), abs=1e-12)
+    assert np.abs(H[hanging] - 0.5).max() \
+        < 1.2 * CYLINDER_COLLINEAR[polygons]
 
 
 # ---------------------------------------------------------------------------

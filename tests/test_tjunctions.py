@@ -265,3 +265,72 @@ def test_gradient_on_the_tjunction(surface_curvature, tmp_path, estimator):
         fd = (values[0] - values[1]) / (2 * STEP)
         worst = max(worst, abs(fd - gradient[p] @ direction) / scale)
     assert worst < FD_RTOL, worst
+
+
+def l_shaped_wall(partial=True):
+    """A flat 4 x 4 wall (units of the fine cell) of 2 x 2 coarse quads with
+    the upper-left one refined into four fine quads, every one of its four
+    edges' midpoints a collinear hanging node of a coarse neighbour but the
+    bottom one (moved by 0.1 into its cell when partial, so that it is no
+    T-junction): the fine faces at the other three nodes can merge only
+    pairwise into rectangles; three of them make an L (a reflex corner at
+    the refined quad's centre)."""
+    def grid(cells):
+        corners = sorted({(x + dx, y + dy) for x, y, s in cells
+                          for dx in (0, s) for dy in (0, s)})
+        index = {c: i for i, c in enumerate(corners)}
+        faces = []
+        for x, y, s in cells:
+            ring = []
+            for (x0, y0), (dx, dy) in (((x, y), (1, 0)),
+                                       ((x + s, y), (0, 1)),
+                                       ((x + s, y + s), (-1, 0)),
+                                       ((x, y + s), (0, -1))):
+                for t in range(s):
+                    c = (x0 + t * dx, y0 + t * dy)
+                    if c in index:
+                        ring.append(index[c])
+            faces.append(ring)
+        return np.array([[x, y, 0.0] for x, y in corners]), faces, index
+    cells = [(2, 2, 2), (0, 0, 2), (2, 0, 2)]
+    cells += [(x, y, 1) for x in (0, 1) for y in (2, 3)]
+    cells += [(x, y, 2) for x in (-2, 0, 2) for y in (4,)]
+    cells += [(-2, y, 2) for y in (0, 2)]
+    P, faces, index = grid(cells)
+    if partial:
+        P[index[(1, 2)], 1] += 0.1
+    return surfaces.Mesh(P, faces), index
+
+
+@pytest.mark.parametrize("polygons", ["validFans", "centroid",
+                                      "centroidQuads"])
+def test_partial_refinement_is_not_merged(surface_curvature, tmp_path,
+                                          polygons):
+    """Fine faces are merged only into a convex polygon (hangingNodes:
+    reflexTolerance): of the three T-junctions of a partly refined quad
+    two are taken (two rectangles of two fine faces each) and one left a
+    regular point, rather than merging three fine faces into an L, which
+    the centroid treatment folds (its point average on the reflex corner:
+    K = 6.4 and 6 points degenerate on the flat wall when it was merged).
+    The flat wall stays flat to round-off under every treatment but the fan
+    average (which makes zero-area triangles at the node left regular, as
+    at any collinear point)."""
+    mesh, index = l_shaped_wall()
+    out, t = run(surface_curvature, tmp_path, mesh, "lwall",
+                 ["-polygons", polygons])
+    counts = flag_counts(out)
+    assert counts["hangingNode"] == 2, out
+    assert counts["degenerate"] == 0, out
+    inner = (t["flags"].astype(int) & 1) == 0
+    assert inner.sum() >= 9
+    assert np.abs(t["H"][inner]).max() < 1e-12
+    assert np.abs(t["K"][inner]).max() < 1e-12
+    # Nothing moved: the bottom node is one too, all four faces would merge
+    # around the centre, which stays a vertex: each pair merges, the
+    # third node is left
+    mesh, _ = l_shaped_wall(partial=False)
+    out, t = run(surface_curvature, tmp_path, mesh, "lwall_full",
+                 ["-polygons", polygons])
+    assert flag_counts(out)["hangingNode"] == 2, out
+    inner = (t["flags"].astype(int) & 1) == 0
+    assert np.abs(t["K"][inner]).max() < 1e-12

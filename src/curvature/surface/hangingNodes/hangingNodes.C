@@ -17,6 +17,11 @@ License
 // sagitta of a chord of 2.8e-4 rad on a circle)
 const Foam::scalar Foam::hangingNodes::collinearTolerance = 1e-8;
 
+// A reflex corner turns by a finite angle (90 degrees where fine faces of a
+// partial refinement meet); a collinear point's turn is of order
+// collinearTolerance, a curved convex face's corners turn the other way
+const Foam::scalar Foam::hangingNodes::reflexTolerance = 1e-6;
+
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -95,6 +100,42 @@ static bool mergePolygons
     while (pointi != start);
 
     return merged.size() == next.size() && merged.size() == allPoints.size();
+}
+
+
+//- True where no corner of the polygon turns against its area vector by
+//  more than tolerance (the sine of the turn): a reflex corner means the
+//  fine faces merged do not make up a whole coarse face
+static bool convexPolygon
+(
+    const UList<label>& poly,
+    const pointField& points,
+    const scalar tolerance
+)
+{
+    const label n = poly.size();
+    vector normal(Zero);
+    for (label i = 0; i < n; ++i)
+    {
+        normal += points[poly[i]] ^ points[poly[(i + 1) % n]];
+    }
+    const scalar magNormal = mag(normal);
+    if (!(magNormal > 0))
+    {
+        return false;
+    }
+    normal /= magNormal;
+    for (label i = 0; i < n; ++i)
+    {
+        const vector u = points[poly[i]] - points[poly[(i + n - 1) % n]];
+        const vector v = points[poly[(i + 1) % n]] - points[poly[i]];
+        const scalar scale = mag(u)*mag(v);
+        if (!(scale > 0) || ((u ^ v) & normal) < -tolerance*scale)
+        {
+            return false;
+        }
+    }
+    return true;
 }
 
 } // End namespace Foam
@@ -216,7 +257,11 @@ bool Foam::hangingNodes::search
 
                 if (others.size() > 1)
                 {
-                    if (!mergePolygons(polys, others, h, merged))
+                    if
+                    (
+                        !mergePolygons(polys, others, h, merged)
+                     || !convexPolygon(merged, points, reflexTolerance)
+                    )
                     {
                         failed = h;
                         return false;

@@ -42,9 +42,13 @@ Description
     the time it is found, so they are either kept points or nodes found
     later, and the interpolation runs in the reverse order of nodes().
 
-    Where the faces do not merge into one simple polygon (a point of the
-    fine faces would vanish inside the union: a quad refined 2 x 2 whose
-    four edges all have hanging nodes), where a face would keep fewer than
+    Where the faces do not merge into one simple convex polygon (a point of
+    the fine faces would vanish inside the union: a quad refined 2 x 2
+    whose four edges all have hanging nodes; or the union has a reflex
+    corner, sine of its turn below -reflexTolerance: three of the four
+    fine faces of such a quad, an L, which is no face of any conforming
+    mesh and which the centroid treatment folds, its point average on the
+    reflex corner), where a face would keep fewer than
     3 points, or where the caller does not allow the point (on a
     processor boundary, where its faces are not all here), the point is
     not treated (rejected()): it stays a regular point of its faces, as
@@ -115,6 +119,10 @@ public:
 
         //- Relative distance to the chord of a collinear point
         static const scalar collinearTolerance;
+
+        //- Sine of the turn against the face's area vector above which a
+        //  corner of merged fine faces is reflex (the merge refused)
+        static const scalar reflexTolerance;
 
 
     // Constructors
