@@ -334,3 +334,53 @@ def test_partial_refinement_is_not_merged(surface_curvature, tmp_path,
     assert flag_counts(out)["hangingNode"] == 2, out
     inner = (t["flags"].astype(int) & 1) == 0
     assert np.abs(t["K"][inner]).max() < 1e-12
+
+
+@pytest.mark.parametrize("options", [[], ["-estimator", "fitted"]],
+                         ids=["default", "fitted"])
+def test_parallel_equals_serial(tmp_path, env, options):
+    """patchCurvature on a one-layer case extruded from the collinear pipe
+    (level 1), serial and mpirun -np 2 (simple along x: the cut runs
+    through x = 0, the T-junction's faces at x = 1 are all on one
+    processor, so both nodes are treated there as in serial): the .dat
+    row and the point fields (pointFlags included: hangingNode on the same
+    points) agree to PARALLEL_RTOL (1e-10), relative to the curvature
+    scale 1/R = 1 at least (K is 0 on the pipe: its values are round-off
+    of 1e-15, which no relative comparison can hold)."""
+    import shutil
+    import foamcase as pc
+    from test_patchEdges import POINT_FIELDS, decompose_simple, point_fields
+    mesh = meshes.t_junction_pipe(1, False)
+    case = pc.extruded_case(tmp_path, "tjunction", mesh, env)
+    patch_options = ["-patches", "(originalPatch)", *options]
+
+    def agree(a, b, what):
+        a, b = np.asarray(a, float), np.asarray(b, float)
+        scale = max(np.max(np.abs(a)), np.max(np.abs(b)), 1.0)
+        assert np.max(np.abs(a - b)) <= pc.PARALLEL_RTOL * scale, \
+            (what, np.max(np.abs(a - b)))
+
+    pc.run(["patchCurvature", *patch_options], case, env)
+    serial_rows, names = pc.read_dat(pc.dat_file(case))
+    serial = point_fields(case, names=POINT_FIELDS)
+    counts = [c for c in names if "hangingNode" in c]
+    assert counts and serial_rows[-1][counts[0]] == 2, (names, serial_rows)
+    shutil.rmtree(os.path.join(case, "postProcessing"))
+    for f in POINT_FIELDS:
+        os.remove(os.path.join(case, "0", "patchCurvature:" + f))
+    decompose_simple(case, env, (2, 1, 1))
+    for proc in (0, 1):
+        sizes = pc.read_boundary(os.path.join(case, f"processor{proc}"))
+        assert sizes["originalPatch"][0] > 0, sizes
+    pc.run(pc.mpirun(2) + ["patchCurvature", *patch_options, "-parallel"],
+           case, env)
+    rows, parallel_names = pc.read_dat(pc.dat_file(case))
+    assert parallel_names == names
+    for column in names[1:]:
+        agree(serial_rows[-1][column], rows[-1][column], column)
+    pc.run(["reconstructPar", "-withZero"], case, env)
+    parallel = point_fields(case, names=POINT_FIELDS)
+    for f in POINT_FIELDS:
+        agree(serial[f], parallel[f], f)
+    flags = serial["pointFlags"].astype(int)
+    assert np.sum(flags & (1 << 13) != 0) == 2
