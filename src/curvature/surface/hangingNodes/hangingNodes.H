@@ -30,7 +30,7 @@ Description
     - its other faces (the fine faces, which share the edges from h) are
       merged into their union, h dropped: the half-edges of the faces
       cancel in pairs, and what is left must be one simple cycle through
-      every point of the faces but h;
+      every point of the faces but h, without a reflex corner (convex);
     and the search goes on on the faces so changed, so that a point that
     becomes collinear in a merged face is found too: the second hanging
     node of a split quad on an open end ('top' of t_junction_pipe) has two
