@@ -9,6 +9,7 @@ License
 #include "DynamicList.H"
 #include "HashTable.H"
 #include "Hash.H"
+#include <cmath>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -103,6 +104,14 @@ static bool mergePolygons
 }
 
 
+//- True where every component is finite (tested before any arithmetic:
+//  inf - inf and comparisons with NaN trap under FOAM_SIGFPE)
+static bool finitePoint(const point& p)
+{
+    return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z());
+}
+
+
 //- True where no corner of the polygon turns against its area vector by
 //  more than tolerance (the sine of the turn): a reflex corner means the
 //  fine faces merged do not make up a whole coarse face
@@ -114,10 +123,20 @@ static bool convexPolygon
 )
 {
     const label n = poly.size();
-    vector normal(Zero);
-    for (label i = 0; i < n; ++i)
+    for (const label pointi : poly)
     {
-        normal += points[poly[i]] ^ points[poly[(i + 1) % n]];
+        if (!finitePoint(points[pointi]))
+        {
+            return false;
+        }
+    }
+    // The area vector about the first point (no cancellation of large
+    // coordinates)
+    const point& origin = points[poly[0]];
+    vector normal(Zero);
+    for (label i = 1; i < n - 1; ++i)
+    {
+        normal += (points[poly[i]] - origin) ^ (points[poly[i + 1]] - origin);
     }
     const scalar magNormal = mag(normal);
     if (!(magNormal > 0))
@@ -383,6 +402,10 @@ bool Foam::hangingNodes::collinear
     const point& b
 )
 {
+    if (!finitePoint(a) || !finitePoint(h) || !finitePoint(b))
+    {
+        return false;
+    }
     const vector chord = b - a;
     const scalar length2 = magSqr(chord);
     if (!(length2 > 0))
