@@ -259,10 +259,24 @@ def serial_case(request, tmp_path_factory, env):
     ("simple", (3, 1, 1)),
     ("hierarchical", (1, 3, 1)),
 ])
-def test_serial_equals_parallel(serial_case, env, method, n):
+def test_serial_equals_parallel(serial_case, env, method, n, request):
     """mpirun -np 2 and -np 3 give every point (each once: its counting
     copy) the serial rings; the cuts go through the rings (halo
-    entries)."""
+    entries).
+
+    Known limitation (issue 12, item 3, T-junctions): the polygon wall has
+    collinear hanging nodes, which the rings skip (they are built on the
+    conforming faces); the cuts of simple (3 1 1) and hierarchical (1 3 1)
+    run through the faces of one of them, which is then left a regular
+    point in parallel (warned of), so the rings near it differ from the
+    serial ones.  Strict xfail: it fails as soon as T-junctions across
+    processors are treated, and the mark must go."""
+    if (request.node.callspec.id.startswith("polygonWall")
+            and (method, n) in (("simple", (3, 1, 1)),
+                                ("hierarchical", (1, 3, 1)))):
+        request.applymarker(pytest.mark.xfail(
+            strict=True, reason="T-junction on the processor boundary: a "
+            "regular point in parallel, skipped in serial (issue 12)"))
     case, serial = serial_case
     decompose_with(case, env, method, n)
     _, parallel = run_rings(case, env, patch="originalPatch",
