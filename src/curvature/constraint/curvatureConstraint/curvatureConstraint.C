@@ -229,8 +229,8 @@ void Foam::curvatureConstraint::flagFeatures
         return;
     }
 
-    vectorField sums;
-    scalarField nFaces;
+    vectorField& sums = edgeNormalSums_;
+    scalarField& nFaces = edgeFaceCounts_;
     edgeNormalSums(topology, geometry_, sums, nFaces);
     fieldBundle edgeSums;
     surface.synchroniser().sumEdgeCopies(edgeSums.add(sums).add(nFaces));
@@ -389,15 +389,16 @@ void Foam::curvatureConstraint::aggregate(const curvatureSurface& surface)
     inclusion_.setCounts(sums);
     totalArea_ = sums[areaSlot];
 
+    faceTotalCurvature_ = faceValues(pointFields_.totalCurvature);
     normalisedTotalCurvature_ = areaNormalise
     (
-        faceValues(pointFields_.totalCurvature), geometry_.areas(), totalArea_
+        faceTotalCurvature_, geometry_.areas(), totalArea_
     );
 
-    const scalarField faceTotal(faceValues(pointFields_.totalCurvature));
     const curvatureAggregate::samples faceSamples
     {
-        faceTotal, geometry_.areas(), inclusion_.faceIncluded(), totalArea_
+        faceTotalCurvature_, geometry_.areas(), inclusion_.faceIncluded(),
+        totalArea_
     };
     const curvatureAggregate::samples pointSamples
     {
@@ -465,11 +466,13 @@ void Foam::curvatureConstraint::computeGradient
 
     // The aggregate back to the nodal total curvature, the face areas and
     // the vertex areas
-    const scalarField faceTotal(faceValues(pointFields_.totalCurvature));
     curvatureAggregate::adjoints dCd;
     aggregate_->gradient
     (
-        {faceTotal, geometry_.areas(), inclusion_.faceIncluded(), totalArea_},
+        {
+            faceTotalCurvature_, geometry_.areas(), inclusion_.faceIncluded(),
+            totalArea_
+        },
         {
             pointFields_.totalCurvature, pointFields_.area,
             inclusion_.pointIncluded(), 0
@@ -600,15 +603,14 @@ void Foam::curvatureConstraint::evaluate
     surface_ = &surface;
     surface.synchroniser().resetCounts();
 
-    geometry_ = surfaceGeometry(topology.faces(), points);
+    geometry_.update(topology.faces(), points);
     if (topology.hanging().empty())
     {
         conformingGeometry_ = surfaceGeometry();
     }
     else
     {
-        conformingGeometry_ =
-            surfaceGeometry(topology.conformingFaces(), points);
+        conformingGeometry_.update(topology.conformingFaces(), points);
     }
     estimator_->estimate
     (

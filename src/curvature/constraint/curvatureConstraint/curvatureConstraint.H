@@ -217,6 +217,15 @@ private:
         //- sum(S_f) over all processors
         scalar totalArea_;
 
+        //- Per edge, the sum of its faces' unit normals and their number
+        //  (the crease test; kept so that an evaluation allocates neither)
+        vectorField edgeNormalSums_;
+        scalarField edgeFaceCounts_;
+
+        //- The face total curvature (the mean of its points'), which the
+        //  aggregate and its gradient read
+        scalarField faceTotalCurvature_;
+
         //- Eq. 6.1 of the face total curvature
         scalarField normalisedTotalCurvature_;
 
@@ -360,6 +369,12 @@ public:
         //- Face values of nodal values: the mean over each face's
         //  usable points (section 6.2; zero where there is none)
         tmp<scalarField> faceValues(const scalarUList& pointValues) const;
+
+        //- faceValues() of the total curvature, as the aggregate took it
+        const scalarField& faceTotalCurvature() const
+        {
+            return faceTotalCurvature_;
+        }
 
         const scalarField& normalisedTotalCurvature() const
         {

@@ -153,6 +153,7 @@ void Foam::curvatureEstimator::estimate
 
     // Patch convention: the node normal points out of the fluid
     orientation_ = normalsIntoFluid ? -1 : 1;
+    diagnosed_ = false;
 
     const edgeCompletion& completion = surface.completion();
     const label nPoints = surface.nPoints();
@@ -190,7 +191,8 @@ void Foam::curvatureEstimator::estimate
     surface.completeRingSums(sums);
 
     // A mirror doubles the count of invalid elements: still > 0
-    boolList wanted(nPoints, false);
+    boolList& wanted = wanted_;
+    resetList(wanted, nPoints);
     estimated_.setSize(nPoints);
     estimated_ = false;
     estimatedFromRings_.setSize(nPoints);
@@ -202,7 +204,11 @@ void Foam::curvatureEstimator::estimate
             flags[pointi] |= curvatureFlags::degenerate;
         }
         // A hanging node is no sample: the constraint interpolates it
-        if (flags[pointi] & (curvatureFlags::noCurvature | curvatureFlags::hangingNode))
+        if
+        (
+            flags[pointi]
+          & (curvatureFlags::noCurvature | curvatureFlags::hangingNode)
+        )
         {
             continue;
         }
@@ -218,8 +224,10 @@ void Foam::curvatureEstimator::estimate
         wanted[pointi] = !(flags[pointi] & curvatureFlags::section);
     }
 
-    scalarField H(nPoints, Zero);
-    scalarField K(nPoints, Zero);
+    scalarField& H = wantedH_;
+    scalarField& K = wantedK_;
+    resetList(H, nPoints);
+    resetList(K, nPoints);
     curvatures(wanted, H, K);
 
     for (label pointi = 0; pointi < nPoints; ++pointi)
@@ -270,6 +278,30 @@ void Foam::curvatureEstimator::estimate
         result_.k2[pointi] = k2;
         result_.totalCurvature[pointi] = totalCurvature(k1, k2);
     }
+}
+
+
+void Foam::curvatureEstimator::pointDiagnostics::reset(const label n)
+{
+    resetList(fittedShare, n);
+    resetList(fitDegree, n);
+    resetList(fitRings, n);
+    resetList(fitResidual, n);
+    resetList(direction1, n);
+    resetList(direction2, n);
+}
+
+
+const Foam::curvatureEstimator::pointDiagnostics&
+Foam::curvatureEstimator::diagnostics() const
+{
+    if (!diagnosed_)
+    {
+        diagnostics_.reset(result_.size());
+        diagnose(diagnostics_);
+        diagnosed_ = true;
+    }
+    return diagnostics_;
 }
 
 
