@@ -25,14 +25,11 @@ from conftest import write_obj
 # A flat wall of hanging-node polygons
 # ---------------------------------------------------------------------------
 
-def refined_grid(coarse, fine):
-    """Flat quadtree mesh in the z = 0 plane, in units of the fine cell.
-
-    `coarse`, `fine`: lower-left corners of 2x2 and 1x1 cells.  A face's
-    points are every cell corner on its boundary, counter-clockwise, so a
-    coarse cell next to fine ones gets hanging nodes (5 or 6 points).
-    """
-    cells = [(x, y, 2) for x, y in coarse] + [(x, y, 1) for x, y in fine]
+def quadtree_wall(cells):
+    """Flat quadtree mesh in the z = 0 plane from cells (x, y, size), in
+    units of the fine cell: (points, faces, index of each corner).  A
+    face's points are every cell corner on its boundary, counter-clockwise,
+    so a cell next to smaller ones gets hanging nodes."""
     corners = sorted({(x + dx, y + dy) for x, y, s in cells
                       for dx in (0, s) for dy in (0, s)})
     index = {c: i for i, c in enumerate(corners)}
@@ -48,7 +45,15 @@ def refined_grid(coarse, fine):
                 if c in index:
                     ring.append(index[c])
         faces.append(ring)
-    points = np.array([[x, y, 0.0] for x, y in corners])
+    return np.array([[x, y, 0.0] for x, y in corners]), faces, index
+
+
+def refined_grid(coarse, fine):
+    """Flat quadtree mesh of 2x2 cells at `coarse` and 1x1 cells at `fine`
+    (lower-left corners): a coarse cell next to fine ones gets hanging
+    nodes (5 or 6 points)."""
+    cells = [(x, y, 2) for x, y in coarse] + [(x, y, 1) for x, y in fine]
+    points, faces, _ = quadtree_wall(cells)
     return surfaces.Mesh(points, faces)
 
 

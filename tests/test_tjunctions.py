@@ -21,6 +21,7 @@ import numpy as np
 import pytest
 
 import surfaces
+from test_polygons import quadtree_wall
 
 TESTS_DIR = os.path.dirname(os.path.abspath(__file__))
 BENCHMARK_DIR = os.path.join(TESTS_DIR, "benchmarks", "accuracy")
@@ -275,28 +276,11 @@ def l_shaped_wall(partial=True):
     T-junction): the fine faces at the other three nodes can merge only
     pairwise into rectangles; three of them make an L (a reflex corner at
     the refined quad's centre)."""
-    def grid(cells):
-        corners = sorted({(x + dx, y + dy) for x, y, s in cells
-                          for dx in (0, s) for dy in (0, s)})
-        index = {c: i for i, c in enumerate(corners)}
-        faces = []
-        for x, y, s in cells:
-            ring = []
-            for (x0, y0), (dx, dy) in (((x, y), (1, 0)),
-                                       ((x + s, y), (0, 1)),
-                                       ((x + s, y + s), (-1, 0)),
-                                       ((x, y + s), (0, -1))):
-                for t in range(s):
-                    c = (x0 + t * dx, y0 + t * dy)
-                    if c in index:
-                        ring.append(index[c])
-            faces.append(ring)
-        return np.array([[x, y, 0.0] for x, y in corners]), faces, index
     cells = [(2, 2, 2), (0, 0, 2), (2, 0, 2)]
     cells += [(x, y, 1) for x in (0, 1) for y in (2, 3)]
     cells += [(x, y, 2) for x in (-2, 0, 2) for y in (4,)]
     cells += [(-2, y, 2) for y in (0, 2)]
-    P, faces, index = grid(cells)
+    P, faces, index = quadtree_wall(cells)
     if partial:
         P[index[(1, 2)], 1] += 0.1
     return surfaces.Mesh(P, faces), index
