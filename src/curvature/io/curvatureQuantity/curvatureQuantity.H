@@ -47,7 +47,9 @@ Description
     entry sensitivities is on (and only then may they be selected).  The
     fit's diagnostics and directions are the estimator's (curvatureEstimator
     ::pointDiagnostics), made only when selected: at write times, a fitted
-    estimator fits once more.
+    estimator fits once more.  They are zero where no fit gave the value
+    (the cotangent estimator, hanging nodes, section points of 2D and
+    wedge walls).
     Face values are the mean over the face's included points (section 6.2);
     a face with no included point has zero.  The short name of a quantity is
     its short name in files that say the location otherwise (csv columns,
