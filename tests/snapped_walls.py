@@ -27,7 +27,8 @@ wall.obj; "both" counts the points flagged by the two criteria.
 utility's -features), which must equal the .eMesh column at 0.1 h.
 
 schemes: the constraint value (p = 3, faces) of wall.obj with each area
-scheme, with and without the feature points, and the points each scheme
+scheme of the cotangent estimator and with the fitted and the blended
+estimator, with and without the feature points, and the points each
 finds without a positive area.
 """
 
@@ -142,18 +143,21 @@ def scheme_values(case, env):
     """Per scheme: the constraint value of wall.obj, without the feature
     points, and the count of nonPositiveArea points."""
     result = {}
-    for scheme in SCHEMES:
+    choices = [(scheme, ["-scheme", scheme]) for scheme in SCHEMES]
+    choices += [(estimator, ["-estimator", estimator])
+                for estimator in ("fitted", "blended")]
+    for name, choice in choices:
         row = {}
         for label, options in (("all", []), ("no features",
                                              ["-excludeFeatures"])):
-            _, out = foamcase.run(["surfaceCurvature", "wall.obj", "-scheme",
-                                   scheme, *options], case, env)
+            _, out = foamcase.run(["surfaceCurvature", "wall.obj", *choice,
+                                   *options], case, env)
             row[label] = float(out.split("Constraint value")[1]
                                .split(":")[1].split()[0])
             flagged = out.split("Flagged points:")[1].split()
             row["nonPositiveArea"] = int(
                 flagged[flagged.index("nonPositiveArea") + 1])
-        result[scheme] = row
+        result[name] = row
     return result
 
 
@@ -172,7 +176,7 @@ def features_table(rows):
 
 
 def schemes_table(rows):
-    lines = ["| Wall | scheme | constraint | without features | "
+    lines = ["| Wall | scheme or estimator | constraint | without features | "
              "nonPositiveArea points |", "|---|---|---:|---:|---:|"]
     for label, values in rows:
         for scheme, v in values.items():

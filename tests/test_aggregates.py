@@ -120,11 +120,13 @@ def test_structured_torus_converges(surface_curvature, tmp_path, kind,
 @pytest.mark.parametrize("aggregate", sorted(OPTIONS))
 @pytest.mark.parametrize("mesh", ["torus", "sphere"])
 def test_unstructured_meshes(surface_curvature, mesh, aggregate):
-    """The gmsh meshes of tests/meshes (default scheme SGAC): within 1 % of
-    the continuous value."""
+    """The gmsh meshes of tests/meshes (scheme SGAC, the thesis's, which
+    these limits were set with; the aggregates are under test here):
+    within 1 % of the continuous value."""
     exact = (torus_exact() if mesh == "torus" else SPHERE_EXACT)[aggregate]
     path = os.path.join(MESH_DIR, f"{mesh}_unstructured.obj")
-    got = file_value(surface_curvature, path, OPTIONS[aggregate])
+    got = file_value(surface_curvature, path,
+                     OPTIONS[aggregate] + ["-scheme", "SGAC"])
     assert got == pytest.approx(exact, rel=1e-2)
 
 

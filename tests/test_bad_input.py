@@ -103,9 +103,12 @@ def test_empty_surface(surface_curvature, tmp_dir, text):
     assert_clean_failure(rc, out, "no faces", "empty")
 
 
+@pytest.mark.parametrize("estimator", ["cotangent", "fitted", "blended"])
 @pytest.mark.parametrize("token", ["nan", "inf"])
-def test_non_finite_coordinates(surface_curvature, tmp_dir, token):
-    """An OBJ with a 'nan'/'inf' coordinate: clean exit > 0 with a message.
+def test_non_finite_coordinates(surface_curvature, tmp_dir, token, estimator):
+    """An OBJ with a 'nan'/'inf' coordinate: clean exit > 0 with a message,
+    with every estimator (the k-ring neighbourhoods of the fits compare no
+    non-finite distance: that trapped as a floating-point exception).
 
     The utility checks for non-finite points itself (message 'non-finite
     coordinates'); OpenFOAM's reader may refuse first, also acceptable, but
@@ -113,7 +116,7 @@ def test_non_finite_coordinates(surface_curvature, tmp_dir, token):
     """
     path = write_text(tmp_dir / "nan.obj", f"v 0 0 0\nv 1 0 {token}\n"
                       "v 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n")
-    rc, out, _ = surface_curvature(path)
+    rc, out, _ = surface_curvature(path, "-estimator", estimator)
     assert_clean_failure(rc, out, "non-finite", token, "error")
 
 

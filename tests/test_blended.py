@@ -36,8 +36,10 @@ BLENDED = ["-estimator", "blended"]
 VORONOI = ["-scheme", "voronoi"]
 FITTED = ["-estimator", "fitted"]
 #: a transition over every point (0 < w < 1 nearly everywhere), so that
-#: the weight's derivative enters the gradient
-SMOOTH = BLENDED + ["-estimatorCoeffs", "{lower 1e-12; upper 1e12;}"]
+#: the weight's derivative enters the gradient: of the indicator r and of
+#: the area ratio q (about 1 on these meshes, so w_q about 1/2)
+SMOOTH = BLENDED + ["-estimatorCoeffs",
+                    "{lower 1e-12; upper 1e12; areaLower 0.5; areaUpper 1.5;}"]
 
 
 def test_structured_torus_follows_cotangent(surface_curvature, tmp_path):
@@ -123,10 +125,75 @@ def test_coefficients(surface_curvature, tmp_path):
                        ("{lower 1e-4; upper 1e-5;}",
                         "must be 0 < lower < upper"),
                        ("{lower -1;}", "must be 0 < lower < upper"),
+                       ("{areaLower 0.8; areaUpper 0.7;}",
+                        "must be 0 < areaLower < areaUpper"),
+                       ("{areaLower 0;}", "must be 0 < areaLower < areaUpper"),
                        ("{weight 1;}", "weight")):
         code, out, _ = surface_curvature(path, *BLENDED, "-estimatorCoeffs",
                                          bad, csv=False)
         assert code != 0 and named in out, (bad, out)
+
+
+def test_area_ratio_gives_the_fit(surface_curvature, tmp_path):
+    """Where the cotangent's A_M is below areaLower times the barycentric
+    A_M (the node's area, which the blend reports) the value is the fit's:
+    here every point, by areaLower 2 (q is about 1 on this sphere, where
+    the indicator alone gives the cotangent's value); with the default
+    ratios the value is voronoi's.  The node's area is the fit's
+    (barycentric) in both."""
+    path = os.path.join(MESH_DIR, "sphere_unstructured.obj")
+    values = {}
+    for name, options in (
+            ("fit", FITTED), ("voronoi", VORONOI), ("blended", BLENDED),
+            ("ratio", BLENDED + ["-estimatorCoeffs",
+                                 "{areaLower 2; areaUpper 3;}"])):
+        code, out, csv = surface_curvature(
+            path, *options, "-fields", "(pointH pointK pointArea)")
+        assert code == 0, out
+        values[name] = csv
+    for quantity in ("H", "K"):
+        assert np.allclose(values["ratio"][quantity], values["fit"][quantity],
+                           rtol=1e-12, atol=1e-12)
+        assert np.allclose(values["blended"][quantity],
+                           values["voronoi"][quantity], rtol=1e-9, atol=1e-9)
+    assert not np.allclose(values["fit"]["H"], values["voronoi"]["H"],
+                           rtol=1e-6, atol=0)
+    for name in ("blended", "ratio"):
+        assert np.allclose(values[name]["area"], values["fit"]["area"],
+                           rtol=1e-12, atol=0)
+
+
+def open_cylinder(n_theta=20, n_x=50, length=5.0):
+    """An open cylinder of radius 1, quads, its rims open boundaries."""
+    theta = 2 * np.pi * np.arange(n_theta) / n_theta
+    x = np.linspace(0.0, length, n_x + 1)
+    points = [(xi, np.cos(t), np.sin(t)) for xi in x for t in theta]
+    return surfaces.Mesh(points, surfaces._grid_quads(n_x + 1, n_theta,
+                                                      periodic_b=True))
+
+
+def test_rings_cut_by_a_boundary(surface_curvature, tmp_path):
+    """Next to a rim the rings are one-sided by construction, which the
+    indicator would read as irregularity: where rings 0-2 reach an open
+    boundary w_r = 0.  On an open cylinder of 20 quads around the cotangent
+    (voronoi) is exact (|H| = 1/2 to round-off) and the fit 2.5 % off in
+    the row next to the rim (measured 0.51254): the blend is voronoi's
+    value at every point, rims included (1e-12)."""
+    path = str(tmp_path / "cylinder.obj")
+    open_cylinder().write_obj(path, precision=17)
+    values = {}
+    for name, options in (("fit", FITTED), ("voronoi", VORONOI),
+                          ("blended", BLENDED)):
+        code, out, csv = surface_curvature(path, *options)
+        assert code == 0, out
+        values[name] = csv
+    x = values["blended"]["x"]
+    next_to_rim = np.isclose(x, 0.1)
+    assert np.abs(np.abs(values["fit"]["H"][next_to_rim]) - 0.5).max() > 0.01
+    np.testing.assert_allclose(values["blended"]["H"], values["voronoi"]["H"],
+                               rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(np.abs(values["blended"]["H"]), 0.5,
+                               rtol=1e-12)
 
 
 @pytest.mark.parametrize("options", [BLENDED, SMOOTH],

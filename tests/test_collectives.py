@@ -4,8 +4,10 @@ computation builds no whole-mesh addressing.
 
 The quantities of one stage travel together (pointSynchroniser's bundles)
 and the reductions are batched (curvatureConstraint::aggregate), so a
-forward evaluation makes at most 4 point/edge exchanges and at most 6
-reductions, whatever the number of patches, in serial and in parallel.
+forward evaluation makes at most 4 point/edge exchanges with the cotangent
+estimator (the default), 5 with the fits' (fitted, blended: the one
+exchange of the k-ring positions added), and at most 6 reductions,
+whatever the number of patches, in serial and in parallel.
 curvatureConstraint's debug switch prints the counts of every evaluation
 (pointSynchroniser counts each call, also in serial where it moves no
 data); the test reads them from the utilities' output.
@@ -24,8 +26,11 @@ if TESTS_DIR not in sys.path:
 import surfaces  # noqa: E402
 from foamcase import decompose, extruded_case, mpirun, run  # noqa: E402
 
-MAX_EXCHANGES = 4
+#: exchanges per estimator: the cotangent's (the default), and the
+#: blended one's (the k-ring positions too)
+MAX_EXCHANGES = {"cotangent": 4, "blended": 5}
 MAX_REDUCTIONS = 6
+ESTIMATORS = {"cotangent": [], "blended": ["-estimator", "blended"]}
 DEBUG = ["-debug-switch", "curvatureConstraint=1"]
 #: patchSurface's debug switch says whether whole-mesh edges were built
 ADDRESSING = ["-debug-switch", "patchSurface=1"]
@@ -40,9 +45,9 @@ def counts(output):
     return found
 
 
-def assert_bounded(output):
+def assert_bounded(output, estimator="cotangent"):
     for exchanges, reductions in counts(output):
-        assert exchanges <= MAX_EXCHANGES, exchanges
+        assert exchanges <= MAX_EXCHANGES[estimator], exchanges
         assert reductions <= MAX_REDUCTIONS, reductions
 
 
@@ -51,15 +56,16 @@ def assert_bounded(output):
     ("saddle", surfaces.saddle(8)),            # boundary points: both passes
     ("torusQuads", surfaces.torus_quads(12, 8)),
 ])
-def test_surface_file(tmp_path, env, name, mesh):
+@pytest.mark.parametrize("estimator", sorted(ESTIMATORS))
+def test_surface_file(tmp_path, env, name, mesh, estimator):
     """surfaceCurvature: a closed and an open surface, also with the
     sensitivities (the forward part is counted before the reverse)."""
     path = os.path.join(tmp_path, name + ".obj")
     mesh.write_obj(path)
     for options in ([], ["-sensitivities"], ["-aggregate", "points"]):
-        _, out = run(["surfaceCurvature", path, *DEBUG, *options],
-                     tmp_path, env)
-        assert_bounded(out)
+        _, out = run(["surfaceCurvature", path, *DEBUG,
+                      *ESTIMATORS[estimator], *options], tmp_path, env)
+        assert_bounded(out, estimator)
 
 
 @pytest.mark.parametrize("n", [1, 2])

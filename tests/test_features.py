@@ -31,6 +31,8 @@ from foamcase import (REPO_DIR, dat_file, read_boundary, read_dat,
                       read_internal_field, read_points, run)
 
 FEATURE = 1 << 11
+#: the thesis's estimator, where a test counts points
+THESIS = ["-scheme", "SGAC"]
 
 
 @pytest.fixture(scope="module")
@@ -139,9 +141,13 @@ def test_features_from_the_eMesh(motorbike, env):
     with it, fewer than half as many, exactly the points
     Test-featureEdgeDistance finds within 0.1 of their mean edge length on
     the extracted wall, also through surfaceCurvature -features; the
-    constraint value only changes where the features are excluded."""
-    mesh = last_row(motorbike, env, "-patches", MOTORBIKE)
-    geometry = last_row(motorbike, env, "-patches", MOTORBIKE, *EMESH)
+    constraint value only changes where the features are excluded.  The
+    cotangent estimator (SGAC), which excludes no point of this wall, so
+    that the counts add up (the default leaves one point without a value,
+    a feature point: degenerate)."""
+    mesh = last_row(motorbike, env, "-patches", MOTORBIKE, *THESIS)
+    geometry = last_row(motorbike, env, "-patches", MOTORBIKE, *EMESH,
+                        *THESIS)
     points = mesh["nIncludedPoints"]
     assert mesh["n(feature)"] > 0.6 * points
     assert 0 < geometry["n(feature)"] < 0.5 * mesh["n(feature)"]
@@ -163,7 +169,7 @@ def test_features_from_the_eMesh(motorbike, env):
         geometry["n(feature)"]
 
     excluded = last_row(motorbike, env, "-patches", MOTORBIKE, *EMESH,
-                        "-excludeFeatures")
+                        *THESIS, "-excludeFeatures")
     assert excluded["nIncludedPoints"] == points - geometry["n(feature)"]
     assert excluded["constraint"] != mesh["constraint"]
 

@@ -225,8 +225,9 @@ def test_controlDict_function_and_results(tmp_path, env):
                          env, functions)
     _, out = run(["postProcess"], case, env)
     rows, names = read_dat(dat_file(case, "curvature"))
-    # The dictionary's aggregate, the thesis's, selected by name
-    value, _ = surface_curvature(case, env, "-aggregate", "faces")
+    # The dictionary's scheme and aggregate, the thesis's, selected by name
+    value, _ = surface_curvature(case, env, "-scheme", "SGAC",
+                                 "-aggregate", "faces")
     assert rows[0]["constraint"] == pytest.approx(value, rel=1e-10)
     assert "constraint value" in out
     assert os.path.isfile(os.path.join(case, "postProcessing", "curvature",

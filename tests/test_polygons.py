@@ -267,11 +267,13 @@ def test_snapped_sphere_polygons(surface_curvature, snapped_sphere,
 def test_snapped_sphere_gauss_bonnet(surface_curvature, snapped_sphere,
                                      polygons):
     """Closed wall: sum of K A_M over the points = 4 pi (the angle defects
-    of a sphere's triangulation).  Any fan's angles sum to (n - 2) pi, and
+    of a sphere's triangulation: the cotangent estimator's K, here with
+    the thesis's SGAC; a fit's K has no such sum).  Any fan's angles sum to (n - 2) pi, and
     the centres' defects are handed to the face points, so the total is
     kept under every treatment.  Tolerance 1e-10 relative: the csv has 17
     digits, and the sum of the defects is exact but for round-off."""
-    rc, out, csv = surface_curvature(snapped_sphere, "-polygons", polygons,
+    rc, out, csv = surface_curvature(snapped_sphere, "-scheme", "SGAC",
+                                     "-polygons", polygons,
                                      "-fields", "(pointK pointArea)")
     assert rc == 0, out
     assert " degenerate 0 " in out and " nonPositiveArea 0 " in out, out
@@ -479,14 +481,15 @@ def motorbike(tmp_path_factory, env):
                                             ("centroid", True),
                                             ("fanAverage", False)])
 def test_motorbike_floor_is_flat(motorbike, env, polygons, flat):
-    """The motorBike floor through the patchCurvature utility: K = 0 to
+    """The motorBike floor through the patchCurvature utility (the
+    cotangent estimator, which the polygon treatments are for): K = 0 to
     1e-11 (round-off of defects of 1e-15 over point areas of about 1e-4
     m^2; measured 5.6e-13) and constraint < 1e-14 with validFans and
     centroid, nothing degenerate; the fan average gives K from -5.5 to 2.2
     and a constraint of 4.2e-4 (the issue's numbers)."""
     case = motorbike
     pc.run(["patchCurvature", "-patches", "(lowerWall)", "-noWriteFields",
-            "-polygons", polygons], case, env)
+            "-scheme", "SGAC", "-polygons", polygons], case, env)
     rows, _ = pc.read_dat(pc.dat_file(case))
     row = rows[-1]
     K = max(abs(row["min(K)"]), abs(row["max(K)"]))

@@ -15,8 +15,9 @@ Application
 Description
     The function object of the performance benchmark (issue 14) inside an
     OpenFOAM run, serial or decomposed (-parallel): the patchCurvature
-    function object (its defaults: cotangent, SGAC, the .dat row and the
-    fields in the registry at every execution) on one patch of the case,
+    function object (scheme SGAC, the cotangent rows' estimator; its
+    defaults otherwise: the .dat row and the fields in the registry at
+    every execution) on one patch of the case,
     the points of the mesh moved a little before every execute() as a
     moving mesh does (fvMesh::movePoints, not timed), so the topology is
     cached and the geometry changes at each call.  Then, in the same
@@ -136,8 +137,11 @@ int main(int argc, char *argv[])
         mesh.movePoints(movedPoints(points0, ++k));
     };
 
-    // Phase 1: the function object
-    dictionary dict;
+    // Phase 1: the function object, with the cotangent estimator of the
+    // cotangent-value rows (SGAC), which the 1.2 target is about
+    dictionary estimatorDict;
+    estimatorDict.add("scheme", word("SGAC"));
+    dictionary dict(estimatorDict);
     dict.add("type", functionObjects::patchCurvature::typeName);
     dict.add("patches", wordList({patchName}));
     functionObjects::patchCurvature curvature("curvature", runTime, dict);
@@ -149,7 +153,7 @@ int main(int argc, char *argv[])
     const double peakBytes = summedBytes("VmHWM");
 
     // Phase 2: the kernel alone on the same patch and entries
-    curvatureConstraint constraint(dictionary::null);
+    curvatureConstraint constraint(estimatorDict);
     const patchSurface surface
     (
         mesh, labelList({patchi}), constraint.polygons()

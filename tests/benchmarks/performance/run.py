@@ -315,7 +315,8 @@ class Benchmark:
         """The driver's cotangent value against surfaceCurvature's; the
         probe against the barycentric estimator."""
         csv = os.path.join(case.dir, "surfaceCurvature.csv")
-        out, _ = run_process(["surfaceCurvature", case.obj, "-csv", csv])
+        out, _ = run_process(["surfaceCurvature", case.obj, "-scheme", "SGAC",
+                              "-csv", csv])
         printed = float(re.search(r"Constraint value[^:]*:\s*(\S+)",
                                   out).group(1))
         reference = read_csv(csv)

@@ -523,8 +523,10 @@ int main(int argc, char *argv[])
 
         for (const char* polygons : {"validFans", "centroid", "fanAverage"})
         {
+            // The angle defects: the cotangent estimator's K
             dictionary dict;
             dict.add("polygons", polygons);
+            dict.add("scheme", word("SGAC"));
             curvatureConstraint constraint(dict);
             const curvatureSurface polygonSurface
             (

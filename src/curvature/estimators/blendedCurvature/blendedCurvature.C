@@ -10,6 +10,7 @@ License
 #include "jetFit.H"
 #include "curvatureEntries.H"
 #include "resetList.H"
+#include "unitVector.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -26,6 +27,10 @@ namespace curvatureEstimators
 const Foam::scalar Foam::curvatureEstimators::blendedCurvature::flatness = 1e-4;
 const Foam::scalar
     Foam::curvatureEstimators::blendedCurvature::resolutionFloor = 1e-12;
+const Foam::scalar
+    Foam::curvatureEstimators::blendedCurvature::boundaryLower = 0.01;
+const Foam::scalar
+    Foam::curvatureEstimators::blendedCurvature::boundaryUpper = 0.05;
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -39,7 +44,11 @@ Foam::dictionary Foam::curvatureEstimators::blendedCurvature::checkedCoeffs
     curvatureEntries::check
     (
         coeffs,
-        wordList({"scheme", "rings", "degree", "lower", "upper"}),
+        wordList
+        (
+            {"scheme", "rings", "degree", "lower", "upper", "areaLower",
+             "areaUpper"}
+        ),
         coeffs.name(),
         true
     );
@@ -104,6 +113,26 @@ Foam::scalar Foam::curvatureEstimators::blendedCurvature::lattice
 }
 
 
+Foam::scalar Foam::curvatureEstimators::blendedCurvature::step
+(
+    const scalar t,
+    scalar& dSdt
+)
+{
+    dSdt = (t > 0 && t < 1) ? 6*t*(1 - t) : 0;
+    return curvatureKernels::smoothStep(t);
+}
+
+
+Foam::scalar Foam::curvatureEstimators::blendedCurvature::areaRatio
+(
+    const label pointi
+) const
+{
+    return cotArea_[pointi]/area_[pointi];
+}
+
+
 Foam::scalar Foam::curvatureEstimators::blendedCurvature::weight
 (
     const scalar r,
@@ -112,9 +141,61 @@ Foam::scalar Foam::curvatureEstimators::blendedCurvature::weight
 {
     // S of log r between log lower and log upper
     const scalar span = log(upper_/lower_);
-    const scalar t = log((r + VSMALL)/lower_)/span;
-    dwdr = (t > 0 && t < 1) ? 6*t*(1 - t)/(span*(r + VSMALL)) : 0;
-    return curvatureKernels::smoothStep(t);
+    scalar dSdt;
+    const scalar w = step(log((r + VSMALL)/lower_)/span, dSdt);
+    dwdr = dSdt/(span*(r + VSMALL));
+    return w;
+}
+
+
+bool Foam::curvatureEstimators::blendedCurvature::cutByBoundary
+(
+    const label pointi
+) const
+{
+    const surfaceNeighbourhoods& rings = fit_.neighbourhoods();
+    const label e2 = rings.ringEnd(pointi, min(label(2), rings.nRings()));
+    for (label e = rings.start(pointi); e < e2; ++e)
+    {
+        if (rings.onBoundary(e))
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+
+Foam::scalar Foam::curvatureEstimators::blendedCurvature::boundaryWeight
+(
+    const label pointi,
+    scalar& dwdq
+) const
+{
+    // 0 for |q - 1| <= boundaryLower, 1 for |q - 1| >= boundaryUpper:
+    // S is flat at q = 1, so w stays C1 there
+    const scalar q = areaRatio(pointi);
+    const scalar span = boundaryUpper - boundaryLower;
+    scalar dSdt;
+    const scalar w = step((mag(q - 1) - boundaryLower)/span, dSdt);
+    dwdq = dSdt*sign(q - 1)/span;
+    return w;
+}
+
+
+Foam::scalar Foam::curvatureEstimators::blendedCurvature::areaWeight
+(
+    const label pointi,
+    scalar& dwdq
+) const
+{
+    // 1 for q <= areaLower, 0 for q >= areaUpper: the fit where the
+    // area scheme's A_M has lost most of the face area it stands for
+    const scalar span = areaUpper_ - areaLower_;
+    scalar dSdt;
+    const scalar w = step((areaUpper_ - areaRatio(pointi))/span, dSdt);
+    dwdq = -dSdt/span;
+    return w;
 }
 
 
@@ -241,6 +322,8 @@ Foam::curvatureEstimators::blendedCurvature::blendedCurvature
     coeffs_(checkedCoeffs(dict)),
     lower_(coeffs_.getOrDefault<scalar>("lower", 1e-2)),
     upper_(coeffs_.getOrDefault<scalar>("upper", 1e-1)),
+    areaLower_(coeffs_.getOrDefault<scalar>("areaLower", 0.5)),
+    areaUpper_(coeffs_.getOrDefault<scalar>("areaUpper", 0.75)),
     fit_(fittedDict(coeffs_)),
     cot_(cotangentDict(coeffs_)),
     surface_(nullptr)
@@ -250,6 +333,12 @@ Foam::curvatureEstimators::blendedCurvature::blendedCurvature
         FatalIOErrorInFunction(coeffs_)
             << "lower " << lower_ << " and upper " << upper_
             << " must be 0 < lower < upper" << exit(FatalIOError);
+    }
+    if (!(areaLower_ > 0) || !(areaUpper_ > areaLower_))
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "areaLower " << areaLower_ << " and areaUpper " << areaUpper_
+            << " must be 0 < areaLower < areaUpper" << exit(FatalIOError);
     }
 }
 
@@ -267,7 +356,8 @@ Foam::string Foam::curvatureEstimators::blendedCurvature::description() const
     return
         "blend of " + fit_.description() + " and "
       + cot_.description() + ", weight lower " + Foam::name(lower_)
-      + " upper " + Foam::name(upper_);
+      + " upper " + Foam::name(upper_) + ", area ratio "
+      + Foam::name(areaLower_) + " to " + Foam::name(areaUpper_);
 }
 
 
@@ -281,14 +371,19 @@ void Foam::curvatureEstimators::blendedCurvature::accumulate
 {
     surface_ = &surface;
 
-    // The cotangent's ring sums are this estimator's (A_M, N_M pair with
-    // its Laplacian); the fit's A_M and N_M are not used
+    // The node's A_M and N_M are the barycentric ones of the fit
+    // (positive wherever its faces are); the cotangent's own (its area
+    // scheme's, paired with its Laplacian, which vanish at some obtuse
+    // fans and creases) are completed with the own sums, for it alone
     accumulateOf(cot_, surface, geometry, points, ownSums);
-    area_ = areaOf(cot_);
-    normalSum_ = normalSumOf(cot_);
+    cotArea_ = areaOf(cot_);
+    cotNormalSum_ = normalSumOf(cot_);
     degenerate_ = degenerateOf(cot_);
+    ownSums.add(cotArea_).add(cotNormalSum_);
 
     accumulateOf(fit_, surface, geometry, points, ownSums);
+    area_ = areaOf(fit_);
+    normalSum_ = normalSumOf(fit_);
 }
 
 
@@ -305,11 +400,21 @@ void Foam::curvatureEstimators::blendedCurvature::curvatures
     resetList(Hfit_, nPoints);
     resetList(Kfit_, nPoints);
     resetList(w_, nPoints);
-    curvaturesOf(cot_, wanted, Hcot_, Kcot_);
+    cotWanted_.setSize(nPoints);
+    forAll(wanted, pointi)
+    {
+        cotWanted_[pointi] =
+            wanted[pointi] && cotArea_[pointi] > 0
+         && mag(cotNormalSum_[pointi]) > 0;
+    }
+    curvaturesOf(cot_, cotWanted_, cotArea_, cotNormalSum_, Hcot_, Kcot_);
     curvaturesOf(fit_, wanted, Hfit_, Kfit_);
 
     // The weights, from the fit's curvature (the cotangent's is the one
-    // in doubt); w = 0 without a fit
+    // in doubt): w = 1 - (1 - w_r)(1 - w_q), the fit where either the
+    // indicator r or the area ratio q asks for it; w_r = 0 without ring
+    // 2, w = 0 without a fit, w = 1 without the cotangent's A_M
+    const scalar notANumber = std::numeric_limits<scalar>::quiet_NaN();
     const nodalCurvature& estimate = partialResult();
     withFit_.setSize(nPoints);
     withFit_ = false;
@@ -319,27 +424,37 @@ void Foam::curvatureEstimators::blendedCurvature::curvatures
         {
             continue;
         }
-        scalar r;
         withFit_[pointi] =
-            std::isfinite(Hfit_[pointi]) && std::isfinite(Kfit_[pointi])
-         && indicator
+            std::isfinite(Hfit_[pointi]) && std::isfinite(Kfit_[pointi]);
+        if (!withFit_[pointi])
+        {
+            // No estimate without either (flagged degenerate)
+            H[pointi] = cotWanted_[pointi] ? Hcot_[pointi] : notANumber;
+            K[pointi] = cotWanted_[pointi] ? Kcot_[pointi] : notANumber;
+            continue;
+        }
+        if (!cotWanted_[pointi])
+        {
+            w_[pointi] = 1;
+            H[pointi] = Hfit_[pointi];
+            K[pointi] = Kfit_[pointi];
+            continue;
+        }
+        scalar r, dwdr, dwdq, dwrdq;
+        const scalar wr =
+            cutByBoundary(pointi)
+          ? boundaryWeight(pointi, dwrdq)
+          : indicator
             (
                 pointi, estimate.normal[pointi],
                 Hfit_[pointi], Kfit_[pointi], r
-            );
-        if (withFit_[pointi])
-        {
-            scalar dwdr;
-            const scalar w = weight(r, dwdr);
-            w_[pointi] = w;
-            H[pointi] = w*Hfit_[pointi] + (1 - w)*Hcot_[pointi];
-            K[pointi] = w*Kfit_[pointi] + (1 - w)*Kcot_[pointi];
-        }
-        else
-        {
-            H[pointi] = Hcot_[pointi];
-            K[pointi] = Kcot_[pointi];
-        }
+            )
+          ? weight(r, dwdr) : 0;
+        const scalar wq = areaWeight(pointi, dwdq);
+        const scalar w = 1 - (1 - wr)*(1 - wq);
+        w_[pointi] = w;
+        H[pointi] = w*Hfit_[pointi] + (1 - w)*Hcot_[pointi];
+        K[pointi] = w*Kfit_[pointi] + (1 - w)*Kcot_[pointi];
     }
 }
 
@@ -361,10 +476,12 @@ void Foam::curvatureEstimators::blendedCurvature::curvaturesAdjoint
     scalarField dCdKcot(nPoints, Zero);
 
     // The weights: dC/dw to the entries (the counting copy, as the fits),
-    // to H_fit, K_fit (the fits' seeds) and n_M (every copy)
+    // to H_fit, K_fit (the fits' seeds) and n_M (every copy), and through
+    // q to the two A_M (every copy)
     const nodalCurvature& estimate = result();
     const boolList& counted = surface_->synchroniser().counted();
     vectorField dCdEntries(fit_.entryPositions().size(), Zero);
+    resetList(dCdCotArea_, nPoints);
     forAll(wanted, pointi)
     {
         if (!wanted[pointi])
@@ -380,25 +497,40 @@ void Foam::curvatureEstimators::blendedCurvature::curvaturesAdjoint
         const scalar w = w_[pointi];
         dCdHfit[pointi] = w*dCdH[pointi];
         dCdKfit[pointi] = w*dCdK[pointi];
+        if (!cotWanted_[pointi])
+        {
+            continue;
+        }
         dCdHcot[pointi] = (1 - w)*dCdH[pointi];
         dCdKcot[pointi] = (1 - w)*dCdK[pointi];
 
         const vector& n = estimate.normal[pointi];
-        scalar r, dwdr;
-        indicator(pointi, n, Hfit_[pointi], Kfit_[pointi], r);
-        weight(r, dwdr);
+        scalar r, dwdr = 0, dwdq, dwrdq = 0;
+        const bool cut = cutByBoundary(pointi);
+        const bool withIndicator =
+            !cut && indicator(pointi, n, Hfit_[pointi], Kfit_[pointi], r);
+        const scalar wr =
+            cut ? boundaryWeight(pointi, dwrdq)
+          : withIndicator ? weight(r, dwdr) : 0;
+        const scalar wq = areaWeight(pointi, dwdq);
         const scalar dCdw =
             dCdH[pointi]*(Hfit_[pointi] - Hcot_[pointi])
           + dCdK[pointi]*(Kfit_[pointi] - Kcot_[pointi]);
-        if (dwdr*dCdw != 0)
+        if (withIndicator && dwdr*(1 - wq)*dCdw != 0)
         {
             indicator
             (
-                pointi, n, Hfit_[pointi], Kfit_[pointi], r, dCdw*dwdr,
+                pointi, n, Hfit_[pointi], Kfit_[pointi], r,
+                dCdw*(1 - wq)*dwdr,
                 &dCdHfit[pointi], &dCdKfit[pointi], &dCdUnitNormal[pointi],
                 counted[pointi] ? &dCdEntries : nullptr
             );
         }
+        // q = A_cot/A, in w_q and (cut by a boundary) in w_r
+        const scalar dCdq = dCdw*((1 - wr)*dwdq + (1 - wq)*dwrdq);
+        const scalar A = estimate.area[pointi];
+        dCdCotArea_[pointi] += dCdq/A;
+        dCdArea[pointi] -= dCdq*areaRatio(pointi)/A;
     }
 
     // The fits (their entries' adjoint reset and filled), then the
@@ -409,10 +541,25 @@ void Foam::curvatureEstimators::blendedCurvature::curvaturesAdjoint
     );
     fit_.entryAdjoint() += dCdEntries;
 
+    // The cotangent on its own A_M and N_M
+    vectorField dCdCotUnitNormal(nPoints, Zero);
     curvaturesAdjointOf
     (
-        cot_, wanted, dCdHcot, dCdKcot, dCdUnitNormal, dCdArea, dCdOwnSums
+        cot_, cotWanted_, dCdHcot, dCdKcot, dCdCotUnitNormal, dCdCotArea_,
+        dCdOwnSums
     );
+    resetList(dCdCotNormalSum_, nPoints);
+    forAll(cotWanted_, pointi)
+    {
+        if (cotWanted_[pointi])
+        {
+            dCdCotNormalSum_[pointi] = unitVector::adjoint
+            (
+                cotNormalSum_[pointi], orientation()*dCdCotUnitNormal[pointi]
+            );
+        }
+    }
+    dCdOwnSums.add(dCdCotArea_).add(dCdCotNormalSum_);
 }
 
 
@@ -426,16 +573,14 @@ void Foam::curvatureEstimators::blendedCurvature::accumulateAdjoint
     vectorField& dCdx
 ) const
 {
-    // A_M and N_M are the cotangent's; the fit's entries
+    // The cotangent's own A_M and N_M; this estimator's are the fit's
     accumulateAdjointOf
     (
-        cot_, surface, geometry, points, dCdArea, dCdNormalSum, dCdx
+        cot_, surface, geometry, points, dCdCotArea_, dCdCotNormalSum_, dCdx
     );
-    const label nPoints = surface.nPoints();
     accumulateAdjointOf
     (
-        fit_, surface, geometry, points,
-        scalarField(nPoints, Zero), vectorField(nPoints, Zero), dCdx
+        fit_, surface, geometry, points, dCdArea, dCdNormalSum, dCdx
     );
 }
 

@@ -55,29 +55,52 @@ Description
     tori of the accuracy benchmark), so r compares the cotangent's error
     to the fit's.  The fit's curvature enters w, not the cotangent's: the
     cotangent's is the one in doubt (at a bad ring it can look umbilic).
-    A point without a fit (too few samples) or without ring 2 has w = 0.
+    That is w_r; the weight is
+    \verbatim
+        q   = A_cot/A_M,   w_q = S((areaUpper - q)/(areaUpper - areaLower))
+        w   = 1 - (1 - w_r)(1 - w_q)
+    \endverbatim
+    with A_cot the cotangent's own A_M (its area scheme's, which pairs
+    with its Laplacian) and A_M the barycentric one: q = 1 at every point
+    of a regular lattice, q <= 0 where the signed Voronoi parts of obtuse
+    fans cancel (snapped creases), and there the cotangent's H is no
+    estimate.  Where rings 0-2 reach an open boundary the ring is
+    one-sided by construction and I does not measure the mesh: there
+    \verbatim
+        w_r = S((|q - 1| - 0.01)/0.04)
+    \endverbatim
+    the fit where the Voronoi area departs from the lattice's (on an open
+    cylinder of 20 quads around the fit is 2.5 % off in the row next to
+    the rim and the cotangent exact, q = 1; on the snapped cylinder the
+    cotangent is 81 % off there, q = 0.73, and the fit 8e-5).  A point
+    without a fit (too few samples) has w = 0, one without ring 2 w_r =
+    0, one without a positive A_cot w = 1; one with neither a fit nor
+    A_cot no value (degenerate).
 
-    A_M and N_M are the cotangent's (they pair with its Laplacian): the
-    node's area and unit normal are those of the cotangent estimator.  w
-    is a C1 function of the points (the entries, H_f, K_f and n), and the
-    reverse sweep is exact: the fit's and the cotangent's sweeps seeded
-    with w dC/dH and (1 - w) dC/dH (K likewise), plus dC/dw = (H_f - H_c)
-    dC/dH + (K_f - K_c) dC/dK through r to the entries (the counting copy
-    of a point, as the fit), H_f, K_f (the fit's seeds) and n_M.  Both
-    estimators are evaluated at every point.
+    The node's A_M and N_M (the checks, the outputs, eq. 6.1) are the
+    fit's barycentric ones, positive wherever the faces are; the
+    cotangent runs on its own A_cot and N_cot, completed with this
+    estimator's sums.  w is a C1 function of the points (the entries,
+    H_f, K_f, n and the two areas), and the reverse sweep is exact: the
+    fit's and the cotangent's sweeps seeded with w dC/dH and (1 - w)
+    dC/dH (K likewise), plus dC/dw = (H_f - H_c) dC/dH + (K_f - K_c)
+    dC/dK through r to the entries (the counting copy of a point, as the
+    fit), H_f, K_f (the fit's seeds) and n_M, and through q to A_cot and
+    A_M (every copy).  Both estimators are evaluated at every point.
 
-    Measured (total-curvature RMSE, the accuracy benchmark's meshes,
-    levels 0-3): within 1.35 times the better of the two on 47 of the 64
-    meshes (spheres, structured, stretched, gmsh and noisy tori, the
-    T-junction pipes), never worse than the worse; behind the better
-    where the weight follows the one that is
-    behind there: the cotangent on the structured saddle (6 to 130 times
-    the fit's error) and catenoid (1.5 to 15), and at the finest level of
-    the cube-sphere, the structured triangles' torus (3.4) and the snapped
-    sphere (6.3), where the fit's high order has overtaken; the fit on the
-    snapped cylinder (levels 0-2, 6 to 330 times: the cotangent is nearly
-    exact on a cylinder) and the snapped T-junction (levels 0-1, 8 and 90);
-    1.8 on the coarsest stretched torus.
+    Measured (total-curvature RMSE at the finest level of the accuracy
+    benchmark's meshes, README "The blended estimator"): ahead of the
+    thesis's SGAC on every mesh but the icosphere (equal), by 7 to 35000
+    times; the better of its two parts, or within 1.3 times it, on the
+    spheres, the unstructured, noisy, stretched and structured quad tori,
+    the snapped cylinder and the T-junction pipes (ahead of both on the
+    snapped cylinder and pipe); behind the fit where the weight follows
+    the cotangent on a structured ring (the saddle 65 times, the
+    structured triangles' torus 2.8, the catenoid 4.1, the cube-sphere
+    3.4) and on the snapped sphere (2.2).  Next to a crease the fits span
+    it and the weight reads the bent ring as irregular (bumpChannel: 4.70
+    one row from the crease, exact 1.21): the reason it is not the
+    default.
 
 Usage
     \verbatim
@@ -87,8 +110,10 @@ Usage
         scheme      voronoi;    // the cotangent's area scheme
         rings       3;          // the fit's rings (2-4)
         degree      auto;       // the fit's degree: auto, 2, 3 or 4
-        lower       1e-2;       // w = 0 for r <= lower
-        upper       1e-1;       // w = 1 for r >= upper
+        lower       1e-2;       // w_r = 0 for r <= lower
+        upper       1e-1;       // w_r = 1 for r >= upper
+        areaLower   0.5;        // w_q = 1 for q <= areaLower
+        areaUpper   0.75;       // w_q = 0 for q >= areaUpper
     }
     \endverbatim
 
@@ -97,8 +122,10 @@ Usage
         scheme   | the cotangent's area scheme (areaScheme)       | no       | voronoi
         rings    | the fit's largest ring (2-4; ring 2 enters w)  | no       | 3
         degree   | the fit's degree: auto or 2-4 (fitted)         | no       | auto
-        lower    | r below which w = 0 (> 0)                      | no       | 1e-2
-        upper    | r above which w = 1 (> lower)                  | no       | 1e-1
+        lower    | r below which w_r = 0 (> 0)                    | no       | 1e-2
+        upper    | r above which w_r = 1 (> lower)                | no       | 1e-1
+        areaLower | q below which w_q = 1 (> 0)                   | no       | 0.5
+        areaUpper | q above which w_q = 0 (> areaLower)           | no       | 0.75
     \endtable
 
 SourceFiles
@@ -136,12 +163,22 @@ class blendedCurvature
         //- Added to c^4 (the flat surface's)
         static const scalar resolutionFloor;
 
+        //- |q - 1| below which w_r = 0, above which w_r = 1, where the
+        //  rings are cut by an open boundary
+        static const scalar boundaryLower;
+        static const scalar boundaryUpper;
+
         //- The coefficients (blendedCoeffs), checked
         dictionary coeffs_;
 
         //- r below which w = 0, above which w = 1
         scalar lower_;
         scalar upper_;
+
+        //- The area ratio q below which w = 1, above which the area
+        //  does not enter w
+        scalar areaLower_;
+        scalar areaUpper_;
 
         //- The two estimators, run on this one's sums and normals
         //  (their steps change their state in the const steps)
@@ -162,6 +199,14 @@ class blendedCurvature
 
         //- Points with a fit and a weight
         mutable boolList withFit_;
+
+        //- The cotangent's A_M and N_M (completed with this estimator's
+        //  sums), the points where they are positive, and their adjoint
+        scalarField cotArea_;
+        vectorField cotNormalSum_;
+        mutable boolList cotWanted_;
+        mutable scalarField dCdCotArea_;
+        mutable vectorField dCdCotNormalSum_;
 
 
     // Private Member Functions
@@ -195,8 +240,24 @@ class blendedCurvature
         //  whose rings 1 and 2 have n1 and n2 points
         static scalar lattice(const label n1, const label n2);
 
+        //- The smooth step S(t) and dS/dt
+        static scalar step(const scalar t, scalar& dSdt);
+
+        //- q at point i: the cotangent's A_M over the barycentric A_M
+        scalar areaRatio(const label pointi) const;
+
         //- w(r) and dw/dr
         scalar weight(const scalar r, scalar& dwdr) const;
+
+        //- The area's weight w_q(q) and dw_q/dq at point i, q the ratio
+        //  of the cotangent's A_M to the barycentric A_M
+        scalar areaWeight(const label pointi, scalar& dwdq) const;
+
+        //- Whether rings 0-2 of point i reach an open boundary
+        bool cutByBoundary(const label pointi) const;
+
+        //- w_r at a point cut by a boundary, from |q - 1|, and dw_r/dq
+        scalar boundaryWeight(const label pointi, scalar& dwdq) const;
 
 
 protected:

@@ -80,10 +80,34 @@ void Foam::curvatureEstimator::curvaturesOf
     scalarField& K
 ) const
 {
+    curvaturesOf(member, wanted, area_, normalSum_, H, K);
+}
+
+
+void Foam::curvatureEstimator::curvaturesOf
+(
+    curvatureEstimator& member,
+    const boolList& wanted,
+    const scalarField& memberArea,
+    const vectorField& memberNormalSum,
+    scalarField& H,
+    scalarField& K
+) const
+{
     member.orientation_ = orientation_;
     member.result_ = result_;
-    member.area_ = area_;
-    member.normalSum_ = normalSum_;
+    member.area_ = memberArea;
+    member.normalSum_ = memberNormalSum;
+    forAll(wanted, pointi)
+    {
+        if (wanted[pointi])
+        {
+            member.result_.area[pointi] = memberArea[pointi];
+            member.result_.normal[pointi] =
+                orientation_*memberNormalSum[pointi]
+               /mag(memberNormalSum[pointi]);
+        }
+    }
     member.curvatures(wanted, H, K);
     forAll(wanted, pointi)
     {
@@ -111,10 +135,7 @@ Foam::autoPtr<Foam::curvatureEstimator> Foam::curvatureEstimator::New
     const dictionary& dict
 )
 {
-    const word estimatorName
-    (
-        dict.getOrDefault<word>("estimator", defaultName)
-    );
+    const word estimatorName(selectedName(dict));
 
     auto cstrIter = dictionaryConstructorTablePtr_->cfind(estimatorName);
 
@@ -130,6 +151,18 @@ Foam::autoPtr<Foam::curvatureEstimator> Foam::curvatureEstimator::New
     }
 
     return cstrIter()(dict);
+}
+
+
+Foam::word Foam::curvatureEstimator::selectedName(const dictionary& dict)
+{
+    // The scheme is the cotangent estimator's: a thesis dictionary
+    // (scheme SGAC;) keeps the thesis's estimator
+    return dict.getOrDefault<word>
+    (
+        "estimator",
+        dict.found("scheme", keyType::LITERAL) ? word("cotangent") : defaultName
+    );
 }
 
 

@@ -15,7 +15,8 @@ Class
 Description
     Abstract base of the nodal curvature estimators, selected by the entry
     'estimator' through a run-time selection table; the thesis's family is
-    'cotangent' (the default), which takes an area scheme.
+    'cotangent' (the default), which takes an area scheme: a 'scheme'
+    entry alone selects it, whatever the default.
 
     The contract.  estimate() and gradient() are the base's; an estimator
     provides the four steps in the middle:
@@ -54,7 +55,7 @@ Description
 Usage
     \verbatim
     estimator   cotangent;     // optional, the default
-    scheme      SGAC;          // the cotangent estimator's area scheme
+    scheme      SGAC;          // the cotangent's area scheme (selects it)
     \endverbatim
 
 SourceFiles
@@ -255,6 +256,19 @@ protected:
             scalarField& K
         ) const;
 
+        //- The same with the member's own completed A_M and N_M (its
+        //  unit normals made from them at the wanted points, which must
+        //  have A_M > 0 and N_M nonzero)
+        void curvaturesOf
+        (
+            curvatureEstimator& member,
+            const boolList& wanted,
+            const scalarField& memberArea,
+            const vectorField& memberNormalSum,
+            scalarField& H,
+            scalarField& K
+        ) const;
+
         //- The member's curvaturesAdjoint() after curvaturesOf()
         static void curvaturesAdjointOf
         (
@@ -362,8 +376,12 @@ public:
         );
 
 
-    //- The estimator without an 'estimator' entry
+    //- The estimator without an 'estimator' or a 'scheme' entry
     static const word defaultName;
+
+    //- The estimator a dictionary selects: its 'estimator', else the
+    //  cotangent estimator where it gives a 'scheme', else the default
+    static word selectedName(const dictionary& dict);
 
 
     // Constructors

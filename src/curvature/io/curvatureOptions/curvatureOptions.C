@@ -51,7 +51,8 @@ void Foam::curvatureOptions::addOptions()
         "estimator",
         "name",
         "Curvature estimator: " + spaced(curvatureEstimator::names())
-      + " (default " + curvatureEstimator::defaultName + ')'
+      + " (default " + curvatureEstimator::defaultName
+      + "; -scheme selects cotangent)"
     );
     argList::addOption
     (
@@ -64,7 +65,8 @@ void Foam::curvatureOptions::addOptions()
     (
         "scheme",
         "name",
-        "Area scheme: " + spaced(areaScheme::names())
+        "Area scheme of the cotangent estimator, which it selects: "
+      + spaced(areaScheme::names())
       + " (default " + curvatureEstimators::cotangent::defaultScheme + ')'
     );
     argList::addOption
@@ -176,10 +178,7 @@ void Foam::curvatureOptions::addEntries
             text = text.substr(1, text.size() - 2);
         }
         IStringStream is(text);
-        const word estimator
-        (
-            dict.getOrDefault<word>("estimator", curvatureEstimator::defaultName)
-        );
+        const word estimator(curvatureEstimator::selectedName(dict));
         dict.add(word(estimator + "Coeffs"), dictionary(is));
     }
     if (args.found("excludeBoundary"))

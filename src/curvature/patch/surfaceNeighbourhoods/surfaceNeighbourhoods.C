@@ -10,6 +10,7 @@ License
 #include "Map.H"
 #include "flipOp.H"
 #include "ops.H"
+#include "curvatureFlags.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -35,12 +36,13 @@ static bool nearIdentity(const tensor& R, const vector& t)
 
 //- A ring-1 neighbour b of a point a as a's owner sees it: b's global
 //  number, the map from b's owner's frame to a's owner's
-//  (x = R x_b + t; the identity where not transformed) and b's position
-//  in a's owner's frame
+//  (x = R x_b + t; the identity where not transformed), b's position
+//  in a's owner's frame and whether b is on an open boundary
 struct ringNeighbour
 {
     label globalId = -1;
     bool transformed = false;
+    bool boundary = false;
     tensor R = tensor::I;
     vector t = Zero;
     point position = Zero;
@@ -64,6 +66,7 @@ bool operator==(const ringNeighbour& a, const ringNeighbour& b)
 {
     return
         a.globalId == b.globalId && a.transformed == b.transformed
+     && a.boundary == b.boundary
      && a.R == b.R && a.t == b.t && a.position == b.position;
 }
 
@@ -91,7 +94,7 @@ bool operator!=(const ringNode& a, const ringNode& b)
 Ostream& operator<<(Ostream& os, const ringNeighbour& nb)
 {
     os  << nb.globalId << token::SPACE << label(nb.transformed)
-        << token::SPACE << nb.R << token::SPACE << nb.t << token::SPACE
+        << token::SPACE << label(nb.boundary) << token::SPACE << nb.R << token::SPACE << nb.t << token::SPACE
         << nb.position;
     return os;
 }
@@ -99,9 +102,11 @@ Ostream& operator<<(Ostream& os, const ringNeighbour& nb)
 
 Istream& operator>>(Istream& is, ringNeighbour& nb)
 {
-    label transformed;
-    is  >> nb.globalId >> transformed >> nb.R >> nb.t >> nb.position;
+    label transformed, boundary;
+    is  >> nb.globalId >> transformed >> boundary >> nb.R >> nb.t
+        >> nb.position;
     nb.transformed = transformed;
+    nb.boundary = boundary;
     return is;
 }
 
@@ -131,10 +136,16 @@ static List<ringNeighbour> distinctNeighbours
     const point& centre
 )
 {
+    // Non-finite positions (points flagged nonFinite) enter no
+    // comparison, which would trap: such images are one
     scalar scale = 0;
     for (const ringNeighbour& nb : neighbours)
     {
-        scale = max(scale, mag(nb.position - centre));
+        const scalar distance = mag(nb.position - centre);
+        if (std::isfinite(distance))
+        {
+            scale = max(scale, distance);
+        }
     }
     DynamicList<ringNeighbour> distinct(neighbours.size());
     for (const ringNeighbour& nb : neighbours)
@@ -142,10 +153,11 @@ static List<ringNeighbour> distinctNeighbours
         bool repeated = false;
         for (const ringNeighbour& other : distinct)
         {
+            const scalar distance = mag(other.position - nb.position);
             if
             (
                 other.globalId == nb.globalId
-             && mag(other.position - nb.position) <= imageTolerance*scale
+             && (!std::isfinite(distance) || distance <= imageTolerance*scale)
             )
             {
                 repeated = true;
@@ -170,6 +182,7 @@ struct ringEntry
 {
     label index = -1;
     bool mapped = false;
+    bool boundary = false;
     tensor R = tensor::I;
     vector t = Zero;
     point position = Zero;
@@ -208,6 +221,17 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
     // The conforming faces: a hanging node is in no ring
     const faceList& faces = topology.conformingFaces();
     const labelList& globalIds = numbering.globalIds();
+
+    // An open boundary's point, as the estimators flag it
+    const labelList& topologyFlags = topology.pointFlags();
+    const auto onBoundary = [&](const label pointi)
+    {
+        return bool
+        (
+            (topologyFlags[pointi] | completion.kind(pointi))
+          & curvatureFlags::boundary
+        );
+    };
     const labelList& ownedPoints = numbering.ownedPoints();
 
     // The ring-1 neighbours of each local point from the local faces, in
@@ -260,6 +284,7 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
                 const label b = neighbours[i];
                 ringNeighbour& nb = list[i];
                 nb.globalId = globalIds[b];
+                nb.boundary = onBoundary(b);
                 nb.position = points[b];
                 if (!aMoved && !numbering.transformed(b))
                 {
@@ -490,6 +515,7 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
     // A triangulated surface has 3 l(l + 1) + 1 points within l rings
     DynamicList<label> sources(nPoints_*(1 + 3*nRings_*(nRings_ + 1)));
     DynamicList<label> maps(sources.capacity());
+    DynamicList<bool> boundaryEntries(sources.capacity());
     DynamicList<tensor> rotations;
     DynamicList<vector> translations;
     DynamicList<label> anchorStarts;
@@ -518,7 +544,10 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
         }
         for (label e = lastImage[index]; e >= 0; e = entries[e].previousImage)
         {
-            if (mag(entries[e].position - position) <= tolerance)
+            // Non-finite positions (a point flagged nonFinite) cannot be
+            // told apart: one image, and no comparison that traps
+            const scalar distance = mag(entries[e].position - position);
+            if (!std::isfinite(distance) || distance <= tolerance)
             {
                 return true;
             }
@@ -546,7 +575,11 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
         scalar scale = 0;
         for (const ringNeighbour& nb : centre.neighbours)
         {
-            scale = max(scale, mag(nb.position - centre.position));
+            const scalar distance = mag(nb.position - centre.position);
+            if (std::isfinite(distance))
+            {
+                scale = max(scale, distance);
+            }
         }
         const scalar tolerance = imageTolerance*scale;
 
@@ -560,6 +593,7 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
                 self.t = numbering.translation(pointi);
             }
             self.position = points[pointi];
+            self.boundary = onBoundary(pointi);
             add(pointi, self);
         }
         ringEnds_[pointi*(nRings_ + 1)] = offsets_[pointi] + 1;
@@ -588,6 +622,7 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
                         }
                         ringEntry child;
                         child.index = indices[i];
+                        child.boundary = nb.boundary;
                         child.mapped = nb.transformed;
                         child.R = nb.R;
                         child.t = nb.t;
@@ -641,6 +676,7 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
 
                         ringEntry child;
                         child.index = indices[i];
+                        child.boundary = nb.boundary;
                         child.mapped = true;
                         child.position = position;
                         child.anchorStart = entryAnchors.size();
@@ -685,6 +721,7 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
         forAll(entries, e)
         {
             const ringEntry& entry = entries[e];
+            boundaryEntries.append(entry.boundary);
             if (e == 0)
             {
                 // The point itself, exactly
@@ -729,6 +766,7 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
 
     sources_.transfer(sources);
     maps_.transfer(maps);
+    boundaryEntries_.transfer(boundaryEntries);
     rotations_.transfer(rotations);
     translations_.transfer(translations);
     anchorStarts_.transfer(anchorStarts);

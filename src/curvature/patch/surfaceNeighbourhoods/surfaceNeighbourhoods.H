@@ -125,6 +125,10 @@ class surfaceNeighbourhoods
         //- Map of each entry (-1: the source's position as it is)
         labelList maps_;
 
+        //- Whether each entry's point is on an open boundary (flag
+        //  boundary): a ring that reaches one is cut by it
+        boolList boundaryEntries_;
+
         //- The maps: y = R x_source + t + sum over the map's anchors of
         //  B x_anchor, anchorStarts_[m] .. anchorStarts_[m+1]-1
         tensorField rotations_;
@@ -220,6 +224,12 @@ public:
         //- True where the entry's position is a map of its source's: a
         //  cyclic's transform or a mirror image
         bool isMapped(const label entryi) const { return maps_[entryi] >= 0; }
+
+        //- Whether the entry's point is on an open boundary
+        bool onBoundary(const label entryi) const
+        {
+            return boundaryEntries_[entryi];
+        }
 
         //- True where the entry is a mirror image
         bool isMirrored(const label entryi) const
