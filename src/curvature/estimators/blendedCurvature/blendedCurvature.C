@@ -183,6 +183,29 @@ Foam::scalar Foam::curvatureEstimators::blendedCurvature::boundaryWeight
 }
 
 
+Foam::scalar Foam::curvatureEstimators::blendedCurvature::ringWeight
+(
+    const label pointi,
+    const vector& normal,
+    scalar& r,
+    scalar& dwdr,
+    scalar& dwdq,
+    bool& withIndicator
+) const
+{
+    dwdr = 0;
+    dwdq = 0;
+    withIndicator = false;
+    if (cutByBoundary(pointi))
+    {
+        return boundaryWeight(pointi, dwdq);
+    }
+    withIndicator =
+        indicator(pointi, normal, Hfit_[pointi], Kfit_[pointi], r);
+    return withIndicator ? weight(r, dwdr) : 0;
+}
+
+
 Foam::scalar Foam::curvatureEstimators::blendedCurvature::areaWeight
 (
     const label pointi,
@@ -412,8 +435,9 @@ void Foam::curvatureEstimators::blendedCurvature::curvatures
 
     // The weights, from the fit's curvature (the cotangent's is the one
     // in doubt): w = 1 - (1 - w_r)(1 - w_q), the fit where either the
-    // indicator r or the area ratio q asks for it; w_r = 0 without ring
-    // 2, w = 0 without a fit, w = 1 without the cotangent's A_M
+    // ring (the indicator r, or |q - 1| where a boundary cuts it) or the
+    // area ratio q asks for it; w_r = 0 without ring 2, w = 0 without a
+    // fit, w = 1 without the cotangent's A_M
     const scalar notANumber = std::numeric_limits<scalar>::quiet_NaN();
     const nodalCurvature& estimate = partialResult();
     withFit_.setSize(nPoints);
@@ -440,16 +464,12 @@ void Foam::curvatureEstimators::blendedCurvature::curvatures
             K[pointi] = Kfit_[pointi];
             continue;
         }
-        scalar r, dwdr, dwdq, dwrdq;
-        const scalar wr =
-            cutByBoundary(pointi)
-          ? boundaryWeight(pointi, dwrdq)
-          : indicator
-            (
-                pointi, estimate.normal[pointi],
-                Hfit_[pointi], Kfit_[pointi], r
-            )
-          ? weight(r, dwdr) : 0;
+        scalar r, dwdr, dwrdq, dwdq;
+        bool withIndicator;
+        const scalar wr = ringWeight
+        (
+            pointi, estimate.normal[pointi], r, dwdr, dwrdq, withIndicator
+        );
         const scalar wq = areaWeight(pointi, dwdq);
         const scalar w = 1 - (1 - wr)*(1 - wq);
         w_[pointi] = w;
@@ -505,13 +525,10 @@ void Foam::curvatureEstimators::blendedCurvature::curvaturesAdjoint
         dCdKcot[pointi] = (1 - w)*dCdK[pointi];
 
         const vector& n = estimate.normal[pointi];
-        scalar r, dwdr = 0, dwdq, dwrdq = 0;
-        const bool cut = cutByBoundary(pointi);
-        const bool withIndicator =
-            !cut && indicator(pointi, n, Hfit_[pointi], Kfit_[pointi], r);
+        scalar r, dwdr, dwrdq, dwdq;
+        bool withIndicator;
         const scalar wr =
-            cut ? boundaryWeight(pointi, dwrdq)
-          : withIndicator ? weight(r, dwdr) : 0;
+            ringWeight(pointi, n, r, dwdr, dwrdq, withIndicator);
         const scalar wq = areaWeight(pointi, dwdq);
         const scalar dCdw =
             dCdH[pointi]*(Hfit_[pointi] - Hcot_[pointi])

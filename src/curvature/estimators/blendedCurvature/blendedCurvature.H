@@ -259,6 +259,19 @@ class blendedCurvature
         //- w_r at a point cut by a boundary, from |q - 1|, and dw_r/dq
         scalar boundaryWeight(const label pointi, scalar& dwdq) const;
 
+        //- w_r at point i: from the indicator r (withIndicator, dw_r/dr)
+        //  or, where a boundary cuts the rings, from q (dw_r/dq); 0
+        //  without ring 2
+        scalar ringWeight
+        (
+            const label pointi,
+            const vector& normal,
+            scalar& r,
+            scalar& dwdr,
+            scalar& dwdq,
+            bool& withIndicator
+        ) const;
+
 
 protected:
 
