@@ -163,6 +163,17 @@ def test_area_ratio_gives_the_fit(surface_curvature, tmp_path):
                            rtol=1e-12, atol=0)
 
 
+def fit_voronoi_blended(surface_curvature, path):
+    """The csv tables of fitted, voronoi and blended on one surface file."""
+    values = {}
+    for name, options in (("fit", FITTED), ("voronoi", VORONOI),
+                          ("blended", BLENDED)):
+        code, out, csv = surface_curvature(path, *options)
+        assert code == 0, out
+        values[name] = csv
+    return values
+
+
 def open_cylinder(n_theta=20, n_x=50, length=5.0):
     """An open cylinder of radius 1, quads, its rims open boundaries."""
     theta = 2 * np.pi * np.arange(n_theta) / n_theta
@@ -181,12 +192,7 @@ def test_rings_cut_by_a_boundary(surface_curvature, tmp_path):
     value at every point, rims included (1e-12)."""
     path = str(tmp_path / "cylinder.obj")
     open_cylinder().write_obj(path, precision=17)
-    values = {}
-    for name, options in (("fit", FITTED), ("voronoi", VORONOI),
-                          ("blended", BLENDED)):
-        code, out, csv = surface_curvature(path, *options)
-        assert code == 0, out
-        values[name] = csv
+    values = fit_voronoi_blended(surface_curvature, path)
     x = values["blended"]["x"]
     next_to_rim = np.isclose(x, 0.1)
     assert np.abs(np.abs(values["fit"]["H"][next_to_rim]) - 0.5).max() > 0.01
@@ -194,6 +200,58 @@ def test_rings_cut_by_a_boundary(surface_curvature, tmp_path):
                                rtol=1e-12, atol=1e-12)
     np.testing.assert_allclose(np.abs(values["blended"]["H"]), 0.5,
                                rtol=1e-12)
+
+
+def bump_sheet(n_floor=12, n_bump=24, n_span=8, radius=0.908):
+    """bumpChannel's floor and bump, finer: flat from x = 0 to 1 and 2 to
+    3, between them the arc of radius R through (1, 0) and (2, 0) (creases
+    of asin(0.5/R) = 33.4 degrees at x = 1 and 2), z from 0 to 1; quads
+    (n_floor, n_bump, n_floor cells along x, n_span along z)."""
+    half = np.arcsin(0.5 / radius)
+    centre = -np.sqrt(radius**2 - 0.25)
+    angles = np.linspace(-half, half, n_bump + 1)
+    xs = np.concatenate([np.linspace(0, 1, n_floor + 1)[:-1],
+                         1.5 + radius * np.sin(angles),
+                         np.linspace(2, 3, n_floor + 1)[1:]])
+    ys = np.concatenate([np.zeros(n_floor),
+                         centre + radius * np.cos(angles),
+                         np.zeros(n_floor)])
+    zs = np.linspace(0, 1, n_span + 1)
+    points = [(x, y, z) for x, y in zip(xs, ys) for z in zs]
+    return surfaces.Mesh(points, surfaces._grid_quads(len(xs), n_span + 1))
+
+
+def test_rings_reaching_a_crease(surface_curvature, tmp_path):
+    """Where the fit's rings reach a feature (the creases of a bump on a
+    floor, 33.4 degrees) the fit spans the crease and its ring is bent,
+    not irregular: there the blend is the cotangent's (voronoi's) value,
+    which is exact on the bump's side (k1^2 + k2^2 = 1/R^2, one row from
+    the crease, off the rims: its faces lie on one side), where the fit
+    is off by more
+    than 30 % (measured: up to 4 times 1/R^2 on bumpChannel).  The
+    points 3 rings and more from a crease are the blend's own (w_r from
+    the indicator)."""
+    radius = 0.908
+    path = str(tmp_path / "bump.obj")
+    bump_sheet(radius=radius).write_obj(path, precision=17)
+    values = fit_voronoi_blended(surface_curvature, path)
+    x = values["blended"]["x"]
+    xs = np.unique(np.round(x, 12))
+    crease = np.flatnonzero(np.isclose(xs, 1.0))[0]
+    within = np.isin(np.round(x, 12), xs[crease - 3:crease + 4])
+    z = values["blended"]["z"]
+    bump_row = np.isclose(x, xs[crease + 1]) & (z > 1e-9) & (z < 1 - 1e-9)
+    exact = 1 / radius**2
+    assert np.abs(values["fit"]["totalCurvature"][bump_row] / exact
+                  - 1).max() > 0.3
+    np.testing.assert_allclose(
+        values["voronoi"]["totalCurvature"][bump_row], exact, rtol=1e-3)
+    np.testing.assert_allclose(values["blended"]["H"][within],
+                               values["voronoi"]["H"][within],
+                               rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(values["blended"]["K"][within],
+                               values["voronoi"]["K"][within],
+                               rtol=1e-12, atol=1e-12)
 
 
 @pytest.mark.parametrize("options", [BLENDED, SMOOTH],

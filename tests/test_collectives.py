@@ -5,8 +5,8 @@ computation builds no whole-mesh addressing.
 The quantities of one stage travel together (pointSynchroniser's bundles)
 and the reductions are batched (curvatureConstraint::aggregate), so a
 forward evaluation makes at most 4 point/edge exchanges with the cotangent
-estimator (the default), 5 with the fits' (fitted, blended: the one
-exchange of the k-ring positions added), and at most 6 reductions,
+estimator, 6 with the blended one, the default (the k-ring positions, and whether the
+fit's entries lie on a feature), and at most 6 reductions,
 whatever the number of patches, in serial and in parallel.
 curvatureConstraint's debug switch prints the counts of every evaluation
 (pointSynchroniser counts each call, also in serial where it moves no
@@ -26,11 +26,12 @@ if TESTS_DIR not in sys.path:
 import surfaces  # noqa: E402
 from foamcase import decompose, extruded_case, mpirun, run  # noqa: E402
 
-#: exchanges per estimator: the cotangent's (the default), and the
-#: blended one's (the k-ring positions too)
-MAX_EXCHANGES = {"cotangent": 4, "blended": 5}
+#: exchanges per estimator: the cotangent's, and the blended one's (the
+#: k-ring positions and the entries' features too)
+MAX_EXCHANGES = {"cotangent": 4, "blended": 6}
 MAX_REDUCTIONS = 6
-ESTIMATORS = {"cotangent": [], "blended": ["-estimator", "blended"]}
+ESTIMATORS = {"cotangent": ["-estimator", "cotangent"],
+              "blended": ["-estimator", "blended"]}
 DEBUG = ["-debug-switch", "curvatureConstraint=1"]
 #: patchSurface's debug switch says whether whole-mesh edges were built
 ADDRESSING = ["-debug-switch", "patchSurface=1"]
@@ -45,7 +46,11 @@ def counts(output):
     return found
 
 
-def assert_bounded(output, estimator="cotangent"):
+#: the estimator without an estimator entry
+DEFAULT_ESTIMATOR = "blended"
+
+
+def assert_bounded(output, estimator=DEFAULT_ESTIMATOR):
     for exchanges, reductions in counts(output):
         assert exchanges <= MAX_EXCHANGES[estimator], exchanges
         assert reductions <= MAX_REDUCTIONS, reductions

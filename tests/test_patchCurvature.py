@@ -417,14 +417,16 @@ def test_in_solver(tmp_path, env, n):
 
 
 def test_tutorial_sphere(tmp_path, env):
-    """tutorials/sphere in a short form: H close to -1/R, pictures and VTK
-    files written."""
+    """tutorials/sphere in a short form (n = 6, 218 points): mean H
+    within 1 % of -1/R, mean K within 2 % of 1/R^2 (the default's K is
+    the Voronoi angle defect here, 1.4 % high at this resolution; 0.52 %
+    at the tutorial's n = 10), pictures and VTK files written."""
     case = os.path.join(str(tmp_path), "sphere")
     shutil.copytree(os.path.join(REPO_DIR, "tutorials", "sphere"), case)
     _, out = run(["./Allrun", "6"], case, env)
     rows, _ = read_dat(dat_file(case))
     assert rows[0]["mean(H)"] == pytest.approx(-0.5, rel=1e-2)
-    assert rows[0]["mean(K)"] == pytest.approx(0.25, rel=1e-2)
+    assert rows[0]["mean(K)"] == pytest.approx(0.25, rel=2e-2)
     assert "rel. error of mean" in out
     for picture in ("curvatureH.png", "totalCurvature.png"):
         assert os.path.getsize(os.path.join(case, picture)) > 1000

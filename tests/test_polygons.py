@@ -136,12 +136,15 @@ def test_flat_wall_is_flat(surface_curvature, tmp_dir, scheme, polygons):
 
 
 def test_flat_wall_fan_average_fails(surface_curvature, tmp_dir):
-    """The old fan average on the same wall: folded triangles over the
+    """The old fan average on the same wall (the thesis's cotangent
+    estimator, which triangulates the polygons; a fit of the points would
+    be flat whatever the triangulation): folded triangles over the
     dented faces give K far from 0 (> 1e-3), zero-area fan triangles at
     the collinear hanging nodes flag points degenerate, and the constraint
     is not 0, so the test above can fail."""
     path = write_obj(flat_polygon_wall(), tmp_dir / "flat.obj")
-    rc, out, csv = surface_curvature(path, "-polygons", "fanAverage")
+    rc, out, csv = surface_curvature(path, "-polygons", "fanAverage",
+                                     "-scheme", "SGAC")
     assert rc == 0, out
     interior = ~flat_polygon_wall().boundary_points()
     assert np.abs(csv["K"][interior]).max() > 1e-3
@@ -170,7 +173,8 @@ def dented_quad_wall(dent=0.1):
                                             ("centroid", False),
                                             ("centroidQuads", True)])
 def test_dented_quad(surface_curvature, tmp_dir, polygons, flat):
-    """A non-convex quad on a flat wall.  The thesis's two-triangulation
+    """A non-convex quad on a flat wall, the thesis's cotangent estimator
+    (SGAC).  The thesis's two-triangulation
     average (quads under validFans and centroid) folds one diagonal:
     K != 0 (> 1e-3) at its points.  centroidQuads triangulates quads
     around their centre too: K = 0 to 1e-12 (round-off, unit cells).
@@ -179,7 +183,8 @@ def test_dented_quad(surface_curvature, tmp_dir, polygons, flat):
     mesh = dented_quad_wall()
     assert sum(corner_turns(mesh, f).min() < 0 for f in mesh.faces) == 1
     path = write_obj(mesh, tmp_dir / "dart.obj")
-    rc, out, csv = surface_curvature(path, "-polygons", polygons)
+    rc, out, csv = surface_curvature(path, "-polygons", polygons,
+                                     "-scheme", "SGAC")
     assert rc == 0, out
     K = np.abs(csv["K"][~mesh.boundary_points()]).max()
     assert (K < 1e-12) if flat else (K > 1e-3), K

@@ -67,9 +67,10 @@ def test_run_writes_its_configuration(pitzDaily):
     made them."""
     both = note(field(pitzDaily, "patchCurvature:H"))
     lower = note(field(pitzDaily, "patchCurvature(lowerWall):pointH"))
-    assert both.startswith("patches 2(upperWall lowerWall), cotangent")
-    assert lower.startswith("patches 1(lowerWall), cotangent")
-    for words in ("area scheme SGAC",
+    # the template's estimator, the default
+    assert both.startswith("patches 2(upperWall lowerWall), blend of jet")
+    assert lower.startswith("patches 1(lowerWall), blend of jet")
+    for words in ("area scheme voronoi",
                   "aggregate area-weighted L^3 mean over faces",
                   "featureAngle 30"):
         assert words in both and words in lower

@@ -104,8 +104,8 @@ Usage
     and the entries of Foam::curvatureConstraint (the same table):
     \table
         Property        | Description                         | Required | Default
-        estimator       | curvature estimator                 | no  | cotangent
-        scheme          | area scheme of the cotangent estimator | no | SGAC
+        estimator       | curvature estimator                 | no  | blended
+        scheme          | area scheme of the cotangent estimator (selects it) | no | SGAC
         aggregate       | mean pointMean integral KS faces points (curvatureAggregate) | no | mean
         p               | exponent of mean, pointMean, faces, points, > 0 | no | 3
         rho             | sharpness of KS [1/kappa], > 0      | KS  |

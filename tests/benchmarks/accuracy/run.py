@@ -434,6 +434,31 @@ def matrix(data, quantity):
 #: The estimator the targets of issue 12 judge
 DEFAULT = "libcurvature default"
 CGAL_BEST = "CGAL jet fitting, best"
+#: The columns of the default's summary: the thesis's scheme, the
+#: default, the fit alone, CGAL at its best configuration
+SUMMARY = ("libcurvature SGAC", DEFAULT, "libcurvature fitted", CGAL_BEST)
+
+
+def summary(data):
+    """RMSE of k1^2 + k2^2 at the finest level (interior points), a row per
+    mesh: the thesis's SGAC, the default, fitted, CGAL's best
+    configuration, and the default's over CGAL's best (markdown)."""
+    index = {(r["family"], r["estimator"], r["level"]): r
+             for r in data["records"] if r["row"] == "interior"}
+    lines = ["| Mesh (finest level) | SGAC | default | fitted | CGAL, best "
+             "| default / CGAL |", "|---|---:|---:|---:|---:|---:|"]
+    for family, info in data["meshes"].items():
+        finest = max(level["level"] for level in info["levels"])
+        values = [index.get((family, name, finest), {}).get("total", {})
+                  .get("rmse") for name in SUMMARY]
+        if values[1] is None:
+            continue
+        ratio = (values[1] / max(values[3], metrics.ROUNDOFF)
+                 if values[3] is not None else None)
+        lines.append(f"| {info['title']} | "
+                     + " | ".join(fmt(v) for v in values) + " | "
+                     + fmt(ratio, 2) + " |")
+    return "\n".join(lines) + "\n"
 
 
 def targets(data):
@@ -599,7 +624,10 @@ def main(argv=None):
              + "\nRMSE of H at the finest level (interior points):\n\n"
              + matrix(data, "H")
              + "\nWho wins (finest level):\n\n"
-             + winners(data) + "\nThe targets of issue 12 (`"
+             + winners(data)
+             + "\nThe default against the thesis's scheme and CGAL's best "
+             "(RMSE of κ, finest level):\n\n" + summary(data)
+             + "\nThe targets of issue 12 (`"
              + DEFAULT + "`; ratios in this run):\n\n" + targets(data))
     with open(os.path.join(args.out, "table.md"), "w") as f:
         f.write(table)

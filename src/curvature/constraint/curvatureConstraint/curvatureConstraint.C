@@ -62,6 +62,7 @@ Foam::curvatureConstraint::curvatureConstraint
 )
 :
     estimator_(curvatureEstimator::New(dict)),
+    estimatorByDefault_(!dict.found("estimator", keyType::LITERAL)),
     aggregate_(curvatureAggregate::New(dict)),
     includeBoundary_(curvatureEntries::getSwitch(dict, "includeBoundary", true)),
     polygons_
@@ -174,7 +175,7 @@ void Foam::curvatureConstraint::readFeatures
 }
 
 
-void Foam::curvatureConstraint::flagFeatures
+void Foam::curvatureConstraint::findFeatures
 (
     const curvatureSurface& surface,
     const pointField& points
@@ -184,7 +185,9 @@ void Foam::curvatureConstraint::flagFeatures
 
     const surfaceTopology& topology = surface.topology();
     const edgeList& edges = topology.edges();
-    labelList& flags = pointFields_.flags;
+    boolList& features = featurePoints_;
+    features.setSize(topology.nPoints());
+    features = false;
 
     if (featureEdges_)
     {
@@ -218,14 +221,7 @@ void Foam::curvatureConstraint::flagFeatures
                     featureDistance_*lengths[pointi]/nEdges[pointi];
             }
         }
-        const boolList near(featureEdges_->within(points, tolerance));
-        forAll(near, pointi)
-        {
-            if (near[pointi])
-            {
-                flags[pointi] |= curvatureFlags::feature;
-            }
-        }
+        features = featureEdges_->within(points, tolerance);
         return;
     }
 
@@ -245,8 +241,8 @@ void Foam::curvatureConstraint::flagFeatures
         // degrees: the points are misoriented, not on a crease
         if (feature[edgei] && !topology.misoriented(edgei))
         {
-            flags[edges[edgei].first()] |= curvatureFlags::feature;
-            flags[edges[edgei].second()] |= curvatureFlags::feature;
+            features[edges[edgei].first()] = true;
+            features[edges[edgei].second()] = true;
         }
     }
 }
@@ -549,6 +545,13 @@ Foam::curvatureConstraint::estimatorGeometry() const
 Foam::wordList Foam::curvatureConstraint::keywords() const
 {
     wordList names(estimator_->keywords());
+
+    // Without an estimator entry a scheme entry would have selected the
+    // cotangent: under the default a misspelt scheme is an error too
+    if (estimatorByDefault_ && !names.found("scheme"))
+    {
+        names.append("scheme");
+    }
     names.append
     (
         wordList
@@ -612,12 +615,13 @@ void Foam::curvatureConstraint::evaluate
     {
         conformingGeometry_.update(topology.conformingFaces(), points);
     }
+    findFeatures(surface, points);
     estimator_->estimate
     (
-        surface, estimatorGeometry(), points, normalsIntoFluid
+        surface, estimatorGeometry(), points, normalsIntoFluid,
+        featurePoints_
     );
     pointFields_ = estimator_->result();
-    flagFeatures(surface, points);
     estimateBoundary(surface);
     curvatureKernels::interpolateHangingNodes
     (

@@ -78,8 +78,8 @@ Description
 
 Usage
     \verbatim
-    estimator       cotangent;  // optional
-    scheme          SGAC;
+    estimator       blended;    // optional, the default
+    // scheme       SGAC;       // the thesis's cotangent estimator instead
     aggregate       mean;
     p               3;
     includeBoundary yes;
@@ -93,8 +93,8 @@ Usage
 
     \table
         Property        | Description                         | Required | Default
-        estimator       | curvature estimator                 | no  | cotangent
-        scheme          | area scheme of the cotangent estimator | no | SGAC
+        estimator       | curvature estimator                 | no  | blended
+        scheme          | area scheme of the cotangent estimator (selects it) | no | SGAC
         aggregate       | mean pointMean integral KS faces points (curvatureAggregate) | no | mean
         p               | exponent of mean, pointMean, faces, points, > 0 | no | 3
         rho             | sharpness of KS [1/kappa], > 0      | KS  |
@@ -168,6 +168,10 @@ private:
 
         autoPtr<curvatureEstimator> estimator_;
 
+        //- Whether no estimator entry was given (the default, or the
+        //  cotangent by a scheme entry)
+        bool estimatorByDefault_;
+
         autoPtr<curvatureAggregate> aggregate_;
 
         bool includeBoundary_;
@@ -222,6 +226,10 @@ private:
         vectorField edgeNormalSums_;
         scalarField edgeFaceCounts_;
 
+        //- The local points that this processor's edges put on a feature
+        //  (the estimator completes them over the copies and flags them)
+        boolList featurePoints_;
+
         //- The face total curvature (the mean of its points'), which the
         //  aggregate and its gradient read
         scalarField faceTotalCurvature_;
@@ -255,9 +263,10 @@ private:
         //  where there are hanging nodes, else of the faces
         const surfaceGeometry& estimatorGeometry() const;
 
-        //- Flag the points on sharp edges: by the featureAngle test (one
-        //  edge exchange) or near the features' edges (one point exchange)
-        void flagFeatures
+        //- Find the points on sharp edges (featurePoints_), before the
+        //  estimate, which flags them: by the featureAngle test (one edge
+        //  exchange) or near the features' edges (one point exchange)
+        void findFeatures
         (
             const curvatureSurface& surface,
             const pointField& points

@@ -166,6 +166,24 @@ bool Foam::curvatureEstimators::blendedCurvature::cutByBoundary
 }
 
 
+bool Foam::curvatureEstimators::blendedCurvature::cutByFeature
+(
+    const label pointi
+) const
+{
+    const surfaceNeighbourhoods& rings = fit_.neighbourhoods();
+    const label end = rings.ringEnd(pointi, rings.nRings());
+    for (label e = rings.start(pointi); e < end; ++e)
+    {
+        if (entryFeatures_[e] > 0)
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+
 Foam::scalar Foam::curvatureEstimators::blendedCurvature::boundaryWeight
 (
     const label pointi,
@@ -196,6 +214,10 @@ Foam::scalar Foam::curvatureEstimators::blendedCurvature::ringWeight
     dwdr = 0;
     dwdq = 0;
     withIndicator = false;
+    if (cutByFeature(pointi))
+    {
+        return 0;
+    }
     if (cutByBoundary(pointi))
     {
         return boundaryWeight(pointi, dwdq);
@@ -432,12 +454,14 @@ void Foam::curvatureEstimators::blendedCurvature::curvatures
     }
     curvaturesOf(cot_, cotWanted_, cotArea_, cotNormalSum_, Hcot_, Kcot_);
     curvaturesOf(fit_, wanted, Hfit_, Kfit_);
+    fit_.neighbourhoods().entryValues(featureCounts(), entryFeatures_);
 
     // The weights, from the fit's curvature (the cotangent's is the one
     // in doubt): w = 1 - (1 - w_r)(1 - w_q), the fit where either the
     // ring (the indicator r, or |q - 1| where a boundary cuts it) or the
-    // area ratio q asks for it; w_r = 0 without ring 2, w = 0 without a
-    // fit, w = 1 without the cotangent's A_M
+    // area ratio q asks for it; w_r = 0 without ring 2 and where the
+    // fit's rings reach a feature, w = 0 without a fit, w = 1 without the
+    // cotangent's A_M
     const scalar notANumber = std::numeric_limits<scalar>::quiet_NaN();
     const nodalCurvature& estimate = partialResult();
     withFit_.setSize(nPoints);

@@ -72,10 +72,17 @@ Description
     the fit where the Voronoi area departs from the lattice's (on an open
     cylinder of 20 quads around the fit is 2.5 % off in the row next to
     the rim and the cotangent exact, q = 1; on the snapped cylinder the
-    cotangent is 81 % off there, q = 0.73, and the fit 8e-5).  A point
-    without a fit (too few samples) has w = 0, one without ring 2 w_r =
-    0, one without a positive A_cot w = 1; one with neither a fit nor
-    A_cot no value (degenerate).
+    cotangent is 81 % off there, q = 0.73, and the fit 8e-5).  Where the
+    fit's rings reach a feature (a point the constraint flags feature:
+    featureAngle, or the geometry's edges) the fit spans the crease and
+    the ring is bent by it, not irregular: there w_r = 0, the cotangent,
+    whose one-ring faces lie on one side of the crease (bumpChannel: the
+    fit gives k1^2 + k2^2 = 4.70 one row from the crease, the cotangent
+    the exact 1.21).  w_q still applies: where the cotangent's area is
+    gone (a snapped crease's obtuse fans) the fit is the only estimate.
+    A point without a fit (too few samples) has w = 0, one without ring
+    2 w_r = 0, one without a positive A_cot w = 1; one with neither a fit
+    nor A_cot no value (degenerate).
 
     The node's A_M and N_M (the checks, the outputs, eq. 6.1) are the
     fit's barycentric ones, positive wherever the faces are; the
@@ -86,7 +93,10 @@ Description
     dC/dH (K likewise), plus dC/dw = (H_f - H_c) dC/dH + (K_f - K_c)
     dC/dK through r to the entries (the counting copy of a point, as the
     fit), H_f, K_f (the fit's seeds) and n_M, and through q to A_cot and
-    A_M (every copy).  Both estimators are evaluated at every point.
+    A_M (every copy).  Both estimators are evaluated at every point.  The
+    feature test is a switch, as it is for the flags and excludeFeatures:
+    where a face angle crosses featureAngle during a shape change, w_r of
+    the points within the fit's rings of it jumps to 0.
 
     Measured (total-curvature RMSE at the finest level of the accuracy
     benchmark's meshes, README "The blended estimator"): ahead of the
@@ -97,10 +107,7 @@ Description
     snapped cylinder and pipe); behind the fit where the weight follows
     the cotangent on a structured ring (the saddle 65 times, the
     structured triangles' torus 2.8, the catenoid 4.1, the cube-sphere
-    3.4) and on the snapped sphere (2.2).  Next to a crease the fits span
-    it and the weight reads the bent ring as irregular (bumpChannel: 4.70
-    one row from the crease, exact 1.21): the reason it is not the
-    default.
+    3.4) and on the snapped sphere (2.2).  The default estimator.
 
 Usage
     \verbatim
@@ -200,6 +207,9 @@ class blendedCurvature
         //- Points with a fit and a weight
         mutable boolList withFit_;
 
+        //- > 0 at the fit's entries that lie on a feature
+        mutable scalarField entryFeatures_;
+
         //- The cotangent's A_M and N_M (completed with this estimator's
         //  sums), the points where they are positive, and their adjoint
         scalarField cotArea_;
@@ -256,12 +266,15 @@ class blendedCurvature
         //- Whether rings 0-2 of point i reach an open boundary
         bool cutByBoundary(const label pointi) const;
 
+        //- Whether the fit's rings of point i reach a feature
+        bool cutByFeature(const label pointi) const;
+
         //- w_r at a point cut by a boundary, from |q - 1|, and dw_r/dq
         scalar boundaryWeight(const label pointi, scalar& dwdq) const;
 
         //- w_r at point i: from the indicator r (withIndicator, dw_r/dr)
         //  or, where a boundary cuts the rings, from q (dw_r/dq); 0
-        //  without ring 2
+        //  without ring 2 and where a feature cuts the rings
         scalar ringWeight
         (
             const label pointi,

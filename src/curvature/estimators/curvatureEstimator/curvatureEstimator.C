@@ -20,7 +20,7 @@ namespace Foam
     defineRunTimeSelectionTable(curvatureEstimator, dictionary);
 }
 
-const Foam::word Foam::curvatureEstimator::defaultName("cotangent");
+const Foam::word Foam::curvatureEstimator::defaultName("blended");
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -179,7 +179,8 @@ void Foam::curvatureEstimator::estimate
     const curvatureSurface& surface,
     const surfaceGeometry& geometry,
     const pointField& points,
-    const bool normalsIntoFluid
+    const bool normalsIntoFluid,
+    const boolList& features
 )
 {
     using namespace curvatureKernels;
@@ -219,8 +220,14 @@ void Foam::curvatureEstimator::estimate
         completion.sectionEdges(), points,
         sectionLaplacian_, sectionLength_, sectionTangent_
     );
+    resetList(featureCount_, nPoints);
+    forAll(features, pointi)
+    {
+        featureCount_[pointi] = features[pointi];
+    }
     sums.add(area_).add(normalSum_).add(degenerate_)
-        .add(sectionLaplacian_).add(sectionLength_).add(sectionTangent_);
+        .add(sectionLaplacian_).add(sectionLength_).add(sectionTangent_)
+        .add(featureCount_);
     surface.completeRingSums(sums);
 
     // A mirror doubles the count of invalid elements: still > 0
@@ -235,6 +242,10 @@ void Foam::curvatureEstimator::estimate
         if (degenerate_[pointi] > 0)
         {
             flags[pointi] |= curvatureFlags::degenerate;
+        }
+        if (featureCount_[pointi] > 0)
+        {
+            flags[pointi] |= curvatureFlags::feature;
         }
         // A hanging node is no sample: the constraint interpolates it
         if

@@ -14,9 +14,11 @@ Class
 
 Description
     Abstract base of the nodal curvature estimators, selected by the entry
-    'estimator' through a run-time selection table; the thesis's family is
-    'cotangent' (the default), which takes an area scheme: a 'scheme'
-    entry alone selects it, whatever the default.
+    'estimator' through a run-time selection table.  The default is
+    'blended' (per point a jet fit or the cotangent estimator, blended by
+    how irregular the ring is; the cotangent next to features); the
+    thesis's family is 'cotangent', which takes an area scheme: a
+    'scheme' entry alone selects it, whatever the default.
 
     The contract.  estimate() and gradient() are the base's; an estimator
     provides the four steps in the middle:
@@ -24,7 +26,7 @@ Description
         Step                     | Who     | What
         flags                    | base    | topology, patch-edge kinds, non-finite points
         accumulate()             | derived | this processor's part of the ring sums: A_M, N_M (base fields area_, normalSum_), the number of invalid elements at each point (degenerate_), and its own sums (in the bundle it returns)
-        completion               | base    | every ring sum of the point over processors and mirrors, in one exchange (curvatureSurface::completeRingSums)
+        completion               | base    | every ring sum of the point over processors and mirrors, and whether a copy lies on a feature, in one exchange (curvatureSurface::completeRingSums)
         orientation, checks      | base    | n_M = s N_M/|N_M|; A_M <= 0 or N_M = 0 is nonPositiveArea, an invalid element degenerate
         curvatures()             | derived | H and K of the points it is asked for, from its completed sums and n_M
         sections                 | base    | points on empty and wedge patches: the section curve and the revolution (curvatureKernels::sectionCurvature)
@@ -54,7 +56,7 @@ Description
 
 Usage
     \verbatim
-    estimator   cotangent;     // optional, the default
+    estimator   cotangent;     // optional, default blended
     scheme      SGAC;          // the cotangent's area scheme (selects it)
     \endverbatim
 
@@ -122,6 +124,11 @@ protected:
 
         //- Number of invalid elements of the point (> 0: degenerate)
         scalarField degenerate_;
+
+        //- Number of copies (and mirror images) of the point that lie on
+        //  a feature: completed with the ring sums, so > 0 on every copy
+        //  of a point that any processor's edges put on a feature
+        scalarField featureCount_;
 
 
 private:
@@ -203,6 +210,15 @@ protected:
         {
             return estimatedFromRings_;
         }
+
+        //- Whether the point is on a feature (on every copy of it)
+        bool onFeature(const label pointi) const
+        {
+            return featureCount_[pointi] > 0;
+        }
+
+        //- > 0 at the points on a feature (on every copy of them)
+        const scalarField& featureCounts() const { return featureCount_; }
 
         //- Fill the diagnostics of the last estimate() (sized, zero)
         virtual void diagnose(pointDiagnostics&) const {}
@@ -391,7 +407,7 @@ public:
 
     // Selectors
 
-        //- The estimator named by 'estimator' (default: cotangent);
+        //- The estimator named by 'estimator' (default: blended);
         //  an unknown name is a FatalIOError listing the valid ones
         static autoPtr<curvatureEstimator> New(const dictionary& dict);
 
@@ -412,13 +428,17 @@ public:
         virtual string description() const = 0;
 
         //- Nodal curvature of the points: H, K, k1, k2, total curvature,
-        //  unit normals, areas, flags (result())
+        //  unit normals, areas, flags (result()).  features marks the
+        //  local points that this processor's edges put on a feature
+        //  (empty: none); the result flags every copy of such a point
+        //  feature, and an estimator may treat them apart (blended)
         void estimate
         (
             const curvatureSurface& surface,
             const surfaceGeometry& geometry,
             const pointField& points,
-            const bool normalsIntoFluid
+            const bool normalsIntoFluid,
+            const boolList& features = boolList()
         );
 
         //- The result of the last estimate()

@@ -803,18 +803,7 @@ void Foam::surfaceNeighbourhoods::positions
 ) const
 {
     synchroniser_.countHaloExchange();
-
-    pointField halo;
-    if (haloMap_.valid())
-    {
-        List<point> owned(UIndirectList<point>(points, numbering_.ownedPoints()));
-        haloMap_->distribute(owned);
-        halo.setSize(nHalo_);
-        forAll(haloSlots_, h)
-        {
-            halo[h] = owned[haloSlots_[h]];
-        }
-    }
+    const List<point> halo(haloValues<point>(points));
 
     entryPositions.setSize(nEntries());
     forAll(sources_, e)
@@ -834,6 +823,25 @@ void Foam::surfaceNeighbourhoods::positions
               & sourcePosition(anchorSources_[a], points, halo);
         }
         entryPositions[e] = y;
+    }
+}
+
+
+void Foam::surfaceNeighbourhoods::entryValues
+(
+    const scalarField& pointValues,
+    scalarField& values
+) const
+{
+    synchroniser_.countHaloExchange();
+    const List<scalar> halo(haloValues<scalar>(pointValues));
+
+    values.setSize(nEntries());
+    forAll(sources_, e)
+    {
+        const label source = sources_[e];
+        values[e] =
+            source < nPoints_ ? pointValues[source] : halo[source - nPoints_];
     }
 }
 

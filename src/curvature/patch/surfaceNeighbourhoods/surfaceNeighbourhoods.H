@@ -153,11 +153,33 @@ class surfaceNeighbourhoods
         const point& sourcePosition
         (
             const label source,
-            const pointField& points,
-            const pointField& halo
+            const UList<point>& points,
+            const UList<point>& halo
         ) const
         {
             return source < nPoints_ ? points[source] : halo[source - nPoints_];
+        }
+
+        //- The halo points' values from their owners' (one exchange,
+        //  not counted here)
+        template<class Type>
+        List<Type> haloValues(const UList<Type>& pointValues) const
+        {
+            List<Type> halo;
+            if (haloMap_.valid())
+            {
+                List<Type> owned
+                (
+                    UIndirectList<Type>(pointValues, numbering_.ownedPoints())
+                );
+                haloMap_->distribute(owned);
+                halo.setSize(nHalo_);
+                forAll(haloSlots_, h)
+                {
+                    halo[h] = owned[haloSlots_[h]];
+                }
+            }
+            return halo;
         }
 
 
@@ -242,6 +264,16 @@ public:
         //  (collective: one exchange)
         void positions(const pointField& points, pointField& entryPositions)
             const;
+
+        //- A value of every entry's point (a mirror image's or a cyclic
+        //  transform's the source's) from the values at the local points
+        //  (collective: one exchange; the values of a point must be the
+        //  same on every copy of it)
+        void entryValues
+        (
+            const scalarField& pointValues,
+            scalarField& values
+        ) const;
 
         //- Add to dCdx (the local points) this processor's part of dC/dx
         //  from dC/d(entry position): the sources' parts here and the
