@@ -342,7 +342,7 @@ def test_gradient_wedge_sphere(tmp_path, env):
 def test_tutorial_roughSurface(tmp_path, env):
     """tutorials/roughSurface in a short form (8 cycles): the constraint
     falls at every cycle (the backtracking step guarantees it) and to less
-    than 0.6 of its start (measured 0.304 -> 0.150 in 8 cycles), the
+    than 0.6 of its start (measured 0.3007 -> 0.0827 in 8 cycles), the
     pictures are written."""
     import shutil
     from foamcase import REPO_DIR
