@@ -211,12 +211,6 @@ protected:
             return estimatedFromRings_;
         }
 
-        //- Whether the point is on a feature (on every copy of it)
-        bool onFeature(const label pointi) const
-        {
-            return featureCount_[pointi] > 0;
-        }
-
         //- > 0 at the points on a feature (on every copy of them)
         const scalarField& featureCounts() const { return featureCount_; }
 
