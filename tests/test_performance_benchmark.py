@@ -117,6 +117,7 @@ def test_fast_paths_equal_the_reference_path(quick_run):
     # The tables of the targets are printed
     assert "| cotangent value / probe |" in table
     assert "| np2 speed-up, function object |" in table
+    assert "| two processes at once: 2 x one alone / each's time |" in table
 
 
 def driver_csv(tmp_path, name, *options, kind="tri"):

@@ -49,6 +49,9 @@ Description
 Usage
     \b Benchmark-functionObject [-case \<dir\>] [-parallel] -label \<case\>
         [-patch originalPatch] [-repeat 5] [-maxRepeat 51] [-minSeconds 1]
+        [-profile functionObject|kernel]
+    -profile: perf records only that phase's timed runs
+    (tests/benchmarks/performance/profile).
 
 SourceFiles
     Benchmark-functionObject.C
@@ -102,6 +105,8 @@ int main(int argc, char *argv[])
     argList::addOption("maxRepeat", "label", "At most this many (51)");
     argList::addOption("minSeconds", "scalar", "Runs until together at least"
         " this long (1)");
+    argList::addOption("profile", "phase", "The phase perf records"
+        " (BENCHMARK_PERF_CONTROL): functionObject or kernel (default both)");
 
     #include "setRootCase.H"
     #include "createTime.H"
@@ -119,6 +124,19 @@ int main(int argc, char *argv[])
     policy.maxRepeat = args.getOrDefault<label>("maxRepeat", policy.maxRepeat);
     policy.minSeconds =
         args.getOrDefault<scalar>("minSeconds", policy.minSeconds);
+
+    const word profiledPhase(args.getOrDefault<word>("profile", word::null));
+    const wordList phases({"functionObject", "kernel"});
+    if (!profiledPhase.empty() && !phases.found(profiledPhase))
+    {
+        FatalErrorInFunction
+            << "Unknown phase " << profiledPhase << " (-profile); valid: "
+            << phases << exit(FatalError);
+    }
+    const auto profiled = [&profiledPhase](const word& phase)
+    {
+        return profiledPhase.empty() || profiledPhase == phase;
+    };
 
     const word patchName(args.getOrDefault<word>("patch", "originalPatch"));
     const label patchi = mesh.boundaryMesh().findPatchID(patchName);
@@ -148,7 +166,8 @@ int main(int argc, char *argv[])
     label nRuns = 0;
     const scalar seconds = benchmarkRuns::medianSeconds
     (
-        policy, moveMesh, [&]() { curvature.execute(); }, nRuns
+        policy, moveMesh, [&]() { curvature.execute(); }, nRuns,
+        profiled("functionObject")
     );
     const double peakBytes = summedBytes("VmHWM");
 
@@ -169,7 +188,8 @@ int main(int argc, char *argv[])
             points = surface.points();
         },
         [&]() { constraint.evaluate(surface, points, false); },
-        nKernelRuns
+        nKernelRuns,
+        profiled("kernel")
     );
 
     // Both on the last point set

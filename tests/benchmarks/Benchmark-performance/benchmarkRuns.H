@@ -83,13 +83,16 @@ inline void perfControl(const char* command)
 
 //- The median seconds of timed(), each run after an untimed before();
 //  nRuns is set to the number of timed runs.  In parallel every processor
-//  takes part in each run and the slowest one's time counts.
+//  takes part in each run and the slowest one's time counts.  profiled:
+//  whether perf records these runs (a program timing two things records
+//  one of them)
 inline scalar medianSeconds
 (
     const repeatPolicy& policy,
     const std::function<void()>& before,
     const std::function<void()>& timed,
-    label& nRuns
+    label& nRuns,
+    const bool profiled = true
 )
 {
     const auto once = [&]()
@@ -107,7 +110,10 @@ inline scalar medianSeconds
     };
 
     once();
-    perfControl("enable");
+    if (profiled)
+    {
+        perfControl("enable");
+    }
     std::vector<scalar> seconds;
     scalar total = 0;
     while
@@ -119,7 +125,10 @@ inline scalar medianSeconds
         seconds.push_back(once());
         total += seconds.back();
     }
-    perfControl("disable");
+    if (profiled)
+    {
+        perfControl("disable");
+    }
     nRuns = seconds.size();
     std::sort(seconds.begin(), seconds.end());
     const std::size_t n = seconds.size();

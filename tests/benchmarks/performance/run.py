@@ -16,6 +16,7 @@ that each process's peak memory is its method's:
 | vtk-mean-gauss, libigl-cot | peers.py | vtkCurvatures mean + Gauss; libigl's cotmatrix, massmatrix, gaussian_curvature |
 | cgal-jet | Benchmark-jetFitting | CGAL's jet fitting, degree 4 over 2 rings, once per point (cases up to --cgal-max-faces) |
 | functionObject, -np2 | Benchmark-functionObject | patchCurvature's execute() on the extruded case, points moved before each call, serial and mpirun -np 2 (cases up to --fo-max-faces) |
+| concurrency | Benchmark-performance | two cotangent-value processes at once, each on the whole torus: 2 cotangent-value / this is the speed-up two processes can reach on this machine, the bound of -np 2's |
 
 Checks (the run exits 1 if one fails): the driver's cotangent value equals
 surfaceCurvature's on the same mesh (its OBJ) to 1e-12 relative, per point
@@ -32,6 +33,7 @@ met, the checks, the machine).
 """
 
 import argparse
+import concurrent.futures
 import json
 import math
 import os
@@ -56,7 +58,7 @@ import torus  # noqa: E402
 METHODS = ("cotangent-value", "cotangent-gradient", "fitted-value",
            "fitted-gradient", "default-value", "default-gradient",
            "vtk-mean-gauss", "libigl-cot", "cgal-jet", "probe", "topology",
-           "functionObject", "functionObject-np2")
+           "functionObject", "functionObject-np2", "concurrency")
 
 #: The libcurvature estimators the benchmark times, by the name the
 #: estimator table (Benchmark-performance -estimators) gives them; default
@@ -301,6 +303,21 @@ class Benchmark:
             self.check(case, f"{method}: constraint value = kernel's",
                        row["relative_difference"], CHECK_RTOL)
 
+    def concurrency(self, case):
+        """Two cotangent-value processes started together: the median of
+        each, and their mean as the row's seconds."""
+        args = ["Benchmark-performance", "-method", "cotangent-value",
+                *case.driver_args(), *self.policy]
+        with concurrent.futures.ThreadPoolExecutor(2) as pool:
+            outs = list(pool.map(lambda _: run_process(args), range(2)))
+        rows = [json_line(out) for out, _ in outs]
+        each = [row["seconds"] for row in rows]
+        self.add({"case": case.name, "faces": case.faces,
+                  "method": "concurrency", "seconds": float(np.mean(each)),
+                  "seconds_each": each,
+                  "repeat": min(row["repeat"] for row in rows),
+                  "peak_rss_bytes": max(peak for _, peak in outs)})
+
     # ------------------------------------------------------------------
     # Checks
     # ------------------------------------------------------------------
@@ -359,6 +376,8 @@ class Benchmark:
             self.cgal(case)
         if wanted & {"functionObject", "functionObject-np2"}:
             self.function_object(case)
+        if "concurrency" in wanted:
+            self.concurrency(case)
         if check and "cotangent-value" in wanted:
             self.reference_checks(case)
 
@@ -595,6 +614,14 @@ def target_rows(rows, cases):
                 serial["kernel_seconds"] / parallel["kernel_seconds"],
                 TARGETS["np2 speed-up"], at_most=False,
                 note="the patchSurface kernel in the same processes")
+    for kind in kinds:
+        case = first(kind, ["cotangent-value", "concurrency"])
+        if case:
+            add("two processes at once: 2 x one alone / each's time", case,
+                2 * s(case, "cotangent-value") / s(case, "concurrency"),
+                TARGETS["np2 speed-up"], at_most=False,
+                note="the machine's bound on the np2 speed-up (two "
+                     "cotangent-value processes on this case)")
     for kind in kinds:
         for method in ("cotangent-value", "cotangent-gradient"):
             case = first(kind, [method])

@@ -116,8 +116,8 @@ public:
         //  and returns dC/dw, the adjoints contracted with the element.
         //  Written by hand through the parts (eqs. 2.11, 2.13, 2.16), the
         //  fluxes (eq. 2.35) and the shape (triangleGeometry); dual numbers
-        //  only for the scheme's shares, as functions of the ten shape
-        //  quantities, so no scheme formula is written twice.
+        //  only for the scheme's shares, as functions of the three squared
+        //  edges, so no scheme formula is written twice.
         static scalar vectorJacobianProduct
         (
             const triple<triple<scalar>>& corners,
@@ -156,15 +156,34 @@ public:
                 angle[i] = ::atan2(T, cosine[i]);
             }
 
-            // The shares with their derivatives by the shape's quantities
+            // The shares with their derivatives by the squared edges l_m^2
+            // (sqrEdge[m] lies opposite corner m), through the shape as a
+            // function of them: 16 A^2 is Heron's polynomial in the l^2, so
+            // dA/dl_m^2 = cot_m/4; cot_k = (l_i^2 + l_j^2 - l_k^2)/(4 A);
+            // theta_k = acot(cot_k).  Three derivatives, not one per
+            // quantity the scheme reads.
             shapeDualTriangle shape;
-            shape.area = shapeDual::variable(A, 0);
+            shape.area.v = A;
+            for (label m = 0; m < 3; ++m)
+            {
+                shape.areaVector[m] = S[m];
+                shape.sqrEdge[m] = shapeDual::variable(sqrEdge[m], m);
+                shape.area.d[m] = 0.25*cot[m];
+            }
             for (label k = 0; k < 3; ++k)
             {
-                shape.areaVector[k] = S[k];
-                shape.sqrEdge[k] = shapeDual::variable(sqrEdge[k], 1 + k);
-                shape.cot[k] = shapeDual::variable(cot[k], 4 + k);
-                shape.angle[k] = shapeDual::variable(angle[k], 7 + k);
+                shapeDual& cotangent = shape.cot[k];
+                cotangent.v = cot[k];
+                for (label m = 0; m < 3; ++m)
+                {
+                    cotangent.d[m] =
+                        ((m == k ? -1 : 1) - cot[k]*cot[m])/(4*A);
+                }
+                // dtheta = -sin^2(theta) dcot
+                shape.angle[k] = shapeDual::chain
+                (
+                    cotangent, angle[k], -1/(1 + sqr(cot[k]))
+                );
             }
             const shapeDualShares share(scheme.shares(shape));
 
@@ -188,24 +207,22 @@ public:
             // The parts A_i = s_i A and N_i = s_i S
             scalar gA = 0;
             vector gS(Zero);
-            scalar gQuantity[10] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+            triple<scalar> gSqrEdge, gCot, gAngle;
+            for (label k = 0; k < 3; ++k)
+            {
+                gSqrEdge[k] = 0;
+                gCot[k] = 0;
+                gAngle[k] = dCdAngle[k];
+            }
             for (label i = 0; i < 3; ++i)
             {
                 gA += dCdArea[i]*share[i].v;
                 gS += share[i].v*dCdNormal[i];
                 const scalar gShare = dCdArea[i]*A + (dCdNormal[i] & S);
-                for (label q = 0; q < 10; ++q)
+                for (label m = 0; m < 3; ++m)
                 {
-                    gQuantity[q] += gShare*share[i].d[q];
+                    gSqrEdge[m] += gShare*share[i].d[m];
                 }
-            }
-            gA += gQuantity[0];
-            triple<scalar> gSqrEdge, gCot, gAngle;
-            for (label k = 0; k < 3; ++k)
-            {
-                gSqrEdge[k] = gQuantity[1 + k];
-                gCot[k] = gQuantity[4 + k];
-                gAngle[k] = gQuantity[7 + k] + dCdAngle[k];
             }
 
             // The fluxes of eq. 2.35

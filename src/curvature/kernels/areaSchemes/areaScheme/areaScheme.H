@@ -60,10 +60,12 @@ typedef dualNumber<6> triangleDual;
 
 typedef triangleShapeOf<triangleDual> dualTriangleShape;
 
-//- A scalar with its derivatives with respect to the ten quantities of a
-//  triangle's shape the schemes read (area, the squared edges, the
-//  cotangents and the angles: shapeInputs)
-typedef dualNumber<10> shapeDual;
+//- A scalar with its derivatives with respect to a triangle's three
+//  squared edges: a scheme's shares are intrinsic, so the other quantities
+//  of the shape they read (area, cotangents, angles) are functions of the
+//  edges, and three derivatives carry all of them (the reverse sweep of
+//  the element)
+typedef dualNumber<3> shapeDual;
 
 typedef triangleShapeOf<shapeDual> shapeDualTriangle;
 
