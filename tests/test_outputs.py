@@ -13,6 +13,8 @@ Checked here:
 - empty selections are errors naming the entry;
 - a ``fields`` selection writes exactly those quantities, vectors
   included, and the same table selects the csv columns of surfaceCurvature;
+- the face values are the means of the face's usable points' values,
+  each field its own (H, K, k1, k2 and the total curvature);
 - the flags mean something: an exact sphere has no umbilicClamped point,
   a 12-point icosahedron has 12, and serial and parallel count the same;
 - the build of the project's own code has no warning.
@@ -385,3 +387,51 @@ def test_documented_forms_are_tested():
     untested = [form for form in shown
                 if form not in tested and form != REGEX_FORM]
     assert not untested, untested
+
+
+#: Flags that keep a point's values out of its faces' with
+#: -excludeBoundary (curvatureFlags: alwaysExcluded | boundary)
+UNUSABLE_FLAGS = 1 | 2 | 4 | 8 | 16 | 32 | 4096
+
+
+@pytest.mark.parametrize("estimator", ["blended", "cotangent"])
+def test_face_values_are_the_means_of_usable_points(
+        surface_curvature, tmp_path, estimator):
+    """surfaceCurvature -excludeBoundary -vtk of an open saddle of quads
+    (its 36 boundary points unusable): each face's H, K, k1, k2 and total curvature is the
+    mean of the point values of its usable points (zero where there is
+    none), to the .vtp's 17 digits (1e-12 relative to the field's largest
+    value).  The four nodal fields' face values are made together in one
+    pass over the faces: a field given another's values, or a point's
+    usability ignored, fails here (H and K, k1 and k2 differ on a saddle;
+    a face on the rim has unusable points)."""
+    vtk = pytest.importorskip("vtk")
+    from vtk.util.numpy_support import vtk_to_numpy
+    path = tmp_path / "saddle.obj"
+    surfaces.saddle(10, triangulate=False).write_obj(str(path),
+                                                     precision=17)
+    vtp = tmp_path / "saddle.vtp"
+    code, out, _ = surface_curvature(path, "-estimator", estimator,
+                                     "-excludeBoundary", "-vtk", vtp)
+    assert code == 0, out
+    reader = vtk.vtkXMLPolyDataReader()
+    reader.SetFileName(str(vtp))
+    reader.Update()
+    data = reader.GetOutput()
+    faces = [[data.GetCell(i).GetPointId(j)
+              for j in range(data.GetCell(i).GetNumberOfPoints())]
+             for i in range(data.GetNumberOfCells())]
+    flags = vtk_to_numpy(data.GetPointData().GetArray("flags")).astype(int)
+    usable = (flags & UNUSABLE_FLAGS) == 0
+    assert 0 < usable.sum() < len(usable)
+    rim = [f for f in faces if not all(usable[f])]
+    assert rim and any(usable[f].any() for f in rim)
+    for name in ("H", "K", "k1", "k2", "totalCurvature"):
+        point = vtk_to_numpy(data.GetPointData().GetArray(name))
+        face = vtk_to_numpy(data.GetCellData().GetArray(name))
+        expected = np.array([point[f][usable[f]].mean()
+                             if usable[f].any() else 0.0 for f in faces])
+        scale = np.abs(expected).max()
+        assert scale > 0, name
+        np.testing.assert_allclose(face, expected, rtol=0,
+                                   atol=1e-12 * scale, err_msg=name)

@@ -84,6 +84,7 @@ Foam::curvatureConstraint::curvatureConstraint
     excludeFeatures_(curvatureEntries::getSwitch(dict, "excludeFeatures", false)),
     surface_(nullptr),
     totalArea_(0),
+    nodalFaceValuesCurrent_(false),
     value_(0),
     maximum_(0),
     firstNonManifold_(point::max)
@@ -604,6 +605,7 @@ void Foam::curvatureConstraint::evaluate
     }
 
     surface_ = &surface;
+    nodalFaceValuesCurrent_ = false;
     surface.synchroniser().resetCounts();
 
     geometry_.update(topology.faces(), points);
@@ -691,6 +693,32 @@ Foam::tmp<Foam::scalarField> Foam::curvatureConstraint::faceValues
     (
         surface_->faces(), pointValues, inclusion_.pointUsable()
     );
+}
+
+
+const Foam::scalarField& Foam::curvatureConstraint::nodalFaceValues
+(
+    const nodalField field
+) const
+{
+    if (!nodalFaceValuesCurrent_)
+    {
+        curvatureKernels::pointToFace<4>
+        (
+            surface_->faces(),
+            {
+                &pointFields_.H, &pointFields_.K,
+                &pointFields_.k1, &pointFields_.k2
+            },
+            inclusion_.pointUsable(),
+            {
+                &nodalFaceValues_[0], &nodalFaceValues_[1],
+                &nodalFaceValues_[2], &nodalFaceValues_[3]
+            }
+        );
+        nodalFaceValuesCurrent_ = true;
+    }
+    return nodalFaceValues_[label(field)];
 }
 
 

@@ -88,27 +88,39 @@ const Foam::UList<Foam::curvatureQuantity>& Foam::curvatureQuantity::table()
         {
             "H", "H", face, perLength, true, false,
             "mean curvature, mean of the face's included points",
-            [](const C& c) { return c.faceValues(c.pointFields().H); },
+            [](const C& c)
+            {
+                return view(c.nodalFaceValues(C::nodalField::H));
+            },
             nullptr,
             false, nullptr
         },
         {
             "K", "K", face, perArea, true, false, "Gauss curvature",
-            [](const C& c) { return c.faceValues(c.pointFields().K); },
+            [](const C& c)
+            {
+                return view(c.nodalFaceValues(C::nodalField::K));
+            },
             nullptr,
             false, nullptr
         },
         {
             "k1", "k1", face, perLength, true, false,
             "larger principal curvature",
-            [](const C& c) { return c.faceValues(c.pointFields().k1); },
+            [](const C& c)
+            {
+                return view(c.nodalFaceValues(C::nodalField::k1));
+            },
             nullptr,
             false, nullptr
         },
         {
             "k2", "k2", face, perLength, true, false,
             "smaller principal curvature",
-            [](const C& c) { return c.faceValues(c.pointFields().k2); },
+            [](const C& c)
+            {
+                return view(c.nodalFaceValues(C::nodalField::k2));
+            },
             nullptr,
             false, nullptr
         },

@@ -35,6 +35,62 @@ void Foam::curvatureKernels::includedFaces
 }
 
 
+template<int N>
+void Foam::curvatureKernels::pointToFace
+(
+    const UList<face>& faces,
+    const FixedList<const scalarUList*, N>& pointValues,
+    const boolUList& pointUsable,
+    const FixedList<scalarField*, N>& faceValues
+)
+{
+    for (scalarField* values : faceValues)
+    {
+        values->setSize(faces.size());
+    }
+    forAll(faces, facei)
+    {
+        scalar sum[N];
+        for (int i = 0; i < N; ++i)
+        {
+            sum[i] = 0;
+        }
+        label n = 0;
+        for (const label pointi : faces[facei])
+        {
+            if (pointUsable[pointi])
+            {
+                for (int i = 0; i < N; ++i)
+                {
+                    sum[i] += (*pointValues[i])[pointi];
+                }
+                ++n;
+            }
+        }
+        for (int i = 0; i < N; ++i)
+        {
+            (*faceValues[i])[facei] = n ? sum[i]/n : scalar(0);
+        }
+    }
+}
+
+
+template void Foam::curvatureKernels::pointToFace<1>
+(
+    const UList<face>&,
+    const FixedList<const scalarUList*, 1>&,
+    const boolUList&,
+    const FixedList<scalarField*, 1>&
+);
+template void Foam::curvatureKernels::pointToFace<4>
+(
+    const UList<face>&,
+    const FixedList<const scalarUList*, 4>&,
+    const boolUList&,
+    const FixedList<scalarField*, 4>&
+);
+
+
 Foam::tmp<Foam::scalarField> Foam::curvatureKernels::pointToFace
 (
     const UList<face>& faces,
@@ -42,26 +98,11 @@ Foam::tmp<Foam::scalarField> Foam::curvatureKernels::pointToFace
     const boolUList& pointUsable
 )
 {
-    auto tfaceValues = tmp<scalarField>::New(faces.size(), Zero);
-    scalarField& faceValues = tfaceValues.ref();
-
-    forAll(faces, facei)
-    {
-        scalar sum = 0;
-        label n = 0;
-        for (const label pointi : faces[facei])
-        {
-            if (pointUsable[pointi])
-            {
-                sum += pointValues[pointi];
-                ++n;
-            }
-        }
-        if (n)
-        {
-            faceValues[facei] = sum/n;
-        }
-    }
+    auto tfaceValues = tmp<scalarField>::New();
+    pointToFace<1>
+    (
+        faces, {&pointValues}, pointUsable, {&tfaceValues.ref()}
+    );
     return tfaceValues;
 }
 

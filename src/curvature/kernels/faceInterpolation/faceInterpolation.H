@@ -30,6 +30,7 @@ SourceFiles
 #define curvatureKernels_faceInterpolation_H
 
 #include "faceList.H"
+#include "FixedList.H"
 #include "scalarField.H"
 #include "boolList.H"
 #include "pointSynchroniser.H"
@@ -59,6 +60,18 @@ tmp<scalarField> pointToFace
     const UList<face>& faces,
     const scalarUList& pointValues,
     const boolUList& pointUsable
+);
+
+//- The same of N nodal fields in one pass over the faces (each face's
+//  points and their usability read once): faceValues[i] is resized to the
+//  faces and set from pointValues[i].  Instantiated for N = 1 and 4.
+template<int N>
+void pointToFace
+(
+    const UList<face>& faces,
+    const FixedList<const scalarUList*, N>& pointValues,
+    const boolUList& pointUsable,
+    const FixedList<scalarField*, N>& faceValues
 );
 
 //- Eq. 6.1, totalArea being sum(S_f) over the whole surface
