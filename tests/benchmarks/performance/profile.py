@@ -373,7 +373,9 @@ def main(argv=None):
                      f"(this run's medians: execute() "
                      f"{1000 * row['seconds']:.0f} ms, evaluate() "
                      f"{1000 * row['kernel_seconds']:.0f} ms), largest "
-                     "differences first")
+                     "differences first; the samples include the untimed "
+                     "fvMesh::movePoints before each run (the face::sweptVol, "
+                     "face::centre and primitiveMesh rows)")
         parts.append(text)
     if args.memory:
         text, faces, per_face = memory_profile(args.kind, args.memory_faces,
