@@ -34,6 +34,9 @@ NEW_SCHEMES = ("consistentGAC",)
 CSV_COLUMNS = ("x", "y", "z", "H", "K", "k1", "k2", "totalCurvature")
 
 #: Seconds one run of the utility may take before the test fails.
+#: curvatureFlags obtuse and stretched: what the mesh is like at a point,
+#: not how its value was made (tests/test_face_shapes.py)
+FACE_SHAPE_FLAGS = (1 << 14) | (1 << 15)
 TIMEOUT = 120
 
 

@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 
 import surfaces
-from conftest import MESH_DIR, flagged_counts
+from conftest import FACE_SHAPE_FLAGS, MESH_DIR, flagged_counts
 from foamcase import (
     PARALLEL_RTOL, dat_file, decompose, extruded_case, mpirun, read_dat,
     read_points, rel_diff, run,
@@ -37,12 +37,13 @@ def rmse(a, b):
 
 
 def errors(surface_curvature, path, exact_of, options):
-    """RMSE of H and of the total curvature over the unflagged points."""
+    """RMSE of H and of the total curvature over the points without a flag
+    (but the face shapes', which say what the mesh is like there)."""
     code, out, csv = surface_curvature(path, *options)
     assert code == 0, out
     points = np.column_stack([csv["x"], csv["y"], csv["z"]])
     exact = exact_of(points)
-    kept = csv["flags"] == 0
+    kept = (csv["flags"].astype(int) & ~FACE_SHAPE_FLAGS) == 0
     assert kept.sum() > 0.7 * len(kept)
     return (rmse(csv["H"][kept], exact["H"][kept]),
             rmse(csv["totalCurvature"][kept], exact["total"][kept]), out)

@@ -371,6 +371,9 @@ public:
 
         const nodalCurvature& pointFields() const { return pointFields_; }
 
+        //- The surface of the last evaluate()
+        const curvatureSurface& surface() const { return *surface_; }
+
         //- What enters the constraint, and the counts
         const curvatureInclusion& inclusion() const { return inclusion_; }
 

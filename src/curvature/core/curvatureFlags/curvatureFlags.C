@@ -26,7 +26,9 @@ const Foam::wordList& Foam::curvatureFlags::names()
         "axisymmetric",
         "feature",
         "misoriented",
-        "hangingNode"
+        "hangingNode",
+        "obtuse",
+        "stretched"
     });
     return flagNames;
 }

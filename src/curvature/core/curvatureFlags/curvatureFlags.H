@@ -32,6 +32,8 @@ Description
         feature         | on a sharp edge (featureAngle)         | option (excludeFeatures)
         misoriented     | on an edge its two faces run along in the same direction (a flipped face) | yes
         hangingNode     | a collinear hanging node (T-junction): interpolated along its chord | from points
+        obtuse          | a face of it has a corner wider than 100 degrees | no
+        stretched       | a face of it has edges of lengths in a ratio above 4 | no
     \endtable
 
     symmetry, section2D and axisymmetric say how a point on the edge of a
@@ -44,7 +46,12 @@ Description
     (hangingNodes): no estimator sees it, its values are interpolated
     along its chord, and it enters its faces' values but not the point
     aggregates and statistics (it has no area of its own: counting it
-    would count its chord's points twice).
+    would count its chord's points twice).  obtuse and stretched are the
+    face shapes behind the cotangent estimator's outliers (section 5.3 of
+    the thesis; curvatureKernels::countFaceShapes), judged on the faces the
+    estimators see (the conforming ones) at every evaluation, over every
+    processor's faces of the point: they say why a value may be less
+    reliable, and change nothing.
 
     "Excluded" means the point does not enter the constraint value (and its
     curvature is set to zero where it cannot be computed); boundary points
@@ -85,11 +92,13 @@ enum flag : label
     axisymmetric    = 1 << 10,
     feature         = 1 << 11,
     misoriented     = 1 << 12,
-    hangingNode     = 1 << 13
+    hangingNode     = 1 << 13,
+    obtuse          = 1 << 14,
+    stretched       = 1 << 15
 };
 
 //- Number of distinct flags
-constexpr label nFlags = 14;
+constexpr label nFlags = 16;
 
 //- Points with these flags never enter the constraint value
 constexpr label alwaysExcluded =

@@ -7,6 +7,7 @@ License
 
 #include "curvatureEstimator.H"
 #include "sectionCurvature.H"
+#include "faceShape.H"
 #include "principalCurvatures.H"
 #include "curvatureFlags.H"
 #include "unitVector.H"
@@ -215,19 +216,36 @@ void Foam::curvatureEstimator::estimate
     // processors and mirrors in one exchange
     fieldBundle sums;
     accumulate(surface, geometry, points, sums);
-    accumulateSection
-    (
-        completion.sectionEdges(), points,
-        sectionLaplacian_, sectionLength_, sectionTangent_
-    );
     resetList(featureCount_, nPoints);
     forAll(features, pointi)
     {
         featureCount_[pointi] = features[pointi];
     }
+    resetList(obtuseFaces_, nPoints);
+    resetList(stretchedFaces_, nPoints);
+    countFaceShapes
+    (
+        surface.topology().conformingFaces(), geometry.shapes(),
+        obtuseFaces_, stretchedFaces_
+    );
     sums.add(area_).add(normalSum_).add(degenerate_)
-        .add(sectionLaplacian_).add(sectionLength_).add(sectionTangent_)
-        .add(featureCount_);
+        .add(featureCount_).add(obtuseFaces_).add(stretchedFaces_);
+    if (completion.hasSections())
+    {
+        accumulateSection
+        (
+            completion.sectionEdges(), points,
+            sectionLaplacian_, sectionLength_, sectionTangent_
+        );
+        sums.add(sectionLaplacian_).add(sectionLength_).add(sectionTangent_);
+    }
+    else
+    {
+        // A 3D wall (the common case): no point is a section point
+        sectionLaplacian_.clear();
+        sectionLength_.clear();
+        sectionTangent_.clear();
+    }
     surface.completeRingSums(sums);
 
     // A mirror doubles the count of invalid elements: still > 0
@@ -246,6 +264,14 @@ void Foam::curvatureEstimator::estimate
         if (featureCount_[pointi] > 0)
         {
             flags[pointi] |= curvatureFlags::feature;
+        }
+        if (obtuseFaces_[pointi] > 0)
+        {
+            flags[pointi] |= curvatureFlags::obtuse;
+        }
+        if (stretchedFaces_[pointi] > 0)
+        {
+            flags[pointi] |= curvatureFlags::stretched;
         }
         // A hanging node is no sample: the constraint interpolates it
         if
@@ -398,11 +424,12 @@ void Foam::curvatureEstimator::gradient
     );
 
     vectorField dCdNormalSum(nPoints, Zero);
-    vectorField dCdSectionLaplacian(nPoints, Zero);
-    scalarField dCdSectionLength(nPoints, Zero);
-    vectorField dCdSectionTangent(nPoints, Zero);
+    const label nSectionPoints = completion.hasSections() ? nPoints : 0;
+    vectorField dCdSectionLaplacian(nSectionPoints, Zero);
+    scalarField dCdSectionLength(nSectionPoints, Zero);
+    vectorField dCdSectionTangent(nSectionPoints, Zero);
     // The dependence on a point's own position, counted by one copy
-    vectorField dCdOwnPosition(nPoints, Zero);
+    vectorField dCdOwnPosition(nSectionPoints, Zero);
     forAll(estimated_, pointi)
     {
         if (wanted[pointi])
@@ -431,8 +458,12 @@ void Foam::curvatureEstimator::gradient
 
     // The mirror images of the rings: every local part of a sum entered
     // it also mirrored (the copies' parts entered it once: no sum here)
-    dCdSums.add(dCdAreaTotal).add(dCdNormalSum)
-        .add(dCdSectionLaplacian).add(dCdSectionLength).add(dCdSectionTangent);
+    dCdSums.add(dCdAreaTotal).add(dCdNormalSum);
+    if (completion.hasSections())
+    {
+        dCdSums.add(dCdSectionLaplacian).add(dCdSectionLength)
+            .add(dCdSectionTangent);
+    }
     for (scalarField& values : dCdSums.scalars)
     {
         completion.mirror(values);
@@ -449,12 +480,15 @@ void Foam::curvatureEstimator::gradient
     );
 
     // The section edges' sums, and the points' own positions
-    curvatureKernels::accumulateSectionAdjoint
-    (
-        completion.sectionEdges(), points,
-        dCdSectionLaplacian, dCdSectionLength, dCdSectionTangent, dCdx
-    );
-    dCdx += dCdOwnPosition;
+    if (completion.hasSections())
+    {
+        curvatureKernels::accumulateSectionAdjoint
+        (
+            completion.sectionEdges(), points,
+            dCdSectionLaplacian, dCdSectionLength, dCdSectionTangent, dCdx
+        );
+        dCdx += dCdOwnPosition;
+    }
 
     // This processor's elements gave its part; the copies add up
     surface.synchroniser().sumCopies(dCdx);

@@ -24,7 +24,7 @@ Description
     provides the four steps in the middle:
     \table
         Step                     | Who     | What
-        flags                    | base    | topology, patch-edge kinds, non-finite points
+        flags                    | base    | topology, patch-edge kinds, non-finite points, face shapes (obtuse, stretched)
         accumulate()             | derived | this processor's part of the ring sums: A_M, N_M (base fields area_, normalSum_), the number of invalid elements at each point (degenerate_), and its own sums (in the bundle it returns)
         completion               | base    | every ring sum of the point over processors and mirrors, and whether a copy lies on a feature, in one exchange (curvatureSurface::completeRingSums)
         orientation, checks      | base    | n_M = s N_M/|N_M|; A_M <= 0 or N_M = 0 is nonPositiveArea, an invalid element degenerate
@@ -137,6 +137,12 @@ private:
 
         //- +1 if n_M = N_M/|N_M| points out of the fluid, -1 if into it
         scalar orientation_;
+
+        //- Number of the point's faces with an obtuse corner, and of its
+        //  stretched faces (curvatureKernels::countFaceShapes), completed
+        //  with the ring sums
+        scalarField obtuseFaces_;
+        scalarField stretchedFaces_;
 
         //- Sums over the section edges (curvatureKernels::accumulateSection)
         vectorField sectionLaplacian_;

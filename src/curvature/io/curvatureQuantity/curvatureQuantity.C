@@ -220,6 +220,16 @@ const Foam::UList<Foam::curvatureQuantity>& Foam::curvatureQuantity::table()
             false, nullptr
         },
         {
+            "pointValence", "valence", point, dimless, false, false,
+            "number of neighbours (all processors; lowValence <= 3)",
+            [](const C& c)
+            {
+                return asScalars(c.surface().topology().valence());
+            },
+            nullptr,
+            false, nullptr
+        },
+        {
             "pointFittedShare", "fittedShare", point, dimless, false, false,
             "share of a jet fit in the value: 0 cotangent, 1 fitted, w blended",
             [](const C& c) { return view(diagnosticsOf(c).fittedShare); },

@@ -35,6 +35,7 @@ Description
         pointIncluded            | point | scalar | no  | 1 where the point enters the constraint
         pointArea                | point | scalar | no  | finite-volume area A_M [m^2]
         pointNormal              | point | vector | no  | unit node normal, out of the fluid
+        pointValence             | point | scalar | no  | number of neighbours, over all processors (lowValence: 3 or fewer)
         pointFittedShare         | point | scalar | no  | share of a jet fit in the value: 0 cotangent, 1 fitted, w blended
         pointFitDegree           | point | scalar | no  | the fit's degree (weighted mean under degree auto; 0 without a fit)
         pointFitRings            | point | scalar | no  | the fit's largest ring (weighted mean under degree auto)

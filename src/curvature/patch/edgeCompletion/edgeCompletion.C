@@ -104,6 +104,7 @@ void Foam::edgeCompletion::findAxis(const polyBoundaryMesh& pbm)
 
 Foam::edgeCompletion::edgeCompletion()
 :
+    hasSections_(false),
     hasAxis_(false),
     axis_(Zero),
     axisPoint_(Zero)
@@ -126,10 +127,16 @@ Foam::edgeCompletion::edgeCompletion
     mirrorNormals_(mirrorNormals),
     planes_(planes),
     rotations_(rotations),
+    hasSections_(false),
     hasAxis_(mag(axis) > 0),
     axis_(hasAxis_ ? axis/mag(axis) : axis),
     axisPoint_(axisPoint)
-{}
+{
+    for (const label kind : kinds_)
+    {
+        hasSections_ = hasSections_ || (kind & curvatureFlags::section);
+    }
+}
 
 
 Foam::edgeCompletion::edgeCompletion
@@ -171,6 +178,7 @@ Foam::edgeCompletion::edgeCompletion
             normals[patchi] = planeNormal(pp);
         }
         any = any || roles[patchi];
+        hasSections_ = hasSections_ || (roles[patchi] & curvatureFlags::section);
     }
     if (!any)
     {

@@ -107,6 +107,11 @@ class edgeCompletion
         //- Surface edges that are not open (mirror and section edges)
         labelList closedEdges_;
 
+        //- Whether any processor's surface may have section edges (the
+        //  mesh has an empty or a wedge patch that completes it): the
+        //  same on every processor, so that a bundle's fields are
+        bool hasSections_;
+
         //- The axis of the wedge patches: direction and a point
         bool hasAxis_;
         vector axis_;
@@ -172,6 +177,10 @@ public:
         const labelList& mirrorPoints() const { return mirrorPoints_; }
         const vectorField& mirrorNormals() const { return mirrorNormals_; }
         const edgeList& sectionEdges() const { return sectionEdges_; }
+
+        //- False where no processor has a section edge: the section sums
+        //  are then neither made nor exchanged
+        bool hasSections() const { return hasSections_; }
         const labelList& closedEdges() const { return closedEdges_; }
 
         //- Complete point sums by the mirror images of the rings

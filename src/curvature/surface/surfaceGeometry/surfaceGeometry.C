@@ -6,6 +6,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "surfaceGeometry.H"
+#include "faceShape.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -29,11 +30,14 @@ void Foam::surfaceGeometry::update
 {
     areaVectors_.setSize(faces.size());
     areas_.setSize(faces.size());
+    shapes_.setSize(faces.size());
     forAll(faces, facei)
     {
         areaVectors_[facei] = faces[facei].areaNormal(points);
         const scalar area = mag(areaVectors_[facei]);
         areas_[facei] = std::isfinite(area) ? area : 0;
+        // Here, while the face's points are in cache
+        shapes_[facei] = curvatureKernels::faceShape(faces[facei], points);
     }
 }
 

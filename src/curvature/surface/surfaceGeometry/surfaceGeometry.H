@@ -22,6 +22,7 @@ Description
                | triangulation, equal to 1/2 sum_k x_k x x_k+1)
         |S_f|  | face area, zero where it is not finite
         n_f    | S_f/|S_f| (unitVector), zero for a zero-area face
+        shape  | obtuse and stretched bits (curvatureKernels::faceShape)
     \endvartable
     Unit normals are not stored: they are one division from S_f.
 
@@ -62,6 +63,10 @@ class surfaceGeometry
         //- |S_f| of each face, zero where not finite
         scalarField areas_;
 
+        //- Obtuse and stretched bits of each face
+        //  (curvatureKernels::faceShape)
+        List<unsigned char> shapes_;
+
 
 public:
 
@@ -85,6 +90,9 @@ public:
         const vectorField& areaVectors() const { return areaVectors_; }
 
         const scalarField& areas() const { return areas_; }
+
+        //- The faces' obtuse and stretched bits
+        const UList<unsigned char>& shapes() const { return shapes_; }
 
         //- n_f, zero for a zero-area face
         vector unitNormal(const label facei) const

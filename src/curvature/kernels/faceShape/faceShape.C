@@ -1,0 +1,92 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+    This file is part of libcurvature, which links to OpenFOAM.  It is free
+    software: you can redistribute it and/or modify it under the terms of the
+    GNU General Public License as published by the Free Software Foundation,
+    either version 3 of the License, or (at your option) any later version.
+
+\*---------------------------------------------------------------------------*/
+
+#include "faceShape.H"
+#include "mathematicalConstants.H"
+
+// * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
+
+unsigned char Foam::curvatureKernels::faceShape
+(
+    const face& f,
+    const pointField& points
+)
+{
+    static const scalar cosObtuse =
+        std::cos(obtuseAngle*constant::mathematical::pi/180);
+    static const scalar sqrCosObtuse = cosObtuse*cosObtuse;
+    constexpr scalar sqrStretched = stretchedRatio*stretchedRatio;
+
+    const label n = f.size();
+    bool obtuse = false;
+    scalar shortest = GREAT;
+    scalar longest = 0;
+
+    // The edge into each corner, then the edge out of it
+    vector in = points[f[0]] - points[f[n - 1]];
+    scalar sqrIn = magSqr(in);
+    for (label k = 0; k < n; ++k)
+    {
+        const label next = k + 1 == n ? 0 : k + 1;
+        const vector out = points[f[next]] - points[f[k]];
+        const scalar sqrOut = magSqr(out);
+
+        // A non-finite point has no shape (it is flagged nonFinite); no
+        // comparison with a NaN, which traps under FOAM_SIGFPE
+        if (!std::isfinite(sqrIn) || !std::isfinite(sqrOut))
+        {
+            return 0;
+        }
+        shortest = min(shortest, sqrOut);
+        longest = max(longest, sqrOut);
+
+        // The corner between -in and out
+        const scalar dot = -(in & out);
+        obtuse = obtuse || (dot < 0 && dot*dot > sqrCosObtuse*sqrIn*sqrOut);
+
+        in = out;
+        sqrIn = sqrOut;
+    }
+
+    // A zero edge is the degenerate flag's, not a shape
+    const bool stretched = shortest > 0 && longest > sqrStretched*shortest;
+    return (obtuse ? obtuseFace : 0) | (stretched ? stretchedFace : 0);
+}
+
+
+void Foam::curvatureKernels::countFaceShapes
+(
+    const UList<face>& faces,
+    const UList<unsigned char>& shapes,
+    scalarField& obtuseFaces,
+    scalarField& stretchedFaces
+)
+{
+    forAll(faces, facei)
+    {
+        const unsigned char shape = shapes[facei];
+        if (shape)
+        {
+            const bool obtuse = shape & obtuseFace;
+            const bool stretched = shape & stretchedFace;
+            for (const label pointi : faces[facei])
+            {
+                obtuseFaces[pointi] += obtuse;
+                stretchedFaces[pointi] += stretched;
+            }
+        }
+    }
+}
+
+
+// ************************************************************************* //

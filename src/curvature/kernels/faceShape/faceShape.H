@@ -1,0 +1,89 @@
+/*---------------------------------------------------------------------------*\
+    libcurvature: curvature of wall patches for OpenFOAM
+-------------------------------------------------------------------------------
+License
+    SPDX-License-Identifier: GPL-3.0-or-later
+
+    This file is part of libcurvature, which links to OpenFOAM.  It is free
+    software: you can redistribute it and/or modify it under the terms of the
+    GNU General Public License as published by the Free Software Foundation,
+    either version 3 of the License, or (at your option) any later version.
+
+Namespace
+    Foam::curvatureKernels
+
+Description
+    The two face shapes that section 5.3 of the thesis finds behind the
+    cotangent estimator's outliers, for the flags obtuse and stretched
+    (curvatureFlags), which say why a point's value is less reliable:
+    - obtuse: a corner of the face wider than obtuseAngle (100 degrees).
+      The mixed-area schemes (correctedVoronoi, GAC, SGAC) are then in
+      their obtuse branch well past SGAC's band, and their parts depart
+      from Voronoi's (the literal GAC parts sum to 1.26 A at 120 degrees).
+      On the benchmark's meshes (tests/benchmarks/accuracy) 0.4-3 % of the
+      gmsh triangles, 22 % of the saddle's and none of the structured
+      tori's at level 2, whose trapezoids' corners are 90-92.5 degrees.
+    - stretched: its longest edge over its shortest above stretchedRatio
+      (4): "one of the triangle's dimensions significantly larger or
+      smaller than the other two".  The benchmark's stretched torus has
+      ratios 8-12, its structured tori 2.0-3.2, the gmsh meshes below 1.7.
+    Both are tested without a square root or a cosine: a corner between
+    edges u and v (from the corner) is wider than the angle a where
+    u.v < 0 and (u.v)^2 > cos^2(a) |u|^2 |v|^2 (a > 90 degrees).
+
+SourceFiles
+    faceShape.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef curvatureKernels_faceShape_H
+#define curvatureKernels_faceShape_H
+
+#include "faceList.H"
+#include "pointField.H"
+#include "scalarField.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace curvatureKernels
+{
+
+//- A face corner wider than this [deg] is obtuse
+constexpr scalar obtuseAngle = 100;
+
+//- A face whose longest edge exceeds its shortest by this ratio is
+//  stretched
+constexpr scalar stretchedRatio = 4;
+
+//- The bits of faceShape()
+enum faceShapeBit : unsigned char
+{
+    obtuseFace = 1,
+    stretchedFace = 2
+};
+
+//- The shape of a face: obtuseFace and stretchedFace bits (none where a
+//  point is not finite, or an edge has zero length for stretchedFace)
+unsigned char faceShape(const face& f, const pointField& points);
+
+//- Per point, this processor's number of its faces with an obtuse corner
+//  and of its stretched faces from the faces' shapes (surfaceGeometry::
+//  shapes), added to the counts (sized to the points)
+void countFaceShapes
+(
+    const UList<face>& faces,
+    const UList<unsigned char>& shapes,
+    scalarField& obtuseFaces,
+    scalarField& stretchedFaces
+);
+
+} // End namespace curvatureKernels
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
