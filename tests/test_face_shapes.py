@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The mesh-quality diagnostics of issue 12 ("Also"): the point flags
-obtuse and stretched (curvatureKernels::countFaceShapes) and the quantity
+obtuse and stretched (faceShape::countAtPoints) and the quantity
 pointValence.
 
 A point is obtuse where a corner of one of its faces is wider than 100

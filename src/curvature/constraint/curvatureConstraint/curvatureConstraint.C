@@ -261,7 +261,7 @@ void Foam::curvatureConstraint::estimateBoundary
     const faceList& faces = surface.topology().conformingFaces();
     const pointSynchroniser& synchroniser = surface.synchroniser();
     const boolList& counted = synchroniser.counted();
-    nodalCurvature& fields = pointFields_;
+    nodalCurvature& fields = estimator_->resultToMerge();
 
     // The estimate at the targets of a pass, into the merged fields
     const auto merge = [this, &fields](const boundaryEstimate::pass p)
@@ -298,16 +298,29 @@ void Foam::curvatureConstraint::estimateBoundary
         }
     }
     fieldBundle sums;
-    boundary_.accumulate
-    (
-        boundaryEstimate::fromInterior, faces, fields.flags, fields.H,
-        fields.K, sums
-    );
+    const bool anyBoundary = surface.hasBoundary();
+    if (anyBoundary)
+    {
+        boundary_.accumulate
+        (
+            boundaryEstimate::fromInterior, faces, fields.flags, fields.H,
+            fields.K, sums
+        );
+    }
+    else
+    {
+        // A closed wall (the common case): no target on any processor
+        boundary_.clear();
+    }
     synchroniser.sumCopies(sums.add(countedFlags));
     forAll(countedFlags, pointi)
     {
         // Integers below 2^53: exact
         fields.flags[pointi] = label(countedFlags[pointi]);
+    }
+    if (!anyBoundary)
+    {
+        return;
     }
     boundary_.finish(boundaryEstimate::fromInterior);
     merge(boundaryEstimate::fromInterior);
@@ -344,7 +357,7 @@ void Foam::curvatureConstraint::aggregate(const curvatureSurface& surface)
     inclusion_ = curvatureInclusion
     (
         faces,
-        pointFields_.flags,
+        pointFields().flags,
         synchroniser.counted(),
         excluded,
         surface.faceGroupStarts()
@@ -354,7 +367,7 @@ void Foam::curvatureConstraint::aggregate(const curvatureSurface& surface)
     // The statistics' local parts
     const FixedList<const scalarField*, 5> quantities
     (
-        statisticsFields(pointFields_)
+        statisticsFields(pointFields())
     );
     FixedList<scalar, 5> localMin(GREAT);
     FixedList<scalar, 5> localMax(-GREAT);
@@ -386,7 +399,7 @@ void Foam::curvatureConstraint::aggregate(const curvatureSurface& surface)
     inclusion_.setCounts(sums);
     totalArea_ = sums[areaSlot];
 
-    faceTotalCurvature_ = faceValues(pointFields_.totalCurvature);
+    faceTotalCurvature_ = faceValues(pointFields().totalCurvature);
     normalisedTotalCurvature_ = areaNormalise
     (
         faceTotalCurvature_, geometry_.areas(), totalArea_
@@ -399,7 +412,7 @@ void Foam::curvatureConstraint::aggregate(const curvatureSurface& surface)
     };
     const curvatureAggregate::samples pointSamples
     {
-        pointFields_.totalCurvature, pointFields_.area, pointIncluded, 0
+        pointFields().totalCurvature, pointFields().area, pointIncluded, 0
     };
 
     // Maxima: the aggregate's, the largest value it stands for, the
@@ -458,7 +471,7 @@ void Foam::curvatureConstraint::computeGradient
 
     const faceList& faces = surface.faces();
     const pointSynchroniser& synchroniser = surface.synchroniser();
-    const labelList& flags = pointFields_.flags;
+    const labelList& flags = pointFields().flags;
     const boolList& usable = inclusion_.pointUsable();
 
     // The aggregate back to the nodal total curvature, the face areas and
@@ -471,7 +484,7 @@ void Foam::curvatureConstraint::computeGradient
             totalArea_
         },
         {
-            pointFields_.totalCurvature, pointFields_.area,
+            pointFields().totalCurvature, pointFields().area,
             inclusion_.pointIncluded(), 0
         },
         aggregateMaxima_,
@@ -491,12 +504,12 @@ void Foam::curvatureConstraint::computeGradient
     {
         totalCurvatureAdjoint
         (
-            pointFields_.H[pointi],
-            pointFields_.K[pointi],
+            pointFields().H[pointi],
+            pointFields().K[pointi],
             dCdTotal[pointi],
             dCdH[pointi],
             dCdK[pointi],
-            pointFields_.area[pointi],
+            pointFields().area[pointi],
             // A section point's k1, k2 are its own (4 H^2 - 2 K holds)
             !hasSectionPrincipals(flags[pointi])
         );
@@ -507,16 +520,20 @@ void Foam::curvatureConstraint::computeGradient
     vectorField localPart(surface.nPoints(), Zero);
     interpolateHangingNodesAdjoint
     (
-        surface.topology().hanging(), points, pointFields_, dCdH, dCdK,
+        surface.topology().hanging(), points, pointFields(), dCdH, dCdK,
         localPart
     );
 
     // The boundary estimate's targets take their values from others: what
     // is left at the estimator's values
-    boundary_.adjoint
-    (
-        surface.topology().conformingFaces(), flags, synchroniser, dCdH, dCdK
-    );
+    if (surface.hasBoundary())
+    {
+        boundary_.adjoint
+        (
+            surface.topology().conformingFaces(), flags, synchroniser,
+            dCdH, dCdK
+        );
+    }
 
     estimator_->gradient
     (
@@ -623,11 +640,10 @@ void Foam::curvatureConstraint::evaluate
         surface, estimatorGeometry(), points, normalsIntoFluid,
         featurePoints_
     );
-    pointFields_ = estimator_->result();
     estimateBoundary(surface);
     curvatureKernels::interpolateHangingNodes
     (
-        topology.hanging(), points, pointFields_
+        topology.hanging(), points, estimator_->resultToMerge()
     );
     aggregate(surface);
     findFirstNonManifold(surface, points);
@@ -673,7 +689,7 @@ void Foam::curvatureConstraint::findFirstNonManifold
         if
         (
             counted[pointi]
-         && (pointFields_.flags[pointi] & curvatureFlags::nonManifold)
+         && (pointFields().flags[pointi] & curvatureFlags::nonManifold)
         )
         {
             firstNonManifold_ =
@@ -707,8 +723,8 @@ const Foam::scalarField& Foam::curvatureConstraint::nodalFaceValues
         (
             surface_->faces(),
             {
-                &pointFields_.H, &pointFields_.K,
-                &pointFields_.k1, &pointFields_.k2
+                &pointFields().H, &pointFields().K,
+                &pointFields().k1, &pointFields().k2
             },
             inclusion_.pointUsable(),
             {
@@ -727,19 +743,19 @@ Foam::curvatureConstraint::normalSensitivity() const
 {
     const faceList& faces = surface_->faces();
     auto tresult = tmp<scalarField>::New(faces.size(), Zero);
-    if (pointGradient_.size() != pointFields_.size())
+    if (pointGradient_.size() != pointFields().size())
     {
         return tresult;
     }
 
-    scalarField pointDensity(pointFields_.size(), Zero);
+    scalarField pointDensity(pointFields().size(), Zero);
     forAll(pointDensity, pointi)
     {
-        const scalar A = pointFields_.area[pointi];
+        const scalar A = pointFields().area[pointi];
         if (A > 0)
         {
             pointDensity[pointi] =
-                (pointGradient_[pointi] & pointFields_.normal[pointi])/A;
+                (pointGradient_[pointi] & pointFields().normal[pointi])/A;
         }
     }
     forAll(faces, facei)

@@ -210,10 +210,6 @@ private:
         //  collinear hanging nodes (empty otherwise)
         surfaceGeometry conformingGeometry_;
 
-        //- The estimator's result with the boundary estimate and the
-        //  feature flags merged in
-        nodalCurvature pointFields_;
-
         boundaryEstimate boundary_;
 
         curvatureInclusion inclusion_;
@@ -369,7 +365,13 @@ public:
         //  over, all processors: the maximum it stands for
         scalar maximum() const { return maximum_; }
 
-        const nodalCurvature& pointFields() const { return pointFields_; }
+        //- The estimator's result with the boundary estimate, the hanging
+        //  nodes' values and the counting copies' flags merged in (in the
+        //  estimator's storage: no copy)
+        const nodalCurvature& pointFields() const
+        {
+            return estimator_->result();
+        }
 
         //- The surface of the last evaluate()
         const curvatureSurface& surface() const { return *surface_; }

@@ -48,7 +48,7 @@ Description
     aggregates and statistics (it has no area of its own: counting it
     would count its chord's points twice).  obtuse and stretched are the
     face shapes behind the cotangent estimator's outliers (section 5.3 of
-    the thesis; curvatureKernels::countFaceShapes), judged on the faces the
+    the thesis; faceShape::countAtPoints), judged on the faces the
     estimators see (the conforming ones) at every evaluation, over every
     processor's faces of the point: they say why a value may be less
     reliable, and change nothing.

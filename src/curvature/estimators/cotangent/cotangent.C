@@ -52,13 +52,17 @@ Foam::string Foam::curvatureEstimators::cotangent::description() const
 
 
 Foam::triple<Foam::triple<Foam::scalar>>
-Foam::curvatureEstimators::cotangent::corners(const triFace& tri) const
+Foam::curvatureEstimators::cotangent::corners
+(
+    const triFace& tri,
+    const pointField& cornerPoints
+) const
 {
     return triple<triple<scalar>>
     ({
-        asTriple(extendedPoints_[tri[0]]),
-        asTriple(extendedPoints_[tri[1]]),
-        asTriple(extendedPoints_[tri[2]])
+        asTriple(cornerPoints[tri[0]]),
+        asTriple(cornerPoints[tri[1]]),
+        asTriple(cornerPoints[tri[2]])
     });
 }
 
@@ -76,8 +80,28 @@ void Foam::curvatureEstimators::cotangent::accumulate
     const surfaceTopology& topology = surface.topology();
 
     // The triangles run over the points and the polygons' virtual centres
-    topology.extendPoints(points, extendedPoints_);
-    fanWeights(topology, geometry, extendedPoints_, weights_, withoutValidFan_);
+    if (topology.nVirtualPoints())
+    {
+        topology.extendPoints(points, extendedPoints_);
+    }
+    else
+    {
+        extendedPoints_.clear();
+    }
+    const pointField& cornerPoints = this->cornerPoints(topology, points);
+    if (topology.weightedFaces().empty())
+    {
+        weights_.clear();
+        withoutValidFan_.clear();
+    }
+    else
+    {
+        fanWeights
+        (
+            topology, geometry, cornerPoints, weights_, withoutValidFan_
+        );
+    }
+    const scalarList& weights = triangleWeights(topology);
 
     const triFaceList& triangles = topology.triangles();
     const label nExtended = topology.nExtendedPoints();
@@ -91,13 +115,18 @@ void Foam::curvatureEstimators::cotangent::accumulate
     forAll(triangles, trii)
     {
         const triFace& tri = triangles[trii];
-        const cotangentElement<scalar> element(corners(tri), *scheme_);
-        validTriangles_[trii] = element.valid && !withoutValidFan_[trii];
+        const cotangentElement<scalar> element
+        (
+            corners(tri, cornerPoints), *scheme_
+        );
+        validTriangles_[trii] =
+            element.valid
+         && !(withoutValidFan_.size() && withoutValidFan_[trii]);
         if (!validTriangles_[trii])
         {
             // A point of an invalid triangle is degenerate (not if the
             // triangle has no weight: a fan that validFans leaves out)
-            if (weights_[trii] > 0)
+            if (weights[trii] > 0)
             {
                 for (const label pointi : tri)
                 {
@@ -107,7 +136,7 @@ void Foam::curvatureEstimators::cotangent::accumulate
             continue;
         }
 
-        const scalar w = weights_[trii];
+        const scalar w = weights[trii];
         for (label i = 0; i < 3; ++i)
         {
             const label pointi = tri[i];
@@ -221,7 +250,7 @@ void Foam::curvatureEstimators::cotangent::accumulateAdjoint
 (
     const curvatureSurface& surface,
     const surfaceGeometry& geometry,
-    const pointField&,
+    const pointField& points,
     const scalarField& dCdArea,
     const vectorField& dCdNormalSum,
     vectorField& dCdx
@@ -244,6 +273,8 @@ void Foam::curvatureEstimators::cotangent::accumulateAdjoint
 
     // Each element's vector-Jacobian product, and dC/dw of its weight
     const triFaceList& triangles = topology.triangles();
+    const pointField& cornerPoints = this->cornerPoints(topology, points);
+    const scalarList& weights = triangleWeights(topology);
     vectorField dCdxExt(topology.nExtendedPoints(), Zero);
     scalarList dCdWeights(triangles.size(), Zero);
     triple<vector> dCdCorners;
@@ -257,9 +288,9 @@ void Foam::curvatureEstimators::cotangent::accumulateAdjoint
         const triFace& tri = triangles[trii];
         dCdWeights[trii] = cotangentElement<scalar>::vectorJacobianProduct
         (
-            corners(tri),
+            corners(tri, cornerPoints),
             *scheme_,
-            weights_[trii],
+            weights[trii],
             triple<scalar>
             ({dCdAreaExt[tri[0]], dCdAreaExt[tri[1]], dCdAreaExt[tri[2]]}),
             triple<vector>
@@ -281,7 +312,7 @@ void Foam::curvatureEstimators::cotangent::accumulateAdjoint
     }
 
     // The shape-weighted faces' weights depend on the points too
-    fanWeightsAdjoint(topology, geometry, extendedPoints_, dCdWeights, dCdxExt);
+    fanWeightsAdjoint(topology, geometry, cornerPoints, dCdWeights, dCdxExt);
 
     // The centres' positions are the prolongation of the points: its
     // adjoint is the restriction

@@ -81,13 +81,16 @@ class cotangent
 
     // Intermediate quantities of the last estimate()
 
-        //- The points followed by the polygons' virtual centres
+        //- The points followed by the polygons' virtual centres (empty
+        //  where the surface has no centre: the points themselves)
         pointField extendedPoints_;
 
-        //- Each triangle's weight in its face's average (fanWeights)
+        //- Each triangle's weight in its face's average (fanWeights;
+        //  empty where no face is shape-weighted: the topology's weights)
         scalarList weights_;
 
         //- The triangles of shape-weighted faces without a valid fan
+        //  (empty where no face is shape-weighted)
         boolList withoutValidFan_;
 
         //- False for the zero-area or non-finite triangles (skipped)
@@ -109,7 +112,36 @@ class cotangent
     // Private Member Functions
 
         //- The corners of a triangle, from the extended points
-        triple<triple<scalar>> corners(const triFace& tri) const;
+        triple<triple<scalar>> corners
+        (
+            const triFace& tri,
+            const pointField& cornerPoints
+        ) const;
+
+        //- The points the triangles run over: the points, or with the
+        //  virtual centres extendedPoints_ (no copy of a surface without
+        //  them, the common case)
+        const pointField& cornerPoints
+        (
+            const surfaceTopology& topology,
+            const pointField& points
+        ) const
+        {
+            return topology.nVirtualPoints() ? extendedPoints_ : points;
+        }
+
+        //- The triangles' weights: the topology's, or with shape-weighted
+        //  faces weights_
+        const scalarList& triangleWeights
+        (
+            const surfaceTopology& topology
+        ) const
+        {
+            return
+                topology.weightedFaces().empty()
+              ? topology.triangleWeights()
+              : weights_;
+        }
 
 
 protected:

@@ -223,7 +223,7 @@ void Foam::curvatureEstimator::estimate
     }
     resetList(obtuseFaces_, nPoints);
     resetList(stretchedFaces_, nPoints);
-    countFaceShapes
+    faceShape::countAtPoints
     (
         surface.topology().conformingFaces(), geometry.shapes(),
         obtuseFaces_, stretchedFaces_

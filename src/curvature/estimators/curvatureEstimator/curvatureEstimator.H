@@ -42,10 +42,10 @@ Description
         accumulateAdjoint()      | derived | dC/dx of this processor's elements from dC/d(every ring sum)
         copies                   | base    | the processors' parts of dC/dx summed
     \endtable
-    The result (result()) is the estimator's own: no later step changes it
-    (the boundary estimate and the features make fields of their own in
-    curvatureConstraint), and the reverse sweep reads only what this
-    estimate() kept.  estimated() marks the points that have a curvature
+    The result (result()) is the estimator's; curvatureConstraint merges
+    its later steps into it (resultToMerge(): the boundary estimate, the
+    hanging nodes, the counting copies' flags), and the reverse sweep
+    reads only what this estimate() kept apart from it.  estimated() marks the points that have a curvature
     value: the reverse sweep differentiates those and only those.
 
     Sign: normalsIntoFluid says the faces' normals point into the fluid (a
@@ -139,7 +139,7 @@ private:
         scalar orientation_;
 
         //- Number of the point's faces with an obtuse corner, and of its
-        //  stretched faces (curvatureKernels::countFaceShapes), completed
+        //  stretched faces (faceShape::countAtPoints), completed
         //  with the ring sums
         scalarField obtuseFaces_;
         scalarField stretchedFaces_;
@@ -443,6 +443,15 @@ public:
 
         //- The result of the last estimate()
         const nodalCurvature& result() const { return result_; }
+
+        //- The result, for the constraint to merge its later steps into
+        //  (the boundary estimate, the hanging nodes, the counting copies'
+        //  flags) in place, where a copy would cost 76 bytes per point:
+        //  the reverse sweep and the diagnostics read none of what they
+        //  change (the normals and areas they read are those of estimated
+        //  points, which no merge changes), and the next estimate() makes
+        //  it anew
+        nodalCurvature& resultToMerge() { return result_; }
 
         //- The points of the last estimate() with a curvature value
         const boolList& estimated() const { return estimated_; }

@@ -123,6 +123,19 @@ void Foam::boundaryEstimate::finish(const pass p)
 }
 
 
+void Foam::boundaryEstimate::clear()
+{
+    for (scalarField& count : count_)
+    {
+        count.clear();
+    }
+    sumH_.clear();
+    sumK_.clear();
+    H_.clear();
+    K_.clear();
+}
+
+
 void Foam::boundaryEstimate::adjoint
 (
     const UList<face>& faces,

@@ -131,6 +131,9 @@ public:
         //- The estimate at the targets of the pass, from the completed sums
         void finish(const pass p);
 
+        //- No target in either pass (a closed wall): nothing kept
+        void clear();
+
         //- True where the pass set the estimate
         bool estimatedBy(const pass p, const label pointi) const
         {

@@ -23,7 +23,7 @@ void Foam::curvatureKernels::edgeNormalSums
     sums = Zero;
     nFaces = Zero;
 
-    const labelListList& faceEdges = topology.faceEdges();
+    const CompactListList<label>& faceEdges = topology.faceEdges();
     const scalarField& areas = geometry.areas();
     forAll(faceEdges, facei)
     {

@@ -41,6 +41,23 @@ Foam::curvatureSurface::curvatureSurface
 }
 
 
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::curvatureSurface::hasBoundary() const
+{
+    if (hasBoundary_ < 0)
+    {
+        bool any = false;
+        for (const label flags : topology_->pointFlags())
+        {
+            any = any || (flags & curvatureFlags::boundary);
+        }
+        hasBoundary_ = returnReduce(any, orOp<bool>());
+    }
+    return hasBoundary_;
+}
+
+
 // * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
 
 void Foam::curvatureSurface::findHangingNodes(const pointField& points)

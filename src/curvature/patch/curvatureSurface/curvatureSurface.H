@@ -98,6 +98,10 @@ protected:
         //- The neighbourhoods of k rings, built on request
         mutable PtrList<surfaceNeighbourhoods> neighbourhoods_;
 
+        //- Whether a point of any processor's surface is on an open edge:
+        //  -1 until hasBoundary() is first asked
+        mutable label hasBoundary_ = -1;
+
 
     // Protected Constructors
 
@@ -162,6 +166,12 @@ public:
         const surfacePointNumbering& numbering() const { return *numbering_; }
 
         const edgeCompletion& completion() const { return completion_; }
+
+        //- Whether a point of any processor's surface is flagged boundary
+        //  (an edge of one face): false for a closed wall, whose boundary
+        //  estimate is then not made.  Collective on the first call, which
+        //  every processor makes in the same evaluation
+        bool hasBoundary() const;
 
         label nPoints() const { return topology_->nPoints(); }
 

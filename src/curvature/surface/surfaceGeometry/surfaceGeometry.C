@@ -37,7 +37,7 @@ void Foam::surfaceGeometry::update
         const scalar area = mag(areaVectors_[facei]);
         areas_[facei] = std::isfinite(area) ? area : 0;
         // Here, while the face's points are in cache
-        shapes_[facei] = curvatureKernels::faceShape(faces[facei], points);
+        shapes_[facei] = faceShape::of(faces[facei], points);
     }
 }
 

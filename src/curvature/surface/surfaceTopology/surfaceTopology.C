@@ -188,14 +188,21 @@ void Foam::surfaceTopology::findEdges()
     labelList sideOf(nSides[nPoints_]);
     labelList fill(SubList<label>(nSides, nPoints_));
 
-    faceEdges_.setSize(faces_.size());
+    // One block for all faces' edges (a list per face would cost a heap
+    // block each, 28 bytes a triangle where the labels are 12)
+    {
+        labelList faceSizes(faces_.size());
+        forAll(faces_, facei)
+        {
+            faceSizes[facei] = faces_[facei].size();
+        }
+        CompactListList<label> sized(faceSizes, label(-1));
+        faceEdges_.transfer(sized);
+    }
     label nAllSides = 0;
     forAll(faces_, facei)
     {
         const face& f = faces_[facei];
-        labelList& sides = faceEdges_[facei];
-        sides.setSize(f.size());
-        sides = -1;
         forAll(f, i)
         {
             const label a = f[i];
@@ -238,7 +245,7 @@ void Foam::surfaceTopology::findEdges()
     nAllSides = 0;
     forAll(faces_, facei)
     {
-        labelList& sides = faceEdges_[facei];
+        labelUList sides = faceEdges_[facei];
         forAll(sides, i)
         {
             sides[i] = sideEdge[nAllSides + i];
@@ -260,7 +267,7 @@ void Foam::surfaceTopology::countEdges()
     {
         // A face counts once on an edge even if it runs along it twice
         const face& f = faces_[facei];
-        const labelList& sides = faceEdges_[facei];
+        const labelUList sides = faceEdges_[facei];
         forAll(sides, i)
         {
             const label edgei = sides[i];

@@ -111,6 +111,7 @@ SourceFiles
 #define surfaceTopology_H
 
 #include "faceList.H"
+#include "CompactListList.H"
 #include "triFaceList.H"
 #include "edgeList.H"
 #include "scalarList.H"
@@ -208,7 +209,7 @@ private:
 
         //- Of each face, the edge of each side (point i to i+1; -1 where
         //  the two points are the same)
-        labelListList faceEdges_;
+        CompactListList<label> faceEdges_;
 
         //- Number of distinct neighbours of each point, centres included
         labelList valence_;
@@ -336,7 +337,10 @@ public:
 
         const edgeList& edges() const { return edges_; }
         const labelList& edgeFaceCount() const { return edgeFaceCount_; }
-        const labelListList& faceEdges() const { return faceEdges_; }
+        const CompactListList<label>& faceEdges() const
+        {
+            return faceEdges_;
+        }
         const labelList& valence() const { return valence_; }
 
         //- True for an edge of two faces that run along it in the same

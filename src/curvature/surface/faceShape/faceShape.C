@@ -16,7 +16,7 @@ License
 
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
 
-unsigned char Foam::curvatureKernels::faceShape
+unsigned char Foam::faceShape::of
 (
     const face& f,
     const pointField& points
@@ -64,7 +64,7 @@ unsigned char Foam::curvatureKernels::faceShape
 }
 
 
-void Foam::curvatureKernels::countFaceShapes
+void Foam::faceShape::countAtPoints
 (
     const UList<face>& faces,
     const UList<unsigned char>& shapes,

@@ -10,23 +10,26 @@ License
     either version 3 of the License, or (at your option) any later version.
 
 Namespace
-    Foam::curvatureKernels
+    Foam::faceShape
 
 Description
     The two face shapes that section 5.3 of the thesis finds behind the
     cotangent estimator's outliers, for the flags obtuse and stretched
-    (curvatureFlags), which say why a point's value is less reliable:
+    (curvatureFlags; counted at the points by curvatureEstimator), which
+    say why a point's value is less reliable:
     - obtuse: a corner of the face wider than obtuseAngle (100 degrees).
       The mixed-area schemes (correctedVoronoi, GAC, SGAC) are then in
       their obtuse branch well past SGAC's band, and their parts depart
       from Voronoi's (the literal GAC parts sum to 1.26 A at 120 degrees).
-      On the benchmark's meshes (tests/benchmarks/accuracy) 0.4-3 % of the
-      gmsh triangles, 22 % of the saddle's and none of the structured
-      tori's at level 2, whose trapezoids' corners are 90-92.5 degrees.
+      Measured on the level-2 meshes of tests/benchmarks/accuracy/meshes.py
+      (a few lines of numpy over their faces, when the threshold was
+      chosen): 0.4-3 % of the gmsh triangles, 22 % of the saddle's and
+      none of the structured tori's, whose corners are 90-92.5 degrees.
     - stretched: its longest edge over its shortest above stretchedRatio
       (4): "one of the triangle's dimensions significantly larger or
-      smaller than the other two".  The benchmark's stretched torus has
-      ratios 8-12, its structured tori 2.0-3.2, the gmsh meshes below 1.7.
+      smaller than the other two".  The same meshes: the stretched torus
+      has ratios 8-12, the structured tori 2.0-3.2, the gmsh meshes below
+      1.7.
     Both are tested without a square root or a cosine: a corner between
     edges u and v (from the corner) is wider than the angle a where
     u.v < 0 and (u.v)^2 > cos^2(a) |u|^2 |v|^2 (a > 90 degrees).
@@ -36,8 +39,8 @@ SourceFiles
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef curvatureKernels_faceShape_H
-#define curvatureKernels_faceShape_H
+#ifndef faceShape_H
+#define faceShape_H
 
 #include "faceList.H"
 #include "pointField.H"
@@ -47,7 +50,7 @@ SourceFiles
 
 namespace Foam
 {
-namespace curvatureKernels
+namespace faceShape
 {
 
 //- A face corner wider than this [deg] is obtuse
@@ -57,7 +60,7 @@ constexpr scalar obtuseAngle = 100;
 //  stretched
 constexpr scalar stretchedRatio = 4;
 
-//- The bits of faceShape()
+//- The bits of of()
 enum faceShapeBit : unsigned char
 {
     obtuseFace = 1,
@@ -66,12 +69,12 @@ enum faceShapeBit : unsigned char
 
 //- The shape of a face: obtuseFace and stretchedFace bits (none where a
 //  point is not finite, or an edge has zero length for stretchedFace)
-unsigned char faceShape(const face& f, const pointField& points);
+unsigned char of(const face& f, const pointField& points);
 
 //- Per point, this processor's number of its faces with an obtuse corner
 //  and of its stretched faces from the faces' shapes (surfaceGeometry::
 //  shapes), added to the counts (sized to the points)
-void countFaceShapes
+void countAtPoints
 (
     const UList<face>& faces,
     const UList<unsigned char>& shapes,
@@ -79,7 +82,7 @@ void countFaceShapes
     scalarField& stretchedFaces
 );
 
-} // End namespace curvatureKernels
+} // End namespace faceShape
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
