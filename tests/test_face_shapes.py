@@ -177,3 +177,26 @@ def test_serial_equals_parallel(tmp_path, env):
     shapes = OBTUSE | STRETCHED
     assert np.array_equal(flags & shapes, serial_flags & shapes)
     assert np.array_equal(valence, serial_valence)
+
+
+def test_not_at_section_points(tmp_path, env):
+    """A 2D cylinder (16 wall faces, each 0.196 long and 0.02 deep: edge
+    ratio 9.8): its wall points are section points, whose curvature is the
+    section curve's whatever the faces' shapes, so none is flagged
+    stretched (the faces are, by the reference)."""
+    from foamcase import read_points, run
+    from test_patchEdges import (SECTION_2D, annulus_blockMeshDict,
+                                 blockMesh_case, patch_points, point_fields)
+
+    case = blockMesh_case(tmp_path, "strips", annulus_blockMeshDict(
+        0.5, 2.0, 4, 2, 0.02, "empty"), env)
+    points, faces = patch_points(case, "cylinder")
+    mesh_points = read_points(case)
+    _, ratio = face_shapes(mesh_points, faces)
+    assert len(faces) == 16 and ratio.min() > STRETCHED_RATIO, ratio
+
+    run(["patchCurvature", "-patches", "(cylinder)"], case, env)
+    flags = point_fields(case, names=("pointFlags",))["pointFlags"]
+    flags = flags[points].astype(int)
+    assert np.all(flags & SECTION_2D)
+    assert not np.any(flags & FACE_SHAPE_FLAGS)

@@ -50,8 +50,9 @@ Description
     face shapes behind the cotangent estimator's outliers (section 5.3 of
     the thesis; faceShape::countAtPoints), judged on the faces the
     estimators see (the conforming ones) at every evaluation, over every
-    processor's faces of the point: they say why a value may be less
-    reliable, and change nothing.
+    processor's faces of the point, and not at section points (whose
+    curvature is the section curve's, whatever the faces' shapes): they
+    say why a value may be less reliable, and change nothing.
 
     "Excluded" means the point does not enter the constraint value (and its
     curvature is set to zero where it cannot be computed); boundary points

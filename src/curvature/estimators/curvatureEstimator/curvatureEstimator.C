@@ -265,13 +265,18 @@ void Foam::curvatureEstimator::estimate
         {
             flags[pointi] |= curvatureFlags::feature;
         }
-        if (obtuseFaces_[pointi] > 0)
+        // A section point's curvature is its section curve's: the shapes
+        // of its faces (a 2D case's strips) say nothing of it
+        if (!(flags[pointi] & curvatureFlags::section))
         {
-            flags[pointi] |= curvatureFlags::obtuse;
-        }
-        if (stretchedFaces_[pointi] > 0)
-        {
-            flags[pointi] |= curvatureFlags::stretched;
+            if (obtuseFaces_[pointi] > 0)
+            {
+                flags[pointi] |= curvatureFlags::obtuse;
+            }
+            if (stretchedFaces_[pointi] > 0)
+            {
+                flags[pointi] |= curvatureFlags::stretched;
+            }
         }
         // A hanging node is no sample: the constraint interpolates it
         if
