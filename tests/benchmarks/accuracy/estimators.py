@@ -31,6 +31,7 @@ remain); no time is measured on the sections.
 
 import os
 import re
+import shlex
 import shutil
 import statistics
 import subprocess
@@ -207,7 +208,7 @@ def read_conf(path=CONF):
             line = line.split("#", 1)[0].strip()
             if line:
                 name, options = (s.strip() for s in line.split("|", 1))
-                entries.append((name, options.split()))
+                entries.append((name, shlex.split(options)))
     return entries
 
 

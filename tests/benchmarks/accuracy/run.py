@@ -6,6 +6,8 @@
     tests/benchmarks/accuracy/run --short              # coarsest meshes only
     tests/benchmarks/accuracy/run --meshes 'torus-*' --estimators 'lib*,CGAL*'
     tests/benchmarks/accuracy/run --libcurvature 'fitted=-estimator fitted'
+    tests/benchmarks/accuracy/run --meshes 'torus-noise*' \
+        --libcurvature "fitted d2 r4=-estimator fitted -estimatorCoeffs '{rings 4; degree 2;}'"
 
 (`run` sources etc/bashrc and builds; `python3 run.py` does neither.)
 Every estimator (estimators.py) runs on the same meshes (meshes.py, four
@@ -28,6 +30,7 @@ import fnmatch
 import json
 import os
 import platform
+import shlex
 import sys
 import tempfile
 import traceback
@@ -168,7 +171,8 @@ def run_benchmark(args):
     extra = []
     for item in args.libcurvature or []:
         name, _, options = item.partition("=")
-        extra.append((f"libcurvature {name.strip()}", options.split()))
+        # Quoted as a shell would: a dictionary is one option value
+        extra.append((f"libcurvature {name.strip()}", shlex.split(options)))
     selected = [e for e in estimators.all_estimators(extra)
                 if matches(e.name, args.estimators)]
     families = [f for f in meshes.FAMILIES if matches(f.key, args.meshes)]
