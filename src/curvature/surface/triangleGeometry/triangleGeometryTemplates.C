@@ -6,6 +6,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "triangleGeometry.H"
+#include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
 
@@ -45,8 +46,17 @@ Foam::triangleShapeOf<Type> Foam::triangleShapeOf<Type>::of
         shape.cot[i] =
             std::isgreater(normalSqr, scalar(0))
           ? Type(cosine/twiceArea) : Type(0);
-        shape.angle[i] = atan2(twiceArea, cosine);
+        if (i < 2)
+        {
+            shape.angle[i] = atan2(twiceArea, cosine);
+        }
     }
+
+    // The angles sum to pi: the third without a third atan2 (which was a
+    // sixth of a cotangent evaluation), to the same absolute accuracy,
+    // which is what the angle defect (eq. 3.7) sums
+    shape.angle[2] =
+        constant::mathematical::pi - shape.angle[0] - shape.angle[1];
 
     return shape;
 }
