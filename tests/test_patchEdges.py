@@ -241,6 +241,27 @@ def test_half_sphere_parallel(tmp_path, env):
                             n=(2, 1, 1))
 
 
+def test_open_rim_on_one_processor(tmp_path, env):
+    """The half sphere with its rim open (sides a plain patch: the rim's
+    points are boundary points), cut across z so that the cap's processor
+    has no boundary point: every processor makes the boundary estimate
+    (curvatureSurface::hasBoundary is one decision for all of them), and
+    mpirun -np 2 gives the serial values, the rim's one-sided estimates
+    included."""
+    case = half_sphere_case(tmp_path, env, name="open", patch_type="patch")
+    run(["patchCurvature", "-patches", "(originalPatch)"], case, env)
+    points, _ = patch_points(case, "originalPatch")
+    flags = point_fields(case)["pointFlags"][points].astype(int)
+    rim = (flags & BOUNDARY) != 0
+    z = read_points(case)[points][:, 2]
+    assert rim.any() and np.all(np.abs(z[rim]) < 1e-9)
+    assert_parallel_matches(case, env, ["-patches", "(originalPatch)"],
+                            n=(1, 1, 2))
+    # The cap's processor holds no rim point
+    cap = read_points(os.path.join(case, "processor1"))
+    assert cap[:, 2].min() > 1e-3
+
+
 # ----------------------------------------------------------------------------
 # 2D (empty patches)
 # ----------------------------------------------------------------------------
