@@ -446,11 +446,13 @@ public:
 
         //- The result, for the constraint to merge its later steps into
         //  (the boundary estimate, the hanging nodes, the counting copies'
-        //  flags) in place, where a copy would cost 76 bytes per point:
-        //  the reverse sweep and the diagnostics read none of what they
-        //  change (the normals and areas they read are those of estimated
-        //  points, which no merge changes), and the next estimate() makes
-        //  it anew
+        //  flags) in place, where a copy would cost 76 bytes per point.
+        //  What the reverse sweep and the diagnostics read of it is
+        //  unchanged or multiplies zero: the normals and areas of the
+        //  estimated points no merge changes; the cotangent's adjoint reads
+        //  K, which the boundary estimate replaces at its targets only,
+        //  where its own adjoint has zeroed dC/dK first; the hanging nodes
+        //  are not estimated.  The next estimate() makes it anew
         nodalCurvature& resultToMerge() { return result_; }
 
         //- The points of the last estimate() with a curvature value
