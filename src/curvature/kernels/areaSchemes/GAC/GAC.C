@@ -7,7 +7,6 @@ License
 
 #include "GAC.H"
 #include "addToRunTimeSelectionTable.H"
-#include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -45,8 +44,10 @@ Foam::triple<Type> Foam::areaSchemes::GAC::geometryAdaptiveShares
     const Type& b2 = shape.sqrEdge[B];
     const Type& c2 = shape.sqrEdge[C];
 
-    const Type deltaC = shape.angle[C] - 0.5*constant::mathematical::pi;
-    const Type cos2 = sqr(cos(deltaC));
+    // cos^2(C - pi/2) of eqs. 2.62-2.64 is sin^2 C = (2 A/(a b))^2, the
+    // triangle's area over its sides at C: rational in the squared edges
+    // and the area (no cosine of the angle, and cheap to differentiate)
+    const Type cos2 = 4*sqr(shape.area)/(a2*b2);
 
     // Eq. 2.62
     const Type pA = a2/(c2 - b2*cos2) + (a2 + c2 - b2)/(64*a2*cos2);
