@@ -109,7 +109,8 @@ class edgeCompletion
 
         //- Whether any processor's surface may have section edges (the
         //  mesh has an empty or a wedge patch that completes it): the
-        //  same on every processor, so that a bundle's fields are
+        //  same on every processor, so that every processor's ring-sum
+        //  bundle holds the same fields
         bool hasSections_;
 
         //- The axis of the wedge patches: direction and a point
@@ -177,11 +178,11 @@ public:
         const labelList& mirrorPoints() const { return mirrorPoints_; }
         const vectorField& mirrorNormals() const { return mirrorNormals_; }
         const edgeList& sectionEdges() const { return sectionEdges_; }
+        const labelList& closedEdges() const { return closedEdges_; }
 
         //- False where no processor has a section edge: the section sums
         //  are then neither made nor exchanged
         bool hasSections() const { return hasSections_; }
-        const labelList& closedEdges() const { return closedEdges_; }
 
         //- Complete point sums by the mirror images of the rings
         void mirror(scalarField& values) const;

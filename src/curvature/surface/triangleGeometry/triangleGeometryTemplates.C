@@ -52,8 +52,8 @@ Foam::triangleShapeOf<Type> Foam::triangleShapeOf<Type>::of
         }
     }
 
-    // The angles sum to pi: the third without a third atan2 (which was a
-    // sixth of a cotangent evaluation), to the same absolute accuracy,
+    // The angles sum to pi: the third without a third atan2 (the three
+    // were 17 % of a cotangent value), to the same absolute accuracy,
     // which is what the angle defect (eq. 3.7) sums
     shape.angle[2] =
         constant::mathematical::pi - shape.angle[0] - shape.angle[1];
