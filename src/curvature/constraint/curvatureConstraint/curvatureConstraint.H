@@ -277,9 +277,10 @@ private:
         //- Read the features' files (relative names in directory)
         void readFeatures(const dictionary& dict, const fileName& directory);
 
-        //- Both passes of the boundary estimate into pointFields_; the
-        //  first pass's exchange also gives every copy of a point the
-        //  flags of its counting copy
+        //- Both passes of the boundary estimate into the estimator's
+        //  result (none on a surface without boundary points); the first
+        //  pass's exchange also gives every copy of a point the flags of
+        //  its counting copy
         void estimateBoundary(const curvatureSurface& surface);
 
         //- The inclusion, eq. 6.1, the aggregate and the statistics, with
