@@ -18,7 +18,7 @@ import subprocess
 import pytest
 
 #: The programs and the fewest checks each must run
-PROGRAMS = {"Test-curvatureKernels": 100, "Test-curvatureDerivatives": 530}
+PROGRAMS = {"Test-curvatureKernels": 100, "Test-curvatureDerivatives": 860}
 
 LINE = re.compile(r"^(PASS|FAIL) (.*?): (expected|max difference|sizes) ")
 

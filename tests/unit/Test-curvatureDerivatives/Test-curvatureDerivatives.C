@@ -707,16 +707,25 @@ int main(int argc, char *argv[])
 
 
     // The element's vector-Jacobian product (cotangentElement) against
-    // central differences of the adjoints contracted with the element
+    // central differences of the adjoints contracted with the element: the
+    // schemes' shares reversed by hand (areaScheme::sharesAdjoint) on both
+    // sides of each branch (SGAC's band 88-92 deg, GAC's 90), with the
+    // largest angle at each corner in turn
     {
-        for (const scalar apex : {60.0, 89.3, 100.0, 120.0})
+        for (const scalar apex : {60.0, 89.3, 91.0, 100.0, 120.0, 135.0})
+        for (const label turn : {0, 1, 2})
         for (const word& name : schemes)
         {
             const autoPtr<areaScheme> scheme
             (
                 areaScheme::New(name, dictionary())
             );
-            const scalarList x(tiltedTriangle(apex));
+            const scalarList apexLast(tiltedTriangle(apex));
+            scalarList x(9);
+            forAll(x, k)
+            {
+                x[k] = apexLast[(k + 3*turn) % 9];
+            }
             const triple<scalar> dA({0.3, -1.1, 0.7});
             const triple<vector> dN
             ({vector(0.1, 0.2, -0.3), vector(-1, 0.5, 0.2), vector(0.4, 0, 1)});
@@ -758,12 +767,13 @@ int main(int argc, char *argv[])
             check
             (
                 "element vector-Jacobian product, " + name + ", apex "
-              + Foam::name(apex),
+              + Foam::name(apex) + " turn " + Foam::name(turn),
                 analytic, gradientFD(contracted, x)
             );
             check
             (
-                "element dC/dw, " + name + ", apex " + Foam::name(apex),
+                "element dC/dw, " + name + ", apex " + Foam::name(apex)
+              + " turn " + Foam::name(turn),
                 {dW}, {contracted(x)/w}
             );
         }

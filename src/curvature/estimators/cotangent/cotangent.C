@@ -261,22 +261,35 @@ void Foam::curvatureEstimators::cotangent::accumulateAdjoint
     const surfaceTopology& topology = surface.topology();
 
     // The virtual centres: restrictSums' adjoint is the prolongation (the
-    // angle sums' shift by 2 pi is a constant)
+    // angle sums' shift by 2 pi is a constant); without centres (the
+    // common case) the adjoints as they are, no copies
+    const bool withCentres = topology.nVirtualPoints();
     scalarField dCdAreaExt;
     vectorField dCdNormalExt;
     vectorField dCdLaplacianExt;
     scalarField dCdAngleExt;
-    topology.prolong(dCdArea, dCdAreaExt);
-    topology.prolong(dCdNormalSum, dCdNormalExt);
-    topology.prolong(dCdLaplacian_, dCdLaplacianExt);
-    topology.prolong(dCdAngleSum_, dCdAngleExt);
+    vectorField dCdxExt;
+    if (withCentres)
+    {
+        topology.prolong(dCdArea, dCdAreaExt);
+        topology.prolong(dCdNormalSum, dCdNormalExt);
+        topology.prolong(dCdLaplacian_, dCdLaplacianExt);
+        topology.prolong(dCdAngleSum_, dCdAngleExt);
+        dCdxExt.setSize(topology.nExtendedPoints(), Zero);
+    }
+    const scalarField& dCdA = withCentres ? dCdAreaExt : dCdArea;
+    const vectorField& dCdN = withCentres ? dCdNormalExt : dCdNormalSum;
+    const vectorField& dCdL = withCentres ? dCdLaplacianExt : dCdLaplacian_;
+    const scalarField& dCdTheta = withCentres ? dCdAngleExt : dCdAngleSum_;
+    vectorField& dCdCornerPoints = withCentres ? dCdxExt : dCdx;
 
     // Each element's vector-Jacobian product, and dC/dw of its weight
+    // where the weights depend on the points (shape-weighted faces)
     const triFaceList& triangles = topology.triangles();
     const pointField& cornerPoints = this->cornerPoints(topology, points);
     const scalarList& weights = triangleWeights(topology);
-    vectorField dCdxExt(topology.nExtendedPoints(), Zero);
-    scalarList dCdWeights(triangles.size(), Zero);
+    const bool pointWeights = !topology.weightedFaces().empty();
+    scalarList dCdWeights(pointWeights ? triangles.size() : 0, Zero);
     triple<vector> dCdCorners;
 
     forAll(triangles, trii)
@@ -286,38 +299,44 @@ void Foam::curvatureEstimators::cotangent::accumulateAdjoint
             continue;
         }
         const triFace& tri = triangles[trii];
-        dCdWeights[trii] = cotangentElement<scalar>::vectorJacobianProduct
+        const scalar dCdw = cotangentElement<scalar>::vectorJacobianProduct
         (
             corners(tri, cornerPoints),
             *scheme_,
             weights[trii],
+            triple<scalar>({dCdA[tri[0]], dCdA[tri[1]], dCdA[tri[2]]}),
+            triple<vector>({dCdN[tri[0]], dCdN[tri[1]], dCdN[tri[2]]}),
+            triple<vector>({dCdL[tri[0]], dCdL[tri[1]], dCdL[tri[2]]}),
             triple<scalar>
-            ({dCdAreaExt[tri[0]], dCdAreaExt[tri[1]], dCdAreaExt[tri[2]]}),
-            triple<vector>
-            ({dCdNormalExt[tri[0]], dCdNormalExt[tri[1]], dCdNormalExt[tri[2]]}),
-            triple<vector>
-            ({
-                dCdLaplacianExt[tri[0]],
-                dCdLaplacianExt[tri[1]],
-                dCdLaplacianExt[tri[2]]
-            }),
-            triple<scalar>
-            ({dCdAngleExt[tri[0]], dCdAngleExt[tri[1]], dCdAngleExt[tri[2]]}),
+            ({dCdTheta[tri[0]], dCdTheta[tri[1]], dCdTheta[tri[2]]}),
             dCdCorners
         );
+        if (pointWeights)
+        {
+            dCdWeights[trii] = dCdw;
+        }
         for (label i = 0; i < 3; ++i)
         {
-            dCdxExt[tri[i]] += dCdCorners[i];
+            dCdCornerPoints[tri[i]] += dCdCorners[i];
         }
     }
 
     // The shape-weighted faces' weights depend on the points too
-    fanWeightsAdjoint(topology, geometry, cornerPoints, dCdWeights, dCdxExt);
+    if (pointWeights)
+    {
+        fanWeightsAdjoint
+        (
+            topology, geometry, cornerPoints, dCdWeights, dCdCornerPoints
+        );
+    }
 
     // The centres' positions are the prolongation of the points: its
     // adjoint is the restriction
-    topology.restrictSums(dCdxExt);
-    dCdx += dCdxExt;
+    if (withCentres)
+    {
+        topology.restrictSums(dCdxExt);
+        dCdx += dCdxExt;
+    }
 }
 
 // ************************************************************************* //

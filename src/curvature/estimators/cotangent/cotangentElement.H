@@ -47,6 +47,7 @@ SourceFiles
 #include "laplaceBeltrami.H"
 #include "angleDefect.H"
 #include "vector.H"
+#include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -115,9 +116,9 @@ public:
         //  angle) adds w (d element/dx)^T (adjoints) to dCdx of its corners
         //  and returns dC/dw, the adjoints contracted with the element.
         //  Written by hand through the parts (eqs. 2.11, 2.13, 2.16), the
-        //  fluxes (eq. 2.35) and the shape (triangleGeometry); dual numbers
-        //  only for the scheme's shares, as functions of the three squared
-        //  edges, so no scheme formula is written twice.
+        //  fluxes (eq. 2.35) and the shape (triangleGeometry); the scheme's
+        //  shares by the scheme (areaScheme::sharesAdjoint: by hand, or in
+        //  dual numbers of the three squared edges).
         static scalar vectorJacobianProduct
         (
             const triple<triple<scalar>>& corners,
@@ -137,7 +138,8 @@ public:
                 vector(corners[2][0], corners[2][1], corners[2][2])
             });
 
-            // The shape (as triangleGeometry computes it), kept
+            // The shape, as triangleShapeOf::of computes it (the same
+            // values, so the scheme takes the forward's branches), kept
             const vector e1(x[1] - x[0]);
             const vector e2(x[2] - x[0]);
             const vector twiceAreaVector(e1 ^ e2);
@@ -145,47 +147,37 @@ public:
             const scalar A = 0.5*T;
             const vector S(0.5*twiceAreaVector);
             triple<vector> toNext, toPrev;
-            triple<scalar> cosine, sqrEdge, cot, angle;
+            triple<scalar> cosine;
+            triangleShape shape;
+            shape.area = A;
             for (label i = 0; i < 3; ++i)
             {
                 toNext[i] = x[(i + 1) % 3] - x[i];
                 toPrev[i] = x[(i + 2) % 3] - x[i];
                 cosine[i] = toNext[i] & toPrev[i];
-                sqrEdge[(i + 2) % 3] = magSqr(toNext[i]);
-                cot[i] = cosine[i]/T;
-                angle[i] = ::atan2(T, cosine[i]);
+                shape.areaVector[i] = S[i];
+                shape.sqrEdge[(i + 2) % 3] = magSqr(toNext[i]);
+                shape.cot[i] = cosine[i]/T;
             }
+            shape.angle[0] = ::atan2(T, cosine[0]);
+            shape.angle[1] = ::atan2(T, cosine[1]);
+            shape.angle[2] =
+                constant::mathematical::pi - shape.angle[0] - shape.angle[1];
+            const triple<scalar>& cot = shape.cot;
+            const triple<scalar>& angle = shape.angle;
 
-            // The shares with their derivatives by the squared edges l_m^2
-            // (sqrEdge[m] lies opposite corner m), through the shape as a
-            // function of them: 16 A^2 is Heron's polynomial in the l^2, so
-            // dA/dl_m^2 = cot_m/4; cot_k = (l_i^2 + l_j^2 - l_k^2)/(4 A);
-            // theta_k = acot(cot_k).  Three derivatives, not one per
-            // quantity the scheme reads.
-            shapeDualTriangle shape;
-            shape.area.v = A;
-            for (label m = 0; m < 3; ++m)
+            // The shares s_i with their part of the reverse: the parts
+            // A_i = s_i A and N_i = s_i S take dC/ds_i from the adjoints
+            vertexShares gShare;
+            for (label i = 0; i < 3; ++i)
             {
-                shape.areaVector[m] = S[m];
-                shape.sqrEdge[m] = shapeDual::variable(sqrEdge[m], m);
-                shape.area.d[m] = 0.25*cot[m];
+                gShare[i] = dCdArea[i]*A + (dCdNormal[i] & S);
             }
-            for (label k = 0; k < 3; ++k)
-            {
-                shapeDual& cotangent = shape.cot[k];
-                cotangent.v = cot[k];
-                for (label m = 0; m < 3; ++m)
-                {
-                    cotangent.d[m] =
-                        ((m == k ? -1 : 1) - cot[k]*cot[m])/(4*A);
-                }
-                // dtheta = -sin^2(theta) dcot
-                shape.angle[k] = shapeDual::chain
-                (
-                    cotangent, angle[k], -1/(1 + sqr(cot[k]))
-                );
-            }
-            const shapeDualShares share(scheme.shares(shape));
+            triangleShapeAdjoint gShape;
+            const vertexShares share
+            (
+                scheme.sharesAdjoint(shape, gShare, gShape)
+            );
 
             // dC/dw, the adjoints against the element's values
             scalar dCdw = 0;
@@ -198,31 +190,26 @@ public:
                     0.5*cot[k]*(x[j] - x[i]) + 0.5*cot[j]*(x[k] - x[i])
                 );
                 dCdw +=
-                    dCdArea[i]*share[i].v*A
-                  + share[i].v*(dCdNormal[i] & S)
+                    dCdArea[i]*share[i]*A
+                  + share[i]*(dCdNormal[i] & S)
                   + (dCdLaplacian[i] & flux)
                   + dCdAngle[i]*angle[i];
             }
 
             // The parts A_i = s_i A and N_i = s_i S
-            scalar gA = 0;
+            scalar gA = gShape.area;
             vector gS(Zero);
-            triple<scalar> gSqrEdge, gCot, gAngle;
-            for (label k = 0; k < 3; ++k)
-            {
-                gSqrEdge[k] = 0;
-                gCot[k] = 0;
-                gAngle[k] = dCdAngle[k];
-            }
             for (label i = 0; i < 3; ++i)
             {
-                gA += dCdArea[i]*share[i].v;
-                gS += share[i].v*dCdNormal[i];
-                const scalar gShare = dCdArea[i]*A + (dCdNormal[i] & S);
-                for (label m = 0; m < 3; ++m)
-                {
-                    gSqrEdge[m] += gShare*share[i].d[m];
-                }
+                gA += dCdArea[i]*share[i];
+                gS += share[i]*dCdNormal[i];
+            }
+            const triple<scalar>& gSqrEdge = gShape.sqrEdge;
+            triple<scalar>& gCot = gShape.cot;
+            triple<scalar>& gAngle = gShape.angle;
+            for (label k = 0; k < 3; ++k)
+            {
+                gAngle[k] += dCdAngle[k];
             }
 
             // The fluxes of eq. 2.35
@@ -240,15 +227,19 @@ public:
             }
 
             // The shape: cot = c/T, angle = atan2(T, c), A = T/2, S = n/2
+            const scalar invT = 1/T;
             scalar gT = 0.5*gA;
             triple<scalar> gCosine;
             for (label i = 0; i < 3; ++i)
             {
-                const scalar r2 = sqr(T) + sqr(cosine[i]);
-                gT += -gCot[i]*cosine[i]/sqr(T) + gAngle[i]*cosine[i]/r2;
-                gCosine[i] = gCot[i]/T - gAngle[i]*T/r2;
+                const scalar angleRate = gAngle[i]/(sqr(T) + sqr(cosine[i]));
+                gT += (angleRate - gCot[i]*sqr(invT))*cosine[i];
+                gCosine[i] = gCot[i]*invT - angleRate*T;
             }
-            const vector gTwiceAreaVector(0.5*gS + gT*twiceAreaVector/T);
+            const vector gTwiceAreaVector
+            (
+                0.5*gS + (gT*invT)*twiceAreaVector
+            );
             for (label i = 0; i < 3; ++i)
             {
                 const vector gNext

@@ -94,6 +94,30 @@ struct triangleShapeOf
 typedef triangleShapeOf<scalar> triangleShape;
 
 
+/*---------------------------------------------------------------------------*\
+                    Struct triangleShapeAdjoint Declaration
+\*---------------------------------------------------------------------------*/
+
+//- dC/d of the quantities of a triangleShape that the area schemes read:
+//  what the reverse sweep of an element gathers from its shares before it
+//  takes them to the corners (cotangentElement::vectorJacobianProduct)
+struct triangleShapeAdjoint
+{
+    scalar area;
+    triple<scalar> sqrEdge;
+    triple<scalar> cot;
+    triple<scalar> angle;
+
+    triangleShapeAdjoint()
+    :
+        area(0),
+        sqrEdge(Zero),
+        cot(Zero),
+        angle(Zero)
+    {}
+};
+
+
 // Vector algebra on triples, for the templated kernels
 
 template<class Type>

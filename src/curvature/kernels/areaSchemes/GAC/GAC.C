@@ -78,6 +78,101 @@ Foam::triple<Type> Foam::areaSchemes::GAC::sharesOf
 }
 
 
+Foam::vertexShares Foam::areaSchemes::GAC::geometryAdaptiveSharesAdjoint
+(
+    const triangleShape& shape,
+    const vertexShares& dCdShares,
+    triangleShapeAdjoint& dCdShape
+)
+{
+    // geometryAdaptiveShares reversed, in its naming: x = a^2, y = b^2,
+    // z = c^2, s = cos^2(C - pi/2) = 4 A^2/(x y), and
+    //     pA = x/u + (x + z - y)/(64 x s),   u = z - y s
+    //     pB = y/v + (y + z - x)/(64 y s),   v = z - x s
+    //     pC = z/(m s) - (m - z)/(64 z s),   m = x + y
+    const label C = shape.largestAngle();
+    const label A = (C + 1) % 3;
+    const label B = (C + 2) % 3;
+
+    const scalar x = shape.sqrEdge[A];
+    const scalar y = shape.sqrEdge[B];
+    const scalar z = shape.sqrEdge[C];
+    const scalar m = x + y;
+
+    // Eight divisions, not two dozen (this was 7 % of a gradient)
+    const scalar invX = 1/x;
+    const scalar invY = 1/y;
+    const scalar invZ = 1/z;
+    const scalar invM = 1/m;
+    const scalar invArea = 1/shape.area;
+    const scalar s = 4*sqr(shape.area)*invX*invY;
+    const scalar invS = 1/s;
+    const scalar u = z - y*s;
+    const scalar v = z - x*s;
+    const scalar invU = 1/u;
+    const scalar invV = 1/v;
+
+    // Eq. 2.51: the shares are pA/4, pB/4, pC/2
+    const scalar gpA = 0.25*dCdShares[A];
+    const scalar gpB = 0.25*dCdShares[B];
+    const scalar gpC = 0.5*dCdShares[C];
+
+    const scalar fA = invX*invS/64;
+    const scalar fB = invY*invS/64;
+    const scalar fC = invZ*invS/64;
+    const scalar qA = (x + z - y)*fA;
+    const scalar qB = (y + z - x)*fB;
+    const scalar qC = (m - z)*fC;
+    const scalar rC = z*invM*invS;
+    const scalar xOverU2 = x*sqr(invU);
+    const scalar yOverV2 = y*sqr(invV);
+
+    // Eq. 2.62
+    scalar gx = gpA*(invU + fA - qA*invX);
+    scalar gy = gpA*(s*xOverU2 - fA);
+    scalar gz = gpA*(fA - xOverU2);
+    scalar gs = gpA*(y*xOverU2 - qA*invS);
+
+    // Eq. 2.63
+    gx += gpB*(s*yOverV2 - fB);
+    gy += gpB*(invV + fB - qB*invY);
+    gz += gpB*(fB - yOverV2);
+    gs += gpB*(x*yOverV2 - qB*invS);
+
+    // Eq. 2.64
+    gx -= gpC*(rC*invM + fC);
+    gy -= gpC*(rC*invM + fC);
+    gz += gpC*(invM*invS + fC + qC*invZ);
+    gs += gpC*(qC - rC)*invS;
+
+    // s = 4 A^2/(x y)
+    dCdShape.sqrEdge[A] += gx - gs*s*invX;
+    dCdShape.sqrEdge[B] += gy - gs*s*invY;
+    dCdShape.sqrEdge[C] += gz;
+    dCdShape.area += 2*gs*s*invArea;
+
+    vertexShares share;
+    share[A] = 0.25*(x*invU + qA);
+    share[B] = 0.25*(y*invV + qB);
+    share[C] = 0.5*(rC - qC);
+    return share;
+}
+
+
+Foam::vertexShares Foam::areaSchemes::GAC::sharesAdjoint
+(
+    const triangleShape& shape,
+    const vertexShares& dCdShares,
+    triangleShapeAdjoint& dCdShape
+) const
+{
+    return
+        isObtuse(shape)
+      ? geometryAdaptiveSharesAdjoint(shape, dCdShares, dCdShape)
+      : voronoiSharesAdjoint(shape, dCdShares, dCdShape);
+}
+
+
 // SGAC blends these parts too
 template Foam::vertexShares
 Foam::areaSchemes::GAC::geometryAdaptiveShares(const triangleShape&);

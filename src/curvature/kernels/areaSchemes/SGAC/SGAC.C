@@ -108,4 +108,59 @@ Foam::triple<Type> Foam::areaSchemes::SGAC::sharesOf
     return share;
 }
 
+
+
+Foam::vertexShares Foam::areaSchemes::SGAC::sharesAdjoint
+(
+    const triangleShape& shape,
+    const vertexShares& dCdShares,
+    triangleShapeAdjoint& dCdShape
+) const
+{
+    // sharesOf reversed
+    const label largest = shape.largestAngle();
+    const scalar degPerRad = 180/constant::mathematical::pi;
+    const scalar theta = shape.angle[largest]*degPerRad;
+
+    if (theta < lowerAngle_)
+    {
+        return correctedVoronoi::correctedSharesAdjoint
+        (
+            shape, dCdShares, dCdShape
+        );
+    }
+    if (theta > upperAngle_)
+    {
+        return GAC::geometryAdaptiveSharesAdjoint(shape, dCdShares, dCdShape);
+    }
+
+    const scalar t = blendWeight(theta);
+    vertexShares dCdCorrected, dCdAdaptive;
+    for (label i = 0; i < 3; ++i)
+    {
+        dCdCorrected[i] = (1 - t)*dCdShares[i];
+        dCdAdaptive[i] = t*dCdShares[i];
+    }
+    const vertexShares corrected
+    (
+        correctedVoronoi::correctedSharesAdjoint(shape, dCdCorrected, dCdShape)
+    );
+    const vertexShares adaptive
+    (
+        GAC::geometryAdaptiveSharesAdjoint(shape, dCdAdaptive, dCdShape)
+    );
+
+    vertexShares share;
+    scalar dCdt = 0;
+    for (label i = 0; i < 3; ++i)
+    {
+        share[i] = (1 - t)*corrected[i] + t*adaptive[i];
+        dCdt += dCdShares[i]*(adaptive[i] - corrected[i]);
+    }
+
+    // The sigmoid's derivative, dt/dtheta = steepness t (1 - t)
+    dCdShape.angle[largest] += dCdt*steepness_*t*(1 - t)*degPerRad;
+    return share;
+}
+
 // ************************************************************************* //

@@ -94,6 +94,14 @@ public:
         //- Fractions A_i/A of the area of one triangle
         template<class Type>
         triple<Type> sharesOf(const triangleShapeOf<Type>& shape) const;
+
+        //- The shares' part of the element's reverse sweep (by hand)
+        virtual vertexShares sharesAdjoint
+        (
+            const triangleShape& shape,
+            const vertexShares& dCdShares,
+            triangleShapeAdjoint& dCdShape
+        ) const;
 };
 
 

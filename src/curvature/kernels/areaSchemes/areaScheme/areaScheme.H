@@ -138,6 +138,23 @@ public:
         virtual shapeDualShares shares(const shapeDualTriangle& shape)
             const = 0;
 
+        //- The shares' part of the element's reverse sweep: the shares
+        //  (as shares()), and sum_i dCdShares[i] d(share_i)/d(shape) added
+        //  to dCdShape, in one pass (dC/d(shares) does not depend on the
+        //  shares, so the element asks for both at once).  Here through
+        //  shares(shapeDualTriangle), by the three squared edges; the
+        //  schemes whose formulas are cheap to reverse by hand
+        //  (barycentric, voronoi, correctedVoronoi, GAC, SGAC) write their
+        //  own, checked through the element against central differences
+        //  (tests/unit/Test-curvatureDerivatives): in dual numbers GAC's
+        //  parts alone were 16 % of an SGAC gradient
+        virtual vertexShares sharesAdjoint
+        (
+            const triangleShape& shape,
+            const vertexShares& dCdShares,
+            triangleShapeAdjoint& dCdShape
+        ) const;
+
 
     // The literature's partitions, shared by the schemes
 
@@ -145,6 +162,15 @@ public:
         //  A_i = 1/8 (|r_ij|^2 cot(k) + |r_ik|^2 cot(j))
         template<class Type>
         static triple<Type> voronoiShares(const triangleShapeOf<Type>& shape);
+
+        //- voronoiShares with its part of the reverse sweep (as
+        //  sharesAdjoint)
+        static vertexShares voronoiSharesAdjoint
+        (
+            const triangleShape& shape,
+            const vertexShares& dCdShares,
+            triangleShapeAdjoint& dCdShape
+        );
 
         //- True if the largest angle is above 90 degrees
         template<class Type>

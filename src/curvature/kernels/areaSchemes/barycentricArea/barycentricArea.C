@@ -40,4 +40,16 @@ Foam::triple<Type> Foam::areaSchemes::barycentricArea::sharesOf
     return triple<Type>(Type(1.0/3.0));
 }
 
+Foam::vertexShares Foam::areaSchemes::barycentricArea::sharesAdjoint
+(
+    const triangleShape& shape,
+    const vertexShares&,
+    triangleShapeAdjoint&
+) const
+{
+    // Constant shares: no adjoint
+    return sharesOf(shape);
+}
+
+
 // ************************************************************************* //

@@ -58,6 +58,33 @@ Foam::triple<Type> Foam::areaSchemes::correctedVoronoi::sharesOf
 }
 
 
+Foam::vertexShares Foam::areaSchemes::correctedVoronoi::correctedSharesAdjoint
+(
+    const triangleShape& shape,
+    const vertexShares& dCdShares,
+    triangleShapeAdjoint& dCdShape
+)
+{
+    // Eq. 2.17's parts are constants
+    if (!isObtuse(shape))
+    {
+        return voronoiSharesAdjoint(shape, dCdShares, dCdShape);
+    }
+    return correctedShares(shape);
+}
+
+
+Foam::vertexShares Foam::areaSchemes::correctedVoronoi::sharesAdjoint
+(
+    const triangleShape& shape,
+    const vertexShares& dCdShares,
+    triangleShapeAdjoint& dCdShape
+) const
+{
+    return correctedSharesAdjoint(shape, dCdShares, dCdShape);
+}
+
+
 // SGAC blends these parts too
 template Foam::vertexShares
 Foam::areaSchemes::correctedVoronoi::correctedShares(const triangleShape&);

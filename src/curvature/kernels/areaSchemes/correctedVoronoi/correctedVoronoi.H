@@ -70,9 +70,26 @@ public:
             const triangleShapeOf<Type>& shape
         );
 
+        //- correctedShares with its part of the reverse sweep (as
+        //  sharesAdjoint)
+        static vertexShares correctedSharesAdjoint
+        (
+            const triangleShape& shape,
+            const vertexShares& dCdShares,
+            triangleShapeAdjoint& dCdShape
+        );
+
         //- Fractions A_i/A of the area of one triangle
         template<class Type>
         triple<Type> sharesOf(const triangleShapeOf<Type>& shape) const;
+
+        //- The shares' part of the element's reverse sweep (by hand)
+        virtual vertexShares sharesAdjoint
+        (
+            const triangleShape& shape,
+            const vertexShares& dCdShares,
+            triangleShapeAdjoint& dCdShape
+        ) const;
 };
 
 

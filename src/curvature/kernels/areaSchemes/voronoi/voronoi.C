@@ -39,4 +39,15 @@ Foam::triple<Type> Foam::areaSchemes::voronoi::sharesOf
     return voronoiShares(shape);
 }
 
+
+Foam::vertexShares Foam::areaSchemes::voronoi::sharesAdjoint
+(
+    const triangleShape& shape,
+    const vertexShares& dCdShares,
+    triangleShapeAdjoint& dCdShape
+) const
+{
+    return voronoiSharesAdjoint(shape, dCdShares, dCdShape);
+}
+
 // ************************************************************************* //
