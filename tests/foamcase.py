@@ -136,6 +136,24 @@ def extruded_case(root, name, mesh, env, functions="", timeout=TIMEOUT):
     return case
 
 
+def decompose_by_hand(case, processor_of_cell, env, timeout=TIMEOUT):
+    """decomposePar by the manual method: cell i to processor_of_cell[i]
+    (as many processors as the largest number + 1)."""
+    pieces = [int(p) for p in processor_of_cell]
+    with open(os.path.join(case, "constant", "cellDecomposition"), "w") as f:
+        f.write(FOAM_HEADER.format("cellDecomposition").replace(
+            "class dictionary", "class labelList")
+            + f"{len(pieces)}\n(\n" + "\n".join(map(str, pieces))
+            + "\n)\n")
+    write_dict(os.path.join(case, "system", "decomposeParDict"),
+               "decomposeParDict", f"""
+numberOfSubdomains {max(pieces) + 1};
+method          manual;
+manualCoeffs {{ dataFile "cellDecomposition"; }}
+""")
+    run(["decomposePar", "-force"], case, env, timeout=timeout)
+
+
 def decompose(case, n, env, timeout=TIMEOUT):
     """decomposePar with the simple method into n pieces along x."""
     write_dict(os.path.join(case, "system", "decomposeParDict"),

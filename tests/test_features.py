@@ -103,17 +103,32 @@ def test_pitzDaily_step_corners(tmp_path, env):
     assert read_boundary(case)["upperWall"][0] > 0
 
 
-def test_features_in_parallel(channel, env, tmp_path):
-    """Cut into 3 along x (simple), the crease lines x = 1 and x = 2 lie on
-    the processor boundaries: their edges are judged from both faces
-    (the sums over the edge's copies) and the .dat row is the serial one."""
-    from foamcase import assert_rows_agree, decompose, mpirun
+@pytest.mark.parametrize("cut", ["simple", "creases"])
+def test_features_in_parallel(channel, env, tmp_path, cut):
+    """mpirun -np 3 gives the serial .dat row, the 12 crease points
+    included.  Cut into 3 along x by cell count (simple), the creases lie
+    inside the processors (the cuts near x = 1.3 and 2.2); cut by hand at
+    the creases themselves (cells by their centres: x < 1, 1 < x < 2,
+    x > 2), every crease edge lies on a processor boundary, with one face
+    on each side: it is judged from the sums over its copies alone (the
+    exchanged edges of curvatureKernels::featureEdges)."""
+    from foamcase import (assert_rows_agree, decompose, decompose_by_hand,
+                          mpirun)
     case = os.path.join(str(tmp_path), "channel")
     shutil.copytree(channel, case)
     options = ["-patches", "(floor bump)", "-excludeFeatures"]
     serial = last_row(case, env, *options)
     shutil.rmtree(os.path.join(case, "postProcessing"))
-    decompose(case, 3, env)
+    if cut == "simple":
+        decompose(case, 3, env)
+    else:
+        run(["postProcess", "-func", "writeCellCentres"], case, env)
+        x = read_internal_field(os.path.join(case, "0", "Cx"))
+        for name in ("C", "Cx", "Cy", "Cz"):
+            os.remove(os.path.join(case, "0", name))
+        piece = (x > 1).astype(int) + (x > 2).astype(int)
+        assert set(piece) == {0, 1, 2}
+        decompose_by_hand(case, piece, env)
     run(mpirun(3) + ["patchCurvature", *options, "-parallel"], case, env)
     rows, names = read_dat(dat_file(case))
     assert rows[-1]["n(feature)"] == 12

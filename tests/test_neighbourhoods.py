@@ -44,7 +44,7 @@ if TESTS_DIR not in sys.path:
 
 import surfaces  # noqa: E402
 from foamcase import (  # noqa: E402
-    FOAM_HEADER, extruded_case, make_case, mpirun, read_boundary,
+    decompose_by_hand, extruded_case, make_case, mpirun, read_boundary,
     read_label_list, run, write_dict)
 from test_patchEdges import (  # noqa: E402
     annulus_blockMeshDict, blockMesh_case, bumped_channel_blockMeshDict,
@@ -299,18 +299,7 @@ def test_processor_without_faces(tmp_path, env):
     nFaces, start = read_boundary(case)["originalPatch"]
     decomposition = np.ones(owner.max() + 1, dtype=int)
     decomposition[owner[start:start + nFaces]] = 0
-    with open(os.path.join(case, "constant", "cellDecomposition"), "w") as f:
-        f.write(FOAM_HEADER.format("cellDecomposition").replace(
-            "class dictionary", "class labelList")
-            + f"{len(decomposition)}\n(\n" + "\n".join(map(str, decomposition))
-            + "\n)\n")
-    write_dict(os.path.join(case, "system", "decomposeParDict"),
-               "decomposeParDict", """
-numberOfSubdomains 2;
-method          manual;
-manualCoeffs { dataFile "cellDecomposition"; }
-""")
-    run(["decomposePar", "-force"], case, env)
+    decompose_by_hand(case, decomposition, env)
     _, parallel = run_rings(case, env, patch="originalPatch", n=2)
     assert len(parallel) == len(serial)
     assert_same_rings(counted(parallel), serial)

@@ -37,7 +37,7 @@ if TESTS_DIR not in sys.path:
 import surfaces  # noqa: E402
 from foamcase import (  # noqa: E402
     FOAM_HEADER, PARALLEL_RTOL, assert_rows_agree, dat_file, decompose,
-    extruded_case, make_case, mpirun, read_boundary, read_dat,
+    decompose_by_hand, extruded_case, make_case, mpirun, read_boundary, read_dat,
     read_internal_field, read_label_list, read_patch_field, read_points,
     rel_diff, run, surface_curvature, write_dict, write_flow_fields)
 
@@ -162,18 +162,7 @@ def test_processor_without_patch_faces(tmp_path, env):
     decomposition = np.ones(nCells, dtype=int)
     decomposition[owner[start:start + nFaces]] = 0
     assert 0 < decomposition.sum() < nCells
-    with open(os.path.join(case, "constant", "cellDecomposition"), "w") as f:
-        f.write(FOAM_HEADER.format("cellDecomposition").replace(
-            "class dictionary", "class labelList")
-            + f"{nCells}\n(\n" + "\n".join(map(str, decomposition))
-            + "\n)\n")
-    write_dict(os.path.join(case, "system", "decomposeParDict"),
-               "decomposeParDict", """
-numberOfSubdomains 2;
-method          manual;
-manualCoeffs { dataFile "cellDecomposition"; }
-""")
-    run(["decomposePar", "-force"], case, env)
+    decompose_by_hand(case, decomposition, env)
 
     # 'sides' is a wall patch with no face at all
     run(mpirun(2) + ["patchCurvature", "-patches", "(originalPatch sides)",

@@ -226,15 +226,11 @@ void Foam::curvatureConstraint::findFeatures
         return;
     }
 
-    vectorField& sums = edgeNormalSums_;
-    scalarField& nFaces = edgeFaceCounts_;
-    edgeNormalSums(topology, geometry_, sums, nFaces);
-    fieldBundle edgeSums;
-    surface.synchroniser().sumEdgeCopies(edgeSums.add(sums).add(nFaces));
-
-    const boolList feature
+    boolList feature;
+    featureEdges
     (
-        featureEdges(sums, nFaces, degToRad(featureAngle_))
+        topology, geometry_, surface.synchroniser(), degToRad(featureAngle_),
+        edgeStates_, feature
     );
     forAll(edges, edgei)
     {

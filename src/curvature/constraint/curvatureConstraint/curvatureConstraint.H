@@ -217,10 +217,9 @@ private:
         //- sum(S_f) over all processors
         scalar totalArea_;
 
-        //- Per edge, the sum of its faces' unit normals and their number
-        //  (the crease test; kept so that an evaluation allocates neither)
-        vectorField edgeNormalSums_;
-        scalarField edgeFaceCounts_;
+        //- Per edge, the crease test's work list (curvatureKernels::
+        //  featureEdges; kept so that an evaluation does not allocate it)
+        labelList edgeStates_;
 
         //- The local points that this processor's edges put on a feature
         //  (the estimator completes them over the copies and flags them)

@@ -9,58 +9,87 @@ License
 
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
 
-void Foam::curvatureKernels::edgeNormalSums
+void Foam::curvatureKernels::featureEdges
 (
     const surfaceTopology& topology,
     const surfaceGeometry& geometry,
-    vectorField& sums,
-    scalarField& nFaces
+    const pointSynchroniser& synchroniser,
+    const scalar featureAngle,
+    labelList& edgeState,
+    boolList& feature
 )
 {
-    const label nEdges = topology.edges().size();
-    sums.setSize(nEdges);
-    nFaces.setSize(nEdges);
-    sums = Zero;
-    nFaces = Zero;
-
     const CompactListList<label>& faceEdges = topology.faceEdges();
     const scalarField& areas = geometry.areas();
+    const vectorField& areaVectors = geometry.areaVectors();
+    const labelList& exchanged = synchroniser.exchangedEdges();
+    const label nEdges = topology.edges().size();
+
+    // The state of each edge: the one face met so far (>= 0), none (-1),
+    // two met (twoFaces) or more (moreFaces); an exchanged edge's row r
+    // as -2 - r
+    const label none = -1;
+    const label twoFaces = faceEdges.size();
+    const label moreFaces = twoFaces + 1;
+    edgeState.setSize(nEdges);
+    edgeState = none;
+    forAll(exchanged, row)
+    {
+        edgeState[exchanged[row]] = -2 - row;
+    }
+    vectorField sums(exchanged.size(), Zero);
+    scalarField nFaces(exchanged.size(), Zero);
+    feature.setSize(nEdges);
+    feature = false;
+
+    // |n1 + n2|^2 = 2 + 2 cos(angle)
+    const scalar limit = 2 + 2*::cos(featureAngle);
     forAll(faceEdges, facei)
     {
         // Zero where not finite
-        const scalar areaMag = areas[facei];
-        if (!(areaMag > 0))
+        if (!(areas[facei] > 0))
         {
             continue;
         }
-        const vector unitNormal = geometry.areaVectors()[facei]/areaMag;
+        const vector unitNormal = areaVectors[facei]/areas[facei];
         for (const label edgei : faceEdges[facei])
         {
-            if (edgei >= 0)
+            if (edgei < 0)
             {
-                sums[edgei] += unitNormal;
-                nFaces[edgei] += 1;
+                continue;
+            }
+            label& state = edgeState[edgei];
+            if (state <= -2)
+            {
+                sums[-2 - state] += unitNormal;
+                nFaces[-2 - state] += 1;
+            }
+            else if (state == none)
+            {
+                state = facei;
+            }
+            else if (state < twoFaces)
+            {
+                const vector first = areaVectors[state]/areas[state];
+                feature[edgei] = magSqr(first + unitNormal) < limit;
+                state = twoFaces;
+            }
+            else
+            {
+                feature[edgei] = false;
+                state = moreFaces;
             }
         }
     }
-}
 
-
-Foam::boolList Foam::curvatureKernels::featureEdges
-(
-    const vectorField& sums,
-    const scalarField& nFaces,
-    const scalar featureAngle
-)
-{
-    // |n1 + n2|^2 = 2 + 2 cos(angle)
-    const scalar limit = 2 + 2*::cos(featureAngle);
-    boolList result(sums.size(), false);
-    forAll(result, edgei)
+    fieldBundle edgeSums;
+    synchroniser.sumEdgeCopies(edgeSums.add(sums).add(nFaces));
+    forAll(exchanged, row)
     {
-        result[edgei] = nFaces[edgei] == 2 && magSqr(sums[edgei]) < limit;
+        feature[exchanged[row]] =
+            nFaces[row] == 2 && magSqr(sums[row]) < limit;
     }
-    return result;
 }
+
 
 // ************************************************************************* //

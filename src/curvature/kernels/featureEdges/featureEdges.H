@@ -35,6 +35,7 @@ SourceFiles
 
 #include "surfaceTopology.H"
 #include "surfaceGeometry.H"
+#include "pointSynchroniser.H"
 #include "boolList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -44,23 +45,24 @@ namespace Foam
 namespace curvatureKernels
 {
 
-//- The sum, over this processor's faces on each edge of the topology, of
-//  their unit normals, and their number
-void edgeNormalSums
+//- True for the edges of two faces whose unit normals differ by more than
+//  featureAngle [rad], each edge judged on all its faces over processors
+//  (collective: one edge exchange).  An edge whose faces are all here
+//  (every edge but those of pointSynchroniser::exchangedEdges) is judged
+//  in the one pass over the faces: edgeState (a work list the caller
+//  keeps) holds the first face met on it, and the second decides.  Only
+//  the exchanged edges keep the sum of their faces' unit normals and
+//  their number, completed over the copies: 4 bytes an edge, where a sum
+//  and a count on every edge were 32.  A face of zero or non-finite area
+//  is on no edge.
+void featureEdges
 (
     const surfaceTopology& topology,
     const surfaceGeometry& geometry,
-    vectorField& sums,
-    scalarField& nFaces
-);
-
-//- True for the edges of two faces whose normals differ by more than
-//  featureAngle [rad], from the completed sums of edgeNormalSums
-boolList featureEdges
-(
-    const vectorField& sums,
-    const scalarField& nFaces,
-    const scalar featureAngle
+    const pointSynchroniser& synchroniser,
+    const scalar featureAngle,
+    labelList& edgeState,
+    boolList& feature
 );
 
 } // End namespace curvatureKernels

@@ -86,7 +86,8 @@ public:
 
 //- The bundle's values at the given local items, summed over copies on
 //  the coupled patch (item indices shared), then with the partners'
-//  across cyclicAMI seams
+//  across cyclicAMI seams; the seam items' values in the bundle's rows
+//  seamRows (the items themselves, or their rows in a compact bundle)
 template<unsigned N, class Coupling>
 static void sumRows
 (
@@ -94,7 +95,8 @@ static void sumRows
     const Coupling& coupling,
     const globalIndexAndTransform& transforms,
     const cyclicAMISeams& seams,
-    const bool edges
+    const bool edges,
+    const labelList& seamRows
 )
 {
     labelList vectorColumns(fields.vectors.size());
@@ -160,19 +162,18 @@ static void sumRows
     {
         return;
     }
-    const labelList& seamItems = seams.items(edges).local;
-    List<bundleRow<N>> seamRows(seamItems.size());
-    forAll(seamItems, i)
+    List<bundleRow<N>> seamValues(seamRows.size());
+    forAll(seamRows, i)
     {
-        toRow(seamItems[i], seamRows[i]);
+        toRow(seamRows[i], seamValues[i]);
     }
     seams.combinePartners
     (
-        edges, seamRows, rowPlusEq(), rowRotation(vectorColumns)
+        edges, seamValues, rowPlusEq(), rowRotation(vectorColumns)
     );
-    forAll(seamItems, i)
+    forAll(seamRows, i)
     {
-        fromRow(seamItems[i], seamRows[i]);
+        fromRow(seamRows[i], seamValues[i]);
     }
 }
 
@@ -185,11 +186,13 @@ static void sumBundle
     const Coupling& coupling,
     const globalIndexAndTransform& transforms,
     const cyclicAMISeams& seams,
-    const bool edges
+    const bool edges,
+    const labelList& seamRows
 )
 {
     const label n = fields.nColumns();
-    #define sumRowsOf(N) sumRows<N>(fields, coupling, transforms, seams, edges)
+    #define sumRowsOf(N) \
+        sumRows<N>(fields, coupling, transforms, seams, edges, seamRows)
     if (n <= 4) { sumRowsOf(4); }
     else if (n <= 8) { sumRowsOf(8); }
     else if (n <= 16) { sumRowsOf(16); }
@@ -303,6 +306,28 @@ void Foam::patchPointSynchroniser::setEdges(const edgeList& edges)
     coupledPatchEdges_.transfer(shared);
 
     countedEdges_ = electCopies(true, edges.size());
+    setExchangedEdges();
+}
+
+
+void Foam::patchPointSynchroniser::setExchangedEdges()
+{
+    const labelList& seamEdges = seams_.items(true).local;
+    exchangedEdges_ = coupledEdges_;
+    exchangedEdges_.append(seamEdges);
+    inplaceUniqueSort(exchangedEdges_);
+
+    const auto rowsOf = [this](const labelList& items)
+    {
+        labelList rows(items.size());
+        forAll(items, i)
+        {
+            rows[i] = findSortedIndex(exchangedEdges_, items[i]);
+        }
+        return rows;
+    };
+    coupledEdgeRows_ = rowsOf(coupledEdges_);
+    seamEdgeRows_ = rowsOf(seamEdges);
 }
 
 
@@ -379,6 +404,7 @@ void Foam::patchPointSynchroniser::setSeams(const edgeList& edges)
     {
         countedEdges_ = electCopies(true, edges.size());
     }
+    setExchangedEdges();
 }
 
 
@@ -410,18 +436,26 @@ void Foam::patchPointSynchroniser::sumCopies(fieldBundle& fields) const
     sumBundle
     (
         fields, couplingOf(false), mesh_.globalData().globalTransforms(),
-        seams_, false
+        seams_, false, seams_.items(false).local
     );
 }
 
 
 void Foam::patchPointSynchroniser::sumEdgeCopies(fieldBundle& fields) const
 {
+    // The edges' coupling, with the coupled edges' rows in the compact
+    // bundle for the edges themselves
     countEdgeExchange();
+    const coupling edges(couplingOf(true));
+    const coupling rows
+    {
+        coupledEdgeRows_, edges.shared, edges.nShared, edges.slaves,
+        edges.transformedSlaves, edges.slavesMap
+    };
     sumBundle
     (
-        fields, couplingOf(true), mesh_.globalData().globalTransforms(),
-        seams_, true
+        fields, rows, mesh_.globalData().globalTransforms(), seams_, true,
+        seamEdgeRows_
     );
 }
 

@@ -85,6 +85,12 @@ class patchPointSynchroniser
         //- True for the copy of each edge that counts it
         boolList countedEdges_;
 
+        //- The local edges with copies elsewhere (sorted), and the row
+        //  among them of each coupled edge and of each seam edge
+        labelList exchangedEdges_;
+        labelList coupledEdgeRows_;
+        labelList seamEdgeRows_;
+
         //- The matched points and edges of cyclicAMI seams (none without)
         cyclicAMISeams seams_;
 
@@ -115,6 +121,10 @@ class patchPointSynchroniser
         //- Elect the copy that counts each point (or each of nEdges
         //  edges), with the coupling as it is (collective)
         boolList electCopies(const bool edges, const label nEdges) const;
+
+        //- The edges with copies elsewhere, from the coupled and the seam
+        //  edges, and their rows
+        void setExchangedEdges();
 
 
 public:
@@ -175,6 +185,11 @@ public:
         }
 
         virtual void sumCopies(fieldBundle& fields) const;
+
+        virtual const labelList& exchangedEdges() const
+        {
+            return exchangedEdges_;
+        }
 
         virtual void sumEdgeCopies(fieldBundle& fields) const;
 

@@ -164,7 +164,18 @@ public:
         void sumCopies(scalarField& values) const;
         void sumCopies(vectorField& values) const;
 
-        //- The same over the edges of the topology
+        //- The local edges of the topology that have copies elsewhere
+        //  (other processors, coupled patches, cyclicAMI seams): the rows
+        //  of sumEdgeCopies' fields, in this order (serial: none)
+        virtual const labelList& exchangedEdges() const
+        {
+            return labelList::null();
+        }
+
+        //- Add to every field of the bundle, one row per entry of
+        //  exchangedEdges() (the edge's row), the values of the edge's
+        //  other copies: only the edges that have copies take part, so a
+        //  per-edge sum needs no field over all the edges
         virtual void sumEdgeCopies(fieldBundle& fields) const;
 
         //- Bitwise-or the flags of the other copies of each point
