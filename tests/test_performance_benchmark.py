@@ -183,3 +183,38 @@ def test_merge_keeps_the_earlier_rows(quick_run, tmp_path):
     assert proc.returncode == 0, proc.stdout[-3000:]
     alone = json.loads(merged.read_text())
     assert {r["case"] for r in alone} == {new[0]["case"]}
+
+
+def test_rounds_keep_each_methods_median(tmp_path):
+    """--rounds 3: every method runs in each of three rounds in turn; one
+    row per method is kept, the round whose time is the median of the
+    three (round_seconds lists them), so a ratio of two methods compares
+    runs made close together."""
+    out = tmp_path / "results.json"
+    proc = subprocess.run(
+        [sys.executable, os.path.join(BENCH_DIR, "run.py"), "--sizes",
+         str(FACES), "--kinds", "tri", "--quick", "--methods", "probe",
+         "topology", "--rounds", "3", "--work", str(tmp_path / "work"),
+         "--out", str(out)],
+        capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    assert proc.stderr.count("round ") == 3
+    rows = json.loads(out.read_text())
+    assert sorted(r["method"] for r in rows) == ["probe", "topology"]
+    for row in rows:
+        assert len(row["round_seconds"]) == 3
+        assert row["seconds"] == sorted(row["round_seconds"])[1]
+
+
+def test_median_over_rounds_picks_the_middle_row():
+    """The kept row is the median round's, whole (its memory too); a
+    method that is missing in every round keeps its one row."""
+    rows = [{"case": "c", "method": "m", "seconds": s, "peak_rss_bytes": b}
+            for s, b in ((3.0, 30), (1.0, 10), (2.0, 20), (4.0, 40))]
+    rows.append({"case": "c", "method": "x", "seconds": None,
+                 "missing": "no"})
+    merged = benchmark.median_over_rounds(rows)
+    assert len(merged) == 2
+    assert merged[0]["seconds"] == 2.0 and merged[0]["peak_rss_bytes"] == 20
+    assert merged[0]["round_seconds"] == [3.0, 1.0, 2.0, 4.0]
+    assert merged[1] == rows[-1]

@@ -363,9 +363,9 @@ class Benchmark:
 
     # ------------------------------------------------------------------
 
-    def run_case(self, case):
+    def run_case(self, case, first_round=True):
         self.log(f"{case.name}:")
-        check = case.nominal <= self.args.check_max_faces
+        check = first_round and case.nominal <= self.args.check_max_faces
         wanted = set(self.args.methods or METHODS)
         if wanted & {m for m in METHODS if m.split("-")[0] in FAMILIES
                      or m in ("probe", "topology")}:
@@ -710,6 +710,27 @@ def merge_earlier_rows(bench, cases, path):
     cases.sort(key=lambda c: (c.nominal, order.get(c.kind, 99), c.faces))
 
 
+def median_over_rounds(rows):
+    """One row per case and method: of the rounds' rows, the one with the
+    median time (the lower of the two middle ones), with every round's
+    time in round_seconds."""
+    groups = {}
+    for row in rows:
+        groups.setdefault((row["case"], row["method"]), []).append(row)
+    merged = []
+    for group in groups.values():
+        timed = sorted((r for r in group if r["seconds"] is not None),
+                       key=lambda r: r["seconds"])
+        if not timed:
+            merged.append(group[0])
+            continue
+        row = dict(timed[(len(timed) - 1) // 2])
+        row["round_seconds"] = [r["seconds"] for r in group
+                                if r["seconds"] is not None]
+        merged.append(row)
+    return merged
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(
         description="The performance benchmark of issue 14")
@@ -726,6 +747,12 @@ def main(argv=None):
                         help="at least this many timed runs (5)")
     parser.add_argument("--min-seconds", type=float, default=1.0,
                         help="runs until together this long (1 s)")
+    parser.add_argument("--rounds", type=int, default=1,
+                        help="run each case's methods this many times in "
+                             "turn and keep each method's median over the "
+                             "rounds: a ratio of two methods then compares "
+                             "runs made minutes apart at most, while the "
+                             "machine's speed drifts (1)")
     # The limits are on the sizes asked for (a gmsh torus of about 10^6
     # faces has a few more)
     parser.add_argument("--unstructured-max-faces", type=parse_size,
@@ -762,9 +789,14 @@ def main(argv=None):
                 bench.log(f"torus-unstructured about {size}: not made (gmsh "
                           f"above {args.unstructured_max_faces} faces)")
                 continue
-            case = Case.make(kind, size, args.work)
-            cases.append(case)
-            bench.run_case(case)
+            cases.append(Case.make(kind, size, args.work))
+    for round_index in range(max(args.rounds, 1)):
+        if args.rounds > 1:
+            bench.log(f"round {round_index + 1} of {args.rounds}")
+        for case in cases:
+            bench.run_case(case, first_round=round_index == 0)
+    if args.rounds > 1:
+        bench.rows = median_over_rounds(bench.rows)
 
     if args.merge and os.path.exists(args.out):
         merge_earlier_rows(bench, cases, args.out)
