@@ -25,7 +25,8 @@ from foamcase import (
     read_points, rel_diff, run,
 )
 from test_sensitivities import (
-    FD_RTOL, MESHES, check_case_gradient, check_gradient, point_vectors,
+    FD_RTOL, MESHES, check_case_gradient, check_gradient, jittered,
+    point_vectors,
 )
 
 FITTED = ["-estimator", "fitted"]
@@ -148,11 +149,12 @@ def jittered_torus_case(tmp_path, env, seed):
     return extruded_case(tmp_path, "torus", mesh, env)
 
 
-def check_serial_equals_parallel(tmp_path, env, options):
+def check_serial_equals_parallel(tmp_path, env, options, mesh=None):
     """patchCurvature -sensitivities with options on a jittered torus of
-    quads, serial and mpirun -np 2: the same constraint and dC/dx to
-    PARALLEL_RTOL."""
-    case = jittered_torus_case(tmp_path, env, seed=11)
+    quads (or the mesh given), serial and mpirun -np 2: the same
+    constraint and dC/dx to PARALLEL_RTOL."""
+    case = (jittered_torus_case(tmp_path, env, seed=11) if mesh is None
+            else extruded_case(tmp_path, "wall", mesh, env))
     arguments = ["patchCurvature", "-patches", "(originalPatch)",
                  "-sensitivities", *options]
     run(arguments, case, env)
@@ -171,3 +173,90 @@ def check_serial_equals_parallel(tmp_path, env, options):
     parallel_value = read_dat(dat_file(case))[0][-1]["constraint"]
     assert parallel_value == pytest.approx(serial_value, rel=PARALLEL_RTOL)
     assert rel_diff(parallel, serial) <= PARALLEL_RTOL
+
+
+# ----------------------------------------------------------------------------
+# Rings stretched across the surface's bend: the fit in n_M's frame
+# ----------------------------------------------------------------------------
+
+def torus_normals(points, R=2.0):
+    """The exact outward unit normals of the torus of surfaces.torus_*."""
+    rho = np.hypot(points[:, 0], points[:, 1])
+    centre = np.column_stack([R * points[:, 0] / rho, R * points[:, 1] / rho,
+                              np.zeros(len(points))])
+    n = points - centre
+    return n / np.linalg.norm(n, axis=1)[:, None]
+
+
+def covariance_frame_rejected(mesh, normals, rings=3):
+    """Points where the covariance frame of some ring set 1..rings is
+    rejected, by covarianceFrame's tests (l_1 > 1e-12 l_2, l_0 <= l_1/2,
+    |n . o| >= 0.1): where the fit takes n_M's frame instead."""
+    neighbours = [set() for _ in mesh.points]
+    for f in mesh.faces:
+        for a, b in zip(f, list(f[1:]) + [f[0]]):
+            neighbours[a].add(b)
+            neighbours[b].add(a)
+    rejected = np.zeros(len(mesh.points), bool)
+    for i in range(len(mesh.points)):
+        seen, front = {i}, {i}
+        for _ in range(rings):
+            front = set().union(*(neighbours[j] for j in front)) - seen
+            seen |= front
+            x = mesh.points[sorted(seen)]
+            l, e = np.linalg.eigh(np.cov((x - x.mean(0)).T, bias=True))
+            if not (l[1] > 1e-12 * l[2] and l[0] <= 0.5 * l[1]
+                    and abs(e[:, 0] @ normals[i]) >= 0.1):
+                rejected[i] = True
+    return rejected
+
+
+def stretched_torus():
+    """8 x 32 triangles, jittered: edges about 6 times longer around the
+    axis than around the tube (the benchmark's stretched tori, coarse)."""
+    mesh = jittered(surfaces.torus_triangles(8, 32))
+    rejected = covariance_frame_rejected(mesh, torus_normals(mesh.points))
+    # measured 32 of 256 points; the tests below are about them
+    assert rejected.sum() >= 16
+    return mesh, np.flatnonzero(rejected)
+
+
+def test_stretched_rings_are_fitted(surface_curvature, tmp_path):
+    """The accuracy benchmark's finest stretched torus (72 x 288): 1224 of
+    its 20736 points had no fit over 3 rings (their covariance frames,
+    the outer equator's band, rejected: the rings spread less across the
+    strip than the surface rises along it); in n_M's frame every point
+    has one.  Measured RMSE of the total curvature, relative, 1.44e-3
+    (CGAL's best, degree 4 over 2 rings, 2.14e-3; the cotangent with
+    Voronoi areas 1.76e-3); the limit is 1.5 times that."""
+    path = str(tmp_path / "stretched.obj")
+    surfaces.torus_triangles(72, 288).write_obj(path, precision=17)
+    code, out, csv = surface_curvature(path, *FITTED)
+    assert code == 0, out
+    assert flagged_counts(out)["degenerate"] == 0
+    points = np.column_stack([csv["x"], csv["y"], csv["z"]])
+    exact = surfaces.torus_curvature(points)["total"]
+    error = rmse(csv["totalCurvature"] / exact, 1.0)
+    assert error < 2.2e-3, error
+
+
+@pytest.mark.parametrize("options", [FITTED, FITTED + [
+    "-estimatorCoeffs", "{rings 2; degree 4;}"], []],
+    ids=["auto", "degree4", "default"])
+def test_gradient_stretched_rings(surface_curvature, tmp_path, options):
+    """dC/dx at points whose fits are in n_M's frame (and so depend on the
+    normals of their faces) against central differences (1e-6), for the
+    blend of degrees, a fixed degree and the default estimator; without
+    the fit's dC/dn_M the blend of degrees is 0.1 off."""
+    mesh, rejected = stretched_torus()
+    worst = check_gradient(surface_curvature, tmp_path, mesh, options,
+                           n_points=4, candidates=rejected)
+    assert worst <= FD_RTOL, worst
+
+
+def test_serial_equals_parallel_stretched_rings(tmp_path, env):
+    """The fits in n_M's frame in a decomposed run: every copy of a point
+    adds its dC/dn_M, the counting copy alone the entries' (serial =
+    mpirun -np 2, constraint and dC/dx)."""
+    mesh, _ = stretched_torus()
+    check_serial_equals_parallel(tmp_path, env, FITTED, mesh)

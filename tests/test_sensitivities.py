@@ -76,9 +76,10 @@ def constraint(surface_curvature, path, options, csv=False):
 
 
 def check_gradient(surface_curvature, tmp_path, mesh, options, n_points=3,
-                   seed=3):
-    """Central differences of the printed value at n_points random points,
-    each direction, against the csv's dCdx, dCdy, dCdz."""
+                   seed=3, candidates=None):
+    """Central differences of the printed value at n_points random points
+    (of candidates, default every point), each direction, against the
+    csv's dCdx, dCdy, dCdz."""
     path = os.path.join(str(tmp_path), "surface.obj")
     mesh.write_obj(path, precision=17)
     _, table = constraint(surface_curvature, path,
@@ -89,7 +90,9 @@ def check_gradient(surface_curvature, tmp_path, mesh, options, n_points=3,
     assert scale > 0
     rng = np.random.default_rng(seed)
     worst = 0.0
-    for k in rng.choice(len(mesh.points), n_points, replace=False):
+    if candidates is None:
+        candidates = len(mesh.points)
+    for k in rng.choice(candidates, n_points, replace=False):
         for c in range(3):
             values = []
             for sign in (1, -1):

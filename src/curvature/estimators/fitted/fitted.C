@@ -106,6 +106,7 @@ bool Foam::curvatureEstimators::fitted::fitAt
     scalar& K,
     const scalar dCdH,
     const scalar dCdK,
+    vector* dCdOrientation,
     pointDiagnostics* diagnostics
 ) const
 {
@@ -122,6 +123,17 @@ bool Foam::curvatureEstimators::fitted::fitAt
         }
     }
     const bool reverse = (dCdH != 0 || dCdK != 0);
+    UList<vector> dCdSamples;
+    if (reverse && surface_->synchroniser().counted()[pointi])
+    {
+        dCdSamples.shallowCopy(SubList<vector>(dCdEntries_, n, first));
+    }
+    else if (reverse)
+    {
+        dCdUncountedEntries_.setSize(n);
+        dCdUncountedEntries_ = Zero;
+        dCdSamples.shallowCopy(dCdUncountedEntries_);
+    }
 
     if (degree_ == 0)
     {
@@ -133,10 +145,10 @@ bool Foam::curvatureEstimators::fitted::fitAt
         }
         H = result.fit.H;
         K = result.fit.K;
+        orientationFramed_[pointi] = blend.usesOrientation();
         if (reverse)
         {
-            SubList<vector> dCdSamples(dCdEntries_, n, first);
-            blend.adjoint(dCdH, dCdK, samples, dCdSamples);
+            blend.adjoint(dCdH, dCdK, samples, dCdSamples, dCdOrientation);
         }
         if (diagnostics)
         {
@@ -161,10 +173,13 @@ bool Foam::curvatureEstimators::fitted::fitAt
     }
     H = result.H;
     K = result.K;
+    orientationFramed_[pointi] = !fit.inCovarianceFrame();
     if (reverse)
     {
-        SubList<vector> dCdSamples(dCdEntries_, n, first);
-        fit.adjoint(result, dCdH, dCdK, 0, samples, dCdSamples);
+        fit.adjoint
+        (
+            result, dCdH, dCdK, 0, samples, dCdSamples, dCdOrientation
+        );
     }
     if (diagnostics)
     {
@@ -247,6 +262,7 @@ void Foam::curvatureEstimators::fitted::curvatures
 ) const
 {
     const nodalCurvature& estimate = partialResult();
+    resetList(orientationFramed_, wanted.size());
     forAll(wanted, pointi)
     {
         if
@@ -267,14 +283,16 @@ void Foam::curvatureEstimators::fitted::curvaturesAdjoint
     const boolList& wanted,
     const scalarField& dCdH,
     const scalarField& dCdK,
-    vectorField&,
+    vectorField& dCdUnitNormal,
     scalarField&,
     fieldBundle&
 ) const
 {
-    // The orientation only picks the fit's side: no dC/dn_M.  Every copy
-    // of a point has its total dC/dH and dC/dK: the counting copy reverses
-    // the fit, once.
+    // Every copy of a point has its total dC/dH and dC/dK: the counting
+    // copy reverses the fit to its entries, once.  n_M picks the fit's
+    // side, and is the frame of the fits whose covariance frame is
+    // rejected: there every copy adds its total dC/dn_M, as the base
+    // expects (the copies' fits are the same).
     resetList(dCdEntries_, entryPositions_.size());
     const boolList& counted = surface_->synchroniser().counted();
     const nodalCurvature& estimate = result();
@@ -282,7 +300,8 @@ void Foam::curvatureEstimators::fitted::curvaturesAdjoint
     {
         if
         (
-            wanted[pointi] && counted[pointi]
+            wanted[pointi]
+         && (counted[pointi] || orientationFramed_[pointi])
          && (dCdH[pointi] != 0 || dCdK[pointi] != 0)
         )
         {
@@ -290,7 +309,7 @@ void Foam::curvatureEstimators::fitted::curvaturesAdjoint
             fitAt
             (
                 pointi, estimate.normal[pointi], H, K,
-                dCdH[pointi], dCdK[pointi]
+                dCdH[pointi], dCdK[pointi], &dCdUnitNormal[pointi]
             );
         }
     }
@@ -343,7 +362,11 @@ void Foam::curvatureEstimators::fitted::fitDiagnostics
         scalar H, K;
         if (fittedPoints[pointi])
         {
-            fitAt(pointi, orientations[pointi], H, K, 0, 0, &diagnostics);
+            fitAt
+            (
+                pointi, orientations[pointi], H, K, 0, 0, nullptr,
+                &diagnostics
+            );
         }
     }
 }

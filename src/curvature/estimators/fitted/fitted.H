@@ -99,12 +99,22 @@ class fitted
         //- dC/d(entry position) of the last gradient()
         mutable vectorField dCdEntries_;
 
+        //- The points whose fit is (in part) in the frame of n_M, their
+        //  covariance frame rejected (jetFit: stretched rings)
+        mutable boolList orientationFramed_;
+
+        //- The entries' adjoint of a copy that does not count its point
+        //  (discarded: the counting copy adds it)
+        mutable vectorField dCdUncountedEntries_;
+
 
     // Private Member Functions
 
-        //- The fit at point i; false where it has none.  With dCdH or
-        //  dCdK nonzero its adjoint is added to dCdEntries_ too; with
-        //  diagnostics, the fit's entries of point i are set.
+        //- The fit at point i; false where it has none; sets
+        //  orientationFramed_[pointi].  With dCdH or dCdK nonzero its
+        //  adjoint is added to dCdEntries_ (by the counting copy of the
+        //  point) and to dCdOrientation; with diagnostics, the fit's
+        //  entries of point i are set.
         bool fitAt
         (
             const label pointi,
@@ -113,6 +123,7 @@ class fitted
             scalar& K,
             const scalar dCdH = 0,
             const scalar dCdK = 0,
+            vector* dCdOrientation = nullptr,
             pointDiagnostics* diagnostics = nullptr
         ) const;
 

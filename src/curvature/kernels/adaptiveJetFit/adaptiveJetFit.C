@@ -271,7 +271,8 @@ void Foam::adaptiveJetFit::adjoint
     const scalar dCdH,
     const scalar dCdK,
     const UList<point>& points,
-    UList<vector>& dCdx
+    UList<vector>& dCdx,
+    vector* dCdOrientation
 ) const
 {
     const label nCandidates = candidates_.size();
@@ -378,9 +379,25 @@ void Foam::adaptiveJetFit::adjoint
         }
         if (ringSeeds.size())
         {
-            fits_[ring - 1].adjoint(ringSeeds, points, dCdx);
+            fits_[ring - 1].adjoint
+            (
+                ringSeeds, points, dCdx, dCdOrientation
+            );
         }
     }
+}
+
+
+bool Foam::adaptiveJetFit::usesOrientation() const
+{
+    for (const candidate& c : candidates_)
+    {
+        if (!fits_[c.ring - 1].inCovarianceFrame())
+        {
+            return true;
+        }
+    }
+    return false;
 }
 
 // ************************************************************************* //

@@ -55,10 +55,14 @@ Description
     is (jetFit: a simple smallest covariance eigenvalue), so its exact
     reverse sweep is the sum of the candidates' sweeps, seeded with dC/dH
     and dC/dK through the weights, the variances (residuals and
-    conditioning), the distances and the reference.  It is not
-    differentiable where a candidate appears or disappears: where a frame
-    is rejected (covarianceFrame: no dominant plane, or a normal nearly
-    perpendicular to the orientation) or a solve is rank-deficient.
+    conditioning), the distances and the reference; a ring set whose
+    covariance frame is rejected is fitted in the orientation's frame
+    (jetFit), and the blend then depends on the orientation too
+    (usesOrientation(); its adjoint adds dC/d(orientation)).  It is not
+    differentiable where a candidate appears or disappears (a solve
+    turning rank-deficient) or a ring set's frame switches between the
+    covariance's and the orientation's (covarianceFrame: no dominant
+    plane, or a normal nearly perpendicular to the orientation).
     Where the fits are nearly exact the weights turn over displacements of
     order 1e-6 of the spacing (the MSEs are squares of tiny biases): the
     derivative is exact there but changes fast.  k1, k2 follow from the
@@ -72,7 +76,7 @@ Usage
     adaptiveJetFitResult result;
     if (fit.estimate(points, rings, orientation, result))
     {
-        fit.adjoint(dCdH, dCdK, points, dCdx);
+        fit.adjoint(dCdH, dCdK, points, dCdx, &dCdOrientation);
     }
     \endverbatim
 
@@ -196,14 +200,22 @@ public:
             adaptiveJetFitResult& result
         );
 
-        //- Add dC/dx to dCdx from dC/dH and dC/dK, after estimate
+        //- Add dC/dx to dCdx from dC/dH and dC/dK, after estimate; and
+        //  dC/d(orientation) to dCdOrientation, which must be given if
+        //  usesOrientation() (a fit in the orientation's frame: jetFit)
         void adjoint
         (
             const scalar dCdH,
             const scalar dCdK,
             const UList<point>& points,
-            UList<vector>& dCdx
+            UList<vector>& dCdx,
+            vector* dCdOrientation = nullptr
         ) const;
+
+        //- Whether a candidate of the last estimate is fitted in the
+        //  orientation's frame (its covariance frame rejected: jetFit),
+        //  so that the blend depends on the orientation's direction
+        bool usesOrientation() const;
 
         //- The candidates of the last estimate, with their weights
         const DynamicList<candidate>& candidates() const

@@ -365,7 +365,12 @@ bool Foam::jetFit::build
     }
     if (!frame_.build(points, samples_, weights_, orientation))
     {
-        return false;
+        // A ring stretched across the bend: the orientation's frame
+        covarianceNormal_ = false;
+        if (!frame_.build(orientation, orientation))
+        {
+            return false;
+        }
     }
     return assemble(points, degree);
 }
@@ -682,6 +687,12 @@ void Foam::jetFit::adjoint
     else if (dCdFrameNormal)
     {
         *dCdFrameNormal += dCdNormal;
+    }
+    else if (magSqr(dCdNormal) > 0)
+    {
+        FatalErrorInFunction
+            << "The fit is in a given frame: its adjoint needs dCdFrameNormal"
+            << abort(FatalError);
     }
 }
 

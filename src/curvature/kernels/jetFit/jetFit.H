@@ -28,7 +28,15 @@ Description
     The fit:
     -# the samples of ring <= maxRing, with a weight per ring (default 1);
     -# the frame: the covariance normal of the samples (covarianceFrame),
-       or a given normal (buildInFrame);
+       or a given normal (buildInFrame); where build() finds no
+       covariance frame, the orientation's: on a ring stretched across
+       the surface's bend (a 12:1 triangle strip around a tube) the
+       samples spread less across the strip than the surface rises along
+       it, so the smallest spread is a tangent's and the frame is
+       rejected, while a graph of degree >= 2 over the orientation's
+       tangent plane fits as well as over the covariance's (the accuracy
+       benchmark's stretched tori, 36 x 144 and 72 x 288 points: 108 and
+       1224 points had no fit over 3 rings without it);
     -# local coordinates (u, v, z) = R (p - p_0)/s, s the weighted RMS
        distance of the samples from the centre p_0 (preconditioning; the
        result does not depend on s);
@@ -87,7 +95,8 @@ Description
     depends on the rings only, not on positions).
 
     Rejected (valid false, values zero): fewer samples than coefficients,
-    a rejected frame (covarianceFrame), a rank-deficient system (a
+    no frame (neither the covariance's nor the orientation's, which is
+    rejected only where zero or not finite), a rank-deficient system (a
     diagonal entry of R below 1e-7 of the largest: the normal equations
     resolve R to the root of the machine epsilon), non-finite input.
 
@@ -296,8 +305,9 @@ public:
         }
 
         //- Select the samples of ring <= maxRing, take their covariance
-        //  frame and factorise the system of this degree; false if the
-        //  fit is rejected
+        //  frame (the orientation's where it is rejected: then the
+        //  adjoint needs dCdFrameNormal) and factorise the system of
+        //  this degree; false if the fit is rejected
         bool build
         (
             const UList<point>& points,
@@ -335,9 +345,10 @@ public:
         ) const;
 
         //- Add dC/dx to dCdx (the size of points, as given to build) from
-        //  the seeds of solves of this build; with buildInFrame,
+        //  the seeds of solves of this build; with buildInFrame, or a
+        //  build in the orientation's frame (inCovarianceFrame() false),
         //  dC/d(the unit frame normal) (its tangential part) is added to
-        //  dCdFrameNormal instead
+        //  dCdFrameNormal instead, which must then be given
         void adjoint
         (
             const UList<jetFitSeed>& seeds,
@@ -360,6 +371,10 @@ public:
 
         //- The score's floor: 1e-20/s^2 [1/m^2]
         scalar scoreFloor() const;
+
+        //- Whether the frame is the samples' covariance frame (false
+        //  after buildInFrame, or build's fallback to the orientation)
+        bool inCovarianceFrame() const { return covarianceNormal_; }
 
         //- Number of selected samples
         label nSamples() const { return samples_.size(); }
