@@ -245,6 +245,10 @@ int main(int argc, char *argv[])
     argList::addOption("minSeconds", "scalar", "Runs until together at least"
         " this long (1)");
     argList::addOption("write", "file", "Write the surface as OBJ");
+    argList::addOption("fragmentHeap", "label", "Before the surface is"
+        " built, allocate this many faces' worth of small lists and free"
+        " every other one (the heap of an OpenFOAM run that has read a"
+        " mesh)");
     argList::addOption("csv", "file", "Write H,K,totalCurvature per point");
 
     argList args(argc, argv);
@@ -355,6 +359,18 @@ int main(int argc, char *argv[])
     if (args.found("write"))
     {
         writeObj(args.get<fileName>("write"), points, faces);
+    }
+    // Small free blocks all over the heap, as reading a mesh leaves them:
+    // the surface's lists of one face each then fill them (the kept half
+    // stays allocated to the end)
+    List<labelList> heapFiller(args.getOrDefault<label>("fragmentHeap", 0));
+    forAll(heapFiller, i)
+    {
+        heapFiller[i].setSize(3 + i % 2);
+    }
+    for (label i = 0; i < heapFiller.size(); i += 2)
+    {
+        heapFiller[i].clear();
     }
     const std::int64_t inputBytes = benchmarkRuns::statusBytes("VmRSS");
 

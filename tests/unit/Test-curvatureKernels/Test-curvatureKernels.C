@@ -412,6 +412,28 @@ int main(int argc, char *argv[])
         );
     }
 
+    // The topology's faces: the given ones, their labels in one block (a
+    // face's storage follows the face before it, whatever the heap)
+    {
+        const faceList faces
+        ({
+            face({0, 1, 2}), face({0, 2, 3, 4}), face({4, 3, 5, 6, 7}),
+            face({7, 6, 8})
+        });
+        const surfaceTopology topology(faces, 9);
+        const faceList& stored = topology.faces();
+        label sameLabels = (stored == faces);
+        label adjacent = 0;
+        for (label facei = 1; facei < stored.size(); ++facei)
+        {
+            adjacent +=
+                stored[facei].cdata()
+             == stored[facei - 1].cdata() + stored[facei - 1].size();
+        }
+        check("topology faces: the given ones", 1, sameLabels);
+        check("topology faces: each after the one before", 3, adjacent);
+    }
+
     // Unit square: four corner triangles of weight 1/2 (ch. 4); Voronoi
     // area of each corner = 1/2 (1/8 + 1/8 + 1/4) = 1/4, angle = 90 deg
     {

@@ -300,11 +300,11 @@ Foam::surfaceTopology::surfaceTopology
 :
     polygons_(polygons),
     nPoints_(nPoints),
-    faces_(faces),
     nTriangleFaces_(0),
     nQuadFaces_(0),
     nPolygonFaces_(0)
 {
+    storeFaces(faces);
     triangulate();
     findEdges();
     countEdges();
@@ -323,16 +323,49 @@ Foam::surfaceTopology::surfaceTopology
 :
     polygons_(polygons),
     nPoints_(nPoints),
-    faces_(faces),
     edges_(edges),
     faceEdges_(faceEdges),
     nTriangleFaces_(0),
     nQuadFaces_(0),
     nPolygonFaces_(0)
 {
+    storeFaces(faces);
     triangulate();
     countEdges();
     setGlobalCounts(edgeFaceCount_, valence_);
+}
+
+
+Foam::surfaceTopology::~surfaceTopology()
+{
+    // Each face's storage is faceLabels_'s: none of the faces frees any
+    for (face& f : faces_)
+    {
+        static_cast<UList<label>&>(f).shallowCopy(UList<label>());
+    }
+}
+
+
+void Foam::surfaceTopology::storeFaces(const UList<face>& faces)
+{
+    label nLabels = 0;
+    for (const face& f : faces)
+    {
+        nLabels += f.size();
+    }
+    faceLabels_.setSize(nLabels);
+    faces_.setSize(faces.size());
+    label start = 0;
+    forAll(faces, facei)
+    {
+        const face& f = faces[facei];
+        SubList<label> labels(faceLabels_, f.size(), start);
+        labels = f;
+        // (List hides shallowCopy: a List owns its storage, which these
+        // views do not; the destructor lets go of them)
+        static_cast<UList<label>&>(faces_[facei]).shallowCopy(labels);
+        start += f.size();
+    }
 }
 
 

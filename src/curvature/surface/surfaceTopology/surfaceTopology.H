@@ -161,7 +161,14 @@ private:
 
         label nPoints_;
 
-        //- Faces as given (local point indices)
+        //- The labels of every face, one after the other
+        labelList faceLabels_;
+
+        //- Faces as given (local point indices), each a view of its part
+        //  of faceLabels_: the faces' loops read one block, where faces
+        //  of their own would lie wherever the heap had room (an OpenFOAM
+        //  run that has read its mesh has small free blocks all over it:
+        //  the evaluation took 1.3 times as long there)
         faceList faces_;
 
         //- The collinear hanging nodes and the conforming faces, which
@@ -232,6 +239,9 @@ private:
 
     // Private Member Functions
 
+        //- Copy the faces into faceLabels_ and make faces_ view them
+        void storeFaces(const UList<face>& faces);
+
         //- True if a face of n points gets a virtual centre
         bool hasCentre(const label n) const;
 
@@ -296,6 +306,14 @@ public:
             const labelListList& faceEdges,
             const polygonTreatment polygons = defaultPolygons
         );
+
+        //- Not copyable: faces_ views faceLabels_
+        surfaceTopology(const surfaceTopology&) = delete;
+        void operator=(const surfaceTopology&) = delete;
+
+
+    //- Destructor: the views let go before faceLabels_ is freed
+    ~surfaceTopology();
 
 
     // Member Functions
