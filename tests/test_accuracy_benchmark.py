@@ -224,3 +224,33 @@ def test_sections_read_back(open_run):
         r = records(data, family=family, estimator="libcurvature voronoi")[0]
         assert r["H"]["norm"] == "r"
         assert r["H"]["max"] < 1e-9, (family, r["H"])
+
+
+def test_merge_replaces_what_was_rerun():
+    """--merge: a rerun's records replace the earlier ones of the same
+    mesh, level, row and estimator, its failures those of what it ran;
+    every other record and failure stays."""
+    def record(family, level, estimator, rmse):
+        return {"family": family, "level": level, "row": "interior",
+                "estimator": estimator, "group": estimator,
+                "total": {"rmse": rmse}}
+    earlier = {
+        "command": "run", "date": "d0", "meshes": {"a": {}, "b": {}},
+        "records": [record("a", 0, "x", 1.0), record("a", 1, "x", 2.0),
+                    record("a", 0, "y", 3.0), record("b", 0, "x", 4.0)],
+        "failures": [{"family": "b", "level": 1, "estimator": "x"},
+                     {"family": "b", "level": 1, "estimator": "y"}]}
+    later = {
+        "command": "run --estimators x", "date": "d1", "meshes": {"b": {}},
+        "records": [record("a", 1, "x", 5.0), record("b", 1, "x", 6.0)],
+        "failures": []}
+    data = benchmark.merged(earlier, later)
+    rmse = {(r["family"], r["level"], r["estimator"]): r["total"]["rmse"]
+            for r in data["records"]}
+    assert rmse == {("a", 0, "x"): 1.0, ("a", 1, "x"): 5.0,
+                    ("a", 0, "y"): 3.0, ("b", 0, "x"): 4.0,
+                    ("b", 1, "x"): 6.0}
+    assert data["failures"] == [{"family": "b", "level": 1,
+                                 "estimator": "y"}]
+    assert "run --estimators x" in data["command"]
+    assert set(data["meshes"]) == {"a", "b"}

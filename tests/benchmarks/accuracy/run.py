@@ -8,6 +8,8 @@
     tests/benchmarks/accuracy/run --libcurvature 'fitted=-estimator fitted'
     tests/benchmarks/accuracy/run --meshes 'torus-noise*' \
         --libcurvature "fitted d2 r4=-estimator fitted -estimatorCoeffs '{rings 4; degree 2;}'"
+    tests/benchmarks/accuracy/run --meshes 'torus-*' --estimators 'lib*' \
+        --merge tests/benchmarks/accuracy/results/results.json
 
 (`run` sources etc/bashrc and builds; `python3 run.py` does neither.)
 Every estimator (estimators.py) runs on the same meshes (meshes.py, four
@@ -567,6 +569,31 @@ def plot(data, quantity, path):
     plt.close(fig)
 
 
+def record_key(r):
+    return (r["family"], r["level"], r["row"], r["estimator"])
+
+
+def merged(earlier, later):
+    """The earlier run's data with the later run's records in place of
+    the same (mesh, level, row, estimator), its failures in place of the
+    earlier failures of what it ran, and both commands."""
+    replaced = {record_key(r) for r in later["records"]}
+    ran = {(f["family"], f["level"], f["estimator"])
+           for f in later["failures"]}
+    ran |= {(r["family"], r["level"], r["estimator"])
+            for r in later["records"]}
+    data = dict(earlier)
+    data["records"] = [r for r in earlier["records"]
+                       if record_key(r) not in replaced] + later["records"]
+    data["failures"] = [f for f in earlier["failures"]
+                        if (f["family"], f["level"], f["estimator"])
+                        not in ran] + later["failures"]
+    data["meshes"] = {**earlier["meshes"], **later["meshes"]}
+    data["command"] = (f"{earlier['command']}; then {later['command']} "
+                       f"({later['date']})")
+    return data
+
+
 def parse(argv):
     parser = argparse.ArgumentParser(
         description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
@@ -596,6 +623,12 @@ def parse(argv):
     parser.add_argument("--report", metavar="JSON", default=None,
                         help="write the table and plots of an earlier "
                         "run's results.json, running nothing")
+    parser.add_argument("--merge", metavar="JSON", default=None,
+                        help="put this run's records in place of the same "
+                        "(mesh, level, row, estimator) of an earlier run's "
+                        "results.json, keeping the rest (a rerun of some "
+                        "estimators after a change); output next to it "
+                        "unless --out")
     parser.add_argument("--debug", action="store_true")
     args = parser.parse_args(argv)
     if args.levels is None:
@@ -604,6 +637,8 @@ def parse(argv):
         args.levels = [int(n) for n in args.levels.split(",")]
     if args.repeat is None:
         args.repeat = 1 if args.short else 3
+    if args.out is None and args.merge:
+        args.out = os.path.dirname(os.path.abspath(args.merge))
     if args.out is None:
         subset = (args.short or args.levels != list(meshes.LEVELS)
                   or args.meshes or args.estimators or args.libcurvature)
@@ -621,6 +656,9 @@ def main(argv=None):
             data = json.load(f)
     else:
         data = run_benchmark(args)
+        if args.merge:
+            with open(args.merge) as f:
+                data = merged(json.load(f), data)
     os.makedirs(args.out, exist_ok=True)
     table = (markdown(data)
              + "\nRMSE of κ at the finest level (interior points):\n\n"
