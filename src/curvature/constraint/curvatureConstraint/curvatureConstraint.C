@@ -395,10 +395,17 @@ void Foam::curvatureConstraint::aggregate(const curvatureSurface& surface)
     inclusion_.setCounts(sums);
     totalArea_ = sums[areaSlot];
 
-    faceTotalCurvature_ = faceValues(pointFields().totalCurvature);
-    normalisedTotalCurvature_ = areaNormalise
+    // In place: a new field of every face each evaluation would be fresh
+    // pages from the system at 10^7 faces (and cleared by it)
+    pointToFace<1>
     (
-        faceTotalCurvature_, geometry_.areas(), totalArea_
+        faces, {&pointFields().totalCurvature}, inclusion_.pointUsable(),
+        {&faceTotalCurvature_}
+    );
+    areaNormalise
+    (
+        faceTotalCurvature_, geometry_.areas(), totalArea_,
+        normalisedTotalCurvature_
     );
 
     const curvatureAggregate::samples faceSamples

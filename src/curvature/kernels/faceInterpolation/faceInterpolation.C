@@ -107,6 +107,28 @@ Foam::tmp<Foam::scalarField> Foam::curvatureKernels::pointToFace
 }
 
 
+void Foam::curvatureKernels::areaNormalise
+(
+    const scalarUList& faceValues,
+    const scalarUList& faceAreas,
+    const scalar totalArea,
+    scalarField& normalised
+)
+{
+    normalised.setSize(faceValues.size());
+    if (!(totalArea > 0))
+    {
+        normalised = Zero;
+        return;
+    }
+    // Eq. 6.1
+    forAll(normalised, facei)
+    {
+        normalised[facei] = faceValues[facei]*faceAreas[facei]/totalArea;
+    }
+}
+
+
 Foam::tmp<Foam::scalarField> Foam::curvatureKernels::areaNormalise
 (
     const scalarUList& faceValues,
@@ -114,16 +136,8 @@ Foam::tmp<Foam::scalarField> Foam::curvatureKernels::areaNormalise
     const scalar totalArea
 )
 {
-    auto tnormalised = tmp<scalarField>::New(faceValues.size(), Zero);
-    if (totalArea > 0)
-    {
-        // Eq. 6.1
-        scalarField& normalised = tnormalised.ref();
-        forAll(normalised, facei)
-        {
-            normalised[facei] = faceValues[facei]*faceAreas[facei]/totalArea;
-        }
-    }
+    auto tnormalised = tmp<scalarField>::New();
+    areaNormalise(faceValues, faceAreas, totalArea, tnormalised.ref());
     return tnormalised;
 }
 

@@ -82,6 +82,17 @@ tmp<scalarField> areaNormalise
     const scalar totalArea
 );
 
+//- The same into normalised (resized to the faces; its storage is kept
+//  where the size is: an evaluation's fields of 10^7 faces get no fresh
+//  pages)
+void areaNormalise
+(
+    const scalarUList& faceValues,
+    const scalarUList& faceAreas,
+    const scalar totalArea,
+    scalarField& normalised
+);
+
 
 // Adjoints for the reverse sweep
 
