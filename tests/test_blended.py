@@ -13,9 +13,9 @@ parts where the benchmark says which one that is: the cotangent on the
 structured torus of quads (36 x 36: total-curvature RMSE 8.32e-3 for
 both, fitted 5.0e-2) and on spheres (every inscribed mesh: gmsh 1.88e-4,
 fitted 5.46e-3), the fit on the gmsh torus (1.10e-2, fitted 1.01e-2,
-voronoi 6.63e-2).  On the structured saddle and catenoid the fit is
-better and the blend follows the cotangent (a known limit of the weight:
-its ring asymmetry is smooth there): their limits are the cotangent's.
+voronoi 6.63e-2).  On the structured saddle and catenoid the ring
+asymmetry is smooth, and the fit is taken where the two estimates differ
+by more than the fits' spread (w_s).
 """
 
 import os
@@ -36,10 +36,16 @@ BLENDED = ["-estimator", "blended"]
 VORONOI = ["-scheme", "voronoi"]
 FITTED = ["-estimator", "fitted"]
 #: a transition over every point (0 < w < 1 nearly everywhere), so that
-#: the weight's derivative enters the gradient: of the indicator r and of
-#: the area ratio q (about 1 on these meshes, so w_q about 1/2)
+#: the weight's derivative enters the gradient: of the indicator r, of
+#: the area ratio q (about 1 on these meshes, so w_q about 1/2) and of
+#: the estimates' difference against the fits' spread (D/E within 1e12
+#: of 1, w_s near 1/2)
 SMOOTH = BLENDED + ["-estimatorCoeffs",
-                    "{lower 1e-12; upper 1e12; areaLower 0.5; areaUpper 1.5;}"]
+                    "{lower 1e-12; upper 1e12; areaLower 0.5; areaUpper 1.5;"
+                    " spreadLower 1e-12; spreadUpper 1e12;}"]
+#: the blend without its spread term (w_s = 0 at every point)
+NO_SPREAD = BLENDED + ["-estimatorCoeffs",
+                       "{spreadLower 1e100; spreadUpper 1e101;}"]
 
 
 def test_structured_torus_follows_cotangent(surface_curvature, tmp_path):
@@ -86,11 +92,11 @@ def test_unstructured_torus_follows_fit(surface_curvature):
     # 3.64e-3)
     ("icosphere", lambda: surfaces.icosphere(3), surfaces.sphere_curvature,
      2.5e-5, 1e-4),
-    # measured 1.05e-3 / 1.02e-2 (interior points; voronoi 1.10e-3 /
-    # 1.05e-2, fitted 6.6e-4 / 1.0e-3)
+    # measured 5.93e-4 / 2.11e-3 (interior points; voronoi 1.11e-3 /
+    # 1.15e-2, fitted 6.6e-4 / 1.14e-3)
     ("saddle", lambda: surfaces.saddle(16), surfaces.saddle_curvature,
-     1.6e-3, 1.5e-2),
-    # measured 3.11e-3 / 8.96e-3 (voronoi 3.07e-3 / 8.93e-3, fitted
+     9e-4, 3.2e-3),
+    # measured 3.12e-3 / 8.46e-3 (voronoi 3.07e-3 / 8.93e-3, fitted
     # 2.81e-3 / 3.43e-3)
     ("catenoid", lambda: surfaces.catenoid(24, 32),
      surfaces.catenoid_curvature, 4.7e-3, 1.35e-2),
@@ -101,6 +107,35 @@ def test_analytic_surfaces(surface_curvature, tmp_path, name, mesh,
     mesh().write_obj(path, precision=17)
     h, total, _ = errors(surface_curvature, path, exact_of, BLENDED)
     assert h < h_limit and total < total_limit, (h, total)
+
+
+@pytest.mark.parametrize("name, mesh, exact_of, to_cotangent, to_fit", [
+    # measured total-curvature RMSE 9.72e-5 (voronoi 1.57e-3, fitted
+    # 3.65e-5; without w_s the cotangent's to 3 digits)
+    ("saddle", lambda: surfaces.saddle(41), surfaces.saddle_curvature,
+     0.1, 4.0),
+    # measured 3.46e-3 (voronoi 8.72e-3, fitted 5.0e-3)
+    ("catenoid", lambda: surfaces.catenoid(21, 36),
+     surfaces.catenoid_curvature, 0.6, 1.0),
+])
+def test_structured_rings_follow_the_spread(surface_curvature, tmp_path, name,
+                                            mesh, exact_of, to_cotangent,
+                                            to_fit):
+    """On structured rings the ring asymmetry is smooth (w_r = 0); where
+    the two estimates differ by more than the fits' spread (D > 3 E) the
+    blend is the fit: on the saddle (41 x 41, eq. 5.1) and the catenoid
+    (21 x 36) it is well ahead of the cotangent, within 4 times the fit on
+    the saddle and ahead of it on the catenoid (limits about 1.5 times the
+    measured ratios); without w_s it is the cotangent's."""
+    path = str(tmp_path / f"{name}.obj")
+    mesh().write_obj(path, precision=17)
+    _, total, _ = errors(surface_curvature, path, exact_of, BLENDED)
+    _, without, _ = errors(surface_curvature, path, exact_of, NO_SPREAD)
+    _, voronoi, _ = errors(surface_curvature, path, exact_of, VORONOI)
+    _, fitted, _ = errors(surface_curvature, path, exact_of, FITTED)
+    assert total < to_cotangent * voronoi, (total, voronoi)
+    assert total < to_fit * fitted, (total, fitted)
+    assert abs(without - voronoi) < 0.01 * voronoi, (without, voronoi)
 
 
 def test_coefficients(surface_curvature, tmp_path):
@@ -128,6 +163,10 @@ def test_coefficients(surface_curvature, tmp_path):
                        ("{areaLower 0.8; areaUpper 0.7;}",
                         "must be 0 < areaLower < areaUpper"),
                        ("{areaLower 0;}", "must be 0 < areaLower < areaUpper"),
+                       ("{spreadLower 3; spreadUpper 1;}",
+                        "must be 0 < spreadLower < spreadUpper"),
+                       ("{spreadLower 0;}",
+                        "must be 0 < spreadLower < spreadUpper"),
                        ("{weight 1;}", "weight")):
         code, out, _ = surface_curvature(path, *BLENDED, "-estimatorCoeffs",
                                          bad, csv=False)

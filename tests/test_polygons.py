@@ -388,15 +388,22 @@ def test_cylinder_snapped_hanging_node(surface_curvature, tmp_dir,
     H within 0.05 of 1/2 and |K| below 1.2 times the measured maximum
     (CYLINDER_SNAPPED; the fan average fails the H bound).  No point is
     flagged degenerate, no hanging node low-valence: it is a regular
-    point."""
+    point.  The fan average fails the H bound with the cotangent (SGAC),
+    whose fans it shapes; the default blend takes the fit at those points
+    (the estimates differ by more than the fits' spread) and is within
+    0.012 of 1/2 there whatever the polygons."""
     csv, sel, hanging, out = cylinder_values(surface_curvature, tmp_dir,
                                              True, "-polygons", polygons)
     assert np.abs(csv["H"][sel] - 0.5).max() < 0.05
     assert np.abs(csv["K"][sel]).max() < 1.2 * CYLINDER_SNAPPED[polygons][1]
     assert_regular_hanging_nodes(out)
     csv_f, _, _, _ = cylinder_values(surface_curvature, tmp_dir, True,
-                                     "-polygons", "fanAverage")
+                                     "-polygons", "fanAverage",
+                                     "-scheme", "SGAC")
     assert np.abs(csv_f["H"][sel] - 0.5).max() > 0.3
+    csv_b, _, _, _ = cylinder_values(surface_curvature, tmp_dir, True,
+                                     "-polygons", "fanAverage")
+    assert np.abs(csv_b["H"][sel] - 0.5).max() < 0.018
 
 
 #: Measured on the collinear cylinder (SGAC): polygons -> max |H - 1/2| at

@@ -11,6 +11,7 @@ License
 #include "curvatureEntries.H"
 #include "resetList.H"
 #include "unitVector.H"
+#include "principalCurvatures.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -47,7 +48,7 @@ Foam::dictionary Foam::curvatureEstimators::blendedCurvature::checkedCoeffs
         wordList
         (
             {"scheme", "rings", "degree", "lower", "upper", "areaLower",
-             "areaUpper"}
+             "areaUpper", "spreadLower", "spreadUpper"}
         ),
         coeffs.name(),
         true
@@ -228,6 +229,61 @@ Foam::scalar Foam::curvatureEstimators::blendedCurvature::ringWeight
 }
 
 
+Foam::scalar Foam::curvatureEstimators::blendedCurvature::spreadWeight
+(
+    const label pointi,
+    scalar& dwdHfit,
+    scalar& dwdKfit,
+    scalar& dwdHcot,
+    scalar& dwdKcot,
+    scalar& dwdSpread
+) const
+{
+    // S of log(D/E) between log spreadLower and log spreadUpper, D the
+    // difference of the two estimates' total curvature, E^2 the fits'
+    // spread: the fit where the cotangent departs from it by more than
+    // the fits' own error
+    dwdHfit = dwdKfit = dwdHcot = dwdKcot = dwdSpread = 0;
+    // Not at a point of several sheets: there the fits see the sheets'
+    // mean (touching spheres: a plane, every fit alike)
+    const scalar E2 = fit_.spreads()[pointi];
+    if
+    (
+        !(E2 > 0)
+     || cutByFeature(pointi)
+     || (surface_->topology().pointFlags()[pointi] & curvatureFlags::nonManifold)
+    )
+    {
+        return 0;
+    }
+    scalar dTfitdH, dTfitdK, dTcotdH, dTcotdK;
+    const scalar D = curvatureKernels::totalCurvature
+    (
+        Hfit_[pointi], Kfit_[pointi], dTfitdH, dTfitdK
+    )
+  - curvatureKernels::totalCurvature
+    (
+        Hcot_[pointi], Kcot_[pointi], dTcotdH, dTcotdK
+    );
+    const scalar D2 = sqr(D);
+    if (!(D2 > 0))
+    {
+        return 0;
+    }
+    const scalar span = log(spreadUpper_/spreadLower_);
+    scalar dSdt;
+    const scalar w = step((0.5*log(D2/E2) - log(spreadLower_))/span, dSdt);
+    // dt/dD = 1/(span D), dt/dE^2 = -1/(2 span E^2)
+    const scalar dwdD = dSdt/(span*D);
+    dwdHfit = dwdD*dTfitdH;
+    dwdKfit = dwdD*dTfitdK;
+    dwdHcot = -dwdD*dTcotdH;
+    dwdKcot = -dwdD*dTcotdK;
+    dwdSpread = -dSdt/(2*span*E2);
+    return w;
+}
+
+
 Foam::scalar Foam::curvatureEstimators::blendedCurvature::areaWeight
 (
     const label pointi,
@@ -369,6 +425,8 @@ Foam::curvatureEstimators::blendedCurvature::blendedCurvature
     upper_(coeffs_.getOrDefault<scalar>("upper", 1e-1)),
     areaLower_(coeffs_.getOrDefault<scalar>("areaLower", 0.5)),
     areaUpper_(coeffs_.getOrDefault<scalar>("areaUpper", 0.75)),
+    spreadLower_(coeffs_.getOrDefault<scalar>("spreadLower", 1)),
+    spreadUpper_(coeffs_.getOrDefault<scalar>("spreadUpper", 3)),
     fit_(fittedDict(coeffs_)),
     cot_(cotangentDict(coeffs_)),
     surface_(nullptr)
@@ -384,6 +442,13 @@ Foam::curvatureEstimators::blendedCurvature::blendedCurvature
         FatalIOErrorInFunction(coeffs_)
             << "areaLower " << areaLower_ << " and areaUpper " << areaUpper_
             << " must be 0 < areaLower < areaUpper" << exit(FatalIOError);
+    }
+    if (!(spreadLower_ > 0) || !(spreadUpper_ > spreadLower_))
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "spreadLower " << spreadLower_ << " and spreadUpper "
+            << spreadUpper_ << " must be 0 < spreadLower < spreadUpper"
+            << exit(FatalIOError);
     }
 }
 
@@ -402,7 +467,9 @@ Foam::string Foam::curvatureEstimators::blendedCurvature::description() const
         "blend of " + fit_.description() + " and "
       + cot_.description() + ", weight lower " + Foam::name(lower_)
       + " upper " + Foam::name(upper_) + ", area ratio "
-      + Foam::name(areaLower_) + " to " + Foam::name(areaUpper_);
+      + Foam::name(areaLower_) + " to " + Foam::name(areaUpper_)
+      + ", spread ratio " + Foam::name(spreadLower_) + " to "
+      + Foam::name(spreadUpper_);
 }
 
 
@@ -457,11 +524,12 @@ void Foam::curvatureEstimators::blendedCurvature::curvatures
     fit_.neighbourhoods().entryValues(featureCounts(), entryFeatures_);
 
     // The weights, from the fit's curvature (the cotangent's is the one
-    // in doubt): w = 1 - (1 - w_r)(1 - w_q), the fit where either the
-    // ring (the indicator r, or |q - 1| where a boundary cuts it) or the
-    // area ratio q asks for it; w_r = 0 without ring 2 and where the
-    // fit's rings reach a feature, w = 0 without a fit, w = 1 without the
-    // cotangent's A_M
+    // in doubt): w = 1 - (1 - w_r)(1 - w_q)(1 - w_s), the fit where the
+    // ring (the indicator r, or |q - 1| where a boundary cuts it), the
+    // area ratio q or the estimates' difference against the fits' spread
+    // asks for it; w_r = w_s = 0 where the fit's rings reach a feature,
+    // w_r = 0 without ring 2, w_s = 0 without the spread, w = 0 without
+    // a fit, w = 1 without the cotangent's A_M
     const scalar notANumber = std::numeric_limits<scalar>::quiet_NaN();
     const nodalCurvature& estimate = partialResult();
     withFit_.setSize(nPoints);
@@ -495,7 +563,12 @@ void Foam::curvatureEstimators::blendedCurvature::curvatures
             pointi, estimate.normal[pointi], r, dwdr, dwrdq, withIndicator
         );
         const scalar wq = areaWeight(pointi, dwdq);
-        const scalar w = 1 - (1 - wr)*(1 - wq);
+        scalar dwsdHfit, dwsdKfit, dwsdHcot, dwsdKcot, dwsdSpread;
+        const scalar ws = spreadWeight
+        (
+            pointi, dwsdHfit, dwsdKfit, dwsdHcot, dwsdKcot, dwsdSpread
+        );
+        const scalar w = 1 - (1 - wr)*(1 - wq)*(1 - ws);
         w_[pointi] = w;
         H[pointi] = w*Hfit_[pointi] + (1 - w)*Hcot_[pointi];
         K[pointi] = w*Kfit_[pointi] + (1 - w)*Kcot_[pointi];
@@ -526,6 +599,8 @@ void Foam::curvatureEstimators::blendedCurvature::curvaturesAdjoint
     const boolList& counted = surface_->synchroniser().counted();
     vectorField dCdEntries(fit_.entryPositions().size(), Zero);
     resetList(dCdCotArea_, nPoints);
+    scalarField& dCdSpread = fit_.spreadAdjoint();
+    resetList(dCdSpread, nPoints);
     forAll(wanted, pointi)
     {
         if (!wanted[pointi])
@@ -554,21 +629,34 @@ void Foam::curvatureEstimators::blendedCurvature::curvaturesAdjoint
         const scalar wr =
             ringWeight(pointi, n, r, dwdr, dwrdq, withIndicator);
         const scalar wq = areaWeight(pointi, dwdq);
+        scalar dwsdHfit, dwsdKfit, dwsdHcot, dwsdKcot, dwsdSpread;
+        const scalar ws = spreadWeight
+        (
+            pointi, dwsdHfit, dwsdKfit, dwsdHcot, dwsdKcot, dwsdSpread
+        );
         const scalar dCdw =
             dCdH[pointi]*(Hfit_[pointi] - Hcot_[pointi])
           + dCdK[pointi]*(Kfit_[pointi] - Kcot_[pointi]);
-        if (withIndicator && dwdr*(1 - wq)*dCdw != 0)
+        if (withIndicator && dwdr*(1 - wq)*(1 - ws)*dCdw != 0)
         {
             indicator
             (
                 pointi, n, Hfit_[pointi], Kfit_[pointi], r,
-                dCdw*(1 - wq)*dwdr,
+                dCdw*(1 - wq)*(1 - ws)*dwdr,
                 &dCdHfit[pointi], &dCdKfit[pointi], &dCdUnitNormal[pointi],
                 counted[pointi] ? &dCdEntries : nullptr
             );
         }
+        // w_s: through both estimates' H and K and the fits' spread
+        const scalar dCdws = dCdw*(1 - wr)*(1 - wq);
+        dCdHfit[pointi] += dCdws*dwsdHfit;
+        dCdKfit[pointi] += dCdws*dwsdKfit;
+        dCdHcot[pointi] += dCdws*dwsdHcot;
+        dCdKcot[pointi] += dCdws*dwsdKcot;
+        dCdSpread[pointi] = dCdws*dwsdSpread;
         // q = A_cot/A, in w_q and (cut by a boundary) in w_r
-        const scalar dCdq = dCdw*((1 - wr)*dwdq + (1 - wq)*dwrdq);
+        const scalar dCdq =
+            dCdw*(1 - ws)*((1 - wr)*dwdq + (1 - wq)*dwrdq);
         const scalar A = estimate.area[pointi];
         dCdCotArea_[pointi] += dCdq/A;
         dCdArea[pointi] -= dCdq*areaRatio(pointi)/A;

@@ -55,10 +55,24 @@ Description
     tori of the accuracy benchmark), so r compares the cotangent's error
     to the fit's.  The fit's curvature enters w, not the cotangent's: the
     cotangent's is the one in doubt (at a bad ring it can look umbilic).
-    That is w_r; the weight is
+    That is w_r.  On a structured ring I is nil whether the cotangent is
+    good there or not (it is nearly exact on the quad torus and the
+    icosphere, 10 to 60 times behind the fit on the saddle and the
+    catenoid), so a second measure compares the two estimates directly:
+    \verbatim
+        D   = T(H_f, K_f) - T(H_c, K_c)
+        w_s = S(log((D/E)/spreadLower)/log(spreadUpper/spreadLower))
+    \endverbatim
+    with T = 2 H^2 + 2 max(H^2 - K, 0) the total curvature (eq. 5.7, the
+    root clamped as at the outputs) and E^2 the spread of the fits
+    (adaptiveJetFit: the top-degree fits over rings 2 and 3 and the
+    blend): where the cotangent departs from the fit by more than the
+    fits' own scatter, the cotangent is the one in error.  Where the
+    cotangent is the better one (a sphere, a cylinder's quads) D is the
+    fit's error, of the order of E, and w_s stays near 0.  The weight is
     \verbatim
         q   = A_cot/A_M,   w_q = S((areaUpper - q)/(areaUpper - areaLower))
-        w   = 1 - (1 - w_r)(1 - w_q)
+        w   = 1 - (1 - w_r)(1 - w_q)(1 - w_s)
     \endverbatim
     with A_cot the cotangent's own A_M (its area scheme's, which pairs
     with its Laplacian) and A_M the barycentric one: q = 1 at every point
@@ -78,7 +92,11 @@ Description
     the ring is bent by it, not irregular: there w_r = 0, the cotangent,
     whose one-ring faces lie on one side of the crease (bumpChannel: the
     fit gives k1^2 + k2^2 = 4.70 one row from the crease, the cotangent
-    the exact 1.21).  w_q still applies: where the cotangent's area is
+    the exact 1.21), and w_s = 0 too, as at points flagged nonManifold
+    (the fits see the sheets' mean: at touching spheres' common point a
+    plane, every fit alike).  w_s = 0 without both fits of the
+    spread (fewer samples than a degree-2 fit over ring 2 needs, a fixed
+    degree or rings 2).  w_q still applies: where the cotangent's area is
     gone (a snapped crease's obtuse fans) the fit is the only estimate.
     A point without a fit (too few samples) has w = 0, one without ring
     2 w_r = 0, one without a positive A_cot w = 1; one with neither a fit
@@ -88,12 +106,16 @@ Description
     fit's barycentric ones, positive wherever the faces are; the
     cotangent runs on its own A_cot and N_cot, completed with this
     estimator's sums.  w is a C1 function of the points (the entries,
-    H_f, K_f, n and the two areas), and the reverse sweep is exact: the
-    fit's and the cotangent's sweeps seeded with w dC/dH and (1 - w)
-    dC/dH (K likewise), plus dC/dw = (H_f - H_c) dC/dH + (K_f - K_c)
-    dC/dK through r to the entries (the counting copy of a point, as the
-    fit), H_f, K_f (the fit's seeds) and n_M, and through q to A_cot and
-    A_M (every copy).  Both estimators are evaluated at every point.  The
+    H_f, K_f, H_c, K_c, the spread, n and the two areas) but where an
+    estimate's H^2 - K crosses 0 (the clamp, a kink of the total
+    curvature itself), and the reverse sweep is exact: the fit's and the
+    cotangent's sweeps seeded with w dC/dH and (1 - w) dC/dH (K
+    likewise), plus dC/dw = (H_f - H_c) dC/dH + (K_f - K_c) dC/dK through
+    r to the entries (the counting copy of a point, as the fit), H_f, K_f
+    (the fit's seeds) and n_M, through D to H_f, K_f, H_c, K_c and
+    through E^2 to the fits of the spread (fitted::spreadAdjoint), and
+    through q to A_cot and A_M (every copy).  Both estimators are
+    evaluated at every point.  The
     feature test is a switch, as it is for the flags and excludeFeatures:
     where a face angle crosses featureAngle during a shape change, w_r of
     the points within the fit's rings of it jumps to 0.
@@ -103,11 +125,12 @@ Description
     thesis's SGAC on every mesh but the icosphere (equal), by 7 to 35000
     times; the better of its two parts, or within 1.3 times it, on the
     spheres, the unstructured, noisy, stretched and structured quad tori,
-    the snapped cylinder and the T-junction pipes (ahead of both on the
-    snapped cylinder and pipe); behind the fit where the weight follows
-    the cotangent on a structured ring (the saddle 65 times, the
-    structured triangles' torus 2.8, the catenoid 4.1, the cube-sphere
-    3.4) and on the snapped sphere (2.2).  The default estimator.
+    the catenoid, the snapped cylinder and the T-junction pipes (ahead of
+    both on the quad torus, the snapped cylinder and pipe); behind the fit
+    on the saddle (8.5 times: the rows next to its open edge, where the
+    fits' spread is large), the structured triangles' torus (1.4), the
+    cube-sphere (1.7) and the snapped sphere (2.0).  The default
+    estimator.
 
 Usage
     \verbatim
@@ -121,6 +144,8 @@ Usage
         upper       1e-1;       // w_r = 1 for r >= upper
         areaLower   0.5;        // w_q = 1 for q <= areaLower
         areaUpper   0.75;       // w_q = 0 for q >= areaUpper
+        spreadLower 1;          // w_s = 0 for D <= spreadLower E
+        spreadUpper 3;          // w_s = 1 for D >= spreadUpper E
     }
     \endverbatim
 
@@ -133,6 +158,8 @@ Usage
         upper    | r above which w_r = 1 (> lower)                | no       | 1e-1
         areaLower | q below which w_q = 1 (> 0)                   | no       | 0.5
         areaUpper | q above which w_q = 0 (> areaLower)           | no       | 0.75
+        spreadLower | D/E below which w_s = 0 (> 0)               | no       | 1
+        spreadUpper | D/E above which w_s = 1 (> spreadLower)     | no       | 3
     \endtable
 
 SourceFiles
@@ -186,6 +213,10 @@ class blendedCurvature
         //  does not enter w
         scalar areaLower_;
         scalar areaUpper_;
+
+        //- D/E below which w_s = 0, above which w_s = 1
+        scalar spreadLower_;
+        scalar spreadUpper_;
 
         //- The two estimators, run on this one's sums and normals
         //  (their steps change their state in the const steps)
@@ -262,6 +293,20 @@ class blendedCurvature
         //- The area's weight w_q(q) and dw_q/dq at point i, q the ratio
         //  of the cotangent's A_M to the barycentric A_M
         scalar areaWeight(const label pointi, scalar& dwdq) const;
+
+        //- w_s at point i, from the difference D of the two estimates'
+        //  total curvature and the fits' spread E (fitted::spreads()),
+        //  and its derivatives in H_fit, K_fit, H_cot, K_cot and E^2; 0
+        //  without the spread and where a feature cuts the rings
+        scalar spreadWeight
+        (
+            const label pointi,
+            scalar& dwdHfit,
+            scalar& dwdKfit,
+            scalar& dwdHcot,
+            scalar& dwdKcot,
+            scalar& dwdSpread
+        ) const;
 
         //- Whether rings 0-2 of point i reach an open boundary
         bool cutByBoundary(const label pointi) const;

@@ -107,7 +107,8 @@ bool Foam::curvatureEstimators::fitted::fitAt
     const scalar dCdH,
     const scalar dCdK,
     vector* dCdOrientation,
-    pointDiagnostics* diagnostics
+    pointDiagnostics* diagnostics,
+    const scalar dCdSpread
 ) const
 {
     const surfaceNeighbourhoods& rings = *rings_;
@@ -122,7 +123,7 @@ bool Foam::curvatureEstimators::fitted::fitAt
             levels[e] = l;
         }
     }
-    const bool reverse = (dCdH != 0 || dCdK != 0);
+    const bool reverse = (dCdH != 0 || dCdK != 0 || dCdSpread != 0);
     UList<vector> dCdSamples;
     if (reverse && surface_->synchroniser().counted()[pointi])
     {
@@ -146,9 +147,13 @@ bool Foam::curvatureEstimators::fitted::fitAt
         H = result.fit.H;
         K = result.fit.K;
         orientationFramed_[pointi] = blend.usesOrientation();
+        spread_[pointi] = result.spread;
         if (reverse)
         {
-            blend.adjoint(dCdH, dCdK, samples, dCdSamples, dCdOrientation);
+            blend.adjoint
+            (
+                dCdH, dCdK, samples, dCdSamples, dCdOrientation, dCdSpread
+            );
         }
         if (diagnostics)
         {
@@ -263,6 +268,8 @@ void Foam::curvatureEstimators::fitted::curvatures
 {
     const nodalCurvature& estimate = partialResult();
     resetList(orientationFramed_, wanted.size());
+    spread_.setSize(wanted.size());
+    spread_ = -1;
     forAll(wanted, pointi)
     {
         if
@@ -296,20 +303,23 @@ void Foam::curvatureEstimators::fitted::curvaturesAdjoint
     resetList(dCdEntries_, entryPositions_.size());
     const boolList& counted = surface_->synchroniser().counted();
     const nodalCurvature& estimate = result();
+    const bool withSpread = dCdSpread_.size() == wanted.size();
     forAll(wanted, pointi)
     {
+        const scalar dCdSpread = withSpread ? dCdSpread_[pointi] : 0;
         if
         (
             wanted[pointi]
          && (counted[pointi] || orientationFramed_[pointi])
-         && (dCdH[pointi] != 0 || dCdK[pointi] != 0)
+         && (dCdH[pointi] != 0 || dCdK[pointi] != 0 || dCdSpread != 0)
         )
         {
             scalar H, K;
             fitAt
             (
                 pointi, estimate.normal[pointi], H, K,
-                dCdH[pointi], dCdK[pointi], &dCdUnitNormal[pointi]
+                dCdH[pointi], dCdK[pointi], &dCdUnitNormal[pointi],
+                nullptr, dCdSpread
             );
         }
     }

@@ -107,14 +107,20 @@ class fitted
         //  (discarded: the counting copy adds it)
         mutable vectorField dCdUncountedEntries_;
 
+        //- The spread E^2 of each point's fits (adaptiveJetFit; -1
+        //  without it, and with a fixed degree), and dC/dE^2, which an
+        //  owner that weighs by it sets before curvaturesAdjoint()
+        mutable scalarField spread_;
+        mutable scalarField dCdSpread_;
+
 
     // Private Member Functions
 
         //- The fit at point i; false where it has none; sets
-        //  orientationFramed_[pointi].  With dCdH or dCdK nonzero its
-        //  adjoint is added to dCdEntries_ (by the counting copy of the
-        //  point) and to dCdOrientation; with diagnostics, the fit's
-        //  entries of point i are set.
+        //  orientationFramed_[pointi] and spread_[pointi].  With dCdH,
+        //  dCdK or dCdSpread nonzero its adjoint is added to dCdEntries_
+        //  (by the counting copy of the point) and to dCdOrientation;
+        //  with diagnostics, the fit's entries of point i are set.
         bool fitAt
         (
             const label pointi,
@@ -124,7 +130,8 @@ class fitted
             const scalar dCdH = 0,
             const scalar dCdK = 0,
             vector* dCdOrientation = nullptr,
-            pointDiagnostics* diagnostics = nullptr
+            pointDiagnostics* diagnostics = nullptr,
+            const scalar dCdSpread = 0
         ) const;
 
 
@@ -213,6 +220,16 @@ public:
         //  accumulateAdjoint() takes to the points: where the owner adds
         //  the adjoint of what it computed from the entries
         vectorField& entryAdjoint() const { return dCdEntries_; }
+
+        //- The spread E^2 of each point's fits in the last estimate
+        //  (adaptiveJetFit: the top-degree fits over rings 2 and 3 and the
+        //  blend; -1 without both, and with a fixed degree)
+        const scalarField& spreads() const { return spread_; }
+
+        //- dC/dE^2 at each point, for the next curvaturesAdjoint(): set
+        //  by the owner that weighs by the spread (zero, or empty, if
+        //  none does)
+        scalarField& spreadAdjoint() const { return dCdSpread_; }
 };
 
 

@@ -6,6 +6,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "adaptiveJetFit.H"
+#include "principalCurvatures.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -14,6 +15,9 @@ namespace
 
 using Foam::scalar;
 using Foam::label;
+
+//- The spread's fits: the top degree over rings 2 and 3
+constexpr label spreadRings[2] = {2, 3};
 
 //- Scale of the smooth positive part, relative to the candidate's
 //  variance (at 0 it adds half of that)
@@ -87,10 +91,33 @@ Foam::adaptiveJetFit::adaptiveJetFit
     redundancy_(redundancy),
     H_(0),
     K_(0),
+    spread_(-1),
+    spreadCandidates_(-1),
     referenceH_(0),
     referenceK_(0),
     referenceVariance_(0)
 {}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::adaptiveJetFit::spreadTotals
+(
+    FixedList<scalar, 3>& T,
+    FixedList<scalar, 3>& dTdH,
+    FixedList<scalar, 3>& dTdK
+) const
+{
+    T[0] = curvatureKernels::totalCurvature(H_, K_, dTdH[0], dTdK[0]);
+    for (label i = 0; i < 2; ++i)
+    {
+        const jetFitResult& fit = candidates_[spreadCandidates_[i]].fit;
+        T[i + 1] = curvatureKernels::totalCurvature
+        (
+            fit.H, fit.K, dTdH[i + 1], dTdK[i + 1]
+        );
+    }
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -105,6 +132,8 @@ bool Foam::adaptiveJetFit::estimate
 {
     result = adaptiveJetFitResult();
     candidates_.clear();
+    spread_ = -1;
+    spreadCandidates_ = -1;
 
     // Samples of each ring set (they depend on the rings only)
     FixedList<label, jetFit::maxRing + 1> perRing(0);
@@ -262,6 +291,27 @@ bool Foam::adaptiveJetFit::estimate
     const scalar root = ::sqrt(max(H_*H_ - K_, scalar(0)));
     result.fit.k1 = H_ + root;
     result.fit.k2 = H_ - root;
+
+    // The spread E^2 of the top-degree fits over rings 2 and 3 and the
+    // blend
+    forAll(candidates_, ci)
+    {
+        const candidate& c = candidates_[ci];
+        for (label i = 0; i < 2; ++i)
+        {
+            if (c.ring == spreadRings[i] && c.top == ci)
+            {
+                spreadCandidates_[i] = ci;
+            }
+        }
+    }
+    if (spreadCandidates_[0] >= 0 && spreadCandidates_[1] >= 0)
+    {
+        FixedList<scalar, 3> T, dTdH, dTdK;
+        spreadTotals(T, dTdH, dTdK);
+        spread_ = sqr(T[1] - T[2]) + sqr(T[0] - T[1]) + sqr(T[0] - T[2]);
+    }
+    result.spread = spread_;
     return true;
 }
 
@@ -272,7 +322,8 @@ void Foam::adaptiveJetFit::adjoint
     const scalar dCdK,
     const UList<point>& points,
     UList<vector>& dCdx,
-    vector* dCdOrientation
+    vector* dCdOrientation,
+    const scalar dCdSpread
 ) const
 {
     const label nCandidates = candidates_.size();
@@ -281,6 +332,27 @@ void Foam::adaptiveJetFit::adjoint
     scalarList candidateH(nCandidates, Zero);
     scalarList candidateK(nCandidates, Zero);
     scalarList dCdVariance(nCandidates, Zero);
+
+    // The spread: through the two fits' T and the blend's H and K
+    scalar dCdBlendH = dCdH;
+    scalar dCdBlendK = dCdK;
+    if (dCdSpread != 0 && spread_ >= 0)
+    {
+        FixedList<scalar, 3> T, dTdH, dTdK;
+        spreadTotals(T, dTdH, dTdK);
+        const scalar dCdT = dCdSpread*2*((T[0] - T[1]) + (T[0] - T[2]));
+        dCdBlendH += dCdT*dTdH[0];
+        dCdBlendK += dCdT*dTdK[0];
+        for (label i = 0; i < 2; ++i)
+        {
+            // E^2 = (T_2 - T_3)^2 + (T - T_2)^2 + (T - T_3)^2
+            const label j = i + 1;
+            const scalar dCdTj =
+                dCdSpread*2*((T[j] - T[3 - j]) - (T[0] - T[j]));
+            candidateH[spreadCandidates_[i]] += dCdTj*dTdH[j];
+            candidateK[spreadCandidates_[i]] += dCdTj*dTdK[j];
+        }
+    }
     scalar dCdRefH = 0;
     scalar dCdRefK = 0;
     scalar dCdRefVariance = 0;
@@ -292,10 +364,11 @@ void Foam::adaptiveJetFit::adjoint
         // H = sum w_c H_c with w_c = e^(l_c)/sum e^(l), l_c = -beta log
         // mse_c: dw_c = w_c (dl_c - sum_j w_j dl_j), so
         // dC/dl_c = w_c (dC/dH (H_c - H) + dC/dK (K_c - K))
-        candidateH[ci] += c.weight*dCdH;
-        candidateK[ci] += c.weight*dCdK;
+        candidateH[ci] += c.weight*dCdBlendH;
+        candidateK[ci] += c.weight*dCdBlendK;
         const scalar dCdl =
-            c.weight*(dCdH*(c.fit.H - H_) + dCdK*(c.fit.K - K_));
+            c.weight
+           *(dCdBlendH*(c.fit.H - H_) + dCdBlendK*(c.fit.K - K_));
         const scalar dCdMse = -exponent_*dCdl/c.mse;
 
         // mse = V + P(x, 0.1 V), x = D - threshold (V_ref + V)

@@ -70,6 +70,20 @@ Description
     condition number, degree and samples are the dominant candidate's
     (largest weight), the score its MSE.
 
+    The spread, a measure of the blend's own error for an estimator that
+    weighs it against another (blendedCurvature), is
+    \verbatim
+        E^2 = (T_2 - T_3)^2 + (T - T_2)^2 + (T - T_3)^2
+    \endverbatim
+    with T_2, T_3 the total curvature k1^2 + k2^2 (eq. 5.7, the root
+    clamped where H^2 < K) of the top-degree fits over rings 2 and 3
+    (degree 4 where their samples allow it) and T the blend's: where the
+    surface is resolved the two fits differ by
+    about the larger one's truncation error, so E is of the order of the
+    fits' error or above it (and of the noise where that dominates); -1
+    without both fits.  Its adjoint (dC/dE^2 in adjoint) is the fits'
+    sweeps seeded through T_2, T_3 and the blend's H and K.
+
 Usage
     \verbatim
     adaptiveJetFit fit;
@@ -111,6 +125,10 @@ struct adaptiveJetFitResult
     //- Ring of the dominant candidate, and the candidates' number
     label ring = 0;
     label nCandidates = 0;
+
+    //- The spread E^2 of the top-degree fits over rings 2 and 3 and the
+    //  blend (adaptiveJetFit::spread); -1 without both fits
+    scalar spread = -1;
 };
 
 
@@ -170,10 +188,26 @@ private:
         scalar H_;
         scalar K_;
 
+        //- The spread E^2 (-1 without it) and its two candidates
+        scalar spread_;
+        FixedList<label, 2> spreadCandidates_;
+
         //- The reference's H, K and variance
         scalar referenceH_;
         scalar referenceK_;
         scalar referenceVariance_;
+
+
+    // Private Member Functions
+
+        //- T = k1^2 + k2^2 (the root clamped) of the blend and of the
+        //  spread's two fits, and dT/dH, dT/dK
+        void spreadTotals
+        (
+            FixedList<scalar, 3>& T,
+            FixedList<scalar, 3>& dTdH,
+            FixedList<scalar, 3>& dTdK
+        ) const;
 
 
 public:
@@ -200,16 +234,18 @@ public:
             adaptiveJetFitResult& result
         );
 
-        //- Add dC/dx to dCdx from dC/dH and dC/dK, after estimate; and
-        //  dC/d(orientation) to dCdOrientation, which must be given if
-        //  usesOrientation() (a fit in the orientation's frame: jetFit)
+        //- Add dC/dx to dCdx from dC/dH, dC/dK and dC/d(spread E^2),
+        //  after estimate; and dC/d(orientation) to dCdOrientation, which
+        //  must be given if usesOrientation() (a fit in the orientation's
+        //  frame: jetFit)
         void adjoint
         (
             const scalar dCdH,
             const scalar dCdK,
             const UList<point>& points,
             UList<vector>& dCdx,
-            vector* dCdOrientation = nullptr
+            vector* dCdOrientation = nullptr,
+            const scalar dCdSpread = 0
         ) const;
 
         //- Whether a candidate of the last estimate is fitted in the

@@ -106,6 +106,25 @@ inline scalar totalCurvature(const scalar k1, const scalar k2)
     return sqr(k1) + sqr(k2);
 }
 
+//- Eq. 5.7 through eq. 5.5 from H and K, the root clamped where H^2 < K:
+//  2 H^2 + 2 max(H^2 - K, 0), with its derivatives dT/dH and dT/dK (of
+//  that branch).  Without the area's round-off test (rootIsNoise): for
+//  comparing estimates, not for the point's output
+inline scalar totalCurvature
+(
+    const scalar H,
+    const scalar K,
+    scalar& dTdH,
+    scalar& dTdK
+)
+{
+    const scalar discriminant = sqr(H) - K;
+    const bool clamped = discriminant < 0;
+    dTdH = (clamped ? 4 : 8)*H;
+    dTdK = clamped ? 0 : -2;
+    return 2*sqr(H) + (clamped ? 0 : 2*discriminant);
+}
+
 } // End namespace curvatureKernels
 } // End namespace Foam
 
