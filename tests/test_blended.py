@@ -39,10 +39,12 @@ FITTED = ["-estimator", "fitted"]
 #: the weight's derivative enters the gradient: of the indicator r, of
 #: the area ratio q (about 1 on these meshes, so w_q about 1/2) and of
 #: the estimates' difference against the fits' spread (D/E within 1e12
-#: of 1, w_s near 1/2)
+#: of 1, w_s near 1/2, and the resolution's share of the spread's 3-ring
+#: part)
 SMOOTH = BLENDED + ["-estimatorCoeffs",
                     "{lower 1e-12; upper 1e12; areaLower 0.5; areaUpper 1.5;"
-                    " spreadLower 1e-12; spreadUpper 1e12;}"]
+                    " spreadLower 1e-12; spreadUpper 1e12;"
+                    " resolutionLower 1e-12; resolutionUpper 1e12;}"]
 #: the blend without its spread term (w_s = 0 at every point)
 NO_SPREAD = BLENDED + ["-estimatorCoeffs",
                        "{spreadLower 1e100; spreadUpper 1e101;}"]
@@ -167,6 +169,9 @@ def test_coefficients(surface_curvature, tmp_path):
                         "must be 0 < spreadLower < spreadUpper"),
                        ("{spreadLower 0;}",
                         "must be 0 < spreadLower < spreadUpper"),
+                       ("{spreadFar 1.5;}", "must be 0 < spreadFar <= 1"),
+                       ("{resolutionLower 0.1; resolutionUpper 0.01;}",
+                        "must be 0 < resolutionLower < resolutionUpper"),
                        ("{weight 1;}", "weight")):
         code, out, _ = surface_curvature(path, *BLENDED, "-estimatorCoeffs",
                                          bad, csv=False)

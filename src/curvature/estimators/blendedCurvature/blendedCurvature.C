@@ -34,6 +34,7 @@ const Foam::scalar
     Foam::curvatureEstimators::blendedCurvature::boundaryUpper = 0.05;
 
 
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 Foam::dictionary Foam::curvatureEstimators::blendedCurvature::checkedCoeffs
@@ -48,7 +49,8 @@ Foam::dictionary Foam::curvatureEstimators::blendedCurvature::checkedCoeffs
         wordList
         (
             {"scheme", "rings", "degree", "lower", "upper", "areaLower",
-             "areaUpper", "spreadLower", "spreadUpper"}
+             "areaUpper", "spreadLower", "spreadUpper", "spreadFar",
+             "resolutionLower", "resolutionUpper"}
         ),
         coeffs.name(),
         true
@@ -232,30 +234,65 @@ Foam::scalar Foam::curvatureEstimators::blendedCurvature::ringWeight
 Foam::scalar Foam::curvatureEstimators::blendedCurvature::spreadWeight
 (
     const label pointi,
+    const vector& normal,
     scalar& dwdHfit,
     scalar& dwdKfit,
     scalar& dwdHcot,
     scalar& dwdKcot,
-    scalar& dwdSpread
+    FixedList<scalar, 2>& dwdSpread,
+    scalar& dwdResolution
 ) const
 {
     // S of log(D/E) between log spreadLower and log spreadUpper, D the
     // difference of the two estimates' total curvature, E^2 the fits'
     // spread: the fit where the cotangent departs from it by more than
     // the fits' own error
-    dwdHfit = dwdKfit = dwdHcot = dwdKcot = dwdSpread = 0;
+    dwdHfit = dwdKfit = dwdHcot = dwdKcot = dwdResolution = 0;
+    dwdSpread = scalar(0);
+
     // Not at a point of several sheets: there the fits see the sheets'
     // mean (touching spheres: a plane, every fit alike)
-    const scalar E2 = fit_.spreads()[pointi];
+    const FixedList<scalar, 2>& parts = fit_.spreads()[pointi];
     if
     (
-        !(E2 > 0)
+        !(parts[0] >= 0)
      || cutByFeature(pointi)
      || (surface_->topology().pointFlags()[pointi] & curvatureFlags::nonManifold)
     )
     {
         return 0;
     }
+
+    // The 3-ring fit's part counts spreadFar where the rings resolve the
+    // curvature (c <= resolutionLower): its error is then the larger by a
+    // known factor, not a measure of the blend's; all of it where they
+    // do not (c >= resolutionUpper), where the larger rings' error is
+    // what the blend risks
+    scalar share = 1;
+    scalar dSharedc = 0;
+    scalar r, c;
+    if
+    (
+        indicator
+        (
+            pointi, normal, Hfit_[pointi], Kfit_[pointi], r, 0, nullptr,
+            nullptr, nullptr, nullptr, &c
+        )
+     && c > 0
+    )
+    {
+        const scalar span = log(resolutionUpper_/resolutionLower_);
+        scalar dSdt;
+        const scalar g = step(log(resolutionUpper_/c)/span, dSdt);
+        share = 1 - (1 - spreadFar_)*g;
+        dSharedc = (1 - spreadFar_)*dSdt/(span*c);
+    }
+    const scalar E2 = parts[0] + share*parts[1];
+    if (!(E2 > 0))
+    {
+        return 0;
+    }
+
     scalar dTfitdH, dTfitdK, dTcotdH, dTcotdK;
     const scalar D = curvatureKernels::totalCurvature
     (
@@ -279,7 +316,10 @@ Foam::scalar Foam::curvatureEstimators::blendedCurvature::spreadWeight
     dwdKfit = dwdD*dTfitdK;
     dwdHcot = -dwdD*dTcotdH;
     dwdKcot = -dwdD*dTcotdK;
-    dwdSpread = -dSdt/(2*span*E2);
+    const scalar dwdE2 = -dSdt/(2*span*E2);
+    dwdSpread[0] = dwdE2;
+    dwdSpread[1] = dwdE2*share;
+    dwdResolution = dwdE2*parts[1]*dSharedc;
     return w;
 }
 
@@ -311,7 +351,9 @@ bool Foam::curvatureEstimators::blendedCurvature::indicator
     scalar* dCdH,
     scalar* dCdK,
     vector* dCdNormal,
-    vectorField* dCdEntries
+    vectorField* dCdEntries,
+    scalar* resolution,
+    const scalar dCdResolution
 ) const
 {
     const surfaceNeighbourhoods& rings = fit_.neighbourhoods();
@@ -364,15 +406,19 @@ bool Foam::curvatureEstimators::blendedCurvature::indicator
     const scalar c = s2*(4*H*H - 2*K);
     const scalar Q = pow4(c) + resolutionFloor;
     r = g/Q;
+    if (resolution)
+    {
+        *resolution = c;
+    }
 
-    if (dCdr == 0)
+    if (dCdr == 0 && dCdResolution == 0)
     {
         return true;
     }
 
     // The reverse sweep
     const scalar dCdg = dCdr/Q;
-    const scalar dCdc = -dCdr*g*4*pow3(c)/sqr(Q);
+    const scalar dCdc = -dCdr*g*4*pow3(c)/sqr(Q) + dCdResolution;
     *dCdH += dCdc*8*H*s2;
     *dCdK -= dCdc*2*s2;
 
@@ -427,6 +473,9 @@ Foam::curvatureEstimators::blendedCurvature::blendedCurvature
     areaUpper_(coeffs_.getOrDefault<scalar>("areaUpper", 0.75)),
     spreadLower_(coeffs_.getOrDefault<scalar>("spreadLower", 1)),
     spreadUpper_(coeffs_.getOrDefault<scalar>("spreadUpper", 3)),
+    spreadFar_(coeffs_.getOrDefault<scalar>("spreadFar", 0.25)),
+    resolutionLower_(coeffs_.getOrDefault<scalar>("resolutionLower", 0.0125)),
+    resolutionUpper_(coeffs_.getOrDefault<scalar>("resolutionUpper", 0.05)),
     fit_(fittedDict(coeffs_)),
     cot_(cotangentDict(coeffs_)),
     surface_(nullptr)
@@ -450,6 +499,20 @@ Foam::curvatureEstimators::blendedCurvature::blendedCurvature
             << spreadUpper_ << " must be 0 < spreadLower < spreadUpper"
             << exit(FatalIOError);
     }
+    if (!(spreadFar_ > 0) || spreadFar_ > 1)
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "spreadFar " << spreadFar_ << " must be 0 < spreadFar <= 1"
+            << exit(FatalIOError);
+    }
+    if (!(resolutionLower_ > 0) || !(resolutionUpper_ > resolutionLower_))
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "resolutionLower " << resolutionLower_ << " and "
+            << "resolutionUpper " << resolutionUpper_
+            << " must be 0 < resolutionLower < resolutionUpper"
+            << exit(FatalIOError);
+    }
 }
 
 
@@ -469,7 +532,9 @@ Foam::string Foam::curvatureEstimators::blendedCurvature::description() const
       + " upper " + Foam::name(upper_) + ", area ratio "
       + Foam::name(areaLower_) + " to " + Foam::name(areaUpper_)
       + ", spread ratio " + Foam::name(spreadLower_) + " to "
-      + Foam::name(spreadUpper_);
+      + Foam::name(spreadUpper_) + " (3-ring part " + Foam::name(spreadFar_)
+      + " below resolution " + Foam::name(resolutionLower_) + ", 1 above "
+      + Foam::name(resolutionUpper_) + ")";
 }
 
 
@@ -563,10 +628,12 @@ void Foam::curvatureEstimators::blendedCurvature::curvatures
             pointi, estimate.normal[pointi], r, dwdr, dwrdq, withIndicator
         );
         const scalar wq = areaWeight(pointi, dwdq);
-        scalar dwsdHfit, dwsdKfit, dwsdHcot, dwsdKcot, dwsdSpread;
+        scalar dwsdHfit, dwsdKfit, dwsdHcot, dwsdKcot, dwsdc;
+        FixedList<scalar, 2> dwsdSpread;
         const scalar ws = spreadWeight
         (
-            pointi, dwsdHfit, dwsdKfit, dwsdHcot, dwsdKcot, dwsdSpread
+            pointi, estimate.normal[pointi], dwsdHfit, dwsdKfit, dwsdHcot,
+            dwsdKcot, dwsdSpread, dwsdc
         );
         const scalar w = 1 - (1 - wr)*(1 - wq)*(1 - ws);
         w_[pointi] = w;
@@ -599,8 +666,9 @@ void Foam::curvatureEstimators::blendedCurvature::curvaturesAdjoint
     const boolList& counted = surface_->synchroniser().counted();
     vectorField dCdEntries(fit_.entryPositions().size(), Zero);
     resetList(dCdCotArea_, nPoints);
-    scalarField& dCdSpread = fit_.spreadAdjoint();
-    resetList(dCdSpread, nPoints);
+    List<FixedList<scalar, 2>>& dCdSpread = fit_.spreadAdjoint();
+    dCdSpread.setSize(nPoints);
+    dCdSpread = FixedList<scalar, 2>(scalar(0));
     forAll(wanted, pointi)
     {
         if (!wanted[pointi])
@@ -629,10 +697,12 @@ void Foam::curvatureEstimators::blendedCurvature::curvaturesAdjoint
         const scalar wr =
             ringWeight(pointi, n, r, dwdr, dwrdq, withIndicator);
         const scalar wq = areaWeight(pointi, dwdq);
-        scalar dwsdHfit, dwsdKfit, dwsdHcot, dwsdKcot, dwsdSpread;
+        scalar dwsdHfit, dwsdKfit, dwsdHcot, dwsdKcot, dwsdc;
+        FixedList<scalar, 2> dwsdSpread;
         const scalar ws = spreadWeight
         (
-            pointi, dwsdHfit, dwsdKfit, dwsdHcot, dwsdKcot, dwsdSpread
+            pointi, n, dwsdHfit, dwsdKfit, dwsdHcot, dwsdKcot, dwsdSpread,
+            dwsdc
         );
         const scalar dCdw =
             dCdH[pointi]*(Hfit_[pointi] - Hcot_[pointi])
@@ -653,7 +723,21 @@ void Foam::curvatureEstimators::blendedCurvature::curvaturesAdjoint
         dCdKfit[pointi] += dCdws*dwsdKfit;
         dCdHcot[pointi] += dCdws*dwsdHcot;
         dCdKcot[pointi] += dCdws*dwsdKcot;
-        dCdSpread[pointi] = dCdws*dwsdSpread;
+        dCdSpread[pointi][0] = dCdws*dwsdSpread[0];
+        dCdSpread[pointi][1] = dCdws*dwsdSpread[1];
+        if (dCdws*dwsdc != 0)
+        {
+            // The resolution c of the 3-ring part's share, through the
+            // ring-2 radius and H_fit, K_fit
+            scalar r;
+            indicator
+            (
+                pointi, n, Hfit_[pointi], Kfit_[pointi], r, 0,
+                &dCdHfit[pointi], &dCdKfit[pointi], &dCdUnitNormal[pointi],
+                counted[pointi] ? &dCdEntries : nullptr, nullptr,
+                dCdws*dwsdc
+            );
+        }
         // q = A_cot/A, in w_q and (cut by a boundary) in w_r
         const scalar dCdq =
             dCdw*(1 - ws)*((1 - wr)*dwdq + (1 - wq)*dwrdq);

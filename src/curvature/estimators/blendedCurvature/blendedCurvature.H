@@ -64,10 +64,21 @@ Description
         w_s = S(log((D/E)/spreadLower)/log(spreadUpper/spreadLower))
     \endverbatim
     with T = 2 H^2 + 2 max(H^2 - K, 0) the total curvature (eq. 5.7, the
-    root clamped as at the outputs) and E^2 the spread of the fits
+    root clamped as at the outputs) and E the spread of the fits
     (adaptiveJetFit: the top-degree fits over rings 2 and 3 and the
-    blend): where the cotangent departs from the fit by more than the
-    fits' own scatter, the cotangent is the one in error.  Where the
+    blend),
+    \verbatim
+        E^2 = E_2^2 + f E_3^2,   f = 1 - (1 - spreadFar) S(log(c_u/c)/log(c_u/c_l))
+    \endverbatim
+    with E_2^2 = (T - T_2)^2, E_3^2 = (T_2 - T_3)^2 + (T - T_3)^2, c the
+    resolution above and c_l, c_u resolutionLower and resolutionUpper:
+    where the rings resolve the curvature the 3-ring fit's error is the
+    larger by a known factor (a quarter of its part: the snapped sphere
+    2.0 to 1.07 times CGAL's best, the catenoid 1.14 to 1.0), where they
+    do not it is what the blend risks (the coarse quad torus, whose fit
+    is behind the cotangent).  Where the cotangent departs from the fit
+    by more than the fits' own scatter, the cotangent is the one in
+    error.  Where the
     cotangent is the better one (a sphere, a cylinder's quads) D is the
     fit's error, of the order of E, and w_s stays near 0.  The weight is
     \verbatim
@@ -113,8 +124,9 @@ Description
     likewise), plus dC/dw = (H_f - H_c) dC/dH + (K_f - K_c) dC/dK through
     r to the entries (the counting copy of a point, as the fit), H_f, K_f
     (the fit's seeds) and n_M, through D to H_f, K_f, H_c, K_c and
-    through E^2 to the fits of the spread (fitted::spreadAdjoint), and
-    through q to A_cot and A_M (every copy).  Both estimators are
+    through E^2 to the fits of the spread (fitted::spreadAdjoint) and
+    through f's resolution c to the entries and H_f, K_f, and through q
+    to A_cot and A_M (every copy).  Both estimators are
     evaluated at every point.  The
     feature test is a switch, as it is for the flags and excludeFeatures:
     where a face angle crosses featureAngle during a shape change, w_r of
@@ -122,15 +134,15 @@ Description
 
     Measured (total-curvature RMSE at the finest level of the accuracy
     benchmark's meshes, README "The blended estimator"): ahead of the
-    thesis's SGAC on every mesh but the icosphere (equal), by 7 to 35000
-    times; the better of its two parts, or within 1.3 times it, on the
-    spheres, the unstructured, noisy, stretched and structured quad tori,
-    the catenoid, the snapped cylinder and the T-junction pipes (ahead of
-    both on the quad torus, the snapped cylinder and pipe); behind the fit
-    on the saddle (8.5 times: the rows next to its open edge, where the
-    fits' spread is large), the structured triangles' torus (1.4), the
-    cube-sphere (1.7) and the snapped sphere (2.0).  The default
-    estimator.
+    thesis's SGAC on every mesh but the icosphere (equal), by 7 to 36000
+    times; the better of its two parts, or within 1.2 times it, on the
+    spheres (the snapped one 1.07 times the fit), the unstructured, noisy,
+    stretched and structured quad tori, the catenoid, the snapped
+    cylinder and the T-junction pipes (ahead of both on the quad torus,
+    the catenoid, the snapped cylinder and pipe); behind the fit on the
+    saddle (7.5 times: the rows next to its open edge, where the fits'
+    spread is large), the structured triangles' torus (1.4) and the
+    cube-sphere (1.5).  The default estimator.
 
 Usage
     \verbatim
@@ -146,6 +158,9 @@ Usage
         areaUpper   0.75;       // w_q = 0 for q >= areaUpper
         spreadLower 1;          // w_s = 0 for D <= spreadLower E
         spreadUpper 3;          // w_s = 1 for D >= spreadUpper E
+        spreadFar   0.25;       // share of E_3^2 in E^2 where resolved
+        resolutionLower 0.0125; // c below which E_3^2 counts spreadFar
+        resolutionUpper 0.05;   // c above which E_3^2 counts whole
     }
     \endverbatim
 
@@ -160,6 +175,9 @@ Usage
         areaUpper | q above which w_q = 0 (> areaLower)           | no       | 0.75
         spreadLower | D/E below which w_s = 0 (> 0)               | no       | 1
         spreadUpper | D/E above which w_s = 1 (> spreadLower)     | no       | 3
+        spreadFar | share of E_3^2 where resolved (0 < f <= 1)    | no       | 0.25
+        resolutionLower | c below which E_3^2 counts spreadFar (> 0) | no | 0.0125
+        resolutionUpper | c above which E_3^2 counts whole (> resolutionLower) | no | 0.05
     \endtable
 
 SourceFiles
@@ -202,6 +220,7 @@ class blendedCurvature
         static const scalar boundaryLower;
         static const scalar boundaryUpper;
 
+
         //- The coefficients (blendedCoeffs), checked
         dictionary coeffs_;
 
@@ -217,6 +236,13 @@ class blendedCurvature
         //- D/E below which w_s = 0, above which w_s = 1
         scalar spreadLower_;
         scalar spreadUpper_;
+
+        //- The share of the spread's 3-ring part where the rings resolve
+        //  the curvature, and the resolutions c below which it applies and
+        //  above which the part counts whole
+        scalar spreadFar_;
+        scalar resolutionLower_;
+        scalar resolutionUpper_;
 
         //- The two estimators, run on this one's sums and normals
         //  (their steps change their state in the const steps)
@@ -259,8 +285,9 @@ class blendedCurvature
         static dictionary fittedDict(const dictionary& coeffs);
         static dictionary cotangentDict(const dictionary& coeffs);
 
-        //- r at point i from the fit's entries and the cotangent's H, K
-        //  and unit normal; with dCdr nonzero its adjoint is added to
+        //- r at point i from the fit's entries and the fit's H, K and the
+        //  unit normal, and the resolution c (with resolution non-null);
+        //  with dCdr or dCdResolution nonzero their adjoint is added to
         //  dCdH, dCdK, dCdNormal and (with dCdEntries non-null) to the
         //  entries' adjoint.  False without ring 2.
         bool indicator
@@ -274,7 +301,9 @@ class blendedCurvature
             scalar* dCdH = nullptr,
             scalar* dCdK = nullptr,
             vector* dCdNormal = nullptr,
-            vectorField* dCdEntries = nullptr
+            vectorField* dCdEntries = nullptr,
+            scalar* resolution = nullptr,
+            const scalar dCdResolution = 0
         ) const;
 
         //- alpha: the ratio of the ring centroids' offsets on the lattice
@@ -295,17 +324,21 @@ class blendedCurvature
         scalar areaWeight(const label pointi, scalar& dwdq) const;
 
         //- w_s at point i, from the difference D of the two estimates'
-        //  total curvature and the fits' spread E (fitted::spreads()),
-        //  and its derivatives in H_fit, K_fit, H_cot, K_cot and E^2; 0
-        //  without the spread and where a feature cuts the rings
+        //  total curvature and the fits' spread E (fitted::spreads(), its
+        //  3-ring part weighed by the resolution c), and its derivatives
+        //  in H_fit, K_fit, H_cot, K_cot, the spread's parts and c; 0
+        //  without the spread, at nonManifold points and where a feature
+        //  cuts the rings
         scalar spreadWeight
         (
             const label pointi,
+            const vector& normal,
             scalar& dwdHfit,
             scalar& dwdKfit,
             scalar& dwdHcot,
             scalar& dwdKcot,
-            scalar& dwdSpread
+            FixedList<scalar, 2>& dwdSpread,
+            scalar& dwdResolution
         ) const;
 
         //- Whether rings 0-2 of point i reach an open boundary

@@ -108,7 +108,7 @@ bool Foam::curvatureEstimators::fitted::fitAt
     const scalar dCdK,
     vector* dCdOrientation,
     pointDiagnostics* diagnostics,
-    const scalar dCdSpread
+    const FixedList<scalar, 2>& dCdSpread
 ) const
 {
     const surfaceNeighbourhoods& rings = *rings_;
@@ -123,7 +123,8 @@ bool Foam::curvatureEstimators::fitted::fitAt
             levels[e] = l;
         }
     }
-    const bool reverse = (dCdH != 0 || dCdK != 0 || dCdSpread != 0);
+    const bool reverse =
+        dCdH != 0 || dCdK != 0 || dCdSpread[0] != 0 || dCdSpread[1] != 0;
     UList<vector> dCdSamples;
     if (reverse && surface_->synchroniser().counted()[pointi])
     {
@@ -152,7 +153,7 @@ bool Foam::curvatureEstimators::fitted::fitAt
         {
             blend.adjoint
             (
-                dCdH, dCdK, samples, dCdSamples, dCdOrientation, dCdSpread
+                dCdH, dCdK, samples, dCdSamples, dCdOrientation, &dCdSpread
             );
         }
         if (diagnostics)
@@ -269,7 +270,7 @@ void Foam::curvatureEstimators::fitted::curvatures
     const nodalCurvature& estimate = partialResult();
     resetList(orientationFramed_, wanted.size());
     spread_.setSize(wanted.size());
-    spread_ = -1;
+    spread_ = FixedList<scalar, 2>(scalar(-1));
     forAll(wanted, pointi)
     {
         if
@@ -306,12 +307,18 @@ void Foam::curvatureEstimators::fitted::curvaturesAdjoint
     const bool withSpread = dCdSpread_.size() == wanted.size();
     forAll(wanted, pointi)
     {
-        const scalar dCdSpread = withSpread ? dCdSpread_[pointi] : 0;
+        const FixedList<scalar, 2> dCdSpread
+        (
+            withSpread ? dCdSpread_[pointi] : FixedList<scalar, 2>(scalar(0))
+        );
         if
         (
             wanted[pointi]
          && (counted[pointi] || orientationFramed_[pointi])
-         && (dCdH[pointi] != 0 || dCdK[pointi] != 0 || dCdSpread != 0)
+         && (
+                dCdH[pointi] != 0 || dCdK[pointi] != 0
+             || dCdSpread[0] != 0 || dCdSpread[1] != 0
+            )
         )
         {
             scalar H, K;

@@ -107,11 +107,12 @@ class fitted
         //  (discarded: the counting copy adds it)
         mutable vectorField dCdUncountedEntries_;
 
-        //- The spread E^2 of each point's fits (adaptiveJetFit; -1
-        //  without it, and with a fixed degree), and dC/dE^2, which an
-        //  owner that weighs by it sets before curvaturesAdjoint()
-        mutable scalarField spread_;
-        mutable scalarField dCdSpread_;
+        //- The spread's parts E_2^2, E_3^2 of each point's fits
+        //  (adaptiveJetFit; -1 without them, and with a fixed degree), and
+        //  their adjoint, which an owner that weighs by them sets before
+        //  curvaturesAdjoint()
+        mutable List<FixedList<scalar, 2>> spread_;
+        mutable List<FixedList<scalar, 2>> dCdSpread_;
 
 
     // Private Member Functions
@@ -131,7 +132,7 @@ class fitted
             const scalar dCdK = 0,
             vector* dCdOrientation = nullptr,
             pointDiagnostics* diagnostics = nullptr,
-            const scalar dCdSpread = 0
+            const FixedList<scalar, 2>& dCdSpread = FixedList<scalar, 2>(scalar(0))
         ) const;
 
 
@@ -221,15 +222,18 @@ public:
         //  the adjoint of what it computed from the entries
         vectorField& entryAdjoint() const { return dCdEntries_; }
 
-        //- The spread E^2 of each point's fits in the last estimate
-        //  (adaptiveJetFit: the top-degree fits over rings 2 and 3 and the
-        //  blend; -1 without both, and with a fixed degree)
-        const scalarField& spreads() const { return spread_; }
+        //- The spread's parts E_2^2, E_3^2 of each point's fits in the
+        //  last estimate (adaptiveJetFit: the top-degree fits over rings 2
+        //  and 3 and the blend; -1 without both, and with a fixed degree)
+        const List<FixedList<scalar, 2>>& spreads() const { return spread_; }
 
         //- dC/dE^2 at each point, for the next curvaturesAdjoint(): set
         //  by the owner that weighs by the spread (zero, or empty, if
         //  none does)
-        scalarField& spreadAdjoint() const { return dCdSpread_; }
+        List<FixedList<scalar, 2>>& spreadAdjoint() const
+        {
+            return dCdSpread_;
+        }
 };
 
 

@@ -91,7 +91,7 @@ Foam::adaptiveJetFit::adaptiveJetFit
     redundancy_(redundancy),
     H_(0),
     K_(0),
-    spread_(-1),
+    spread_(scalar(-1)),
     spreadCandidates_(-1),
     referenceH_(0),
     referenceK_(0),
@@ -132,7 +132,7 @@ bool Foam::adaptiveJetFit::estimate
 {
     result = adaptiveJetFitResult();
     candidates_.clear();
-    spread_ = -1;
+    spread_ = scalar(-1);
     spreadCandidates_ = -1;
 
     // Samples of each ring set (they depend on the rings only)
@@ -309,7 +309,8 @@ bool Foam::adaptiveJetFit::estimate
     {
         FixedList<scalar, 3> T, dTdH, dTdK;
         spreadTotals(T, dTdH, dTdK);
-        spread_ = sqr(T[1] - T[2]) + sqr(T[0] - T[1]) + sqr(T[0] - T[2]);
+        spread_[0] = sqr(T[0] - T[1]);
+        spread_[1] = sqr(T[1] - T[2]) + sqr(T[0] - T[2]);
     }
     result.spread = spread_;
     return true;
@@ -323,7 +324,7 @@ void Foam::adaptiveJetFit::adjoint
     const UList<point>& points,
     UList<vector>& dCdx,
     vector* dCdOrientation,
-    const scalar dCdSpread
+    const FixedList<scalar, 2>* dCdSpread
 ) const
 {
     const label nCandidates = candidates_.size();
@@ -336,21 +337,25 @@ void Foam::adaptiveJetFit::adjoint
     // The spread: through the two fits' T and the blend's H and K
     scalar dCdBlendH = dCdH;
     scalar dCdBlendK = dCdK;
-    if (dCdSpread != 0 && spread_ >= 0)
+    if (dCdSpread && spread_[0] >= 0)
     {
+        // E_2^2 = (T - T_2)^2, E_3^2 = (T_2 - T_3)^2 + (T - T_3)^2
         FixedList<scalar, 3> T, dTdH, dTdK;
         spreadTotals(T, dTdH, dTdK);
-        const scalar dCdT = dCdSpread*2*((T[0] - T[1]) + (T[0] - T[2]));
-        dCdBlendH += dCdT*dTdH[0];
-        dCdBlendK += dCdT*dTdK[0];
+        const scalar d2 = (*dCdSpread)[0];
+        const scalar d3 = (*dCdSpread)[1];
+        const FixedList<scalar, 3> dCdT
+        ({
+            2*d2*(T[0] - T[1]) + 2*d3*(T[0] - T[2]),
+            -2*d2*(T[0] - T[1]) + 2*d3*(T[1] - T[2]),
+            -2*d3*((T[1] - T[2]) + (T[0] - T[2]))
+        });
+        dCdBlendH += dCdT[0]*dTdH[0];
+        dCdBlendK += dCdT[0]*dTdK[0];
         for (label i = 0; i < 2; ++i)
         {
-            // E^2 = (T_2 - T_3)^2 + (T - T_2)^2 + (T - T_3)^2
-            const label j = i + 1;
-            const scalar dCdTj =
-                dCdSpread*2*((T[j] - T[3 - j]) - (T[0] - T[j]));
-            candidateH[spreadCandidates_[i]] += dCdTj*dTdH[j];
-            candidateK[spreadCandidates_[i]] += dCdTj*dTdK[j];
+            candidateH[spreadCandidates_[i]] += dCdT[i + 1]*dTdH[i + 1];
+            candidateK[spreadCandidates_[i]] += dCdT[i + 1]*dTdK[i + 1];
         }
     }
     scalar dCdRefH = 0;

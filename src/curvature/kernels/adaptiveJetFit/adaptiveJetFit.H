@@ -71,9 +71,9 @@ Description
     (largest weight), the score its MSE.
 
     The spread, a measure of the blend's own error for an estimator that
-    weighs it against another (blendedCurvature), is
+    weighs it against another (blendedCurvature), comes in two parts,
     \verbatim
-        E^2 = (T_2 - T_3)^2 + (T - T_2)^2 + (T - T_3)^2
+        E_2^2 = (T - T_2)^2,    E_3^2 = (T_2 - T_3)^2 + (T - T_3)^2
     \endverbatim
     with T_2, T_3 the total curvature k1^2 + k2^2 (eq. 5.7, the root
     clamped where H^2 < K) of the top-degree fits over rings 2 and 3
@@ -81,8 +81,10 @@ Description
     surface is resolved the two fits differ by
     about the larger one's truncation error, so E is of the order of the
     fits' error or above it (and of the noise where that dominates); -1
-    without both fits.  Its adjoint (dC/dE^2 in adjoint) is the fits'
-    sweeps seeded through T_2, T_3 and the blend's H and K.
+    without both fits; the caller weighs the two (the 3-ring fit's error
+    is the larger one, by more where the rings are coarse).  Their adjoint
+    (dC/dE_2^2, dC/dE_3^2 in adjoint) is the fits' sweeps seeded through
+    T_2, T_3 and the blend's H and K.
 
 Usage
     \verbatim
@@ -126,9 +128,9 @@ struct adaptiveJetFitResult
     label ring = 0;
     label nCandidates = 0;
 
-    //- The spread E^2 of the top-degree fits over rings 2 and 3 and the
-    //  blend (adaptiveJetFit::spread); -1 without both fits
-    scalar spread = -1;
+    //- The spread's parts E_2^2, E_3^2 of the top-degree fits over rings
+    //  2 and 3 and the blend (adaptiveJetFit); -1 without both fits
+    FixedList<scalar, 2> spread = FixedList<scalar, 2>(scalar(-1));
 };
 
 
@@ -188,8 +190,8 @@ private:
         scalar H_;
         scalar K_;
 
-        //- The spread E^2 (-1 without it) and its two candidates
-        scalar spread_;
+        //- The spread's parts (-1 without them) and its two candidates
+        FixedList<scalar, 2> spread_;
         FixedList<label, 2> spreadCandidates_;
 
         //- The reference's H, K and variance
@@ -234,10 +236,10 @@ public:
             adaptiveJetFitResult& result
         );
 
-        //- Add dC/dx to dCdx from dC/dH, dC/dK and dC/d(spread E^2),
-        //  after estimate; and dC/d(orientation) to dCdOrientation, which
-        //  must be given if usesOrientation() (a fit in the orientation's
-        //  frame: jetFit)
+        //- Add dC/dx to dCdx from dC/dH, dC/dK and dC/d(the spread's
+        //  parts), after estimate; and dC/d(orientation) to
+        //  dCdOrientation, which must be given if usesOrientation() (a fit
+        //  in the orientation's frame: jetFit)
         void adjoint
         (
             const scalar dCdH,
@@ -245,7 +247,7 @@ public:
             const UList<point>& points,
             UList<vector>& dCdx,
             vector* dCdOrientation = nullptr,
-            const scalar dCdSpread = 0
+            const FixedList<scalar, 2>* dCdSpread = nullptr
         ) const;
 
         //- Whether a candidate of the last estimate is fitted in the
