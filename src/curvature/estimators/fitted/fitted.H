@@ -227,9 +227,9 @@ public:
         //  and 3 and the blend; -1 without both, and with a fixed degree)
         const List<FixedList<scalar, 2>>& spreads() const { return spread_; }
 
-        //- dC/dE^2 at each point, for the next curvaturesAdjoint(): set
-        //  by the owner that weighs by the spread (zero, or empty, if
-        //  none does)
+        //- dC/dE_2^2 and dC/dE_3^2 at each point, for the next
+        //  curvaturesAdjoint(): set by the owner that weighs by the
+        //  spread (zero, or empty, if none does)
         List<FixedList<scalar, 2>>& spreadAdjoint() const
         {
             return dCdSpread_;
