@@ -254,3 +254,38 @@ def test_merge_replaces_what_was_rerun():
                                  "estimator": "y"}]
     assert "run --estimators x" in data["command"]
     assert set(data["meshes"]) == {"a", "b"}
+
+
+def test_peers_ahead_of_the_default():
+    """behind(): a peer is listed where it is ahead of the default in any
+    error at a level above the coarsest, with its ratio at the finest;
+    a lead at the coarsest level alone, a single jet configuration and
+    libcurvature's own option sets are not listed, and errors below
+    round-off are equal."""
+    def record(family, level, estimator, H, total):
+        return {"family": family, "level": level, "row": "interior",
+                "estimator": estimator, "group": estimator,
+                "H": {"rmse": H, "max": 2 * H},
+                "total": {"rmse": total, "max": 2 * total}}
+    levels = [{"level": n} for n in (0, 1, 2)]
+    data = {"meshes": {"a": {"title": "mesh a", "levels": levels},
+                       "b": {"title": "mesh b", "levels": levels}},
+            "records": []}
+    for n in (0, 1, 2):
+        data["records"] += [
+            record("a", n, benchmark.DEFAULT, 1.0, 1.0),
+            record("a", n, "peer ahead in H", 0.5, 2.0),
+            record("a", n, "libcurvature fitted", 0.1, 0.1),
+            record("b", n, benchmark.DEFAULT, 1e-14, 1.0),
+            record("b", n, "peer at round-off", 1e-15, 2.0),
+            record("b", n, "peer ahead at level 1", 1.0,
+                   0.5 if n == 1 else 2.0),
+            record("b", n, "peer ahead at level 0", 1.0,
+                   0.5 if n == 0 else 2.0)]
+    single = record("a", 2, "CGAL jet d2 r1", 0.1, 0.1)
+    single["group"] = "CGAL jet fitting"
+    data["records"].append(single)
+    rows = [line for line in benchmark.behind(data).splitlines()[2:]]
+    assert rows == [
+        "| mesh a | peer ahead in H | H rmse 0.5, H max 0.5 | 1, 2 |",
+        "| mesh b | peer ahead at level 1 | - | 1 |"]

@@ -19,6 +19,7 @@ by more than the fits' spread (w_s).
 """
 
 import os
+import sys
 
 import numpy as np
 import pytest
@@ -31,6 +32,10 @@ from test_fitted import (
 from test_sensitivities import (
     FD_RTOL, MESHES, check_case_gradient, check_gradient,
 )
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                "benchmarks", "accuracy"))
+import meshes  # noqa: E402  (the accuracy benchmark's snapped cylinder)
 
 BLENDED = ["-estimator", "blended"]
 VORONOI = ["-scheme", "voronoi"]
@@ -244,6 +249,31 @@ def test_rings_cut_by_a_boundary(surface_curvature, tmp_path):
                                rtol=1e-12, atol=1e-12)
     np.testing.assert_allclose(np.abs(values["blended"]["H"]), 0.5,
                                rtol=1e-12)
+
+
+def test_rows_next_to_a_snapped_rim(surface_curvature, tmp_path):
+    """In the rows next to the rims of a snapped open cylinder (R = 1, the
+    accuracy benchmark's level 1, 4312 points) the cotangent's error lies
+    in the curvature along the axis: k2 = 0 is off, k1 is not, so its H
+    is off (measured 0.25 % at most) while k1^2 + k2^2 is exact to 1e-5,
+    and so it was the value of the blend when the estimates were compared
+    by their total curvature alone.  They are compared by H^2 too
+    (curvatureKernels::comparedCurvatures): the blend's H is within
+    1.2e-3 of 1/2 at every interior point (measured 8.6e-4; the fit's
+    2.0e-4), and its total curvature within 6e-4 of 1 (measured 2.5e-4;
+    the fit's 4.0e-4, voronoi's 9e-6), so the larger tolerance of each
+    says the blend is not worse than its worse part."""
+    path = str(tmp_path / "cylinder.obj")
+    meshes.snapped(1, str(tmp_path), True).write_obj(path, precision=17)
+    values = fit_voronoi_blended(surface_curvature, path)
+    z = values["blended"]["z"]
+    interior = np.abs(z) < np.abs(z).max() - 1e-9
+    H = {name: np.abs(csv["H"][interior]) for name, csv in values.items()}
+    assert np.abs(H["voronoi"] - 0.5).max() > 2e-3 * 0.5, \
+        "the cotangent's H is no longer off next to the rim"
+    assert np.abs(H["blended"] - 0.5).max() < 1.2e-3 * 0.5
+    total = values["blended"]["totalCurvature"][interior]
+    assert np.abs(total - 1).max() < 6e-4
 
 
 def bump_sheet(n_floor=12, n_bump=24, n_span=8, radius=0.908):

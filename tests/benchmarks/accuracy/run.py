@@ -467,6 +467,61 @@ def summary(data):
     return "\n".join(lines) + "\n"
 
 
+#: The measures of the table of peers ahead of the default
+BEHIND_MEASURES = (("H", "rmse"), ("H", "max"), ("total", "rmse"),
+                   ("total", "max"))
+
+
+def behind(data):
+    """Every peer ahead of the default somewhere (interior points, markdown):
+    per mesh and peer, the measures in which it is ahead at the finest
+    level with the ratio of its error to the default's, and the levels
+    above the coarsest at which it is ahead in any measure.  The jet
+    fitting takes part with its best configuration per level; errors below
+    round-off (metrics.ROUNDOFF) are equal; the coarsest level counts only
+    where it is the one level run (the targets of issue 12 start above
+    it)."""
+    index = {(r["family"], r["estimator"], r["level"]): r
+             for r in data["records"] if r["row"] == "interior"}
+
+    def error(record, q, stat):
+        value = record.get(q, {}).get(stat) if record else None
+        if value is None or not np.isfinite(value):
+            return None
+        return max(value, metrics.ROUNDOFF)
+
+    def ahead(peer, ours):
+        return {(q, stat): error(peer, q, stat) / error(ours, q, stat)
+                for q, stat in BEHIND_MEASURES
+                if error(peer, q, stat) is not None
+                and error(ours, q, stat) is not None
+                and error(peer, q, stat) < error(ours, q, stat)}
+
+    names = {"H": "H", "total": "κ"}
+    lines = ["| Mesh | peer | ahead at the finest level (its error / the "
+             "default's) | levels ahead |", "|---|---|---|---|"]
+    for family, info in data["meshes"].items():
+        levels = sorted(level["level"] for level in info["levels"])
+        counted = levels[1:] or levels
+        peers = [name for (f, row, name), _ in table_rows(data)
+                 if f == family and row == "interior"
+                 and not name.startswith("libcurvature")
+                 and ", degree " not in name]
+        for peer in peers:
+            at = [n for n in counted
+                  if ahead(index.get((family, peer, n)),
+                           index.get((family, DEFAULT, n)))]
+            if not at:
+                continue
+            finest = ahead(index.get((family, peer, counted[-1])),
+                           index.get((family, DEFAULT, counted[-1])))
+            cells = ", ".join(f"{names[q]} {stat} {fmt(r, 2)}"
+                              for (q, stat), r in finest.items()) or "-"
+            lines.append(f"| {info['title']} | {peer} | {cells} | "
+                         + ", ".join(str(n) for n in at) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def targets(data):
     """The ratios the targets of issue 12 name, per level (markdown): the
     default's RMSE and max of total curvature over CGAL's best
@@ -670,7 +725,9 @@ def main(argv=None):
              + "\nThe default against the thesis's scheme and CGAL's best "
              "(RMSE of κ, finest level):\n\n" + summary(data)
              + "\nThe targets of issue 12 (`"
-             + DEFAULT + "`; ratios in this run):\n\n" + targets(data))
+             + DEFAULT + "`; ratios in this run):\n\n" + targets(data)
+             + "\nPeers ahead of the default (above the coarsest level):"
+             "\n\n" + behind(data))
     with open(os.path.join(args.out, "table.md"), "w") as f:
         f.write(table)
     if not args.report:

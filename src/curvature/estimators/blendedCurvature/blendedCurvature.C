@@ -244,9 +244,9 @@ Foam::scalar Foam::curvatureEstimators::blendedCurvature::spreadWeight
 ) const
 {
     // S of log(D/E) between log spreadLower and log spreadUpper, D the
-    // difference of the two estimates' total curvature, E^2 the fits'
-    // spread: the fit where the cotangent departs from it by more than
-    // the fits' own error
+    // difference of the two estimates' compared measures (total curvature
+    // and H^2), E^2 the fits' spread of the same: the fit where the
+    // cotangent departs from it by more than the fits' own error
     dwdHfit = dwdKfit = dwdHcot = dwdKcot = dwdResolution = 0;
     dwdSpread = scalar(0);
 
@@ -293,16 +293,23 @@ Foam::scalar Foam::curvatureEstimators::blendedCurvature::spreadWeight
         return 0;
     }
 
-    scalar dTfitdH, dTfitdK, dTcotdH, dTcotdK;
-    const scalar D = curvatureKernels::totalCurvature
-    (
-        Hfit_[pointi], Kfit_[pointi], dTfitdH, dTfitdK
-    )
-  - curvatureKernels::totalCurvature
-    (
-        Hcot_[pointi], Kcot_[pointi], dTcotdH, dTcotdK
-    );
-    const scalar D2 = sqr(D);
+    // D^2 = |X_fit - X_cot|^2 of the compared measures
+    curvatureKernels::comparedCurvatureList dXfitdH, dXfitdK, dXcotdH, dXcotdK;
+    const curvatureKernels::comparedCurvatureList Xfit =
+        curvatureKernels::comparedCurvatures
+        (
+            Hfit_[pointi], Kfit_[pointi], dXfitdH, dXfitdK
+        );
+    const curvatureKernels::comparedCurvatureList Xcot =
+        curvatureKernels::comparedCurvatures
+        (
+            Hcot_[pointi], Kcot_[pointi], dXcotdH, dXcotdK
+        );
+    scalar D2 = 0;
+    forAll(Xfit, j)
+    {
+        D2 += sqr(Xfit[j] - Xcot[j]);
+    }
     if (!(D2 > 0))
     {
         return 0;
@@ -310,12 +317,16 @@ Foam::scalar Foam::curvatureEstimators::blendedCurvature::spreadWeight
     const scalar span = log(spreadUpper_/spreadLower_);
     scalar dSdt;
     const scalar w = step((0.5*log(D2/E2) - log(spreadLower_))/span, dSdt);
-    // dt/dD = 1/(span D), dt/dE^2 = -1/(2 span E^2)
-    const scalar dwdD = dSdt/(span*D);
-    dwdHfit = dwdD*dTfitdH;
-    dwdKfit = dwdD*dTfitdK;
-    dwdHcot = -dwdD*dTcotdH;
-    dwdKcot = -dwdD*dTcotdK;
+    // dt/dD^2 = 1/(2 span D^2), dt/dE^2 = -1/(2 span E^2)
+    const scalar dwdD2 = dSdt/(2*span*D2);
+    forAll(Xfit, j)
+    {
+        const scalar dwdX = 2*dwdD2*(Xfit[j] - Xcot[j]);
+        dwdHfit += dwdX*dXfitdH[j];
+        dwdKfit += dwdX*dXfitdK[j];
+        dwdHcot -= dwdX*dXcotdH[j];
+        dwdKcot -= dwdX*dXcotdK[j];
+    }
     const scalar dwdE2 = -dSdt/(2*span*E2);
     dwdSpread[0] = dwdE2;
     dwdSpread[1] = dwdE2*share;

@@ -60,17 +60,20 @@ Description
     icosphere, 10 to 60 times behind the fit on the saddle and the
     catenoid), so a second measure compares the two estimates directly:
     \verbatim
-        D   = T(H_f, K_f) - T(H_c, K_c)
+        X   = (T, H^2),   D = |X(H_f, K_f) - X(H_c, K_c)|
         w_s = S(log((D/E)/spreadLower)/log(spreadUpper/spreadLower))
     \endverbatim
     with T = 2 H^2 + 2 max(H^2 - K, 0) the total curvature (eq. 5.7, the
-    root clamped as at the outputs) and E the spread of the fits
-    (adaptiveJetFit: the top-degree fits over rings 2 and 3 and the
-    blend),
+    root clamped as at the outputs) and H^2 beside it
+    (curvatureKernels::comparedCurvatures: T alone misses an error of a
+    principal curvature that is nil, as along a cylinder's axis, where
+    the cotangent's H is 0.18-0.29 % off next to a snapped rim and its T
+    exact), and E the spread of the fits (adaptiveJetFit: the top-degree
+    fits over rings 2 and 3 and the blend),
     \verbatim
         E^2 = E_2^2 + f E_3^2,   f = 1 - (1 - spreadFar) S(log(c_u/c)/log(c_u/c_l))
     \endverbatim
-    with E_2^2 = (T - T_2)^2, E_3^2 = (T_2 - T_3)^2 + (T - T_3)^2, c the
+    with E_2^2 = |X - X_2|^2, E_3^2 = |X_2 - X_3|^2 + |X - X_3|^2, c the
     resolution above and c_l, c_u resolutionLower and resolutionUpper:
     where the rings resolve the curvature the 3-ring fit's error is the
     larger by a known factor (a quarter of its part: the snapped sphere
@@ -324,8 +327,9 @@ class blendedCurvature
         scalar areaWeight(const label pointi, scalar& dwdq) const;
 
         //- w_s at point i, from the difference D of the two estimates'
-        //  total curvature and the fits' spread E (fitted::spreads(), its
-        //  3-ring part weighed by the resolution c), and its derivatives
+        //  compared measures (T, H^2) and the fits' spread E
+        //  (fitted::spreads(), its 3-ring part weighed by the resolution
+        //  c), and its derivatives
         //  in H_fit, K_fit, H_cot, K_cot, the spread's parts and c; 0
         //  without the spread, at nonManifold points and where a feature
         //  cuts the rings

@@ -101,20 +101,20 @@ Foam::adaptiveJetFit::adaptiveJetFit
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::adaptiveJetFit::spreadTotals
+void Foam::adaptiveJetFit::spreadCurvatures
 (
-    FixedList<scalar, 3>& T,
-    FixedList<scalar, 3>& dTdH,
-    FixedList<scalar, 3>& dTdK
+    FixedList<curvatureKernels::comparedCurvatureList, 3>& X,
+    FixedList<curvatureKernels::comparedCurvatureList, 3>& dXdH,
+    FixedList<curvatureKernels::comparedCurvatureList, 3>& dXdK
 ) const
 {
-    T[0] = curvatureKernels::totalCurvature(H_, K_, dTdH[0], dTdK[0]);
+    X[0] = curvatureKernels::comparedCurvatures(H_, K_, dXdH[0], dXdK[0]);
     for (label i = 0; i < 2; ++i)
     {
         const jetFitResult& fit = candidates_[spreadCandidates_[i]].fit;
-        T[i + 1] = curvatureKernels::totalCurvature
+        X[i + 1] = curvatureKernels::comparedCurvatures
         (
-            fit.H, fit.K, dTdH[i + 1], dTdK[i + 1]
+            fit.H, fit.K, dXdH[i + 1], dXdK[i + 1]
         );
     }
 }
@@ -307,10 +307,14 @@ bool Foam::adaptiveJetFit::estimate
     }
     if (spreadCandidates_[0] >= 0 && spreadCandidates_[1] >= 0)
     {
-        FixedList<scalar, 3> T, dTdH, dTdK;
-        spreadTotals(T, dTdH, dTdK);
-        spread_[0] = sqr(T[0] - T[1]);
-        spread_[1] = sqr(T[1] - T[2]) + sqr(T[0] - T[2]);
+        FixedList<curvatureKernels::comparedCurvatureList, 3> X, dXdH, dXdK;
+        spreadCurvatures(X, dXdH, dXdK);
+        spread_ = scalar(0);
+        forAll(X[0], j)
+        {
+            spread_[0] += sqr(X[0][j] - X[1][j]);
+            spread_[1] += sqr(X[1][j] - X[2][j]) + sqr(X[0][j] - X[2][j]);
+        }
     }
     result.spread = spread_;
     return true;
@@ -334,28 +338,34 @@ void Foam::adaptiveJetFit::adjoint
     scalarList candidateK(nCandidates, Zero);
     scalarList dCdVariance(nCandidates, Zero);
 
-    // The spread: through the two fits' T and the blend's H and K
+    // The spread: through the two fits' and the blend's compared measures
     scalar dCdBlendH = dCdH;
     scalar dCdBlendK = dCdK;
     if (dCdSpread && spread_[0] >= 0)
     {
-        // E_2^2 = (T - T_2)^2, E_3^2 = (T_2 - T_3)^2 + (T - T_3)^2
-        FixedList<scalar, 3> T, dTdH, dTdK;
-        spreadTotals(T, dTdH, dTdK);
+        // E_2^2 = |X - X_2|^2, E_3^2 = |X_2 - X_3|^2 + |X - X_3|^2
+        FixedList<curvatureKernels::comparedCurvatureList, 3> X, dXdH, dXdK;
+        spreadCurvatures(X, dXdH, dXdK);
         const scalar d2 = (*dCdSpread)[0];
         const scalar d3 = (*dCdSpread)[1];
-        const FixedList<scalar, 3> dCdT
-        ({
-            2*d2*(T[0] - T[1]) + 2*d3*(T[0] - T[2]),
-            -2*d2*(T[0] - T[1]) + 2*d3*(T[1] - T[2]),
-            -2*d3*((T[1] - T[2]) + (T[0] - T[2]))
-        });
-        dCdBlendH += dCdT[0]*dTdH[0];
-        dCdBlendK += dCdT[0]*dTdK[0];
-        for (label i = 0; i < 2; ++i)
+        forAll(X[0], j)
         {
-            candidateH[spreadCandidates_[i]] += dCdT[i + 1]*dTdH[i + 1];
-            candidateK[spreadCandidates_[i]] += dCdT[i + 1]*dTdK[i + 1];
+            const scalar d01 = X[0][j] - X[1][j];
+            const scalar d02 = X[0][j] - X[2][j];
+            const scalar d12 = X[1][j] - X[2][j];
+            const FixedList<scalar, 3> dCdX
+            ({
+                2*d2*d01 + 2*d3*d02,
+                -2*d2*d01 + 2*d3*d12,
+                -2*d3*(d12 + d02)
+            });
+            dCdBlendH += dCdX[0]*dXdH[0][j];
+            dCdBlendK += dCdX[0]*dXdK[0][j];
+            for (label i = 0; i < 2; ++i)
+            {
+                candidateH[spreadCandidates_[i]] += dCdX[i + 1]*dXdH[i + 1][j];
+                candidateK[spreadCandidates_[i]] += dCdX[i + 1]*dXdK[i + 1][j];
+            }
         }
     }
     scalar dCdRefH = 0;

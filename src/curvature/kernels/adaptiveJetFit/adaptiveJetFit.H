@@ -73,18 +73,19 @@ Description
     The spread, a measure of the blend's own error for an estimator that
     weighs it against another (blendedCurvature), comes in two parts,
     \verbatim
-        E_2^2 = (T - T_2)^2,    E_3^2 = (T_2 - T_3)^2 + (T - T_3)^2
+        E_2^2 = |X - X_2|^2,    E_3^2 = |X_2 - X_3|^2 + |X - X_3|^2
     \endverbatim
-    with T_2, T_3 the total curvature k1^2 + k2^2 (eq. 5.7, the root
-    clamped where H^2 < K) of the top-degree fits over rings 2 and 3
-    (degree 4 where their samples allow it) and T the blend's: where the
-    surface is resolved the two fits differ by
-    about the larger one's truncation error, so E is of the order of the
+    with X_2, X_3 the compared measures (curvatureKernels::
+    comparedCurvatures: the total curvature k1^2 + k2^2 of eq. 5.7, the
+    root clamped where H^2 < K, and H^2) of the top-degree fits over
+    rings 2 and 3 (degree 4 where their samples allow it) and X the
+    blend's: where the surface is resolved the two fits differ by about
+    the larger one's truncation error, so E is of the order of the
     fits' error or above it (and of the noise where that dominates); -1
     without both fits; the caller weighs the two (the 3-ring fit's error
     is the larger one, by more where the rings are coarse).  Their adjoint
     (dC/dE_2^2, dC/dE_3^2 in adjoint) is the fits' sweeps seeded through
-    T_2, T_3 and the blend's H and K.
+    X_2, X_3 and the blend's H and K.
 
 Usage
     \verbatim
@@ -105,6 +106,7 @@ SourceFiles
 #define adaptiveJetFit_H
 
 #include "jetFit.H"
+#include "principalCurvatures.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -202,13 +204,13 @@ private:
 
     // Private Member Functions
 
-        //- T = k1^2 + k2^2 (the root clamped) of the blend and of the
-        //  spread's two fits, and dT/dH, dT/dK
-        void spreadTotals
+        //- The compared measures X (curvatureKernels::comparedCurvatures)
+        //  of the blend and of the spread's two fits, and dX/dH, dX/dK
+        void spreadCurvatures
         (
-            FixedList<scalar, 3>& T,
-            FixedList<scalar, 3>& dTdH,
-            FixedList<scalar, 3>& dTdK
+            FixedList<curvatureKernels::comparedCurvatureList, 3>& X,
+            FixedList<curvatureKernels::comparedCurvatureList, 3>& dXdH,
+            FixedList<curvatureKernels::comparedCurvatureList, 3>& dXdK
         ) const;
 
 

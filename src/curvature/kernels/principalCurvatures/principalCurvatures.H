@@ -41,6 +41,7 @@ SourceFiles
 #define curvatureKernels_principalCurvatures_H
 
 #include "curvatureFlags.H"
+#include "FixedList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -123,6 +124,35 @@ inline scalar totalCurvature
     dTdH = (clamped ? 4 : 8)*H;
     dTdK = clamped ? 0 : -2;
     return 2*sqr(H) + (clamped ? 0 : 2*discriminant);
+}
+
+//- The measures by which two estimates of one point are compared (the
+//  spread of adaptiveJetFit, the difference of blendedCurvature)
+typedef FixedList<scalar, 2> comparedCurvatureList;
+
+//- The compared measures of H and K: the clamped total curvature above
+//  and H^2, with their derivatives by H and K.  The total curvature alone
+//  misses an error of the principal curvature that is nil (a straight
+//  line of the surface), which moves it only to second order: in the row
+//  next to the rim of a snapped open cylinder the cotangent's k2 = 0 is
+//  off by 1.8e-3 and its k1 exact, H 0.18-0.29 % off and k1^2 + k2^2
+//  exact to 1e-5, where the fit's H is 10 times closer.  H^2, not 4 H^2:
+//  an error of H counts a quarter as much as in the total curvature, and
+//  the coarsest quad torus keeps the cotangent where it is the better one
+inline comparedCurvatureList comparedCurvatures
+(
+    const scalar H,
+    const scalar K,
+    comparedCurvatureList& dXdH,
+    comparedCurvatureList& dXdK
+)
+{
+    comparedCurvatureList X;
+    X[0] = totalCurvature(H, K, dXdH[0], dXdK[0]);
+    X[1] = sqr(H);
+    dXdH[1] = 2*H;
+    dXdK[1] = 0;
+    return X;
 }
 
 } // End namespace curvatureKernels
