@@ -255,6 +255,19 @@ def read_points(case):
     return np.array([n.split() for n in numbers], dtype=float)
 
 
+def write_binary_points(case, points):
+    """Write the mesh points in OpenFOAM's binary format, which holds any
+    double, NaN too (the ascii reader refuses 'nan')."""
+    path = os.path.join(case, "constant", "polyMesh", "points")
+    header = ("FoamFile\n{\n    version 2.0;\n    format binary;\n"
+              "    class vectorField;\n    location \"constant/polyMesh\";\n"
+              "    object points;\n}\n\n")
+    with open(path, "wb") as f:
+        f.write(f"{header}{len(points)}\n(".encode())
+        f.write(np.ascontiguousarray(points, dtype="<f8").tobytes())
+        f.write(b")\n")
+
+
 def surface_curvature(case, env, *options):
     """surfaceCurvature on the case's OBJ: (constraint value, csv rows)."""
     csv = os.path.join(case, "surface.csv")

@@ -8,12 +8,15 @@ a finite constraint value and the expected flag counts.
 """
 
 import os
+import shutil
 
 import numpy as np
 import pytest
 
 import surfaces
 from conftest import (SCHEMES, constraint_value, flagged_counts, write_obj)
+from foamcase import (dat_file, extruded_case, read_dat, read_internal_field,
+                      read_points, run, write_binary_points)
 
 
 def assert_clean_failure(rc, out, *phrases):
@@ -118,6 +121,66 @@ def test_non_finite_coordinates(surface_curvature, tmp_dir, token, estimator):
                       "v 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n")
     rc, out, _ = surface_curvature(path, "-estimator", estimator)
     assert_clean_failure(rc, out, "non-finite", token, "error")
+
+
+@pytest.mark.parametrize("options", [
+    ("-estimator", "blended"), ("-estimator", "fitted"),
+    ("-estimator", "fitted", "-estimatorCoeffs", "{degree 3;}"),
+    ("-scheme", "voronoi"), ("-estimator", "blended", "-sensitivities")],
+    ids=["blended", "fitted", "fittedDegree3", "voronoi",
+         "blendedSensitivities"])
+def test_non_finite_point_of_a_sphere(surface_curvature, tmp_dir, options):
+    """The 642-point icosphere with one NaN coordinate (OBJ 'nan'; its
+    reader refuses 'inf'): the utility's message with every estimator.
+    The fits of the points around it (their rings hold it) are over the
+    other samples: before, the jet fit's assembly trapped as a
+    floating-point exception (exit 136) with the default and fitted."""
+    mesh = surfaces.icosphere(3)
+    mesh.points[100, 1] = np.nan
+    path = write_obj(mesh, tmp_dir / "sphere.obj")
+    rc, out, _ = surface_curvature(path, *options)
+    assert_clean_failure(rc, out, "1 points with non-finite coordinates "
+                         "(the first is point 100)")
+
+
+@pytest.fixture(scope="module")
+def sphere_with_a_nan(tmp_path_factory, env):
+    """The icosphere(3) case (extruded) with a NaN coordinate at a point
+    of its wall, in binary points."""
+    case = extruded_case(tmp_path_factory.mktemp("nan"), "sphere",
+                         surfaces.icosphere(3), env)
+    points = read_points(case)
+    points[100, 1] = np.nan
+    write_binary_points(case, points)
+    return case
+
+
+@pytest.mark.parametrize("estimator", ["blended", "fitted", "cotangent"])
+def test_non_finite_point_in_the_function_object(sphere_with_a_nan, env,
+                                                 estimator):
+    """The function object (postProcess) on a wall with a NaN point: the
+    run ends normally, the point is flagged nonFinite and out, the
+    warning says so, and the constraint and every written field are
+    finite (the rest of the unit sphere: within 5e-3 of 2, fitted's fits
+    beside the hole, over the samples left, giving 1.997).  OpenFOAM's own mesh
+    constructor traps the NaN (boundBox) where floating-point errors
+    trap, so this runs with FOAM_SIGFPE false, as such a mesh can only
+    be read there."""
+    case = sphere_with_a_nan
+    shutil.rmtree(os.path.join(case, "postProcessing"), ignore_errors=True)
+    func = f"patchCurvature(originalPatch,estimator={estimator})"
+    _, out = run(["postProcess", "-func", func], case,
+                 dict(env, FOAM_SIGFPE="false"))
+    assert "nonFinite 1" in out, out
+    rows, _ = read_dat(dat_file(case))
+    assert rows[-1]["n(nonFinite)"] == 1
+    assert rows[-1]["constraint"] == pytest.approx(2, abs=5e-3)
+    written = [f for f in os.listdir(os.path.join(case, "0"))
+               if f.startswith("patchCurvature")]
+    assert len(written) >= 14, written
+    for name in written:
+        values = read_internal_field(os.path.join(case, "0", name))
+        assert np.all(np.isfinite(values)), name
 
 
 # ---------------------------------------------------------------------------

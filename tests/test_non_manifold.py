@@ -31,7 +31,7 @@ if TESTS_DIR not in sys.path:
     sys.path.insert(0, TESTS_DIR)
 
 import surfaces  # noqa: E402
-from conftest import constraint_value, flagged_counts  # noqa: E402
+from conftest import constraint_value, flagged_counts, write_obj  # noqa: E402
 from foamcase import (  # noqa: E402
     assert_rows_agree, dat_file, make_case, mpirun, read_dat,
     read_internal_field, read_points, run, write_dict)
@@ -99,6 +99,72 @@ def test_touching_spheres(surface_curvature, tmp_path):
     assert constraint_value(apart_out) == pytest.approx(0.02713, abs=1e-5)
     assert constraint_value(out) == pytest.approx(
         constraint_value(apart_out), rel=1e-5)
+
+
+ESTIMATORS = {
+    "blended (the default)": (),
+    "fitted": ("-estimator", "fitted"),
+    "voronoi": ("-scheme", "voronoi"),
+    "SGAC": ("-scheme", "SGAC"),
+}
+
+
+@pytest.mark.parametrize("name", ESTIMATORS)
+def test_plane_with_a_fin(surface_curvature, tmp_path, name):
+    """A flat fin standing on a plane, sharing its points along the
+    joint (whose edges have three faces): the curvature is 0 everywhere.
+    The 11 joint points are flagged nonManifold (and out); every other
+    point is estimated from its own sheet: |H| and the constraint below
+    1e-12 (round-off) with every estimator.  Before the rings stopped at
+    the joint, the fits mixed the two sheets: the default's constraint
+    was 0.258 (H 0.495 beside the joint), fitted's 1.68."""
+    path = write_obj(surfaces.wall_with_fin(), tmp_path / "fin.obj")
+    code, out, csv = surface_curvature(path, *ESTIMATORS[name])
+    assert code == 0, out
+    assert flagged_counts(out)["nonManifold"] == 11
+    joint = (np.abs(csv["x"]) < 1e-12) & (np.abs(csv["z"]) < 1e-12)
+    assert np.all(csv["flags"][joint].astype(int) & NON_MANIFOLD)
+    assert not np.any(csv["flags"][~joint].astype(int) & NON_MANIFOLD)
+    assert np.max(np.abs(csv["H"][~joint])) < 1e-12
+    assert np.max(np.abs(csv["totalCurvature"][~joint])) < 1e-12
+    assert abs(constraint_value(out)) < 1e-12
+
+
+def wall_rows(csv, n=10):
+    """The wall's interior points (not on its edge, not on the joint) of
+    a wall_with_fin csv, and those of them beside the joint."""
+    wall = np.arange(len(csv["x"])) < (n + 1) ** 2
+    interior = wall & (np.abs(csv["y"]) < 1 - 1e-9) \
+        & (np.abs(csv["x"]) < 1 - 1e-9) & (np.abs(csv["x"]) > 1e-9)
+    beside = interior & (np.abs(np.abs(csv["x"]) - 2.0 / n) < 1e-9)
+    return interior, beside
+
+
+@pytest.mark.parametrize("name", ESTIMATORS)
+def test_fin_on_a_curved_wall(surface_curvature, tmp_path, name):
+    """The same fin on a cylinder of radius 3 (joint along its axis):
+    beside the joint every estimator gives the wall's curvature, |H| =
+    1/6 and k1^2 + k2^2 = 1/9, about as well as it does on the same wall
+    without the fin: within twice the largest error over the interior of
+    the bare wall plus 1e-5, the order of the fits' own error here
+    (fitted's H is 1.7e-5 off on the bare wall; beside the joint the
+    rings end there, and the default's one-sided fit is 3.9e-6 off where
+    its cotangent is exact).  Rings that crossed into the fin put H 0.18
+    (the default) and 0.27 (fitted) off."""
+    radius = 3.0
+    errors = {}
+    for fin in (4, 0):
+        path = write_obj(surfaces.wall_with_fin(n_fin=fin, radius=radius),
+                         tmp_path / f"wall{fin}.obj")
+        code, out, csv = surface_curvature(path, *ESTIMATORS[name])
+        assert code == 0, out
+        interior, beside = wall_rows(csv)
+        rows = beside if fin else interior
+        errors[fin] = (
+            np.max(np.abs(np.abs(csv["H"][rows]) - 0.5 / radius)),
+            np.max(np.abs(csv["totalCurvature"][rows] - radius ** -2)))
+    for with_fin, bare in zip(errors[4], errors[0]):
+        assert with_fin <= 2 * bare + 1e-5, errors
 
 
 def touching_cubes_case(root, env):

@@ -40,6 +40,7 @@ __all__ = [
     "uv_star", "uv_quad_star", "sphere_quad_star",
     "torus_quads", "torus_triangles", "saddle", "catenoid",
     "uv_sphere", "icosphere", "snapped_sphere", "point_kinds",
+    "wall_with_fin",
     "sphere_curvature", "torus_curvature", "saddle_curvature",
     "catenoid_curvature", "uv_surface_curvature",
 ]
@@ -269,6 +270,34 @@ def catenoid(n_u, n_theta, u_range=(-1.0, 1.0), triangulate=False):
                       axis=-1).reshape(-1, 3)
     faces = _grid_quads(n_theta, n_u, periodic_a=True)
     return Mesh(points, _split_quads(faces) if triangulate else faces)
+
+
+def wall_with_fin(n=10, n_fin=4, height=0.8, radius=None):
+    """A wall over [-1, 1]^2 (n x n squares, each split along one
+    diagonal, (n + 1)^2 points first, n even) with a flat fin standing on
+    it along x = 0: n_fin rows of the same squares up to `height`, sharing
+    the wall's points along the joint, whose edges thus have three faces
+    (non-manifold).  The wall is the plane z = 0, or with `radius` R the
+    cylinder z = R - sqrt(R^2 - x^2) of axis y (k1 = 1/R, k2 = 0, the
+    joint a straight line of it); the fin is the plane x = 0.  With
+    n_fin 0, the wall alone."""
+    s = np.linspace(-1.0, 1.0, n + 1)
+    x, y = np.meshgrid(s, s, indexing="xy")
+    z = np.zeros_like(x) if radius is None else \
+        radius - np.sqrt(radius ** 2 - x ** 2)
+    points = list(np.stack([x, y, z], axis=-1).reshape(-1, 3))
+    faces = _split_quads([[j * (n + 1) + i, j * (n + 1) + i + 1,
+                           (j + 1) * (n + 1) + i + 1, (j + 1) * (n + 1) + i]
+                          for j in range(n) for i in range(n)])
+    rows = [[j * (n + 1) + n // 2 for j in range(n + 1)]]
+    for k in range(1, n_fin + 1):
+        rows.append(list(range(len(points), len(points) + n + 1)))
+        points += [(0.0, yj, points[rows[0][j]][2] + k * height / n_fin)
+                   for j, yj in enumerate(s)]
+    faces += _split_quads([[rows[k][j], rows[k][j + 1], rows[k + 1][j + 1],
+                            rows[k + 1][j]]
+                           for k in range(n_fin) for j in range(n)])
+    return Mesh(points, faces)
 
 
 def uv_sphere(n_lat, n_lon, R=1.0):

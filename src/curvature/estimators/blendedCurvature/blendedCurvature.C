@@ -378,6 +378,19 @@ bool Foam::curvatureEstimators::blendedCurvature::indicator
     {
         return false;
     }
+    // Not over a point with non-finite coordinates (flagged nonFinite):
+    // no arithmetic may meet a NaN, which traps where OpenFOAM traps
+    for (label e = e0; e < e2; ++e)
+    {
+        if
+        (
+            !std::isfinite(y[e].x()) || !std::isfinite(y[e].y())
+         || !std::isfinite(y[e].z())
+        )
+        {
+            return false;
+        }
+    }
 
     // The ring centroids' offsets and the ring 2 radius
     const point& x = y[e0];

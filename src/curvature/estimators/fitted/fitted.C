@@ -77,6 +77,14 @@ Foam::curvatureEstimators::fitted::fitted(const dictionary& dict)
 namespace Foam
 {
 
+//- Whether a position is finite (comparisons with a NaN trap)
+static bool isFinite(const point& p)
+{
+    return
+        std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z());
+}
+
+
 //- A fit's entries of the diagnostics of point i
 static void setDiagnostics
 (
@@ -114,7 +122,6 @@ bool Foam::curvatureEstimators::fitted::fitAt
     const surfaceNeighbourhoods& rings = *rings_;
     const label first = rings.start(pointi);
     const label n = rings.start(pointi + 1) - first;
-    const SubList<point> samples(entryPositions_, n, first);
     labelList levels(n);
     for (label l = 0, e = 0; l <= nRings_; ++l)
     {
@@ -123,6 +130,37 @@ bool Foam::curvatureEstimators::fitted::fitAt
             levels[e] = l;
         }
     }
+
+    // A point with non-finite coordinates (flagged nonFinite) is no
+    // sample: the fit is over the others (none of its arithmetic may
+    // meet a NaN, which traps where OpenFOAM traps floating-point errors)
+    const SubList<point> entries(entryPositions_, n, first);
+    label nFinite = 0;
+    for (const point& y : entries)
+    {
+        nFinite += isFinite(y);
+    }
+    labelList finite;
+    if (nFinite < n)
+    {
+        if (!isFinite(entries[0]))
+        {
+            return false;
+        }
+        finite.setSize(nFinite);
+        for (label e = 0, i = 0; e < n; ++e)
+        {
+            if (isFinite(entries[e]))
+            {
+                finite[i++] = e;
+            }
+        }
+        levels = labelList(UIndirectList<label>(levels, finite));
+    }
+    const pointField finiteSamples(UIndirectList<point>(entries, finite));
+    const UList<point>& samples =
+        finite.size() ? finiteSamples : static_cast<const UList<point>&>(entries);
+
     const bool reverse =
         dCdH != 0 || dCdK != 0 || dCdSpread[0] != 0 || dCdSpread[1] != 0;
     UList<vector> dCdSamples;
@@ -136,6 +174,22 @@ bool Foam::curvatureEstimators::fitted::fitAt
         dCdUncountedEntries_ = Zero;
         dCdSamples.shallowCopy(dCdUncountedEntries_);
     }
+    vectorField dCdFiniteSamples;
+    if (reverse && finite.size())
+    {
+        dCdFiniteSamples.setSize(finite.size(), Zero);
+    }
+    UList<vector>& dCdFitSamples =
+        finite.size() ? dCdFiniteSamples : dCdSamples;
+
+    // The compact samples' adjoint back to the entries, on leaving
+    const auto scatter = [&]()
+    {
+        forAll(dCdFiniteSamples, i)
+        {
+            dCdSamples[finite[i]] += dCdFiniteSamples[i];
+        }
+    };
 
     if (degree_ == 0)
     {
@@ -153,8 +207,10 @@ bool Foam::curvatureEstimators::fitted::fitAt
         {
             blend.adjoint
             (
-                dCdH, dCdK, samples, dCdSamples, dCdOrientation, &dCdSpread
+                dCdH, dCdK, samples, dCdFitSamples, dCdOrientation,
+                &dCdSpread
             );
+            scatter();
         }
         if (diagnostics)
         {
@@ -184,8 +240,9 @@ bool Foam::curvatureEstimators::fitted::fitAt
     {
         fit.adjoint
         (
-            result, dCdH, dCdK, 0, samples, dCdSamples, dCdOrientation
+            result, dCdH, dCdK, 0, samples, dCdFitSamples, dCdOrientation
         );
+        scatter();
     }
     if (diagnostics)
     {

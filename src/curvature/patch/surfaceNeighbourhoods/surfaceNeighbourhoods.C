@@ -37,12 +37,16 @@ static bool nearIdentity(const tensor& R, const vector& t)
 //- A ring-1 neighbour b of a point a as a's owner sees it: b's global
 //  number, the map from b's owner's frame to a's owner's
 //  (x = R x_b + t; the identity where not transformed), b's position
-//  in a's owner's frame and whether b is on an open boundary
+//  in a's owner's frame, whether b is on an open boundary, whether b is
+//  where sheets meet (flagged nonManifold), and where a is such a point,
+//  the sheets of a's faces that b is a point of (bit s: sheet s)
 struct ringNeighbour
 {
     label globalId = -1;
     bool transformed = false;
     bool boundary = false;
+    bool barrier = false;
+    label sheets = 0;
     tensor R = tensor::I;
     vector t = Zero;
     point position = Zero;
@@ -66,8 +70,8 @@ bool operator==(const ringNeighbour& a, const ringNeighbour& b)
 {
     return
         a.globalId == b.globalId && a.transformed == b.transformed
-     && a.boundary == b.boundary
-     && a.R == b.R && a.t == b.t && a.position == b.position;
+     && a.boundary == b.boundary && a.barrier == b.barrier
+     && a.sheets == b.sheets && a.R == b.R && a.t == b.t && a.position == b.position;
 }
 
 
@@ -94,19 +98,21 @@ bool operator!=(const ringNode& a, const ringNode& b)
 Ostream& operator<<(Ostream& os, const ringNeighbour& nb)
 {
     os  << nb.globalId << token::SPACE << label(nb.transformed)
-        << token::SPACE << label(nb.boundary) << token::SPACE << nb.R << token::SPACE << nb.t << token::SPACE
-        << nb.position;
+        << token::SPACE << label(nb.boundary) << token::SPACE
+        << label(nb.barrier) << token::SPACE << nb.sheets << token::SPACE
+        << nb.R << token::SPACE << nb.t << token::SPACE << nb.position;
     return os;
 }
 
 
 Istream& operator>>(Istream& is, ringNeighbour& nb)
 {
-    label transformed, boundary;
-    is  >> nb.globalId >> transformed >> boundary >> nb.R >> nb.t
-        >> nb.position;
+    label transformed, boundary, barrier;
+    is  >> nb.globalId >> transformed >> boundary >> barrier >> nb.sheets
+        >> nb.R >> nb.t >> nb.position;
     nb.transformed = transformed;
     nb.boundary = boundary;
+    nb.barrier = barrier;
     return is;
 }
 
@@ -173,16 +179,99 @@ static List<ringNeighbour> distinctNeighbours
 }
 
 
+//- The sheets of the faces of a point where sheets meet: its faces
+//  (each as its points' global numbers, one after the other, each after
+//  its size) joined across the edges of the point that have two faces,
+//  and on the point's neighbours the bits of the sheets of their faces
+//  there (at most 31 sheets are told apart: the 31st takes the rest)
+static void setSheets
+(
+    const label centre,
+    const labelUList& faceLists,
+    List<ringNeighbour>& neighbours
+)
+{
+    // The faces, and the centre's two neighbours in each
+    DynamicList<label> starts;
+    DynamicList<labelPair> sides;
+    for (label i = 0; i < faceLists.size(); i += faceLists[i] + 1)
+    {
+        const label n = faceLists[i];
+        const SubList<label> f(faceLists, n, i + 1);
+        const label c = f.find(centre);
+        if (c < 0)
+        {
+            continue;
+        }
+        starts.append(i);
+        sides.append(labelPair(f[(c + n - 1) % n], f[(c + 1) % n]));
+    }
+
+    // Edges of the centre with two faces join them
+    const label nFaces = starts.size();
+    labelList sheet(identity(nFaces));
+    const auto root = [&](label f)
+    {
+        while (sheet[f] != f)
+        {
+            f = sheet[f] = sheet[sheet[f]];
+        }
+        return f;
+    };
+    Map<labelList> edgeFaces(2*nFaces);
+    for (label f = 0; f < nFaces; ++f)
+    {
+        for (const label b : {sides[f].first(), sides[f].second()})
+        {
+            edgeFaces(b).append(f);
+        }
+    }
+    forAllConstIters(edgeFaces, iter)
+    {
+        if (iter.val().size() == 2)
+        {
+            sheet[root(iter.val()[0])] = root(iter.val()[1]);
+        }
+    }
+
+    // Sheets numbered in the order of their smallest face: the faces come
+    // in the order of the copies, the same in every decomposition only up
+    // to that numbering, which is used only within this point's rings
+    Map<label> bitOf(2*nFaces);
+    Map<label> mask(4*nFaces);
+    for (label f = 0; f < nFaces; ++f)
+    {
+        const label r = root(f);
+        if (!bitOf.found(r))
+        {
+            bitOf.insert(r, min(bitOf.size(), label(30)));
+        }
+        const label i = starts[f];
+        for (const label b : SubList<label>(faceLists, faceLists[i], i + 1))
+        {
+            mask(b) |= label(1) << bitOf[r];
+        }
+    }
+    for (ringNeighbour& nb : neighbours)
+    {
+        nb.sheets = mask.lookup(nb.globalId, 0);
+    }
+}
+
+
 //- An entry while the rings are walked: its point (by a dense index), the
 //  map from the point's owner's frame to the centre's, y = R x + t +
 //  sum_a B_a x_a over its anchors (points of mirror planes, in their
-//  owners' frames; mapped false: the identity), its position when built
-//  and the previous image of the same point at this centre (-1: none)
+//  owners' frames; mapped false: the identity), its position when built,
+//  its ring, and the previous image of the same point at this centre
+//  (-1: none)
 struct ringEntry
 {
     label index = -1;
     bool mapped = false;
     bool boundary = false;
+    bool barrier = false;
+    label ring = 0;
     tensor R = tensor::I;
     vector t = Zero;
     point position = Zero;
@@ -232,11 +321,24 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
           & curvatureFlags::boundary
         );
     };
+    // A point where sheets meet (flagged nonManifold: an edge of more
+    // than two faces, or faces in more than one fan; the sheets are its
+    // faces joined across its edges of two faces).  It is on each of its
+    // sheets, so it is an entry of the rings that reach it, but a ring
+    // goes on through it only into the sheets it came from, so that
+    // every ring, and the fit over it, stays on one sheet
+    const auto onBarrier = [&](const label pointi)
+    {
+        return bool(topologyFlags[pointi] & curvatureFlags::nonManifold);
+    };
     const labelList& ownedPoints = numbering.ownedPoints();
 
     // The ring-1 neighbours of each local point from the local faces, in
-    // the frame of its owner
+    // the frame of its owner, and the faces of the points where sheets
+    // meet (their points' global numbers, each after its size)
     List<List<ringNeighbour>> localNeighbours(nPoints_);
+    List<labelList> localSheetFaces(nPoints_);
+    bool anyBarrier = false;
     {
         labelListList pointFaces(nPoints_);
         {
@@ -276,6 +378,21 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
                     }
                 }
             }
+            if (onBarrier(a))
+            {
+                anyBarrier = true;
+                DynamicList<label> sheetFaces;
+                for (const label facei : pointFaces[a])
+                {
+                    sheetFaces.append(faces[facei].size());
+                    for (const label b : faces[facei])
+                    {
+                        sheetFaces.append(globalIds[b]);
+                    }
+                }
+                localSheetFaces[a].transfer(sheetFaces);
+            }
+
             const bool aMoved = numbering.transformed(a);
             List<ringNeighbour>& list = localNeighbours[a];
             list.setSize(neighbours.size());
@@ -285,6 +402,7 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
                 ringNeighbour& nb = list[i];
                 nb.globalId = globalIds[b];
                 nb.boundary = onBoundary(b);
+                nb.barrier = onBarrier(b);
                 nb.position = points[b];
                 if (!aMoved && !numbering.transformed(b))
                 {
@@ -346,6 +464,25 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
             node.neighbours = distinctNeighbours(gathered[i], node.position);
         }
     }
+    if (returnReduce(anyBarrier, orOp<bool>()))
+    {
+        const List<labelList> sheetFaces
+        (
+            numbering.gatherAtOwners(localSheetFaces)
+        );
+        forAll(ownedNodes, i)
+        {
+            if (onBarrier(ownedPoints[i]))
+            {
+                setSheets
+                (
+                    globalIds[ownedPoints[i]], sheetFaces[i],
+                    ownedNodes[i].neighbours
+                );
+            }
+        }
+    }
+    localSheetFaces.clear();
 
     // The nodes of every point within nRings - 1 rings of a local point,
     // fetched round by round from their owners (the same number of
@@ -554,6 +691,28 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
         }
         return false;
     };
+    // Whether a point is an entry of ring l at this centre, other than
+    // one where sheets meet: what a ring went on from
+    const auto reachedFrom = [&]
+    (
+        const label pointi,
+        const label index,
+        const label l
+    )
+    {
+        if (stamp[index] != pointi)
+        {
+            return false;
+        }
+        for (label e = lastImage[index]; e >= 0; e = entries[e].previousImage)
+        {
+            if (entries[e].ring == l && (l == 0 || !entries[e].barrier))
+            {
+                return true;
+            }
+        }
+        return false;
+    };
     const auto add = [&](const label pointi, ringEntry& entry)
     {
         entry.previousImage =
@@ -594,6 +753,7 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
             }
             self.position = points[pointi];
             self.boundary = onBoundary(pointi);
+            self.barrier = onBarrier(pointi);
             add(pointi, self);
         }
         ringEnds_[pointi*(nRings_ + 1)] = offsets_[pointi] + 1;
@@ -609,6 +769,31 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
                 const ringNode& a = nodes[nodei];
                 const labelList& indices = neighbourIndices[nodei];
 
+                // Where sheets meet (but at the centre, whose ring 1 is
+                // all its neighbours): on only into the sheets of the
+                // ring's points that reached it, none if all of those are
+                // such points too (a ring along a non-manifold edge)
+                label sheets = -1;
+                if (e > 0 && parent.barrier)
+                {
+                    sheets = 0;
+                    forAll(a.neighbours, i)
+                    {
+                        if (reachedFrom(pointi, indices[i], ring - 2))
+                        {
+                            sheets |= a.neighbours[i].sheets;
+                        }
+                    }
+                    if (!sheets)
+                    {
+                        continue;
+                    }
+                }
+                const auto onSheets = [&](const label i)
+                {
+                    return sheets < 0 || (a.neighbours[i].sheets & sheets);
+                };
+
                 if (!parent.mapped)
                 {
                     // The neighbours as they are, or by their cyclic
@@ -616,13 +801,19 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
                     forAll(a.neighbours, i)
                     {
                         const ringNeighbour& nb = a.neighbours[i];
-                        if (known(pointi, indices[i], nb.position, tolerance))
+                        if
+                        (
+                            !onSheets(i)
+                         || known(pointi, indices[i], nb.position, tolerance)
+                        )
                         {
                             continue;
                         }
                         ringEntry child;
                         child.index = indices[i];
                         child.boundary = nb.boundary;
+                        child.barrier = nb.barrier;
+                        child.ring = ring;
                         child.mapped = nb.transformed;
                         child.R = nb.R;
                         child.t = nb.t;
@@ -660,6 +851,10 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
                     const tensor& M = mirrors[m];
                     forAll(a.neighbours, i)
                     {
+                        if (!onSheets(i))
+                        {
+                            continue;
+                        }
                         const ringNeighbour& nb = a.neighbours[i];
                         const point position =
                             m == 0
@@ -677,6 +872,8 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
                         ringEntry child;
                         child.index = indices[i];
                         child.boundary = nb.boundary;
+                        child.barrier = nb.barrier;
+                        child.ring = ring;
                         child.mapped = true;
                         child.position = position;
                         child.anchorStart = entryAnchors.size();
@@ -721,6 +918,7 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
         forAll(entries, e)
         {
             const ringEntry& entry = entries[e];
+            // A ring that ends where sheets meet is cut as by a boundary
             boundaryEntries.append(entry.boundary);
             if (e == 0)
             {

@@ -17,7 +17,16 @@ Description
     serial and in any decomposition: the point itself (ring 0), then the
     points that share a face with it (ring 1), then those that share a
     face with a point of ring 1 and are in no earlier ring (ring 2), and
-    so on to ring k.  Built once per topology (curvatureSurface::
+    so on to ring k.  Where sheets meet (a point flagged nonManifold: an
+    edge of more than two faces, or faces in more than one fan) the rings
+    stay on one sheet: the point's faces are joined into sheets across its
+    edges of two faces (its owner gathers them), it is an entry of the
+    rings that reach it, and a ring goes on through it only into the
+    sheets of the points it came from (none if those are such points too:
+    a ring does not run along a non-manifold edge).  So touching sheets
+    are each the surface they would be apart, and a fin on a wall is a
+    surface of its own, as is the wall on either side of it, each ending
+    at the joint.  Built once per topology (curvatureSurface::
     neighbourhoods(k)); the positions of its entries come from the current
     points at each evaluation.
 
@@ -44,7 +53,8 @@ Description
     compared by position when built, relative 1e-8 of the centre's
     largest ring-1 distance).
 
-    How it is built (collective; k + 1 exchange rounds, once): the global
+    How it is built (collective; k + 1 exchange rounds, once, and one
+    more where sheets meet): the global
     number of every point (surfacePointNumbering: its owner and its frame
     there); each owner gathers the ring-1 neighbours of its points from
     all their copies, in its own frame (surfacePointNumbering::
