@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Per-point diagnostics and principal directions (issue 12, "Also"):
 the quantities pointFittedShare, pointFitDegree, pointFitRings,
-pointFitResidual, pointDirection1 and pointDirection2.
+pointFitResidual, pointFitCondition, pointDirection1 and pointDirection2.
 
 On a torus the principal directions are known: the parallel (around the
 axis, e_phi) and the meridian (around the tube).  The fitted estimator's
@@ -24,8 +24,8 @@ import pytest
 import surfaces
 
 FIELDS = ("(pointH pointK1 pointK2 pointNormal pointFittedShare "
-          "pointFitDegree pointFitRings pointFitResidual pointDirection1 "
-          "pointDirection2)")
+          "pointFitDegree pointFitRings pointFitResidual pointFitCondition "
+          "pointDirection1 pointDirection2)")
 
 
 @pytest.fixture(scope="module")
@@ -100,9 +100,32 @@ def test_fit_degree_rings_and_residual(surface_curvature, torus):
     assert np.ptp(blend["fitDegree"]) > 0
 
 
+def test_fit_condition_shows_poor_conditioning(surface_curvature, torus,
+                                              tmp_path):
+    """pointFitCondition, the condition number of each point's solve, is at
+    least 1 at every point and, in the fits' normalised coordinates,
+    moderate on the regular 40 x 20 torus (measured 51-126, median 75;
+    limit 200); on the stretched 9 x 36 torus (edge ratios 8-12: the
+    rings are strips) its median is several times the regular torus's
+    (measured 484, up to 6000).  The fixed fit (rings 2, degree 3) so that
+    both solve the same system."""
+    fixed = ["-estimator", "fitted", "-estimatorCoeffs",
+             "{rings 2; degree 3;}"]
+    regular = diagnostics(surface_curvature, torus, *fixed)["fitCondition"]
+    path = str(tmp_path / "stretched.obj")
+    surfaces.torus_triangles(9, 36).write_obj(path, precision=17)
+    stretched = diagnostics(surface_curvature, path, *fixed)["fitCondition"]
+    for condition in (regular, stretched):
+        assert np.all(condition >= 1)
+    assert regular.max() < 200, regular.max()
+    assert np.median(stretched) > 3 * np.median(regular), (
+        np.median(stretched), np.median(regular))
+
+
 def test_cotangent_has_no_fit(surface_curvature, torus):
     csv = diagnostics(surface_curvature, torus, "-scheme", "voronoi")
-    for name in ("fittedShare", "fitDegree", "fitRings", "fitResidual"):
+    for name in ("fittedShare", "fitDegree", "fitRings", "fitResidual",
+                 "fitCondition"):
         assert np.all(csv[name] == 0), name
     assert np.all(vectors(csv, "direction1") == 0)
     assert np.all(vectors(csv, "direction2") == 0)

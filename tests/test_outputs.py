@@ -163,7 +163,12 @@ def test_case_dictionary_forms(channel, tmp_path, env, how, form, patches,
         run(["postProcess"], case, env)
     else:
         case = fresh_copy(channel, tmp_path, "")
-        run(["postProcess", "-func", form], case, env)
+        _, out = run(["postProcess", "-func", form], case, env)
+        # postProcess takes positional arguments for fields as well and
+        # warns that it finds none: the log says that this is harmless
+        positional = [w for w in form[len("patchCurvature("):-1].split(",")
+                      if w and "=" not in w]
+        assert ("does not concern the curvature" in out) == bool(positional)
     row = read_dat(dat_file(case))[0][-1]
     boundary = read_boundary(case)
     assert row["nIncludedFaces"] <= sum(boundary[p][0] for p in patches)
@@ -283,6 +288,26 @@ def test_surfaceCurvature_fields(tmp_path, surface_curvature):
                                atol=1e-12)
     code, out, _ = surface_curvature(path, "-fields", "(pointK bad)")
     assert code != 0 and "bad" in out and "pointNormal" in out
+
+
+def test_surfaceCurvature_csv_takes_short_names(tmp_path, surface_curvature):
+    """The csv holds point values: a face quantity of -fields stands for
+    its point quantity (H for pointH), with the point quantity's values;
+    one without point values (normalisedTotalCurvature) is an error that
+    names it and the point quantities, and writes nothing."""
+    path = os.path.join(str(tmp_path), "sphere.obj")
+    surfaces.icosphere(2).write_obj(path)
+    code, out, short = surface_curvature(path, "-fields", "(H K)")
+    assert code == 0, out
+    assert list(short) == ["x", "y", "z", "H", "K"]
+    code, out, full = surface_curvature(path, "-fields", "(pointH pointK)")
+    assert code == 0, out
+    for name in ("H", "K"):
+        np.testing.assert_array_equal(short[name], full[name])
+    code, out, csv = surface_curvature(
+        path, "-fields", "(H normalisedTotalCurvature)")
+    assert code != 0 and csv is None
+    assert "normalisedTotalCurvature" in out and "pointTotalCurvature" in out
 
 
 @pytest.mark.parametrize("level, flagged", [(0, 12), (1, 0), (3, 0)])
@@ -435,3 +460,32 @@ def test_face_values_are_the_means_of_usable_points(
         assert scale > 0, name
         np.testing.assert_allclose(face, expected, rtol=0,
                                    atol=1e-12 * scale, err_msg=name)
+
+
+def test_log_and_header_say_what_was_taken(channel, tmp_path, env):
+    """The log names the patches by their groups where a group is taken
+    whole, and says when every wall was taken for want of a patches
+    entry; the .dat header has the estimator, so that the default's and
+    SGAC's headers differ, and the groups."""
+    case = fresh_copy(channel, tmp_path, "")
+    _, every = run(["patchCurvature", "-result", "every"], case, env)
+    assert "500 faces on 3 patches (wall) (every wall: no patches entry)" \
+        in every, every
+    _, two = run(["patchCurvature", "-patches", "(floor bump)", "-result",
+                  "two"], case, env)
+    assert "250 faces on 2 patches (floor bump)\n" in two, two
+    _, _ = run(["patchCurvature", "-scheme", "SGAC", "-result", "sgac"],
+               case, env)
+
+    def header(name):
+        with open(dat_file(case, name)) as f:
+            return dict(re.findall(r"^# (\w+)\s*: (.*)$", f.read(), re.M))
+
+    default, sgac = header("every"), header("sgac")
+    assert default["patchGroups"] == "1(wall)"
+    assert header("two")["patchGroups"] == "2(floor bump)"
+    assert "blend of jet fits" in default["estimator"]
+    assert sgac["estimator"] == \
+        '"cotangent Laplace-Beltrami and angle defect, area scheme SGAC"'
+    assert {k: v for k, v in default.items() if k != "estimator"} == \
+        {k: v for k, v in sgac.items() if k != "estimator"}

@@ -291,6 +291,57 @@ def test_misspelt_scheme_coefficient(tmp_path, env):
         assert word in out, (word, out[-2000:])
 
 
+STATIC_MESH = "dynamicFvMesh staticFvMesh;"
+ROTATING_MESH = """dynamicFvMesh dynamicMotionSolverFvMesh;
+motionSolver solidBody;
+solidBodyMotionFunction rotatingMotion;
+origin (0 0 0); axis (0 0 1); omega 0.1;"""
+
+
+@pytest.mark.parametrize("motion", ["static", "rotating"])
+def test_evaluated_when_the_wall_moves(tmp_path, env, motion):
+    """moveDynamicMesh over 4 steps with the function object in
+    controlDict: on a static mesh the wall is evaluated at the first
+    execution only and the others report its values (a static mesh gave
+    the same curvature at a full evaluation every step: the default cost
+    62-80 ms per step on the snapped motorBike, more than a simpleFoam
+    iteration); a rotating wall (solid body, 0.1 rad per step) is
+    evaluated at every step, and its constraint is the same to round-off
+    (1e-13: a rotation changes no curvature)."""
+    functions = """
+    curvature
+    {
+        type            patchCurvature;
+        libs            (curvature);
+        patches         (originalPatch);
+        executeControl  timeStep;
+        writeControl    writeTime;
+    }
+"""
+    case = extruded_case(tmp_path, "torus", surfaces.torus_quads(16, 10),
+                         env, functions)
+    control = os.path.join(case, "system", "controlDict")
+    with open(control) as f:
+        text = f.read()
+    with open(control, "w") as f:
+        f.write(text.replace("endTime         1;", "endTime         4;"))
+    write_dict(os.path.join(case, "constant", "dynamicMeshDict"),
+               "dynamicMeshDict",
+               STATIC_MESH if motion == "static" else ROTATING_MESH)
+    write_dict(os.path.join(case, "system", "fvSolution"), "fvSolution",
+               "PIMPLE {}")
+    _, out = run(["moveDynamicMesh"], case, env)
+    rows, _ = read_dat(dat_file(case, "curvature"))
+    assert len(rows) == 4
+    unchanged = out.count("(the wall has not moved: the values of time 1)")
+    assert unchanged == (3 if motion == "static" else 0), out[-3000:]
+    values = [row["constraint"] for row in rows]
+    assert max(values) - min(values) <= 1e-13 * values[0]
+    for t in range(1, 5):
+        assert os.path.isfile(os.path.join(case, str(t),
+                                           "curvature:pointH"))
+
+
 def test_moving_points_and_time_options(tmp_path, env):
     """Points of a later time directory are read (the topology is kept, the
     geometry recomputed), and -time / -latestTime / -noZero select the

@@ -368,3 +368,35 @@ def test_parallel_equals_serial(tmp_path, env, options):
         agree(serial[f], parallel[f], f)
     flags = serial["pointFlags"].astype(int)
     assert np.sum(flags & (1 << 13) != 0) == 2
+
+
+def test_hanging_nodes_named_in_the_warnings(tmp_path, env):
+    """A flat 8 x 8 wall of coarse cells with every other one refined 2 x
+    2 (a checkerboard: hanging nodes on most coarse edges), extruded, by
+    the function object in serial: the exclusion warning names the
+    hangingNode count as the cause (it printed "(flagged points: )" when
+    hanging nodes were the only one), and the warning about nodes left
+    regular gives their cause, which in serial is never a processor
+    boundary."""
+    import foamcase as pc
+    from test_polygons import quadtree_wall
+    cells = []
+    for i in range(4):
+        for j in range(4):
+            if (i + j) % 2:
+                cells += [(2 * i + a, 2 * j + b, 1)
+                          for a in (0, 1) for b in (0, 1)]
+            else:
+                cells.append((2 * i, 2 * j, 2))
+    corners, faces, _ = quadtree_wall(cells)
+    points = 0.1 * np.asarray(corners, dtype=float)
+    case = pc.extruded_case(tmp_path, "checkerboard",
+                            surfaces.Mesh(points, faces), env)
+    _, out = pc.run(["patchCurvature", "-patches", "(originalPatch)"], case,
+                    env)
+    rows, _ = pc.read_dat(pc.dat_file(case))
+    nodes = int(rows[-1]["n(hangingNode)"])
+    assert nodes > 0.1 * (nodes + rows[-1]["nIncludedPoints"])
+    assert f"(flagged points: hangingNode {nodes})" in out, out
+    assert "processor boundary" not in out
+    assert "do not merge into one convex polygon" in out

@@ -125,6 +125,14 @@ int main(int argc, char *argv[])
     (
         curvatureQuantity::select(options, "fields")
     );
+    // The csv holds point values: chosen quantities are checked before
+    // the work, the default selection gives its point quantities
+    const curvatureQuantity::selection csvQuantities
+    (
+        args.found("csv") && args.found("fields")
+      ? curvatureQuantity::pointValuesOf(quantities)
+      : curvatureQuantity::at(curvatureQuantity::location::point, quantities)
+    );
 
     // OpenFOAM's readers raise SIGFPE on "nan" when trapping is on; read
     // without it so that the check below reports such points instead
@@ -188,7 +196,10 @@ int main(int argc, char *argv[])
     fileName outputFile;
     if (args.readIfPresent("csv", outputFile))
     {
-        curvatureOutput::writeCsv(outputFile, points, constraint, quantities);
+        curvatureOutput::writeCsv
+        (
+            outputFile, points, constraint, csvQuantities
+        );
         Info<< "Wrote " << outputFile.c_str() << nl;
     }
     if (args.readIfPresent("vtk", outputFile))

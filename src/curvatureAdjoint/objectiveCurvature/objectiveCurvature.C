@@ -35,90 +35,12 @@ void Foam::objectives::objectiveCurvature::checkEntries
 ) const
 {
     // The rest of the entries are the adjoint framework's
-    wordList own
-    ({
-        "patches", "bound", "relativeBound", "maxTotalCurvature", "minRadius",
-        "biasCorrection"
-    });
+    wordList own({"patches"});
     own.append(constraint_.keywords());
     curvatureEntries::check
     (
         dict, own, type() + " objective " + objectiveName(), false
     );
-}
-
-
-void Foam::objectives::objectiveCurvature::readBound(const dictionary& dict)
-{
-    const wordList kinds
-    ({
-        "bound", "relativeBound", "maxTotalCurvature", "minRadius"
-    });
-    wordList given;
-    for (const word& kind : kinds)
-    {
-        if (dict.found(kind))
-        {
-            given.append(kind);
-        }
-    }
-    if (given.size() > 1)
-    {
-        FatalIOErrorInFunction(dict)
-            << "The " << type() << " objective " << objectiveName()
-            << " takes one bound, not " << flatOutput(given) << nl
-            << "Give one of " << flatOutput(kinds) << exit(FatalIOError);
-    }
-
-    const word kind(given.size() ? given[0] : word("bound"));
-    boundEntry_ = dict.getOrDefault<scalar>(kind, 0);
-    if (kind != "bound" && !(boundEntry_ > 0))
-    {
-        FatalIOErrorInFunction(dict)
-            << kind << ' ' << boundEntry_ << " must be > 0" << exit(FatalIOError);
-    }
-
-    kind_ =
-        kind == "bound" ? boundKind::fixed
-      : kind == "relativeBound" ? boundKind::relative
-      : boundKind::physical;
-    if (kind == "minRadius")
-    {
-        boundEntry_ = 1/sqr(boundEntry_);
-    }
-
-    const wordList corrections({"maxRatio", "none"});
-    const word correction
-    (
-        dict.getOrDefault<word>("biasCorrection", corrections[0])
-    );
-    if (!corrections.found(correction))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Unknown biasCorrection " << correction << nl
-            << "Valid: " << flatOutput(corrections) << exit(FatalIOError);
-    }
-    maxRatio_ = correction == "maxRatio";
-    if (dict.found("biasCorrection") && kind_ != boundKind::physical)
-    {
-        FatalIOErrorInFunction(dict)
-            << "biasCorrection applies to the physical bounds"
-            << " maxTotalCurvature and minRadius, not to " << kind
-            << exit(FatalIOError);
-    }
-    if
-    (
-        kind_ == boundKind::physical
-     && !maxRatio_
-     && !constraint_.aggregator().inCurvatureUnits()
-    )
-    {
-        FatalIOErrorInFunction(dict)
-            << "The aggregate " << constraint_.aggregator().type()
-            << " is not a curvature: a bound " << kind
-            << " needs biasCorrection maxRatio (or the aggregates mean,"
-            << " pointMean, KS)" << exit(FatalIOError);
-    }
 }
 
 
@@ -135,10 +57,14 @@ void Foam::objectives::objectiveCurvature::readInitialValue()
     );
     if (header.typeHeaderOk<IOdictionary>(false))
     {
-        initialValue_ = IOdictionary(header).get<scalar>("initialValue");
+        const scalar initialValue
+        (
+            IOdictionary(header).get<scalar>("initialValue")
+        );
+        constraint_.bound().setInitialValue(initialValue);
         Info<< type() << " objective " << objectiveName()
             << ": relativeBound of the initial value "
-            << curvatureReport::fullPrecision(initialValue_).c_str()
+            << curvatureReport::fullPrecision(initialValue).c_str()
             << " (read from " << header.objectPath() << ")" << endl;
     }
 }
@@ -148,43 +74,18 @@ void Foam::objectives::objectiveCurvature::evaluate(const bool gradient)
 {
     constraint_.evaluate(surface_, surface_.points(), false, gradient);
 
-    const scalar value = constraint_.value();
-    switch (kind_)
+    const curvatureBound& b = constraint_.bound();
+    if (gradient && b.physical())
     {
-        case boundKind::fixed:
-        {
-            bound_ = boundEntry_;
-            break;
-        }
-        case boundKind::relative:
-        {
-            if (initialValue_ < 0)
-            {
-                initialValue_ = value;
-            }
-            bound_ = boundEntry_*initialValue_;
-            break;
-        }
-        case boundKind::physical:
-        {
-            const scalar largest = constraint_.maximum();
-            bound_ =
-                maxRatio_ && largest > 0
-              ? boundEntry_*value/largest
-              : boundEntry_;
-            if (gradient)
-            {
-                Info<< type() << " objective " << objectiveName()
-                    << ": C = " << curvatureReport::fullPrecision(value).c_str()
-                    << ", max kappa_f = "
-                    << curvatureReport::fullPrecision(largest).c_str()
-                    << ", kappa_max = " << boundEntry_ << ", bound "
-                    << curvatureReport::fullPrecision(bound_).c_str() << endl;
-            }
-            break;
-        }
+        Info<< type() << " objective " << objectiveName()
+            << ": C = "
+            << curvatureReport::fullPrecision(constraint_.value()).c_str()
+            << ", max kappa_f = "
+            << curvatureReport::fullPrecision(constraint_.maximum()).c_str()
+            << ", kappa_max = " << b.limit() << ", bound "
+            << curvatureReport::fullPrecision(b.value()).c_str() << endl;
     }
-    J_ = value - bound_;
+    J_ = constraint_.margin();
 }
 
 
@@ -200,11 +101,6 @@ Foam::objectives::objectiveCurvature::objectiveCurvature
 :
     objectiveIncompressible(mesh, dict, adjointSolverName, primalSolverName),
     constraint_(dict, curvatureConstraint::triSurfaceDirectory(mesh.time())),
-    kind_(boundKind::fixed),
-    boundEntry_(0),
-    maxRatio_(true),
-    initialValue_(-1),
-    bound_(0),
     surface_
     (
         mesh,
@@ -218,8 +114,7 @@ Foam::objectives::objectiveCurvature::objectiveCurvature
     )
 {
     checkEntries(dict);
-    readBound(dict);
-    if (kind_ == boundKind::relative)
+    if (constraint_.bound().type() == curvatureBound::kind::relative)
     {
         readInitialValue();
     }
@@ -230,7 +125,7 @@ Foam::objectives::objectiveCurvature::objectiveCurvature
     evaluate(false);
     Info<< type() << " objective " << objectiveName() << ": C = "
         << curvatureReport::fullPrecision(constraint_.value()).c_str()
-        << ", bound " << bound_ << " ("
+        << ", bound " << constraint_.bound().value() << " ("
         << constraint_.aggregator().description().c_str() << "), "
         << constraint_.inclusion().nIncludedPoints() << " points and "
         << constraint_.inclusion().nIncludedFaces() << " faces included"
@@ -260,7 +155,8 @@ void Foam::objectives::objectiveCurvature::writeMeanValue() const
 {
     objectiveIncompressible::writeMeanValue();
 
-    if (kind_ == boundKind::relative)
+    const curvatureBound& b = constraint_.bound();
+    if (b.type() == curvatureBound::kind::relative)
     {
         IOdictionary dict
         (
@@ -275,7 +171,7 @@ void Foam::objectives::objectiveCurvature::writeMeanValue() const
                 false
             )
         );
-        dict.add<scalar>("initialValue", initialValue_);
+        dict.add<scalar>("initialValue", b.initialValue());
         dict.regIOobject::write();
     }
 }

@@ -21,34 +21,16 @@ Description
     with C the aggregate (curvatureAggregate; by default the area-weighted
     L^p mean of the face total curvature kappa = k1^2 + k2^2) of the
     selected patches, computed by Foam::curvatureConstraint on the surface
-    of the patches (Foam::patchSurface), and b its bound, given one of
-    four ways:
-
-    - bound: b itself, in the aggregate's units;
-    - relativeBound beta: b = beta C_0, C_0 the value at the first
-      evaluation (stored in \<time\>/uniform/curvatureBound\<name\> for a
-      continued run);
-    - maxTotalCurvature kappa_max, or minRadius r (kappa_max = 1/r^2): the
-      physical limit kappa <= kappa_max on every face.  1/r^2 is exactly
-      "no principal curvature above 1/r" where one principal curvature
-      vanishes (2D sections, cylinders, extrusions) and holds the radius
-      to r sqrt 2 where both are equal (k1 = k2: kappa = 2 k^2).  An
-      aggregate is not the maximum M = max_f kappa_f it stands for: the L^p
-      mean and the KS aggregate fall short of it (the L^3 mean by a factor
-      0.63 for a profile falling linearly to zero, see
-      curvatureAggregates::mean), the integral has other units.  So with
-      biasCorrection maxRatio (the default) the bound is scaled by the
-      ratio of the design being evaluated,
-          b = kappa_max C/M,   J = C (1 - kappa_max/M),
-      whose sign is that of M - kappa_max: J <= 0 exactly where no face
-      exceeds kappa_max.  The gradient holds the ratio fixed (dJ/dx =
-      dC/dx), as the adaptive normalisation of stress-constrained topology
-      optimisation does (Le, Norato, Bruns, Ha and Tortorelli, Struct.
-      Multidisc. Optim. 41, 2010, 605-620); the ratio follows the design
-      from cycle to cycle.  With biasCorrection none, b = kappa_max bounds
-      the aggregate itself (for mean, pointMean, KS only): a weaker
-      constraint, the maximum may exceed kappa_max by the aggregate's
-      bias.
+    of the patches (Foam::patchSurface), and b its bound
+    (Foam::curvatureBound): bound (b itself), relativeBound (b = beta C_0,
+    C_0 the value at the first evaluation, stored in
+    \<time\>/uniform/curvatureBound\<name\> for a continued run),
+    maxTotalCurvature or minRadius (the physical limit kappa <= kappa_max
+    on every face, with biasCorrection maxRatio b = kappa_max C/M, so that
+    J = C (1 - kappa_max/M) <= 0 exactly where no face exceeds kappa_max;
+    the gradient holds the ratio fixed, dJ/dx = dC/dx).  The
+    patchCurvature function object takes the same entries and reports
+    the same margin C - b.
 
     As a constraint (an adjoint solver with isConstraint true) J <= 0;
     with the activeSetSQP update method it is held as the inequality it is,
@@ -153,42 +135,14 @@ class objectiveCurvature
 :
     public objectiveIncompressible
 {
-public:
-
-    // Public Data Types
-
-        enum class boundKind { fixed, relative, physical };
-
-
-private:
-
     // Private Data
 
         curvatureConstraint constraint_;
-
-        //- How the bound is given
-        boundKind kind_;
-
-        //- The entry of the bound's kind (bound, relativeBound,
-        //  maxTotalCurvature; minRadius as 1/r^2)
-        scalar boundEntry_;
-
-        //- Scale the physical bound by C/M of the design
-        bool maxRatio_;
-
-        //- C_0 of relativeBound (negative until known)
-        scalar initialValue_;
-
-        //- b of the last evaluation
-        scalar bound_;
 
         patchSurface surface_;
 
 
     // Private Member Functions
-
-        //- Read the bound's entries (one kind at most)
-        void readBound(const dictionary& dict);
 
         //- The initial value of relativeBound of a continued run
         void readInitialValue();
@@ -241,7 +195,7 @@ public:
         const curvatureConstraint& constraint() const { return constraint_; }
 
         //- b of the last evaluation
-        scalar bound() const { return bound_; }
+        scalar bound() const { return constraint_.bound().value(); }
 };
 
 

@@ -15,9 +15,10 @@ Application
 Description
     The function object of the performance benchmark (issue 14) inside an
     OpenFOAM run, serial or decomposed (-parallel): the patchCurvature
-    function object (scheme SGAC, the cotangent rows' estimator; its
-    defaults otherwise: the .dat row and the fields in the registry at
-    every execution) on one patch of the case,
+    function object (scheme SGAC, the cotangent rows' estimator, or the
+    one of -estimator; its defaults otherwise: the .dat row and the fields
+    in the registry at every execution) on one patch (or group) of the
+    case,
     the points of the mesh moved a little before every execute() as a
     moving mesh does (fvMesh::movePoints, not timed), so the topology is
     cached and the geometry changes at each call.  Then, in the same
@@ -48,7 +49,8 @@ Description
 
 Usage
     \b Benchmark-functionObject [-case \<dir\>] [-parallel] -label \<case\>
-        [-patch originalPatch] [-repeat 5] [-maxRepeat 51] [-minSeconds 1]
+        [-patch originalPatch] [-estimator blended] [-repeat 5]
+        [-maxRepeat 51] [-minSeconds 1]
         [-profile functionObject|kernel]
     -profile: perf records only that phase's timed runs
     (tests/benchmarks/performance/profile).
@@ -100,7 +102,10 @@ int main(int argc, char *argv[])
     );
     argList::noFunctionObjects();
     argList::addOption("label", "name", "The case's name in the row");
-    argList::addOption("patch", "name", "The patch (default originalPatch)");
+    argList::addOption("patch", "name", "The patch, or a group of patches"
+        " (default originalPatch)");
+    argList::addOption("estimator", "name", "The estimator (default: the"
+        " cotangent with scheme SGAC)");
     argList::addOption("repeat", "label", "At least this many timed runs (5)");
     argList::addOption("maxRepeat", "label", "At most this many (51)");
     argList::addOption("minSeconds", "scalar", "Runs until together at least"
@@ -139,12 +144,15 @@ int main(int argc, char *argv[])
     };
 
     const word patchName(args.getOrDefault<word>("patch", "originalPatch"));
-    const label patchi = mesh.boundaryMesh().findPatchID(patchName);
-    if (patchi < 0)
-    {
-        FatalErrorInFunction
-            << "No patch " << patchName << exit(FatalError);
-    }
+    dictionary selection;
+    selection.add("patches", wordList({patchName}));
+    const labelList patchIDs
+    (
+        patchSurface::selectPatches
+        (
+            mesh.boundaryMesh(), selection, "patches", "-patch"
+        )
+    );
     const pointField points0(mesh.points());
     const double inputBytes = summedBytes("VmRSS");
 
@@ -158,7 +166,14 @@ int main(int argc, char *argv[])
     // Phase 1: the function object, with the cotangent estimator of the
     // cotangent-value rows (SGAC), which the 1.2 target is about
     dictionary estimatorDict;
-    estimatorDict.add("scheme", word("SGAC"));
+    if (args.found("estimator"))
+    {
+        estimatorDict.add("estimator", args.get<word>("estimator"));
+    }
+    else
+    {
+        estimatorDict.add("scheme", word("SGAC"));
+    }
     dictionary dict(estimatorDict);
     dict.add("type", functionObjects::patchCurvature::typeName);
     dict.add("patches", wordList({patchName}));
@@ -173,10 +188,7 @@ int main(int argc, char *argv[])
 
     // Phase 2: the kernel alone on the same patch and entries
     curvatureConstraint constraint(estimatorDict);
-    const patchSurface surface
-    (
-        mesh, labelList({patchi}), constraint.polygons()
-    );
+    const patchSurface surface(mesh, patchIDs, constraint.polygons());
     pointField points;
     label nKernelRuns = 0;
     const scalar kernelSeconds = benchmarkRuns::medianSeconds
@@ -202,7 +214,7 @@ int main(int argc, char *argv[])
        .add
         (
             "faces",
-            returnReduce(mesh.boundaryMesh()[patchi].size(), sumOp<label>())
+            returnReduce(surface.faceLabels().size(), sumOp<label>())
         )
        .add
         (

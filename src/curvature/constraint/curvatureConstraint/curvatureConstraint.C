@@ -13,6 +13,7 @@ License
 #include "featureEdges.H"
 #include "unitConversion.H"
 #include "curvatureEntries.H"
+#include "resetList.H"
 #include "Time.H"
 #include "OSspecific.H"
 #include "OStringStream.H"
@@ -64,6 +65,7 @@ Foam::curvatureConstraint::curvatureConstraint
     estimator_(curvatureEstimator::New(dict)),
     estimatorByDefault_(!dict.found("estimator", keyType::LITERAL)),
     aggregate_(curvatureAggregate::New(dict)),
+    bound_(dict, *aggregate_),
     includeBoundary_(curvatureEntries::getSwitch(dict, "includeBoundary", true)),
     polygons_
     (
@@ -87,6 +89,8 @@ Foam::curvatureConstraint::curvatureConstraint
     nodalFaceValuesCurrent_(false),
     value_(0),
     maximum_(0),
+    nFacesAboveLimit_(0),
+    nPointsAboveLimit_(0),
     firstNonManifold_(point::max)
 {
     if (!(featureAngle_ > 0 && featureAngle_ < 180))
@@ -284,13 +288,30 @@ void Foam::curvatureConstraint::estimateBoundary
         }
     };
 
-    // The first pass, and every copy takes the flags of the counting copy
+    // The first pass, and every copy takes the flags and the values of
+    // the counting copy: the copies of a point are one point (on a
+    // cyclicAMI seam the copies' positions differ by the mesh's written
+    // precision, and each copy's estimate by what that does to it)
     scalarField countedFlags(fields.size(), Zero);
+    FixedList<scalarField*, 6> values
+    ({
+        &fields.H, &fields.K, &fields.k1, &fields.k2,
+        &fields.totalCurvature, &fields.area
+    });
+    FixedList<scalarField, 6> countedValues;
+    for (scalarField& v : countedValues)
+    {
+        v.setSize(fields.size(), Zero);
+    }
     forAll(countedFlags, pointi)
     {
         if (counted[pointi])
         {
             countedFlags[pointi] = fields.flags[pointi];
+            forAll(values, q)
+            {
+                countedValues[q][pointi] = (*values[q])[pointi];
+            }
         }
     }
     fieldBundle sums;
@@ -308,11 +329,20 @@ void Foam::curvatureConstraint::estimateBoundary
         // A closed wall (the common case): no target on any processor
         boundary_.clear();
     }
-    synchroniser.sumCopies(sums.add(countedFlags));
+    sums.add(countedFlags);
+    for (scalarField& v : countedValues)
+    {
+        sums.add(v);
+    }
+    synchroniser.sumCopies(sums);
     forAll(countedFlags, pointi)
     {
         // Integers below 2^53: exact
         fields.flags[pointi] = label(countedFlags[pointi]);
+    }
+    forAll(values, q)
+    {
+        *values[q] = countedValues[q];
     }
     if (!anyBoundary)
     {
@@ -439,8 +469,50 @@ void Foam::curvatureConstraint::aggregate(const curvatureSurface& surface)
     (
         faceSamples, pointSamples, aggregateMaxima_, aggregateSums
     );
+    const label nAggregateSums = aggregateSums.size();
+    if (bound_.physical())
+    {
+        // The faces and points above the limit, counted in the same sum
+        const scalar limit = bound_.limit();
+        resetList(faceAboveLimit_, faces.size());
+        resetList(pointAboveLimit_, pointIncluded.size());
+        scalar nFaces = 0;
+        scalar nPoints = 0;
+        forAll(faceAboveLimit_, facei)
+        {
+            if
+            (
+                inclusion_.faceIncluded()[facei]
+             && faceTotalCurvature_[facei] > limit
+            )
+            {
+                faceAboveLimit_[facei] = 1;
+                nFaces += 1;
+            }
+        }
+        forAll(pointAboveLimit_, pointi)
+        {
+            if
+            (
+                pointIncluded[pointi]
+             && pointFields().totalCurvature[pointi] > limit
+            )
+            {
+                pointAboveLimit_[pointi] = 1;
+                nPoints += 1;
+            }
+        }
+        aggregateSums.append(nFaces);
+        aggregateSums.append(nPoints);
+    }
     aggregateSums_.transfer(aggregateSums);
     synchroniser.sumReduce(aggregateSums_);
+    if (bound_.physical())
+    {
+        nFacesAboveLimit_ = label(aggregateSums_[nAggregateSums]);
+        nPointsAboveLimit_ = label(aggregateSums_[nAggregateSums + 1]);
+        aggregateSums_.resize(nAggregateSums);
+    }
     value_ = aggregate_->value(aggregateMaxima_, aggregateSums_);
     if (!std::isfinite(value_))
     {
@@ -448,6 +520,7 @@ void Foam::curvatureConstraint::aggregate(const curvatureSurface& surface)
         // kept so that no NaN can reach an optimiser
         value_ = 0;
     }
+    bound_.update(value_, maximum_);
 
     const label nIncluded = inclusion_.nIncludedPoints();
     for (label q = 0; q < 5; ++q)
@@ -582,6 +655,7 @@ Foam::wordList Foam::curvatureConstraint::keywords() const
             "excludeFeatures"
         })
     );
+    names.append(curvatureBound::keywords);
     return names;
 }
 

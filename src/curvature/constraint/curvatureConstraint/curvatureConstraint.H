@@ -106,6 +106,10 @@ Usage
         featureDistance | with features: tolerance, a fraction of the point's mean edge length | no | 0.1
         excludeFeatures | feature points stay out of the constraint | no | no
     \endtable
+    and the bound b of C <= b (Foam::curvatureBound: bound,
+    relativeBound, maxTotalCurvature, minRadius, biasCorrection), whose
+    margin C - b, and with a physical bound the faces and points above it,
+    come with every evaluation.
 
 SourceFiles
     curvatureConstraint.C
@@ -119,6 +123,7 @@ SourceFiles
 #include "curvatureInclusion.H"
 #include "boundaryEstimate.H"
 #include "curvatureAggregate.H"
+#include "curvatureBound.H"
 #include "featureEdgeDistance.H"
 #include "fileNameList.H"
 #include "Enum.H"
@@ -173,6 +178,9 @@ private:
         bool estimatorByDefault_;
 
         autoPtr<curvatureAggregate> aggregate_;
+
+        //- The bound b of C <= b (none: 0)
+        curvatureBound bound_;
 
         bool includeBoundary_;
 
@@ -250,6 +258,14 @@ private:
 
         //- The largest value the aggregate runs over
         scalar maximum_;
+
+        //- With a physical bound: 1 where an included face's, or an
+        //  included point's, total curvature is above kappa_max, and
+        //  their numbers over all processors (each point once)
+        scalarField faceAboveLimit_;
+        scalarField pointAboveLimit_;
+        label nFacesAboveLimit_;
+        label nPointsAboveLimit_;
 
         FixedList<statistics, 5> statistics_;
 
@@ -333,6 +349,12 @@ public:
 
         const curvatureEstimator& estimator() const { return *estimator_; }
         const curvatureAggregate& aggregator() const { return *aggregate_; }
+
+        //- The bound b of C <= b and its value at the last evaluation
+        const curvatureBound& bound() const { return bound_; }
+
+        //- The same, to give a relative bound the C_0 of an earlier run
+        curvatureBound& bound() { return bound_; }
         bool includeBoundary() const { return includeBoundary_; }
         bool excludeFeatures() const { return excludeFeatures_; }
 
@@ -360,6 +382,21 @@ public:
 
         //- The constraint value (the aggregate's); never NaN
         scalar value() const { return value_; }
+
+        //- C - b: <= 0 where the constraint holds
+        scalar margin() const { return value_ - bound_.value(); }
+
+        //- With a physical bound, 1 on the included faces and points
+        //  whose total curvature is above kappa_max (a radius below
+        //  minRadius), and their numbers over all processors; empty and 0
+        //  otherwise
+        const scalarField& faceAboveLimit() const { return faceAboveLimit_; }
+        const scalarField& pointAboveLimit() const
+        {
+            return pointAboveLimit_;
+        }
+        label nFacesAboveLimit() const { return nFacesAboveLimit_; }
+        label nPointsAboveLimit() const { return nPointsAboveLimit_; }
 
         //- The largest included face or point value the aggregate runs
         //  over, all processors: the maximum it stands for

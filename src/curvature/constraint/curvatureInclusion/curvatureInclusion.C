@@ -144,10 +144,13 @@ Foam::label Foam::curvatureInclusion::nAlwaysExcluded() const
 
 Foam::string Foam::curvatureInclusion::exclusionReasons() const
 {
+    // Hanging nodes are out of the point aggregates whatever the mask
+    // (they enter through their faces' values)
+    const label reasonMask = excludedMask_ | curvatureFlags::hangingNode;
     std::ostringstream os;
     forAll(flagCounts_, bit)
     {
-        if (flagCounts_[bit] && (excludedMask_ & (1 << bit)))
+        if (flagCounts_[bit] && (reasonMask & (1 << bit)))
         {
             os  << ' ' << curvatureFlags::names()[bit] << ' '
                 << flagCounts_[bit];

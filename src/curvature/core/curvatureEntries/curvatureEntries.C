@@ -110,6 +110,30 @@ void Foam::curvatureEntries::check
 }
 
 
+const Foam::wordList& Foam::curvatureEntries::functionObjectKeywords()
+{
+    #if OPENFOAM == 1912
+    // functionObject (type, libs and its old name, log), functionObjectList
+    // (enabled), timeControl and timeControlFunctionObject (the controls,
+    // their intervals and the old outputControl, the time and trigger
+    // window), writeFile, regionFunctionObject
+    static const wordList keywords
+    ({
+        "type", "libs", "functionObjectLibs", "log", "enabled",
+        "executeControl", "executeInterval", "writeControl", "writeInterval",
+        "outputControl", "outputInterval", "timeStart", "timeEnd",
+        "triggerStart", "triggerEnd", "controlMode", "deltaTCoeff",
+        "nStepsToStartTimeChange", "writePrecision", "writeToFile",
+        "useUserTime", "region", "subRegion"
+    });
+    #else
+    // Newer releases' base classes read entries v1912 lacks: not listed
+    static const wordList keywords;
+    #endif
+    return keywords;
+}
+
+
 bool Foam::curvatureEntries::getSwitch
 (
     const dictionary& dict,

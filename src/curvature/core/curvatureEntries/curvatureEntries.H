@@ -19,13 +19,20 @@ Description
 
     check(): an entry that is not one of the class's own keywords is a
     FatalIOError listing them, where the dictionary is the class's alone
-    (strict: a scheme's \<scheme\>Coeffs).  Where the dictionary is shared
-    with OpenFOAM's base classes (a function object's executeControl,
-    writeControl, ...; an objective's weight, ...), OpenFOAM reads the other
-    entries and keeps no list of them, so the library does not copy one: an
-    entry is then an error only if it looks like a misspelling of one of the
+    (strict: a scheme's \<scheme\>Coeffs) or shared with base classes
+    whose entries are known (a function object's: functionObjectKeywords(),
+    appended to the class's own).  Where the base classes' entries are not
+    listed here (an objective's weight, ...; a function object of a newer
+    OpenFOAM than v1912, whose base classes read entries v1912 lacks), an
+    entry is an error only if it looks like a misspelling of one of the
     class's keywords (the same word but for case, or one edit away, two for
     words longer than four letters), which is what a user gets wrong.
+
+    functionObjectKeywords(): the entries OpenFOAM's function-object base
+    classes read (functionObject, timeControl, writeFile,
+    regionFunctionObject, functionObjectList) in the release built
+    against; empty where that release's list is not known here, which
+    check()'s caller takes for "not strict".
 
     getSwitch(): a yes/no entry takes only OpenFOAM's switch words; a
     number (includeBoundary 3;) is an error rather than a silent 'true'.
@@ -66,6 +73,12 @@ void check
     const string& owner,
     const bool strict
 );
+
+//- The entries of a function object's dictionary that OpenFOAM's base
+//  classes read (type, libs, region, enabled, log, executeControl,
+//  writeControl, their intervals, timeStart, timeEnd, ...), in the
+//  OpenFOAM release built against; empty where it is not known
+const wordList& functionObjectKeywords();
 
 //- A yes/no entry (the default without it); anything but a switch word
 //  is a FatalIOError

@@ -362,6 +362,7 @@ void Foam::curvatureEstimator::pointDiagnostics::reset(const label n)
     resetList(fitDegree, n);
     resetList(fitRings, n);
     resetList(fitResidual, n);
+    resetList(fitCondition, n);
     resetList(direction1, n);
     resetList(direction2, n);
 }

@@ -95,7 +95,9 @@ public:
         //  jet fit in the value (0 for the cotangent estimator, 1 for fitted,
         //  the weight for blended), the fit's degree and largest ring (the
         //  candidates' weighted means under degree auto), its RMS height
-        //  residual [m], and the unit principal directions of k1 >= k2 where
+        //  residual [m], the condition number of its solve (the dominant
+        //  candidate's under degree auto), and the unit principal
+        //  directions of k1 >= k2 where
         //  the estimator has a shape operator (zero elsewhere)
         struct pointDiagnostics
         {
@@ -103,6 +105,7 @@ public:
             scalarField fitDegree;
             scalarField fitRings;
             scalarField fitResidual;
+            scalarField fitCondition;
             vectorField direction1;
             vectorField direction2;
 

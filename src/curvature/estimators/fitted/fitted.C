@@ -99,6 +99,7 @@ static void setDiagnostics
     diagnostics.fitDegree[pointi] = degree;
     diagnostics.fitRings[pointi] = rings;
     diagnostics.fitResidual[pointi] = fit.residual;
+    diagnostics.fitCondition[pointi] = fit.conditionNumber;
     diagnostics.direction1[pointi] = fit.direction1;
     diagnostics.direction2[pointi] = fit.direction2;
 }

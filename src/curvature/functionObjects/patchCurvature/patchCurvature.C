@@ -39,6 +39,29 @@ Foam::labelList Foam::functionObjects::patchCurvature::selectPatches
 }
 
 
+bool Foam::functionObjects::patchCurvature::selectsEveryWall
+(
+    const dictionary& dict
+)
+{
+    return
+        !dict.found("patches", keyType::LITERAL)
+     && !patchSurface::fieldsArePatches(dict, curvatureQuantity::names());
+}
+
+
+bool Foam::functionObjects::patchCurvature::wallMoved
+(
+    const pointField& points
+) const
+{
+    return returnReduce
+    (
+        !nEvaluations_ || points != evaluatedPoints_, orOp<bool>()
+    );
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::functionObjects::patchCurvature::patchCurvature
@@ -62,8 +85,7 @@ Foam::functionObjects::patchCurvature::patchCurvature
     {
         curvatureReport::writeDatHeader
         (
-            *this, file(), *constraint_,
-            patchSurface::patchNames(mesh_.boundaryMesh(), patchIDs_)
+            *this, file(), *constraint_, mesh_.boundaryMesh(), patchIDs_
         );
     }
 }
@@ -85,14 +107,31 @@ bool Foam::functionObjects::patchCurvature::read(const dictionary& dict)
         )
     );
     nEvaluations_ = 0;
+    evaluatedPoints_.clear();
 
-    // The rest of the entries are the function object base classes' (the
-    // positional form of #includeFunc adds 'field' to 'fields')
-    wordList own({"patches", "fields", "field", "result", "writeFields", "writeVtk"});
+    // With the function object base classes' entries (the positional
+    // form of #includeFunc adds 'field' to 'fields'): any other is an
+    // error, where the release's base entries are known
+    wordList own
+    ({
+        "patches", "fields", "field", "result", "writeFields", "writeVtk"
+    });
     own.append(constraint_->keywords());
-    curvatureEntries::check(dict, own, type() + ' ' + name(), false);
+    const wordList& base = curvatureEntries::functionObjectKeywords();
+    own.append(base);
+    curvatureEntries::check(dict, own, type() + ' ' + name(), base.size());
 
     const labelList patchIDs(selectPatches(dict));
+    const bool positionalPatches =
+        patchSurface::fieldsArePatches(dict, curvatureQuantity::names());
+    if (functionObject::postProcess && positionalPatches)
+    {
+        // OpenFOAM's postProcess also looks for fields of these names
+        Info<< type() << ' ' << name() << ": postProcess reads the"
+            << " arguments " << dict.get<wordRes>("fields")
+            << " as fields too; its warning 'Field ... not found' does not"
+            << " concern the curvature (patches=(...) avoids it)" << endl;
+    }
     if
     (
         patchIDs != patchIDs_
@@ -111,7 +150,7 @@ bool Foam::functionObjects::patchCurvature::read(const dictionary& dict)
         (
             mesh_,
             dict.getOrDefault<word>("result", name()),
-            patchSurface::fieldsArePatches(dict, curvatureQuantity::names())
+            positionalPatches
           ? curvatureQuantity::defaults()
           : curvatureQuantity::select(dict, "fields"),
             curvatureReport::configuration
@@ -140,14 +179,27 @@ bool Foam::functionObjects::patchCurvature::execute()
         );
         Log << type() << ' ' << name() << ": "
             << returnReduce(surface_->faceLabels().size(), sumOp<label>())
-            << " faces on the patches "
-            << flatOutput(surface_->patchNames()) << endl;
+            << " faces on " << patchIDs_.size() << " patches "
+            << curvatureReport::shortList
+               (
+                   patchSurface::compactNames(mesh_.boundaryMesh(), patchIDs_)
+               ).c_str()
+            << (selectsEveryWall(dict_) ? " (every wall: no patches entry)" : "")
+            << endl;
     }
 
     const curvatureConstraint& c = *constraint_;
-    constraint_->evaluate(*surface_, surface_->points(), false);
-    ++nEvaluations_;
-    surface_->reportMeshAddressing();
+    tmp<pointField> tpoints(surface_->points());
+    const bool evaluate = wallMoved(tpoints());
+    if (evaluate)
+    {
+        constraint_->evaluate(*surface_, tpoints(), false);
+        evaluatedPoints_ = tpoints;
+        evaluatedTime_ = time_.timeName();
+        ++nEvaluations_;
+        surface_->reportMeshAddressing();
+        fields_->store(*surface_, c);
+    }
 
     const string warning
     (
@@ -163,8 +215,6 @@ bool Foam::functionObjects::patchCurvature::execute()
             << " repeated." << endl;
     }
 
-    fields_->store(*surface_, c);
-
     const curvatureInclusion& inclusion = c.inclusion();
     Log << type() << ' ' << name() << " execute:" << nl
         << "    constraint value = "
@@ -177,8 +227,39 @@ bool Foam::functionObjects::patchCurvature::execute()
         Log << "; out:" << inclusion.exclusionReasons().c_str();
     }
     Log << ')' << endl;
+    if (!evaluate)
+    {
+        Log << "    (the wall has not moved: the values of time "
+            << evaluatedTime_.c_str() << ')' << endl;
+    }
+    const curvatureBound& bound = c.bound();
+    if (bound.given())
+    {
+        Log << "    bound = "
+            << curvatureReport::fullPrecision(bound.value()).c_str()
+            << ", margin = "
+            << curvatureReport::fullPrecision(c.margin()).c_str()
+            << "  (" << bound.description().c_str() << ')' << endl;
+    }
+    if (bound.physical())
+    {
+        Log << "    above the limit: " << c.nFacesAboveLimit() << " faces, "
+            << c.nPointsAboveLimit() << " points (largest face total"
+            << " curvature " << c.maximum() << ", kappa_max "
+            << bound.limit() << ')' << endl;
+    }
 
     setResult("constraint", c.value());
+    if (bound.given())
+    {
+        setResult("bound", bound.value());
+        setResult("margin", c.margin());
+    }
+    if (bound.physical())
+    {
+        setResult("nFacesAboveLimit", c.nFacesAboveLimit());
+        setResult("nPointsAboveLimit", c.nPointsAboveLimit());
+    }
     setResult("nIncludedPoints", inclusion.nIncludedPoints());
     setResult("nIncludedFaces", inclusion.nIncludedFaces());
     for (const curvatureQuantity& q : curvatureQuantity::statisticsQuantities())
@@ -267,6 +348,8 @@ void Foam::functionObjects::patchCurvature::topologyChanged()
     patchIDs_ = selectPatches(dict_);
     surface_.clear();
     fields_->clear();
+    nEvaluations_ = 0;
+    evaluatedPoints_.clear();
 }
 
 

@@ -31,9 +31,19 @@ Description
     flagged, excluded and counted, and one warning is printed
     (curvatureReport).
 
-    At every execution: the log line with the constraint value; a row of
+    The wall is evaluated at an execution where its points differ from
+    those of the last evaluation (the first execution, every execution on
+    a moving mesh, the first after a topology change or a new read of the
+    settings); on a static wall the results of the last evaluation stand
+    and are reported again, at the cost of comparing the points.
+
+    At every execution: the log line with the constraint value (and, with
+    a bound, the bound, the margin C - b and the faces above a physical
+    limit); a row of
     postProcessing/\<name\>/\<startTime\>/patchCurvature.dat (time, the
-    constraint value with 17 digits, min/max/mean over the included points
+    constraint value with 17 digits, with a bound the bound and the
+    margin, with a physical bound the numbers of faces and points above
+    it, min/max/mean over the included points
     of H, K, k1, k2 and totalCurvature, the numbers of included points and
     faces, the number of points with each flag); the function object
     results constraint, min(H), max(H), mean(H), ..., nIncludedPoints,
@@ -183,12 +193,28 @@ class patchCurvature
         //- Number of evaluations since the last read
         label nEvaluations_;
 
+        //- The points of the surface at the last evaluation: while they
+        //  stay, the results stand
+        pointField evaluatedPoints_;
+
+        //- The time of the last evaluation
+        word evaluatedTime_;
+
 
     // Private Member Functions
 
         //- The patches selected by the patches entry (or the positional
         //  form); no face on them is a FatalIOError
         labelList selectPatches(const dictionary& dict) const;
+
+        //- Whether dict selects every wall patch (no patches entry, no
+        //  patches in the positional form)
+        static bool selectsEveryWall(const dictionary& dict);
+
+        //- Whether the surface's points differ from those of the last
+        //  evaluation, or there was none since the last read or topology
+        //  change (collective: the same answer on every processor)
+        bool wallMoved(const pointField& points) const;
 
         //- No copy construct
         patchCurvature(const patchCurvature&) = delete;
@@ -236,7 +262,8 @@ public:
         //- topologyChanged()
         virtual void updateMesh(const mapPolyMesh& mpm);
 
-        //- Nothing to do: the geometry is computed at every execution
+        //- Nothing to do: execute() compares the points with those of
+        //  the last evaluation
         virtual void movePoints(const polyMesh& mesh);
 
         //- The constraint evaluator with the results of the last execution

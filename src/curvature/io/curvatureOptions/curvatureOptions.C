@@ -126,6 +126,21 @@ void Foam::curvatureOptions::addOptions()
         " length (default "
       + Foam::name(curvatureConstraint::defaultFeatureDistance) + ')'
     );
+    argList::addOption
+    (
+        "minRadius",
+        "r",
+        "The physical bound: no radius of curvature below r, kappa_max ="
+        " 1/r^2 (the bound, the margin C - b, and the faces and points"
+        " above it: aboveLimit, pointAboveLimit)"
+    );
+    argList::addOption
+    (
+        "maxTotalCurvature",
+        "kappa",
+        "The physical bound kappa_max of the total curvature (instead of"
+        " -minRadius)"
+    );
     argList::addBoolOption
     (
         "sensitivities",
@@ -162,7 +177,14 @@ void Foam::curvatureOptions::addEntries
             dict.add(option, args.get<word>(option));
         }
     }
-    for (const char* option : {"p", "featureAngle", "featureDistance", "rho"})
+    for
+    (
+        const char* option
+      : {
+            "p", "featureAngle", "featureDistance", "rho", "minRadius",
+            "maxTotalCurvature"
+        }
+    )
     {
         if (args.found(option))
         {

@@ -93,7 +93,7 @@ const Foam::UList<Foam::curvatureQuantity>& Foam::curvatureQuantity::table()
                 return view(c.nodalFaceValues(C::nodalField::H));
             },
             nullptr,
-            false, nullptr
+            false, nullptr, false
         },
         {
             "K", "K", face, perArea, true, false, "Gauss curvature",
@@ -102,7 +102,7 @@ const Foam::UList<Foam::curvatureQuantity>& Foam::curvatureQuantity::table()
                 return view(c.nodalFaceValues(C::nodalField::K));
             },
             nullptr,
-            false, nullptr
+            false, nullptr, false
         },
         {
             "k1", "k1", face, perLength, true, false,
@@ -112,7 +112,7 @@ const Foam::UList<Foam::curvatureQuantity>& Foam::curvatureQuantity::table()
                 return view(c.nodalFaceValues(C::nodalField::k1));
             },
             nullptr,
-            false, nullptr
+            false, nullptr, false
         },
         {
             "k2", "k2", face, perLength, true, false,
@@ -122,14 +122,14 @@ const Foam::UList<Foam::curvatureQuantity>& Foam::curvatureQuantity::table()
                 return view(c.nodalFaceValues(C::nodalField::k2));
             },
             nullptr,
-            false, nullptr
+            false, nullptr, false
         },
         {
             "totalCurvature", "totalCurvature", face, perArea, true, false,
             "k1^2 + k2^2",
             [](const C& c) { return view(c.faceTotalCurvature()); },
             nullptr,
-            false, nullptr
+            false, nullptr, false
         },
         {
             "normalisedTotalCurvature", "normalisedTotalCurvature", face,
@@ -137,77 +137,77 @@ const Foam::UList<Foam::curvatureQuantity>& Foam::curvatureQuantity::table()
             "total curvature times S_f/sum(S_f) (eq. 6.1)",
             [](const C& c) { return view(c.normalisedTotalCurvature()); },
             nullptr,
-            false, nullptr
+            false, nullptr, false
         },
         {
             "flags", "flags", face, dimless, true, false,
             "bitwise or of the flags of the face's points",
             [](const C& c) { return asScalars(c.inclusion().faceFlags()); },
             nullptr,
-            false, nullptr
+            false, nullptr, false
         },
         {
             "included", "included", face, dimless, true, false,
             "1 where the face enters the constraint value",
             [](const C& c) { return asScalars(c.inclusion().faceIncluded()); },
             nullptr,
-            false, nullptr
+            false, nullptr, false
         },
         {
             "pointH", "H", point, perLength, true, true,
             "nodal mean curvature (eq. 2.38)",
             [](const C& c) { return view(c.pointFields().H); },
             nullptr,
-            false, nullptr
+            false, nullptr, false
         },
         {
             "pointK", "K", point, perArea, true, true,
             "nodal Gauss curvature (eq. 3.7)",
             [](const C& c) { return view(c.pointFields().K); },
             nullptr,
-            false, nullptr
+            false, nullptr, false
         },
         {
             "pointK1", "k1", point, perLength, true, true,
             "nodal larger principal curvature (eq. 5.5)",
             [](const C& c) { return view(c.pointFields().k1); },
             nullptr,
-            false, nullptr
+            false, nullptr, false
         },
         {
             "pointK2", "k2", point, perLength, true, true,
             "nodal smaller principal curvature (eq. 5.5)",
             [](const C& c) { return view(c.pointFields().k2); },
             nullptr,
-            false, nullptr
+            false, nullptr, false
         },
         {
             "pointTotalCurvature", "totalCurvature", point, perArea, true,
             true, "nodal k1^2 + k2^2 (eq. 5.7)",
             [](const C& c) { return view(c.pointFields().totalCurvature); },
             nullptr,
-            false, nullptr
+            false, nullptr, false
         },
         {
             "pointFlags", "flags", point, dimless, true, false,
             "nodal curvatureFlags bits",
             [](const C& c) { return asScalars(c.pointFields().flags); },
             nullptr,
-            false, nullptr
+            false, nullptr, false
         },
         {
             "pointIncluded", "included", point, dimless, false, false,
             "1 where the point enters the constraint value",
             [](const C& c) { return asScalars(c.inclusion().pointIncluded()); },
             nullptr,
-            false, nullptr
+            false, nullptr, false
         },
         {
             "pointArea", "area", point, area, false, false,
             "finite-volume area A_M of the point",
             [](const C& c) { return view(c.pointFields().area); },
             nullptr,
-            false, nullptr
+            false, nullptr, false
         },
         {
             "pointNormal", "normal", point, dimless, false, false,
@@ -217,7 +217,7 @@ const Foam::UList<Foam::curvatureQuantity>& Foam::curvatureQuantity::table()
             {
                 return tmp<vectorField>(c.pointFields().normal);
             },
-            false, nullptr
+            false, nullptr, false
         },
         {
             "pointValence", "valence", point, dimless, false, false,
@@ -227,35 +227,43 @@ const Foam::UList<Foam::curvatureQuantity>& Foam::curvatureQuantity::table()
                 return asScalars(c.surface().topology().valence());
             },
             nullptr,
-            false, nullptr
+            false, nullptr, false
         },
         {
             "pointFittedShare", "fittedShare", point, dimless, false, false,
             "share of a jet fit in the value: 0 cotangent, 1 fitted, w blended",
             [](const C& c) { return view(diagnosticsOf(c).fittedShare); },
             nullptr,
-            false, nullptr
+            false, nullptr, false
         },
         {
             "pointFitDegree", "fitDegree", point, dimless, false, false,
             "degree of the fit (weighted mean over degree auto's fits)",
             [](const C& c) { return view(diagnosticsOf(c).fitDegree); },
             nullptr,
-            false, nullptr
+            false, nullptr, false
         },
         {
             "pointFitRings", "fitRings", point, dimless, false, false,
             "largest ring of the fit (weighted mean under degree auto)",
             [](const C& c) { return view(diagnosticsOf(c).fitRings); },
             nullptr,
-            false, nullptr
+            false, nullptr, false
         },
         {
             "pointFitResidual", "fitResidual", point, length, false, false,
             "RMS height residual of the fit",
             [](const C& c) { return view(diagnosticsOf(c).fitResidual); },
             nullptr,
-            false, nullptr
+            false, nullptr, false
+        },
+        {
+            "pointFitCondition", "fitCondition", point, dimless, false,
+            false,
+            "condition number of the fit's solve (the dominant one's)",
+            [](const C& c) { return view(diagnosticsOf(c).fitCondition); },
+            nullptr,
+            false, nullptr, false
         },
         {
             "pointDirection1", "direction1", point, dimless, false, false,
@@ -265,7 +273,7 @@ const Foam::UList<Foam::curvatureQuantity>& Foam::curvatureQuantity::table()
             {
                 return tmp<vectorField>(diagnosticsOf(c).direction1);
             },
-            false, nullptr
+            false, nullptr, false
         },
         {
             "pointDirection2", "direction2", point, dimless, false, false,
@@ -275,14 +283,14 @@ const Foam::UList<Foam::curvatureQuantity>& Foam::curvatureQuantity::table()
             {
                 return tmp<vectorField>(diagnosticsOf(c).direction2);
             },
-            false, nullptr
+            false, nullptr, false
         },
         {
             "pointSensitivity", "dCdx", point, perVolume, false, false,
             "dC/dx of the constraint value (sensitivities)",
             nullptr,
             [](const C& c) { return tmp<vectorField>(c.pointGradient()); },
-            true, "dCdx dCdy dCdz"
+            true, "dCdx dCdy dCdz", false
         },
         {
             "normalSensitivity", "normalSensitivity", face, perLength5,
@@ -290,7 +298,21 @@ const Foam::UList<Foam::curvatureQuantity>& Foam::curvatureQuantity::table()
             "mean of the points' dC/dx . n/A_M (sensitivities)",
             [](const C& c) { return c.normalSensitivity(); },
             nullptr,
-            true, nullptr
+            true, nullptr, false
+        },
+        {
+            "aboveLimit", "aboveLimit", face, dimless, false, false,
+            "1 where the face is above kappa_max (physical bound)",
+            [](const C& c) { return view(c.faceAboveLimit()); },
+            nullptr,
+            false, nullptr, true
+        },
+        {
+            "pointAboveLimit", "aboveLimit", point, dimless, false, false,
+            "1 where the point is above kappa_max (physical bound)",
+            [](const C& c) { return view(c.pointAboveLimit()); },
+            nullptr,
+            false, nullptr, true
         },
     });
 
@@ -316,6 +338,58 @@ Foam::curvatureQuantity::selection Foam::curvatureQuantity::defaults()
     (
         [](const curvatureQuantity& q) { return q.writtenByDefault; },
         table()
+    );
+}
+
+
+Foam::curvatureQuantity::selection Foam::curvatureQuantity::pointValuesOf
+(
+    const selection& quantities
+)
+{
+    const UList<curvatureQuantity>& all = table();
+    labelList wanted(all.size(), Zero);
+    DynamicList<word> noPointValues;
+    for (const curvatureQuantity& q : quantities)
+    {
+        bool found = false;
+        forAll(all, i)
+        {
+            const curvatureQuantity& candidate = all[i];
+            const bool samePoints = &candidate == &q;
+            const bool facesShortName =
+                !q.onPoints() && candidate.shortName == q.shortName;
+            if (candidate.onPoints() && (samePoints || facesShortName))
+            {
+                wanted[i] = 1;
+                found = true;
+            }
+        }
+        if (!found)
+        {
+            noPointValues.append(q.name);
+        }
+    }
+    if (noPointValues.size())
+    {
+        wordList pointNames;
+        for (const curvatureQuantity& q : all)
+        {
+            if (q.onPoints())
+            {
+                pointNames.append(q.name);
+            }
+        }
+        FatalErrorInFunction
+            << "The fields " << flatOutput(noPointValues) << " have no point"
+            << " values for a table of points (csv)" << nl
+            << "Valid point quantities (H stands for pointH, and so on): "
+            << flatOutput(pointNames) << exit(FatalError);
+    }
+    return selectIf
+    (
+        [&](const curvatureQuantity& q) { return wanted[&q - all.cdata()]; },
+        all
     );
 }
 
@@ -391,14 +465,16 @@ Foam::curvatureQuantity::selection Foam::curvatureQuantity::select
     word badName;
     const bool sensitivities =
         curvatureEntries::getSwitch(dict, "sensitivities", false);
-    if (sensitivities)
+    const bool limit = curvatureBound::physicalIn(dict);
+    for (const curvatureQuantity& q : table())
     {
-        for (const curvatureQuantity& q : table())
+        if
+        (
+            ((sensitivities && q.needsGradient) || (limit && q.needsLimit))
+         && !names.found(q.name)
+        )
         {
-            if (q.needsGradient && !names.found(q.name))
-            {
-                names.append(q.name);
-            }
+            names.append(q.name);
         }
     }
     if (!select(names, result, badName))
@@ -423,6 +499,14 @@ Foam::curvatureQuantity::selection Foam::curvatureQuantity::select
                 << " entry comes from the reverse sweep: set"
                 << " 'sensitivities yes' (option -sensitivities)"
                 << exit(FatalIOError);
+        }
+        if (q.needsLimit && !limit)
+        {
+            FatalIOErrorInFunction(dict)
+                << "The quantity " << q.name << " in the " << keyword
+                << " entry marks the wall above a physical bound: give"
+                << " minRadius or maxTotalCurvature (options -minRadius,"
+                << " -maxTotalCurvature)" << exit(FatalIOError);
         }
     }
     return result;

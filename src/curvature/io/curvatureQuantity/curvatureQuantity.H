@@ -40,12 +40,19 @@ Description
         pointFitDegree           | point | scalar | no  | the fit's degree (weighted mean under degree auto; 0 without a fit)
         pointFitRings            | point | scalar | no  | the fit's largest ring (weighted mean under degree auto)
         pointFitResidual         | point | scalar | no  | RMS height residual of the fit [m]
+        pointFitCondition        | point | scalar | no  | condition number of the fit's solve, the dominant candidate's under degree auto (jetFit: below 70 at degree 4 on a regular ring; larger where the ring is stretched or the samples few, where columns below the rank tolerance are dropped: a lower degree)
         pointDirection1, pointDirection2 | point | vector | no | unit principal directions of k1 >= k2 (fitted, blended; zero elsewhere)
         pointSensitivity         | point | vector | sensitivities | dC/dx of the constraint value [1/m^3]
         normalSensitivity        | face  | scalar | sensitivities | mean over the face's points of dC/dx . n_M/A_M [1/m^5]
+        aboveLimit               | face  | scalar | physical bound | 1 where the face's total curvature is above kappa_max (a radius below minRadius)
+        pointAboveLimit          | point | scalar | physical bound | 1 where the point's total curvature is above kappa_max
     \endtable
-    The last two come from the reverse sweep: they are written when the
-    entry sensitivities is on (and only then may they be selected).  The
+    pointSensitivity and normalSensitivity come from the reverse sweep:
+    they are written when the entry sensitivities is on (and only then
+    may they be selected).  aboveLimit and pointAboveLimit are written
+    with a physical bound (maxTotalCurvature or minRadius: Foam::
+    curvatureBound), and only then may they be selected: a
+    manufacturability check of the wall during a run.  The
     fit's diagnostics and directions are the estimator's (curvatureEstimator
     ::pointDiagnostics), made only when selected: at write times, a fitted
     estimator fits once more.  They are zero where no fit gave the value
@@ -132,6 +139,10 @@ public:
         //  \<shortName\>_x, _y, _z
         const char* componentNames;
 
+        //- Marks the wall above a physical bound: only with one
+        //  (maxTotalCurvature, minRadius)
+        bool needsLimit;
+
 
     // Member Functions
 
@@ -165,10 +176,17 @@ public:
 
         //- The quantities named by the list entry 'keyword' of dict (the
         //  defaults without it), in table order, with those of the reverse
-        //  sweep when dict has 'sensitivities yes'; an unknown name, or a
-        //  quantity of the reverse sweep without sensitivities, is a
-        //  FatalIOError listing the valid names
+        //  sweep when dict has 'sensitivities yes' and those of the limit
+        //  with a physical bound; an unknown name, or a quantity of the
+        //  reverse sweep without sensitivities (of the limit without a
+        //  physical bound), is a FatalIOError listing the valid names
         static selection select(const dictionary& dict, const word& keyword);
+
+        //- The point quantities of a selection for a table of points (the
+        //  csv of surfaceCurvature): a face quantity stands for the point
+        //  quantity of its short name (H for pointH); one without a point
+        //  counterpart is a FatalError naming the point quantities
+        static selection pointValuesOf(const selection& quantities);
 
         //- The csv column names of this quantity
         wordList columnNames() const;

@@ -25,6 +25,27 @@ Foam::string Foam::curvatureReport::fullPrecision(const scalar value)
 }
 
 
+Foam::string Foam::curvatureReport::shortList(const UList<word>& words)
+{
+    // Enough for the patches of a case; a list of 60 says nothing more
+    const label maxShortList = 8;
+    OStringStream os;
+    os  << '(';
+    forAll(words, i)
+    {
+        if (words.size() > maxShortList && i == maxShortList - 1)
+        {
+            os  << "... " << words.size() - maxShortList << " more ... "
+                << words.last();
+            break;
+        }
+        os  << (i ? " " : "") << words[i];
+    }
+    os  << ')';
+    return os.str();
+}
+
+
 Foam::string Foam::curvatureReport::exclusionWarning
 (
     const curvatureConstraint& constraint,
@@ -130,11 +151,20 @@ void Foam::curvatureReport::writeDatHeader
     const functionObjects::writeFile& file,
     Ostream& os,
     const curvatureConstraint& c,
-    const UList<word>& patchNames
+    const polyBoundaryMesh& pbm,
+    const labelUList& patchIDs
 )
 {
     file.writeHeader(os, "Patch curvature and the constraint value");
-    file.writeHeaderValue(os, "Patches", flatOutput(patchNames));
+    file.writeHeaderValue
+    (
+        os, "Patches", flatOutput(patchSurface::patchNames(pbm, patchIDs))
+    );
+    file.writeHeaderValue
+    (
+        os, "patchGroups", flatOutput(patchSurface::compactNames(pbm, patchIDs))
+    );
+    file.writeHeaderValue(os, "estimator", c.estimator().description());
     file.writeHeaderValue(os, "aggregate", c.aggregator().description());
     file.writeHeaderValue(os, "includeBoundary", Switch(c.includeBoundary()));
     file.writeHeaderValue
@@ -142,8 +172,19 @@ void Foam::curvatureReport::writeDatHeader
         os, "polygons", surfaceTopology::polygonTreatmentNames[c.polygons()]
     );
     file.writeHeaderValue(os, "features", c.featureCriterion().c_str());
+    file.writeHeaderValue(os, "bound", c.bound().description());
     file.writeCommented(os, "Time");
     file.writeTabbed(os, "constraint");
+    if (c.bound().given())
+    {
+        file.writeTabbed(os, "bound");
+        file.writeTabbed(os, "margin");
+    }
+    if (c.bound().physical())
+    {
+        file.writeTabbed(os, "nFacesAboveLimit");
+        file.writeTabbed(os, "nPointsAboveLimit");
+    }
     for (const curvatureQuantity& q : curvatureQuantity::statisticsQuantities())
     {
         file.writeTabbed(os, "min(" + q.shortName + ')');
@@ -170,6 +211,16 @@ void Foam::curvatureReport::writeDatRow
     file.writeCurrentTime(os);
     // All the digits an optimiser or a finite difference needs
     os  << token::TAB << fullPrecision(c.value()).c_str();
+    if (c.bound().given())
+    {
+        os  << token::TAB << fullPrecision(c.bound().value()).c_str()
+            << token::TAB << fullPrecision(c.margin()).c_str();
+    }
+    if (c.bound().physical())
+    {
+        os  << token::TAB << c.nFacesAboveLimit()
+            << token::TAB << c.nPointsAboveLimit();
+    }
     for (const curvatureQuantity& q : curvatureQuantity::statisticsQuantities())
     {
         const curvatureConstraint::statistics& s = c.pointStatistics(q.shortName);
@@ -223,6 +274,20 @@ void Foam::curvatureReport::printSummary
     os  << nl << "Constraint value ("
         << constraint.aggregator().description().c_str()
         << "): " << fullPrecision(constraint.value()).c_str() << nl;
+    const curvatureBound& bound = constraint.bound();
+    if (bound.given())
+    {
+        os  << "Bound (" << bound.description().c_str() << "): "
+            << fullPrecision(bound.value()).c_str() << ", margin C - b: "
+            << fullPrecision(constraint.margin()).c_str() << nl;
+    }
+    if (bound.physical())
+    {
+        os  << "Above the limit: " << constraint.nFacesAboveLimit()
+            << " faces, " << constraint.nPointsAboveLimit() << " points"
+            << " (largest face total curvature " << constraint.maximum()
+            << ", kappa_max " << bound.limit() << ')' << nl;
+    }
 
     const string warning
     (

@@ -34,6 +34,7 @@ SourceFiles
 #define curvatureReport_H
 
 #include "curvatureConstraint.H"
+#include "patchSurface.H"
 #include "wordList.H"
 #include "Ostream.H"
 #include "writeFile.H"
@@ -74,15 +75,23 @@ string configuration
     const UList<word>& patchNames
 );
 
-//- The header of a function object's .dat file: the settings, then the
-//  columns (time, constraint, min/max/mean of each statistics quantity,
-//  the included points and faces, the points of each flag)
+//- Words in parentheses, at most maxShortList of them: (a b ... z)
+//  with the number of the others left out
+string shortList(const UList<word>& words);
+
+//- The header of a function object's .dat file: the settings (the
+//  patches by name, and by group: patchSurface::compactNames), then the
+//  columns (time, constraint, with a bound the bound and the margin, with
+//  a physical bound the faces and points above it, min/max/mean of each
+//  statistics quantity, the included points and faces, the points of each
+//  flag)
 void writeDatHeader
 (
     const functionObjects::writeFile& file,
     Ostream& os,
     const curvatureConstraint& constraint,
-    const UList<word>& patchNames
+    const polyBoundaryMesh& pbm,
+    const labelUList& patchIDs
 );
 
 //- The row of the last evaluation (the constraint value with all its

@@ -70,27 +70,44 @@ void Foam::curvatureSurface::findHangingNodes(const pointField& points)
     }
     const hangingNodes nodes(topology_->faces(), points, allowed);
 
-    // The nodes left alone, each counted once over its copies
+    // The nodes left alone, each counted once over its copies, by cause:
+    // a point shared with another processor is never treated (its faces
+    // are not all here); the others are where the faces do not merge
+    const label onProcessorBoundary = 1;
+    const label notMergeable = 2;
     labelList rejected(points.size(), Zero);
     for (const label pointi : nodes.rejected())
     {
-        rejected[pointi] = 1;
+        rejected[pointi] = allowed[pointi] ? notMergeable : onProcessorBoundary;
     }
     synchroniser_->combineFlags(rejected);
     const boolList& counted = synchroniser_->counted();
-    label nRejected = 0;
+    label nRejected[2] = {0, 0};
     forAll(rejected, pointi)
     {
-        nRejected += (rejected[pointi] && counted[pointi]);
+        if (counted[pointi] && rejected[pointi])
+        {
+            ++nRejected[(rejected[pointi] & notMergeable) ? 1 : 0];
+        }
     }
-    reduce(nRejected, sumOp<label>());
-    if (nRejected)
+    reduce(nRejected[0], sumOp<label>());
+    reduce(nRejected[1], sumOp<label>());
+    if (nRejected[0])
     {
         WarningInFunction
-            << nRejected << " collinear hanging node(s) left regular points"
-            << " of their faces: on a processor boundary, or their faces do"
-            << " not merge into one polygon (their values are not those of"
-            << " the conforming mesh)" << endl;
+            << nRejected[0] << " collinear hanging node(s) on a processor"
+            << " boundary left regular points of their faces (their values"
+            << " are not those of the conforming mesh; a decomposition that"
+            << " keeps each refined face on one processor treats them)"
+            << endl;
+    }
+    if (nRejected[1])
+    {
+        WarningInFunction
+            << nRejected[1] << " collinear hanging node(s) left regular"
+            << " points of their faces: their faces do not merge into one"
+            << " convex polygon (their values are not those of the"
+            << " conforming mesh)" << endl;
     }
 
     if (!nodes.empty())

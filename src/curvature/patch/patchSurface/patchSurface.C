@@ -327,6 +327,76 @@ Foam::wordList Foam::patchSurface::patchNames
 }
 
 
+Foam::wordList Foam::patchSurface::compactNames
+(
+    const polyBoundaryMesh& pbm,
+    const labelUList& patchIDs
+)
+{
+    const labelHashSet selected(patchIDs);
+
+    // Groups of more than one patch, all selected, larger first
+    const HashTable<labelList>& groups = pbm.groupPatchIDs();
+    DynamicList<word> candidates;
+    forAllConstIters(groups, iter)
+    {
+        label n = 0;
+        bool all = true;
+        for (const label patchi : iter.val())
+        {
+            if (!isA<processorPolyPatch>(pbm[patchi]))
+            {
+                ++n;
+                all = all && selected.found(patchi);
+            }
+        }
+        if (all && n > 1)
+        {
+            candidates.append(iter.key());
+        }
+    }
+    Foam::sort
+    (
+        candidates,
+        [&](const word& a, const word& b)
+        {
+            const label na = groups[a].size();
+            const label nb = groups[b].size();
+            return na > nb || (na == nb && a < b);
+        }
+    );
+
+    // Each patch named once: by the first group that has it, else itself
+    Map<word> nameOf(2*patchIDs.size());
+    for (const word& group : candidates)
+    {
+        bool fresh = true;
+        for (const label patchi : groups[group])
+        {
+            fresh = fresh && !nameOf.found(patchi);
+        }
+        if (!fresh)
+        {
+            continue;
+        }
+        for (const label patchi : groups[group])
+        {
+            nameOf.insert(patchi, group);
+        }
+    }
+    wordList names;
+    for (const label patchi : patchIDs)
+    {
+        const word name(nameOf.lookup(patchi, pbm[patchi].name()));
+        if (!names.found(name))
+        {
+            names.append(name);
+        }
+    }
+    return names;
+}
+
+
 Foam::wordList Foam::patchSurface::patchNames() const
 {
     return patchNames(mesh_.boundaryMesh(), patchIDs_);

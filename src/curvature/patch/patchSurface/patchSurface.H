@@ -158,6 +158,17 @@ public:
             const labelUList& patchIDs
         );
 
+        //- The patches in few words: each group whose patches are all
+        //  among them in place of its patches (larger groups first), the
+        //  other patches by name, in the order of their first patch; the
+        //  63 patches of a snapped motorBike and its floor are
+        //  (lowerWall motorBikeGroup)
+        static wordList compactNames
+        (
+            const polyBoundaryMesh& pbm,
+            const labelUList& patchIDs
+        );
+
 
     // Member Functions
 
