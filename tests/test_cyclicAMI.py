@@ -39,14 +39,27 @@ UNMATCHED = "do not coincide with its points on the neighbour patch"
 SMOOTH = ["-scheme", "voronoi"]
 
 
-def pipe_case(root, env, grading=None):
+def set_write_precision(case, old, new):
+    """Replace the controlDict's writePrecision old by new."""
+    path = os.path.join(case, "system", "controlDict")
+    with open(path) as f:
+        text = f.read()
+    assert f"writePrecision  {old};" in text
+    with open(path, "w") as f:
+        f.write(text.replace(f"writePrecision  {old};",
+                             f"writePrecision  {new};"))
+
+
+def pipe_case(root, env, grading=None, mesh_precision=17):
     """The stock pipeCyclic meshed as its Allrun does; grading replaces
-    its simpleGrading (1 1 1)."""
+    its simpleGrading (1 1 1).  Its points are written with
+    mesh_precision digits (the tutorial's own 6, or 17), the fields with
+    17."""
     case = os.path.join(str(root), "pipeCyclic")
     shutil.copytree(os.path.join(env["FOAM_TUTORIALS"], "incompressible",
                                  "simpleFoam", "pipeCyclic"), case)
-    edits = [(os.path.join("system", "controlDict"),
-              "writePrecision  6;", "writePrecision  17;")]
+    set_write_precision(case, 6, mesh_precision)
+    edits = []
     if grading:
         edits.append((os.path.join("system", "blockMeshDict"),
                       "simpleGrading (1 1 1)", grading))
@@ -60,6 +73,8 @@ def pipe_case(root, env, grading=None):
     for args in (["blockMesh"], ["topoSet"],
                  ["refineHexMesh", "c0", "-overwrite"]):
         run(args, case, env)
+    if mesh_precision != 17:
+        set_write_precision(case, mesh_precision, 17)
     # No flow fields (0.orig's inlet is coded): the curvature needs none
     os.makedirs(os.path.join(case, "0"))
     return case

@@ -247,10 +247,17 @@ def test_gradient_stretched_rings(surface_curvature, tmp_path, options):
     """dC/dx at points whose fits are in n_M's frame (and so depend on the
     normals of their faces) against central differences (1e-6), for the
     blend of degrees, a fixed degree and the default estimator; without
-    the fit's dC/dn_M the blend of degrees is 0.1 off."""
+    the fit's dC/dn_M the blend of degrees is 0.1 off.  The step is 3e-6,
+    not 1e-6: degree 4 over 2 rings of these strips has condition numbers
+    up to 5e5 (pointFitCondition), which the normal equations square, so
+    the value carries round-off of about 1e-12 relative that varies with
+    the order of the samples, which over a step of 1e-6 is about 1e-6 of
+    the gradient; the blend's differences have an h^2 error instead.
+    Measured worst (step 1e-6 / 3e-6 / 1e-5): degree 4 1.3e-6 / 3.9e-7 /
+    3.0e-7, the blend of degrees 4.3e-8 / 3.9e-7 / 4.3e-6."""
     mesh, rejected = stretched_torus()
     worst = check_gradient(surface_curvature, tmp_path, mesh, options,
-                           n_points=4, candidates=rejected)
+                           n_points=4, candidates=rejected, step=3e-6)
     assert worst <= FD_RTOL, worst
 
 

@@ -76,7 +76,7 @@ def constraint(surface_curvature, path, options, csv=False):
 
 
 def check_gradient(surface_curvature, tmp_path, mesh, options, n_points=3,
-                   seed=3, candidates=None):
+                   seed=3, candidates=None, step=STEP):
     """Central differences of the printed value at n_points random points
     (of candidates, default every point), each direction, against the
     csv's dCdx, dCdy, dCdz."""
@@ -97,12 +97,12 @@ def check_gradient(surface_curvature, tmp_path, mesh, options, n_points=3,
             values = []
             for sign in (1, -1):
                 points = np.array(mesh.points, dtype=float)
-                points[k, c] += sign * STEP
+                points[k, c] += sign * step
                 surfaces.Mesh(points, mesh.faces).write_obj(path,
                                                             precision=17)
                 values.append(constraint(surface_curvature, path,
                                          options)[0])
-            fd = (values[0] - values[1]) / (2 * STEP)
+            fd = (values[0] - values[1]) / (2 * step)
             worst = max(worst, abs(fd - gradient[k, c]) / scale)
     return worst
 

@@ -11,6 +11,7 @@ License
 #include "pointMesh.H"
 #include "calculatedFvPatchFields.H"
 #include "calculatedPointPatchFields.H"
+#include "syncTools.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -74,12 +75,33 @@ void Foam::registeredCurvatureFields::storeFaceValues
 }
 
 
+namespace Foam
+{
+
+//- Keeps the value of larger magnitude: a wall copy's value against the
+//  zero of a copy off the wall (the wall copies hold the same value)
+struct largerMagnitudeEqOp
+{
+    template<class Type>
+    void operator()(Type& x, const Type& y) const
+    {
+        if (magSqr(y) > magSqr(x))
+        {
+            x = y;
+        }
+    }
+};
+
+} // End namespace Foam
+
+
 template<class Type>
 void Foam::registeredCurvatureFields::storePointValues
 (
     const curvatureQuantity& q,
     const patchSurface& surface,
-    const Field<Type>& pointValues
+    const Field<Type>& pointValues,
+    const labelList& wallElsewhere
 ) const
 {
     typedef GeometricField<Type, pointPatchField, pointMesh> fieldType;
@@ -90,6 +112,44 @@ void Foam::registeredCurvatureFields::storePointValues
     ).primitiveFieldRef();
 
     UIndirectList<Type>(values, surface.meshPoints()) = pointValues;
+
+    if (wallElsewhere.size())
+    {
+        List<Type> shared(values.size(), Zero);
+        UIndirectList<Type>(shared, surface.meshPoints()) = pointValues;
+        syncTools::syncPointList
+        (
+            mesh_, shared, largerMagnitudeEqOp(), pTraits<Type>::zero
+        );
+        forAll(wallElsewhere, pointi)
+        {
+            if (wallElsewhere[pointi])
+            {
+                values[pointi] = shared[pointi];
+            }
+        }
+    }
+}
+
+
+Foam::labelList Foam::registeredCurvatureFields::wallPointsElsewhere
+(
+    const patchSurface& surface
+) const
+{
+    if (!Pstream::parRun())
+    {
+        return labelList();
+    }
+    labelList onWall(mesh_.nPoints(), Zero);
+    UIndirectList<label>(onWall, surface.meshPoints()) = 1;
+    labelList elsewhere(onWall);
+    syncTools::syncPointList(mesh_, elsewhere, maxEqOp<label>(), label(0));
+    forAll(elsewhere, pointi)
+    {
+        elsewhere[pointi] = elsewhere[pointi] && !onWall[pointi];
+    }
+    return elsewhere;
 }
 
 
@@ -135,20 +195,21 @@ void Foam::registeredCurvatureFields::store
     const curvatureConstraint& constraint
 ) const
 {
+    const labelList wallElsewhere(wallPointsElsewhere(surface));
     for (const curvatureQuantity& q : quantities_)
     {
         if (q.isVector())
         {
             const tmp<vectorField> values(q.vectorValues(constraint));
             q.onPoints()
-          ? storePointValues(q, surface, values())
+          ? storePointValues(q, surface, values(), wallElsewhere)
           : storeFaceValues(q, surface, values());
         }
         else
         {
             const tmp<scalarField> values(q.scalarValues(constraint));
             q.onPoints()
-          ? storePointValues(q, surface, values())
+          ? storePointValues(q, surface, values(), wallElsewhere)
           : storeFaceValues(q, surface, values());
         }
     }

@@ -87,13 +87,23 @@ class registeredCurvatureFields
             const Field<Type>& faceValues
         ) const;
 
+        //- The point values on the wall points of this processor; in
+        //  parallel also on the points of this processor that are wall
+        //  points of another one only (a point on a processor boundary
+        //  whose wall faces are all across it), which reconstructPar would
+        //  otherwise read as zero where it takes this processor's copy
         template<class Type>
         void storePointValues
         (
             const curvatureQuantity& q,
             const patchSurface& surface,
-            const Field<Type>& pointValues
+            const Field<Type>& pointValues,
+            const labelList& wallElsewhere
         ) const;
+
+        //- In parallel, 1 at the mesh points that are wall points of
+        //  another processor but not of this one (empty in serial)
+        labelList wallPointsElsewhere(const patchSurface& surface) const;
 
 
 public:

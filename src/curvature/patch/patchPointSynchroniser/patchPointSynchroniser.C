@@ -334,17 +334,31 @@ void Foam::patchPointSynchroniser::setExchangedEdges()
 Foam::boolList Foam::patchPointSynchroniser::electCopies
 (
     const bool edges,
-    const label nEdges
+    const label nEdges,
+    const labelUList& side
 ) const
 {
-    // The smallest global index among the copies: a point's mesh point,
-    // an edge's index on its processor
+    // Of the copies on the first side (a point's cyclicAMI patch, the
+    // same on its copies over processors: where the seam's two sides
+    // coincide only to the precision the points were written with, the
+    // side whose positions count is the same in every decomposition), the
+    // smallest global index: a point's mesh point, an edge's index on its
+    // processor
     const label n = edges ? nEdges : meshPoints_.size();
+    labelList firstSide(n, labelMax);
+    if (side.size())
+    {
+        firstSide = side;
+        combineCopies(firstSide, minEqOp<label>(), labelMax, edges);
+    }
     const globalIndex global(edges ? n : mesh_.nPoints());
     labelList owner(n);
     forAll(owner, i)
     {
-        owner[i] = global.toGlobal(edges ? i : meshPoints_[i]);
+        owner[i] =
+            side.size() && side[i] != firstSide[i]
+          ? labelMax
+          : global.toGlobal(edges ? i : meshPoints_[i]);
     }
     const labelList ownId(owner);
     combineCopies(owner, minEqOp<label>(), labelMax, edges);
@@ -398,7 +412,7 @@ void Foam::patchPointSynchroniser::setSeams(const edgeList& edges)
     // The two sides of a seam are copies of one point (edge)
     if (!seams_.empty(false))
     {
-        setCounted(electCopies(false, edges.size()));
+        setCounted(electCopies(false, edges.size(), pointPatch));
     }
     if (!seams_.empty(true))
     {

@@ -31,7 +31,9 @@ Description
 
     A point is counted by exactly one of its copies: the one with the
     smallest global mesh-point index among the copies that belong to the
-    surface (the two sides of a matched cyclicAMI seam are copies).  A
+    surface (the two sides of a matched cyclicAMI seam are copies, of
+    which those on the patch of the smaller index count, in every
+    decomposition).  A
     copy on a processor that has the mesh point but no face of the surface
     never counts, so a point is neither lost nor counted twice,
     whatever the decomposition (a processor with no face of the surface is
@@ -119,8 +121,16 @@ class patchPointSynchroniser
         );
 
         //- Elect the copy that counts each point (or each of nEdges
-        //  edges), with the coupling as it is (collective)
-        boolList electCopies(const bool edges, const label nEdges) const;
+        //  edges), with the coupling as it is (collective): of the copies
+        //  on the smallest side (if given: a value per item, the same on
+        //  the copies over processors), the one of the smallest global
+        //  index
+        boolList electCopies
+        (
+            const bool edges,
+            const label nEdges,
+            const labelUList& side = labelUList()
+        ) const;
 
         //- The edges with copies elsewhere, from the coupled and the seam
         //  edges, and their rows

@@ -11,6 +11,7 @@ License
 #include "flipOp.H"
 #include "ops.H"
 #include "curvatureFlags.H"
+#include <algorithm>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -22,8 +23,65 @@ namespace Foam
 static const scalar identityTolerance = 1e-12;
 
 //- Entries of one point closer than this, relative to the point's
-//  largest ring-1 distance, are the same point
-static const scalar imageTolerance = 1e-8;
+//  largest ring-1 distance, are the same point.  The images of a point
+//  that are distinct (across a symmetry plane, around a cyclic) lie an
+//  edge or more apart; the copies of a point on the two sides of a
+//  cyclicAMI seam, which coincide only to the precision the points were
+//  written with (6 digits: a few 1e-6 of an edge of the stock
+//  pipeCyclic), are one.  At 1e-8 they were two entries, the ring
+//  lopsided by one point and the default's ring indicator 0.455 where it
+//  is 0 with 17 digits.
+static const scalar imageTolerance = 1e-3;
+
+
+//- A total order of scalars, NaN last; no ordered comparison with a NaN
+//  (which raises FE_INVALID, a signal under FOAM_SIGFPE, and breaks
+//  std::sort's strict weak order)
+static bool scalarBefore(const scalar a, const scalar b)
+{
+    const bool aNaN = std::isnan(a);
+    const bool bNaN = std::isnan(b);
+    if (aNaN || bNaN)
+    {
+        return !aNaN && bNaN;
+    }
+    return a < b;
+}
+
+
+//- Positions in the order of their projections on a direction that no
+//  mesh is aligned with, then lexicographic (x, y, z) among equal ones:
+//  structured meshes have many points of one x (mirror images), and a
+//  perturbation of a point (a finite difference, a moving mesh) would
+//  swap such a tie one way or the other, changing the round-off of an
+//  ill-conditioned fit from one evaluation to the next
+static bool positionBefore(const point& x, const point& y)
+{
+    // Components in ratios 1 : sqrt 2 : sqrt 3
+    static const vector generic(1, 1.4142135623730951, 1.7320508075688772);
+    const scalar px = generic & x;
+    const scalar py = generic & y;
+    if (scalarBefore(px, py))
+    {
+        return true;
+    }
+    if (scalarBefore(py, px))
+    {
+        return false;
+    }
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        if (scalarBefore(x[d], y[d]))
+        {
+            return true;
+        }
+        if (scalarBefore(y[d], x[d]))
+        {
+            return false;
+        }
+    }
+    return false;
+}
 
 
 static bool nearIdentity(const tensor& R, const vector& t)
@@ -601,43 +659,20 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
     DynamicList<label> haloIds;
     const auto sourceOf = [&](const label index, tensor& R, vector& t)
     {
-        // The source of a point's owner-frame position, and the map from
-        // the source's frame composed into (R, t) (x_owner =
-        // R_c^T (x_c - t_c) at a transformed local copy c): a copy whose
-        // frame is the map's, so that no round-off enters, else the first
-        if (copies[index].size())
+        // The source of a point's owner-frame position: a local copy in
+        // the owner's frame (the owner, or a copy of it on a processor
+        // boundary: the same position to the bit), else the owner's
+        // position brought as a halo point.  Never a copy across a cyclic:
+        // the two sides of a cyclicAMI seam coincide only to the precision
+        // the points were written with, and which side were local would
+        // change the samples with the decomposition (a fit 8.7e-8 off its
+        // serial value on the 6-digit pipeCyclic cut along y)
+        for (const label c : copies[index])
         {
-            const labelList& local = copies[index];
-            if (local.size() == 1 && !numbering.transformed(local[0]))
+            if (!numbering.transformed(c))
             {
-                return local[0];
+                return c;
             }
-            label chosen = -1;
-            tensor chosenR(R);
-            vector chosenT(t);
-            for (const label c : local)
-            {
-                tensor Rc(R);
-                vector tc(t);
-                if (numbering.transformed(c))
-                {
-                    Rc = R & numbering.rotation(c).T();
-                    tc = t - (Rc & numbering.translation(c));
-                }
-                if (chosen < 0 || nearIdentity(Rc, tc))
-                {
-                    chosen = c;
-                    chosenR = Rc;
-                    chosenT = tc;
-                    if (nearIdentity(Rc, tc))
-                    {
-                        break;
-                    }
-                }
-            }
-            R = chosenR;
-            t = chosenT;
-            return chosen;
         }
         if (haloOf[index] < 0)
         {
@@ -667,6 +702,7 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
     DynamicList<tensor> entryAnchorTensors;
     labelList stamp(nIndices, -1);
     labelList lastImage(nIndices, -1);
+    DynamicList<label> order;
     const auto known = [&]
     (
         const label pointi,
@@ -914,11 +950,38 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
                 offsets_[pointi] + entries.size();
         }
 
+        // Each ring in the order of its entries' positions, not of the
+        // walk (which follows the neighbour lists, gathered from the
+        // copies of a point in the order of the processors): the same
+        // samples in the same order, so the same sums to the last bit,
+        // in every decomposition
+        order.setSize(entries.size());
+        order[0] = 0;
+        for (label ring = 1, e0 = 1; ring <= nRings_; ++ring)
+        {
+            const label e1 = ringEnds_[pointi*(nRings_ + 1) + ring] - offsets_[pointi];
+            for (label e = e0; e < e1; ++e)
+            {
+                order[e] = e;
+            }
+            std::sort
+            (
+                order.begin() + e0, order.begin() + e1,
+                [&entries](const label a, const label b)
+                {
+                    return positionBefore
+                    (
+                        entries[a].position, entries[b].position
+                    );
+                }
+            );
+            e0 = e1;
+        }
+
         // Where each entry's position comes from
-        forAll(entries, e)
+        for (const label e : order)
         {
             const ringEntry& entry = entries[e];
-            // A ring that ends where sheets meet is cut as by a boundary
             boundaryEntries.append(entry.boundary);
             if (e == 0)
             {

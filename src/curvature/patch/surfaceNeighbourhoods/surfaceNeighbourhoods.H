@@ -50,7 +50,7 @@ Description
     half model on a symmetry plane has the rings of the whole model.  A
     point and its image are the same entry where they coincide (on the
     plane), and an image is never added twice (entries of one point are
-    compared by position when built, relative 1e-8 of the centre's
+    compared by position when built, relative 1e-3 of the centre's
     largest ring-1 distance).
 
     How it is built (collective; k + 1 exchange rounds, once, and one
