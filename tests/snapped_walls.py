@@ -22,9 +22,10 @@ between regions of the surface).  The mesh criterion is counted by the
 patchCurvature utility on the case and, per point, by surfaceCurvature on
 wall.obj; "both" counts the points flagged by the two criteria.
 
-"features 0.1" is the library's count with the entry features
-(<geometry>.eMesh) and the default featureDistance 0.1 (the patchCurvature
-utility's -features), which must equal the .eMesh column at 0.1 h.
+"features 0.75" is the library's count with the entry features
+(<geometry>.eMesh) and the default featureDistance 0.75 (the
+patchCurvature utility's -features), which must equal the .eMesh column
+at 0.75 h.
 
 schemes: the constraint value (p = 3, faces) of wall.obj with each area
 scheme of the cotangent estimator and with the fitted and the blended
@@ -45,7 +46,9 @@ import foamcase  # noqa: E402
 from conftest import SCHEMES  # noqa: E402
 
 #: Tolerances, as fractions of the point's mean edge length
-FRACTIONS = (0.01, 0.05, 0.1, 0.2)
+FRACTIONS = (0.01, 0.05, 0.1, 0.2, 0.5, 0.75, 1.0)
+#: The library's default featureDistance
+DEFAULT_FRACTION = 0.75
 
 
 def feature_bit(names):
@@ -94,7 +97,7 @@ def feature_counts(case, geometry, env, wall):
     mesh = wall["mesh"][[index[tuple(p)] for p in distance[:, :3]]]
     relative = distance[:, 3] / distance[:, 4]
     near = {f: relative <= f for f in FRACTIONS}
-    # The library's own criterion (entry features, featureDistance 0.1)
+    # The library's own criterion (entry features, default featureDistance)
     foamcase.run(["patchCurvature", "-patches", f'("{geometry}.*")',
                   "-noWriteFields", "-features", f"({geometry}.eMesh)",
                   "-result", "eMeshFeatures"], case, env)
@@ -164,7 +167,7 @@ def scheme_values(case, env):
 def features_table(rows):
     head = ("| Wall | points | .eMesh edges | mesh 30 deg | "
             + " | ".join(f".eMesh {f} h" for f in FRACTIONS)
-            + " | both at 0.1 h | median distance / h | features 0.1 |")
+            + " | both at 0.1 h | median distance / h | features 0.75 |")
     lines = [head, "|---" + "|---:" * (len(FRACTIONS) + 6) + "|"]
     for label, c in rows:
         lines.append(

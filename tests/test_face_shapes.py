@@ -3,8 +3,9 @@
 obtuse and stretched (faceShape::countAtPoints) and the quantity
 pointValence.
 
-A point is obtuse where a corner of one of its faces is wider than 100
-degrees, stretched where one of its faces has a longest edge more than 4
+A point is obtuse where a corner of one of its faces is 40 degrees wider
+than the corner of the regular polygon of as many corners (100 degrees in a
+triangle, 130 in a quad; at most 175), stretched where one of its faces has a longest edge more than 4
 times its shortest; its valence is its number of neighbours along the
 edges.  The reference below computes the same from the surface file with
 angles (arccos) and lengths (sqrt), where the kernel compares squares: the
@@ -14,7 +15,9 @@ at some points and not at others (the test fails on a flag that is
 always, or never, set): the saddle of eq. 5.1 on a square grid (its
 triangles' 116.6 degree corners), a 16 x 10 torus of triangles (101.25
 degrees), a stretched 9 x 36 torus (edge ratios 8-12 at every point, and
-obtuse corners at some), and an icosphere (neither).  In parallel each processor counts its own faces and
+obtuse corners at some), a saddle of quads sheared in a zigzag that grows
+across it (corners from 90 to 144 degrees: obtuse only past 130, where a
+triangle's 100 would flag nearly every point), and an icosphere (neither).  In parallel each processor counts its own faces and
 the counts travel with the ring sums, so a point on the processor boundary
 is flagged as in serial: mpirun -np 2 gives the serial flags and valences.
 """
@@ -26,7 +29,8 @@ import pytest
 
 import surfaces
 
-OBTUSE_DEG = 100.0
+OBTUSE_EXCESS_DEG = 40.0
+MAX_OBTUSE_DEG = 175.0
 STRETCHED_RATIO = 4.0
 from conftest import FACE_SHAPE_FLAGS, flagged_counts
 
@@ -38,7 +42,29 @@ assert OBTUSE | STRETCHED == FACE_SHAPE_FLAGS
 # does not judge (none of these meshes has such a face)
 MARGIN = 1e-6
 
+def sheared_quad_saddle(n=13, most=0.7):
+    """The quad saddle with its points shifted along y in a zigzag along x
+    (up and down by turns) whose amplitude grows from 0 to `most`
+    spacings across y."""
+    mesh = surfaces.saddle(n, triangulate=False)
+    spacing = 2.0 / (n - 1)
+    points = mesh.points.copy()
+    for i in range(n):
+        for j in range(n):
+            amplitude = most * spacing * j / (n - 1)
+            points[i * n + j, 1] += amplitude * (-1) ** i
+    points[:, 2] = 0.5 * points[:, 0] ** 2 - 0.5 * points[:, 1] ** 2
+    return surfaces.Mesh(points, mesh.faces)
+
+
+def obtuse_threshold(n_corners):
+    """The corner [deg] above which a face of n corners is obtuse."""
+    return min(180.0 * (n_corners - 2) / n_corners + OBTUSE_EXCESS_DEG,
+               MAX_OBTUSE_DEG)
+
+
 MESHES = {
+    "shearedQuads": sheared_quad_saddle,
     "saddle": lambda: surfaces.saddle(21),
     "torus16x10": lambda: surfaces.torus_triangles(16, 10),
     "stretchedTorus": lambda: surfaces.torus_triangles(9, 36),
@@ -48,6 +74,7 @@ MESHES = {
 #: Which flags each mesh has at some of its points (the others: none)
 EXPECTED = {
     "saddle": {OBTUSE},
+    "shearedQuads": {OBTUSE},
     "torus16x10": {OBTUSE},
     "stretchedTorus": {OBTUSE, STRETCHED},
     "icosphere": set(),
@@ -72,12 +99,13 @@ def face_shapes(points, faces):
 def reference_flags(mesh):
     points = np.asarray(mesh.points, dtype=float)
     widest, ratio = face_shapes(points, mesh.faces)
-    assert np.abs(widest - OBTUSE_DEG).min() > MARGIN
+    threshold = np.array([obtuse_threshold(len(f)) for f in mesh.faces])
+    assert np.abs(widest - threshold).min() > MARGIN
     assert np.abs(ratio - STRETCHED_RATIO).min() > MARGIN
     flags = np.zeros(len(points), dtype=int)
-    for f, angle, r in zip(mesh.faces, widest, ratio):
+    for f, angle, limit, r in zip(mesh.faces, widest, threshold, ratio):
         for p in f:
-            if angle > OBTUSE_DEG:
+            if angle > limit:
                 flags[p] |= OBTUSE
             if r > STRETCHED_RATIO:
                 flags[p] |= STRETCHED
@@ -139,7 +167,7 @@ def test_serial_equals_parallel(tmp_path, env):
     one_sided = 0
     for p in np.flatnonzero(np.abs(points[:, 0]) < 0.3):
         sides = {np.sign(points[list(f), 0].mean()) for f, angle
-                 in zip(mesh.faces, widest) if p in f and angle > OBTUSE_DEG}
+                 in zip(mesh.faces, widest) if p in f and angle > obtuse_threshold(len(f))}
         one_sided += len(sides) == 1
     assert one_sided > 0
     case = extruded_case(tmp_path, "torus", mesh, env)
@@ -164,7 +192,14 @@ def test_serial_equals_parallel(tmp_path, env):
     wall = serial_valence > 0
     assert wall.sum() == 160 and np.all(serial_valence[wall] == 4)
     obtuse = (serial_flags & OBTUSE) != 0
-    assert np.array_equal(obtuse[wall], reference_flags(mesh) & OBTUSE != 0)
+    # extrudeMesh renumbers the surface's points: match them by position
+    case_points = np.asarray(read_points(case))[wall]
+    distance = np.linalg.norm(case_points[:, None, :] - points[None],
+                              axis=2)
+    assert distance.min(axis=1).max() < 1e-12
+    reference = (reference_flags(mesh) & OBTUSE != 0)[distance.argmin(axis=1)]
+    assert 0 < reference.sum() < reference.size
+    assert np.array_equal(obtuse[wall], reference)
 
     decompose(case, 2, env)
     for field in fields:

@@ -50,12 +50,13 @@ def test_same_points_both_ways(counts):
     """The patchCurvature utility on the case and surfaceCurvature on the
     extracted wall flag the same number of feature points, so the two
     criteria are compared on the same points; the library's entry features
-    (featureDistance 0.1) flags exactly the points the kernel's measurement
-    finds within 0.1 h."""
+    (the default featureDistance 0.75) flags exactly the points the
+    kernel's measurement finds within 0.75 h."""
     for name, c in counts.items():
         assert c["mesh"] == c["patchCurvature"], name
         assert 0 < c["mesh"] < c["points"], name
-        assert c["library"] == c["eMesh"][0.1], name
+        assert c["library"] == c["eMesh"][snapped_walls.DEFAULT_FRACTION], \
+            name
 
 
 def test_coarse_motorbike(counts):

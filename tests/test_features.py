@@ -13,8 +13,8 @@ Features from the geometry (issue 15, item 3): the stock motorBike
 snapped at surface level (3 4) (foamcase.snapped_motorbike), whose wall
 (2459 points) is coarser than its geometry (20867 .eMesh edges): the
 mesh's 30-degree test flags most of it, the entry features
-(motorBike.eMesh) the points within featureDistance (0.1) of the mean
-length of their edges of an edge, counted as Test-featureEdgeDistance
+(motorBike.eMesh) the points within featureDistance (default 0.75) of the
+mean length of their edges of an edge, counted as Test-featureEdgeDistance
 counts them on the extracted wall (an implementation of its own: its
 mean edge lengths from OpenFOAM's meshedSurface edges, the library's from
 the surface's edges completed over processors).
@@ -153,9 +153,10 @@ EMESH = ["-features", "(motorBike.eMesh)"]
 
 def test_features_from_the_eMesh(motorbike, env):
     """Without the .eMesh most of the wall is flagged (more than 60 %);
-    with it, fewer than half as many, exactly the points
-    Test-featureEdgeDistance finds within 0.1 of their mean edge length on
-    the extracted wall, also through surfaceCurvature -features; the
+    with it (the default featureDistance 0.75) exactly the points
+    Test-featureEdgeDistance finds within 0.75 of their mean edge length on
+    the extracted wall, also through surfaceCurvature -features, and at
+    featureDistance 0.1 fewer than half as many as the mesh's test; the
     constraint value only changes where the features are excluded.  The
     cotangent estimator (SGAC), which excludes no point of this wall, so
     that the counts add up (the default leaves one point without a value,
@@ -165,18 +166,26 @@ def test_features_from_the_eMesh(motorbike, env):
                         *THESIS)
     points = mesh["nIncludedPoints"]
     assert mesh["n(feature)"] > 0.6 * points
-    assert 0 < geometry["n(feature)"] < 0.5 * mesh["n(feature)"]
+    assert 0 < geometry["n(feature)"] < points
+    # obtuse says something on this wall of polygons (1444 of 2459 points;
+    # a 100 degree corner in every polygon marked 2437)
+    assert 0.3 * points < mesh["n(obtuse)"] < 0.7 * points
     assert geometry["constraint"] == mesh["constraint"]
     with open(dat_file(motorbike)) as f:
-        assert "features    : within featureDistance 0.1 of the edges of " \
+        assert "features    : within featureDistance 0.75 of the edges of " \
             "(motorBike.eMesh)" in f.read()
+    near = last_row(motorbike, env, "-patches", MOTORBIKE, *EMESH, *THESIS,
+                    "-featureDistance", "0.1")
+    assert 0 < near["n(feature)"] < 0.5 * mesh["n(feature)"]
 
     eMesh = os.path.join("constant", "triSurface", "motorBike.eMesh")
     _, out = run(["Test-featureEdgeDistance", eMesh, "-surface", "wall.obj",
-                  "-relative", "(0.1)"], motorbike, env)
-    within = re.search(r"within 0.1 x mean edge length: (\d+)", out)
-    assert within, out
-    assert geometry["n(feature)"] == int(within.group(1))
+                  "-relative", "(0.1 0.75)"], motorbike, env)
+    for fraction, row in (("0.1", near), ("0.75", geometry)):
+        within = re.search(
+            rf"within {fraction} x mean edge length: (\d+)", out)
+        assert within, out
+        assert row["n(feature)"] == int(within.group(1))
     _, out = run(["surfaceCurvature", "wall.obj", "-features", f"({eMesh})"],
                  motorbike, env)
     flagged = out.split("Flagged points:")[1].split()
@@ -187,6 +196,49 @@ def test_features_from_the_eMesh(motorbike, env):
                         *THESIS, "-excludeFeatures")
     assert excluded["nIncludedPoints"] == points - geometry["n(feature)"]
     assert excluded["constraint"] != mesh["constraint"]
+
+
+#: A radius of curvature below half the wall's cell (0.0625 at level 4):
+#: 2/r^2, a sphere's total curvature, at r = 0.03125.  No estimate on this
+#: mesh resolves such a radius: where it occurs the wall creases
+CREASE_TOTAL_CURVATURE = 2 / 0.03125 ** 2
+
+
+def included_total_curvature(case, env, *options):
+    """The default estimator's pointTotalCurvature at the included points
+    of the motorBike's wall (its .vtp)."""
+    vtk = pytest.importorskip("vtk")
+    from vtk.util.numpy_support import vtk_to_numpy
+    run(["patchCurvature", "-patches", MOTORBIKE, "-noWriteFields",
+         "-writeVtk", "-result", "creases", "-fields",
+         "(pointTotalCurvature pointIncluded)", *options], case, env)
+    folder = os.path.join(case, "postProcessing", "creases")
+    path = os.path.join(folder, "0", "patchCurvature.vtp")
+    reader = vtk.vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    data = reader.GetOutput().GetPointData()
+    total = vtk_to_numpy(data.GetArray("totalCurvature"))
+    included = vtk_to_numpy(data.GetArray("included")) > 0.5
+    shutil.rmtree(folder)
+    return total[included]
+
+
+def test_eMesh_features_leave_no_crease_in(motorbike, env):
+    """Snapping puts points near the .eMesh edges, not on them: with the
+    features excluded at the default featureDistance (0.75: on an edge or
+    beside it) no included point has a radius of curvature below
+    half a cell, as with the mesh's angle test; at 0.1 some do (the
+    points beside the creases)."""
+    options = ["-features", "(motorBike.eMesh)", "-excludeFeatures"]
+    default = included_total_curvature(motorbike, env, *options)
+    assert default.size > 0
+    assert default.max() < CREASE_TOTAL_CURVATURE
+    angle = included_total_curvature(motorbike, env, "-excludeFeatures")
+    assert angle.max() < CREASE_TOTAL_CURVATURE
+    near = included_total_curvature(motorbike, env, *options,
+                                    "-featureDistance", "0.1")
+    assert np.count_nonzero(near > CREASE_TOTAL_CURVATURE) > 0
 
 
 def test_features_from_the_eMesh_in_parallel(motorbike, env, tmp_path):
@@ -226,3 +278,49 @@ def test_bad_feature_entries(motorbike, env, options, words):
     assert code != 0 and "FOAM FATAL IO ERROR" in out
     for word in words:
         assert word in out, (word, out[-1500:])
+
+
+@pytest.mark.parametrize("estimator", [[], ["-estimator", "fitted"]],
+                         ids=["blended", "fitted"])
+def test_snapped_wall_per_point_in_parallel(motorbike, env, tmp_path,
+                                            estimator):
+    """mpirun -np 2 cut across the snapped motorBike (simple along x):
+    every wall point's H and total curvature equal the serial ones to
+    1e-12 of their magnitude (at least 1), the same samples in the same
+    order on either side of the cut (the .eMesh features excluded), and
+    reconstructPar gives every wall point its value (a point on the cut
+    whose wall faces are all on the other processor has it on both)."""
+    from foamcase import decompose, mpirun
+    fields = ("pointH", "pointTotalCurvature")
+    options = ["-patches", MOTORBIKE, *EMESH, "-excludeFeatures",
+               "-fields", "(" + " ".join(fields) + ")", *estimator]
+    case = os.path.join(str(tmp_path), "motorBike")
+    shutil.copytree(motorbike, case)
+    shutil.rmtree(os.path.join(case, "postProcessing"), ignore_errors=True)
+    # The tutorial writes 6 digits in binary: the fields in full here
+    control = os.path.join(case, "system", "controlDict")
+    with open(control) as f:
+        text = f.read()
+    with open(control, "w") as f:
+        f.write(re.sub(r"writeFormat\s+binary;", "writeFormat ascii;",
+                       re.sub(r"writePrecision\s+6;", "writePrecision 17;",
+                              text)))
+    run(["patchCurvature", *options], case, env)
+    n = None
+    paths = [os.path.join(case, "0", "patchCurvature:" + f) for f in fields]
+    serial = [read_internal_field(path, n) for path in paths]
+    for path in paths:
+        os.remove(path)
+    decompose(case, 2, env)
+    run(mpirun(2) + ["patchCurvature", *options, "-parallel"], case, env)
+    run(["reconstructPar", "-withZero", "-fields",
+         "(" + " ".join("patchCurvature:" + f for f in fields) + ")"],
+        case, env)
+    for name, path, before in zip(fields, paths, serial):
+        after = read_internal_field(path, n)
+        assert np.count_nonzero(before) > 2000
+        scale = np.maximum(np.abs(before), 1.0)
+        difference = np.abs(after - before) / scale
+        worst = int(np.argmax(difference))
+        assert difference.max() <= 1e-12, (name, worst, before[worst],
+                                           after[worst])

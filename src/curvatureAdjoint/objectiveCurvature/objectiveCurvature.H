@@ -96,7 +96,7 @@ Usage
         sensitivities   | also dC/dx (the reverse sweep)      | no  | no
         featureAngle    | crease angle [deg] of a feature point (featureEdges) | no | 30
         features        | .eMesh files of the geometry's feature edges (relative: in constant/triSurface), instead of featureAngle | no | ()
-        featureDistance | with features: tolerance, a fraction of the point's mean edge length | no | 0.1
+        featureDistance | with features: tolerance, a fraction of the point's mean edge length | no | 0.75
         excludeFeatures | feature points stay out of the constraint | no | no
     \endtable
     The other entries of an objective (integrationStartTime, ...) are the

@@ -38,9 +38,14 @@ Description
       surfaceFeatureExtract writes them and snappyHexMeshDict lists them),
       a point within featureDistance times the mean length of its edges
       (over every processor's edges) of one of them (featureEdgeDistance).
-      On a snapped wall coarser than its geometry the mesh's test takes
-      the facets for creases (the motorBike at surface level (3 4): 1857
-      of 2459 points); the geometry's edges do not (914 at 0.1).
+      The default, 0.75, takes every point snapping put on an edge or
+      beside it (within the local cell size): snapped points lie near the
+      edges, not on them, and carry the crease (the motorBike at surface
+      level (3 4) with excludeFeatures: 7 points with a radius below half
+      a cell stay in at 0.1, none at 0.75), while on a wall that resolves
+      its edges most of the next row of points, a whole edge away, stays
+      in (the flange, creases only: 1253 points at 0.1, 1424 at 0.75,
+      2338 at 1; tests/snapped_walls.py features).
     Where the orientation flips (surfaceTopology::misoriented) an edge is
     not a feature edge.
 
@@ -87,7 +92,7 @@ Usage
     sensitivities   no;
     featureAngle    30;     // or, from the geometry:
     // features     (motorBike.eMesh);
-    // featureDistance 0.1;
+    // featureDistance 0.75;
     excludeFeatures no;
     \endverbatim
 
@@ -103,7 +108,7 @@ Usage
         sensitivities   | also dC/dx (the reverse sweep)      | no  | no
         featureAngle    | crease angle [deg] of a feature point (featureEdges) | no | 30
         features        | .eMesh files of the geometry's feature edges (relative: in constant/triSurface), instead of featureAngle | no | ()
-        featureDistance | with features: tolerance, a fraction of the point's mean edge length | no | 0.1
+        featureDistance | with features: tolerance, a fraction of the point's mean edge length | no | 0.75
         excludeFeatures | feature points stay out of the constraint | no | no
     \endtable
     and the bound b of C <= b (Foam::curvatureBound: bound,
@@ -164,7 +169,7 @@ public:
     // Defaults of the entries
 
         static constexpr scalar defaultFeatureAngle = 30;
-        static constexpr scalar defaultFeatureDistance = 0.1;
+        static constexpr scalar defaultFeatureDistance = 0.75;
 
 
 private:

@@ -32,7 +32,7 @@ Description
         feature         | on a sharp edge (featureAngle)         | option (excludeFeatures)
         misoriented     | on an edge its two faces run along in the same direction (a flipped face) | yes
         hangingNode     | a collinear hanging node (T-junction): interpolated along its chord | from points
-        obtuse          | a face of it has a corner wider than 100 degrees | no
+        obtuse          | a face of it has a corner 40 degrees wider than a regular polygon's (100 in a triangle, 130 in a quad) | no
         stretched       | a face of it has edges of lengths in a ratio above 4 | no
     \endtable
 

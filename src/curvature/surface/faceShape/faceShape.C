@@ -16,18 +16,36 @@ License
 
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
 
+Foam::scalar Foam::faceShape::obtuseAngle(const label nCorners)
+{
+    const scalar regularCorner = 180*scalar(nCorners - 2)/nCorners;
+    return min(regularCorner + obtuseExcess, maxObtuseAngle);
+}
+
+
 unsigned char Foam::faceShape::of
 (
     const face& f,
     const pointField& points
 )
 {
-    static const scalar cosObtuse =
-        std::cos(obtuseAngle*constant::mathematical::pi/180);
-    static const scalar sqrCosObtuse = cosObtuse*cosObtuse;
+    // cos^2 of the threshold by number of corners: faces have few
+    static const List<scalar> sqrCosObtuseOf = []()
+    {
+        List<scalar> table(33);
+        forAll(table, n)
+        {
+            const scalar c =
+                std::cos(obtuseAngle(max(n, 3))*constant::mathematical::pi/180);
+            table[n] = c*c;
+        }
+        return table;
+    }();
     constexpr scalar sqrStretched = stretchedRatio*stretchedRatio;
 
     const label n = f.size();
+    const scalar sqrCosObtuse =
+        sqrCosObtuseOf[min(n, sqrCosObtuseOf.size() - 1)];
     bool obtuse = false;
     scalar shortest = GREAT;
     scalar longest = 0;

@@ -17,14 +17,20 @@ Description
     cotangent estimator's outliers, for the flags obtuse and stretched
     (curvatureFlags; counted at the points by curvatureEstimator), which
     say why a point's value is less reliable:
-    - obtuse: a corner of the face wider than obtuseAngle (100 degrees).
-      The mixed-area schemes (correctedVoronoi, GAC, SGAC) are then in
-      their obtuse branch well past SGAC's band, and their parts depart
-      from Voronoi's (the literal GAC parts sum to 1.26 A at 120 degrees).
-      Measured on the level-2 meshes of tests/benchmarks/accuracy/meshes.py
-      (a few lines of numpy over their faces, when the threshold was
-      chosen): 0.4-3 % of the gmsh triangles, 22 % of the saddle's and
-      none of the structured tori's, whose corners are 90-92.5 degrees.
+    - obtuse: a corner of the face wider than the corner of the regular
+      polygon of as many corners by obtuseExcess (40 degrees): 100 degrees
+      in a triangle, 130 in a quad, 148 in a pentagon (at most
+      maxObtuseAngle, 175).  In a triangle the mixed-area schemes
+      (correctedVoronoi, GAC, SGAC) are then in their obtuse branch well
+      past SGAC's band, and their parts depart from Voronoi's (the literal
+      GAC parts sum to 1.26 A at 120 degrees); a polygon's corners are
+      wider by construction (a regular pentagon's are 108 degrees), and
+      only a corner well past its regular shape is one the triangulation
+      of the polygon turns into a sliver.  Measured on the level-2 meshes
+      of tests/benchmarks/accuracy/meshes.py (a few lines of numpy over
+      their faces, when the threshold was chosen): 0.4-3 % of the gmsh
+      triangles, 22 % of the saddle's and none of the structured tori's,
+      whose corners are 90-92.5 degrees.
     - stretched: its longest edge over its shortest above stretchedRatio
       (4): "one of the triangle's dimensions significantly larger or
       smaller than the other two".  The same meshes: the stretched torus
@@ -53,8 +59,15 @@ namespace Foam
 namespace faceShape
 {
 
-//- A face corner wider than this [deg] is obtuse
-constexpr scalar obtuseAngle = 100;
+//- A face corner wider than the regular polygon's by this [deg] is
+//  obtuse
+constexpr scalar obtuseExcess = 40;
+
+//- The obtuse threshold of a face of many corners [deg]
+constexpr scalar maxObtuseAngle = 175;
+
+//- The corner [deg] above which a face of nCorners corners is obtuse
+scalar obtuseAngle(const label nCorners);
 
 //- A face whose longest edge exceeds its shortest by this ratio is
 //  stretched
