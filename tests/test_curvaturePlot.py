@@ -171,6 +171,63 @@ def test_history_sources(moving_run, tmp_path):
     assert len(first) == 12 and first[-1, 0] == pytest.approx(0.6)
 
 
+def test_second_run_from_the_same_time(moving_run, tmp_path):
+    """A second run from time 0 (the utility after a run, or a run done
+    again) writes patchCurvature_0.dat beside patchCurvature.dat, as
+    OpenFOAM's writeFile does: its rows replace the first file's, and
+    the rows of the restart at 0.5 follow."""
+    base = os.path.join(moving_run, "postProcessing", "curvature")
+    copy = tmp_path / "curvature"
+    shutil.copytree(base, copy)
+    first = os.path.join(copy, "0", "patchCurvature.dat")
+    with open(first) as f:
+        lines = f.readlines()
+    header = [line for line in lines if line.startswith("#")]
+    rows = [line.split() for line in lines if not line.startswith("#")]
+    again = [[r[0], repr(2 * float(r[1]))] + r[2:] for r in rows[:4]]
+    second = os.path.join(copy, "0", "patchCurvature_0.dat")
+    with open(second, "w") as f:
+        f.writelines(header + ["\t".join(r) + "\n" for r in again])
+    stamp = os.path.getmtime(first) + 10
+    os.utime(second, (stamp, stamp))
+    data = tmp_path / "run.csv"
+    code, out = curvature_plot("history", copy, "-o", tmp_path / "run.png",
+                               "--data", data)
+    assert code == 0, out
+    names, plotted = read_data(data)
+    restart, _ = read_dat(os.path.join(copy, "0.5", "patchCurvature.dat"))
+    assert len(plotted) == len(again) + len(restart)
+    constraint = plotted[:, names.index("constraint")]
+    np.testing.assert_array_equal(constraint[:len(again)],
+                                  [float(r[1]) for r in again])
+    np.testing.assert_array_equal(constraint[len(again):],
+                                  [r["constraint"] for r in restart])
+
+
+def test_title_names_groups_or_a_count():
+    """The history's title: the header's patch groups where they cover
+    whole groups (the 63 motorBike patches are motorBikeGroup), at most
+    four names and a count otherwise, the names of a few patches as
+    they are."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location(
+        "curvaturePlots", os.path.join(REPO_DIR, "tutorials", "scripts",
+                                       "curvaturePlots.py"))
+    plots = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(plots)
+    bike = " ".join(f"motorBike_part{i}" for i in range(63))
+    assert plots.short_patch_list(
+        {"Patches": f"63({bike})", "patchGroups": "1(motorBikeGroup)"}) \
+        == "motorBikeGroup (63 patches)"
+    assert plots.short_patch_list({"Patches": f"63({bike})"}) == \
+        "motorBike_part0 motorBike_part1 motorBike_part2 motorBike_part3" \
+        " ... (63 patches)"
+    assert plots.short_patch_list({"Patches": "2(floor bump)",
+                                   "patchGroups": "2(floor bump)"}) == \
+        "patches floor bump"
+    assert plots.short_patch_list({"Patches": "1(bump)"}) == "patch bump"
+
+
 def test_wall_from_vtp_and_fields(moving_run, tmp_path, env):
     """At time 0.25 the case's field curvature:totalCurvature, plotted, is
     the field's values read by foamcase (exactly), and so are the .vtp's

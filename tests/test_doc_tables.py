@@ -99,3 +99,48 @@ def test_flags_table_is_the_code():
     defined = set(re.findall(r'"(\w+)"', names))
     assert len(defined) >= 12
     assert documented == defined, documented ^ defined
+
+
+#: OpenFOAM's own options, which the README names as OpenFOAM's
+OPENFOAM_OPTIONS = {"case", "doc", "help", "help-compat", "help-full",
+                    "decomposeParDict", "parallel", "region", "constant",
+                    "latestTime", "noZero", "time"}
+
+
+def utility_options(name, env):
+    """The options of a utility's -help, OpenFOAM's left out."""
+    import subprocess
+    out = subprocess.run([name, "-help"], env=env, capture_output=True,
+                         text=True).stdout
+    options = set(re.findall(r"^  -([\w-]+)", out, re.M))
+    assert len(options) > 10, out
+    return options - OPENFOAM_OPTIONS
+
+
+def readme():
+    with open(os.path.join(REPO, "README.md")) as f:
+        return f.read()
+
+
+def test_readme_lists_the_options_of_surfaceCurvature(env):
+    """The README's option table of surfaceCurvature has a row for every
+    option the utility takes, and no other."""
+    text = readme()
+    section = text[text.index("## surfaceCurvature: any surface file"):]
+    section = section[:section.index("\n## ")]
+    documented = set(re.findall(r"^\| `-(\w+)", section, re.M))
+    documented |= set(re.findall(r"^\| `-\w+`, `-(\w+)`", section, re.M))
+    options = utility_options("surfaceCurvature", env)
+    assert documented == options, documented ^ options
+
+
+def test_readme_lists_the_options_of_patchCurvature(env):
+    """The README's option list of the patchCurvature utility is its
+    options, and no other."""
+    text = readme()
+    section = text[text.index("## patchCurvature: the utility, after a run"):]
+    section = section[:section.index("\n## ")]
+    listed = section[section.index("options `"):section.index("and OpenFOAM's")]
+    documented = set(re.findall(r"-(\w+)", listed))
+    options = utility_options("patchCurvature", env)
+    assert documented == options, documented ^ options

@@ -15,6 +15,7 @@ The readers and plots behind bin/curvaturePlot (the command for users, with
 case.
 """
 
+import glob
 import os
 import re
 import sys
@@ -245,6 +246,20 @@ def header_patches(header):
     return match.group(1).split() if match else None
 
 
+def short_patch_list(header, most=4):
+    """The patches of a .dat header for a title: its patch groups where
+    they cover whole groups (header 'patchGroups'), at most `most`
+    names, then a count."""
+    patches = header_patches(header) or ["?"]
+    group = re.fullmatch(r"\d*\((.*)\)", header.get("patchGroups", ""))
+    names = group.group(1).split() if group else patches
+    if names == patches and len(patches) <= most:
+        return ("patch " if len(patches) == 1 else "patches ") \
+            + " ".join(patches)
+    shown = " ".join(names[:most]) + (" ..." if len(names) > most else "")
+    return f"{shown} ({len(patches)} patches)"
+
+
 def wall_from(source, quantity="totalCurvature", at="faces", name=None,
               time=None, patches=None):
     """The wall of a .vtp file (or a folder of them: the pieces of a
@@ -428,9 +443,16 @@ def dat_files(source, name=None):
         raise PlotError(f"{source}: no such file or directory")
 
     def timed(folder):
-        paths = [os.path.join(folder, t, "patchCurvature.dat")
-                 for t in _time_folders(folder)]
-        return [path for path in paths if os.path.isfile(path)]
+        # A second run from the same time writes patchCurvature_<time>.dat
+        # beside the first one (OpenFOAM's writeFile): the newer file
+        # holds the newer rows
+        paths = []
+        for t in _time_folders(folder):
+            found = glob.glob(os.path.join(folder, t, "patchCurvature*.dat"))
+            found = [f for f in found if re.fullmatch(
+                r"patchCurvature(_[^/]*)?\.dat", os.path.basename(f))]
+            paths += sorted(found, key=lambda f: (os.path.getmtime(f), f))
+        return paths
 
     files = timed(source)
     if files:
@@ -528,9 +550,9 @@ def plot_run(history, output, size=(1000, 800), title=None, log=False):
         for start in history.starts[1:]:
             axes.axvline(start, color="0.5", ls="--", lw=0.8)
     header = history.header
-    top.set_title(title or "patches {}, p {:g}, {} aggregate".format(
-        " ".join(header_patches(header) or ["?"]),
-        float(header.get("p", "nan")), header.get("aggregate", "?")))
+    top.set_title(title or "{}, p {:g}, {} aggregate".format(
+        short_patch_list(header), float(header.get("p", "nan")),
+        header.get("aggregate", "?")))
     fig.tight_layout()
     fig.savefig(output, dpi=dpi)
     plt.close(fig)
