@@ -95,7 +95,8 @@ def prepared():
 
 def test_setup_again_is_one_line_per_step(tmp_path, prepared):
     """On a machine set up already: exit 0, exactly one line per step, each
-    saying it is there or done; lnInclude's own output only in the log."""
+    saying it is there, ready or done; lnInclude's own output only in the
+    log, where it was prepared (once per OpenFOAM tree: its stamp)."""
     env = clean_environment(tmp_path)
     code, lines = run(["bin/setup"], env)
     assert code == 0, lines
@@ -103,6 +104,22 @@ def test_setup_again_is_one_line_per_step(tmp_path, prepared):
     assert all(line.startswith("setup: ") for line in lines), lines
     assert any("all there" in line for line in lines), lines
     assert any(prepared in line for line in lines), lines
+    assert "setup: lnInclude: ready" in lines, lines
+    # Without the stamp, the step runs, its output in the log only
+    stamp = os.path.join(prepared, ".libcurvature-lnInclude")
+    with open(stamp) as f:
+        kept = f.read()
+    os.remove(stamp)
+    try:
+        code, lines = run(["bin/setup"], env)
+    finally:
+        if not os.path.exists(stamp):
+            with open(stamp, "w") as f:
+                f.write(kept)
+    assert code == 0, lines
+    assert len(lines) == SETUP_STEPS, lines
+    assert any(line.startswith("setup: preparing lnInclude ... done")
+               for line in lines), lines
     log = (tmp_path / "log.setup").read_text()
     assert "lnInclude" in log and log.count("\n") > len(lines)
 
