@@ -141,3 +141,85 @@ def env():
     """The environment of etc/bashrc for OpenFOAM commands (foamcase)."""
     import foamcase
     return foamcase.foam_environment()
+
+
+# ----------------------------------------------------------------------------
+# Tiers: bin/test --fast runs the unit and surface tiers (-m "unit or
+# surface"); bin/test runs all four
+# ----------------------------------------------------------------------------
+
+#: The tiers, from the fastest; every test is in exactly one
+TIERS = {
+    "unit": "kernels, derivatives, jet fits, layering, documentation: C++ "
+            "unit programs and Python, no OpenFOAM case",
+    "surface": "surfaceCurvature on small surface files",
+    "sweep": "surfaceCurvature over many meshes, schemes or refinements: "
+             "finite-difference gradient sweeps, convergence studies",
+    "case": "OpenFOAM cases (blockMesh, snappyHexMesh, solvers, mpirun) and "
+            "the set-up, the benchmarks and the tutorials",
+}
+
+#: Modules in the case tier whatever their fixtures: they run bin/setup,
+#: the benchmarks, or surfaces large enough to take more than seconds
+CASE_MODULES = {
+    "test_setup", "test_performance_benchmark", "test_accuracy_benchmark",
+    "test_convergence", "test_readme_table", "test_curvaturePlot",
+}
+
+
+#: Tests in the sweep tier: each runs the utility tens of times (central
+#: differences at several points and directions, or a refinement study);
+#: the kernels' derivatives are checked one by one in the unit tier
+#: (Test-curvatureDerivatives), and one finite-difference test per
+#: estimator stays in the surface tier
+SWEEP_TESTS = {
+    "test_sensitivities::test_gradient_matches_finite_differences",
+    "test_sensitivities::test_gradient_of_point_mean",
+    "test_sensitivities::test_gradient_of_face_aggregates",
+    "test_sensitivities::test_gradient_other_polygon_treatments",
+    "test_sensitivities::test_gradient_without_boundary_points",
+    "test_fitted::test_gradient_stretched_rings",
+    "test_fitted::test_stretched_rings_are_fitted",
+    "test_tjunctions::test_gradient_on_the_tjunction",
+    "test_aggregates::test_mesh_independent_within_one_percent",
+    "test_aggregates::test_icosphere_levels_converge",
+    "test_aggregates::test_structured_torus_converges",
+    "test_boundary::test_boundary_estimate_converges",
+    "test_polygons::test_snapped_sphere_polygons",
+    "test_blended::test_rows_next_to_a_snapped_rim",
+}
+
+
+def pytest_configure(config):
+    for name, meaning in TIERS.items():
+        config.addinivalue_line("markers", f"{name}: {meaning}")
+
+
+def tier_of(item):
+    """The tier of a test: its own marker, else its module's, else by what
+    it runs (an OpenFOAM environment: case; the utility: surface)."""
+    own = [name for name in TIERS if item.get_closest_marker(name)]
+    if own:
+        return own[0]
+    module = item.module.__name__.rsplit(".", 1)[-1]
+    if module in CASE_MODULES or "env" in item.fixturenames:
+        return "case"
+    if f"{module}::{item.originalname}" in SWEEP_TESTS:
+        return "sweep"
+    if "surface_curvature" in item.fixturenames:
+        return "surface"
+    return "unit"
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        if not any(item.get_closest_marker(name) for name in TIERS):
+            item.add_marker(getattr(pytest.mark, tier_of(item)))
+    # A name of SWEEP_TESTS that matches no test is a stale entry
+    names = {f"{item.module.__name__.rsplit('.', 1)[-1]}::"
+             f"{item.originalname}" for item in items}
+    collected = {n.split("::")[0] for n in names}
+    stale = [t for t in SWEEP_TESTS
+             if t.split("::")[0] in collected and t not in names]
+    if stale:
+        raise pytest.UsageError(f"SWEEP_TESTS names no test: {stale}")

@@ -16,12 +16,12 @@ Checked here:
 - the face values are the means of the face's usable points' values,
   each field its own (H, K, k1, k2 and the total curvature);
 - the flags mean something: an exact sphere has no umbilicClamped point,
-  a 12-point icosahedron has 12, and serial and parallel count the same;
-- the build of the project's own code has no warning.
+  a 12-point icosahedron has 12, and serial and parallel count the same.
+(That the build has no compiler warning is a step of bin/test:
+bin/tools/checkBuildLog, tested in test_build_check.py.)
 """
 
 import os
-import subprocess
 import re
 import shutil
 
@@ -341,59 +341,6 @@ def test_flags_serial_equals_parallel(tmp_path, env):
         if column.startswith("n"):
             assert serial[0][column] == parallel[0][column], column
     assert serial[0]["n(umbilicClamped)"] == 0
-
-
-def project_sources():
-    """(target folder, source file) of every wmake target of the project."""
-    targets = ["src/curvature", "src/curvatureAdjoint"]
-    for parent in ("applications/utilities", "tests/unit", "tests/benchmarks"):
-        root = os.path.join(REPO_DIR, parent)
-        targets += [os.path.join(parent, d) for d in sorted(os.listdir(root))
-                    if os.path.isfile(os.path.join(root, d, "Make", "files"))]
-    for target in targets:
-        with open(os.path.join(REPO_DIR, target, "Make", "files")) as f:
-            for line in f:
-                line = line.strip()
-                if line.endswith(".C"):
-                    yield target, line
-
-
-def compiler_warnings(log_text):
-    return [line for line in log_text.splitlines() if "warning:" in line]
-
-
-def test_build_is_warning_free(tmp_path):
-    """No compiler warning in a full build of the project's code.  The log
-    of bin/test's build (tests/output/log.Allwmake) is read where it compiled
-    every source file (a fresh clone, as in CI); otherwise (an incremental
-    build, or none) the project is built afresh in a scratch copy, so the
-    test never skips and never misses a file that an incremental build
-    left alone."""
-    sources = list(project_sources())
-    assert len(sources) > 40, "too few sources found"
-    log = os.path.join(REPO_DIR, "tests", "output", "log.Allwmake")
-    text = open(log).read() if os.path.exists(log) else ""
-    compiled = set(re.findall(r" -c (\S+\.C) ", text))
-    if not all(source in compiled for _, source in sources):
-        copy = tmp_path / "project"
-        ignore = shutil.ignore_patterns("lnInclude", "linux64*", "platforms",
-                                        "output", "__pycache__", ".git")
-        for part in ("src", "applications", "tests", "etc"):
-            shutil.copytree(os.path.join(REPO_DIR, part), copy / part,
-                            ignore=ignore)
-        shutil.copy(os.path.join(REPO_DIR, "Allwmake"), copy / "Allwmake")
-        env = {k: v for k, v in os.environ.items()
-               if not k.startswith("LIBCURVATURE")}
-        build = subprocess.run(
-            ["bash", "-c", "source etc/bashrc > /dev/null && ./Allwmake"],
-            cwd=copy, env=env, capture_output=True, text=True, timeout=1800)
-        text = build.stdout + build.stderr
-        assert build.returncode == 0, text[-3000:]
-        compiled = set(re.findall(r" -c (\S+\.C) ", text))
-        missing = [s for _, s in sources if s not in compiled]
-        assert not missing, missing
-    warnings = compiler_warnings(text)
-    assert not warnings, "\n".join(warnings[:10])
 
 
 def test_documented_forms_are_tested():

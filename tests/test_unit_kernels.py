@@ -7,8 +7,8 @@ forms); Test-curvatureDerivatives checks each kernel's derivative against
 central differences (1e-6 relative to the largest derivative: their error
 is near 1e-10 there).  Each program prints one PASS or FAIL line per check;
 each line is an item here, so a failure names its check.  A program that
-is missing, exits non-zero or runs fewer checks than it has is a failure
-too (a run that executes no check cannot pass).
+is missing, exits non-zero or runs another number of checks than it has
+is a failure too (a run that executes no check cannot pass).
 """
 
 import re
@@ -17,8 +17,9 @@ import subprocess
 
 import pytest
 
-#: The programs and the fewest checks each must run
-PROGRAMS = {"Test-curvatureKernels": 100, "Test-curvatureDerivatives": 860}
+#: The programs and the number of checks each runs (a check added or lost
+#: changes it here too)
+PROGRAMS = {"Test-curvatureKernels": 142, "Test-curvatureDerivatives": 862}
 
 LINE = re.compile(r"^(PASS|FAIL) (.*?): (expected|max difference|sizes) ")
 
@@ -67,7 +68,7 @@ def test_check(program, check):
 def test_program_ran_every_check(program):
     code, checks, output = run_program(program)
     assert code == 0, output[-3000:]
-    assert len(checks) >= PROGRAMS[program], (
-        f"{program} ran {len(checks)} checks, fewer than {PROGRAMS[program]}")
+    assert len(checks) == PROGRAMS[program], (
+        f"{program} ran {len(checks)} checks, not {PROGRAMS[program]}")
     last = output.strip().splitlines()[-1]
     assert last.startswith(f"{len(checks)} passed, 0 failed"), last
