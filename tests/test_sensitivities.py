@@ -83,7 +83,7 @@ def check_gradient(surface_curvature, tmp_path, mesh, options, n_points=3,
     path = os.path.join(str(tmp_path), "surface.obj")
     mesh.write_obj(path, precision=17)
     _, table = constraint(surface_curvature, path,
-                          options + ["-gradient"], csv=True)
+                          options + ["-sensitivities"], csv=True)
     gradient = np.stack([table["dCdx"], table["dCdy"], table["dCdz"]],
                         axis=1)
     scale = np.abs(gradient).max()
@@ -161,7 +161,7 @@ def test_gradient_of_flat_wall_is_tangential(surface_curvature, tmp_path):
     path = os.path.join(str(tmp_path), "flat.obj")
     mesh = surfaces.saddle(5, a=0.0, b=0.0)
     mesh.write_obj(path)
-    value, table = constraint(surface_curvature, path, ["-gradient"],
+    value, table = constraint(surface_curvature, path, ["-sensitivities"],
                               csv=True)
     assert value <= 1e-12
     assert np.abs(table["dCdz"]).max() <= 1e-9
@@ -199,7 +199,7 @@ def test_function_object_sensitivities(tmp_path, env, n, aggregate):
                                        "patchCurvature:normalSensitivity"))
 
     csv = os.path.join(case, "gradient.csv")
-    run(["surfaceCurvature", "surface.obj", "-gradient", "-csv", csv]
+    run(["surfaceCurvature", "surface.obj", "-sensitivities", "-csv", csv]
         + options, case, env)
     data = np.genfromtxt(csv, delimiter=",", names=True)
     key = {tuple(np.round(p, 9)): i for i, p in enumerate(points)}
@@ -413,7 +413,7 @@ def test_gradient_finite_on_bad_geometry(surface_curvature, tmp_path, scheme):
     faces = mesh.faces + [[a, n, b], [a, b, n + 1]]
     path = os.path.join(str(tmp_path), "bad.obj")
     surfaces.Mesh(points, faces).write_obj(path)
-    code, out, csv = surface_curvature(path, "-scheme", scheme, "-gradient")
+    code, out, csv = surface_curvature(path, "-scheme", scheme, "-sensitivities")
     assert code == 0, out
     for column in ("dCdx", "dCdy", "dCdz"):
         assert np.all(np.isfinite(csv[column])), column

@@ -226,7 +226,7 @@ def test_gradient_on_the_tjunction(surface_curvature, tmp_path, estimator):
     options = ESTIMATORS[estimator]
     path = os.path.join(str(tmp_path), "surface.obj")
     mesh.write_obj(path, precision=17)
-    code, out, table = surface_curvature(path, *options, "-gradient")
+    code, out, table = surface_curvature(path, *options, "-sensitivities")
     assert code == 0, out
     assert flag_counts(out).get("hangingNode") == 2, out
     gradient = np.stack([table["dCdx"], table["dCdy"], table["dCdz"]],

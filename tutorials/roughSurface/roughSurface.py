@@ -7,7 +7,7 @@ gradient.
     roughSurface.py [cycles]        default 30
 
 A plane patch [0, 1]^2 of 24 x 24 quads carries random bumps.  Each cycle
-runs `surfaceCurvature surface.obj -gradient -csv` for the constraint
+runs `surfaceCurvature surface.obj -sensitivities -csv` for the constraint
 value C (the p-norm of the area-normalised total curvature, eq. 6.2) and
 dC/dx of every point, moves the interior points along -dC/dz (the patch's
 boundary points are held, and the points move normal to the plane only,
@@ -66,7 +66,7 @@ def evaluate(points, faces, gradient=False):
     args = ["surfaceCurvature", "surface.obj", "-csv", "surface.csv",
             "-aggregate", "faces"]
     if gradient:
-        args.append("-gradient")
+        args.append("-sensitivities")
     out = subprocess.run(args, check=True, capture_output=True,
                          text=True).stdout
     value = float(re.search(r"Constraint value[^:]*:\s*(\S+)", out).group(1))

@@ -29,13 +29,13 @@ Usage
     \b surfaceCurvature [OPTION] \<surface file\>
 
     Options:
-      - \par -scheme, -p, -aggregate, -polygons, -excludeBoundary, -fields
+      - \par -estimator, -scheme, -p, -aggregate, -polygons, ..., -fields
         The options every libcurvature utility shares (curvatureOptions.H);
         -fields selects the csv columns and VTK arrays (curvatureQuantity.H)
 
-      - \par -gradient
-        The same as -sensitivities: dC/dx of the constraint value in the
-        csv columns dCdx,dCdy,dCdz and the VTK arrays
+      - \par -sensitivities
+        dC/dx of the constraint value in the csv columns dCdx,dCdy,dCdz
+        and the VTK arrays
 
       - \par -flipNormals
         The file's normals point out of the fluid
@@ -92,11 +92,6 @@ int main(int argc, char *argv[])
         "Orient the faces consistently first (each part from its first face,"
         " closed parts outward), as surfaceOrient does"
     );
-    argList::addBoolOption
-    (
-        "gradient",
-        "The same as -sensitivities: the csv gets dCdx,dCdy,dCdz"
-    );
     argList::addOption("csv", "file", "Write the nodal curvature as csv");
     argList::addOption("vtk", "file", "Write the surface with fields (.vtp)");
 
@@ -115,10 +110,6 @@ int main(int argc, char *argv[])
     dictionary options;
     options.name() = "surfaceCurvature-options";
     curvatureOptions::addEntries(args, options);
-    if (args.found("gradient"))
-    {
-        options.set("sensitivities", Switch(true));
-    }
 
     curvatureConstraint constraint(options);
     const curvatureQuantity::selection quantities

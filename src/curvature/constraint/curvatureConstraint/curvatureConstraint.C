@@ -777,18 +777,6 @@ void Foam::curvatureConstraint::findFirstNonManifold
 }
 
 
-Foam::tmp<Foam::scalarField> Foam::curvatureConstraint::faceValues
-(
-    const scalarUList& pointValues
-) const
-{
-    return curvatureKernels::pointToFace
-    (
-        surface_->faces(), pointValues, inclusion_.pointUsable()
-    );
-}
-
-
 const Foam::scalarField& Foam::curvatureConstraint::nodalFaceValues
 (
     const nodalField field

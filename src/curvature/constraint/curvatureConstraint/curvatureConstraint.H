@@ -242,7 +242,7 @@ private:
         //  aggregate and its gradient read
         scalarField faceTotalCurvature_;
 
-        //- faceValues() of H, K, k1 and k2 (nodalFaceValues), made
+        //- The face values of H, K, k1 and k2 (nodalFaceValues), made
         //  together at the first request after an evaluation and kept
         //  (the function object stores all four at every execution)
         mutable FixedList<scalarField, 4> nodalFaceValues_;
@@ -426,21 +426,17 @@ public:
         //  where the warning points a user to
         const point& firstNonManifold() const { return firstNonManifold_; }
 
-        const surfaceGeometry& geometry() const { return geometry_; }
-
-        //- Face values of nodal values: the mean over each face's
-        //  usable points (section 6.2; zero where there is none)
-        tmp<scalarField> faceValues(const scalarUList& pointValues) const;
-
         //- The nodal fields of nodalFaceValues
         enum class nodalField { H, K, k1, k2 };
 
-        //- faceValues() of a nodal field of the last evaluation.  The
-        //  four are made in one pass over the faces at the first request
+        //- The face values of a nodal field of the last evaluation: the
+        //  mean over each face's usable points (section 6.2; zero where
+        //  there is none).  The four are made in one pass over the faces at the first request
         //  after an evaluation: one walk where a writer asks for all four.
         const scalarField& nodalFaceValues(const nodalField field) const;
 
-        //- faceValues() of the total curvature, as the aggregate took it
+        //- The face values of the total curvature, as the aggregate took
+        //  them
         const scalarField& faceTotalCurvature() const
         {
             return faceTotalCurvature_;

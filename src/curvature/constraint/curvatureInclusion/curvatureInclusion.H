@@ -121,7 +121,6 @@ public:
         //- Points with each flag, in bit order
         const labelList& flagCounts() const { return flagCounts_; }
 
-        label nGroups() const { return groupFaces_.size(); }
         const labelList& groupFaces() const { return groupFaces_; }
         const labelList& groupIncludedFaces() const
         {

@@ -427,9 +427,6 @@ public:
         virtual wordList keywords() const;
 
         virtual string description() const;
-
-        //- The weight of the fit at each point in the last estimate()
-        const scalarField& weights() const { return w_; }
 };
 
 

@@ -298,12 +298,6 @@ public:
 
     // Member Functions
 
-        //- Set the weight of each ring's samples (index 0: the centre)
-        void setRingWeights(const FixedList<scalar, maxRing + 1>& w)
-        {
-            ringWeights_ = w;
-        }
-
         //- Select the samples of ring <= maxRing, take their covariance
         //  frame (the orientation's where it is rejected: then the
         //  adjoint needs dCdFrameNormal) and factorise the system of

@@ -72,13 +72,6 @@ void Foam::pointSynchroniser::maxReduce(List<scalar>& values) const
 }
 
 
-void Foam::pointSynchroniser::minReduce(List<scalar>& values) const
-{
-    ++counts_.reductions;
-    listReduce(values, minEqOp<scalar>());
-}
-
-
 void Foam::pointSynchroniser::firstPointReduce(point& p) const
 {
     ++counts_.reductions;

@@ -184,10 +184,9 @@ public:
 
     // Reductions over processors (each one collective)
 
-        //- Element-wise sums, maxima and minima
+        //- Element-wise sums and maxima
         void sumReduce(List<scalar>& values) const;
         void maxReduce(List<scalar>& values) const;
-        void minReduce(List<scalar>& values) const;
 
         //- The first of the points of all processors in the order of
         //  x, then y, then z (a processor without one gives point::max)
