@@ -11,7 +11,7 @@ over the boundary points (H; K): correctedVoronoi 0.071, 0.033, 0.016,
 0.0076; 0.13, 0.059, 0.028, 0.013 (first order; the interior error is
 0.0047 to 6.9e-5, second order); SGAC 0.072 to 0.014 (H) and 0.13 to 0.020
 (K), its interior error stalling near 0.005 on these right-angled
-triangles (see the README's accuracy table).  Required: correctedVoronoi
+triangles (see the accuracy table of doc/accuracy.md).  Required: correctedVoronoi
 and voronoi fall by at least 1.8 per halving of the edge; SGAC below 0.025
 on the finest mesh (|H|, |K| <= 1 there).  The corners of the grid have no
 interior point in their faces: the second pass gives them their

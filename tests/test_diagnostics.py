@@ -133,7 +133,7 @@ def test_cotangent_has_no_fit(surface_curvature, torus):
 
 def test_blended_share_is_its_weight(surface_curvature, torus):
     """On the structured torus the blend follows the cotangent estimator
-    (README, the blended estimator): shares in [0, 1], and the points with
+    (doc/estimators.md, the blended estimator): shares in [0, 1], and the points with
     a fit have its directions."""
     csv = diagnostics(surface_curvature, torus, "-estimator", "blended")
     share = csv["fittedShare"]

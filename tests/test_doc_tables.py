@@ -11,6 +11,8 @@ source that drifts from the code it documents.
   (curvatureConstraint::keywords and the cotangent estimator's).
 - curvatureQuantity's table lists exactly the quantities of its code.
 - curvatureFlags' table lists exactly the flags of its code.
+- the README's table of entries and options lists, in its column of each
+  utility, exactly the options of that utility's -help.
 """
 
 import os
@@ -122,25 +124,42 @@ def readme():
         return f.read()
 
 
-def test_readme_lists_the_options_of_surfaceCurvature(env):
-    """The README's option table of surfaceCurvature has a row for every
-    option the utility takes, and no other."""
+def options_table():
+    """The README's one table of entries and options (section "## Entries
+    and options"): a list of rows, each {column heading: cell}.  Its
+    columns surfaceCurvature and patchCurvature hold the options of each
+    utility, as `-name` (or "-" where it takes none)."""
     text = readme()
-    section = text[text.index("## surfaceCurvature: any surface file"):]
+    section = text[text.index("## Entries and options"):]
     section = section[:section.index("\n## ")]
-    documented = set(re.findall(r"^\| `-(\w+)", section, re.M))
-    documented |= set(re.findall(r"^\| `-\w+`, `-(\w+)`", section, re.M))
+    lines = [line for line in section.splitlines() if line.startswith("|")]
+    split = [[c.strip() for c in line.strip().strip("|").split("|")]
+             for line in lines]
+    heading, rows = split[0], split[2:]
+    assert {"surfaceCurvature", "patchCurvature"} <= set(heading), heading
+    assert all(len(row) == len(heading) for row in rows), rows
+    return [dict(zip(heading, row)) for row in rows]
+
+
+def documented_options(utility):
+    """The options the README's table gives for one utility."""
+    documented = set()
+    for row in options_table():
+        documented |= set(re.findall(r"`-([\w-]+)", row[utility]))
+    return documented
+
+
+def test_readme_lists_the_options_of_surfaceCurvature(env):
+    """The README's table of entries and options has, in its column
+    surfaceCurvature, every option the utility takes, and no other."""
+    documented = documented_options("surfaceCurvature")
     options = utility_options("surfaceCurvature", env)
     assert documented == options, documented ^ options
 
 
 def test_readme_lists_the_options_of_patchCurvature(env):
-    """The README's option list of the patchCurvature utility is its
-    options, and no other."""
-    text = readme()
-    section = text[text.index("## patchCurvature: the utility, after a run"):]
-    section = section[:section.index("\n## ")]
-    listed = section[section.index("options `"):section.index("and OpenFOAM's")]
-    documented = set(re.findall(r"-(\w+)", listed))
+    """The README's table of entries and options has, in its column
+    patchCurvature, every option the utility takes, and no other."""
+    documented = documented_options("patchCurvature")
     options = utility_options("patchCurvature", env)
     assert documented == options, documented ^ options

@@ -2,8 +2,8 @@
 """The short form of the performance benchmark (tests/benchmarks/performance):
 one small structured torus, every method once, no timing asserted.
 
-Speed is never asserted here (README: speed is measured in benchmarks):
-these tests check that the benchmark runs, that its rows are what
+Speed is never asserted here (doc/performance.md: speed is measured in
+benchmarks): these tests check that the benchmark runs, that its rows are what
 results.json promises, that its checks of the fast paths pass, and that the
 limit probe computes what the cotangent estimator computes.
 """

@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""The README's accuracy table is what tests/accuracy_table.py prints."""
+"""The accuracy table of doc/accuracy.md is what tests/accuracy_table.py
+prints."""
 
 import pathlib
 import subprocess
@@ -9,14 +10,15 @@ TESTS = pathlib.Path(__file__).resolve().parent
 
 
 def test_readme_accuracy_table_matches_the_command():
-    """Every row printed by the command stands in README.md as printed
-    (exact text: the computation is deterministic)."""
+    """Every row printed by the command stands in doc/accuracy.md as
+    printed (exact text: the computation is deterministic)."""
     printed = subprocess.run(
         [sys.executable, str(TESTS / "accuracy_table.py")],
         capture_output=True, text=True, check=True, timeout=300,
     ).stdout
-    readme = (TESTS.parent / "README.md").read_text()
+    readme = (TESTS.parent / "doc" / "accuracy.md").read_text()
     rows = [line for line in printed.splitlines() if line.startswith("|")]
     assert len(rows) > 10
     missing = [row for row in rows if row not in readme]
-    assert not missing, "README rows out of date:\n" + "\n".join(missing)
+    assert not missing, ("doc/accuracy.md rows out of date:\n"
+                         + "\n".join(missing))

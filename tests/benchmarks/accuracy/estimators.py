@@ -2,7 +2,7 @@
 """The estimators of the accuracy benchmark, each run on the same files.
 
 Every estimator returns `Result`s with the curvature in the project's sign
-convention (README "Sign.": H > 0 where the surface bends away from the
+convention (doc/theory.md, "Sign": H > 0 where the surface bends away from the
 side its normals point to; the files' normals are on the fluid's side):
 
 - libcurvature: surfaceCurvature (patchCurvature on sections) with each

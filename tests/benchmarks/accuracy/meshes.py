@@ -6,7 +6,7 @@ Each family makes, for a level 0 (coarsest) to 3, either a surface
 that every estimator reads the same file) or an OpenFOAM case whose wall is
 a 2D or wedge section (only libcurvature, through patchCurvature, and
 faMesh apply there).  The exact curvature of every family follows the
-project's sign convention (README "Sign."): H > 0 where the surface bends
+project's sign convention (doc/theory.md, "Sign"): H > 0 where the surface bends
 away from the side its normals point to (a sphere with outward normals has
 H = +1/R, the inside of a pipe H = -1/(2R)).
 

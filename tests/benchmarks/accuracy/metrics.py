@@ -12,8 +12,8 @@ The observed order is the least-squares slope of log(RMSE) against
 log(h), h the mean edge length, over the levels run (none where the errors
 are round-off).
 
-The constraint value is the thesis's aggregate (aggregate faces; README
-"What is computed"): the face value is the mean of the face's points' total
+The constraint value is the thesis's aggregate (aggregate faces;
+doc/theory.md): the face value is the mean of the face's points' total
 curvature (section 6.2), normalised by the face's share of the area (eq.
 6.1), and f_p = (sum |v_f|^p)^(1/p) with p = 3 (eqs. 5.14, 6.2), every
 point and face included.  The exact value is the same aggregate of the

@@ -11,7 +11,7 @@ etc/bashrc) and of this tree's build one after the other, ROUNDS times,
 and prints each round's ratio this/base, their median, the medians of the
 times and the peak RSS of each.  A ratio of two runs a few seconds apart
 is what holds on this machine, whose speed drifts up to 2 times within
-minutes (README, Speed).
+minutes (doc/performance.md).
 """
 
 import argparse
