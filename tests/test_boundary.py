@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""One-sided estimates at the boundary points of open surfaces (issue 7,
-part 5): a boundary point takes the mean H and K of the interior points of
+"""One-sided estimates at the boundary points of open surfaces: a
+boundary point takes the mean H and K of the interior points of
 its faces (src/curvature/kernels/boundaryEstimate), which converges at first order
 in the edge length; the points enter the constraint by default and
 -excludeBoundary keeps them out.

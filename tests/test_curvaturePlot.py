@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""bin/curvaturePlot (issue 15, item 7): pictures of a run's constraint
+"""bin/curvaturePlot: pictures of a run's constraint
 and flag counts per time, and of the wall coloured by total curvature.
 
 The run is tutorials/movingSphere in a short form (n = 4, the wall's
@@ -271,7 +271,7 @@ def test_wall_from_vtp_and_fields(moving_run, tmp_path, env):
 def test_wall_from_surfaceCurvature(tmp_path, env):
     """surfaceCurvature's -vtk and -csv of a torus: the .vtp's point values
     plotted are the csv's, exactly: both hold 17 significant digits (the
-    .vtp had the stream's default 6 and Float32 before; issue 15, item 5),
+    .vtp had the stream's default 6 and Float32 before),
     and the csv plot shows every point."""
     obj = tmp_path / "torus.obj"
     surfaces.torus_quads(16, 8).write_obj(str(obj))

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Walls that end on cyclicAMI seams (issue 15, item 4).
+"""Walls that end on cyclicAMI seams.
 
 The case is the stock pipeCyclic (simpleFoam): a 90 degree sector of a
 pipe of radius 0.5 and length 10 whose sides side1 and side2 are a

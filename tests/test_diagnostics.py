@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Per-point diagnostics and principal directions (issue 12, "Also"):
+"""Per-point diagnostics and principal directions:
 the quantities pointFittedShare, pointFitDegree, pointFitRings,
 pointFitResidual, pointFitCondition, pointDirection1 and pointDirection2.
 

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""The mesh-quality diagnostics of issue 12 ("Also"): the point flags
+"""The mesh-quality diagnostics: the point flags
 obtuse and stretched (faceShape::countAtPoints) and the quantity
 pointValence.
 

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Features from the geometry's .eMesh (issue 15, item 3): the kernel
+"""Features from the geometry's .eMesh: the kernel
 featureEdgeDistance (src/curvature/surface/featureEdgeDistance), which
 flags the points within a tolerance of the edges surfaceFeatureExtract
 writes, against the mesh's own criterion (normals more than 30 degrees

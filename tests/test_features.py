@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Sharp edges inside a wall (issue 7, part 6): points where the wall
+"""Sharp edges inside a wall: points where the wall
 creases by more than featureAngle (default 30 degrees, as snappyHexMesh's)
 are flagged 'feature', and excludeFeatures keeps them out of the
 constraint value (the thesis's section 6.2 recommends such a filter: at a
@@ -9,7 +9,7 @@ Cases: tutorials/bumpChannel's floor and bump, which meet at x = 1 and
 x = 2 at a crease of asin(0.5/R) = 33.4 degrees (R = 0.908); the stock
 pitzDaily, whose step has two right-angled corners.
 
-Features from the geometry (issue 15, item 3): the stock motorBike
+Features from the geometry: the stock motorBike
 snapped at surface level (3 4) (foamcase.snapped_motorbike), whose wall
 (2459 points) is coarser than its geometry (20867 .eMesh edges): the
 mesh's 30-degree test flags most of it, the entry features

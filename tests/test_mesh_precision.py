@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Right with 6 digits and in every decomposition (issue 27, items 5, 6).
+"""Right with 6 digits and in every decomposition.
 
 The stock pipeCyclic writes its points with 6 significant digits: every
 coordinate is perturbed by up to 5e-7 relative.  The wall (a 90 degree

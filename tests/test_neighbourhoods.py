@@ -264,7 +264,7 @@ def test_serial_equals_parallel(serial_case, env, method, n, request):
     copy) the serial rings; the cuts go through the rings (halo
     entries).
 
-    Known limitation (issue 12, item 3, T-junctions): the polygon wall has
+    Known limitation (T-junctions): the polygon wall has
     collinear hanging nodes, which the rings skip (they are built on the
     conforming faces); the cuts of simple (3 1 1) and hierarchical (1 3 1)
     run through the faces of one of them, which is then left a regular
@@ -276,7 +276,7 @@ def test_serial_equals_parallel(serial_case, env, method, n, request):
                                 ("hierarchical", (1, 3, 1)))):
         request.applymarker(pytest.mark.xfail(
             strict=True, reason="T-junction on the processor boundary: a "
-            "regular point in parallel, skipped in serial (issue 12)"))
+            "regular point in parallel, skipped in serial"))
     case, serial = serial_case
     decompose_with(case, env, method, n)
     _, parallel = run_rings(case, env, patch="originalPatch",

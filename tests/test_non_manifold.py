@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Sheets that touch at one point (issue 15, item 1).
+"""Sheets that touch at one point.
 
 A point whose faces form more than one fan (its one-ring is two disks,
 not one) has no curvature of one surface: it is flagged nonManifold

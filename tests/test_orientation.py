@@ -1,6 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Faces whose orientation disagrees with their neighbours' (issue 15,
-item 6): the flag misoriented and surfaceCurvature -orient.
+"""Faces whose orientation disagrees with their neighbours': the flag misoriented and surfaceCurvature -orient.
 
 The flipped-triangle file is the unit icosphere of level 2 (320
 triangles, outward normals) with one triangle written in the reverse

@@ -201,7 +201,7 @@ def test_regular_expression_in_postProcess(channel, tmp_path, env):
      ["noSuchQuantity", "pointNormal", "normalisedTotalCurvature"]),
     # Without patches, fields names the patches (the positional form)
     # unless every word is a quantity: a word that is neither is said to be
-    # neither, with both lists (issue 15, item 6)
+    # neither, with both lists
     ("fields (foo);", ["foo in the fields entry", "neither a patch nor an"
                        " output quantity", "Valid patch names", "floor",
                        "Valid quantities", "pointNormal"]),

@@ -483,8 +483,8 @@ def test_2D_pitzDaily(tmp_path, env):
     are boundary points (with one-sided estimates: all 950 enter the
     constraint, which was 0; 942 with excludeBoundary); K = 0 everywhere,
     also at those 8 (it was 3.9e6); the straight part of the upper wall has
-    H = 0 to round-off.  k1 >= k2 holds at section points too (issue 15,
-    item 5): one of them is 0 and the other the section's 2 H, k1 on a
+    H = 0 to round-off.  k1 >= k2 holds at section points too:
+    one of them is 0 and the other the section's 2 H, k1 on a
     convex and k2 on a concave section (exactly, but at the 8 boundary
     points, whose one-sided H is round-off on the straight walls): at the
     step's concave corner (0, -0.0254) k1 = 0 and k2 = -1604.6 (to 0.1,

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Polygons of CFD walls: hanging nodes, non-convex faces (issue 7, part 1).
+"""Polygons of CFD walls: hanging nodes, non-convex faces.
 
 - a flat wall of a 2:1 refined quad grid (pentagons and hexagons with
   hanging nodes, collinear and off-line, dented faces), tilted in space;

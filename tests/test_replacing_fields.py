@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""The patchCurvature utility after a run (issue 15, item 2): -result, and
+"""The patchCurvature utility after a run: -result, and
 one warning before it replaces fields another configuration wrote.
 
 The case is the stock pitzDaily (simpleFoam, 3 iterations, written at 3)

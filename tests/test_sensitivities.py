@@ -233,7 +233,7 @@ def test_sensitivity_fields_need_the_entry(tmp_path, surface_curvature):
 
 
 # ----------------------------------------------------------------------------
-# Walls ending on symmetry, empty and wedge patches (issue 7's patch edges)
+# Walls ending on symmetry, empty and wedge patches (patch edges)
 # ----------------------------------------------------------------------------
 
 def write_points(case, time, points):

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Quiet set-up (issue 15, item 8): bin/setup, bin/test and bin/tutorial
+"""Quiet set-up: bin/setup, bin/test and bin/tutorial
 print one line per step and keep what apt, dpkg, pip and wmake print in a
 log, whose end they show when a step fails.
 

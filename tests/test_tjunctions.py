@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""T-junctions (issue 12, item 3): a collinear hanging node is not a vertex
+"""T-junctions: a collinear hanging node is not a vertex
 of the wall's shape.  Its faces are treated as the conforming faces they
 refine (surface/hangingNodes) and its values are interpolated along its
 chord (kernels/hangingNodeInterpolation), so a mesh with T-junctions gives

@@ -13,7 +13,7 @@ Application
     Benchmark-functionObject
 
 Description
-    The function object of the performance benchmark (issue 14) inside an
+    The function object of the performance benchmark inside an
     OpenFOAM run, serial or decomposed (-parallel): the patchCurvature
     function object (scheme SGAC, the cotangent rows' estimator, or the
     one of -estimator; its defaults otherwise: the .dat row and the fields
@@ -43,7 +43,7 @@ Description
     \endverbatim
     mesh_edges_built says whether whole-mesh edge addressing (the mesh's
     edges or pointEdges) exists after both phases: a patch computation
-    must not build it (issue 14).
+    must not build it.
     Run by tests/benchmarks/performance/run.py on cases it extrudes from
     the benchmark's surfaces.  Not a test: it asserts nothing.
 

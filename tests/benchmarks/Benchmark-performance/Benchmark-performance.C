@@ -13,7 +13,7 @@ Application
     Benchmark-performance
 
 Description
-    The kernels of the performance benchmark (issue 14) from arrays in
+    The kernels of the performance benchmark from arrays in
     memory: one method on one surface per process, so that the process's
     peak memory is the method's.  The surface is a structured torus (R = 2,
     r = 1, outward normals) made here from (nu, nv), so that no file of

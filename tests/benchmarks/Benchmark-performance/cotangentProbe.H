@@ -13,7 +13,7 @@ Class
     Foam::cotangentProbe
 
 Description
-    The limit probe of the performance benchmark (issue 14): one fused pass
+    The limit probe of the performance benchmark: one fused pass
     that reads the one-ring of every point once and writes its H, K and
     total curvature k1^2 + k2^2, atan2 included.  It computes what the
     cotangent estimator computes with the barycentric scheme on a closed

@@ -15,7 +15,7 @@
 Every estimator (estimators.py) runs on the same meshes (meshes.py, four
 resolutions each) in the same run.  Writes to --out (default results/ next
 to this script, results/partial/ for a subset): table.md (also printed:
-the table, who wins per mesh, the ratios of the targets of issue 12),
+the table, who wins per mesh, the ratios of the benchmark's targets),
 results.json (every number, every level and every jet-fitting
 configuration), convergence_H.png and convergence_total.png.  The errors,
 order and constraint value are those of metrics.py.
@@ -437,7 +437,7 @@ def matrix(data, quantity):
     return "\n".join(lines) + "\n"
 
 
-#: The estimator the targets of issue 12 judge
+#: The estimator the benchmark's targets judge
 DEFAULT = "libcurvature default"
 CGAL_BEST = "CGAL jet fitting, best"
 #: The columns of the default's summary: the thesis's scheme, the
@@ -479,7 +479,7 @@ def behind(data):
     above the coarsest at which it is ahead in any measure.  The jet
     fitting takes part with its best configuration per level; errors below
     round-off (metrics.ROUNDOFF) are equal; the coarsest level counts only
-    where it is the one level run (the targets of issue 12 start above
+    where it is the one level run (the benchmark's targets start above
     it)."""
     index = {(r["family"], r["estimator"], r["level"]): r
              for r in data["records"] if r["row"] == "interior"}
@@ -523,7 +523,7 @@ def behind(data):
 
 
 def targets(data):
-    """The ratios the targets of issue 12 name, per level (markdown): the
+    """The ratios the benchmark's targets name, per level (markdown): the
     default's RMSE and max of total curvature over CGAL's best
     configuration's on the unstructured meshes (target <= 0.8 above the
     coarsest), its H error over CGAL's best on the snapped sphere (<= 0.8)
@@ -724,7 +724,7 @@ def main(argv=None):
              + winners(data)
              + "\nThe default against the thesis's scheme and CGAL's best "
              "(RMSE of κ, finest level):\n\n" + summary(data)
-             + "\nThe targets of issue 12 (`"
+             + "\nThe benchmark's targets (`"
              + DEFAULT + "`; ratios in this run):\n\n" + targets(data)
              + "\nPeers ahead of the default (above the coarsest level):"
              "\n\n" + behind(data))

@@ -2,7 +2,7 @@
 """Where the benchmark's methods spend their time and memory (run it as
 tests/benchmarks/performance/profile, which sources etc/bashrc, builds and
 installs perf and valgrind where they are missing).  What bounds each of
-issue 14's missed targets, measured:
+the benchmark's missed targets, measured:
 
 - time, for each method of Benchmark-performance asked for (default
   cotangent-value and cotangent-gradient, SGAC) on a structured torus:

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""The performance benchmark of issue 14 (run it as
+"""The performance benchmark (run it as
 tests/benchmarks/performance/run, which sources etc/bashrc and builds).
 
 On tori of 10^4 to 10^7 faces (structured triangles and quadrilaterals made
@@ -733,7 +733,7 @@ def median_over_rounds(rows):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(
-        description="The performance benchmark of issue 14")
+        description="The performance benchmark")
     parser.add_argument("--sizes", nargs="+", type=parse_size,
                         default=list(DEFAULT_SIZES),
                         help="faces of the tori (default 1e4 1e5 1e6 1e7)")
