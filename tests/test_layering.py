@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""The layers of src/curvature point one way.
+"""The layers of src/curvature point one way, and the kernels include only
+core, surface and each other (an allow-list with the known exceptions).
 
 Bottom to top: the shared vocabulary (core: flags, nodal curvature, dual
 numbers), the mesh-free surface, the patch and parallel layer, the kernels,
@@ -103,3 +104,48 @@ def test_no_header_shadows_openfoam():
     assert len(foam_headers) > 1000
     clashes = sorted(n for n in header_layers() if n in foam_headers)
     assert not clashes, clashes
+
+
+#: What each layer may include beyond the order above (an allow-list, not
+#: only an order): the kernels are functions of arrays, as libigl's are,
+#: and include only the vocabulary, the surface and each other
+ALLOWED = {
+    "src/curvature/kernels": {"src/curvature/core", "src/curvature/surface",
+                              "src/curvature/kernels"},
+}
+
+#: The kernels that still do their own collectives, and the patch-layer
+#: header each includes for it.  The list may only shrink: a kernel that
+#: returns its local partial sums for the caller to complete leaves it
+#: (and then must leave this list too, or the test fails as stale)
+KNOWN_EXCEPTIONS = {
+    ("src/curvature/kernels/boundaryEstimate/boundaryEstimate.H",
+     "pointSynchroniser.H"),
+    ("src/curvature/kernels/faceInterpolation/faceInterpolation.H",
+     "pointSynchroniser.H"),
+    ("src/curvature/kernels/featureEdges/featureEdges.H",
+     "pointSynchroniser.H"),
+    ("src/curvature/kernels/sectionCurvature/sectionCurvature.H",
+     "edgeCompletion.H"),
+}
+
+
+def test_layers_include_only_what_they_may():
+    layers = header_layers()
+    found = set()
+    for path, rank in project_files():
+        allowed = ALLOWED.get(LAYERS[rank])
+        if allowed is None:
+            continue
+        with open(os.path.join(REPO, path)) as f:
+            for line in f:
+                m = INCLUDE.match(line)
+                if not m or m.group(1) not in layers:
+                    continue
+                target_rank, _ = layers[m.group(1)]
+                if LAYERS[target_rank] not in allowed:
+                    found.add((path, m.group(1)))
+    new = sorted(found - KNOWN_EXCEPTIONS)
+    stale = sorted(KNOWN_EXCEPTIONS - found)
+    assert not new, f"includes outside the layer's allow-list: {new}"
+    assert not stale, f"no longer included (remove from the list): {stale}"
