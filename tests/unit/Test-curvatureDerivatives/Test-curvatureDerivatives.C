@@ -484,7 +484,6 @@ int main(int argc, char *argv[])
             point(2, 0, 0.3), point(2.2, 0.6, 0), point(1.8, 1.1, 0.1)
         });
         const boolList usable(points.size(), true);
-        const pointSynchroniser serial(points.size());
         const scalarList total({1.0, 2.0, 0.5, 3.0, 1.5, 0.7, 2.2});
         const scalar p = 3;
 
@@ -545,11 +544,13 @@ int main(int argc, char *argv[])
         const scalar value =
             pNormValue(largest, pNormSum(normalised, all, p, largest), p);
         scalarField dFaceValues, dAreas;
-        areaNormaliseAdjoint
+        // Serial: this processor's part through the total is all of it
+        const scalar throughTotal = areaNormaliseAdjoint
         (
             pNormGradient(normalised, all, p, value)(),
-            faceValues, areas, sum(areas), serial, dFaceValues, dAreas
+            faceValues, areas, sum(areas), dFaceValues, dAreas
         );
+        dAreas += throughTotal;
         scalarField dTotal(total.size(), Zero);
         pointToFaceAdjoint(faces, dFaceValues, usable, dTotal);
         vectorField dx(points.size(), Zero);

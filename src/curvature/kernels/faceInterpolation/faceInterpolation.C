@@ -169,13 +169,12 @@ void Foam::curvatureKernels::pointToFaceAdjoint
 }
 
 
-void Foam::curvatureKernels::areaNormaliseAdjoint
+Foam::scalar Foam::curvatureKernels::areaNormaliseAdjoint
 (
     const scalarUList& dCdNormalised,
     const scalarUList& faceValues,
     const scalarUList& faceAreas,
     const scalar totalArea,
-    const pointSynchroniser& synchroniser,
     scalarField& dCdFaceValues,
     scalarField& dCdFaceAreas
 )
@@ -186,7 +185,7 @@ void Foam::curvatureKernels::areaNormaliseAdjoint
     dCdFaceAreas = Zero;
     if (!(totalArea > 0))
     {
-        return;
+        return 0;
     }
 
     // d/dS_g of kappa_f S_f/sum(S): kappa_f/sum(S) for g = f, and
@@ -200,9 +199,7 @@ void Foam::curvatureKernels::areaNormaliseAdjoint
             dCdNormalised[facei]*faceValues[facei]*faceAreas[facei]
            /sqr(totalArea);
     }
-    scalarList total(1, throughTotal);
-    synchroniser.sumReduce(total);
-    dCdFaceAreas += total[0];
+    return throughTotal;
 }
 
 

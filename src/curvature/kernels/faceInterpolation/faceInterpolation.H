@@ -33,7 +33,6 @@ SourceFiles
 #include "FixedList.H"
 #include "scalarField.H"
 #include "boolList.H"
-#include "pointSynchroniser.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -107,15 +106,16 @@ void pointToFaceAdjoint
 );
 
 //- The adjoint of eq. 6.1: dC/d(face value) and dC/dS_f from dC/d(the
-//  normalised values); S_f enters both directly and through the total
-//  over all faces of all processors (collective)
-void areaNormaliseAdjoint
+//  normalised values).  S_f enters directly and through the total over
+//  all faces of all processors: the return value is this processor's
+//  part of that second term, which the caller sums over processors and
+//  adds to every dC/dS_f (a kernel does no collective)
+scalar areaNormaliseAdjoint
 (
     const scalarUList& dCdNormalised,
     const scalarUList& faceValues,
     const scalarUList& faceAreas,
     const scalar totalArea,
-    const pointSynchroniser& synchroniser,
     scalarField& dCdFaceValues,
     scalarField& dCdFaceAreas
 );

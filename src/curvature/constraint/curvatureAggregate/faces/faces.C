@@ -116,16 +116,22 @@ void Foam::curvatureAggregates::faces::gradient
             value
         )
     );
-    areaNormaliseAdjoint
+    // Every face area enters the total area of all processors
+    scalarList throughTotal
     (
-        dCdNormalised,
-        faces.values,
-        faces.areas,
-        faces.totalArea,
-        synchroniser,
-        result.faceValues,
-        result.faceAreas
+        1,
+        areaNormaliseAdjoint
+        (
+            dCdNormalised,
+            faces.values,
+            faces.areas,
+            faces.totalArea,
+            result.faceValues,
+            result.faceAreas
+        )
     );
+    synchroniser.sumReduce(throughTotal);
+    result.faceAreas += throughTotal[0];
 }
 
 // ************************************************************************* //
