@@ -965,7 +965,6 @@ int main(int argc, char *argv[])
         labelList flags(12, label(curvatureFlags::boundary));
         flags[5] = 0;
         flags[6] = 0;
-        const pointSynchroniser serial(12);
         scalarList x(24);
         forAll(x, i)
         {
@@ -1019,7 +1018,14 @@ int main(int argc, char *argv[])
             }
         }
         scalarField dH(a), dK(b);
-        estimate.adjoint(faces, flags, serial, dH, dK);
+        // Serial: the targets' derivatives are complete as they are
+        for (const auto pass :
+            {boundaryEstimate::fromBoundary, boundaryEstimate::fromInterior})
+        {
+            fieldBundle targets;
+            estimate.adjointTargets(pass, dH, dK, targets);
+            estimate.adjointFinish(pass, faces, flags, dH, dK);
+        }
         scalarList analytic(24);
         forAll(dH, i)
         {

@@ -604,11 +604,20 @@ void Foam::curvatureConstraint::computeGradient
     // is left at the estimator's values
     if (surface.hasBoundary())
     {
-        boundary_.adjoint
+        // The passes in reverse, each target's derivatives completed over
+        // its copies (one exchange per pass)
+        const faceList& faces = surface.topology().conformingFaces();
+        for
         (
-            surface.topology().conformingFaces(), flags, synchroniser,
-            dCdH, dCdK
-        );
+            const boundaryEstimate::pass p
+          : {boundaryEstimate::fromBoundary, boundaryEstimate::fromInterior}
+        )
+        {
+            fieldBundle targets;
+            boundary_.adjointTargets(p, dCdH, dCdK, targets);
+            synchroniser.sumCopies(targets);
+            boundary_.adjointFinish(p, faces, flags, dCdH, dCdK);
+        }
     }
 
     estimator_->gradient

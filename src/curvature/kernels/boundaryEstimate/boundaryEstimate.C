@@ -136,60 +136,70 @@ void Foam::boundaryEstimate::clear()
 }
 
 
-void Foam::boundaryEstimate::adjoint
+void Foam::boundaryEstimate::adjointTargets
 (
+    const pass p,
+    scalarField& dCdH,
+    scalarField& dCdK,
+    fieldBundle& targets
+) const
+{
+    const scalarField& count = count_[p];
+    const label nPoints = dCdH.size();
+    dCdHTarget_.setSize(nPoints);
+    dCdKTarget_.setSize(nPoints);
+    dCdHTarget_ = Zero;
+    dCdKTarget_ = Zero;
+    forAll(count, pointi)
+    {
+        if (count[pointi] > 0)
+        {
+            dCdHTarget_[pointi] = dCdH[pointi];
+            dCdKTarget_[pointi] = dCdK[pointi];
+            dCdH[pointi] = 0;
+            dCdK[pointi] = 0;
+        }
+    }
+    targets.add(dCdHTarget_).add(dCdKTarget_);
+}
+
+
+void Foam::boundaryEstimate::adjointFinish
+(
+    const pass p,
     const UList<face>& faces,
     const labelUList& flags,
-    const pointSynchroniser& synchroniser,
     scalarField& dCdH,
     scalarField& dCdK
 ) const
 {
-    // The passes in reverse: a target's dC/dH, dC/dK (complete) go to the
-    // points it took its values from
-    const label nPoints = flags.size();
-    for (const pass p : {fromBoundary, fromInterior})
+    // A target's dC/dH, dC/dK (complete) go to the points it took its
+    // values from
+    const scalarField& count = count_[p];
+    const bool anyTarget =
+        std::find_if
+        (
+            count.begin(), count.end(), [](scalar c) { return c > 0; }
+        ) != count.end();
+    for (const face& f : (anyTarget ? faces : UList<face>()))
     {
-        const scalarField& count = count_[p];
-        scalarField dCdHTarget(nPoints, Zero);
-        scalarField dCdKTarget(nPoints, Zero);
-        forAll(count, pointi)
+        for (const label b : f)
         {
-            if (count[pointi] > 0)
+            if (!isTarget(p, flags[b], b) || !(count[b] > 0))
             {
-                dCdHTarget[pointi] = dCdH[pointi];
-                dCdKTarget[pointi] = dCdK[pointi];
-                dCdH[pointi] = 0;
-                dCdK[pointi] = 0;
+                continue;
             }
-        }
-        fieldBundle targets;
-        synchroniser.sumCopies(targets.add(dCdHTarget).add(dCdKTarget));
-
-        const bool anyTarget =
-            std::find_if
-            (
-                count.begin(), count.end(), [](scalar c) { return c > 0; }
-            ) != count.end();
-        for (const face& f : (anyTarget ? faces : UList<face>()))
-        {
-            for (const label b : f)
+            for (const label i : f)
             {
-                if (!isTarget(p, flags[b], b) || !(count[b] > 0))
+                if (isSource(p, flags[i], i))
                 {
-                    continue;
-                }
-                for (const label i : f)
-                {
-                    if (isSource(p, flags[i], i))
-                    {
-                        dCdH[i] += dCdHTarget[b]/count[b];
-                        dCdK[i] += dCdKTarget[b]/count[b];
-                    }
+                    dCdH[i] += dCdHTarget_[b]/count[b];
+                    dCdK[i] += dCdKTarget_[b]/count[b];
                 }
             }
         }
     }
 }
+
 
 // ************************************************************************* //

@@ -43,7 +43,10 @@ Description
     estimator's values it reads are not changed.  Each pass is
     accumulate() (this processor's sums, added to a bundle that the caller
     completes over processors, with any other fields that travel in the
-    same exchange) then finish().
+    same exchange) then finish(); its adjoint, in the reverse order of the
+    passes, is adjointTargets() (the targets' dC/dH and dC/dK, this
+    processor's part, into a bundle the caller completes) then
+    adjointFinish().  The kernel does no collective.
 
 SourceFiles
     boundaryEstimate.C
@@ -56,7 +59,7 @@ SourceFiles
 #include "faceList.H"
 #include "scalarField.H"
 #include "FixedList.H"
-#include "pointSynchroniser.H"
+#include "fieldBundle.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -93,6 +96,10 @@ private:
         //- The estimate at the targets of either pass
         scalarField H_;
         scalarField K_;
+
+        //- The targets' dC/dH and dC/dK of the pass being reversed
+        mutable scalarField dCdHTarget_;
+        mutable scalarField dCdKTarget_;
 
 
     // Private Member Functions
@@ -144,15 +151,26 @@ public:
         const scalarField& H() const { return H_; }
         const scalarField& K() const { return K_; }
 
-        //- The adjoint of both passes: dC/dH and dC/dK of the targets
-        //  (each processor's part) handed to the points their estimate
-        //  took its values from, and zeroed at the targets (one exchange
-        //  per pass)
-        void adjoint
+        //- The adjoint of a pass, first step: dC/dH and dC/dK of its
+        //  targets (this processor's part) moved from dCdH, dCdK into
+        //  fields of the estimate, added to targets for the caller to
+        //  complete over copies
+        void adjointTargets
         (
+            const pass p,
+            scalarField& dCdH,
+            scalarField& dCdK,
+            fieldBundle& targets
+        ) const;
+
+        //- The adjoint of a pass, second step: the completed dC/dH and
+        //  dC/dK of its targets handed to the points their estimate took
+        //  its values from
+        void adjointFinish
+        (
+            const pass p,
             const UList<face>& faces,
             const labelUList& flags,
-            const pointSynchroniser& synchroniser,
             scalarField& dCdH,
             scalarField& dCdK
         ) const;

@@ -41,47 +41,12 @@ SourceFiles
 #include "pointField.H"
 #include "labelList.H"
 #include "boolList.H"
-#include "UPtrList.H"
+#include "fieldBundle.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
 {
-
-/*---------------------------------------------------------------------------*\
-                         Class fieldBundle Declaration
-\*---------------------------------------------------------------------------*/
-
-//- Per-point (or per-edge) fields that travel in one exchange: their
-//  values at the shared items are packed into one row per item
-class fieldBundle
-{
-public:
-
-    // Public Data
-
-        UPtrList<scalarField> scalars;
-        UPtrList<vectorField> vectors;
-
-
-    // Member Functions
-
-        fieldBundle& add(scalarField& values)
-        {
-            scalars.append(&values);
-            return *this;
-        }
-
-        fieldBundle& add(vectorField& values)
-        {
-            vectors.append(&values);
-            return *this;
-        }
-
-        //- Scalars per item
-        label nColumns() const { return scalars.size() + 3*vectors.size(); }
-};
-
 
 /*---------------------------------------------------------------------------*\
                       Class pointSynchroniser Declaration
