@@ -114,14 +114,13 @@ ALLOWED = {
                               "src/curvature/kernels"},
 }
 
-#: The kernels that still do their own collectives (faceInterpolation and
-#: boundaryEstimate return their local parts now: they left the list), and the patch-layer
+#: The kernels that still include the patch layer (faceInterpolation,
+#: boundaryEstimate and featureEdges return their local parts now: they
+#: left the list), and the patch-layer
 #: header each includes for it.  The list may only shrink: a kernel that
 #: returns its local partial sums for the caller to complete leaves it
 #: (and then must leave this list too, or the test fails as stale)
 KNOWN_EXCEPTIONS = {
-    ("src/curvature/kernels/featureEdges/featureEdges.H",
-     "pointSynchroniser.H"),
     ("src/curvature/kernels/sectionCurvature/sectionCurvature.H",
      "edgeCompletion.H"),
 }

@@ -230,12 +230,22 @@ void Foam::curvatureConstraint::findFeatures
         return;
     }
 
+    // Edges shared with another processor are judged on all their faces:
+    // their partial sums completed over the copies (one edge exchange)
+    const pointSynchroniser& synchroniser = surface.synchroniser();
+    const labelList& exchanged = synchroniser.exchangedEdges();
+    const scalar angle = degToRad(featureAngle_);
     boolList feature;
+    vectorField normalSums;
+    scalarField faceCounts;
     featureEdges
     (
-        topology, geometry_, surface.synchroniser(), degToRad(featureAngle_),
-        edgeStates_, feature
+        topology, geometry_, exchanged, angle, edgeStates_, feature,
+        normalSums, faceCounts
     );
+    fieldBundle edgeSums;
+    synchroniser.sumEdgeCopies(edgeSums.add(normalSums).add(faceCounts));
+    featureEdgesFinish(exchanged, angle, normalSums, faceCounts, feature);
     forAll(edges, edgei)
     {
         // Where the orientation flips the normals disagree by about 180

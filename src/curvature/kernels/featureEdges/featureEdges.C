@@ -9,20 +9,37 @@ License
 
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
 
+namespace Foam
+{
+namespace curvatureKernels
+{
+
+//- |n1 + n2|^2 = 2 + 2 cos(angle): below it, the edge is a crease
+static scalar creaseLimit(const scalar featureAngle)
+{
+    return 2 + 2*::cos(featureAngle);
+}
+
+} // End namespace curvatureKernels
+} // End namespace Foam
+
+
 void Foam::curvatureKernels::featureEdges
 (
     const surfaceTopology& topology,
     const surfaceGeometry& geometry,
-    const pointSynchroniser& synchroniser,
+    const labelUList& exchangedEdges,
     const scalar featureAngle,
     labelList& edgeState,
-    boolList& feature
+    boolList& feature,
+    vectorField& exchangedNormalSums,
+    scalarField& exchangedFaceCounts
 )
 {
     const CompactListList<label>& faceEdges = topology.faceEdges();
     const scalarField& areas = geometry.areas();
     const vectorField& areaVectors = geometry.areaVectors();
-    const labelList& exchanged = synchroniser.exchangedEdges();
+    const labelUList& exchanged = exchangedEdges;
     const label nEdges = topology.edges().size();
 
     // The state of each edge: the one face met so far (>= 0), none (-1),
@@ -37,13 +54,16 @@ void Foam::curvatureKernels::featureEdges
     {
         edgeState[exchanged[row]] = -2 - row;
     }
-    vectorField sums(exchanged.size(), Zero);
-    scalarField nFaces(exchanged.size(), Zero);
+    vectorField& sums = exchangedNormalSums;
+    scalarField& nFaces = exchangedFaceCounts;
+    sums.setSize(exchanged.size());
+    sums = Zero;
+    nFaces.setSize(exchanged.size());
+    nFaces = Zero;
     feature.setSize(nEdges);
     feature = false;
 
-    // |n1 + n2|^2 = 2 + 2 cos(angle)
-    const scalar limit = 2 + 2*::cos(featureAngle);
+    const scalar limit = creaseLimit(featureAngle);
     forAll(faceEdges, facei)
     {
         // Zero where not finite
@@ -81,13 +101,24 @@ void Foam::curvatureKernels::featureEdges
             }
         }
     }
+}
 
-    fieldBundle edgeSums;
-    synchroniser.sumEdgeCopies(edgeSums.add(sums).add(nFaces));
-    forAll(exchanged, row)
+
+void Foam::curvatureKernels::featureEdgesFinish
+(
+    const labelUList& exchangedEdges,
+    const scalar featureAngle,
+    const vectorField& exchangedNormalSums,
+    const scalarField& exchangedFaceCounts,
+    boolList& feature
+)
+{
+    const scalar limit = creaseLimit(featureAngle);
+    forAll(exchangedEdges, row)
     {
-        feature[exchanged[row]] =
-            nFaces[row] == 2 && magSqr(sums[row]) < limit;
+        feature[exchangedEdges[row]] =
+            exchangedFaceCounts[row] == 2
+         && magSqr(exchangedNormalSums[row]) < limit;
     }
 }
 

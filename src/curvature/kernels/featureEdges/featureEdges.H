@@ -35,7 +35,6 @@ SourceFiles
 
 #include "surfaceTopology.H"
 #include "surfaceGeometry.H"
-#include "pointSynchroniser.H"
 #include "boolList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -46,22 +45,35 @@ namespace curvatureKernels
 {
 
 //- True for the edges of two faces whose unit normals differ by more than
-//  featureAngle [rad], each edge judged on all its faces over processors
-//  (collective: one edge exchange).  An edge whose faces are all here
-//  (every edge but those of pointSynchroniser::exchangedEdges) is judged
-//  in the one pass over the faces: edgeState (a work list the caller
-//  keeps) holds the first face met on it, and the second decides.  Only
-//  the exchanged edges keep the sum of their faces' unit normals and
-//  their number, completed over the copies: 4 bytes an edge, where a sum
-//  and a count on every edge were 32.  A face of zero or non-finite area
-//  is on no edge.
+//  featureAngle [rad], each edge judged on all its faces over processors.
+//  An edge whose faces are all here (every edge but the exchangedEdges,
+//  pointSynchroniser::exchangedEdges) is judged in the one pass over the
+//  faces: edgeState (a work list the caller keeps) holds the first face
+//  met on it, and the second decides.  Only the exchanged edges keep the
+//  sum of their faces' unit normals and their number (this processor's
+//  part), which the caller completes over the copies (one edge exchange)
+//  before featureEdgesFinish judges them: 4 bytes an edge, where a sum and
+//  a count on every edge were 32.  A face of zero or non-finite area is
+//  on no edge.  No collective here.
 void featureEdges
 (
     const surfaceTopology& topology,
     const surfaceGeometry& geometry,
-    const pointSynchroniser& synchroniser,
+    const labelUList& exchangedEdges,
     const scalar featureAngle,
     labelList& edgeState,
+    boolList& feature,
+    vectorField& exchangedNormalSums,
+    scalarField& exchangedFaceCounts
+);
+
+//- The exchanged edges judged from their completed sums
+void featureEdgesFinish
+(
+    const labelUList& exchangedEdges,
+    const scalar featureAngle,
+    const vectorField& exchangedNormalSums,
+    const scalarField& exchangedFaceCounts,
     boolList& feature
 );
 
