@@ -12,6 +12,8 @@ License
 #include "calculatedFvPatchFields.H"
 #include "calculatedPointPatchFields.H"
 #include "syncTools.H"
+#include "globalMeshData.H"
+#include "Map.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -101,7 +103,7 @@ void Foam::registeredCurvatureFields::storePointValues
     const curvatureQuantity& q,
     const patchSurface& surface,
     const Field<Type>& pointValues,
-    const labelList& wallElsewhere
+    const coupledWallPoints& coupled
 ) const
 {
     typedef GeometricField<Type, pointPatchField, pointMesh> fieldType;
@@ -113,43 +115,71 @@ void Foam::registeredCurvatureFields::storePointValues
 
     UIndirectList<Type>(values, surface.meshPoints()) = pointValues;
 
-    if (wallElsewhere.size())
+    if (coupled.any)
     {
-        List<Type> shared(values.size(), Zero);
-        UIndirectList<Type>(shared, surface.meshPoints()) = pointValues;
+        // The wall copies' values over the processor boundaries only
+        List<Type> shared(coupled.meshPoints.size(), Zero);
+        forAll(shared, i)
+        {
+            if (coupled.wallPoint[i] >= 0)
+            {
+                shared[i] = pointValues[coupled.wallPoint[i]];
+            }
+        }
         syncTools::syncPointList
         (
-            mesh_, shared, largerMagnitudeEqOp(), pTraits<Type>::zero
+            mesh_, coupled.meshPoints, shared, largerMagnitudeEqOp(),
+            pTraits<Type>::zero
         );
-        forAll(wallElsewhere, pointi)
+        forAll(shared, i)
         {
-            if (wallElsewhere[pointi])
+            if (coupled.elsewhere[i])
             {
-                values[pointi] = shared[pointi];
+                values[coupled.meshPoints[i]] = shared[i];
             }
         }
     }
 }
 
 
-Foam::labelList Foam::registeredCurvatureFields::wallPointsElsewhere
+Foam::registeredCurvatureFields::coupledWallPoints
+Foam::registeredCurvatureFields::wallPointsElsewhere
 (
     const patchSurface& surface
 ) const
 {
+    coupledWallPoints coupled;
     if (!Pstream::parRun())
     {
-        return labelList();
+        return coupled;
     }
-    labelList onWall(mesh_.nPoints(), Zero);
-    UIndirectList<label>(onWall, surface.meshPoints()) = 1;
-    labelList elsewhere(onWall);
-    syncTools::syncPointList(mesh_, elsewhere, maxEqOp<label>(), label(0));
-    forAll(elsewhere, pointi)
+    coupled.meshPoints = mesh_.globalData().coupledPatch().meshPoints();
+    const labelList& wallMeshPoints = surface.meshPoints();
+    Map<label> wallIndex(2*wallMeshPoints.size());
+    forAll(wallMeshPoints, pointi)
     {
-        elsewhere[pointi] = elsewhere[pointi] && !onWall[pointi];
+        wallIndex.insert(wallMeshPoints[pointi], pointi);
     }
-    return elsewhere;
+    coupled.wallPoint.setSize(coupled.meshPoints.size());
+    labelList anywhere(coupled.meshPoints.size(), Zero);
+    forAll(coupled.meshPoints, i)
+    {
+        coupled.wallPoint[i] = wallIndex.lookup(coupled.meshPoints[i], -1);
+        anywhere[i] = coupled.wallPoint[i] >= 0;
+    }
+    syncTools::syncPointList
+    (
+        mesh_, coupled.meshPoints, anywhere, maxEqOp<label>(), label(0)
+    );
+    coupled.elsewhere.setSize(coupled.meshPoints.size());
+    label nElsewhere = 0;
+    forAll(anywhere, i)
+    {
+        coupled.elsewhere[i] = anywhere[i] && coupled.wallPoint[i] < 0;
+        nElsewhere += coupled.elsewhere[i];
+    }
+    coupled.any = returnReduce(nElsewhere > 0, orOp<bool>());
+    return coupled;
 }
 
 
@@ -195,21 +225,21 @@ void Foam::registeredCurvatureFields::store
     const curvatureConstraint& constraint
 ) const
 {
-    const labelList wallElsewhere(wallPointsElsewhere(surface));
+    const coupledWallPoints coupled(wallPointsElsewhere(surface));
     for (const curvatureQuantity& q : quantities_)
     {
         if (q.isVector())
         {
             const tmp<vectorField> values(q.vectorValues(constraint));
             q.onPoints()
-          ? storePointValues(q, surface, values(), wallElsewhere)
+          ? storePointValues(q, surface, values(), coupled)
           : storeFaceValues(q, surface, values());
         }
         else
         {
             const tmp<scalarField> values(q.scalarValues(constraint));
             q.onPoints()
-          ? storePointValues(q, surface, values(), wallElsewhere)
+          ? storePointValues(q, surface, values(), coupled)
           : storeFaceValues(q, surface, values());
         }
     }

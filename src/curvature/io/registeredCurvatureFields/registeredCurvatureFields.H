@@ -87,23 +87,39 @@ class registeredCurvatureFields
             const Field<Type>& faceValues
         ) const;
 
-        //- The point values on the wall points of this processor; in
-        //  parallel also on the points of this processor that are wall
-        //  points of another one only (a point on a processor boundary
-        //  whose wall faces are all across it), which reconstructPar would
-        //  otherwise read as zero where it takes this processor's copy
+        //- The mesh points on processor boundaries (the coupled patch's),
+        //  and of them those that are wall points of another processor
+        //  only: a point on a processor boundary whose wall faces are all
+        //  across it, which reconstructPar would otherwise read as zero
+        //  where it takes this processor's copy
+        struct coupledWallPoints
+        {
+            labelList meshPoints;
+            //- Its index in the wall's points (-1: not a wall point here)
+            labelList wallPoint;
+            labelList elsewhere;
+            //- Whether any processor has such a point
+            bool any = false;
+        };
+
+        //- The point values on the wall points of this processor, and
+        //  those of the wall copies on the points of coupled.elsewhere
+        //  (one exchange over the processor boundaries' points)
         template<class Type>
         void storePointValues
         (
             const curvatureQuantity& q,
             const patchSurface& surface,
             const Field<Type>& pointValues,
-            const labelList& wallElsewhere
+            const coupledWallPoints& coupled
         ) const;
 
-        //- In parallel, 1 at the mesh points that are wall points of
-        //  another processor but not of this one (empty in serial)
-        labelList wallPointsElsewhere(const patchSurface& surface) const;
+        //- The coupled points and which are wall points elsewhere (empty
+        //  in serial; one exchange and one reduction in parallel)
+        coupledWallPoints wallPointsElsewhere
+        (
+            const patchSurface& surface
+        ) const;
 
 
 public:
