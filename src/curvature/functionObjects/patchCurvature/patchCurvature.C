@@ -177,6 +177,7 @@ bool Foam::functionObjects::patchCurvature::execute()
         (
             new patchSurface(mesh_, patchIDs_, constraint_->polygons())
         );
+        fields_->surfaceChanged();
         Log << type() << ' ' << name() << ": "
             << returnReduce(surface_->faceLabels().size(), sumOp<label>())
             << " faces on " << patchIDs_.size() << " patches "

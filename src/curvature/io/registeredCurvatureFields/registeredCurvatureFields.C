@@ -225,7 +225,11 @@ void Foam::registeredCurvatureFields::store
     const curvatureConstraint& constraint
 ) const
 {
-    const coupledWallPoints coupled(wallPointsElsewhere(surface));
+    if (!coupled_)
+    {
+        coupled_.reset(new coupledWallPoints(wallPointsElsewhere(surface)));
+    }
+    const coupledWallPoints& coupled = coupled_();
     for (const curvatureQuantity& q : quantities_)
     {
         if (q.isVector())

@@ -55,6 +55,24 @@ namespace Foam
 
 class registeredCurvatureFields
 {
+    // Private Data Types
+
+        //- The mesh points on processor boundaries (the coupled patch's),
+        //  and of them those that are wall points of another processor
+        //  only: a point on a processor boundary whose wall faces are all
+        //  across it, which reconstructPar would otherwise read as zero
+        //  where it takes this processor's copy
+        struct coupledWallPoints
+        {
+            labelList meshPoints;
+            //- Its index in the wall's points (-1: not a wall point here)
+            labelList wallPoint;
+            labelList elsewhere;
+            //- Whether any processor has such a point
+            bool any = false;
+        };
+
+
     // Private Data
 
         const fvMesh& mesh_;
@@ -66,6 +84,10 @@ class registeredCurvatureFields
         string note_;
 
         curvatureQuantity::selection quantities_;
+
+        //- The coupled points of the surface the fields were last stored
+        //  from (parallel runs), until surfaceChanged()
+        mutable autoPtr<coupledWallPoints> coupled_;
 
 
     // Private Member Functions
@@ -87,20 +109,6 @@ class registeredCurvatureFields
             const Field<Type>& faceValues
         ) const;
 
-        //- The mesh points on processor boundaries (the coupled patch's),
-        //  and of them those that are wall points of another processor
-        //  only: a point on a processor boundary whose wall faces are all
-        //  across it, which reconstructPar would otherwise read as zero
-        //  where it takes this processor's copy
-        struct coupledWallPoints
-        {
-            labelList meshPoints;
-            //- Its index in the wall's points (-1: not a wall point here)
-            labelList wallPoint;
-            labelList elsewhere;
-            //- Whether any processor has such a point
-            bool any = false;
-        };
 
         //- The point values on the wall points of this processor, and
         //  those of the wall copies on the points of coupled.elsewhere
@@ -153,6 +161,13 @@ public:
             const patchSurface& surface,
             const curvatureConstraint& constraint
         ) const;
+
+        //- The surface was built anew (a new selection, a topology
+        //  change): its processor-boundary points are found again
+        void surfaceChanged() const
+        {
+            coupled_.clear();
+        }
 
         const curvatureQuantity::selection& quantities() const
         {
