@@ -171,7 +171,7 @@ CASE_MODULES = {
 #: differences at several points and directions, or a refinement study);
 #: the kernels' derivatives are checked one by one in the unit tier
 #: (Test-curvatureDerivatives), and one finite-difference test per
-#: estimator stays in the surface tier
+#: estimator stays in the surface tier (FIRST_CASE_ONLY)
 SWEEP_TESTS = {
     "test_sensitivities::test_gradient_matches_finite_differences",
     "test_sensitivities::test_gradient_of_point_mean",
@@ -187,6 +187,15 @@ SWEEP_TESTS = {
     "test_boundary::test_boundary_estimate_converges",
     "test_polygons::test_snapped_sphere_polygons",
     "test_blended::test_rows_next_to_a_snapped_rim",
+}
+
+
+#: Finite-difference tests of which the first parametrization stays in
+#: the surface tier (one per estimator) and the others go to sweep
+FIRST_CASE_ONLY = {
+    "test_blended::test_gradient_matches_finite_differences",
+    "test_fitted::test_gradient_matches_finite_differences",
+    "test_second_estimator::test_gradient_matches_finite_differences",
 }
 
 
@@ -212,14 +221,23 @@ def tier_of(item):
 
 
 def pytest_collection_modifyitems(config, items):
+    seen = set()
     for item in items:
-        if not any(item.get_closest_marker(name) for name in TIERS):
-            item.add_marker(getattr(pytest.mark, tier_of(item)))
+        if any(item.get_closest_marker(name) for name in TIERS):
+            continue
+        tier = tier_of(item)
+        name = (f"{item.module.__name__.rsplit('.', 1)[-1]}::"
+                f"{item.originalname}")
+        if tier == "surface" and name in FIRST_CASE_ONLY:
+            if name in seen:
+                tier = "sweep"
+            seen.add(name)
+        item.add_marker(getattr(pytest.mark, tier))
     # A name of SWEEP_TESTS that matches no test is a stale entry
     names = {f"{item.module.__name__.rsplit('.', 1)[-1]}::"
              f"{item.originalname}" for item in items}
     collected = {n.split("::")[0] for n in names}
-    stale = [t for t in SWEEP_TESTS
+    stale = [t for t in SWEEP_TESTS | FIRST_CASE_ONLY
              if t.split("::")[0] in collected and t not in names]
     if stale:
         raise pytest.UsageError(f"SWEEP_TESTS names no test: {stale}")
