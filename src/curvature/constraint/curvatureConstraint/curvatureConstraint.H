@@ -40,12 +40,10 @@ Description
       (over every processor's edges) of one of them (featureEdgeDistance).
       The default, 0.75, takes every point snapping put on an edge or
       beside it (within the local cell size): snapped points lie near the
-      edges, not on them, and carry the crease (the motorBike at surface
-      level (3 4) with excludeFeatures: 7 points with a radius below half
-      a cell stay in at 0.1, none at 0.75), while on a wall that resolves
-      its edges most of the next row of points, a whole edge away, stays
-      in (the flange, creases only: 1253 points at 0.1, 1424 at 0.75,
-      2338 at 1; tests/snapped_walls.py features).
+      edges, not on them, and carry the crease, while on a wall that
+      resolves its edges the next row of points, a whole edge away,
+      mostly stays in (the counts: doc/patch-edges-and-parallel.md, from
+      tests/snapped_walls.py features).
     Where the orientation flips (surfaceTopology::misoriented) an edge is
     not a feature edge.
 
