@@ -484,36 +484,39 @@ void Foam::curvatureConstraint::aggregate(const curvatureSurface& surface)
     {
         // The faces and points above the limit, counted in the same sum
         const scalar limit = bound_.limit();
-        resetList(faceAboveLimit_, faces.size());
-        resetList(pointAboveLimit_, pointIncluded.size());
-        scalar nFaces = 0;
-        scalar nPoints = 0;
-        forAll(faceAboveLimit_, facei)
+        const auto markAbove = [limit]
+        (
+            const boolUList& included,
+            const scalarUList& totalCurvature,
+            scalarField& marks
+        )
         {
-            if
-            (
-                inclusion_.faceIncluded()[facei]
-             && faceTotalCurvature_[facei] > limit
-            )
+            resetList(marks, included.size());
+            scalar n = 0;
+            forAll(marks, i)
             {
-                faceAboveLimit_[facei] = 1;
-                nFaces += 1;
+                if (included[i] && totalCurvature[i] > limit)
+                {
+                    marks[i] = 1;
+                    n += 1;
+                }
             }
-        }
-        forAll(pointAboveLimit_, pointi)
-        {
-            if
+            return n;
+        };
+        aggregateSums.append
+        (
+            markAbove
             (
-                pointIncluded[pointi]
-             && pointFields().totalCurvature[pointi] > limit
+                inclusion_.faceIncluded(), faceTotalCurvature_, faceAboveLimit_
             )
-            {
-                pointAboveLimit_[pointi] = 1;
-                nPoints += 1;
-            }
-        }
-        aggregateSums.append(nFaces);
-        aggregateSums.append(nPoints);
+        );
+        aggregateSums.append
+        (
+            markAbove
+            (
+                pointIncluded, pointFields().totalCurvature, pointAboveLimit_
+            )
+        );
     }
     aggregateSums_.transfer(aggregateSums);
     synchroniser.sumReduce(aggregateSums_);
