@@ -114,16 +114,12 @@ ALLOWED = {
                               "src/curvature/kernels"},
 }
 
-#: The kernels that still include the patch layer (faceInterpolation,
-#: boundaryEstimate and featureEdges return their local parts now: they
-#: left the list), and the patch-layer
-#: header each includes for it.  The list may only shrink: a kernel that
-#: returns its local partial sums for the caller to complete leaves it
-#: (and then must leave this list too, or the test fails as stale)
-KNOWN_EXCEPTIONS = {
-    ("src/curvature/kernels/sectionCurvature/sectionCurvature.H",
-     "edgeCompletion.H"),
-}
+#: The kernels that still include a layer outside their allow-list, and
+#: the header each includes for it (none left: sectionCurvature takes the
+#: planes as sectionPlanes, of the surface layer, not edgeCompletion).  The
+#: list may only shrink: a kernel that stops including such a header must
+#: leave this list too, or the test fails as stale
+KNOWN_EXCEPTIONS = set()
 
 
 def test_layers_include_only_what_they_may():

@@ -829,7 +829,7 @@ int main(int argc, char *argv[])
             const scalarList x({0.3, 1.2, -0.5, 0.9, 0.2, 0.4});
             const vector g(0.5, -0.2, 1.3);
             vector dv, dt;
-            completion.sectionNormalAdjoint
+            completion.sections().sectionNormalAdjoint
             (
                 pointi, vector(x[0], x[1], x[2]), vector(x[3], x[4], x[5]),
                 g, dv, dt
@@ -842,7 +842,7 @@ int main(int argc, char *argv[])
                 (
                     [&](const scalarList& y)
                     {
-                        return g & completion.sectionNormal
+                        return g & completion.sections().sectionNormal
                         (
                             pointi, vector(y[0], y[1], y[2]),
                             vector(y[3], y[4], y[5])
@@ -858,7 +858,7 @@ int main(int argc, char *argv[])
         const vector gu(0.3, -0.6, 0.2);
         const vector d
         (
-            completion.radialAdjoint(point(x[0], x[1], x[2]), gr, gu)
+            completion.sections().radialAdjoint(point(x[0], x[1], x[2]), gr, gu)
         );
         check
         (
@@ -869,7 +869,7 @@ int main(int argc, char *argv[])
                 {
                     vector u;
                     const scalar r =
-                        completion.radial(point(y[0], y[1], y[2]), u);
+                        completion.sections().radial(point(y[0], y[1], y[2]), u);
                     return gr*r + (gu & u);
                 },
                 x
@@ -913,7 +913,7 @@ int main(int argc, char *argv[])
                 scalar H, K, k1, k2;
                 sectionPointCurvature
                 (
-                    completion, pointi, point(y[10], y[11], y[12]),
+                    completion.sections(), pointi, point(y[10], y[11], y[12]),
                     vector(y[0], y[1], y[2]), vector(y[3], y[4], y[5]),
                     y[6], vector(y[7], y[8], y[9]), 1, n, H, K, k1, k2
                 );
@@ -925,7 +925,7 @@ int main(int argc, char *argv[])
                 scalar dLength;
                 sectionPointCurvatureAdjoint
                 (
-                    completion, pointi, point(x[10], x[11], x[12]),
+                    completion.sections(), pointi, point(x[10], x[11], x[12]),
                     vector(x[0], x[1], x[2]), vector(x[3], x[4], x[5]), x[6],
                     vector(x[7], x[8], x[9]), 1,
                     which ? 0 : 1, which ? 1 : 0,

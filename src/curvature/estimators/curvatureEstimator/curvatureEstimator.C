@@ -40,7 +40,8 @@ bool Foam::curvatureEstimator::sectionPoint
 {
     return curvatureKernels::sectionPointCurvature
     (
-        completion, pointi, p, normalSum_[pointi], sectionLaplacian_[pointi],
+        completion.sections(), pointi, p, normalSum_[pointi],
+        sectionLaplacian_[pointi],
         sectionLength_[pointi], sectionTangent_[pointi], orientation_,
         unitNormal, H, K, k1, k2
     );
@@ -63,7 +64,8 @@ void Foam::curvatureEstimator::sectionPointAdjoint
 {
     curvatureKernels::sectionPointCurvatureAdjoint
     (
-        completion, pointi, p, normalSum_[pointi], sectionLaplacian_[pointi],
+        completion.sections(), pointi, p, normalSum_[pointi],
+        sectionLaplacian_[pointi],
         sectionLength_[pointi], sectionTangent_[pointi], orientation_,
         dCdH, dCdK, dCdNormalSum, dCdLaplacian, dCdLength, dCdTangent,
         dCdPoint

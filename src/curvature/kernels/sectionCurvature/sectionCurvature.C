@@ -30,7 +30,7 @@ struct sectionGeometry
 
 static sectionGeometry sectionOf
 (
-    const edgeCompletion& completion,
+    const sectionPlanes& sections,
     const label pointi,
     const point& p,
     const vector& normalSum,
@@ -49,7 +49,7 @@ static sectionGeometry sectionOf
     s.unitRadial = s.unitNormal = Zero;
 
     // The normal of the section curve: in the section (and mirror) planes
-    s.normal = completion.sectionNormal(pointi, normalSum, tangent);
+    s.normal = sections.sectionNormal(pointi, normalSum, tangent);
     const scalar magN = mag(s.normal);
     if (!(length > 0) || !(magN > 0))
     {
@@ -59,9 +59,9 @@ static sectionGeometry sectionOf
     s.unitNormal = orientation*s.normal/magN;
     s.k1 = sectionCurvature(laplacian, s.unitNormal, length);
 
-    if (completion.kind(pointi) & curvatureFlags::axisymmetric)
+    if (sections.kind(pointi) & curvatureFlags::axisymmetric)
     {
-        s.r = completion.radial(p, s.unitRadial);
+        s.r = sections.radial(p, s.unitRadial);
 
         // On the axis both directions are meridians; the threshold only
         // keeps 1/r finite (not differentiable there)
@@ -155,7 +155,7 @@ void Foam::curvatureKernels::accumulateSectionAdjoint
 
 bool Foam::curvatureKernels::sectionPointCurvature
 (
-    const edgeCompletion& completion,
+    const sectionPlanes& sections,
     const label pointi,
     const point& p,
     const vector& normalSum,
@@ -174,7 +174,7 @@ bool Foam::curvatureKernels::sectionPointCurvature
     (
         sectionOf
         (
-            completion, pointi, p, normalSum, laplacian, length, tangent,
+            sections, pointi, p, normalSum, laplacian, length, tangent,
             orientation
         )
     );
@@ -196,7 +196,7 @@ bool Foam::curvatureKernels::sectionPointCurvature
 
 void Foam::curvatureKernels::sectionPointCurvatureAdjoint
 (
-    const edgeCompletion& completion,
+    const sectionPlanes& sections,
     const label pointi,
     const point& p,
     const vector& normalSum,
@@ -223,7 +223,7 @@ void Foam::curvatureKernels::sectionPointCurvatureAdjoint
     (
         sectionOf
         (
-            completion, pointi, p, normalSum, laplacian, length, tangent,
+            sections, pointi, p, normalSum, laplacian, length, tangent,
             orientation
         )
     );
@@ -241,14 +241,14 @@ void Foam::curvatureKernels::sectionPointCurvatureAdjoint
     {
         // k2 = -(n . e_r)/r
         dCdUnitNormal -= dCdk2*s.unitRadial/s.r;
-        dCdPoint = completion.radialAdjoint
+        dCdPoint = sections.radialAdjoint
         (
             p,
             dCdk2*(s.unitNormal & s.unitRadial)/sqr(s.r),
             -dCdk2*s.unitNormal/s.r
         );
     }
-    else if (completion.kind(pointi) & curvatureFlags::axisymmetric)
+    else if (sections.kind(pointi) & curvatureFlags::axisymmetric)
     {
         // On the axis k2 = k1
         dCdk1 += dCdk2;
@@ -261,7 +261,7 @@ void Foam::curvatureKernels::sectionPointCurvatureAdjoint
 
     const vector dCdn =
         unitVector::adjoint(s.normal, orientation*dCdUnitNormal);
-    completion.sectionNormalAdjoint
+    sections.sectionNormalAdjoint
     (
         pointi, normalSum, tangent, dCdn, dCdNormalSum, dCdTangent
     );

@@ -60,7 +60,7 @@ SourceFiles
 #include "edgeList.H"
 #include "pointField.H"
 #include "scalarField.H"
-#include "edgeCompletion.H"
+#include "sectionPlanes.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -110,11 +110,11 @@ inline scalar sectionCurvature
 //  revolution's k_r (axisymmetric; k_s on the axis); H = (k_s + k_r)/2,
 //  K = k_s k_r, and k1 = max(k_s, k_r), k2 = min(k_s, k_r) as everywhere:
 //  a concave 2D section (k_s < 0, pitzDaily's step corner) has k1 = 0 and
-//  k2 = k_s.  The normal is the section's (edgeCompletion::sectionNormal
+//  k2 = k_s.  The normal is the section's (sectionPlanes::sectionNormal
 //  of N_M).  False where the section or the normal vanishes.
 bool sectionPointCurvature
 (
-    const edgeCompletion& completion,
+    const sectionPlanes& sections,
     const label pointi,
     const point& p,
     const vector& normalSum,
@@ -133,7 +133,7 @@ bool sectionPointCurvature
 //  own position (the distance to a wedge's axis), from dC/dH and dC/dK
 void sectionPointCurvatureAdjoint
 (
-    const edgeCompletion& completion,
+    const sectionPlanes& sections,
     const label pointi,
     const point& p,
     const vector& normalSum,

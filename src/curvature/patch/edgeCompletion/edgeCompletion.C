@@ -56,10 +56,16 @@ static vector planeNormal(const polyPatch& pp)
     return magN > VSMALL ? n/magN : vector::zero;
 }
 
-} // End namespace Foam
 
-
-void Foam::edgeCompletion::findAxis(const polyBoundaryMesh& pbm)
+//- The axis where two wedge planes of the mesh meet, its unit direction
+//  and a point; false (and both left as they are) where there is none
+//  (collective)
+static bool findAxis
+(
+    const polyBoundaryMesh& pbm,
+    vector& axis,
+    point& axisPoint
+)
 {
     // The first wedge plane and the one that makes the largest angle with it
     label first = -1;
@@ -83,10 +89,9 @@ void Foam::edgeCompletion::findAxis(const polyBoundaryMesh& pbm)
             second = patchi;
         }
     }
-    hasAxis_ = (second >= 0 && largest > 1e-8);
-    if (!hasAxis_)
+    if (!(second >= 0 && largest > 1e-8))
     {
-        return;
+        return false;
     }
 
     const vector& n1 = normals[first];
@@ -95,19 +100,19 @@ void Foam::edgeCompletion::findAxis(const polyBoundaryMesh& pbm)
     const scalar d2 = gAverage(pbm[second].faceCentres() & n2);
 
     // The line where the planes n1.x = d1 and n2.x = d2 meet
-    axis_ = (n1 ^ n2)/largest;
-    axisPoint_ = (d1*(n2 ^ axis_) - d2*(n1 ^ axis_))/largest;
+    axis = (n1 ^ n2)/largest;
+    axisPoint = (d1*(n2 ^ axis) - d2*(n1 ^ axis))/largest;
+    return true;
 }
+
+} // End namespace Foam
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::edgeCompletion::edgeCompletion()
 :
-    hasSections_(false),
-    hasAxis_(false),
-    axis_(Zero),
-    axisPoint_(Zero)
+    hasSections_(false)
 {}
 
 
@@ -122,17 +127,19 @@ Foam::edgeCompletion::edgeCompletion
     const point& axisPoint
 )
 :
-    kinds_(kinds),
+    sections_
+    (
+        labelList(kinds),
+        List<vectorList>(planes),
+        tensorField(rotations),
+        mag(axis) > 0 ? axis/mag(axis) : axis,
+        axisPoint
+    ),
     mirrorPoints_(mirrorPoints),
     mirrorNormals_(mirrorNormals),
-    planes_(planes),
-    rotations_(rotations),
-    hasSections_(false),
-    hasAxis_(mag(axis) > 0),
-    axis_(hasAxis_ ? axis/mag(axis) : axis),
-    axisPoint_(axisPoint)
+    hasSections_(false)
 {
-    for (const label kind : kinds_)
+    for (const label kind : kinds)
     {
         hasSections_ = hasSections_ || (kind & curvatureFlags::section);
     }
@@ -155,7 +162,9 @@ Foam::edgeCompletion::edgeCompletion
 
     const labelHashSet selected(patchIDs);
 
-    findAxis(pbm);
+    vector axis(Zero);
+    point axisPoint(Zero);
+    const bool hasAxis = findAxis(pbm, axis, axisPoint);
 
     labelList roles(pbm.size(), Zero);
     vectorField normals(pbm.size(), Zero);
@@ -168,7 +177,7 @@ Foam::edgeCompletion::edgeCompletion
             continue;
         }
         roles[patchi] = patchRole(pp);
-        if (roles[patchi] == curvatureFlags::axisymmetric && !hasAxis_)
+        if (roles[patchi] == curvatureFlags::axisymmetric && !hasAxis)
         {
             // A single wedge plane: nothing to revolve about
             roles[patchi] = 0;
@@ -361,8 +370,9 @@ Foam::edgeCompletion::edgeCompletion
     fieldBundle planeNormals;
     synchroniser.sumCopies(planeNormals.add(lowNormal).add(highNormal));
 
-    kinds_.setSize(nPoints, Zero);
-    planes_.setSize(nPoints);
+    labelList kinds(nPoints, Zero);
+    List<vectorList> planes(nPoints);
+    tensorField rotations;
     bitSet unresolved(nPoints);
     DynamicList<label> mirrorPoints;
     DynamicList<vector> mirrorNormals;
@@ -397,18 +407,18 @@ Foam::edgeCompletion::edgeCompletion
             if
             (
                 roles[patchi] == curvatureFlags::axisymmetric
-             && !(kinds_[pointi] & curvatureFlags::axisymmetric)
+             && !(kinds[pointi] & curvatureFlags::axisymmetric)
             )
             {
-                if (rotations_.empty())
+                if (rotations.empty())
                 {
-                    rotations_.setSize(nPoints, tensor::I);
+                    rotations.setSize(nPoints, tensor::I);
                 }
-                rotations_[pointi] =
+                rotations[pointi] =
                     refCast<const wedgePolyPatch>(pbm[patchi]).faceT();
             }
-            kinds_[pointi] |= roles[patchi];
-            planes_[pointi].append(m);
+            kinds[pointi] |= roles[patchi];
+            planes[pointi].append(m);
             if (roles[patchi] == curvatureFlags::symmetry)
             {
                 mirrorPoints.append(pointi);
@@ -418,6 +428,11 @@ Foam::edgeCompletion::edgeCompletion
     }
     mirrorPoints_.transfer(mirrorPoints);
     mirrorNormals_.transfer(mirrorNormals);
+    sections_ = sectionPlanes
+    (
+        std::move(kinds), std::move(planes), std::move(rotations), axis,
+        axisPoint
+    );
 
     DynamicList<label> closedEdges;
     forAll(edges, edgei)
@@ -463,158 +478,5 @@ void Foam::edgeCompletion::mirror(vectorField& values) const
     }
 }
 
-
-Foam::label Foam::edgeCompletion::sectionBasis
-(
-    const label pointi,
-    vectorList& basis
-) const
-{
-    // The span of the plane normals (Gram-Schmidt)
-    const vectorList& normals = planes_[pointi];
-    basis.setSize(normals.size());
-    label nBasis = 0;
-    for (const vector& m : normals)
-    {
-        vector b(m);
-        for (label i = 0; i < nBasis; ++i)
-        {
-            b -= (b & basis[i])*basis[i];
-        }
-        const scalar magB = mag(b);
-        if (magB > 1e-12)
-        {
-            basis[nBasis++] = b/magB;
-        }
-    }
-    basis.setSize(nBasis);
-    return nBasis;
-}
-
-
-Foam::vector Foam::edgeCompletion::sectionNormal
-(
-    const label pointi,
-    const vector& v,
-    const vector& t
-) const
-{
-    if (planes_.empty())
-    {
-        return v;
-    }
-
-    vector result(rotations_.empty() ? v : (rotations_[pointi] & v));
-
-    vectorList basis;
-    sectionBasis(pointi, basis);
-    for (const vector& b : basis)
-    {
-        result -= (result & b)*b;
-    }
-
-    // Within the one section plane: normal to the section's tangent
-    if (basis.size() == 1)
-    {
-        const vector tInPlane = t - (t & basis[0])*basis[0];
-        const scalar magT = mag(tInPlane);
-        if (magT > VSMALL)
-        {
-            result -= (result & tInPlane)/sqr(magT)*tInPlane;
-        }
-    }
-    return result;
-}
-
-
-void Foam::edgeCompletion::sectionNormalAdjoint
-(
-    const label pointi,
-    const vector& v,
-    const vector& t,
-    const vector& dCdNormal,
-    vector& dCdv,
-    vector& dCdt
-) const
-{
-    dCdt = Zero;
-    if (planes_.empty())
-    {
-        dCdv = dCdNormal;
-        return;
-    }
-
-    vectorList basis;
-    sectionBasis(pointi, basis);
-    const auto planeProjection = [&basis](vector u)
-    {
-        for (const vector& b : basis)
-        {
-            u -= (u & b)*b;
-        }
-        return u;
-    };
-
-    // n = u - (u . tau^) tau^ with u = P R v and tau = P t (one plane), or
-    // n = u (two planes); P symmetric, tau^ in the plane
-    vector dCdu(dCdNormal);
-    if (basis.size() == 1)
-    {
-        const vector u(planeProjection(rotations_.empty() ? v : (rotations_[pointi] & v)));
-        const vector tau(planeProjection(t));
-        const scalar magT = mag(tau);
-        if (magT > VSMALL)
-        {
-            const vector unitTau = tau/magT;
-            dCdu = dCdNormal - (dCdNormal & unitTau)*unitTau;
-            const vector dCdUnitTau =
-                -((dCdNormal & unitTau)*u + (u & unitTau)*dCdNormal);
-            dCdt = planeProjection
-            (
-                (dCdUnitTau - (dCdUnitTau & unitTau)*unitTau)/magT
-            );
-        }
-    }
-    dCdv = planeProjection(dCdu);
-    if (!rotations_.empty())
-    {
-        dCdv = dCdv & rotations_[pointi];
-    }
-}
-
-
-Foam::scalar Foam::edgeCompletion::radial
-(
-    const point& p,
-    vector& unitRadial
-) const
-{
-    vector d = p - axisPoint_;
-    d -= (d & axis_)*axis_;
-    const scalar r = mag(d);
-    unitRadial = r > VSMALL ? d/r : vector::zero;
-    return r;
-}
-
-
-Foam::vector Foam::edgeCompletion::radialAdjoint
-(
-    const point& p,
-    const scalar dCdr,
-    const vector& dCdUnitRadial
-) const
-{
-    vector unitRadial;
-    const scalar r = radial(p, unitRadial);
-    if (!(r > VSMALL))
-    {
-        return Zero;
-    }
-    // d = (I - a a)(p - o), r = |d|, e_r = d/r
-    vector dCdd =
-        dCdr*unitRadial
-      + (dCdUnitRadial - (dCdUnitRadial & unitRadial)*unitRadial)/r;
-    return dCdd - (dCdd & axis_)*axis_;
-}
 
 // ************************************************************************* //

@@ -48,13 +48,9 @@ Description
     Sections: the section edges (on empty and wedge patches) carry the
     section curve's curvature (curvatureKernels::sectionCurvature); the
     normal of a point lies in every symmetry, empty and wedge plane through
-    it and is normal to the section's tangent (sectionNormal()).  The faces
-    of a wedge lie between its planes, so their normals lie in its centre
-    plane: at a point of a wedge plane they are rotated by the half wedge
-    angle into that plane (projecting them would shorten their radial part
-    by the cosine of that angle).  A wedge point gets the revolution
-    curvature about the axis of the mesh's wedge patches (the line where
-    two of their planes meet).
+    it, which sections() keeps with the wedge rotations (sectionPlanes).  A
+    wedge point gets the revolution curvature about the axis of the mesh's
+    wedge patches (the line where two of their planes meet).
 
     Up to two such patches per point are kept (a point on three is rare).
 
@@ -70,7 +66,7 @@ SourceFiles
 #include "patchPointSynchroniser.H"
 #include "edgeList.H"
 #include "vectorList.H"
-#include "tensorField.H"
+#include "sectionPlanes.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -85,20 +81,12 @@ class edgeCompletion
 {
     // Private Data
 
-        //- curvatureFlags bits symmetry, section2D, axisymmetric of each
-        //  point (empty where there is none anywhere)
-        labelList kinds_;
+        //- Each point's kind and planes, the wedge rotations and axis
+        sectionPlanes sections_;
 
         //- Mirror planes: a point and the unit normal of one of its planes
         labelList mirrorPoints_;
         vectorField mirrorNormals_;
-
-        //- Unit normals of the planes each point's normal lies in
-        List<vectorList> planes_;
-
-        //- Rotation from the wedge's centre plane to the point's wedge
-        //  plane (wedgePolyPatch::faceT), where there are wedge points
-        tensorField rotations_;
 
         //- Surface edges on empty and wedge patches, oriented as their
         //  face runs along them (consistently along a section curve)
@@ -112,20 +100,6 @@ class edgeCompletion
         //  same on every processor, so that every processor's ring-sum
         //  bundle holds the same fields
         bool hasSections_;
-
-        //- The axis of the wedge patches: direction and a point
-        bool hasAxis_;
-        vector axis_;
-        point axisPoint_;
-
-
-    // Private Member Functions
-
-        //- Find the axis where two wedge planes meet (collective)
-        void findAxis(const polyBoundaryMesh& pbm);
-
-        //- An orthonormal basis of the span of the point's plane normals
-        label sectionBasis(const label pointi, vectorList& basis) const;
 
 
 public:
@@ -170,8 +144,12 @@ public:
         //  axisymmetric)
         label kind(const label pointi) const
         {
-            return kinds_.empty() ? 0 : kinds_[pointi];
+            return sections_.kind(pointi);
         }
+
+        //- The planes of the points, which turn a node normal into a
+        //  section normal, and the wedge axis
+        const sectionPlanes& sections() const { return sections_; }
 
         //- The points on symmetry planes, a point once per plane, and
         //  the unit normal of each one's plane
@@ -187,42 +165,6 @@ public:
         //- Complete point sums by the mirror images of the rings
         void mirror(scalarField& values) const;
         void mirror(vectorField& values) const;
-
-        //- The section curve's normal direction at a point from the node
-        //  normal v of the faces and the section tangent t
-        //  (curvatureKernels::accumulateSection): v rotated into the
-        //  point's wedge plane (wedge points), without its components
-        //  normal to the point's planes and, where there is one plane only
-        //  (elsewhere the planes fix it), along t.  Linear in v.
-        vector sectionNormal
-        (
-            const label pointi,
-            const vector& v,
-            const vector& t
-        ) const;
-
-        //- The adjoint of sectionNormal: dC/dv and dC/dt from dC/dn
-        void sectionNormalAdjoint
-        (
-            const label pointi,
-            const vector& v,
-            const vector& t,
-            const vector& dCdNormal,
-            vector& dCdv,
-            vector& dCdt
-        ) const;
-
-        //- Distance of p from the wedge axis, and the unit vector from the
-        //  axis to p (zero on the axis)
-        scalar radial(const point& p, vector& unitRadial) const;
-
-        //- The adjoint of radial: dC/dp from dC/dr and dC/d(unit radial)
-        vector radialAdjoint
-        (
-            const point& p,
-            const scalar dCdr,
-            const vector& dCdUnitRadial
-        ) const;
 };
 
 
