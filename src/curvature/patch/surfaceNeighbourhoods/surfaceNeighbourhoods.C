@@ -338,165 +338,641 @@ struct ringEntry
     label previousImage = -1;
 };
 
-} // End namespace Foam
 
-
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
-
-Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
+//- An open boundary's point, as the estimators flag it
+static bool isOpenBoundary
 (
     const surfaceTopology& topology,
-    const surfacePointNumbering& numbering,
-    const pointSynchroniser& synchroniser,
     const edgeCompletion& completion,
-    const label nRings,
-    const pointField& points
+    const label pointi
 )
-:
-    synchroniser_(synchroniser),
-    numbering_(numbering),
-    nRings_(nRings),
-    nPoints_(topology.nPoints()),
-    nHalo_(0)
 {
-    if (nRings_ < 1)
-    {
-        FatalErrorInFunction
-            << "Neighbourhoods of " << nRings_ << " rings: at least one"
-            << abort(FatalError);
-    }
-    // The conforming faces: a hanging node is in no ring
-    const faceList& faces = topology.conformingFaces();
-    const labelList& globalIds = numbering.globalIds();
+    return bool
+    (
+        (topology.pointFlags()[pointi] | completion.kind(pointi))
+      & curvatureFlags::boundary
+    );
+}
 
-    // An open boundary's point, as the estimators flag it
-    const labelList& topologyFlags = topology.pointFlags();
-    const auto onBoundary = [&](const label pointi)
-    {
-        return bool
-        (
-            (topologyFlags[pointi] | completion.kind(pointi))
-          & curvatureFlags::boundary
-        );
-    };
-    // A point where sheets meet (flagged nonManifold: an edge of more
-    // than two faces, or faces in more than one fan; the sheets are its
-    // faces joined across its edges of two faces).  It is on each of its
-    // sheets, so it is an entry of the rings that reach it, but a ring
-    // goes on through it only into the sheets it came from, so that
-    // every ring, and the fit over it, stays on one sheet
-    const auto onBarrier = [&](const label pointi)
-    {
-        return bool(topologyFlags[pointi] & curvatureFlags::nonManifold);
-    };
-    const labelList& ownedPoints = numbering.ownedPoints();
 
-    // The ring-1 neighbours of each local point from the local faces, in
-    // the frame of its owner, and the faces of the points where sheets
-    // meet (their points' global numbers, each after its size)
-    List<List<ringNeighbour>> localNeighbours(nPoints_);
-    List<labelList> localSheetFaces(nPoints_);
-    bool anyBarrier = false;
+//- A point where sheets meet (flagged nonManifold: an edge of more than
+//  two faces, or faces in more than one fan; the sheets are its faces
+//  joined across its edges of two faces).  It is on each of its sheets,
+//  so it is an entry of the rings that reach it, but a ring goes on
+//  through it only into the sheets it came from, so that every ring, and
+//  the fit over it, stays on one sheet
+static bool isBarrier(const surfaceTopology& topology, const label pointi)
+{
+    return bool(topology.pointFlags()[pointi] & curvatureFlags::nonManifold);
+}
+
+
+//- Every point met (the nodes and their neighbours) by a dense index, so
+//  that the walk hashes nothing
+class ringPointIndex
+{
+    //- The index of each global number
+    Map<label> indexOf_;
+
+    //- The node of each index (-1: not fetched, a neighbour only) and its
+    //  global number
+    DynamicList<label> nodes_;
+    DynamicList<label> globalIds_;
+
+    //- The indices of each node's neighbours
+    labelListList neighbours_;
+
+    //- The index of a global number, a new one where it has none yet
+    label insert(const label globalId)
     {
-        labelListList pointFaces(nPoints_);
+        const auto iter = indexOf_.cfind(globalId);
+        if (iter.found())
         {
-            labelList nFaces(nPoints_, Zero);
-            for (const face& f : faces)
+            return *iter;
+        }
+        indexOf_.insert(globalId, nodes_.size());
+        nodes_.append(-1);
+        globalIds_.append(globalId);
+        return nodes_.size() - 1;
+    }
+
+public:
+
+    //- The nodes, and the node of each global number fetched
+    ringPointIndex(const UList<ringNode>& nodes, const Map<label>& nodeIndex)
+    :
+        indexOf_(4*nodes.size()),
+        nodes_(nodes.size()),
+        globalIds_(nodes.size()),
+        neighbours_(nodes.size())
+    {
+        forAllConstIters(nodeIndex, iter)
+        {
+            nodes_[insert(iter.key())] = iter.val();
+        }
+        forAll(nodes, nodei)
+        {
+            const List<ringNeighbour>& neighbours = nodes[nodei].neighbours;
+            labelList& indices = neighbours_[nodei];
+            indices.setSize(neighbours.size());
+            forAll(neighbours, i)
             {
-                for (const label pointi : f)
+                indices[i] = insert(neighbours[i].globalId);
+            }
+        }
+    }
+
+    label size() const { return nodes_.size(); }
+
+    label of(const label globalId) const { return indexOf_[globalId]; }
+
+    label node(const label index) const { return nodes_[index]; }
+
+    label globalId(const label index) const { return globalIds_[index]; }
+
+    //- The indices of a node's neighbours, in the order of its list
+    const labelList& neighbours(const label nodei) const
+    {
+        return neighbours_[nodei];
+    }
+};
+
+
+//- Where an entry's position comes from: a local point, or a halo point
+//  (numbered here as they are first asked for) that the owner sends
+class entrySources
+{
+    const surfacePointNumbering& numbering_;
+
+    const ringPointIndex& index_;
+
+    const label nPoints_;
+
+    //- The local copies of each point held here, the owner's first
+    labelListList copies_;
+
+    //- The halo point of each index (-1: none) and the global number of
+    //  each halo point
+    labelList haloOf_;
+    DynamicList<label> haloIds_;
+
+public:
+
+    //- The sources of the points of the index, nPoints of them local
+    entrySources
+    (
+        const surfacePointNumbering& numbering,
+        const ringPointIndex& index,
+        const label nPoints
+    )
+    :
+        numbering_(numbering),
+        index_(index),
+        nPoints_(nPoints),
+        copies_(index.size()),
+        haloOf_(index.size(), -1)
+    {
+        const labelList& globalIds = numbering.globalIds();
+        for (const label pointi : numbering.ownedPoints())
+        {
+            copies_[index.of(globalIds[pointi])].append(pointi);
+        }
+        forAll(globalIds, pointi)
+        {
+            labelList& pointCopies = copies_[index.of(globalIds[pointi])];
+            if (!pointCopies.found(pointi))
+            {
+                pointCopies.append(pointi);
+            }
+        }
+    }
+
+    //- The source of a point's owner-frame position: a local copy in the
+    //  owner's frame (the owner, or a copy of it on a processor boundary:
+    //  the same position to the bit), else the owner's position brought as
+    //  a halo point.  Never a copy across a cyclic: the two sides of a
+    //  cyclicAMI seam coincide only to the precision the points were
+    //  written with, and which side were local would change the samples
+    //  with the decomposition (a fit 8.7e-8 off its serial value on the
+    //  6-digit pipeCyclic cut along y).  The map R, t to the source's
+    //  frame is therefore left as it is.
+    label of(const label index, tensor& R, vector& t)
+    {
+        for (const label c : copies_[index])
+        {
+            if (!numbering_.transformed(c))
+            {
+                return c;
+            }
+        }
+        if (haloOf_[index] < 0)
+        {
+            haloOf_[index] = haloIds_.size();
+            haloIds_.append(index_.globalId(index));
+        }
+        return nPoints_ + haloOf_[index];
+    }
+
+    //- The global numbers of the halo points, in the order of their slots
+    const labelUList& haloIds() const { return haloIds_; }
+};
+
+
+//- The walk of the rings of one centre after another: the entries of a
+//  centre, ring by ring, each point once per image (those of a point
+//  met at this centre, marked by the stamp, chained by entry), and their
+//  anchors one after the other
+class ringWalker
+{
+    const UList<ringNode>& nodes_;
+
+    const ringPointIndex& index_;
+
+    const label nRings_;
+
+    //- The local point whose rings are walked, and the distance below
+    //  which two images of a point are one
+    label centre_;
+    scalar tolerance_;
+
+    DynamicList<ringEntry> entries_;
+    DynamicList<label> anchors_;
+    DynamicList<tensor> anchorTensors_;
+
+    //- The centre at which each index was last met, and its last image
+    labelList stamp_;
+    labelList lastImage_;
+
+    //- One past the last entry of each ring
+    labelList ringEnds_;
+
+    //- The entries in the order of their positions within each ring
+    DynamicList<label> order_;
+
+
+    //- Whether an image of the point at this position is an entry
+    bool known(const label index, const point& position) const
+    {
+        if (stamp_[index] != centre_)
+        {
+            return false;
+        }
+        for (label e = lastImage_[index]; e >= 0; e = entries_[e].previousImage)
+        {
+            // Non-finite positions (a point flagged nonFinite) cannot be
+            // told apart: one image, and no comparison that traps
+            const scalar distance = mag(entries_[e].position - position);
+            if (!std::isfinite(distance) || distance <= tolerance_)
+            {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    //- Whether a point is an entry of ring l at this centre, other than
+    //  one where sheets meet: what a ring went on from
+    bool reachedFrom(const label index, const label l) const
+    {
+        if (stamp_[index] != centre_)
+        {
+            return false;
+        }
+        for (label e = lastImage_[index]; e >= 0; e = entries_[e].previousImage)
+        {
+            if (entries_[e].ring == l && (l == 0 || !entries_[e].barrier))
+            {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    //- An entry of the ring for the neighbour nb of a point, at index,
+    //  at a position (nb's own or an image's), not yet mapped
+    static ringEntry entryOf
+    (
+        const ringNeighbour& nb,
+        const label index,
+        const label ring,
+        const point& position
+    )
+    {
+        ringEntry entry;
+        entry.index = index;
+        entry.boundary = nb.boundary;
+        entry.barrier = nb.barrier;
+        entry.ring = ring;
+        entry.position = position;
+        return entry;
+    }
+
+    void add(ringEntry& entry)
+    {
+        entry.previousImage =
+            stamp_[entry.index] == centre_ ? lastImage_[entry.index] : -1;
+        stamp_[entry.index] = centre_;
+        lastImage_[entry.index] = entries_.size();
+        entries_.append(entry);
+    }
+
+    //- The entries of ring l that the neighbours of entry e add
+    void addNeighbours(const label e, const label ring)
+    {
+        const ringEntry parent(entries_[e]);
+        const label nodei = index_.node(parent.index);
+        const ringNode& a = nodes_[nodei];
+        const labelList& indices = index_.neighbours(nodei);
+
+        // Where sheets meet (but at the centre, whose ring 1 is all its
+        // neighbours): on only into the sheets of the ring's points that
+        // reached it, none if all of those are such points too (a ring
+        // along a non-manifold edge)
+        label sheets = -1;
+        if (e > 0 && parent.barrier)
+        {
+            sheets = 0;
+            forAll(a.neighbours, i)
+            {
+                if (reachedFrom(indices[i], ring - 2))
                 {
-                    ++nFaces[pointi];
+                    sheets |= a.neighbours[i].sheets;
                 }
             }
-            forAll(pointFaces, pointi)
+            if (!sheets)
             {
-                pointFaces[pointi].setSize(nFaces[pointi]);
+                return;
             }
-            nFaces = 0;
-            forAll(faces, facei)
+        }
+        const auto onSheets = [&](const label i)
+        {
+            return sheets < 0 || (a.neighbours[i].sheets & sheets);
+        };
+
+        if (!parent.mapped)
+        {
+            // The neighbours as they are, or by their cyclic transform
+            forAll(a.neighbours, i)
             {
-                for (const label pointi : faces[facei])
+                const ringNeighbour& nb = a.neighbours[i];
+                if (!onSheets(i) || known(indices[i], nb.position))
                 {
-                    pointFaces[pointi][nFaces[pointi]++] = facei;
+                    continue;
                 }
+                ringEntry child(entryOf(nb, indices[i], ring, nb.position));
+                child.mapped = nb.transformed;
+                child.R = nb.R;
+                child.t = nb.t;
+                add(child);
             }
         }
 
-        DynamicList<label> neighbours;
-        forAll(pointFaces, a)
+        if (!parent.mapped && a.planes.empty())
         {
-            neighbours.clear();
-            for (const label facei : pointFaces[a])
-            {
-                for (const label b : faces[facei])
-                {
-                    if (b != a && !neighbours.found(b))
-                    {
-                        neighbours.append(b);
-                    }
-                }
-            }
-            if (onBarrier(a))
-            {
-                anyBarrier = true;
-                DynamicList<label> sheetFaces;
-                for (const label facei : pointFaces[a])
-                {
-                    sheetFaces.append(faces[facei].size());
-                    for (const label b : faces[facei])
-                    {
-                        sheetFaces.append(globalIds[b]);
-                    }
-                }
-                localSheetFaces[a].transfer(sheetFaces);
-            }
+            return;
+        }
 
-            const bool aMoved = numbering.transformed(a);
-            List<ringNeighbour>& list = localNeighbours[a];
-            list.setSize(neighbours.size());
-            forAll(neighbours, i)
+        // y = R_a x + c_a maps a's owner's frame to the centre's
+        const vector c = parent.position - (parent.R & a.position);
+
+        // Crossing the planes through a: none (unless done above), each,
+        // and both
+        FixedList<tensor, 4> mirrors;
+        mirrors[0] = tensor::I;
+        const label nPlanes = min(a.planes.size(), label(2));
+        for (label p = 0; p < nPlanes; ++p)
+        {
+            mirrors[1 + p] = tensor::I - 2*sqr(a.planes[p]);
+        }
+        label nMirrors = 1 + nPlanes;
+        if (nPlanes == 2)
+        {
+            mirrors[nMirrors++] = mirrors[1] & mirrors[2];
+        }
+
+        for (label m = parent.mapped ? 0 : 1; m < nMirrors; ++m)
+        {
+            // The image z -> M z + (I - M) x_a through a
+            const tensor& M = mirrors[m];
+            forAll(a.neighbours, i)
             {
-                const label b = neighbours[i];
-                ringNeighbour& nb = list[i];
-                nb.globalId = globalIds[b];
-                nb.boundary = onBoundary(b);
-                nb.barrier = onBarrier(b);
-                nb.position = points[b];
-                if (!aMoved && !numbering.transformed(b))
+                if (!onSheets(i))
+                {
+                    continue;
+                }
+                const ringNeighbour& nb = a.neighbours[i];
+                const point position =
+                    m == 0
+                  ? (parent.R & nb.position) + c
+                  : (
+                        parent.R
+                      & ((M & nb.position) + ((tensor::I - M) & a.position))
+                    )
+                  + c;
+                if (known(indices[i], position))
                 {
                     continue;
                 }
 
-                // From b's owner's frame to the local one, then to a's
-                // owner's: x = R_a^T (R_b x_b + t_b - t_a)
-                tensor Rb(tensor::I);
-                vector tb(Zero);
-                if (numbering.transformed(b))
+                ringEntry child(entryOf(nb, indices[i], ring, position));
+                child.mapped = true;
+                child.anchorStart = anchors_.size();
+                for (label k = 0; k < parent.nAnchors; ++k)
                 {
-                    Rb = numbering.rotation(b);
-                    tb = numbering.translation(b);
+                    anchors_.append(anchors_[parent.anchorStart + k]);
+                    anchorTensors_.append
+                    (
+                        anchorTensors_[parent.anchorStart + k]
+                    );
                 }
-                tensor RaT(tensor::I);
-                vector ta(Zero);
-                if (aMoved)
+                child.nAnchors = parent.nAnchors;
+                if (m == 0)
                 {
-                    RaT = numbering.rotation(a).T();
-                    ta = numbering.translation(a);
+                    child.R = parent.R & nb.R;
+                    child.t = (parent.R & nb.t) + parent.t;
                 }
-                nb.R = RaT & Rb;
-                nb.t = RaT & (tb - ta);
-                nb.position = RaT & (points[b] - ta);
-                nb.transformed = !nearIdentity(nb.R, nb.t);
-                if (!nb.transformed)
+                else
                 {
-                    nb.R = tensor::I;
-                    nb.t = Zero;
+                    child.R = parent.R & M & nb.R;
+                    child.t = parent.t + (parent.R & M & nb.t);
+                    anchors_.append(parent.index);
+                    anchorTensors_.append(parent.R & (tensor::I - M));
+                    ++child.nAnchors;
                 }
+                add(child);
             }
         }
     }
 
-    // The mirror planes of each local point
+    //- Each ring in the order of its entries' positions, not of the walk
+    //  (which follows the neighbour lists, gathered from the copies of a
+    //  point in the order of the processors): the same samples in the
+    //  same order, so the same sums to the last bit, in every
+    //  decomposition
+    void sortRings()
+    {
+        order_.setSize(entries_.size());
+        order_[0] = 0;
+        for (label ring = 1, e0 = 1; ring <= nRings_; ++ring)
+        {
+            const label e1 = ringEnds_[ring];
+            for (label e = e0; e < e1; ++e)
+            {
+                order_[e] = e;
+            }
+            std::sort
+            (
+                order_.begin() + e0, order_.begin() + e1,
+                [this](const label a, const label b)
+                {
+                    return positionBefore
+                    (
+                        entries_[a].position, entries_[b].position
+                    );
+                }
+            );
+            e0 = e1;
+        }
+    }
+
+public:
+
+    ringWalker
+    (
+        const UList<ringNode>& nodes,
+        const ringPointIndex& index,
+        const label nRings
+    )
+    :
+        nodes_(nodes),
+        index_(index),
+        nRings_(nRings),
+        centre_(-1),
+        tolerance_(0),
+        stamp_(index.size(), -1),
+        lastImage_(index.size(), -1),
+        ringEnds_(nRings + 1)
+    {}
+
+    //- Walk the rings of local point pointi from its own entry, self
+    void walk(const label pointi, ringEntry& self)
+    {
+        centre_ = pointi;
+        entries_.clear();
+        anchors_.clear();
+        anchorTensors_.clear();
+
+        const ringNode& centre = nodes_[index_.node(self.index)];
+        scalar scale = 0;
+        for (const ringNeighbour& nb : centre.neighbours)
+        {
+            const scalar distance = mag(nb.position - centre.position);
+            if (std::isfinite(distance))
+            {
+                scale = max(scale, distance);
+            }
+        }
+        tolerance_ = imageTolerance*scale;
+
+        add(self);
+        ringEnds_[0] = 1;
+
+        label levelStart = 0;
+        for (label ring = 1; ring <= nRings_; ++ring)
+        {
+            const label levelEnd = entries_.size();
+            for (label e = levelStart; e < levelEnd; ++e)
+            {
+                addNeighbours(e, ring);
+            }
+            levelStart = levelEnd;
+            ringEnds_[ring] = entries_.size();
+        }
+        sortRings();
+    }
+
+    //- The entries of the centre, in the order of the walk
+    const UList<ringEntry>& entries() const { return entries_; }
+
+    //- The anchors of the entries (ringEntry::anchorStart, nAnchors)
+    const UList<label>& anchors() const { return anchors_; }
+    const UList<tensor>& anchorTensors() const { return anchorTensors_; }
+
+    //- One past the last entry of ring l
+    label ringEnd(const label ring) const { return ringEnds_[ring]; }
+
+    //- The entries, ring by ring, each ring in the order of its positions
+    const UList<label>& order() const { return order_; }
+};
+
+} // End namespace Foam
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+bool Foam::surfaceNeighbourhoods::ringOneInOwnerFrames
+(
+    const surfaceTopology& topology,
+    const edgeCompletion& completion,
+    const pointField& points,
+    List<List<ringNeighbour>>& localNeighbours,
+    List<labelList>& localSheetFaces
+) const
+{
+    // The conforming faces: a hanging node is in no ring
+    const faceList& faces = topology.conformingFaces();
+    const labelList& globalIds = numbering_.globalIds();
+
+    localNeighbours.setSize(nPoints_);
+    localSheetFaces.setSize(nPoints_);
+    bool anyBarrier = false;
+
+    labelListList pointFaces(nPoints_);
+    {
+        labelList nFaces(nPoints_, Zero);
+        for (const face& f : faces)
+        {
+            for (const label pointi : f)
+            {
+                ++nFaces[pointi];
+            }
+        }
+        forAll(pointFaces, pointi)
+        {
+            pointFaces[pointi].setSize(nFaces[pointi]);
+        }
+        nFaces = 0;
+        forAll(faces, facei)
+        {
+            for (const label pointi : faces[facei])
+            {
+                pointFaces[pointi][nFaces[pointi]++] = facei;
+            }
+        }
+    }
+
+    DynamicList<label> neighbours;
+    forAll(pointFaces, a)
+    {
+        neighbours.clear();
+        for (const label facei : pointFaces[a])
+        {
+            for (const label b : faces[facei])
+            {
+                if (b != a && !neighbours.found(b))
+                {
+                    neighbours.append(b);
+                }
+            }
+        }
+        if (isBarrier(topology, a))
+        {
+            anyBarrier = true;
+            DynamicList<label> sheetFaces;
+            for (const label facei : pointFaces[a])
+            {
+                sheetFaces.append(faces[facei].size());
+                for (const label b : faces[facei])
+                {
+                    sheetFaces.append(globalIds[b]);
+                }
+            }
+            localSheetFaces[a].transfer(sheetFaces);
+        }
+
+        const bool aMoved = numbering_.transformed(a);
+        List<ringNeighbour>& list = localNeighbours[a];
+        list.setSize(neighbours.size());
+        forAll(neighbours, i)
+        {
+            const label b = neighbours[i];
+            ringNeighbour& nb = list[i];
+            nb.globalId = globalIds[b];
+            nb.boundary = isOpenBoundary(topology, completion, b);
+            nb.barrier = isBarrier(topology, b);
+            nb.position = points[b];
+            if (!aMoved && !numbering_.transformed(b))
+            {
+                continue;
+            }
+
+            // From b's owner's frame to the local one, then to a's owner's:
+            // x = R_a^T (R_b x_b + t_b - t_a)
+            tensor Rb(tensor::I);
+            vector tb(Zero);
+            if (numbering_.transformed(b))
+            {
+                Rb = numbering_.rotation(b);
+                tb = numbering_.translation(b);
+            }
+            tensor RaT(tensor::I);
+            vector ta(Zero);
+            if (aMoved)
+            {
+                RaT = numbering_.rotation(a).T();
+                ta = numbering_.translation(a);
+            }
+            nb.R = RaT & Rb;
+            nb.t = RaT & (tb - ta);
+            nb.position = RaT & (points[b] - ta);
+            nb.transformed = !nearIdentity(nb.R, nb.t);
+            if (!nb.transformed)
+            {
+                nb.R = tensor::I;
+                nb.t = Zero;
+            }
+        }
+    }
+    return anyBarrier;
+}
+
+
+Foam::List<Foam::DynamicList<Foam::vector>>
+Foam::surfaceNeighbourhoods::mirrorPlanes
+(
+    const edgeCompletion& completion
+) const
+{
     List<DynamicList<vector>> planes(nPoints_);
     forAll(completion.mirrorPoints(), i)
     {
@@ -505,18 +981,33 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
             completion.mirrorNormals()[i]
         );
     }
+    return planes;
+}
 
-    // Each owner's knowledge of its points
-    List<ringNode> ownedNodes(ownedPoints.size());
+
+Foam::List<Foam::ringNode> Foam::surfaceNeighbourhoods::ownedNodes
+(
+    const surfaceTopology& topology,
+    const edgeCompletion& completion,
+    const pointField& points,
+    const List<List<ringNeighbour>>& localNeighbours,
+    const List<labelList>& localSheetFaces,
+    const bool anyBarrier
+) const
+{
+    const labelList& ownedPoints = numbering_.ownedPoints();
+    const List<DynamicList<vector>> planes(mirrorPlanes(completion));
+
+    List<ringNode> nodes(ownedPoints.size());
     {
         const List<List<ringNeighbour>> gathered
         (
-            numbering.gatherAtOwners(localNeighbours)
+            numbering_.gatherAtOwners(localNeighbours)
         );
-        forAll(ownedNodes, i)
+        forAll(nodes, i)
         {
             const label pointi = ownedPoints[i];
-            ringNode& node = ownedNodes[i];
+            ringNode& node = nodes[i];
             node.position = points[pointi];
             node.planes = planes[pointi];
             node.neighbours = distinctNeighbours(gathered[i], node.position);
@@ -524,163 +1015,103 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
     }
     if (returnReduce(anyBarrier, orOp<bool>()))
     {
+        const labelList& globalIds = numbering_.globalIds();
         const List<labelList> sheetFaces
         (
-            numbering.gatherAtOwners(localSheetFaces)
+            numbering_.gatherAtOwners(localSheetFaces)
         );
-        forAll(ownedNodes, i)
+        forAll(nodes, i)
         {
-            if (onBarrier(ownedPoints[i]))
+            if (isBarrier(topology, ownedPoints[i]))
             {
                 setSheets
                 (
                     globalIds[ownedPoints[i]], sheetFaces[i],
-                    ownedNodes[i].neighbours
+                    nodes[i].neighbours
                 );
             }
         }
     }
-    localSheetFaces.clear();
+    return nodes;
+}
 
-    // The nodes of every point within nRings - 1 rings of a local point,
-    // fetched round by round from their owners (the same number of
-    // rounds on every processor)
-    // (the owned ones first, in their order: the owners' answers)
-    const label nOwned = ownedNodes.size();
-    Map<label> nodeIndex(4*nPoints_);
-    DynamicList<ringNode> nodes(std::move(ownedNodes));
+
+void Foam::surfaceNeighbourhoods::fetchNodes
+(
+    DynamicList<ringNode>& nodes,
+    Map<label>& nodeIndex
+) const
+{
+    // The owned ones first, in their order: the owners' answers
+    const label nOwned = nodes.size();
     for (label i = 0; i < nOwned; ++i)
     {
-        nodeIndex.insert(numbering.ownedIndex().toGlobal(i), i);
+        nodeIndex.insert(numbering_.ownedIndex().toGlobal(i), i);
     }
+
+    labelHashSet seen(4*nPoints_);
+    DynamicList<label> frontier(nPoints_);
+    for (const label globalId : numbering_.globalIds())
     {
-        labelHashSet seen(4*nPoints_);
-        DynamicList<label> frontier(nPoints_);
-        for (const label globalId : globalIds)
+        if (seen.insert(globalId))
         {
-            if (seen.insert(globalId))
+            frontier.append(globalId);
+        }
+    }
+    for (label round = 0; round < nRings_; ++round)
+    {
+        DynamicList<label> missing(frontier.size());
+        for (const label globalId : frontier)
+        {
+            if (!nodeIndex.found(globalId))
             {
-                frontier.append(globalId);
+                missing.append(globalId);
             }
         }
-        for (label round = 0; round < nRings_; ++round)
-        {
-            DynamicList<label> missing(frontier.size());
-            for (const label globalId : frontier)
-            {
-                if (!nodeIndex.found(globalId))
-                {
-                    missing.append(globalId);
-                }
-            }
-            const List<ringNode> fetched
+        const List<ringNode> fetched
+        (
+            numbering_.fetchFromOwners
             (
-                numbering.fetchFromOwners
-                (
-                    missing, SubList<ringNode>(nodes, nOwned)
-                )
-            );
-            forAll(missing, i)
-            {
-                nodeIndex.insert(missing[i], nodes.size());
-                nodes.append(fetched[i]);
-            }
-            if (round == nRings_ - 1)
-            {
-                break;
-            }
+                missing, SubList<ringNode>(nodes, nOwned)
+            )
+        );
+        forAll(missing, i)
+        {
+            nodeIndex.insert(missing[i], nodes.size());
+            nodes.append(fetched[i]);
+        }
+        if (round == nRings_ - 1)
+        {
+            break;
+        }
 
-            DynamicList<label> next(frontier.size());
-            for (const label globalId : frontier)
+        DynamicList<label> next(frontier.size());
+        for (const label globalId : frontier)
+        {
+            for (const ringNeighbour& nb : nodes[nodeIndex[globalId]].neighbours)
             {
-                for (const ringNeighbour& nb : nodes[nodeIndex[globalId]].neighbours)
+                if (seen.insert(nb.globalId))
                 {
-                    if (seen.insert(nb.globalId))
-                    {
-                        next.append(nb.globalId);
-                    }
+                    next.append(nb.globalId);
                 }
             }
-            frontier.transfer(next);
         }
+        frontier.transfer(next);
     }
+}
 
-    // Every point met (the nodes and their neighbours) by a dense index,
-    // so that the walk below hashes nothing
-    Map<label> indexOf(4*nodes.size());
-    DynamicList<label> indexNode(nodes.size());
-    DynamicList<label> indexGlobalId(nodes.size());
-    const auto indexOfId = [&](const label globalId)
-    {
-        const auto iter = indexOf.cfind(globalId);
-        if (iter.found())
-        {
-            return *iter;
-        }
-        indexOf.insert(globalId, indexNode.size());
-        indexNode.append(-1);
-        indexGlobalId.append(globalId);
-        return indexNode.size() - 1;
-    };
-    forAllConstIters(nodeIndex, iter)
-    {
-        indexNode[indexOfId(iter.key())] = iter.val();
-    }
-    labelListList neighbourIndices(nodes.size());
-    forAll(nodes, nodei)
-    {
-        const List<ringNeighbour>& neighbours = nodes[nodei].neighbours;
-        labelList& indices = neighbourIndices[nodei];
-        indices.setSize(neighbours.size());
-        forAll(neighbours, i)
-        {
-            indices[i] = indexOfId(neighbours[i].globalId);
-        }
-    }
-    const label nIndices = indexNode.size();
 
-    // The local copies of each point held here, the owner's first
-    labelListList copies(nIndices);
-    for (const label pointi : ownedPoints)
-    {
-        copies[indexOf[globalIds[pointi]]].append(pointi);
-    }
-    forAll(globalIds, pointi)
-    {
-        labelList& pointCopies = copies[indexOf[globalIds[pointi]]];
-        if (!pointCopies.found(pointi))
-        {
-            pointCopies.append(pointi);
-        }
-    }
-
-    // Where an entry's position comes from
-    labelList haloOf(nIndices, -1);
-    DynamicList<label> haloIds;
-    const auto sourceOf = [&](const label index, tensor& R, vector& t)
-    {
-        // The source of a point's owner-frame position: a local copy in
-        // the owner's frame (the owner, or a copy of it on a processor
-        // boundary: the same position to the bit), else the owner's
-        // position brought as a halo point.  Never a copy across a cyclic:
-        // the two sides of a cyclicAMI seam coincide only to the precision
-        // the points were written with, and which side were local would
-        // change the samples with the decomposition (a fit 8.7e-8 off its
-        // serial value on the 6-digit pipeCyclic cut along y)
-        for (const label c : copies[index])
-        {
-            if (!numbering.transformed(c))
-            {
-                return c;
-            }
-        }
-        if (haloOf[index] < 0)
-        {
-            haloOf[index] = haloIds.size();
-            haloIds.append(indexGlobalId[index]);
-        }
-        return nPoints_ + haloOf[index];
-    };
+void Foam::surfaceNeighbourhoods::walkRings
+(
+    const surfaceTopology& topology,
+    const edgeCompletion& completion,
+    const pointField& points,
+    const UList<ringNode>& nodes,
+    const ringPointIndex& index,
+    entrySources& positionSources
+)
+{
+    const labelList& globalIds = numbering_.globalIds();
 
     offsets_.setSize(nPoints_ + 1);
     ringEnds_.setSize(nPoints_*(nRings_ + 1));
@@ -695,291 +1126,32 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
     DynamicList<tensor> anchorTensors;
     anchorStarts.append(0);
 
-    // The walk: entries of one point, their anchors one after the other;
-    // the images of a point met at this centre (stamp) chained by entry
-    DynamicList<ringEntry> entries;
-    DynamicList<label> entryAnchors;
-    DynamicList<tensor> entryAnchorTensors;
-    labelList stamp(nIndices, -1);
-    labelList lastImage(nIndices, -1);
-    DynamicList<label> order;
-    const auto known = [&]
-    (
-        const label pointi,
-        const label index,
-        const point& position,
-        const scalar tolerance
-    )
-    {
-        if (stamp[index] != pointi)
-        {
-            return false;
-        }
-        for (label e = lastImage[index]; e >= 0; e = entries[e].previousImage)
-        {
-            // Non-finite positions (a point flagged nonFinite) cannot be
-            // told apart: one image, and no comparison that traps
-            const scalar distance = mag(entries[e].position - position);
-            if (!std::isfinite(distance) || distance <= tolerance)
-            {
-                return true;
-            }
-        }
-        return false;
-    };
-    // Whether a point is an entry of ring l at this centre, other than
-    // one where sheets meet: what a ring went on from
-    const auto reachedFrom = [&]
-    (
-        const label pointi,
-        const label index,
-        const label l
-    )
-    {
-        if (stamp[index] != pointi)
-        {
-            return false;
-        }
-        for (label e = lastImage[index]; e >= 0; e = entries[e].previousImage)
-        {
-            if (entries[e].ring == l && (l == 0 || !entries[e].barrier))
-            {
-                return true;
-            }
-        }
-        return false;
-    };
-    const auto add = [&](const label pointi, ringEntry& entry)
-    {
-        entry.previousImage =
-            stamp[entry.index] == pointi ? lastImage[entry.index] : -1;
-        stamp[entry.index] = pointi;
-        lastImage[entry.index] = entries.size();
-        entries.append(entry);
-    };
-
+    ringWalker walker(nodes, index, nRings_);
     for (label pointi = 0; pointi < nPoints_; ++pointi)
     {
         offsets_[pointi] = sources.size();
-        entries.clear();
-        entryAnchors.clear();
-        entryAnchorTensors.clear();
 
-        const label centreIndex = indexOf[globalIds[pointi]];
-        const ringNode& centre = nodes[indexNode[centreIndex]];
-        scalar scale = 0;
-        for (const ringNeighbour& nb : centre.neighbours)
+        ringEntry self;
+        self.index = index.of(globalIds[pointi]);
+        if (numbering_.transformed(pointi))
         {
-            const scalar distance = mag(nb.position - centre.position);
-            if (std::isfinite(distance))
-            {
-                scale = max(scale, distance);
-            }
+            self.mapped = true;
+            self.R = numbering_.rotation(pointi);
+            self.t = numbering_.translation(pointi);
         }
-        const scalar tolerance = imageTolerance*scale;
-
+        self.position = points[pointi];
+        self.boundary = isOpenBoundary(topology, completion, pointi);
+        self.barrier = isBarrier(topology, pointi);
+        walker.walk(pointi, self);
+        for (label ring = 0; ring <= nRings_; ++ring)
         {
-            ringEntry self;
-            self.index = centreIndex;
-            if (numbering.transformed(pointi))
-            {
-                self.mapped = true;
-                self.R = numbering.rotation(pointi);
-                self.t = numbering.translation(pointi);
-            }
-            self.position = points[pointi];
-            self.boundary = onBoundary(pointi);
-            self.barrier = onBarrier(pointi);
-            add(pointi, self);
-        }
-        ringEnds_[pointi*(nRings_ + 1)] = offsets_[pointi] + 1;
-
-        label levelStart = 0;
-        for (label ring = 1; ring <= nRings_; ++ring)
-        {
-            const label levelEnd = entries.size();
-            for (label e = levelStart; e < levelEnd; ++e)
-            {
-                const ringEntry parent(entries[e]);
-                const label nodei = indexNode[parent.index];
-                const ringNode& a = nodes[nodei];
-                const labelList& indices = neighbourIndices[nodei];
-
-                // Where sheets meet (but at the centre, whose ring 1 is
-                // all its neighbours): on only into the sheets of the
-                // ring's points that reached it, none if all of those are
-                // such points too (a ring along a non-manifold edge)
-                label sheets = -1;
-                if (e > 0 && parent.barrier)
-                {
-                    sheets = 0;
-                    forAll(a.neighbours, i)
-                    {
-                        if (reachedFrom(pointi, indices[i], ring - 2))
-                        {
-                            sheets |= a.neighbours[i].sheets;
-                        }
-                    }
-                    if (!sheets)
-                    {
-                        continue;
-                    }
-                }
-                const auto onSheets = [&](const label i)
-                {
-                    return sheets < 0 || (a.neighbours[i].sheets & sheets);
-                };
-
-                if (!parent.mapped)
-                {
-                    // The neighbours as they are, or by their cyclic
-                    // transform
-                    forAll(a.neighbours, i)
-                    {
-                        const ringNeighbour& nb = a.neighbours[i];
-                        if
-                        (
-                            !onSheets(i)
-                         || known(pointi, indices[i], nb.position, tolerance)
-                        )
-                        {
-                            continue;
-                        }
-                        ringEntry child;
-                        child.index = indices[i];
-                        child.boundary = nb.boundary;
-                        child.barrier = nb.barrier;
-                        child.ring = ring;
-                        child.mapped = nb.transformed;
-                        child.R = nb.R;
-                        child.t = nb.t;
-                        child.position = nb.position;
-                        add(pointi, child);
-                    }
-                }
-
-                if (!parent.mapped && a.planes.empty())
-                {
-                    continue;
-                }
-
-                // y = R_a x + c_a maps a's owner's frame to the centre's
-                const vector c = parent.position - (parent.R & a.position);
-
-                // Crossing the planes through a: none (unless done above),
-                // each, and both
-                FixedList<tensor, 4> mirrors;
-                mirrors[0] = tensor::I;
-                const label nPlanes = min(a.planes.size(), label(2));
-                for (label p = 0; p < nPlanes; ++p)
-                {
-                    mirrors[1 + p] = tensor::I - 2*sqr(a.planes[p]);
-                }
-                label nMirrors = 1 + nPlanes;
-                if (nPlanes == 2)
-                {
-                    mirrors[nMirrors++] = mirrors[1] & mirrors[2];
-                }
-
-                for (label m = parent.mapped ? 0 : 1; m < nMirrors; ++m)
-                {
-                    // The image z -> M z + (I - M) x_a through a
-                    const tensor& M = mirrors[m];
-                    forAll(a.neighbours, i)
-                    {
-                        if (!onSheets(i))
-                        {
-                            continue;
-                        }
-                        const ringNeighbour& nb = a.neighbours[i];
-                        const point position =
-                            m == 0
-                          ? (parent.R & nb.position) + c
-                          : (
-                                parent.R
-                              & ((M & nb.position) + ((tensor::I - M) & a.position))
-                            )
-                          + c;
-                        if (known(pointi, indices[i], position, tolerance))
-                        {
-                            continue;
-                        }
-
-                        ringEntry child;
-                        child.index = indices[i];
-                        child.boundary = nb.boundary;
-                        child.barrier = nb.barrier;
-                        child.ring = ring;
-                        child.mapped = true;
-                        child.position = position;
-                        child.anchorStart = entryAnchors.size();
-                        for (label k = 0; k < parent.nAnchors; ++k)
-                        {
-                            entryAnchors.append
-                            (
-                                entryAnchors[parent.anchorStart + k]
-                            );
-                            entryAnchorTensors.append
-                            (
-                                entryAnchorTensors[parent.anchorStart + k]
-                            );
-                        }
-                        child.nAnchors = parent.nAnchors;
-                        if (m == 0)
-                        {
-                            child.R = parent.R & nb.R;
-                            child.t = (parent.R & nb.t) + parent.t;
-                        }
-                        else
-                        {
-                            child.R = parent.R & M & nb.R;
-                            child.t = parent.t + (parent.R & M & nb.t);
-                            entryAnchors.append(parent.index);
-                            entryAnchorTensors.append
-                            (
-                                parent.R & (tensor::I - M)
-                            );
-                            ++child.nAnchors;
-                        }
-                        add(pointi, child);
-                    }
-                }
-            }
-            levelStart = levelEnd;
             ringEnds_[pointi*(nRings_ + 1) + ring] =
-                offsets_[pointi] + entries.size();
-        }
-
-        // Each ring in the order of its entries' positions, not of the
-        // walk (which follows the neighbour lists, gathered from the
-        // copies of a point in the order of the processors): the same
-        // samples in the same order, so the same sums to the last bit,
-        // in every decomposition
-        order.setSize(entries.size());
-        order[0] = 0;
-        for (label ring = 1, e0 = 1; ring <= nRings_; ++ring)
-        {
-            const label e1 = ringEnds_[pointi*(nRings_ + 1) + ring] - offsets_[pointi];
-            for (label e = e0; e < e1; ++e)
-            {
-                order[e] = e;
-            }
-            std::sort
-            (
-                order.begin() + e0, order.begin() + e1,
-                [&entries](const label a, const label b)
-                {
-                    return positionBefore
-                    (
-                        entries[a].position, entries[b].position
-                    );
-                }
-            );
-            e0 = e1;
+                offsets_[pointi] + walker.ringEnd(ring);
         }
 
         // Where each entry's position comes from
-        for (const label e : order)
+        const UList<ringEntry>& entries = walker.entries();
+        for (const label e : walker.order())
         {
             const ringEntry& entry = entries[e];
             boundaryEntries.append(entry.boundary);
@@ -993,7 +1165,7 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
 
             tensor R(entry.R);
             vector t(entry.t);
-            sources.append(sourceOf(entry.index, R, t));
+            sources.append(positionSources.of(entry.index, R, t));
             if (!entry.mapped && R == tensor::I && t == vector::zero)
             {
                 maps.append(-1);
@@ -1002,11 +1174,14 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
             for (label k = 0; k < entry.nAnchors; ++k)
             {
                 // B x_a = B R_c^T x_c - B R_c^T t_c at a transformed copy
-                tensor B(entryAnchorTensors[entry.anchorStart + k]);
+                tensor B(walker.anchorTensors()[entry.anchorStart + k]);
                 vector shift(Zero);
                 anchorSources.append
                 (
-                    sourceOf(entryAnchors[entry.anchorStart + k], B, shift)
+                    positionSources.of
+                    (
+                        walker.anchors()[entry.anchorStart + k], B, shift
+                    )
                 );
                 anchorTensors.append(B);
                 t += shift;
@@ -1033,8 +1208,11 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
     anchorStarts_.transfer(anchorStarts);
     anchorSources_.transfer(anchorSources);
     anchorTensors_.transfer(anchorTensors);
+}
 
-    // The one exchange of positions: the owners' points to the halos
+
+void Foam::surfaceNeighbourhoods::buildHaloMap(const labelUList& haloIds)
+{
     nHalo_ = haloIds.size();
     if (Pstream::parRun())
     {
@@ -1042,7 +1220,7 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
         List<Map<label>> compactMap;
         haloMap_.reset
         (
-            new mapDistributeBase(numbering.ownedIndex(), elements, compactMap)
+            new mapDistributeBase(numbering_.ownedIndex(), elements, compactMap)
         );
         haloSlots_.transfer(elements);
     }
@@ -1052,6 +1230,61 @@ Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
             << "A serial surface with " << nHalo_ << " halo points"
             << abort(FatalError);
     }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::surfaceNeighbourhoods::surfaceNeighbourhoods
+(
+    const surfaceTopology& topology,
+    const surfacePointNumbering& numbering,
+    const pointSynchroniser& synchroniser,
+    const edgeCompletion& completion,
+    const label nRings,
+    const pointField& points
+)
+:
+    synchroniser_(synchroniser),
+    numbering_(numbering),
+    nRings_(nRings),
+    nPoints_(topology.nPoints()),
+    nHalo_(0)
+{
+    if (nRings_ < 1)
+    {
+        FatalErrorInFunction
+            << "Neighbourhoods of " << nRings_ << " rings: at least one"
+            << abort(FatalError);
+    }
+
+    // Each owner's knowledge of its points, from all their copies
+    DynamicList<ringNode> nodes;
+    {
+        List<List<ringNeighbour>> localNeighbours;
+        List<labelList> localSheetFaces;
+        const bool anyBarrier = ringOneInOwnerFrames
+        (
+            topology, completion, points, localNeighbours, localSheetFaces
+        );
+        nodes = ownedNodes
+        (
+            topology, completion, points, localNeighbours, localSheetFaces,
+            anyBarrier
+        );
+    }
+
+    // The nodes of every point within nRings - 1 rings of a local point
+    Map<label> nodeIndex(4*nPoints_);
+    fetchNodes(nodes, nodeIndex);
+
+    // Every point met by a dense index, the local points or halo points
+    // the entries' positions will come from, and the walk of the rings
+    const ringPointIndex index(nodes, nodeIndex);
+    entrySources positionSources(numbering, index, nPoints_);
+    walkRings(topology, completion, points, nodes, index, positionSources);
+
+    buildHaloMap(positionSources.haloIds());
 }
 
 

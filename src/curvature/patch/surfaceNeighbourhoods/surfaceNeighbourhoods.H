@@ -99,11 +99,19 @@ SourceFiles
 #include "edgeCompletion.H"
 #include "mapDistributeBase.H"
 #include "autoPtr.H"
+#include "DynamicList.H"
+#include "Map.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
 {
+
+// Forward Declarations (the builder's steps, surfaceNeighbourhoods.C)
+struct ringNeighbour;
+struct ringNode;
+class ringPointIndex;
+class entrySources;
 
 /*---------------------------------------------------------------------------*\
                     Class surfaceNeighbourhoods Declaration
@@ -191,6 +199,68 @@ class surfaceNeighbourhoods
             }
             return halo;
         }
+
+
+        // Building: the constructor's steps, in order
+
+            //- The ring-1 neighbours of each local point from the local
+            //  faces, in the frame of its owner, and the faces of the
+            //  points where sheets meet (their points' global numbers,
+            //  each after its size); true where there is such a point here
+            bool ringOneInOwnerFrames
+            (
+                const surfaceTopology& topology,
+                const edgeCompletion& completion,
+                const pointField& points,
+                List<List<ringNeighbour>>& localNeighbours,
+                List<labelList>& localSheetFaces
+            ) const;
+
+            //- The unit normals of the mirror planes of each local point
+            List<DynamicList<vector>> mirrorPlanes
+            (
+                const edgeCompletion& completion
+            ) const;
+
+            //- Each owner's knowledge of its points, gathered from all
+            //  their copies: position, mirror planes and the distinct
+            //  ring-1 neighbours, with their sheets where sheets meet
+            //  anywhere (anyBarrier on some processor; collective)
+            List<ringNode> ownedNodes
+            (
+                const surfaceTopology& topology,
+                const edgeCompletion& completion,
+                const pointField& points,
+                const List<List<ringNeighbour>>& localNeighbours,
+                const List<labelList>& localSheetFaces,
+                const bool anyBarrier
+            ) const;
+
+            //- After the owned nodes, the nodes of every point within
+            //  nRings - 1 rings of a local point, fetched round by round
+            //  from their owners (the same number of rounds on every
+            //  processor; collective), and the node of each global number
+            void fetchNodes
+            (
+                DynamicList<ringNode>& nodes,
+                Map<label>& nodeIndex
+            ) const;
+
+            //- Walk the rings of every local point and set the entries:
+            //  offsets_, ringEnds_, their sources, maps and anchors
+            void walkRings
+            (
+                const surfaceTopology& topology,
+                const edgeCompletion& completion,
+                const pointField& points,
+                const UList<ringNode>& nodes,
+                const ringPointIndex& index,
+                entrySources& positionSources
+            );
+
+            //- The one exchange of positions: the owners' points to the
+            //  halo points (collective)
+            void buildHaloMap(const labelUList& haloIds);
 
 
 public:
