@@ -62,6 +62,7 @@ Usage
 #include "curvatureOptions.H"
 #include "curvatureOutput.H"
 #include "curvatureReport.H"
+#include "curvatureStatistics.H"
 #include "curvatureFlags.H"
 #include "curvatureSurface.H"
 #include "surfaceOrientation.H"
@@ -162,7 +163,11 @@ int main(int argc, char *argv[])
     (
         faces, points, constraint.polygons()
     );
-    constraint.evaluate(curvedSurface, points, !args.found("flipNormals"));
+    curvatureStatistics statistics;
+    constraint.evaluate
+    (
+        curvedSurface, points, !args.found("flipNormals"), false, &statistics
+    );
 
     // A surface file with NaN or infinite coordinates is bad input here,
     // not geometry to flag as in a running solver
@@ -182,7 +187,7 @@ int main(int argc, char *argv[])
             << first << ')' << exit(FatalError);
     }
 
-    curvatureReport::printSummary(Info, curvedSurface, constraint);
+    curvatureReport::printSummary(Info, curvedSurface, constraint, statistics);
 
     fileName outputFile;
     if (args.readIfPresent("csv", outputFile))

@@ -100,7 +100,7 @@ Foam::objectives::objectiveCurvature::objectiveCurvature
 )
 :
     objectiveIncompressible(mesh, dict, adjointSolverName, primalSolverName),
-    constraint_(dict, curvatureConstraint::triSurfaceDirectory(mesh.time())),
+    constraint_(dict, curvatureFeatures::triSurfaceDirectory(mesh.time())),
     surface_
     (
         mesh,

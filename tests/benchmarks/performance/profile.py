@@ -47,8 +47,9 @@ METHODS = ("cotangent-value", "cotangent-gradient", "fitted-value",
 #: The steps of curvatureConstraint::evaluate (curvatureConstraint.H's
 #: table) and of the reverse sweep, as callgrind names them
 STEPS = re.compile(
-    r"Foam::curvatureConstraint::(evaluate|findFeatures|estimateBoundary"
+    r"Foam::curvatureConstraint::(evaluate|estimateBoundary"
     r"|aggregate|computeGradient)$"
+    r"|Foam::curvatureFeatures::find$"
     r"|Foam::curvatureEstimator::(estimate|gradient)$"
     r"|Foam::curvatureEstimators::\w+::(accumulate|curvatures"
     r"|accumulateAdjoint|curvaturesAdjoint)$"

@@ -10,13 +10,8 @@ License
 #include "curvatureFlags.H"
 #include "faceInterpolation.H"
 #include "principalCurvatures.H"
-#include "featureEdges.H"
-#include "unitConversion.H"
 #include "curvatureEntries.H"
 #include "resetList.H"
-#include "Time.H"
-#include "OSspecific.H"
-#include "OStringStream.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -24,34 +19,6 @@ namespace Foam
 {
     defineTypeNameAndDebug(curvatureConstraint, 0);
 }
-
-const Foam::wordList Foam::curvatureConstraint::statisticsNames
-({
-    "H", "K", "k1", "k2", "totalCurvature"
-});
-
-constexpr Foam::scalar Foam::curvatureConstraint::defaultFeatureAngle;
-constexpr Foam::scalar Foam::curvatureConstraint::defaultFeatureDistance;
-
-
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace Foam
-{
-
-//- The nodal quantities of the statistics, in statisticsNames' order
-static FixedList<const scalarField*, 5> statisticsFields
-(
-    const nodalCurvature& fields
-)
-{
-    return FixedList<const scalarField*, 5>
-    ({
-        &fields.H, &fields.K, &fields.k1, &fields.k2, &fields.totalCurvature
-    });
-}
-
-} // End namespace Foam
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -75,15 +42,8 @@ Foam::curvatureConstraint::curvatureConstraint
         )
     ),
     sensitivities_(curvatureEntries::getSwitch(dict, "sensitivities", false)),
-    featureAngle_
-    (
-        dict.getOrDefault<scalar>("featureAngle", defaultFeatureAngle)
-    ),
-    featureDistance_
-    (
-        dict.getOrDefault<scalar>("featureDistance", defaultFeatureDistance)
-    ),
     excludeFeatures_(curvatureEntries::getSwitch(dict, "excludeFeatures", false)),
+    features_(dict, featureDirectory),
     surface_(nullptr),
     totalArea_(0),
     nodalFaceValuesCurrent_(false),
@@ -92,172 +52,10 @@ Foam::curvatureConstraint::curvatureConstraint
     nFacesAboveLimit_(0),
     nPointsAboveLimit_(0),
     firstNonManifold_(point::max)
-{
-    if (!(featureAngle_ > 0 && featureAngle_ < 180))
-    {
-        FatalIOErrorInFunction(dict)
-            << "The featureAngle " << featureAngle_ << " must lie between 0"
-            << " and 180 degrees (default " << defaultFeatureAngle
-            << ", as snappyHexMesh's)" << exit(FatalIOError);
-    }
-    readFeatures(dict, featureDirectory);
-}
-
-
-// * * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
-
-Foam::fileName Foam::curvatureConstraint::triSurfaceDirectory
-(
-    const Time& runTime
-)
-{
-    return runTime.globalPath()/runTime.constant()/"triSurface";
-}
+{}
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-void Foam::curvatureConstraint::readFeatures
-(
-    const dictionary& dict,
-    const fileName& directory
-)
-{
-    dict.readIfPresent("features", featureFiles_);
-    if (featureFiles_.empty())
-    {
-        if (dict.found("featureDistance"))
-        {
-            FatalIOErrorInFunction(dict)
-                << "featureDistance is the tolerance of features (edge"
-                << " files), which are not given" << exit(FatalIOError);
-        }
-        return;
-    }
-    if (dict.found("featureAngle"))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Both features and featureAngle: feature points are judged"
-            << " by one of them (features, the geometry's edges, replaces"
-            << " the featureAngle test of the mesh)" << exit(FatalIOError);
-    }
-    if (!(featureDistance_ > 0) || !std::isfinite(featureDistance_))
-    {
-        FatalIOErrorInFunction(dict)
-            << "The featureDistance " << featureDistance_ << " must be a"
-            << " finite number > 0, a fraction of the mean edge length"
-            << " (default " << defaultFeatureDistance << ')'
-            << exit(FatalIOError);
-    }
-
-    fileNameList paths(featureFiles_.size());
-    forAll(featureFiles_, i)
-    {
-        fileName file(featureFiles_[i]);
-        file.expand();
-        paths[i] =
-            (file.isAbsolute() || directory.empty()) ? file : directory/file;
-        if (!isFile(paths[i]))
-        {
-            const fileName where(paths[i].path());
-            fileNameList found;
-            for (const fileName& f : readDir(where, fileName::FILE))
-            {
-                if (f.hasExt("eMesh"))
-                {
-                    found.append(f);
-                }
-            }
-            FatalIOErrorInFunction(dict)
-                << "No feature edge file " << paths[i] << " (entry features)"
-                << nl << "Edge files in " << where << ": "
-                << flatOutput(found) << nl
-                << "(surfaceFeatureExtract writes <surface>.eMesh to"
-                << " constant/triSurface)" << exit(FatalIOError);
-        }
-    }
-    featureEdges_.reset(new featureEdgeDistance(paths));
-}
-
-
-void Foam::curvatureConstraint::findFeatures
-(
-    const curvatureSurface& surface,
-    const pointField& points
-)
-{
-    using namespace curvatureKernels;
-
-    const surfaceTopology& topology = surface.topology();
-    const edgeList& edges = topology.edges();
-    boolList& features = featurePoints_;
-    features.setSize(topology.nPoints());
-    features = false;
-
-    if (featureEdges_)
-    {
-        // The tolerance: a fraction of the mean length of the point's
-        // edges, each edge counted once over processors
-        const pointSynchroniser& synchroniser = surface.synchroniser();
-        scalarField lengths(topology.nPoints(), Zero);
-        scalarField nEdges(topology.nPoints(), Zero);
-        forAll(edges, edgei)
-        {
-            if (synchroniser.countsEdge(edgei))
-            {
-                const edge& e = edges[edgei];
-                const scalar length = e.mag(points);
-                for (const label pointi : {e.first(), e.second()})
-                {
-                    lengths[pointi] += length;
-                    nEdges[pointi] += 1;
-                }
-            }
-        }
-        fieldBundle edgeLengths;
-        synchroniser.sumCopies(edgeLengths.add(lengths).add(nEdges));
-
-        scalarField tolerance(topology.nPoints(), Zero);
-        forAll(tolerance, pointi)
-        {
-            if (nEdges[pointi] > 0)
-            {
-                tolerance[pointi] =
-                    featureDistance_*lengths[pointi]/nEdges[pointi];
-            }
-        }
-        features = featureEdges_->within(points, tolerance);
-        return;
-    }
-
-    // Edges shared with another processor are judged on all their faces:
-    // their partial sums completed over the copies (one edge exchange)
-    const pointSynchroniser& synchroniser = surface.synchroniser();
-    const labelList& exchanged = synchroniser.exchangedEdges();
-    const scalar angle = degToRad(featureAngle_);
-    boolList feature;
-    vectorField normalSums;
-    scalarField faceCounts;
-    featureEdges
-    (
-        topology, geometry_, exchanged, angle, edgeStates_, feature,
-        normalSums, faceCounts
-    );
-    fieldBundle edgeSums;
-    synchroniser.sumEdgeCopies(edgeSums.add(normalSums).add(faceCounts));
-    featureEdgesFinish(exchanged, angle, normalSums, faceCounts, feature);
-    forAll(edges, edgei)
-    {
-        // Where the orientation flips the normals disagree by about 180
-        // degrees: the points are misoriented, not on a crease
-        if (feature[edgei] && !topology.misoriented(edgei))
-        {
-            features[edges[edgei].first()] = true;
-            features[edges[edgei].second()] = true;
-        }
-    }
-}
-
 
 void Foam::curvatureConstraint::estimateBoundary
 (
@@ -374,7 +172,11 @@ void Foam::curvatureConstraint::estimateBoundary
 }
 
 
-void Foam::curvatureConstraint::aggregate(const curvatureSurface& surface)
+void Foam::curvatureConstraint::aggregate
+(
+    const curvatureSurface& surface,
+    curvatureReductionSlots* slots
+)
 {
     using namespace curvatureKernels;
 
@@ -400,36 +202,16 @@ void Foam::curvatureConstraint::aggregate(const curvatureSurface& surface)
     );
     const boolList& pointIncluded = inclusion_.pointIncluded();
 
-    // The statistics' local parts
-    const FixedList<const scalarField*, 5> quantities
-    (
-        statisticsFields(pointFields())
-    );
-    FixedList<scalar, 5> localMin(GREAT);
-    FixedList<scalar, 5> localMax(-GREAT);
-    FixedList<scalar, 5> localSum(Zero);
-    forAll(pointIncluded, pointi)
-    {
-        if (pointIncluded[pointi])
-        {
-            forAll(quantities, q)
-            {
-                const scalar v = (*quantities[q])[pointi];
-                localMin[q] = min(localMin[q], v);
-                localMax[q] = max(localMax[q], v);
-                localSum[q] += v;
-            }
-        }
-    }
-
-    // Sums: the counts, the total area, the statistics' sums
+    // Sums: the counts, the total area, the slots' sums (their maxima wait
+    // for the maxima's reduction)
     scalarList sums(inclusion_.localCounts());
     const label areaSlot = sums.size();
     sums.append(sum(geometry_.areas()));
-    const label statisticsSlot = sums.size();
-    for (const scalar s : localSum)
+    const label slotSums = sums.size();
+    scalarList slotMaxima;
+    if (slots)
     {
-        sums.append(s);
+        slots->addLocalParts(*this, sums, slotMaxima);
     }
     synchroniser.sumReduce(sums);
     inclusion_.setCounts(sums);
@@ -459,17 +241,14 @@ void Foam::curvatureConstraint::aggregate(const curvatureSurface& surface)
     };
 
     // Maxima: the aggregate's, the largest value it stands for, the
-    // statistics' maxima and minima
+    // slots' maxima
     DynamicList<scalar> aggregateMaxima;
     aggregate_->localMaxima(faceSamples, pointSamples, aggregateMaxima);
     const label nAggregate = aggregateMaxima.size();
     scalarList maxima(aggregateMaxima);
     maxima.append(aggregate_->localMaximum(faceSamples, pointSamples));
-    for (label q = 0; q < 5; ++q)
-    {
-        maxima.append(localMax[q]);
-        maxima.append(-localMin[q]);
-    }
+    const label slotMaximaStart = maxima.size();
+    maxima.append(slotMaxima);
     synchroniser.maxReduce(maxima);
     aggregateMaxima_ = SubList<scalar>(maxima, nAggregate);
     maximum_ = maxima[nAggregate];
@@ -535,17 +314,17 @@ void Foam::curvatureConstraint::aggregate(const curvatureSurface& surface)
     }
     bound_.update(value_, maximum_);
 
-    const label nIncluded = inclusion_.nIncludedPoints();
-    for (label q = 0; q < 5; ++q)
+    if (slots)
     {
-        statistics& s = statistics_[q];
-        s = statistics();
-        if (nIncluded)
-        {
-            s.min = -maxima[nAggregate + 2 + 2*q];
-            s.max = maxima[nAggregate + 1 + 2*q];
-            s.mean = sums[statisticsSlot + q]/nIncluded;
-        }
+        slots->setReduced
+        (
+            *this,
+            SubList<scalar>(sums, sums.size() - slotSums, slotSums),
+            SubList<scalar>
+            (
+                maxima, maxima.size() - slotMaximaStart, slotMaximaStart
+            )
+        );
     }
 }
 
@@ -682,31 +461,13 @@ Foam::wordList Foam::curvatureConstraint::keywords() const
 }
 
 
-Foam::string Foam::curvatureConstraint::featureCriterion() const
-{
-    if (featureEdges_)
-    {
-        // The names unquoted: the string goes into headers and notes
-        OStringStream os;
-        os  << "within featureDistance " << featureDistance_
-            << " of the edges of (";
-        forAll(featureFiles_, i)
-        {
-            os  << (i ? " " : "") << featureFiles_[i].c_str();
-        }
-        os  << ')';
-        return os.str();
-    }
-    return "featureAngle " + Foam::name(featureAngle_);
-}
-
-
 void Foam::curvatureConstraint::evaluate
 (
     const curvatureSurface& surface,
     const pointField& points,
     const bool normalsIntoFluid,
-    const bool gradient
+    const bool gradient,
+    curvatureReductionSlots* slots
 )
 {
     const surfaceTopology& topology = surface.topology();
@@ -733,18 +494,18 @@ void Foam::curvatureConstraint::evaluate
     {
         conformingGeometry_.update(topology.conformingFaces(), points);
     }
-    findFeatures(surface, points);
+    features_.find(surface, geometry_, points);
     estimator_->estimate
     (
         surface, estimatorGeometry(), points, normalsIntoFluid,
-        featurePoints_
+        features_.points()
     );
     estimateBoundary(surface);
     curvatureKernels::interpolateHangingNodes
     (
         topology.hanging(), points, estimator_->resultToMerge()
     );
-    aggregate(surface);
+    aggregate(surface, slots);
     findFirstNonManifold(surface, points);
 
     if (debug)
@@ -857,18 +618,5 @@ Foam::curvatureConstraint::normalSensitivity() const
     return tresult;
 }
 
-
-const Foam::curvatureConstraint::statistics&
-Foam::curvatureConstraint::pointStatistics(const word& name) const
-{
-    const label q = statisticsNames.find(name);
-    if (q < 0)
-    {
-        FatalErrorInFunction
-            << "No statistics of " << name << "; there are "
-            << flatOutput(statisticsNames) << abort(FatalError);
-    }
-    return statistics_[q];
-}
 
 // ************************************************************************* //

@@ -17,10 +17,11 @@ Description
     field on the way: nodal curvature by an estimator, the one-sided
     estimate at boundary points, feature points, one inclusion decision
     (curvatureInclusion), face values, area normalisation (eq. 6.1) and an
-    aggregate (curvatureAggregate) of the total curvature k1^2 + k2^2, with
-    the statistics of the included points.  The patchCurvature function
-    object, the utilities, the adjoint objective and the tests all go
-    through this class.
+    aggregate (curvatureAggregate) of the total curvature k1^2 + k2^2.  The
+    patchCurvature function object, the utilities, the adjoint objective
+    and the tests all go through this class.  A caller's own parts of the
+    reductions (the output statistics: curvatureStatistics) travel in the
+    evaluation's (curvatureReductionSlots).
 
     The aggregate (entry aggregate, curvatureAggregate) runs over the face
     total curvature of the faces with at least one included point, or the
@@ -30,22 +31,9 @@ Description
     faces (of eq. 6.1) and points.  Its two reductions travel with the
     statistics' (localMaxima with the maxima, localSums alone).
 
-    Feature points are those on sharp edges, judged by one of:
-    - the mesh (default): an edge whose two faces' normals differ by more
-      than featureAngle (featureEdges), as snappyHexMesh's
-      resolveFeatureAngle;
-    - the geometry: the feature edges of its .eMesh files (features, as
-      surfaceFeatureExtract writes them and snappyHexMeshDict lists them),
-      a point within featureDistance times the mean length of its edges
-      (over every processor's edges) of one of them (featureEdgeDistance).
-      The default, 0.75, takes every point snapping put on an edge or
-      beside it (within the local cell size): snapped points lie near the
-      edges, not on them, and carry the crease, while on a wall that
-      resolves its edges the next row of points, a whole edge away,
-      mostly stays in (the counts: doc/patch-edges-and-parallel.md, from
-      tests/snapped_walls.py features).
-    Where the orientation flips (surfaceTopology::misoriented) an edge is
-    not a feature edge.
+    Feature points are those on sharp edges, judged by the mesh
+    (featureAngle) or by the geometry's .eMesh files (features,
+    featureDistance): curvatureFeatures.
 
     One evaluation, and its collectives (pointSynchroniser counts them):
     \table
@@ -127,8 +115,8 @@ SourceFiles
 #include "boundaryEstimate.H"
 #include "curvatureAggregate.H"
 #include "curvatureBound.H"
-#include "featureEdgeDistance.H"
-#include "fileNameList.H"
+#include "curvatureFeatures.H"
+#include "curvatureReductionSlots.H"
 #include "Enum.H"
 #include "FixedList.H"
 #include "className.H"
@@ -148,26 +136,6 @@ public:
 
     //- Name and debug switch (debug 1: the collectives of each evaluation)
     ClassName("curvatureConstraint");
-
-
-    // Public Data Types
-
-        //- Minimum, maximum and mean of a quantity over the included points
-        struct statistics
-        {
-            scalar min = 0;
-            scalar max = 0;
-            scalar mean = 0;
-        };
-
-        //- The nodal quantities with statistics, in this order
-        static const wordList statisticsNames;
-
-
-    // Defaults of the entries
-
-        static constexpr scalar defaultFeatureAngle = 30;
-        static constexpr scalar defaultFeatureDistance = 0.75;
 
 
 private:
@@ -193,20 +161,11 @@ private:
         //- Compute dC/dx at every evaluation
         bool sensitivities_;
 
-        //- Crease angle [deg] above which points are flagged feature
-        scalar featureAngle_;
-
-        //- The .eMesh files of features, as given, and their edges (none:
-        //  the featureAngle test)
-        fileNameList featureFiles_;
-        autoPtr<featureEdgeDistance> featureEdges_;
-
-        //- With features: the tolerance as a fraction of the mean edge
-        //  length
-        scalar featureDistance_;
-
         //- Feature points stay out of the constraint value
         bool excludeFeatures_;
+
+        //- How feature points are found, and those of the last evaluation
+        curvatureFeatures features_;
 
 
     // Results of the last evaluate()
@@ -227,14 +186,6 @@ private:
 
         //- sum(S_f) over all processors
         scalar totalArea_;
-
-        //- Per edge, the crease test's work list (curvatureKernels::
-        //  featureEdges; kept so that an evaluation does not allocate it)
-        labelList edgeStates_;
-
-        //- The local points that this processor's edges put on a feature
-        //  (the estimator completes them over the copies and flags them)
-        boolList featurePoints_;
 
         //- The face total curvature (the mean of its points'), which the
         //  aggregate and its gradient read
@@ -270,8 +221,6 @@ private:
         label nFacesAboveLimit_;
         label nPointsAboveLimit_;
 
-        FixedList<statistics, 5> statistics_;
-
         //- The first nonManifold point in (x, y, z) order (point::max if
         //  there is none)
         point firstNonManifold_;
@@ -283,27 +232,19 @@ private:
         //  where there are hanging nodes, else of the faces
         const surfaceGeometry& estimatorGeometry() const;
 
-        //- Find the points on sharp edges (featurePoints_), before the
-        //  estimate, which flags them: by the featureAngle test (one edge
-        //  exchange) or near the features' edges (one point exchange)
-        void findFeatures
-        (
-            const curvatureSurface& surface,
-            const pointField& points
-        );
-
-        //- Read the features' files (relative names in directory)
-        void readFeatures(const dictionary& dict, const fileName& directory);
-
         //- Both passes of the boundary estimate into the estimator's
         //  result (none on a surface without boundary points); the first
         //  pass's exchange also gives every copy of a point the flags of
         //  its counting copy
         void estimateBoundary(const curvatureSurface& surface);
 
-        //- The inclusion, eq. 6.1, the aggregate and the statistics, with
-        //  their reductions batched
-        void aggregate(const curvatureSurface& surface);
+        //- The inclusion, eq. 6.1, the aggregate and the slots' parts
+        //  (none: nullptr), with their reductions batched
+        void aggregate
+        (
+            const curvatureSurface& surface,
+            curvatureReductionSlots* slots
+        );
 
         //- Find firstNonManifold_ (one reduction, only where the counts
         //  say there is such a point)
@@ -330,19 +271,13 @@ public:
 
         //- From the entries of the table above; a bad entry is a
         //  FatalIOError on dict.  Relative names of features are in
-        //  featureDirectory (for a case: triSurfaceDirectory()).
+        //  featureDirectory (for a case: curvatureFeatures::
+        //  triSurfaceDirectory()).
         explicit curvatureConstraint
         (
             const dictionary& dict,
             const fileName& featureDirectory = fileName::null
         );
-
-
-    // Static Member Functions
-
-        //- A case's constant/triSurface (where snappyHexMesh finds the
-        //  .eMesh files; the case's, not a processor directory)
-        static fileName triSurfaceDirectory(const Time& runTime);
 
 
     // Member Functions
@@ -362,7 +297,7 @@ public:
         bool excludeFeatures() const { return excludeFeatures_; }
 
         //- How feature points are found, in words (for reports)
-        string featureCriterion() const;
+        string featureCriterion() const { return features_.criterion(); }
 
         //- The polygon treatment to build the surface with
         surfaceTopology::polygonTreatment polygons() const
@@ -371,13 +306,15 @@ public:
         }
 
         //- Compute every field and the constraint value, and dC/dx
-        //  (pointGradient()) with sensitivities or gradient
+        //  (pointGradient()) with sensitivities or gradient; the slots'
+        //  parts (the output statistics, if given) in the same reductions
         void evaluate
         (
             const curvatureSurface& surface,
             const pointField& points,
             const bool normalsIntoFluid,
-            const bool gradient = false
+            const bool gradient = false,
+            curvatureReductionSlots* slots = nullptr
         );
 
 
@@ -449,7 +386,7 @@ public:
         bool sensitivities() const { return sensitivities_; }
 
         //- dC/dx of each local point of the surface (empty unless
-        //  sensitivities or evaluate(..., gradient)).  A point shared by
+        //  sensitivities or evaluate(..., gradient, ...)).  A point shared by
         //  processors carries the complete derivative on every copy: a sum
         //  over the points counts counted() ones only.
         const vectorField& pointGradient() const { return pointGradient_; }
@@ -458,11 +395,6 @@ public:
         //  dC/dx . n_M/A_M, the derivative per unit area of a normal
         //  displacement (zero at points without curvature)
         tmp<scalarField> normalSensitivity() const;
-
-        //- Min, max, mean of the nodal quantity of this name
-        //  (statisticsNames) over the included points of all processors
-        //  (zeros where there is none)
-        const statistics& pointStatistics(const word& name) const;
 };
 
 

@@ -103,7 +103,7 @@ bool Foam::functionObjects::patchCurvature::read(const dictionary& dict)
     (
         new curvatureConstraint
         (
-            dict, curvatureConstraint::triSurfaceDirectory(time_)
+            dict, curvatureFeatures::triSurfaceDirectory(time_)
         )
     );
     nEvaluations_ = 0;
@@ -194,7 +194,10 @@ bool Foam::functionObjects::patchCurvature::execute()
     const bool evaluate = wallMoved(tpoints());
     if (evaluate)
     {
-        constraint_->evaluate(*surface_, tpoints(), false);
+        constraint_->evaluate
+        (
+            *surface_, tpoints(), false, false, &statistics_
+        );
         evaluatedPoints_ = tpoints;
         evaluatedTime_ = time_.timeName();
         ++nEvaluations_;
@@ -263,18 +266,18 @@ bool Foam::functionObjects::patchCurvature::execute()
     }
     setResult("nIncludedPoints", inclusion.nIncludedPoints());
     setResult("nIncludedFaces", inclusion.nIncludedFaces());
-    for (const curvatureQuantity& q : curvatureQuantity::statisticsQuantities())
+    forAll(statistics_.quantities(), i)
     {
-        const curvatureConstraint::statistics& s =
-            c.pointStatistics(q.shortName);
-        setResult("min(" + q.shortName + ')', s.min);
-        setResult("max(" + q.shortName + ')', s.max);
-        setResult("mean(" + q.shortName + ')', s.mean);
+        const word& name = statistics_.quantities()[i].shortName;
+        const curvatureStatistics::minMaxMean& s = statistics_[i];
+        setResult("min(" + name + ')', s.min);
+        setResult("max(" + name + ')', s.max);
+        setResult("mean(" + name + ')', s.mean);
     }
 
     if (writeToFile())
     {
-        curvatureReport::writeDatRow(*this, file(), c);
+        curvatureReport::writeDatRow(*this, file(), c, statistics_);
     }
 
     return true;

@@ -139,6 +139,7 @@ SourceFiles
 #include "fvMeshFunctionObject.H"
 #include "writeFile.H"
 #include "curvatureConstraint.H"
+#include "curvatureStatistics.H"
 #include "registeredCurvatureFields.H"
 #include "patchSurface.H"
 #include "autoPtr.H"
@@ -175,6 +176,9 @@ class patchCurvature
         bool writeVtk_;
 
         autoPtr<curvatureConstraint> constraint_;
+
+        //- The statistics of the last evaluation (results, .dat columns)
+        curvatureStatistics statistics_;
 
         //- The selected quantities as registered fields
         autoPtr<registeredCurvatureFields> fields_;

@@ -108,7 +108,7 @@ void Foam::curvatureOptions::addOptions()
         "featureAngle",
         "degrees",
         "Crease angle that flags a point as on a sharp edge (default "
-      + Foam::name(curvatureConstraint::defaultFeatureAngle) + ')'
+      + Foam::name(curvatureFeatures::defaultFeatureAngle) + ')'
     );
     argList::addOption
     (
@@ -124,7 +124,7 @@ void Foam::curvatureOptions::addOptions()
         "fraction",
         "With -features: the tolerance, a fraction of the point's mean edge"
         " length (default "
-      + Foam::name(curvatureConstraint::defaultFeatureDistance) + ')'
+      + Foam::name(curvatureFeatures::defaultFeatureDistance) + ')'
     );
     argList::addOption
     (

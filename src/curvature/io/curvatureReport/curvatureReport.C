@@ -205,7 +205,8 @@ void Foam::curvatureReport::writeDatRow
 (
     const functionObjects::writeFile& file,
     Ostream& os,
-    const curvatureConstraint& c
+    const curvatureConstraint& c,
+    const curvatureStatistics& statistics
 )
 {
     file.writeCurrentTime(os);
@@ -221,9 +222,9 @@ void Foam::curvatureReport::writeDatRow
         os  << token::TAB << c.nFacesAboveLimit()
             << token::TAB << c.nPointsAboveLimit();
     }
-    for (const curvatureQuantity& q : curvatureQuantity::statisticsQuantities())
+    forAll(statistics.quantities(), i)
     {
-        const curvatureConstraint::statistics& s = c.pointStatistics(q.shortName);
+        const curvatureStatistics::minMaxMean& s = statistics[i];
         os  << token::TAB << s.min << token::TAB << s.max
             << token::TAB << s.mean;
     }
@@ -242,7 +243,8 @@ void Foam::curvatureReport::printSummary
 (
     Ostream& os,
     const curvatureSurface& surface,
-    const curvatureConstraint& constraint
+    const curvatureConstraint& constraint,
+    const curvatureStatistics& statistics
 )
 {
     const surfaceTopology& topology = surface.topology();
@@ -263,11 +265,10 @@ void Foam::curvatureReport::printSummary
 
     os  << setw(16) << "quantity" << setw(16) << "min"
         << setw(16) << "max" << setw(16) << "mean" << nl;
-    for (const curvatureQuantity& q : curvatureQuantity::statisticsQuantities())
+    forAll(statistics.quantities(), i)
     {
-        const curvatureConstraint::statistics& s =
-            constraint.pointStatistics(q.shortName);
-        os  << setw(16) << q.shortName << setw(16) << s.min
+        const curvatureStatistics::minMaxMean& s = statistics[i];
+        os  << setw(16) << statistics.quantities()[i].shortName << setw(16) << s.min
             << setw(16) << s.max << setw(16) << s.mean << nl;
     }
 

@@ -34,6 +34,7 @@ SourceFiles
 #define curvatureReport_H
 
 #include "curvatureConstraint.H"
+#include "curvatureStatistics.H"
 #include "patchSurface.H"
 #include "wordList.H"
 #include "Ostream.H"
@@ -95,21 +96,24 @@ void writeDatHeader
 );
 
 //- The row of the last evaluation (the constraint value with all its
-//  digits)
+//  digits) and its statistics
 void writeDatRow
 (
     const functionObjects::writeFile& file,
     Ostream& os,
-    const curvatureConstraint& constraint
+    const curvatureConstraint& constraint,
+    const curvatureStatistics& statistics
 );
 
-//- Print the counts, min/max/mean of each quantity, the constraint value,
-//  the exclusion warning and the flag counts
+//- Print the counts, min/max/mean of each quantity (the statistics of
+//  the evaluation), the constraint value, the exclusion warning and the
+//  flag counts
 void printSummary
 (
     Ostream& os,
     const curvatureSurface& surface,
-    const curvatureConstraint& constraint
+    const curvatureConstraint& constraint,
+    const curvatureStatistics& statistics
 );
 
 } // End namespace curvatureReport
