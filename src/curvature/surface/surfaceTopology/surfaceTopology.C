@@ -28,140 +28,6 @@ Foam::surfaceTopology::defaultPolygons;
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-bool Foam::surfaceTopology::hasCentre(const label n) const
-{
-    switch (polygons_)
-    {
-        case polygonTreatment::centroid: return n > 4;
-        case polygonTreatment::centroidQuads: return n > 3;
-        case polygonTreatment::fanAverage: return false;
-        case polygonTreatment::validFans: return false;
-    }
-    return false;
-}
-
-
-void Foam::surfaceTopology::addFanTriangles
-(
-    const label facei,
-    DynamicList<triFace>& triangles,
-    DynamicList<scalar>& weights,
-    DynamicList<label>& triangleFace,
-    DynamicList<label>& degeneratePoints,
-    labelListList* fans
-) const
-{
-    const face& f = conformingFaces()[facei];
-    const label n = f.size();
-
-    if (n == 3 && f[0] != f[1] && f[1] != f[2] && f[0] != f[2])
-    {
-        // Its only fan: itself
-        triangles.append(triFace(f[0], f[1], f[2]));
-        weights.append(1);
-        triangleFace.append(facei);
-        return;
-    }
-
-    // Distinct fan triangles of this face, with the number of fans using each
-    DynamicList<triFace> fanTriangles(n*(n - 2));
-    DynamicList<label> nFans(n*(n - 2));
-    const label offset = triangles.size();
-    if (fans)
-    {
-        fans->setSize(n);
-    }
-
-    for (label apex = 0; apex < n; ++apex)
-    {
-        for (label k = 1; k < n - 1; ++k)
-        {
-            const triFace tri
-            (
-                f[apex],
-                f[(apex + k) % n],
-                f[(apex + k + 1) % n]
-            );
-
-            if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
-            {
-                // A repeated point: no triangle, the face is degenerate
-                degeneratePoints.append(tri[0]);
-                degeneratePoints.append(tri[1]);
-                degeneratePoints.append(tri[2]);
-                continue;
-            }
-
-            label found = -1;
-            forAll(fanTriangles, i)
-            {
-                // Same vertex set; fans of one face share its orientation
-                if (triFace::compare(fanTriangles[i], tri) != 0)
-                {
-                    found = i;
-                    break;
-                }
-            }
-
-            if (found < 0)
-            {
-                found = fanTriangles.size();
-                fanTriangles.append(tri);
-                nFans.append(1);
-            }
-            else
-            {
-                ++nFans[found];
-            }
-            if (fans)
-            {
-                (*fans)[apex].append(offset + found);
-            }
-        }
-    }
-
-    forAll(fanTriangles, i)
-    {
-        triangles.append(fanTriangles[i]);
-        weights.append(scalar(nFans[i])/n);
-        triangleFace.append(facei);
-    }
-}
-
-
-void Foam::surfaceTopology::addCentreTriangles
-(
-    const label facei,
-    DynamicList<triFace>& triangles,
-    DynamicList<scalar>& weights,
-    DynamicList<label>& triangleFace,
-    DynamicList<label>& degeneratePoints
-)
-{
-    const face& f = conformingFaces()[facei];
-    const label n = f.size();
-    const label centre = nPoints_ + virtualFace_.size();
-
-    // The point average; weights minimising the triangles' squared areas
-    // (Bunge et al. 2020) would depend on the positions
-    virtualFace_.append(facei);
-    virtualWeights_.append(scalarList(n, scalar(1)/n));
-
-    forAll(f, i)
-    {
-        if (f[i] == f.nextLabel(i))
-        {
-            // A repeated point: no triangle, the face is degenerate
-            degeneratePoints.append(f[i]);
-            continue;
-        }
-        triangles.append(triFace(centre, f[i], f.nextLabel(i)));
-        weights.append(1);
-        triangleFace.append(facei);
-    }
-}
-
-
 void Foam::surfaceTopology::findEdges()
 {
     // Each side (a, b), a != b, filed under its smaller point (compressed
@@ -280,7 +146,7 @@ void Foam::surfaceTopology::countEdges()
         }
     }
 
-    valence_ = extraNeighbours_;
+    valence_ = extraNeighbours();
     for (const edge& e : edges_)
     {
         ++valence_[e.first()];
@@ -405,77 +271,10 @@ void Foam::surfaceTopology::triangulate()
         }
     }
 
-    const faceList& faces = conformingFaces();
-    virtualFace_.clear();
-    virtualWeights_.clear();
-
-    DynamicList<triFace> triangles(2*faces_.size());
-    DynamicList<scalar> weights(2*faces_.size());
-    DynamicList<label> triangleFace(2*faces_.size());
-    DynamicList<label> degeneratePoints;
-    DynamicList<label> weightedFaces;
-    DynamicList<labelListList> faceFans;
-
-    forAll(faces, facei)
-    {
-        const label n = faces[facei].size();
-
-        if (n < 3)
-        {
-            degeneratePoints.append(faces[facei]);
-        }
-        else if (hasCentre(n))
-        {
-            addCentreTriangles
-            (
-                facei, triangles, weights, triangleFace, degeneratePoints
-            );
-        }
-        else if (polygons_ == polygonTreatment::validFans && n > 4)
-        {
-            weightedFaces.append(facei);
-            faceFans.append(labelListList());
-            addFanTriangles
-            (
-                facei, triangles, weights, triangleFace, degeneratePoints,
-                &faceFans.last()
-            );
-        }
-        else
-        {
-            addFanTriangles
-            (
-                facei, triangles, weights, triangleFace, degeneratePoints
-            );
-        }
-    }
-
-    triangles_.transfer(triangles);
-    triangleWeights_.transfer(weights);
-    triangleFace_.transfer(triangleFace);
-    degeneratePoints_.transfer(degeneratePoints);
-
-    weightedFaces_.transfer(weightedFaces);
-    faceFans_.transfer(faceFans);
-
-    extraNeighbours_.setSize(nPoints_);
-    extraNeighbours_ = 0;
-    for (const label facei : virtualFace_)
-    {
-        for (const label pointi : faces[facei])
-        {
-            ++extraNeighbours_[pointi];
-        }
-    }
-    for (const label facei : weightedFaces_)
-    {
-        // The other points of the face but the two along its edges
-        for (const label pointi : faces[facei])
-        {
-            extraNeighbours_[pointi] += faces[facei].size() - 3;
-        }
-    }
-
+    triangulation_ = polygonTriangulation
+    (
+        conformingFaces(), nPoints_, polygons_
+    );
 }
 
 
@@ -493,9 +292,10 @@ void Foam::surfaceTopology::extendPoints
 
 void Foam::surfaceTopology::restrictFlags(labelList& flags) const
 {
-    forAll(virtualFace_, v)
+    const labelList& virtualFaces = virtualFace();
+    forAll(virtualFaces, v)
     {
-        for (const label pointi : conformingFaces()[virtualFace_[v]])
+        for (const label pointi : conformingFaces()[virtualFaces[v]])
         {
             flags[pointi] |= flags[nPoints_ + v];
         }
@@ -618,7 +418,7 @@ Foam::label Foam::surfaceTopology::nFans(const UList<labelPair>& link)
 
 void Foam::surfaceTopology::setHangingNodes(const hangingNodes& nodes)
 {
-    const labelList extraBefore(extraNeighbours_);
+    const labelList extraBefore(extraNeighbours());
     hangingNodes_ = nodes;
     triangulate();
 
@@ -628,7 +428,7 @@ void Foam::surfaceTopology::setHangingNodes(const hangingNodes& nodes)
     // stays a neighbour along its edges in the count of lowValence)
     forAll(valence_, pointi)
     {
-        valence_[pointi] += extraNeighbours_[pointi] - extraBefore[pointi];
+        valence_[pointi] += extraNeighbours()[pointi] - extraBefore[pointi];
     }
     deriveFlags();
 }
@@ -679,7 +479,7 @@ void Foam::surfaceTopology::deriveFlags()
         pointFlags_[e.second()] |= flag;
     }
 
-    for (const label pointi : degeneratePoints_)
+    for (const label pointi : triangulation_.degeneratePoints())
     {
         pointFlags_[pointi] |= curvatureFlags::degenerate;
     }
@@ -690,7 +490,7 @@ void Foam::surfaceTopology::deriveFlags()
     {
         flag |= curvatureFlags::isolated;
     }
-    for (const triFace& tri : triangles_)
+    for (const triFace& tri : triangles())
     {
         for (const label pointi : tri)
         {

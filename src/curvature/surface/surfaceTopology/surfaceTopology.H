@@ -18,68 +18,11 @@ Description
     the number of faces on each, and the flags that follow from topology
     alone (boundary, non-manifold, isolated, low valence, degenerate faces).
 
-    How a face of n points becomes weighted triangles (entry 'polygons'):
-    \table
-        Name          | Triangles                                  | n
-        validFans     | its fan triangulations, weighted by shape  | > 4
-        centroid      | n triangles around a virtual centre point   | > 4
-        centroidQuads | as centroid, quadrilaterals too             | > 3
-        fanAverage    | average over the n fan triangulations       | > 3
-    \endtable
-    Triangles are always themselves, and except under centroidQuads a
-    quadrilateral is the two-triangulation average of the thesis, ch. 4
-    (its four corner triangles, weight 1/2, eqs. 4.2, 4.13, 4.16), so the
-    thesis's results stay reproducible.  validFans is the default.
-
-    fanAverage is the thesis's generalisation of ch. 4: for each apex a the
-    n-2 triangles (a, a+k, a+k+1), each distinct triangle kept once with
-    weight (number of fans containing it)/n.  It folds triangles over a
-    non-convex polygon and makes zero-area ones at a hanging node collinear
-    with its neighbours, so a flat wall of snappyHexMesh faces gets K != 0.
-
-    validFans keeps the same triangles but weights each fan by its shape
-    (triangleGeometry: a fan with a folded or zero-area triangle gets no
-    weight, fans without obtuse triangles are preferred; C1 in the
-    points).  Every fan with weight is a valid triangulation of the face,
-    so a flat wall gives H = K = 0 to round-off, and the triangles have
-    only real points, which lie on the wall: on a sphere snapped by
-    snappyHexMesh points of polygons are as accurate as points of quads
-    (voronoi: RMS H error 2.5e-5 against 3.1e-5).  A face that no point
-    of it sees whole has no valid fan: its points are flagged degenerate.
-    The diagonals count in valence(), so a hanging node is a regular point.
-    The angles of any fan sum to (n-2) pi, so Gauss-Bonnet is kept.  For
-    the sensitivities: the weights depend on the points (C1 ramps), so
-    the reverse pass has their derivative too, nonzero only where a fan
-    is near-degenerate or near-obtuse.
-
-    centroid follows "Polygon Laplacian made simple" (Bunge, Herholz,
-    Kazhdan, Botsch, Comput. Graph. Forum 39(2), 2020): a face gets a
-    virtual point c = sum_i w_i x_i (here the point average, w_i = 1/n),
-    local index nPoints() + v, and the n triangles (c, x_i, x_i+1) of
-    weight 1, which inherit the face's orientation.  The estimators run
-    their per-triangle kernels on extendPoints() (the points followed by
-    the virtual ones) and then eliminate the virtual points with
-    restrictSums(), the transpose P^T of the prolongation x -> (x, c):
-    each face point i gets w_i times what the virtual point accumulated.
-    A star-shaped face seen from c (any convex face, a hanging node
-    collinear or not, a mildly dented face) then has no folded and no
-    zero-area triangle, a flat wall gives H = K = 0 to round-off, and a
-    hanging node is a regular point with a full ring (valence() counts
-    each virtual centre as a neighbour).  c is linear in the points, so
-    everything stays as smooth in the points as the triangle kernels are
-    (the reverse pass is the triangle kernels' one on the extended points
-    followed by P^T); the angle defect of the centre is taken against
-    2 pi, so the defects still sum to 2 pi chi (Gauss-Bonnet).
-
-    Limits of centroid, measured (tests/test_polygons.py): a face that is
-    not star-shaped from its point average folds a centre triangle, which
-    is not detected; on the snapped sphere the points of polygons have
-    about 16 times the H error of points of quads (SGAC; 2500 times with
-    voronoi: the centre lies inside the sphere, and the
-    cotangent Laplacian sees it), against 80 times with fanAverage.  A
-    dented quadrilateral folds one diagonal of the thesis's average under
-    every treatment but centroidQuads, which changes the thesis's values
-    of every quadrilateral, hence is not the default.
+    How a face of n points becomes weighted triangles (entry 'polygons':
+    validFans, centroid, centroidQuads, fanAverage) is polygonTriangulation's;
+    the virtual centres of centroid and centroidQuads follow the points
+    through the prolongation extendPoints() and its transpose
+    restrictSums().
 
     Collinear hanging nodes (T-junctions; hangingNodes, set by the
     surface that has the points: setHangingNodes) are not vertices of the
@@ -112,7 +55,7 @@ SourceFiles
 
 #include "faceList.H"
 #include "CompactListList.H"
-#include "triFaceList.H"
+#include "polygonTriangulation.H"
 #include "edgeList.H"
 #include "scalarList.H"
 #include "DynamicList.H"
@@ -138,13 +81,7 @@ public:
     // Public Data Types
 
         //- How faces of more than three points become triangles
-        enum class polygonTreatment
-        {
-            centroid,
-            centroidQuads,
-            fanAverage,
-            validFans
-        };
+        typedef polygonTriangulation::polygonTreatment polygonTreatment;
 
         static const Enum<polygonTreatment> polygonTreatmentNames;
 
@@ -175,32 +112,9 @@ private:
         //  the triangles are made of (none: the faces as given)
         hangingNodes hangingNodes_;
 
-        //- Triangles of all conforming faces, each once (virtual centres
-        //  included)
-        triFaceList triangles_;
-
-        //- Weight of each triangle in its face's average
-        scalarList triangleWeights_;
-
-        //- Conforming face of each triangle
-        labelList triangleFace_;
-
-        //- Conforming face of each virtual centre point
-        labelList virtualFace_;
-
-        //- Weights w_i of the face's points (face order) in each centre
-        List<scalarList> virtualWeights_;
-
-        //- Conforming faces whose fans are weighted by their shape
-        //  (validFans)
-        labelList weightedFaces_;
-
-        //- Of each weighted face, its fans' triangles (n fans of n-2)
-        List<labelListList> faceFans_;
-
-        //- Neighbours of each point not along an edge: virtual centres,
-        //  the diagonals of weighted faces
-        labelList extraNeighbours_;
+        //- The weighted triangles of the conforming faces, their virtual
+        //  centres and fans
+        polygonTriangulation triangulation_;
 
         //- Edges (undirected, from consecutive face points)
         edgeList edges_;
@@ -221,9 +135,6 @@ private:
         //- Number of distinct neighbours of each point, centres included
         labelList valence_;
 
-        //- Points of faces with fewer than three distinct points
-        labelList degeneratePoints_;
-
         //- Points whose faces form more than one fan, over all
         //  processors (setMultipleFans; empty: none known)
         boolList multipleFans_;
@@ -242,32 +153,7 @@ private:
         //- Copy the faces into faceLabels_ and make faces_ view them
         void storeFaces(const UList<face>& faces);
 
-        //- True if a face of n points gets a virtual centre
-        bool hasCentre(const label n) const;
-
-        //- Append the distinct fan triangles of a face; the triangles of
-        //  each fan (indices into triangles) to fans if given
-        void addFanTriangles
-        (
-            const label facei,
-            DynamicList<triFace>& triangles,
-            DynamicList<scalar>& weights,
-            DynamicList<label>& triangleFace,
-            DynamicList<label>& degeneratePoints,
-            labelListList* fans = nullptr
-        ) const;
-
-        //- Append a virtual centre of a face and its n triangles
-        void addCentreTriangles
-        (
-            const label facei,
-            DynamicList<triFace>& triangles,
-            DynamicList<scalar>& weights,
-            DynamicList<label>& triangleFace,
-            DynamicList<label>& degeneratePoints
-        );
-
-        //- The triangles, weights and centres of the faces
+        //- Check and count the faces, and triangulate the conforming ones
         void triangulate();
 
         //- The edges and faceEdges from the faces (a side whose two
@@ -337,21 +223,35 @@ public:
         const hangingNodes& hanging() const { return hangingNodes_; }
 
         //- Number of virtual centre points
-        label nVirtualPoints() const { return virtualFace_.size(); }
+        label nVirtualPoints() const { return virtualFace().size(); }
 
         //- The points followed by the virtual ones, the index range of
         //  the triangles
         label nExtendedPoints() const { return nPoints_ + nVirtualPoints(); }
 
-        const labelList& virtualFace() const { return virtualFace_; }
+        //- The conforming face and the weights of each virtual centre
+        const labelList& virtualFace() const
+        {
+            return triangulation_.virtualFace();
+        }
         const List<scalarList>& virtualWeights() const
         {
-            return virtualWeights_;
+            return triangulation_.virtualWeights();
         }
 
-        const triFaceList& triangles() const { return triangles_; }
-        const scalarList& triangleWeights() const { return triangleWeights_; }
-        const labelList& triangleFace() const { return triangleFace_; }
+        //- The triangles of the conforming faces, their weights and faces
+        const triFaceList& triangles() const
+        {
+            return triangulation_.triangles();
+        }
+        const scalarList& triangleWeights() const
+        {
+            return triangulation_.triangleWeights();
+        }
+        const labelList& triangleFace() const
+        {
+            return triangulation_.triangleFace();
+        }
 
         const edgeList& edges() const { return edges_; }
         const labelList& edgeFaceCount() const { return edgeFaceCount_; }
@@ -376,17 +276,23 @@ public:
         }
 
         //- Faces whose fan weights follow their shape (validFans)
-        const labelList& weightedFaces() const { return weightedFaces_; }
+        const labelList& weightedFaces() const
+        {
+            return triangulation_.weightedFaces();
+        }
 
         //- Of each weighted face, the triangles of each of its fans
-        const List<labelListList>& faceFans() const { return faceFans_; }
+        const List<labelListList>& faceFans() const
+        {
+            return triangulation_.faceFans();
+        }
 
         //- Neighbours of each point not along an edge: the virtual
         //  centres and the diagonals of weighted faces it is a corner of
         //  (local: a face is on one processor)
         const labelList& extraNeighbours() const
         {
-            return extraNeighbours_;
+            return triangulation_.extraNeighbours();
         }
 
         //- Topological flags of each point (curvatureFlags bits)

@@ -13,11 +13,12 @@ template<class Type>
 void Foam::surfaceTopology::restrictSums(List<Type>& values) const
 {
     // Bunge et al. 2020: the refined mesh's operators are used as P^T L P
-    forAll(virtualFace_, v)
+    const labelList& virtualFaces = virtualFace();
+    forAll(virtualFaces, v)
     {
         const Type& centreValue = values[nPoints_ + v];
-        const face& f = conformingFaces()[virtualFace_[v]];
-        const scalarList& w = virtualWeights_[v];
+        const face& f = conformingFaces()[virtualFaces[v]];
+        const scalarList& w = virtualWeights()[v];
         forAll(f, i)
         {
             values[f[i]] += w[i]*centreValue;
@@ -40,10 +41,11 @@ void Foam::surfaceTopology::prolong
         extended[pointi] = values[pointi];
     }
 
-    forAll(virtualFace_, v)
+    const labelList& virtualFaces = virtualFace();
+    forAll(virtualFaces, v)
     {
-        const face& f = conformingFaces()[virtualFace_[v]];
-        const scalarList& w = virtualWeights_[v];
+        const face& f = conformingFaces()[virtualFaces[v]];
+        const scalarList& w = virtualWeights()[v];
         Type centre(Zero);
         forAll(f, i)
         {
