@@ -45,10 +45,9 @@ Description
     smoothly graded lattice, b = alpha a to second order, with alpha the
     ratio of mean xi xi^T over ring 2 and over ring 1 of the lattice:
     11/3 for the square (quads: 8 and 16 points in rings 1 and 2), 7/2 for
-    the triangular (triangles: 6 and 12), 3.6 otherwise.  Measured below
-    0.002 on the structured tori (triangles and quads, 36 x 36) and inside
-    the catenoid, 0.04 median (0.009 at the tenth percentile) on the gmsh
-    torus, up to 0.4 at a ring cut by an open boundary.  rho, the
+    the triangular (triangles: 6 and 12), 3.6 otherwise.  It is small on
+    structured meshes, larger on unstructured ones and largest at a ring
+    cut by an open boundary (its values: doc/estimators.md).  rho, the
     anisotropy of the curvature (0 where umbilic, 1 on a minimal
     surface).  c, the ring's radius in radii of curvature squared: the
     fit's error falls as about c^2 where the cotangent's stays (the gmsh
@@ -57,8 +56,8 @@ Description
     cotangent's is the one in doubt (at a bad ring it can look umbilic).
     That is w_r.  On a structured ring I is nil whether the cotangent is
     good there or not (it is nearly exact on the quad torus and the
-    icosphere, 10 to 60 times behind the fit on the saddle and the
-    catenoid), so a second measure compares the two estimates directly:
+    icosphere, far behind the fit on the saddle and the catenoid), so a
+    second measure compares the two estimates directly:
     \verbatim
         X   = (T, H^2),   D = |X(H_f, K_f) - X(H_c, K_c)|
         w_s = S(log((D/E)/spreadLower)/log(spreadUpper/spreadLower))
@@ -67,7 +66,7 @@ Description
     root clamped as at the outputs) and H^2 beside it
     (curvatureKernels::comparedCurvatures: T alone misses an error of a
     principal curvature that is nil, as along a cylinder's axis, where
-    the cotangent's H is 0.18-0.29 % off next to a snapped rim and its T
+    next to a snapped rim the cotangent's H is off and its T nearly
     exact), and E the spread of the fits (adaptiveJetFit: the top-degree
     fits over rings 2 and 3 and the blend),
     \verbatim
@@ -76,9 +75,9 @@ Description
     with E_2^2 = |X - X_2|^2, E_3^2 = |X_2 - X_3|^2 + |X - X_3|^2, c the
     resolution above and c_l, c_u resolutionLower and resolutionUpper:
     where the rings resolve the curvature the 3-ring fit's error is the
-    larger by a known factor (a quarter of its part: the snapped sphere
-    2.0 to 1.07 times CGAL's best, the catenoid 1.14 to 1.0), where they
-    do not it is what the blend risks (the coarse quad torus, whose fit
+    larger by a known factor (a quarter of its part, spreadFar; what that
+    gains: doc/estimators.md), where they do not it is what the blend
+    risks (the coarse quad torus, whose fit
     is behind the cotangent).  Where the cotangent departs from the fit
     by more than the fits' own scatter, the cotangent is the one in
     error.  Where the
@@ -97,16 +96,16 @@ Description
     \verbatim
         w_r = S((|q - 1| - 0.01)/0.04)
     \endverbatim
-    the fit where the Voronoi area departs from the lattice's (on an open
-    cylinder of 20 quads around the fit is 2.5 % off in the row next to
-    the rim and the cotangent exact, q = 1; on the snapped cylinder the
-    cotangent is 81 % off there, q = 0.73, and the fit 8e-5).  Where the
+    the fit where the Voronoi area departs from the lattice's (next to
+    the rim of a structured open cylinder q = 1 and the cotangent is
+    exact, the fit not; on a snapped one q departs from 1 and the
+    cotangent is far off, the fit not: doc/estimators.md).  Where the
     fit's rings reach a feature (a point the constraint flags feature:
     featureAngle, or the geometry's edges) the fit spans the crease and
     the ring is bent by it, not irregular: there w_r = 0, the cotangent,
-    whose one-ring faces lie on one side of the crease (bumpChannel: the
-    fit gives k1^2 + k2^2 = 4.70 one row from the crease, the cotangent
-    the exact 1.21), and w_s = 0 too, as at points flagged nonManifold
+    whose one-ring faces lie on one side of the crease (on bumpChannel
+    the fit is far off one row from the crease and the cotangent exact:
+    doc/estimators.md), and w_s = 0 too, as at points flagged nonManifold
     (the fits see the sheets' mean: at touching spheres' common point a
     plane, every fit alike).  w_s = 0 without both fits of the
     spread (fewer samples than a degree-2 fit over ring 2 needs, a fixed
@@ -135,17 +134,11 @@ Description
     where a face angle crosses featureAngle during a shape change, w_r of
     the points within the fit's rings of it jumps to 0.
 
-    Measured (total-curvature RMSE at the finest level of the accuracy
-    benchmark's meshes, README "The blended estimator"): ahead of the
-    thesis's SGAC on every mesh but the icosphere (equal), by 7 to 36000
-    times; the better of its two parts, or within 1.2 times it, on the
-    spheres (the snapped one 1.07 times the fit), the unstructured, noisy,
-    stretched and structured quad tori, the catenoid, the snapped
-    cylinder and the T-junction pipes (ahead of both on the quad torus,
-    the catenoid, the snapped cylinder and pipe); behind the fit on the
-    saddle (7.5 times: the rows next to its open edge, where the fits'
-    spread is large), the structured triangles' torus (1.4) and the
-    cube-sphere (1.5).  The default estimator.
+    The default estimator: on the accuracy benchmark's meshes it is ahead
+    of the thesis's SGAC wherever the two differ and close to the better
+    of its two parts on most meshes, behind the fit on a few (the saddle,
+    next to its open edge, where the fits' spread is large; the numbers:
+    doc/estimators.md, doc/accuracy.md).
 
 Usage
     \verbatim

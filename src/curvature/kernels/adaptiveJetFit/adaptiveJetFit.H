@@ -37,11 +37,9 @@ Description
     reference and those of the highest degree on the smallest rings have
     the least residual: they win; where it is noisy, the distances are
     within the variances, and the low degrees over many samples win by
-    their variance.  Measured on analytic surfaces with noise of 0, 0.1 %
-    and 1 % of the spacing (tests/test_jetFit.py), the blend's error of
-    k1^2 + k2^2 is within 2.5 times that of the best fixed degree and ring
-    for each case, where every fixed choice is more than 5 times off
-    somewhere.
+    their variance.  So the blend stays near the best fixed degree and
+    ring set of each case without being told the noise, where every fixed
+    choice is far off somewhere (doc/estimators.md, tests/test_jetFit.py).
 
     A fit is a candidate where its samples exceed its coefficients by at
     least `redundancy` (default 3: the noise estimate needs a few degrees

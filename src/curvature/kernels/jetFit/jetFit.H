@@ -34,9 +34,9 @@ Description
        samples spread less across the strip than the surface rises along
        it, so the smallest spread is a tangent's and the frame is
        rejected, while a graph of degree >= 2 over the orientation's
-       tangent plane fits as well as over the covariance's (the accuracy
-       benchmark's stretched tori, 36 x 144 and 72 x 288 points: 108 and
-       1224 points had no fit over 3 rings without it);
+       tangent plane fits as well as over the covariance's (without it
+       points of the accuracy benchmark's stretched tori had no fit over
+       3 rings: doc/estimators.md);
     -# local coordinates (u, v, z) = R (p - p_0)/s, s the weighted RMS
        distance of the samples from the centre p_0 (preconditioning; the
        result does not depend on s);
@@ -46,9 +46,9 @@ Description
        heights) and their Cholesky factor R; one factorisation of degree d
        gives every lower degree too (its leading block).  In the scaled
        coordinates the monomials are well conditioned (Test-jetFit
-       -check exactness prints the condition number: below 70 at degree
-       4), so the squared condition of the normal equations costs a few
-       of sixteen digits (the exactness test measures 1e-13); the
+       -check exactness prints the condition number and the error:
+       doc/estimators.md), so the squared condition of the normal
+       equations costs only a few of sixteen digits; the
        residuals are taken explicitly (not as y^T y - g^T a, which
        cancels);
     -# the shape operator of the fitted graph above p_0's foot,

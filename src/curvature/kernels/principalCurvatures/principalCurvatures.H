@@ -19,11 +19,11 @@ Description
     Where H^2 < K (discrete estimates near umbilics) the root is taken as
     zero: k1 = k2 = H and the total curvature is 2 H^2 instead of the
     4 H^2 - 2 K of the formula, a relative change of (K - H^2)/H^2.  On a
-    sphere that is discretisation error, not round-off: measured 0.4-0.6 %
-    at every point of a 642-point icosphere and 7-8 % on a 42-point one
-    (SGAC).  So the point is flagged curvatureFlags::umbilicClamped only
-    where the clamp changes the total curvature by more than
-    umbilicTolerance (10 %), or where K A_M exceeds H^2 A_M by more than
+    sphere that is discretisation error, not round-off, at every point of
+    an icosphere and the larger the coarser the mesh (doc/theory.md,
+    umbilicClamped).  So the point is flagged curvatureFlags::
+    umbilicClamped only where the clamp changes the total curvature by
+    more than umbilicTolerance (10 %), or where K A_M exceeds H^2 A_M by more than
     round-off of the angle sum at a flat point (H = 0); a point so flagged
     has H and K that disagree beyond the estimate's accuracy.  Where
     |H^2 - K| A_M is itself round-off (a flat point) the root is taken as
@@ -134,9 +134,9 @@ typedef FixedList<scalar, 2> comparedCurvatureList;
 //  and H^2, with their derivatives by H and K.  The total curvature alone
 //  misses an error of the principal curvature that is nil (a straight
 //  line of the surface), which moves it only to second order: in the row
-//  next to the rim of a snapped open cylinder the cotangent's k2 = 0 is
-//  off by 1.8e-3 and its k1 exact, H 0.18-0.29 % off and k1^2 + k2^2
-//  exact to 1e-5, where the fit's H is 10 times closer.  H^2, not 4 H^2:
+//  next to the rim of a snapped open cylinder the cotangent's H is off
+//  where its total curvature is nearly exact, and the fit's H is closer
+//  (doc/estimators.md).  H^2, not 4 H^2:
 //  an error of H counts a quarter as much as in the total curvature, and
 //  the coarsest quad torus keeps the cotangent where it is the better one
 inline comparedCurvatureList comparedCurvatures

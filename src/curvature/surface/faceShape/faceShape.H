@@ -26,16 +26,14 @@ Description
       GAC parts sum to 1.26 A at 120 degrees); a polygon's corners are
       wider by construction (a regular pentagon's are 108 degrees), and
       only a corner well past its regular shape is one the triangulation
-      of the polygon turns into a sliver.  Measured on the level-2 meshes
-      of tests/benchmarks/accuracy/meshes.py (a few lines of numpy over
-      their faces, when the threshold was chosen): 0.4-3 % of the gmsh
-      triangles, 22 % of the saddle's and none of the structured tori's,
-      whose corners are 90-92.5 degrees.
+      of the polygon turns into a sliver.  The threshold marks few of the
+      gmsh triangles of the accuracy benchmark, many of the saddle's and
+      none of the structured tori's (doc/estimators.md).
     - stretched: its longest edge over its shortest above stretchedRatio
       (4): "one of the triangle's dimensions significantly larger or
-      smaller than the other two".  The same meshes: the stretched torus
-      has ratios 8-12, the structured tori 2.0-3.2, the gmsh meshes below
-      1.7.
+      smaller than the other two".  The threshold lies between the
+      structured tori's ratios and the stretched torus's (the same meshes:
+      doc/estimators.md).
     Both are tested without a square root or a cosine: a corner between
     edges u and v (from the corner) is wider than the angle a where
     u.v < 0 and (u.v)^2 > cos^2(a) |u|^2 |v|^2 (a > 90 degrees).

@@ -44,7 +44,7 @@ Description
     so a flat wall gives H = K = 0 to round-off, and the triangles have
     only real points, which lie on the wall: on a sphere snapped by
     snappyHexMesh points of polygons are as accurate as points of quads
-    (voronoi: RMS H error 2.5e-5 against 3.1e-5).  A face that no point
+    (doc/estimators.md).  A face that no point
     of it sees whole has no valid fan: its points are flagged degenerate.
     The diagonals count in the valence, so a hanging node is a regular
     point.  The angles of any fan sum to (n-2) pi, so Gauss-Bonnet is
@@ -72,12 +72,12 @@ Description
     centre is taken against 2 pi, so the defects still sum to 2 pi chi
     (Gauss-Bonnet).
 
-    Limits of centroid, measured (tests/test_polygons.py): a face that is
-    not star-shaped from its point average folds a centre triangle, which
-    is not detected; on the snapped sphere the points of polygons have
-    about 16 times the H error of points of quads (SGAC; 2500 times with
-    voronoi: the centre lies inside the sphere, and the
-    cotangent Laplacian sees it), against 80 times with fanAverage.  A
+    Limits of centroid: a face that is not star-shaped from its point
+    average folds a centre triangle, which is not detected; on a curved
+    wall the centre lies inside the surface, and the cotangent Laplacian
+    sees it, so on the snapped sphere the points of polygons have many
+    times the H error of points of quads, if fewer than with fanAverage
+    (doc/estimators.md, tests/test_polygons.py).  A
     dented quadrilateral folds one diagonal of the thesis's average under
     every treatment but centroidQuads, which changes the thesis's values
     of every quadrilateral, hence is not the default.

@@ -104,8 +104,9 @@ private:
         //- Faces as given (local point indices), each a view of its part
         //  of faceLabels_: the faces' loops read one block, where faces
         //  of their own would lie wherever the heap had room (an OpenFOAM
-        //  run that has read its mesh has small free blocks all over it:
-        //  the evaluation took 1.3 times as long there)
+        //  run that has read its mesh has small free blocks all over it,
+        //  and every pass over scattered faces is slower:
+        //  doc/performance.md)
         faceList faces_;
 
         //- The collinear hanging nodes and the conforming faces, which

@@ -87,7 +87,7 @@ Description
     longer, which is then shortened to fit).  So maxAllowedDisplacement
     bounds every cycle's step, not the first alone: the Newton step of an
     objective that is nearly linear over the allowed displacements (the
-    sbend's losses: 20 times the first step) would otherwise leave the
+    sbend's losses: doc/adjoint-optimisation.md) would otherwise leave the
     region where its model holds.  Since any positive factor multiplies the first
     step, it is a direction: the steepest descent of the objective with
     the violated constraints held from growing (a_i^T d <= 0), the

@@ -146,8 +146,9 @@ public:
         //  schemes whose formulas are cheap to reverse by hand
         //  (barycentric, voronoi, correctedVoronoi, GAC, SGAC) write their
         //  own, checked through the element against central differences
-        //  (tests/unit/Test-curvatureDerivatives): in dual numbers GAC's
-        //  parts alone were 16 % of an SGAC gradient
+        //  (tests/unit/Test-curvatureDerivatives): in dual numbers the
+        //  parts are a large share of an SGAC gradient
+        //  (doc/performance.md)
         virtual vertexShares sharesAdjoint
         (
             const triangleShape& shape,
