@@ -7,6 +7,7 @@ License
 
 #include "objectiveCurvature.H"
 #include "curvatureReport.H"
+#include "cpuTime.H"
 #include "curvatureEntries.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -72,20 +73,43 @@ void Foam::objectives::objectiveCurvature::readInitialValue()
 
 void Foam::objectives::objectiveCurvature::evaluate(const bool gradient)
 {
-    constraint_.evaluate(surface_, surface_.points(), false, gradient);
-
-    const curvatureBound& b = constraint_.bound();
-    if (gradient && b.physical())
+    tmp<pointField> tpoints(surface_.points());
+    const bool moved = patchSurface::moved
+    (
+        tpoints(), evaluatedPoints_, evaluated_ == evaluated::none
+    );
+    if
+    (
+        !moved
+     && (!gradient || evaluated_ == evaluated::gradient)
+    )
     {
+        return;
+    }
+
+    const cpuTime timer;
+    constraint_.evaluate(surface_, tpoints(), false, gradient);
+    evaluatedPoints_ = tpoints;
+    evaluated_ = gradient ? evaluated::gradient : evaluated::value;
+    J_ = constraint_.margin();
+
+    if (gradient)
+    {
+        const scalar seconds = timer.cpuTimeIncrement();
         Info<< type() << " objective " << objectiveName()
             << ": C = "
-            << curvatureReport::fullPrecision(constraint_.value()).c_str()
-            << ", max kappa_f = "
-            << curvatureReport::fullPrecision(constraint_.maximum()).c_str()
-            << ", kappa_max = " << b.limit() << ", bound "
-            << curvatureReport::fullPrecision(b.value()).c_str() << endl;
+            << curvatureReport::fullPrecision(constraint_.value()).c_str();
+        const curvatureBound& b = constraint_.bound();
+        if (b.physical())
+        {
+            Info<< ", max kappa_f = "
+                << curvatureReport::fullPrecision(constraint_.maximum())
+                   .c_str()
+                << ", kappa_max = " << b.limit() << ", bound "
+                << curvatureReport::fullPrecision(b.value()).c_str();
+        }
+        Info<< " (value and dC/dx: " << seconds << " s)" << endl;
     }
-    J_ = constraint_.margin();
 }
 
 
@@ -111,7 +135,9 @@ Foam::objectives::objectiveCurvature::objectiveCurvature
             "patches",
             type() + " objective " + objectiveName()
         )
-    )
+    ),
+    evaluatedPoints_(),
+    evaluated_(evaluated::none)
 {
     checkEntries(dict);
     if (constraint_.bound().type() == curvatureBound::kind::relative)

@@ -141,13 +141,23 @@ class objectiveCurvature
 
         patchSurface surface_;
 
+        //- The points of the last evaluation
+        pointField evaluatedPoints_;
+
+        //- What the last evaluation computed: nothing yet, the value, the
+        //  value and dC/dx
+        enum class evaluated { none, value, gradient } evaluated_;
+
 
     // Private Member Functions
 
         //- The initial value of relativeBound of a continued run
         void readInitialValue();
 
-        //- Evaluate the constraint on the current mesh points
+        //- Evaluate the constraint on the current mesh points, unless
+        //  the last evaluation was on the same points and computed what
+        //  is asked: the framework asks for J at every primal iteration,
+        //  where the wall does not move
         void evaluate(const bool gradient);
 
         //- Unknown entries are a FatalIOError

@@ -55,10 +55,7 @@ bool Foam::functionObjects::patchCurvature::wallMoved
     const pointField& points
 ) const
 {
-    return returnReduce
-    (
-        !nEvaluations_ || points != evaluatedPoints_, orOp<bool>()
-    );
+    return patchSurface::moved(points, evaluatedPoints_, !nEvaluations_);
 }
 
 

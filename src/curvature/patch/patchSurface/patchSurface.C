@@ -424,4 +424,15 @@ Foam::tmp<Foam::pointField> Foam::patchSurface::points() const
     return tmp<pointField>::New(mesh_.points(), meshPoints());
 }
 
+
+bool Foam::patchSurface::moved
+(
+    const pointField& points,
+    const pointField& evaluated,
+    const bool first
+)
+{
+    return returnReduce(first || points != evaluated, orOp<bool>());
+}
+
 // ************************************************************************* //

@@ -191,6 +191,17 @@ public:
         //- The current positions of the local points
         tmp<pointField> points() const;
 
+        //- Whether points differ from those of the last evaluation,
+        //  evaluated, or there was none (first): what spares a wall that
+        //  does not move its recomputation (collective: the same answer
+        //  on every processor)
+        static bool moved
+        (
+            const pointField& points,
+            const pointField& evaluated,
+            const bool first
+        );
+
         //- With debug: say whether the mesh holds whole-mesh edge
         //  addressing (edges, pointEdges)
         void reportMeshAddressing() const;
