@@ -22,9 +22,7 @@ activeSetSQP and v1912's equality SQP (Allrun.bounds drives it).
         boundsComparison.png
 """
 
-import glob
 import os
-import re
 import sys
 
 import numpy as np
@@ -34,6 +32,9 @@ sys.path.insert(0, os.path.join(
                    os.path.join(os.path.dirname(os.path.abspath(__file__)),
                                 "..", "..")),
     "tutorials", "scripts"))
+from boundsStudy import (  # noqa: E402
+    comparison, min_radius, per_cycle, series)
+from boundsStudy import setup as setup_run  # noqa: E402
 from curvaturePlots import (  # noqa: E402
     polyMesh_dir, read_boundary, read_faces, read_patch_values, read_points)
 
@@ -54,41 +55,11 @@ LABELS = {
 # setup
 # ----------------------------------------------------------------------------
 
-def block_span(text, keyword):
-    """(start, end) of the dictionary block 'keyword { ... }' in text."""
-    start = re.search(r"\n\s*" + keyword + r"\s*\n\s*\{", text).start()
-    i = text.index("{", start)
-    depth = 0
-    for j in range(i, len(text)):
-        depth += {"{": 1, "}": -1}.get(text[j], 0)
-        if depth == 0:
-            return start, j + 1
-    raise ValueError(f"unbalanced block {keyword}")
-
-
 def setup(case, method, min_radius=None):
-    path = os.path.join(case, "system", "optimisationDict")
-    with open(path) as f:
-        text = f.read()
-    if min_radius is None:
-        # The losses alone: no curvature solver
-        start, end = block_span(text, "curvature")
-        text = text[:start] + text[end:]
-    else:
-        text = re.sub(r"aggregate\s+faces;", "aggregate       mean;", text)
-        text = re.sub(r"bound\s+\S+;", f"minRadius       {min_radius};",
-                      text)
-    if method == "activeSetSQP":
-        start, end = block_span(text, "updateMethod")
-        text = (text[:start] + """
-    updateMethod
-    {
-        method  activeSetSQP;
-    }""" + text[end:])
-    elif method != "SQP":
-        raise SystemExit(f"unknown method {method}")
-    with open(path, "w") as f:
-        f.write(text)
+    """The run's method and bound; the default aggregate (the L^3 mean)
+    instead of the tutorial's faces where the bound is physical."""
+    setup_run(case, method, min_radius,
+              edits=[(r"aggregate\s+faces;", "aggregate       mean;")])
 
 
 # ----------------------------------------------------------------------------
@@ -178,12 +149,6 @@ def write_points(path, points):
 # report
 # ----------------------------------------------------------------------------
 
-def series(case, pattern):
-    paths = glob.glob(os.path.join(case, "optimisation", "objective", "0",
-                                   pattern))
-    return np.loadtxt(paths[0], ndmin=2) if paths else None
-
-
 def walls_at(case, time):
     """Per wall: face centres and face total curvature at a time (the
     fields the patchCurvature utility wrote)."""
@@ -200,65 +165,26 @@ def walls_at(case, time):
     return result
 
 
-def min_radius(case):
-    with open(os.path.join(case, "system", "optimisationDict")) as f:
-        m = re.search(r"minRadius\s+(\S+);", f.read())
-    return float(m.group(1)) if m else None
-
-
 def run_data(case):
-    losses = series(case, "lossesas1")
+    losses = per_cycle(series(case, "lossesas1"))
     J = series(case, "curvaturecurvature")
+    J = None if J is None else per_cycle(J)
     cycles = losses[:, 0].astype(int)
     # The design of cycle c is the mesh of time c (time 1: the start)
     largest = [max(v.max() for _, v in walls_at(case, str(c)).values())
                for c in cycles]
     r = min_radius(case)
-    return dict(cycles=cycles, losses=losses[:, 1], J=None if J is None
+    return dict(cycles=cycles, objective=losses[:, 1], J=None if J is None
                 else J[:, 1], largest=np.array(largest),
                 kappa_max=None if r is None else 1 / r**2,
                 before=walls_at(case, "0"),
                 after=walls_at(case, str(cycles[-1])))
 
 
-def reached(over, tolerance=0.01):
-    """The first cycle at the bound (to tolerance): from above, the first
-    at most 1 % over it; from below, the first within 1 % under it."""
-    if over[0] > tolerance:
-        hits = np.flatnonzero(over <= tolerance)
-    else:
-        hits = np.flatnonzero(over >= -tolerance)
-    return hits[0] if hits.size else None
-
-
 def report(root):
     data = {name: run_data(os.path.join(root, name)) for name in RUNS
             if os.path.isdir(os.path.join(root, name, "optimisation"))}
-    lines = ["# run cycle losses max(kappa_f) kappa_max J"]
-    summary = []
-    for name, d in data.items():
-        for k, c in enumerate(d["cycles"]):
-            lines.append(
-                f"{name} {c} {d['losses'][k]:.10g} {d['largest'][k]:.6g} "
-                + (f"{d['kappa_max']:.6g} {d['J'][k]:.4g}"
-                   if d["kappa_max"] else "- -"))
-        change = d["losses"][-1] / d["losses"][0] - 1
-        text = (f"{name}: losses {d['losses'][0]:.6e} -> "
-                f"{d['losses'][-1]:.6e} ({100 * change:+.2f} %), "
-                f"max kappa_f {d['largest'][0]:.4f} -> "
-                f"{d['largest'][-1]:.4f}")
-        if d["kappa_max"]:
-            over = d["largest"] / d["kappa_max"] - 1
-            first = reached(over)
-            text += f", kappa_max {d['kappa_max']:.4f}"
-            if first is None:
-                text += ", never reached"
-            else:
-                text += (f", reached at cycle {d['cycles'][first]}, from "
-                         f"then max(kappa_f)/kappa_max - 1 in "
-                         f"[{over[first:].min():+.4f}, "
-                         f"{over[first:].max():+.4f}]")
-        summary.append(text)
+    summary, lines = comparison(data, "losses")
     with open(os.path.join(root, "boundsComparison.txt"), "w") as f:
         f.write("\n".join(summary) + "\n\n" + "\n".join(lines) + "\n")
     print("\n".join(summary))
@@ -272,7 +198,7 @@ def report(root):
     widths = {"losses": dict(lw=6, alpha=0.3)}
     fig, ax = plt.subplots(3, 1, figsize=(8, 11))
     for name, d in data.items():
-        ax[0].plot(d["cycles"], d["losses"], styles[name], marker="o",
+        ax[0].plot(d["cycles"], d["objective"], styles[name], marker="o",
                    label=LABELS[name], **widths.get(name, {}))
         ax[1].plot(d["cycles"], d["largest"], styles[name], marker="o",
                    label=LABELS[name], **widths.get(name, {}))
