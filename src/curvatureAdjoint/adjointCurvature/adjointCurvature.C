@@ -9,6 +9,7 @@ License
 #include "OFstream.H"
 #include "listReduce.H"
 #include "IOmanip.H"
+#include "cpuTime.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -193,6 +194,7 @@ void Foam::adjointCurvature::computeObjectiveSensitivities()
         return;
     }
 
+    const cpuTime timer;
     vectorField dJdb(volBSplinesBase_.getTotalControlPointsNumber(), Zero);
     for (objectives::objectiveCurvature& objective : objectives_)
     {
@@ -200,6 +202,11 @@ void Foam::adjointCurvature::computeObjectiveSensitivities()
     }
     volBSplinesBase_.boundControlPointMovement(dJdb);
     write(dJdb);
+    // With the objectives' own log lines (value and dC/dx): the cost of
+    // the constraint per cycle
+    Info<< type() << ' ' << solverName_ << ": dJ/db of "
+        << dJdb.size() << " control points from dJ/dx in "
+        << timer.cpuTimeIncrement() << " s" << endl;
 
     // The layout of v1912's volumetric B-splines sensitivities
     scalarField sens(3*dJdb.size());

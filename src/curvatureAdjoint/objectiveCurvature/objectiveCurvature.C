@@ -108,7 +108,10 @@ void Foam::objectives::objectiveCurvature::evaluate(const bool gradient)
                 << ", kappa_max = " << b.limit() << ", bound "
                 << curvatureReport::fullPrecision(b.value()).c_str();
         }
-        Info<< " (value and dC/dx: " << seconds << " s)" << endl;
+        Info<< ", " << constraint_.inclusion().nIncludedPoints()
+            << " points and " << constraint_.inclusion().nIncludedFaces()
+            << " faces included (value and dC/dx: " << seconds << " s)"
+            << endl;
     }
 }
 
@@ -140,6 +143,7 @@ Foam::objectives::objectiveCurvature::objectiveCurvature
     evaluated_(evaluated::none)
 {
     checkEntries(dict);
+    constraint_.keepFirstFeatures();
     if (constraint_.bound().type() == curvatureBound::kind::relative)
     {
         readInitialValue();

@@ -43,10 +43,15 @@ Description
     control points' derivatives.  So this objective belongs in an
     adjointCurvature solver, which refuses other objective types.
 
-    The value is recomputed from the mesh points whenever the framework
-    asks (after each primal iteration, and before the sensitivities), so it
-    follows the mesh movement.  Each computation of the sensitivities logs
-    C, M and b.
+    The framework asks for the value after each primal iteration and
+    before the sensitivities; it is recomputed only where the mesh points
+    moved since the last computation, so it follows the mesh movement at
+    the cost of one evaluation per design.  Each computation of the
+    sensitivities logs C (with a physical bound M and b) and its CPU time.
+    With features, the feature points are those of the first design
+    (curvatureFeatures::keepFirst): the creases are the start geometry's,
+    and the constraint does not jump where a moved point crosses the
+    featureDistance band.
 
 Usage
     In an adjointCurvature solver of optimisationDict:

@@ -299,6 +299,10 @@ public:
         //- How feature points are found, in words (for reports)
         string featureCriterion() const { return features_.criterion(); }
 
+        //- Keep the feature points of the first evaluation
+        //  (curvatureFeatures::keepFirst)
+        void keepFirstFeatures() { features_.keepFirst(); }
+
         //- The polygon treatment to build the surface with
         surfaceTopology::polygonTreatment polygons() const
         {

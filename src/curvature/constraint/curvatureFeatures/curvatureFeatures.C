@@ -98,7 +98,9 @@ Foam::curvatureFeatures::curvatureFeatures
     featureDistance_
     (
         dict.getOrDefault<scalar>("featureDistance", defaultFeatureDistance)
-    )
+    ),
+    keepFirst_(false),
+    found_(false)
 {
     if (!(featureAngle_ > 0 && featureAngle_ < 180))
     {
@@ -153,6 +155,18 @@ void Foam::curvatureFeatures::find
     using namespace curvatureKernels;
 
     const surfaceTopology& topology = surface.topology();
+    if
+    (
+        keepFirst_ && found_
+     && returnReduce
+        (
+            featurePoints_.size() == topology.nPoints(), andOp<bool>()
+        )
+    )
+    {
+        return;
+    }
+    found_ = true;
     const edgeList& edges = topology.edges();
     boolList& features = featurePoints_;
     features.setSize(topology.nPoints());

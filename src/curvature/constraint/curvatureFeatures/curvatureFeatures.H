@@ -95,6 +95,11 @@ private:
         //  (the estimator completes them over the copies and flags them)
         boolList featurePoints_;
 
+        //- Keep the feature points of the first find() (keepFirst), and
+        //  whether there was one
+        bool keepFirst_;
+        bool found_;
+
 
     // Private Member Functions
 
@@ -140,6 +145,15 @@ public:
 
         //- The local points that the last find() put on a feature
         const boolList& points() const { return featurePoints_; }
+
+        //- From now on find() keeps the points of its first call (on a
+        //  surface of the same points): an optimisation's creases are
+        //  those of its start geometry.  Found again on every moved wall,
+        //  the points within featureDistance of an edge change with
+        //  displacements far smaller than the tolerance, and the
+        //  constraint jumps where a point enters or leaves
+        //  (doc/adjoint-optimisation.md, the motorBike)
+        void keepFirst() { keepFirst_ = true; }
 };
 
 
