@@ -201,13 +201,13 @@ def plot_walls(case, first, last, path):
     p0, faces, v0 = surface(case, first)
     p1, _, v1 = surface(case, last)
     moved = np.linalg.norm(p1 - p0, axis=1)
-    panels = ((p0, v0, f"total curvature, cycle {first}", "viridis", None),
-              (p1, v1, f"total curvature, cycle {last}", "viridis", None),
-              (p1, v1 - v0, "change", "coolwarm", None))
+    panels = ((p0, v0, f"total curvature, cycle {first}", "viridis"),
+              (p1, v1, f"total curvature, cycle {last}", "viridis"),
+              (p1, v1 - v0, "change", "coolwarm"))
     fig = plt.figure(figsize=(15, 5.5))
     vmax = max(v0.max(), v1.max())
     change = np.abs(v1 - v0).max() or 1
-    for k, (points, values, title, cmap, _) in enumerate(panels):
+    for k, (points, values, title, cmap) in enumerate(panels):
         ax = fig.add_subplot(1, 3, k + 1, projection="3d")
         norm = (matplotlib.colors.Normalize(0, vmax) if k < 2 else
                 matplotlib.colors.Normalize(-change, change))
