@@ -24,6 +24,7 @@ import numpy as np
 import pytest
 
 import surfaces
+from conftest import constraint_value
 
 
 def boundary_errors(surface_curvature, tmp_path, n, scheme):
@@ -62,3 +63,31 @@ def test_boundary_points_enter_by_default(surface_curvature, tmp_path):
         assert code == 0, out
         counts.append(int(re.search(r"Included: (\d+) points", out).group(1)))
     assert counts[0] - counts[1] == mesh.boundary_points().sum()
+
+
+def test_boundary_next_to_a_crease(surface_curvature, tmp_path):
+    """An open square duct (flat walls, four 90-degree creases that reach
+    the open ends; tutorials/bendCurvature's inlet and outlet): with
+    -excludeFeatures every point off the creases has zero curvature, the
+    boundary points next to a crease too.  The crease points are not
+    sources of the one-sided estimate: their values are the crease's
+    (about the turning angle over the edge length), and the boundary
+    point next to a corner took a quarter of it (measured before the fix:
+    H = -1.41 here, -21.2 with total curvature 1800 on the bend's walls).
+    Flat: zero to round-off (1e-9 of n)."""
+    n = 8
+    mesh = surfaces.square_duct(n, 16)
+    path = os.path.join(str(tmp_path), "duct.obj")
+    mesh.write_obj(path)
+    code, out, csv = surface_curvature(path, "-excludeFeatures")
+    assert code == 0, out
+    x, y = mesh.points[:, 0], mesh.points[:, 1]
+    on_crease = (np.isclose(x, 0) | np.isclose(x, 1)) & \
+        (np.isclose(y, 0) | np.isclose(y, 1))
+    flat = ~on_crease
+    rim = mesh.boundary_points()
+    assert (rim & flat).sum() == 2 * 4 * (n - 1)
+    for name in ("H", "K", "totalCurvature"):
+        assert np.abs(csv[name][flat]).max() < 1e-9 * n, \
+            (name, np.abs(csv[name][flat & rim]).max())
+    assert abs(constraint_value(out)) < 1e-9 * n**2, out

@@ -244,6 +244,20 @@ def torus_triangles(n_u, n_v, R=2.0, r=1.0):
     return Mesh(mesh.points, _split_quads(mesh.faces))
 
 
+def square_duct(n, n_length, side=1.0, length=2.0):
+    """The open duct of square section side x side along z in [0, length]:
+    quads, n per side of the section and n_length along z; the four
+    corner lines are 90-degree creases that reach the open ends."""
+    t = np.arange(n) / n
+    corners = np.array([[0, 0], [side, 0], [side, side], [0, side]], float)
+    section = np.concatenate([corners[k] + np.outer(t, corners[(k + 1) % 4]
+                                                    - corners[k])
+                              for k in range(4)])
+    z = np.linspace(0.0, length, n_length + 1)
+    points = [[x, y, zi] for zi in z for x, y in section]
+    return Mesh(points, _grid_quads(n_length + 1, 4 * n, periodic_b=True))
+
+
 def saddle(n, half_width=1.0, a=0.5, b=0.5, triangulate=True):
     """Height field z = a x^2 - b y^2 on [-w, w]^2, n x n points, +z normals.
 

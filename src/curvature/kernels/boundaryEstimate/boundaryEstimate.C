@@ -19,10 +19,16 @@ bool Foam::boundaryEstimate::isSource
     const label pointi
 ) const
 {
-    // A hanging node is interpolated after the estimate, from its chord
+    // A hanging node is interpolated after the estimate, from its chord;
+    // a feature point's value is its crease's (the turning angle over the
+    // edge length), not the wall's on either side of it
     if
     (
-        flags & (curvatureFlags::alwaysExcluded | curvatureFlags::hangingNode)
+        flags
+      & (
+            curvatureFlags::alwaysExcluded | curvatureFlags::hangingNode
+          | curvatureFlags::feature
+        )
     )
     {
         return false;

@@ -33,6 +33,11 @@ Description
     of its faces that have one; one with neither (a strip one face wide)
     keeps its ring estimate.
 
+    Feature points (curvatureFlags::feature) are not sources: a crease's
+    value (its turning angle over the edge length) would be averaged into
+    the flat wall beside it, where the crease reaches the boundary (a
+    duct's corner at its inlet).  They are targets like any boundary point.
+
     Hanging nodes (curvatureFlags::hangingNode) are neither targets nor
     sources: the caller gives the conforming faces (no node is in one) and
     interpolates the nodes afterwards from their chords' final values, so
