@@ -28,7 +28,18 @@ the smallest meshes that show it (about 20 s):
   is 2/R^2 20^(-2/3) (1e-12);
 - the sections, where libcurvature is exact through points on the circle
   and the meridian (tests/test_patchEdges.py), read back H = 1/(2R) and
-  1/R to 1e-9, so their fields are the wall's points in order.
+  1/R to 1e-9, so their fields are the wall's points in order;
+- the split (meshes.TUNING, meshes.HELD_OUT) is a partition of the
+  families with a mesh of each kind in each half, --split runs one half,
+  and the held-out targets divide by the best 2- or 3-ring jet
+  configuration per measure;
+- the families added with the split build at their coarsest level (the
+  snapped ones within the STL's sag of the analytic surface, the CAD-like
+  ones closed, outward, with the aspect ratios their titles give), and
+  the default and the jet fitting give finite errors on them, that of H
+  below 0.3 (a flipped sign is off by twice |H|: RMS 0.96 on the CAD-like
+  torus, 2.4 on the snapped one, 2 relative on the ellipsoids); these
+  take another minute, most of it snappyHexMesh on the STLs.
 """
 
 import os
@@ -289,3 +300,151 @@ def test_peers_ahead_of_the_default():
     assert rows == [
         "| mesh a | peer ahead in H | H rmse 0.5, H max 0.5 | 1, 2 |",
         "| mesh b | peer ahead at level 1 | - | 1 |"]
+
+
+# ----------------------------------------------------------------------------
+# The split and the families added with it (issue 30)
+# ----------------------------------------------------------------------------
+
+#: The families added with the split
+NEW_FAMILIES = ("snapped-ellipsoid", "snapped-torus", "snapped-torus-noise0.1",
+                "snapped-torus-noise1", "torus-cad", "ellipsoid-cad")
+
+
+@pytest.mark.unit
+def test_split_is_a_partition():
+    """Every family is in exactly one half, each half names only
+    families, and each half has a snapped wall, an open surface, a noisy
+    mesh, a sphere and a torus, a CAD-like tessellation and a section;
+    --split selects its half."""
+    keys = [f.key for f in meshes.FAMILIES]
+    assert len(set(keys)) == len(keys)
+    tuning, held_out = meshes.TUNING, meshes.HELD_OUT
+    assert len(set(tuning)) == len(tuning)
+    assert len(set(held_out)) == len(held_out)
+    assert not set(tuning) & set(held_out), set(tuning) & set(held_out)
+    assert set(tuning) | set(held_out) == set(keys), (
+        set(keys) ^ (set(tuning) | set(held_out)))
+    assert set(meshes.SPLIT) == {"tuning", "heldout"}
+    for half in (tuning, held_out):
+        families = [meshes.BY_KEY[k] for k in half]
+        assert any(not f.closed and not f.section for f in families), half
+        assert any(f.section for f in families), half
+        for kind in ("snapped", "noise", "sphere", "torus", "cad"):
+            assert any(kind in f.key for f in families), (kind, half)
+    for name, half in meshes.SPLIT.items():
+        assert [f.key for f in benchmark.selected_families(None, name)] == [
+            k for k in keys if k in half]
+    assert [f.key for f in benchmark.selected_families("torus-*",
+                                                       "heldout")] == [
+        k for k in keys if k.startswith("torus-") and k in held_out]
+    assert set(NEW_FAMILIES) <= set(keys)
+
+
+@pytest.mark.unit
+def test_heldout_targets_divide_by_the_best_jet():
+    """heldout_targets: each measure over the lowest of the 2- and 3-ring
+    jet configurations of degree 2-4 that fit every point (not 1 or 4
+    rings, not one that failed somewhere), at the finest level; met where
+    all four are at most 0.8; the levels above the coarsest where one is
+    above it."""
+    def record(level, estimator, error, config=None, failed=0):
+        r = {"family": "torus-delaunay", "level": level, "row": "interior",
+             "estimator": estimator, "group": estimator, "n": 10,
+             "n_failed": failed,
+             "H": {"rmse": error, "max": 2 * error},
+             "total": {"rmse": error, "max": 4 * error}}
+        if config:
+            r["group"] = estimators.CgalJet.name
+            r["config"] = {"degree": config[0], "rings": config[1]}
+        return r
+    data = {"meshes": {"torus-delaunay": {
+        "title": "mesh", "levels": [{"level": n} for n in (0, 1, 2)]}},
+        "records": []}
+    for n in (0, 1, 2):
+        data["records"] += [
+            record(n, benchmark.DEFAULT, 1.0),
+            record(n, "CGAL jet d2 r2", 2.0, (2, 2)),
+            record(n, "CGAL jet d4 r3", 1.0 if n == 1 else 1.5, (4, 3)),
+            # Lower, but not among the targets' configurations
+            record(n, "CGAL jet d2 r1", 0.1, (2, 1)),
+            record(n, "CGAL jet d4 r4", 0.1, (4, 4)),
+            record(n, "CGAL jet d3 r2", 0.1, (3, 2), failed=1)]
+    rows = benchmark.heldout_targets(data).splitlines()[2:]
+    cell = "0.67 (d4 r3)"
+    assert rows == [f"| mesh | {cell} | {cell} | {cell} | {cell} | met "
+                    "(H rmse 0.667) | 1 |"]
+    data["records"][0]["H"]["max"] = 5.0    # the coarsest level: not counted
+    assert benchmark.heldout_targets(data).splitlines()[2:] == rows
+
+
+@pytest.mark.unit
+@pytest.mark.parametrize("key", ["torus-cad", "ellipsoid-cad"])
+def test_cad_like_meshes(key):
+    """The CAD-like tessellations at their coarsest and finest levels:
+    closed, triangles facing outward, points on the surface, the aspect
+    ratios of their titles (6-36 and 7-110, to the rounding)."""
+    family = meshes.BY_KEY[key]
+    low, high = map(float, family.title.split("aspect ")[1].rstrip(")")
+                    .split("-"))
+    for level in (0, 3):
+        mesh = family.make(level, None).mesh
+        assert not mesh.boundary_points().any()
+        centres, normals = mesh.face_centres(), mesh.face_normals()
+        if key == "torus-cad":
+            import make_meshes
+            outward = make_meshes.torus_outward(centres, 2.0)
+            on = meshes.torus_closest(mesh.points, 2.0, 1.0)
+        else:
+            outward = centres
+            on = meshes.ellipsoid_closest(mesh.points)
+        assert (np.einsum("ij,ij->i", normals, outward) > 0).all()
+        assert np.abs(on - mesh.points).max() < 1e-12
+        aspect = meshes.aspect_ratios(mesh)
+        assert low - 0.5 <= aspect.min() and aspect.max() <= high + 0.5, (
+            level, aspect.min(), aspect.max())
+        assert np.median(aspect) > 10
+
+
+@pytest.fixture(scope="module")
+def new_run(tmp_path_factory, env):
+    """The short form on the families added with the split: their
+    coarsest level, the default and the jet fitting."""
+    out = tmp_path_factory.mktemp("accuracy-new")
+    return benchmark.main(["--short", "--meshes", ",".join(NEW_FAMILIES),
+                           "--estimators", "libcurvature default,CGAL*",
+                           "--no-plot", "--out", str(out)]), out
+
+
+def test_new_families_build(new_run):
+    """Each new family builds at level 0; the snapped walls lie within
+    the STL's sag (meshes.STL_GRID: below 1.2e-5, 1e-3 of the edge) of the
+    analytic surface; the default and every jet configuration that fits
+    every point give finite errors of H, K and κ, the default's H RMSE
+    below 0.3."""
+    data, _ = new_run
+    assert not data["failures"], data["failures"]
+    assert not data["unavailable"], data["unavailable"]
+    for key in NEW_FAMILIES:
+        assert [n["level"] for n in data["meshes"][key]["levels"]] == [0]
+        rows = records(data, family=key, level=0, row="interior")
+        names = {r["estimator"] for r in rows}
+        assert {benchmark.DEFAULT, benchmark.CGAL_BEST} <= names, names
+        for r in rows:
+            if r.get("n_failed", 0):
+                continue
+            assert r["n"] == data["meshes"][key]["levels"][0]["points"]
+            for q in ("H", "K", "total"):
+                assert np.isfinite([r[q]["rmse"], r[q]["max"]]).all(), (
+                    key, r["estimator"], q, r[q])
+        default = records(data, family=key, estimator=benchmark.DEFAULT)[0]
+        assert default["H"]["rmse"] < 0.3, (key, default["H"])
+    for kind, closest in (("ellipsoid", meshes.ellipsoid_closest),
+                          ("torus", lambda p: meshes.torus_closest(
+                              p, *meshes.SNAPPED_TORUS))):
+        mesh = meshes.snapped_stl(0, None, kind)    # made by the run
+        distance = np.linalg.norm(closest(mesh.points) - mesh.points, axis=1)
+        h = meshes.mean_edge_length(mesh.points, mesh.faces)
+        assert distance.max() < 1e-3 * h, (kind, distance.max(), h)
+        # Snapped: polygons of hanging nodes beside the quads
+        assert max(len(f) for f in mesh.faces) > 4

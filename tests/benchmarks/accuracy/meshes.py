@@ -12,6 +12,16 @@ H = +1/R, the inside of a pipe H = -1/(2R)).
 
 Open surfaces are measured at their interior points, and a separate row
 takes their boundary points alone (`Family.boundary_row`).
+
+The walls snapped to an STL (an ellipsoid, a torus) keep the points where
+snappyHexMesh put them, on the STL's facets, off the analytic surface by
+the facets' sag (below 1e-5, 1e-4 to 3e-4 of the edge; `STL_GRID`) but at
+the few points snappyHexMesh leaves short of the surface; their exact
+curvature is that of the closest point on the analytic surface
+(`ellipsoid_closest`, `torus_closest`), with noise too.
+
+The families are split into a tuning half and a held-out half (`TUNING`,
+`HELD_OUT`, at the end: which and why).
 """
 
 import os
@@ -234,6 +244,258 @@ def snapped(level, workdir, cylinder):
 
 
 # ----------------------------------------------------------------------------
+# Snapped from an STL: walls that are not umbilic
+# ----------------------------------------------------------------------------
+
+#: Semi-axes (x, y, z) of the snapped and the CAD-like ellipsoid
+ELLIPSOID_AXES = (1.25, 1.0, 0.75)
+#: Radii (R, r) of the snapped torus (around z, inside the box of
+#: tests/cases/snappedSphere, +-1.6)
+SNAPPED_TORUS = (1.0, 0.4)
+#: Triangles of the STL files, (n_a, n_b) of their grids (the ellipsoid's
+#: rings of latitude and points around, the torus's points around the tube
+#: and around the axis): 1.44 and 1.57 million triangles, so that the
+#: facets' sag, which the snapped points keep, is below 1e-5 (measured
+#: with ellipsoid_closest and torus_closest: RMS 4-6e-6 at every level;
+#: snappyHexMesh leaves 104 points of the ellipsoid's level 3 up to 1.1e-4
+#: off, 192 of the torus's level 1 up to 3.6e-4, 0.6 % of the edge)
+STL_GRID = {"ellipsoid": (600, 1200), "torus": (560, 1400)}
+
+
+def ellipsoid_points(theta, phi, axes=ELLIPSOID_AXES):
+    """Points of the ellipsoid at polar angle theta (from +z) and
+    longitude phi."""
+    a, b, c = axes
+    return np.stack([a * np.sin(theta) * np.cos(phi),
+                     b * np.sin(theta) * np.sin(phi),
+                     c * np.cos(theta)], axis=-1)
+
+
+def ellipsoid_closest(points, axes=ELLIPSOID_AXES, iterations=50):
+    """The closest points on the ellipsoid x^2/a^2 + y^2/b^2 + z^2/c^2 = 1:
+    x_i = p_i a_i^2 / (a_i^2 + t), t the root of sum (p_i a_i / (a_i^2 +
+    t))^2 = 1 nearest 0 (Newton from t = 0; the points here are within
+    a few 1e-3 of the surface, where that root is the closest point's)."""
+    p = np.asarray(points, float).reshape(-1, 3)
+    a2 = np.asarray(axes, float) ** 2
+    t = np.zeros(len(p))
+    for _ in range(iterations):
+        q = p * np.sqrt(a2) / (a2 + t[:, None])
+        f = (q ** 2).sum(1) - 1.0
+        df = -2.0 * (q ** 2 / (a2 + t[:, None])).sum(1)
+        step = f / df
+        t -= step
+        if np.all(np.abs(step) < 1e-15 * (1.0 + np.abs(t))):
+            break
+    return p * a2 / (a2 + t[:, None])
+
+
+def ellipsoid_curvature(points, axes=ELLIPSOID_AXES):
+    """The ellipsoid with outward normals at the closest points on it
+    (ellipsoid_closest): with g = (x/a^2, y/b^2, z/c^2),
+    K = 1 / (a^2 b^2 c^2 |g|^4) and
+    H = (a^2 + b^2 + c^2 - |x|^2) / (2 a^2 b^2 c^2 |g|^3)
+    (H = 1/R, K = 1/R^2 on a sphere)."""
+    x = ellipsoid_closest(points, axes)
+    a2 = np.asarray(axes, float) ** 2
+    g = np.linalg.norm(x / a2, axis=1)
+    abc = a2.prod()
+    H = (a2.sum() - (x ** 2).sum(1)) / (2.0 * abc * g ** 3)
+    K = 1.0 / (abc * g ** 4)
+    root = np.sqrt(np.maximum(H * H - K, 0.0))
+    return _from_principal(H + root, H - root)
+
+
+def torus_closest(points, R, r):
+    """The closest points on the torus around z of radii R, r."""
+    import make_meshes
+    return make_meshes.torus_closest(np.asarray(points, float).reshape(-1, 3),
+                                     R, r)
+
+
+def snapped_torus_curvature(points):
+    """The torus SNAPPED_TORUS with outward normals at the closest points
+    on it."""
+    R, r = SNAPPED_TORUS
+    return surfaces.torus_curvature(torus_closest(points, R, r), R, r)
+
+
+def stl_surface(kind):
+    """(points, triangles) of the STL of the ellipsoid or the torus: a grid
+    of STL_GRID, its points on the surface, the triangles outward."""
+    n_a, n_b = STL_GRID[kind]
+    if kind == "torus":
+        R, r = SNAPPED_TORUS
+        mesh = surfaces.torus_triangles(n_b, n_a, R, r)
+        return mesh.points, np.array(mesh.faces)
+    # The ellipsoid: n_a - 1 rings of latitude, n_b points each, poles
+    theta = np.pi * np.arange(1, n_a) / n_a
+    phi = 2.0 * np.pi * np.arange(n_b) / n_b
+    return fans_and_strips(
+        ellipsoid_points(*np.meshgrid(theta, phi, indexing="ij")),
+        ellipsoid_points(0.0, 0.0), ellipsoid_points(np.pi, 0.0))
+
+
+def fans_and_strips(rings, north, south):
+    """(points, triangles) of a closed surface of rings of latitude
+    (rings[i, j], the same count around each, north to south): a fan of
+    triangles around each pole and a strip of two triangles per quad
+    between rings, outward where the rings run counter-clockwise seen
+    from the north."""
+    n_rings, n = rings.shape[:2]
+    points = np.vstack([rings.reshape(-1, 3), north, south])
+    top, bottom = len(points) - 2, len(points) - 1
+    j = np.arange(n)
+    k = (j + 1) % n
+    tris = [np.column_stack([np.full(n, top), j, k])]
+    for i in range(n_rings - 1):
+        a, b = i * n + j, i * n + k
+        c, d = (i + 1) * n + k, (i + 1) * n + j
+        tris += [np.column_stack([a, d, c]), np.column_stack([a, c, b])]
+    last = (n_rings - 1) * n
+    tris.append(np.column_stack([np.full(n, bottom), last + k, last + j]))
+    return points, np.vstack(tris)
+
+
+def write_stl(path, points, triangles, name="surface"):
+    """A binary STL of the triangles."""
+    p = points[triangles]
+    normals = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
+    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    record = np.dtype([("n", "<f4", 3), ("v", "<f4", (3, 3)),
+                       ("attr", "<u2")])
+    data = np.zeros(len(triangles), record)
+    data["n"], data["v"] = normals, p
+    with open(path, "wb") as f:
+        f.write(name.encode().ljust(80, b"\0"))
+        f.write(np.uint32(len(triangles)).tobytes())
+        f.write(data.tobytes())
+
+
+def snapped_stl_edit(kind):
+    """An edit of the copied snappedSphere dictionaries (as
+    snapped_cylinder_edit) that writes the STL of the ellipsoid or the
+    torus (stl_surface) into constant/triSurface and snaps to it (surface
+    `kind`, its patch `kind`; refinement level 2-3 as the sphere's)."""
+    def edit(case):
+        directory = os.path.join(case, "constant", "triSurface")
+        os.makedirs(directory, exist_ok=True)
+        # Single precision, as STL files are: the vertices move by < 1e-7
+        write_stl(os.path.join(directory, f"{kind}.stl"), *stl_surface(kind),
+                  kind)
+        path = os.path.join(case, "system", "snappyHexMeshDict")
+        with open(path) as f:
+            text = f.read()
+        start = text.index("geometry")
+        end = text.index("castellatedMeshControls")
+        geometry = (f"geometry\n{{\n    {kind}.stl\n    {{\n        type    "
+                    f"triSurfaceMesh;\n        name    {kind};\n    }}\n}}\n\n")
+        text = text[:start] + geometry + text[end:]
+        text = text.replace("        sphere\n        {\n            level",
+                            f"        {kind}\n        {{\n            level")
+        with open(path, "w") as f:
+            f.write(text)
+    return edit
+
+
+def snapped_stl(level, workdir, kind):
+    """The ellipsoid or the torus snapped by snappyHexMesh from its STL
+    (snapped_stl_edit) on SNAPPY_CELLS[level] background cells per side;
+    the points stay where snappyHexMesh put them, on the facets."""
+    key = (kind, level)
+    if key not in _SNAPPED_STL:
+        case = os.path.join(workdir, f"snapped-{kind}{level}")
+        _SNAPPED_STL[key] = surfaces.snapped_sphere(
+            case, SNAPPY_CELLS[level], snapped_stl_edit(kind), kind)
+    mesh = _SNAPPED_STL[key]
+    return surfaces.Mesh(mesh.points.copy(), mesh.faces)
+
+
+#: (kind, level) -> the snapped mesh, made once per process (the noisy
+#: families move copies of the same points; snappyHexMesh takes up to a
+#: minute on the finest level's 1.4-1.6 million STL triangles)
+_SNAPPED_STL = {}
+
+
+# ----------------------------------------------------------------------------
+# CAD-like tessellations: long thin triangles, fans
+# ----------------------------------------------------------------------------
+
+def cad_torus(n_u, R=2.0, r=1.0):
+    """A torus as an STL export tessellates a surface of revolution: n_u
+    rings around the tube (meridian circles at u = 2 pi i / n_u), the even
+    rings of 12 n_u points, the odd ones of 6 n_u, and between two rings a
+    strip whose triangles span the whole step in u, a fan of three from
+    each point of the coarser ring.  A step in u is 2 pi (R + r cos v) /
+    n_u long, one in v 2 pi r / (12 n_u) or twice that: aspect ratios
+    (longest edge over the height onto it) of about 6 to 36 with R = 2r."""
+    fine, coarse = 12 * n_u, 6 * n_u
+    rings, start = [], 0
+    for i in range(n_u):
+        m = fine if i % 2 == 0 else coarse
+        rings.append((start, m))
+        start += m
+    u = 2.0 * np.pi * np.arange(n_u) / n_u
+    points = []
+    for i, (_, m) in enumerate(rings):
+        v = 2.0 * np.pi * np.arange(m) / m
+        rho = R + r * np.cos(v)
+        points.append(np.column_stack([rho * np.cos(u[i]), rho * np.sin(u[i]),
+                                       r * np.sin(v)]))
+    points = np.vstack(points)
+    faces = []
+    for i in range(n_u):
+        (sa, ma), (sb, mb) = rings[i], rings[(i + 1) % n_u]
+        faces += _strip(sa, ma, sb, mb)
+    return surfaces.Mesh(points, faces)
+
+
+def _strip(sa, ma, sb, mb):
+    """Triangles between two closed rings of ma and mb points (starting
+    at sa and sb, both at v = 0, v increasing) advancing on the ring whose
+    next point has the smaller parameter: a fan where the counts differ.
+    Outward on the torus when ring b follows ring a in u."""
+    faces, i, j = [], 0, 0
+    while i < ma or j < mb:
+        a0, a1 = sa + i % ma, sa + (i + 1) % ma
+        b0, b1 = sb + j % mb, sb + (j + 1) % mb
+        if j >= mb or (i < ma and (i + 1) * mb <= (j + 1) * ma):
+            faces.append([a0, b0, a1])
+            i += 1
+        else:
+            faces.append([a0, b0, b1])
+            j += 1
+    return faces
+
+
+def cad_ellipsoid(n_lat, axes=ELLIPSOID_AXES):
+    """The ellipsoid as an STL export tessellates it: n_lat - 1 rings of
+    latitude (equal steps of the polar angle), 24 n_lat points each, a fan
+    of 24 n_lat triangles around each pole and strips between: triangles
+    long along the meridians (aspect ratios, longest edge over the height
+    onto it, from 7 at the equator to 38 beside the poles with n_lat = 8,
+    110 with 23; median 13-14)."""
+    n_lon = 24 * n_lat
+    theta = np.pi * np.arange(1, n_lat) / n_lat
+    phi = 2.0 * np.pi * np.arange(n_lon) / n_lon
+    points, tris = fans_and_strips(
+        ellipsoid_points(*np.meshgrid(theta, phi, indexing="ij"), axes),
+        ellipsoid_points(0.0, 0.0, axes), ellipsoid_points(np.pi, 0.0, axes))
+    return surfaces.Mesh(points, tris)
+
+
+def aspect_ratios(mesh):
+    """Longest edge over the height onto it, of each triangle."""
+    tris = np.array([f for f in mesh.faces if len(f) == 3])
+    p = mesh.points[tris]
+    edges = np.stack([p[:, 1] - p[:, 0], p[:, 2] - p[:, 1],
+                      p[:, 0] - p[:, 2]], axis=1)
+    longest = np.linalg.norm(edges, axis=2).max(axis=1)
+    area2 = np.linalg.norm(np.cross(edges[:, 0], edges[:, 1]), axis=1)
+    return longest ** 2 / area2
+
+
+# ----------------------------------------------------------------------------
 # A quad pipe with a T-junction
 # ----------------------------------------------------------------------------
 
@@ -330,6 +592,18 @@ def _noisy(fraction):
     return _surface(lambda level: with_noise(gmsh_torus(level, 6), fraction))
 
 
+def _snapped_noisy(kind, fraction):
+    return _surface_in(lambda level, w: with_noise(snapped_stl(level, w, kind),
+                                                   fraction))
+
+
+#: Rings around the tube of torus-cad (even), and latitude steps of
+#: ellipsoid-cad, by level (about 1,300 to 12,000 points; steps of
+#: sqrt 2, not 2, to keep the finest level at the size of the others)
+CAD_TORUS_RINGS = (12, 18, 26, 36)
+CAD_ELLIPSOID_RINGS = (8, 11, 16, 23)
+
+
 sphere = surfaces.sphere_curvature
 torus = surfaces.torus_curvature
 #: H vanishes on the inner equator, K on the top and bottom circles
@@ -388,6 +662,71 @@ FAMILIES = [
     Family("section-wedge", "sphere R = 0.5 in a 5 degree wedge",
            lambda level, w: section_case(level, w, True),
            section_sphere_curvature, section=True),
+    # The families added with the split (issue 30): no estimator has been
+    # tuned on them
+    Family("snapped-ellipsoid", "ellipsoid (1.25, 1, 0.75), snappyHexMesh "
+           "level 2-3 from an STL",
+           _surface_in(lambda level, w: snapped_stl(level, w, "ellipsoid")),
+           ellipsoid_curvature),
+    Family("snapped-torus", "torus (1, 0.4), snappyHexMesh level 2-3 from "
+           "an STL", _surface_in(lambda level, w: snapped_stl(level, w,
+                                                               "torus")),
+           snapped_torus_curvature, zero=TORUS_ZERO),
+    Family("snapped-torus-noise0.1", "torus (1, 0.4), snapped from an STL, "
+           "noise 0.1 % h", _snapped_noisy("torus", 0.001),
+           snapped_torus_curvature, zero=TORUS_ZERO),
+    Family("snapped-torus-noise1", "torus (1, 0.4), snapped from an STL, "
+           "noise 1 % h", _snapped_noisy("torus", 0.01),
+           snapped_torus_curvature, zero=TORUS_ZERO),
+    Family("torus-cad", "torus, CAD-like strips and fans (aspect 6-36)",
+           _surface(lambda level: cad_torus(CAD_TORUS_RINGS[level])), torus,
+           zero=TORUS_ZERO),
+    Family("ellipsoid-cad", "ellipsoid (1.25, 1, 0.75), CAD-like pole fans "
+           "and strips (aspect 7-110)",
+           _surface(lambda level: cad_ellipsoid(CAD_ELLIPSOID_RINGS[level])),
+           ellipsoid_curvature),
 ]
 
 BY_KEY = {f.key: f for f in FAMILIES}
+
+# ----------------------------------------------------------------------------
+# The split: a tuning half and a held-out half (issue 30)
+# ----------------------------------------------------------------------------
+#
+# An estimator's constants are chosen on TUNING alone; HELD_OUT judges them
+# (tests/benchmarks/accuracy/run --split heldout; doc/accuracy.md quotes
+# that half).  Each half has structured and unstructured meshes, umbilic
+# (spheres) and non-umbilic walls, snapped walls, open surfaces, noise, long
+# thin triangles and a section, so that neither half lacks a kind of mesh
+# the other has:
+#
+#                TUNING                        HELD_OUT
+# structured     sphere-ico, torus-quad,       sphere-cube, torus-tri
+#                torus-stretched
+# unstructured   sphere-gmsh, torus-frontal    torus-delaunay
+# noise          torus-noise0.1                torus-noise1,
+#                                              snapped-torus-noise0.1,
+#                                              snapped-torus-noise1
+# snapped        snapped-sphere (umbilic)      snapped-cylinder (open),
+#                                              snapped-ellipsoid,
+#                                              snapped-torus (from STLs)
+# open           saddle, tjunction-collinear   catenoid, tjunction-snapped,
+#                                              snapped-cylinder
+# CAD-like       ellipsoid-cad                 torus-cad
+# section        section-2D                    section-wedge
+#
+# Today's default (blended) was tuned on every family that existed before
+# this split, those of HELD_OUT included: for it, only the families added
+# with the split (the snapped ellipsoid and tori, the CAD-like tessellations)
+# are unseen meshes.  They go to HELD_OUT but for ellipsoid-cad, which
+# gives TUNING a CAD-like tessellation of its own.
+
+TUNING = ("sphere-ico", "sphere-gmsh", "torus-quad", "torus-stretched",
+          "torus-frontal", "torus-noise0.1", "saddle", "snapped-sphere",
+          "tjunction-collinear", "section-2D", "ellipsoid-cad")
+HELD_OUT = ("sphere-cube", "torus-tri", "torus-delaunay", "torus-noise1",
+            "catenoid", "snapped-cylinder", "tjunction-snapped",
+            "section-wedge", "snapped-ellipsoid", "snapped-torus",
+            "snapped-torus-noise0.1", "snapped-torus-noise1", "torus-cad")
+#: The halves by the name run.py's --split takes
+SPLIT = {"tuning": TUNING, "heldout": HELD_OUT}

@@ -10,6 +10,8 @@
         --libcurvature "fitted d2 r4=-estimator fitted -estimatorCoeffs '{rings 4; degree 2;}'"
     tests/benchmarks/accuracy/run --meshes 'torus-*' --estimators 'lib*' \
         --merge tests/benchmarks/accuracy/results/results.json
+    tests/benchmarks/accuracy/run --split heldout \
+        --merge tests/benchmarks/accuracy/results/results.json
 
 (`run` sources etc/bashrc and builds; `python3 run.py` does neither.)
 Every estimator (estimators.py) runs on the same meshes (meshes.py, four
@@ -24,6 +26,11 @@ CGAL's jet fitting runs at every degree (2-4) and ring count (1-4); the
 table shows, per mesh and level, its best configuration (the lowest RMSE of
 total curvature among those that fit every measured point) and the best
 ring count at each degree.
+
+The families are split into a tuning half and a held-out half
+(meshes.TUNING, meshes.HELD_OUT; --split runs one): the report gives each
+half its own tables, and for the held-out half the targets of issue 30
+(`heldout_targets`).
 """
 
 import argparse
@@ -168,6 +175,13 @@ def best_of(records, group):
     return chosen
 
 
+def selected_families(patterns, split=None):
+    """The families matching the patterns (matches) in one half of the
+    split (meshes.SPLIT), or in both with split None."""
+    return [f for f in meshes.FAMILIES if matches(f.key, patterns)
+            and (split is None or f.key in meshes.SPLIT[split])]
+
+
 def run_benchmark(args):
     """Every selected estimator on every selected mesh and level."""
     extra = []
@@ -177,7 +191,7 @@ def run_benchmark(args):
         extra.append((f"libcurvature {name.strip()}", shlex.split(options)))
     selected = [e for e in estimators.all_estimators(extra)
                 if matches(e.name, args.estimators)]
-    families = [f for f in meshes.FAMILIES if matches(f.key, args.meshes)]
+    families = selected_families(args.meshes, args.split)
     unavailable = {}
     for e in selected:
         why = e.available()
@@ -568,6 +582,143 @@ def targets(data):
     return "\n".join(lines) + "\n"
 
 
+#: The jet fitting configurations the targets of issue 30 compare with:
+#: 2 and 3 rings, degrees 2-4
+TARGET_RINGS = (2, 3)
+TARGET_DEGREES = (2, 3, 4)
+#: The target: the default's error at most this times the best of those
+TARGET_RATIO = 0.8
+#: The measures of the held-out targets
+TARGET_MEASURES = (("H", "rmse"), ("H", "max"), ("total", "rmse"),
+                   ("total", "max"))
+
+
+def best_jet(data, family, level, q, stat):
+    """(error, "dD rR") of the jet configuration of TARGET_RINGS and
+    TARGET_DEGREES with the lowest error in one measure (interior points,
+    configurations that fit every point), or None."""
+    best = None
+    for r in data["records"]:
+        config = r.get("config") or {}
+        if (r["family"], r["level"], r["row"]) != (family, level, "interior") \
+                or r["group"] != estimators.CgalJet.name \
+                or config.get("rings") not in TARGET_RINGS \
+                or config.get("degree") not in TARGET_DEGREES \
+                or r.get("n_failed", 0) or not r["n"] or q not in r:
+            continue
+        value = r[q][stat]
+        if np.isfinite(value) and (best is None or value < best[0]):
+            best = (value, f"d{config['degree']} r{config['rings']}")
+    return best
+
+
+def heldout_ratios(data, family, level):
+    """{(q, stat): (the default's error over the best jet's in it, that
+    jet's configuration)} at one level; {} without both."""
+    index = {(r["family"], r["level"], r["row"], r["estimator"]): r
+             for r in data["records"]}
+    ours = index.get((family, level, "interior", DEFAULT))
+    ratios = {}
+    for q, stat in TARGET_MEASURES:
+        best = best_jet(data, family, level, q, stat)
+        if ours is None or best is None or q not in ours:
+            continue
+        ratios[(q, stat)] = (ours[q][stat] / max(best[0], metrics.ROUNDOFF),
+                             best[1])
+    return ratios
+
+
+def heldout_targets(data):
+    """The targets of issue 30 on the held-out meshes (markdown): the
+    default's RMSE and maximum error of H and of k1^2 + k2^2 over the best
+    CGAL jet configuration's in the same measure (2 or 3 rings, degree
+    2-4, chosen afterwards per measure, mesh and level) at the finest
+    level, each with that configuration; met where all four are at most
+    TARGET_RATIO; and the levels above the coarsest where one is above it
+    (the coarsest counts only where it is the one level run)."""
+    names = {"H": "H", "total": "κ"}
+    lines = ["| Mesh (finest level) | " + " | ".join(
+        f"{names[q]} {stat} / CGAL's" for q, stat in TARGET_MEASURES)
+        + f" | target (<= {TARGET_RATIO}) | levels missed |",
+        "|---|" + "---:|" * len(TARGET_MEASURES) + "---|---|"]
+    for family, info in data["meshes"].items():
+        if family not in meshes.HELD_OUT:
+            continue
+        levels = sorted(level["level"] for level in info["levels"])
+        if not levels:
+            continue
+        finest = heldout_ratios(data, family, levels[-1])
+        cells = [f"{fmt(finest[m][0], 2)} ({finest[m][1]})" if m in finest
+                 else "-" for m in TARGET_MEASURES]
+        if not finest:
+            verdict = "no CGAL (section)" if meshes.BY_KEY[family].section \
+                else "not run"
+        else:
+            worst = max(finest, key=lambda m: finest[m][0])
+            verdict = ("met" if finest[worst][0] <= TARGET_RATIO
+                       else "missed") + (f" ({names[worst[0]]} {worst[1]} "
+                                         f"{fmt(finest[worst][0])})")
+        missed = [str(n) for n in (levels[1:] or levels)
+                  if any(value > TARGET_RATIO for value, _
+                         in heldout_ratios(data, family, n).values())]
+        lines.append(f"| {info['title']} | " + " | ".join(cells)
+                     + f" | {verdict} | {', '.join(missed) or '-'} |")
+    return "\n".join(lines) + "\n"
+
+
+def subset(data, keys):
+    """The data of the families `keys` alone."""
+    part = dict(data)
+    part["meshes"] = {k: v for k, v in data["meshes"].items() if k in keys}
+    part["records"] = [r for r in data["records"] if r["family"] in keys]
+    part["failures"] = [f for f in data["failures"] if f["family"] in keys]
+    return part
+
+
+def sections(data):
+    """Every table of the report on the meshes of `data`."""
+    return (markdown(data)
+            + "\nRMSE of κ at the finest level (interior points):\n\n"
+            + matrix(data, "total")
+            + "\nRMSE of H at the finest level (interior points):\n\n"
+            + matrix(data, "H")
+            + "\nWho wins (finest level):\n\n"
+            + winners(data)
+            + "\nThe default against the thesis's scheme and CGAL's best "
+            "(RMSE of κ, finest level):\n\n" + summary(data)
+            + "\nThe benchmark's targets (`"
+            + DEFAULT + "`; ratios in this run):\n\n" + targets(data)
+            + "\nPeers ahead of the default (above the coarsest level):"
+            "\n\n" + behind(data))
+
+
+#: The headings of the halves in the report
+HALF_TITLES = {"tuning": "The tuning half (meshes.TUNING)",
+               "heldout": "The held-out half (meshes.HELD_OUT)"}
+HELDOUT_HEADING = ("## The targets of issue 30 on the held-out half "
+                   "(`heldout_targets`)")
+
+
+def report(data):
+    """The report: each half's tables under its heading, then the
+    held-out targets."""
+    text = ""
+    for name, keys in meshes.SPLIT.items():
+        half = subset(data, keys)
+        if half["meshes"]:
+            text += f"## {HALF_TITLES[name]}\n\n" + sections(half) + "\n"
+    held_out = subset(data, meshes.HELD_OUT)
+    if held_out["meshes"]:
+        text += (HELDOUT_HEADING + "\n\nThe default's error over the best "
+                 "CGAL jet configuration's (2 or 3 rings, degree 2-4, the "
+                 "best per measure, mesh and level, chosen afterwards; its "
+                 "configuration in brackets), interior points, finest level; "
+                 f"target <= {TARGET_RATIO} in all four; levels missed: those "
+                 "above the coarsest where one of the four is above it.\n\n"
+                 + heldout_targets(held_out))
+    return text
+
+
 def plot(data, quantity, path):
     """RMSE of one quantity over h, a panel per mesh family (PNG)."""
     import matplotlib
@@ -660,6 +811,10 @@ def parse(argv):
     parser.add_argument("--meshes", default=None,
                         help="mesh families (fnmatch patterns, commas): "
                         + " ".join(f.key for f in meshes.FAMILIES))
+    parser.add_argument("--split", choices=sorted(meshes.SPLIT),
+                        default=None,
+                        help="one half of the families: tuning "
+                        "(meshes.TUNING) or heldout (meshes.HELD_OUT)")
     parser.add_argument("--estimators", default=None,
                         help="estimators by name (fnmatch patterns, commas)")
     parser.add_argument("--libcurvature", action="append",
@@ -696,7 +851,8 @@ def parse(argv):
         args.out = os.path.dirname(os.path.abspath(args.merge))
     if args.out is None:
         subset = (args.short or args.levels != list(meshes.LEVELS)
-                  or args.meshes or args.estimators or args.libcurvature)
+                  or args.meshes or args.split or args.estimators
+                  or args.libcurvature)
         args.out = os.path.join(HERE, "results",
                                 *(["partial"] if subset else []))
     if args.short and args.estimators is None:
@@ -715,19 +871,10 @@ def main(argv=None):
             with open(args.merge) as f:
                 data = merged(json.load(f), data)
     os.makedirs(args.out, exist_ok=True)
-    table = (markdown(data)
-             + "\nRMSE of κ at the finest level (interior points):\n\n"
-             + matrix(data, "total")
-             + "\nRMSE of H at the finest level (interior points):\n\n"
-             + matrix(data, "H")
-             + "\nWho wins (finest level):\n\n"
-             + winners(data)
-             + "\nThe default against the thesis's scheme and CGAL's best "
-             "(RMSE of κ, finest level):\n\n" + summary(data)
-             + "\nThe benchmark's targets (`"
-             + DEFAULT + "`; ratios in this run):\n\n" + targets(data)
-             + "\nPeers ahead of the default (above the coarsest level):"
-             "\n\n" + behind(data))
+    # A merged run reports (and keeps) everything; --report --split one
+    # half of the stored numbers
+    table = report(subset(data, meshes.SPLIT[args.split])
+                   if args.split and args.report else data)
     with open(os.path.join(args.out, "table.md"), "w") as f:
         f.write(table)
     if not args.report:
