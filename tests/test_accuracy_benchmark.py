@@ -31,8 +31,9 @@ the smallest meshes that show it (about 20 s):
   1/R to 1e-9, so their fields are the wall's points in order;
 - the split (meshes.TUNING, meshes.HELD_OUT) is a partition of the
   families with a mesh of each kind in each half, --split runs one half,
-  and the held-out targets divide by the best 2- or 3-ring jet
-  configuration per measure;
+  the held-out targets divide by the best 2- or 3-ring jet configuration
+  per measure, and doc/accuracy.md's held-out table is what the stored
+  results give;
 - the families added with the split build at their coarsest level (the
   snapped ones within the STL's sag of the analytic surface, the CAD-like
   ones closed, outward, with the aspect ratios their titles give), and
@@ -376,6 +377,28 @@ def test_heldout_targets_divide_by_the_best_jet():
                     "(H rmse 0.667) | 1 |"]
     data["records"][0]["H"]["max"] = 5.0    # the coarsest level: not counted
     assert benchmark.heldout_targets(data).splitlines()[2:] == rows
+
+
+@pytest.mark.unit
+def test_doc_heldout_table_is_the_stored_results():
+    """doc/accuracy.md's held-out tables are heldout_targets and the κ
+    matrix of the stored results' held-out half (results/results.json),
+    row by row, a row for every held-out family."""
+    import json
+    with open(os.path.join(BENCHMARK_DIR, "results", "results.json")) as f:
+        data = json.load(f)
+    held_out = benchmark.subset(data, meshes.HELD_OUT)
+    rows = []
+    for table in (benchmark.heldout_targets(held_out),
+                  benchmark.matrix(held_out, "total")):
+        lines = [line for line in table.splitlines()
+                 if line.startswith("| ")]
+        assert len(lines) == len(meshes.HELD_OUT) + 1, lines
+        rows += lines
+    with open(os.path.join(TESTS_DIR, "..", "doc", "accuracy.md")) as f:
+        doc = f.read()
+    missing = [row for row in rows if row not in doc]
+    assert not missing, "doc/accuracy.md out of date:\n" + "\n".join(missing)
 
 
 @pytest.mark.unit
