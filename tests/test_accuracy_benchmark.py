@@ -34,6 +34,8 @@ the smallest meshes that show it (about 20 s):
   the held-out targets divide by the best 2- or 3-ring jet configuration
   per measure, and doc/accuracy.md's held-out table is what the stored
   results give;
+- the ellipsoid's exact curvature is that of its level sets' normal, and
+  its closest point brings points moved off it back;
 - the families added with the split build at their coarsest level (the
   snapped ones within the STL's sag of the analytic surface, the CAD-like
   ones closed, outward, with the aspect ratios their titles give), and
@@ -399,6 +401,40 @@ def test_doc_heldout_table_is_the_stored_results():
         doc = f.read()
     missing = [row for row in rows if row not in doc]
     assert not missing, "doc/accuracy.md out of date:\n" + "\n".join(missing)
+
+
+@pytest.mark.unit
+def test_ellipsoid_reference():
+    """meshes.ellipsoid_curvature against the unit normal n = g / |g| of
+    the ellipsoid's level sets (g = (x/a^2, y/b^2, z/c^2)) by central
+    differences, at random points on it: H = div(n) / 2 and K the
+    determinant of dn on the tangent plane (1e-7); and points moved off
+    it along n come back to where they were (ellipsoid_closest, 1e-12)."""
+    axes = np.array(meshes.ELLIPSOID_AXES)
+    rng = np.random.default_rng(3)
+    theta = np.arccos(rng.uniform(-1.0, 1.0, 100))
+    x = meshes.ellipsoid_points(theta, rng.uniform(0.0, 2.0 * np.pi, 100))
+
+    def normal(p):
+        g = p / axes ** 2
+        return g / np.linalg.norm(g, axis=-1, keepdims=True)
+    step = 1e-5
+    # dn[k, j, i]: d n_j / d x_i at point k
+    dn = np.stack([(normal(x + step * e) - normal(x - step * e)) / (2 * step)
+                   for e in np.eye(3)], axis=-1)
+    exact = meshes.ellipsoid_curvature(x)
+    assert np.allclose(0.5 * np.trace(dn, axis1=1, axis2=2), exact["H"],
+                       rtol=0, atol=1e-7)
+    for k in range(len(x)):
+        n = normal(x[k])
+        t1 = np.cross(n, [0.3, 0.5, 0.7])
+        t1 /= np.linalg.norm(t1)
+        t = np.column_stack([t1, np.cross(n, t1)])
+        assert np.linalg.det(t.T @ dn[k] @ t) == pytest.approx(
+            exact["K"][k], abs=1e-7)
+    assert (exact["k1"] > exact["k2"]).all()
+    off = x + rng.uniform(-3e-3, 3e-3, (len(x), 1)) * normal(x)
+    assert np.abs(meshes.ellipsoid_closest(off) - x).max() < 1e-12
 
 
 @pytest.mark.unit
