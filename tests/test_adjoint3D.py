@@ -1,16 +1,21 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""The curvature constraint in a 3D shape optimisation: the snapped
-motorBike of tutorials/motorBikeCurvature (Allrun.pre: v1912's adjoint
-motorBike at surface level (3 4), decomposed in two), its walls inside the
-volumetric B-spline box with the default estimator and aggregate and the
-creases of motorBike.eMesh kept out, in a reduced form: two cycles of a
-flow of a few iterations (the curvature does not depend on it), the
-curvature as the objective and as a bounded constraint.
+"""The curvature constraint in a 3D shape optimisation, in a reduced form:
+two cycles of a flow of a few iterations (the curvature does not depend on
+it), the curvature as the objective and as a bounded constraint, on
+- the snapped motorBike of tutorials/motorBikeCurvature (Allrun.pre:
+  v1912's adjoint motorBike at surface level (3 4), decomposed in two),
+  its walls inside the volumetric B-spline box with the default estimator
+  and aggregate and the creases of motorBike.eMesh kept out;
+- the 90-degree bend of tutorials/bendCurvature (blockMesh quads,
+  decomposed in two across the bend), all its walls with the creases of
+  the 30-degree test kept out and the largest face bounded (minRadius with
+  the default biasCorrection maxRatio).
 
 dC/db of the decomposed run against central differences of the constraint
 under the parameterisation's own mesh movement (Test-moveControlPoints on
-the reconstructed case, the patchCurvature utility on each moved mesh),
-and the decomposed run against the serial one along both cycles.
+the reconstructed case, the patchCurvature utility on each moved mesh:
+adjointcase.derivative_study), and the decomposed run against the serial
+one along both cycles.  The tutorials' Allrun in a short form.
 """
 
 import os
@@ -20,11 +25,11 @@ import shutil
 import numpy as np
 import pytest
 
-from adjointcase import (adjoint_solver_entry, constraint_values,
-                         read_derivatives, replace_block)
-from foamcase import REPO_DIR, mpirun, run
+from adjointcase import derivative_study
+from foamcase import REPO_DIR, run
 
 TUTORIAL = os.path.join(REPO_DIR, "tutorials", "motorBikeCurvature")
+BEND = os.path.join(REPO_DIR, "tutorials", "bendCurvature")
 
 #: The constrained walls and entries of the tutorial's objective
 PATCHES = ('("motorBike_(windshield|fairing-inner-plate).*" '
@@ -32,16 +37,43 @@ PATCHES = ('("motorBike_(windshield|fairing-inner-plate).*" '
 ENTRIES = f"""patches         {PATCHES};
                             features        (motorBike.eMesh);
                             excludeFeatures yes;"""
+BEND_PATCHES = "(innerWall outerWall sideWalls)"
+BEND_ENTRIES = f"""patches         {BEND_PATCHES};
+                            excludeFeatures yes;"""
 
-#: The two uses: the objective, and a constraint bounded by minRadius on
-#: the mean (the tutorial's), with the L^3 mean over points instead
-SOLVERS = {
-    "curv": dict(isConstraint="false", entries=ENTRIES),
-    "curvCons": dict(isConstraint="true", entries=ENTRIES + """
+#: Per case: its tutorial and the arguments of its Allrun.pre, the flow
+#: adjoint's fields, the patchCurvature options of its walls, and the two
+#: uses with the aggregate their differences take: the objective, and a
+#: constraint bounded by minRadius (the motorBike's on the mean, with the
+#: L^3 mean over points instead; the bend's on the largest face, active
+#: at the start: 1/0.1^2 = 100 against 102.8)
+CASES = {
+    "motorBike": dict(
+        tutorial=TUTORIAL, pre=["3", "3"],
+        flow_fields=("UaadjS1", "paadjS1", "nuaTildaadjS1"),
+        patch_options=["-patches", PATCHES, "-features", "(motorBike.eMesh)",
+                       "-excludeFeatures"],
+        solvers={
+            "curv": dict(isConstraint="false", entries=ENTRIES),
+            "curvCons": dict(isConstraint="true", entries=ENTRIES + """
                             aggregate       pointMean;
                             biasCorrection  none;
                             minRadius       0.095;"""),
+        },
+        aggregates={"curv": "mean", "curvCons": "pointMean"},
+        kappa_max=1 / 0.095**2),
+    "bend": dict(
+        tutorial=BEND, pre=["3"], flow_fields=("Ua", "pa"),
+        patch_options=["-patches", BEND_PATCHES, "-excludeFeatures"],
+        solvers={
+            "curv": dict(isConstraint="false", entries=BEND_ENTRIES),
+            "curvCons": dict(isConstraint="true", entries=BEND_ENTRIES + """
+                            minRadius       0.1;"""),
+        },
+        aggregates={"curv": "mean", "curvCons": "mean"},
+        kappa_max=1 / 0.1**2),
 }
+SOLVERS = ("curv", "curvCons")
 
 #: Step of the control points [m] and the agreement with the differences
 #: on the dominant components: the sbend's (test_adjoint.py)
@@ -50,108 +82,32 @@ RTOL = 1e-5
 DOMINANT = 0.1
 
 
-@pytest.fixture(scope="module")
-def motorbike(tmp_path_factory, env):
-    root = str(tmp_path_factory.mktemp("adjoint3D"))
+@pytest.fixture(scope="module", params=list(CASES))
+def study(request, tmp_path_factory, env):
+    case = CASES[request.param]
+    root = str(tmp_path_factory.mktemp("adjoint3D" + request.param))
     parallel = os.path.join(root, "parallel")
-    shutil.copytree(TUTORIAL, parallel)
-    run(["./Allrun.pre", "3", "3"], parallel, env, timeout=900)
-    path = os.path.join(parallel, "system", "optimisationDict")
-    with open(path) as f:
-        text = f.read()
-    text = replace_block(text, "adjointSolvers", "".join(
-        adjoint_solver_entry(name, **settings)
-        for name, settings in SOLVERS.items()))
-    with open(path, "w") as f:
-        f.write(text)
-    run(["foamDictionary", "-entry", "endTime", "-set", "2",
-         "system/controlDict"], parallel, env)
-    # No flow adjoint here (reconstructPar cannot read its conditions
-    # without its solver)
-    for processor in ("processor0", "processor1"):
-        for field in ("UaadjS1", "paadjS1", "nuaTildaadjS1"):
-            os.remove(os.path.join(parallel, processor, "0", field))
-
-    # The serial case: the decomposed one reconstructed (binary points, so
-    # the same coordinates), before either runs
-    serial = os.path.join(root, "serial")
-    os.makedirs(serial)
-    for d in ("constant", "system", "processor0", "processor1"):
-        shutil.copytree(os.path.join(parallel, d), os.path.join(serial, d))
-    run(["reconstructParMesh", "-constant"], serial, env)
-    run(["reconstructPar", "-withZero"], serial, env)
-    for d in ("processor0", "processor1"):
-        shutil.rmtree(os.path.join(serial, d))
-    fd = os.path.join(root, "fd")
-    shutil.copytree(serial, fd)
-
-    _, outParallel = run(mpirun(2) + ["adjointOptimisationFoam",
-                                      "-parallel"], parallel, env)
-    run(["adjointOptimisationFoam"], serial, env)
-
-    def derivatives(case):
-        return {(name, cycle): read_derivatives(os.path.join(
-            case, "optimisation", "adjointCurvatureDerivatives",
-            f"{name}{cycle}")) for name in SOLVERS for cycle in (1, 2)}
-    decomposed, undecomposed = derivatives(parallel), derivatives(serial)
-
-    # Central differences of both constraints at the start, at the
-    # dominant components of the decomposed run's first derivatives
-    checked = {}
-    for name in SOLVERS:
-        dCdb = decomposed[(name, 1)]
-        scale = np.abs(dCdb).max()
-        order = np.argsort(-np.abs(dCdb).max(axis=1))
-        checked[name] = [int(cp) for cp in order[:3]
-                         if np.abs(dCdb[cp]).max() >= DOMINANT * scale]
-    cps = sorted({cp for cps in checked.values() for cp in cps})
-    run(["Test-moveControlPoints", "-cps", f"({' '.join(map(str, cps))})",
-         "-directions", "(0 1 2)", "-h", repr(STEP)], fd, env)
-    differences = {}
-    utility = {}
-    for name, aggregate in (("curv", "mean"), ("curvCons", "pointMean")):
-        _, pc = run(["patchCurvature", "-patches", PATCHES,
-                     "-features", "(motorBike.eMesh)", "-excludeFeatures",
-                     "-aggregate", aggregate, "-noZero", "-noWriteFields"],
-                    fd, env)
-        values = constraint_values(pc)
-        utility[name] = pc
-        sample = 0
-        result = {}
-        for cp in cps:
-            for d in (0, 1, 2):
-                plus, minus = values[sample + 1], values[sample + 2]
-                result[(cp, d)] = (plus - minus) / (2 * STEP)
-                sample += 2
-        differences[name] = result
-    # The constraint of the designs of times 1 and 2 (the mesh of time 2
-    # moved by the first update), at full precision
-    C = {}
-    for kind, case, prefix in (("parallel", parallel, mpirun(2)),
-                               ("serial", serial, [])):
-        _, pc = run(prefix + ["patchCurvature", "-patches", PATCHES,
-                              "-features", "(motorBike.eMesh)",
-                              "-excludeFeatures", "-noZero",
-                              "-noWriteFields"]
-                    + (["-parallel"] if prefix else []), case, env)
-        C[kind] = constraint_values(pc)
-    return dict(parallel=decomposed, serial=undecomposed,
-                differences=differences, checked=checked, C=C,
-                log=outParallel, utility=utility)
+    shutil.copytree(case["tutorial"], parallel)
+    run(["./Allrun.pre", *case["pre"]], parallel, env, timeout=900)
+    result = derivative_study(root, parallel, env, case["solvers"],
+                              case["patch_options"], case["aggregates"],
+                              case["flow_fields"], STEP, DOMINANT)
+    result["case"] = case
+    return result
 
 
 @pytest.mark.parametrize("name", list(SOLVERS))
-def test_3D_sensitivities_match_finite_differences(motorbike, name):
+def test_3D_sensitivities_match_finite_differences(study, name):
     """dC/db of the decomposed run = central differences of the constraint
     under the B-splines' own mesh movement, in x, y and z (RTOL on the
     dominant components, as on the sbend)."""
-    dCdb = motorbike["parallel"][(name, 1)]
+    dCdb = study["parallel"][(name, 1)]
     scale = np.abs(dCdb).max()
-    assert scale > 0 and motorbike["checked"][name]
+    assert scale > 0 and study["checked"][name]
     compared = 0
-    for cp in motorbike["checked"][name]:
+    for cp in study["checked"][name]:
         for d in (0, 1, 2):
-            fd = motorbike["differences"][name][(cp, d)]
+            fd = study["differences"][name][(cp, d)]
             if abs(fd) < DOMINANT * scale:
                 continue
             assert dCdb[cp, d] == pytest.approx(fd, rel=RTOL), (
@@ -160,36 +116,38 @@ def test_3D_sensitivities_match_finite_differences(motorbike, name):
     assert compared >= 2
 
 
-def test_3D_serial_equals_parallel(motorbike):
+def test_3D_serial_equals_parallel(study):
     """Along both cycles (the second design is the update of the first
     derivatives): the constraint values to 1e-12 relative and the
     derivatives to 1e-10 of the largest component."""
-    C = motorbike["C"]
+    C = study["C"]
     assert sorted(C["parallel"]) == sorted(C["serial"]) == [1, 2]
     for time in (1, 2):
         assert C["parallel"][time] == pytest.approx(C["serial"][time],
                                                     rel=1e-12)
     for name in SOLVERS:
         for cycle in (1, 2):
-            serial = motorbike["serial"][(name, cycle)]
+            serial = study["serial"][(name, cycle)]
             np.testing.assert_allclose(
-                motorbike["parallel"][(name, cycle)], serial, rtol=0,
+                study["parallel"][(name, cycle)], serial, rtol=0,
                 atol=1e-10 * np.abs(serial).max())
     # The design moved: the second cycle's constraint is another
     assert C["parallel"][2] < C["parallel"][1]
 
 
-def test_3D_features_and_bound_reported(motorbike):
-    """The creases of motorBike.eMesh are out of the constraint and the
-    physical bound is the one given (kappa_max = 1/0.095^2)."""
-    log = motorbike["log"]
-    included = re.search(r"curvConsCurvature: C = \S+, bound (\S+) .*?"
-                         r"(\d+) points and (\d+) faces included", log)
+def test_3D_features_and_bound_reported(study):
+    """The creases (of motorBike.eMesh; of the 30-degree test on the bend)
+    are out of the constraint and the physical bound is the one given
+    (kappa_max = 1/minRadius^2)."""
+    log = study["log"]
+    included = re.search(r"curvConsCurvature: C = \S+, max kappa_f = \S+, "
+                         r"kappa_max = (\S+), bound \S+, (\d+) points and "
+                         r"(\d+) faces included", log)
     assert included, log[-3000:]
-    assert float(included.group(1)) == pytest.approx(1 / 0.095**2,
-                                                      rel=1e-5)
+    assert float(included.group(1)) == pytest.approx(
+        study["case"]["kappa_max"], rel=1e-5)
     out = re.search(r"constraint value = .*out: .*feature (\d+)",
-                    motorbike["utility"]["curvCons"])
+                    study["utility"]["curvCons"])
     assert out and int(out.group(1)) > 0
 
 
@@ -237,3 +195,42 @@ def test_tutorial_motorBikeCurvature_short(tmp_path, env):
                                 r"(\d+) points and (\d+) faces included "
                                 r"\(value", f.read())
         assert len(counts) == 3 and len(set(counts)) == 1, counts
+
+
+def test_tutorial_bendCurvature_short(tmp_path, env):
+    """tutorials/bendCurvature/Allrun in a short form (3 cycles, the runs
+    losses and bounded): the bound (the largest face at most 1/0.085^2 =
+    138.4 against the start's 102.8) is not reached in three cycles, and
+    the bounded run is the losses alone to 1e-12 (an inactive constraint
+    changes nothing); the losses fall and the largest face rises (the
+    inner wall's bend tightens where it meets the outlet leg); the table,
+    the ratios of the changes to their predictions and the picture are
+    written."""
+    case = os.path.join(str(tmp_path), "bendCurvature")
+    shutil.copytree(BEND, case)
+    import subprocess
+    proc = subprocess.run(["./Allrun", "3", "300", "losses bounded"],
+                          cwd=case, env=env, capture_output=True, text=True,
+                          timeout=1800)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    root = os.path.join(case, "bounds")
+    rows = {}
+    with open(os.path.join(root, "boundsComparison.txt")) as f:
+        text = f.read()
+    for line in text.splitlines():
+        tokens = line.split()
+        if len(tokens) == 7 and tokens[1].isdigit():
+            rows.setdefault(tokens[0], []).append(tokens)
+    assert sorted(rows) == ["bounded", "losses"]
+    losses = [float(t[2]) for t in rows["losses"]]
+    bounded = [float(t[2]) for t in rows["bounded"]]
+    np.testing.assert_allclose(bounded, losses, rtol=1e-12)
+    assert len(losses) == 3 and losses[-1] < losses[0]
+    largest = [float(t[3]) for t in rows["bounded"]]
+    # The start's largest face: the inner wall, a cylinder of radius 0.1
+    # (exactly 100), within 5 % where the bend's 18 facets meet the leg
+    assert 100 <= largest[0] < 105
+    assert largest[0] < largest[-1] < float(rows["bounded"][0][4])
+    assert re.search(r"bounded: change of C / predicted per step \S+", text)
+    for picture in ("boundsComparison.png", "bendWalls.png"):
+        assert os.path.getsize(os.path.join(root, picture)) > 1000
