@@ -234,3 +234,67 @@ def test_tutorial_bendCurvature_short(tmp_path, env):
     assert re.search(r"bounded: change of C / predicted per step \S+", text)
     for picture in ("boundsComparison.png", "bendWalls.png"):
         assert os.path.getsize(os.path.join(root, picture)) > 1000
+
+
+def included_counts(log):
+    """(C, included points, included faces) of each evaluation of the
+    curvature objective with the sensitivities, in a log."""
+    return re.findall(r"Curvature: C = (\S+), .*?(\d+) points and (\d+) "
+                      r"faces included \(value", log)
+
+
+def test_continued_run_keeps_the_first_features(tmp_path, env):
+    """The first design's feature points are stored per processor in
+    <time>/uniform/curvatureFeatures<name> and a continued run keeps them.
+    The bend with featureAngle 4.5 degrees: its arcs' facets turn by 5
+    degrees, so the 30-degree creases and the arcs' points are features,
+    and as the wall moves some arc points leave or enter.  Three cycles
+    in one run, against two and a continued third, which evaluates the
+    second design again first: its C and included counts are the
+    uninterrupted run's (to 1e-12: the points of the time directory);
+    continued without the stored file (the features found on the second
+    design: 1952 points and 2108 faces entered instead of 1870 and 2016,
+    C 16.96 instead of 0.8027 when this test was written) they are not,
+    so the file is what keeps them."""
+    case = os.path.join(str(tmp_path), "bend")
+    shutil.copytree(BEND, case)
+    run(["./Allrun.pre", "3"], case, env, timeout=900)
+    from adjointcase import adjoint_solver_entry, replace_block
+    path = os.path.join(case, "system", "optimisationDict")
+    with open(path) as f:
+        text = f.read()
+    text = replace_block(text, "adjointSolvers", adjoint_solver_entry(
+        "curv", "false", BEND_ENTRIES + """
+                            featureAngle    4.5;"""))
+    with open(path, "w") as f:
+        f.write(text)
+    for d in ("processor0", "processor1"):
+        shutil.rmtree(os.path.join(case, d))
+    for field in ("Ua", "pa"):
+        os.remove(os.path.join(case, "0", field))
+    whole = os.path.join(str(tmp_path), "whole")
+    shutil.copytree(case, whole)
+
+    def cycles(directory, end):
+        run(["foamDictionary", "-entry", "endTime", "-set", str(end),
+             "system/controlDict"], directory, env)
+        return run(["adjointOptimisationFoam"], directory, env)[1]
+
+    in_one = included_counts(cycles(whole, 3))
+    first_two = included_counts(cycles(case, 2))
+    assert len(in_one) == 3 and in_one[:2] == first_two
+    stored = os.path.join(case, "2", "uniform",
+                          "curvatureFeaturescurvCurvature")
+    assert os.path.isfile(stored)
+    again = os.path.join(str(tmp_path), "again")
+    shutil.copytree(case, again)
+    os.remove(os.path.join(again, "2", "uniform",
+                           "curvatureFeaturescurvCurvature"))
+
+    continued = cycles(case, 3)
+    assert "the feature points of the first design" in continued
+    (C, *counts), = included_counts(continued)[:1]
+    assert counts == list(in_one[1][1:])
+    assert float(C) == pytest.approx(float(in_one[1][0]), rel=1e-12)
+    (C, *counts), = included_counts(cycles(again, 3))[:1]
+    assert counts != list(in_one[1][1:])

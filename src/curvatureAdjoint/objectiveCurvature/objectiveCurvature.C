@@ -8,6 +8,7 @@ License
 #include "objectiveCurvature.H"
 #include "curvatureReport.H"
 #include "cpuTime.H"
+#include "ListOps.H"
 #include "curvatureEntries.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -45,28 +46,56 @@ void Foam::objectives::objectiveCurvature::checkEntries
 }
 
 
-void Foam::objectives::objectiveCurvature::readInitialValue()
+Foam::IOobject Foam::objectives::objectiveCurvature::continuationFile
+(
+    const word& name,
+    const IOobject::readOption r
+) const
 {
-    IOobject header
+    return IOobject
     (
-        "curvatureBound" + objectiveName(),
+        name + objectiveName(),
         mesh_.time().timeName(),
         "uniform",
         mesh_,
-        IOobject::READ_IF_PRESENT,
-        IOobject::NO_WRITE
+        r,
+        IOobject::NO_WRITE,
+        false
     );
-    if (header.typeHeaderOk<IOdictionary>(false))
+}
+
+
+void Foam::objectives::objectiveCurvature::readEarlierRun()
+{
+    IOobject bound(continuationFile("curvatureBound"));
+    if
+    (
+        constraint_.bound().type() == curvatureBound::kind::relative
+     && bound.typeHeaderOk<IOdictionary>(false)
+    )
     {
         const scalar initialValue
         (
-            IOdictionary(header).get<scalar>("initialValue")
+            IOdictionary(bound).get<scalar>("initialValue")
         );
         constraint_.bound().setInitialValue(initialValue);
         Info<< type() << " objective " << objectiveName()
             << ": relativeBound of the initial value "
             << curvatureReport::fullPrecision(initialValue).c_str()
-            << " (read from " << header.objectPath() << ")" << endl;
+            << " (read from " << bound.objectPath() << ")" << endl;
+    }
+
+    // Per processor: the local points of this decomposition's surface
+    IOobject features(continuationFile("curvatureFeatures"));
+    if (features.typeHeaderOk<IOdictionary>(false))
+    {
+        const IOdictionary dict(features);
+        const labelList points(dict.get<labelList>("points"));
+        constraint_.keepFeatures(points, dict.get<label>("nPoints"));
+        Info<< type() << " objective " << objectiveName()
+            << ": the feature points of the first design, "
+            << returnReduce(points.size(), sumOp<label>())
+            << " (read from " << features.objectPath() << ")" << endl;
     }
 }
 
@@ -144,10 +173,7 @@ Foam::objectives::objectiveCurvature::objectiveCurvature
 {
     checkEntries(dict);
     constraint_.keepFirstFeatures();
-    if (constraint_.bound().type() == curvatureBound::kind::relative)
-    {
-        readInitialValue();
-    }
+    readEarlierRun();
 
     // A geometric value: no averaging over primal iterations
     computeMeanFields_ = false;
@@ -190,18 +216,21 @@ void Foam::objectives::objectiveCurvature::writeMeanValue() const
     {
         IOdictionary dict
         (
-            IOobject
-            (
-                "curvatureBound" + objectiveName(),
-                mesh_.time().timeName(),
-                "uniform",
-                mesh_,
-                IOobject::NO_READ,
-                IOobject::NO_WRITE,
-                false
-            )
+            continuationFile("curvatureBound", IOobject::NO_READ)
         );
         dict.add<scalar>("initialValue", b.initialValue());
+        dict.regIOobject::write();
+    }
+
+    const boolList& features = constraint_.featurePoints();
+    if (evaluated_ != evaluated::none)
+    {
+        IOdictionary dict
+        (
+            continuationFile("curvatureFeatures", IOobject::NO_READ)
+        );
+        dict.add<label>("nPoints", features.size());
+        dict.add<labelList>("points", findIndices(features, true));
         dict.regIOobject::write();
     }
 }

@@ -51,7 +51,9 @@ Description
     With features, the feature points are those of the first design
     (curvatureFeatures::keepFirst): the creases are the start geometry's,
     and the constraint does not jump where a moved point crosses the
-    featureDistance band.
+    featureDistance band.  A continued run reads them, and the C_0 of
+    relativeBound, from \<time\>/uniform/curvatureFeatures\<name\> and
+    curvatureBound\<name\>.
 
 Usage
     In an adjointCurvature solver of optimisationDict:
@@ -156,8 +158,17 @@ class objectiveCurvature
 
     // Private Member Functions
 
-        //- The initial value of relativeBound of a continued run
-        void readInitialValue();
+        //- A file of a continued run's state in <time>/uniform:
+        //  <name><objective name>
+        IOobject continuationFile
+        (
+            const word& name,
+            const IOobject::readOption r = IOobject::READ_IF_PRESENT
+        ) const;
+
+        //- Of a continued run: the initial value of relativeBound, and
+        //  the feature points of the first design
+        void readEarlierRun();
 
         //- Evaluate the constraint on the current mesh points, unless
         //  the last evaluation was on the same points and computed what
@@ -196,7 +207,9 @@ public:
         //- J = C - b on the current mesh points
         virtual scalar J();
 
-        //- The objective's files, and C_0 of relativeBound for restarts
+        //- The objective's files, and for restarts C_0 of relativeBound
+        //  and the first design's feature points (per processor: a run
+        //  continues in the same decomposition)
         virtual void writeMeanValue() const;
 
         //- dJ/dx of each local point of surface() on the current mesh

@@ -303,6 +303,17 @@ public:
         //  (curvatureFeatures::keepFirst)
         void keepFirstFeatures() { features_.keepFirst(); }
 
+        //- The local points that the last evaluation put on a feature
+        //  (before their copies on other processors are completed)
+        const boolList& featurePoints() const { return features_.points(); }
+
+        //- Keep these feature points, those of an earlier run's first
+        //  evaluation (curvatureFeatures::keepFirst)
+        void keepFeatures(const labelUList& points, const label nPoints)
+        {
+            features_.keepFirst(points, nPoints);
+        }
+
         //- The polygon treatment to build the surface with
         surfaceTopology::polygonTreatment polygons() const
         {

@@ -145,6 +145,29 @@ Foam::string Foam::curvatureFeatures::criterion() const
 }
 
 
+void Foam::curvatureFeatures::keepFirst
+(
+    const labelUList& points,
+    const label nPoints
+)
+{
+    featurePoints_.setSize(nPoints);
+    featurePoints_ = false;
+    for (const label pointi : points)
+    {
+        if (pointi < 0 || pointi >= nPoints)
+        {
+            FatalErrorInFunction
+                << "Feature point " << pointi << " of a surface of "
+                << nPoints << " points" << exit(FatalError);
+        }
+        featurePoints_[pointi] = true;
+    }
+    keepFirst_ = true;
+    found_ = true;
+}
+
+
 void Foam::curvatureFeatures::find
 (
     const curvatureSurface& surface,

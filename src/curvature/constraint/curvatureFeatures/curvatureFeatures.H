@@ -154,6 +154,11 @@ public:
         //  constraint jumps where a point enters or leaves
         //  (doc/adjoint-optimisation.md, the motorBike)
         void keepFirst() { keepFirst_ = true; }
+
+        //- Keep these points (of a surface of nPoints points) as those of
+        //  the first find(): a continued optimisation's, from its earlier
+        //  run; find() finds them afresh on a surface of another size
+        void keepFirst(const labelUList& points, const label nPoints);
 };
 
 
