@@ -251,7 +251,9 @@ def test_continued_run_keeps_the_first_features(tmp_path, env):
     and as the wall moves some arc points leave or enter.  Three cycles
     in one run, against two and a continued third, which evaluates the
     second design again first: its C and included counts are the
-    uninterrupted run's (to 1e-12: the points of the time directory);
+    uninterrupted run's, and so are the third design's (to 1e-9: the
+    points and control points of the time directory; the box's control
+    points come from constant/controlPoints, fromFile, as Allrun.pre sets);
     continued without the stored file (the features found on the second
     design: 1952 points and 2108 faces entered instead of 1870 and 2016,
     C 16.96 instead of 0.8027 when this test was written) they are not,
@@ -293,8 +295,10 @@ def test_continued_run_keeps_the_first_features(tmp_path, env):
 
     continued = cycles(case, 3)
     assert "the feature points of the first design" in continued
-    (C, *counts), = included_counts(continued)[:1]
-    assert counts == list(in_one[1][1:])
-    assert float(C) == pytest.approx(float(in_one[1][0]), rel=1e-12)
+    evaluations = included_counts(continued)
+    assert len(evaluations) == 2
+    for (C, *counts), expected in zip(evaluations, in_one[1:]):
+        assert counts == list(expected[1:])
+        assert float(C) == pytest.approx(float(expected[0]), rel=1e-9)
     (C, *counts), = included_counts(cycles(again, 3))[:1]
     assert counts != list(in_one[1][1:])
