@@ -160,7 +160,10 @@ def test_features_from_the_eMesh(motorbike, env):
     constraint value only changes where the features are excluded.  The
     cotangent estimator (SGAC), which excludes no point of this wall, so
     that the counts add up (the default leaves one point without a value,
-    a feature point: degenerate)."""
+    a feature point: degenerate).  Which points are features changes the
+    one-sided estimates of the boundary points next to them (a feature
+    point is not their source), and nothing else where the features are
+    not excluded: with -excludeBoundary the two constraints are equal."""
     mesh = last_row(motorbike, env, "-patches", MOTORBIKE, *THESIS)
     geometry = last_row(motorbike, env, "-patches", MOTORBIKE, *EMESH,
                         *THESIS)
@@ -170,7 +173,13 @@ def test_features_from_the_eMesh(motorbike, env):
     # obtuse says something on this wall of polygons (1444 of 2459 points;
     # a 100 degree corner in every polygon marked 2437)
     assert 0.3 * points < mesh["n(obtuse)"] < 0.7 * points
-    assert geometry["constraint"] == mesh["constraint"]
+    # Features change the values of the boundary points only: a feature
+    # point is no source of their one-sided estimates (boundaryEstimate)
+    assert geometry["constraint"] != mesh["constraint"]
+    inner = [last_row(motorbike, env, "-patches", MOTORBIKE, *options,
+                      *THESIS, "-excludeBoundary")["constraint"]
+             for options in ([], EMESH)]
+    assert inner[0] == inner[1]
     with open(dat_file(motorbike)) as f:
         assert "features    : within featureDistance 0.75 of the edges of " \
             "(motorBike.eMesh)" in f.read()
