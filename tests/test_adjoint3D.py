@@ -151,21 +151,15 @@ def test_3D_features_and_bound_reported(study):
     assert out and int(out.group(1)) > 0
 
 
-def test_tutorial_motorBikeCurvature_short(tmp_path, env):
-    """tutorials/motorBikeCurvature/Allrun in a short form (3 cycles of 20
-    iterations from a flow of 300, the runs drag, above and below): the
-    bound above the start is not reached in three cycles and the run is the
-    drag alone to 1e-12 (an inactive constraint changes nothing); the
-    bound below is pushed towards (C falls); the table, the ratios of the
-    changes to their predictions and the pictures are written; the
-    objective counts the same included points in every cycle (the feature
-    points of the start)."""
-    case = os.path.join(str(tmp_path), "motorBikeCurvature")
-    shutil.copytree(TUTORIAL, case)
+def short_allrun(tutorial, tmp_path, env, *args):
+    """The tutorial's Allrun with these arguments in a copy: the text of
+    its bounds/boundsComparison.txt, its rows (run cycle and five values)
+    per run, and the bounds folder."""
+    case = os.path.join(str(tmp_path), os.path.basename(tutorial))
+    shutil.copytree(tutorial, case)
     import subprocess
-    proc = subprocess.run(["./Allrun", "3", "20", "300", "drag above below"],
-                          cwd=case, env=env, capture_output=True, text=True,
-                          timeout=1800)
+    proc = subprocess.run(["./Allrun", *args], cwd=case, env=env,
+                          capture_output=True, text=True, timeout=1800)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     root = os.path.join(case, "bounds")
     rows = {}
@@ -175,6 +169,20 @@ def test_tutorial_motorBikeCurvature_short(tmp_path, env):
         tokens = line.split()
         if len(tokens) == 7 and tokens[1].isdigit():
             rows.setdefault(tokens[0], []).append(tokens)
+    return text, rows, root
+
+
+def test_tutorial_motorBikeCurvature_short(tmp_path, env):
+    """tutorials/motorBikeCurvature/Allrun in a short form (3 cycles of 20
+    iterations from a flow of 300, the runs drag, above and below): the
+    bound above the start is not reached in three cycles and the run is the
+    drag alone to 1e-12 (an inactive constraint changes nothing); the
+    bound below is pushed towards (C falls); the table, the ratios of the
+    changes to their predictions and the pictures are written; the
+    objective counts the same included points in every cycle (the feature
+    points of the start)."""
+    text, rows, root = short_allrun(TUTORIAL, tmp_path, env, "3", "20",
+                                    "300", "drag above below")
     assert sorted(rows) == ["above", "below", "drag"]
     drag = [float(t[2]) for t in rows["drag"]]
     above = [float(t[2]) for t in rows["above"]]
@@ -206,21 +214,8 @@ def test_tutorial_bendCurvature_short(tmp_path, env):
     inner wall's bend tightens where it meets the outlet leg); the table,
     the ratios of the changes to their predictions and the picture are
     written."""
-    case = os.path.join(str(tmp_path), "bendCurvature")
-    shutil.copytree(BEND, case)
-    import subprocess
-    proc = subprocess.run(["./Allrun", "3", "300", "losses bounded"],
-                          cwd=case, env=env, capture_output=True, text=True,
-                          timeout=1800)
-    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
-    root = os.path.join(case, "bounds")
-    rows = {}
-    with open(os.path.join(root, "boundsComparison.txt")) as f:
-        text = f.read()
-    for line in text.splitlines():
-        tokens = line.split()
-        if len(tokens) == 7 and tokens[1].isdigit():
-            rows.setdefault(tokens[0], []).append(tokens)
+    text, rows, root = short_allrun(BEND, tmp_path, env, "3", "300",
+                                    "losses bounded")
     assert sorted(rows) == ["bounded", "losses"]
     losses = [float(t[2]) for t in rows["losses"]]
     bounded = [float(t[2]) for t in rows["bounded"]]

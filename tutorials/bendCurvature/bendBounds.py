@@ -29,7 +29,7 @@ sys.path.insert(0, os.path.join(
                                 "..", "..")),
     "tutorials", "scripts"))
 from boundsStudy import (  # noqa: E402
-    plot_history, run_data, setup, study_summary, surface)
+    main, plot_history, run_data, study_summary, surface)
 
 RUNS = ("losses", "bounded", "boundedSQP")
 LABELS = {
@@ -143,11 +143,4 @@ def report(root):
 
 
 if __name__ == "__main__":
-    command = sys.argv[1] if len(sys.argv) > 1 else ""
-    if command == "setup":
-        setup(sys.argv[2], sys.argv[3],
-              float(sys.argv[4]) if len(sys.argv) > 4 else None)
-    elif command == "report":
-        report(sys.argv[2])
-    else:
-        raise SystemExit(__doc__)
+    main(report, __doc__)

@@ -11,6 +11,7 @@ every run and cycle, and the pictures.
 import glob
 import os
 import re
+import sys
 
 import numpy as np
 
@@ -405,3 +406,16 @@ def plot_history(data, path, labels, styles, objective_label, bounded=(),
         a.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
+
+
+def main(report, usage):
+    """The command line of a study's script: setup CASE METHOD
+    [MINRADIUS] (setup()) or report ROOT (report(ROOT)); else usage."""
+    command = sys.argv[1] if len(sys.argv) > 1 else ""
+    if command == "setup":
+        setup(sys.argv[2], sys.argv[3],
+              float(sys.argv[4]) if len(sys.argv) > 4 else None)
+    elif command == "report":
+        report(sys.argv[2])
+    else:
+        raise SystemExit(usage)
