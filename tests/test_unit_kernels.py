@@ -19,7 +19,7 @@ import pytest
 
 #: The programs and the number of checks each runs (a check added or lost
 #: changes it here too)
-PROGRAMS = {"Test-curvatureKernels": 142, "Test-curvatureDerivatives": 862}
+PROGRAMS = {"Test-curvatureKernels": 142, "Test-curvatureDerivatives": 869}
 
 LINE = re.compile(r"^(PASS|FAIL) (.*?): (expected|max difference|sizes) ")
 

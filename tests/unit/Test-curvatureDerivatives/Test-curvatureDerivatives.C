@@ -39,6 +39,7 @@ Description
 #include "surfaceGeometry.H"
 #include "edgeCompletion.H"
 #include "boundaryEstimate.H"
+#include "blendWeights.H"
 #include "curvatureFlags.H"
 #include "unitVector.H"
 #include "Random.H"
@@ -1033,6 +1034,112 @@ int main(int argc, char *argv[])
             analytic[12 + i] = dK[i];
         }
         check("boundary estimate, both passes", analytic, gradientFD(C, x));
+    }
+
+    // The blended estimator's weights (blendWeights): the steps inside
+    // their span, and the ring indicator's r and c together, C = 1e-3 r
+    // + c, by the 19 entries of a perturbed triangular lattice's rings 0-2
+    // on z = (0.9 x^2 + 0.3 y^2)/2, the normal and H, K
+    {
+        for (const scalar x0 : {0.3, 0.55, 0.8})
+        {
+            scalar dSdx;
+            curvatureKernels::linearStep(x0, 0.2, 0.9, dSdx);
+            const auto linear = [](const scalarList& x)
+            {
+                scalar d;
+                return curvatureKernels::linearStep(x[0], 0.2, 0.9, d);
+            };
+            check("linearStep", {dSdx}, gradientFD(linear, {x0}));
+            curvatureKernels::logStep(x0/10, 0.02, 0.09, dSdx);
+            const auto logarithmic = [](const scalarList& x)
+            {
+                scalar d;
+                return curvatureKernels::logStep(x[0], 0.02, 0.09, d);
+            };
+            check("logStep", {dSdx}, gradientFD(logarithmic, {x0/10}));
+        }
+
+        Random rnd(5);
+        const label nEntries = 19;
+        scalarList x(3*nEntries + 5);
+        label e = 0;
+        const auto place = [&](const scalar px, const scalar py)
+        {
+            const scalar qx = px + 0.03*(rnd.sample01<scalar>() - 0.5);
+            const scalar qy = py + 0.03*(rnd.sample01<scalar>() - 0.5);
+            x[3*e] = qx;
+            x[3*e + 1] = qy;
+            x[3*e + 2] = 0.5*(0.9*qx*qx + 0.3*qy*qy);
+            ++e;
+        };
+        place(0, 0);
+        const scalar a = 0.2;
+        for (label k = 0; k < 6; ++k)
+        {
+            const scalar t = k*constant::mathematical::pi/3;
+            place(a*Foam::cos(t), a*Foam::sin(t));
+        }
+        for (label k = 0; k < 6; ++k)
+        {
+            const scalar t = k*constant::mathematical::pi/3;
+            const scalar t1 = (k + 1)*constant::mathematical::pi/3;
+            place(2*a*Foam::cos(t), 2*a*Foam::sin(t));
+            place(a*(Foam::cos(t) + Foam::cos(t1)), a*(Foam::sin(t) + Foam::sin(t1)));
+        }
+        x[3*nEntries] = 0.05;
+        x[3*nEntries + 1] = -0.03;
+        x[3*nEntries + 2] = 1;
+        x[3*nEntries + 3] = 0.6;
+        x[3*nEntries + 4] = 0.27;
+        const auto entries = [](const scalarList& x)
+        {
+            pointField y(nEntries);
+            forAll(y, i)
+            {
+                y[i] = point(x[3*i], x[3*i + 1], x[3*i + 2]);
+            }
+            return y;
+        };
+        const auto C = [&](const scalarList& x)
+        {
+            const pointField y(entries(x));
+            const curvatureKernels::ringIndicator indicator
+            (
+                y, 7,
+                vector(x[3*nEntries], x[3*nEntries + 1], x[3*nEntries + 2]),
+                x[3*nEntries + 3], x[3*nEntries + 4]
+            );
+            return 1e-3*indicator.value() + indicator.resolution();
+        };
+        const pointField y(entries(x));
+        const curvatureKernels::ringIndicator indicator
+        (
+            y, 7, vector(x[3*nEntries], x[3*nEntries + 1], x[3*nEntries + 2]),
+            x[3*nEntries + 3], x[3*nEntries + 4]
+        );
+        vectorField dCdy(nEntries, Zero);
+        vector dCdNormal(Zero);
+        scalar dCdH = 0;
+        scalar dCdK = 0;
+        indicator.adjoint(1e-3, 1, dCdH, dCdK, dCdNormal, &dCdy);
+        scalarList analytic(x.size());
+        forAll(dCdy, i)
+        {
+            for (direction j = 0; j < 3; ++j)
+            {
+                analytic[3*i + j] = dCdy[i][j];
+            }
+        }
+        for (direction j = 0; j < 3; ++j)
+        {
+            analytic[3*nEntries + j] = dCdNormal[j];
+        }
+        analytic[3*nEntries + 3] = dCdH;
+        analytic[3*nEntries + 4] = dCdK;
+        Info<< "ring indicator r " << indicator.value() << ", c "
+            << indicator.resolution() << nl;
+        check("ring indicator r and c", analytic, gradientFD(C, x));
     }
 
     // Every aggregate: dC/d(face values, face areas, point values, point

@@ -12,6 +12,7 @@ License
 #include "resetList.H"
 #include "unitVector.H"
 #include "principalCurvatures.H"
+#include "blendWeights.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -25,9 +26,6 @@ namespace curvatureEstimators
 }
 }
 
-const Foam::scalar Foam::curvatureEstimators::blendedCurvature::flatness = 1e-4;
-const Foam::scalar
-    Foam::curvatureEstimators::blendedCurvature::resolutionFloor = 1e-12;
 const Foam::scalar
     Foam::curvatureEstimators::blendedCurvature::boundaryLower = 0.01;
 const Foam::scalar
@@ -97,33 +95,23 @@ Foam::dictionary Foam::curvatureEstimators::blendedCurvature::cotangentDict
 }
 
 
-Foam::scalar Foam::curvatureEstimators::blendedCurvature::lattice
+Foam::curvatureKernels::ringIndicator
+Foam::curvatureEstimators::blendedCurvature::indicatorAt
 (
-    const label n1,
-    const label n2
-)
+    const label pointi,
+    const vector& normal,
+    const scalar H,
+    const scalar K
+) const
 {
-    // mean xi xi^T over ring 2 / over ring 1 of the lattice
-    if (n1 == 6 && n2 == 12)
-    {
-        return 3.5;
-    }
-    if (n1 == 8 && n2 == 16)
-    {
-        return 11.0/3.0;
-    }
-    return 3.6;
-}
-
-
-Foam::scalar Foam::curvatureEstimators::blendedCurvature::step
-(
-    const scalar t,
-    scalar& dSdt
-)
-{
-    dSdt = (t > 0 && t < 1) ? 6*t*(1 - t) : 0;
-    return curvatureKernels::smoothStep(t);
+    const surfaceNeighbourhoods& rings = fit_.neighbourhoods();
+    const label e0 = rings.start(pointi);
+    const label e2 = rings.ringEnd(pointi, 2);
+    return curvatureKernels::ringIndicator
+    (
+        SubList<point>(fit_.entryPositions(), e2 - e0, e0),
+        rings.ringEnd(pointi, 1) - e0, normal, H, K
+    );
 }
 
 
@@ -143,11 +131,7 @@ Foam::scalar Foam::curvatureEstimators::blendedCurvature::weight
 ) const
 {
     // S of log r between log lower and log upper
-    const scalar span = log(upper_/lower_);
-    scalar dSdt;
-    const scalar w = step(log((r + VSMALL)/lower_)/span, dSdt);
-    dwdr = dSdt/(span*(r + VSMALL));
-    return w;
+    return curvatureKernels::logStep(r + VSMALL, lower_, upper_, dwdr);
 }
 
 
@@ -196,10 +180,12 @@ Foam::scalar Foam::curvatureEstimators::blendedCurvature::boundaryWeight
     // 0 for |q - 1| <= boundaryLower, 1 for |q - 1| >= boundaryUpper:
     // S is flat at q = 1, so w stays C1 there
     const scalar q = areaRatio(pointi);
-    const scalar span = boundaryUpper - boundaryLower;
-    scalar dSdt;
-    const scalar w = step((mag(q - 1) - boundaryLower)/span, dSdt);
-    dwdq = dSdt*sign(q - 1)/span;
+    scalar dSdx;
+    const scalar w = curvatureKernels::linearStep
+    (
+        mag(q - 1), boundaryLower, boundaryUpper, dSdx
+    );
+    dwdq = dSdx*sign(q - 1);
     return w;
 }
 
@@ -225,8 +211,12 @@ Foam::scalar Foam::curvatureEstimators::blendedCurvature::ringWeight
     {
         return boundaryWeight(pointi, dwdq);
     }
-    withIndicator =
-        indicator(pointi, normal, Hfit_[pointi], Kfit_[pointi], r);
+    const curvatureKernels::ringIndicator indicator
+    (
+        indicatorAt(pointi, normal, Hfit_[pointi], Kfit_[pointi])
+    );
+    withIndicator = indicator.valid();
+    r = indicator.value();
     return withIndicator ? weight(r, dwdr) : 0;
 }
 
@@ -270,22 +260,20 @@ Foam::scalar Foam::curvatureEstimators::blendedCurvature::spreadWeight
     // what the blend risks
     scalar share = 1;
     scalar dSharedc = 0;
-    scalar r, c;
-    if
+    const curvatureKernels::ringIndicator indicator
     (
-        indicator
-        (
-            pointi, normal, Hfit_[pointi], Kfit_[pointi], r, 0, nullptr,
-            nullptr, nullptr, nullptr, &c
-        )
-     && c > 0
-    )
+        indicatorAt(pointi, normal, Hfit_[pointi], Kfit_[pointi])
+    );
+    const scalar c = indicator.resolution();
+    if (indicator.valid() && c > 0)
     {
-        const scalar span = log(resolutionUpper_/resolutionLower_);
-        scalar dSdt;
-        const scalar g = step(log(resolutionUpper_/c)/span, dSdt);
-        share = 1 - (1 - spreadFar_)*g;
-        dSharedc = (1 - spreadFar_)*dSdt/(span*c);
+        scalar dSdc;
+        const scalar resolved = curvatureKernels::logStep
+        (
+            c, resolutionLower_, resolutionUpper_, dSdc
+        );
+        share = spreadFar_ + (1 - spreadFar_)*resolved;
+        dSharedc = (1 - spreadFar_)*dSdc;
     }
     const scalar E2 = parts[0] + share*parts[1];
     if (!(E2 > 0))
@@ -314,11 +302,14 @@ Foam::scalar Foam::curvatureEstimators::blendedCurvature::spreadWeight
     {
         return 0;
     }
-    const scalar span = log(spreadUpper_/spreadLower_);
-    scalar dSdt;
-    const scalar w = step((0.5*log(D2/E2) - log(spreadLower_))/span, dSdt);
-    // dt/dD^2 = 1/(2 span D^2), dt/dE^2 = -1/(2 span E^2)
-    const scalar dwdD2 = dSdt/(2*span*D2);
+    // S of log(D/E) between log spreadLower and log spreadUpper
+    const scalar ratio = sqrt(D2/E2);
+    scalar dwdRatio;
+    const scalar w = curvatureKernels::logStep
+    (
+        ratio, spreadLower_, spreadUpper_, dwdRatio
+    );
+    const scalar dwdD2 = dwdRatio*ratio/(2*D2);
     forAll(Xfit, j)
     {
         const scalar dwdX = 2*dwdD2*(Xfit[j] - Xcot[j]);
@@ -327,7 +318,7 @@ Foam::scalar Foam::curvatureEstimators::blendedCurvature::spreadWeight
         dwdHcot -= dwdX*dXcotdH[j];
         dwdKcot -= dwdX*dXcotdK[j];
     }
-    const scalar dwdE2 = -dSdt/(2*span*E2);
+    const scalar dwdE2 = -dwdRatio*ratio/(2*E2);
     dwdSpread[0] = dwdE2;
     dwdSpread[1] = dwdE2*share;
     dwdResolution = dwdE2*parts[1]*dSharedc;
@@ -343,142 +334,13 @@ Foam::scalar Foam::curvatureEstimators::blendedCurvature::areaWeight
 {
     // 1 for q <= areaLower, 0 for q >= areaUpper: the fit where the
     // area scheme's A_M has lost most of the face area it stands for
-    const scalar span = areaUpper_ - areaLower_;
-    scalar dSdt;
-    const scalar w = step((areaUpper_ - areaRatio(pointi))/span, dSdt);
-    dwdq = -dSdt/span;
+    scalar dSdx;
+    const scalar w = curvatureKernels::linearStep
+    (
+        -areaRatio(pointi), -areaUpper_, -areaLower_, dSdx
+    );
+    dwdq = -dSdx;
     return w;
-}
-
-
-bool Foam::curvatureEstimators::blendedCurvature::indicator
-(
-    const label pointi,
-    const vector& normal,
-    const scalar H,
-    const scalar K,
-    scalar& r,
-    const scalar dCdr,
-    scalar* dCdH,
-    scalar* dCdK,
-    vector* dCdNormal,
-    vectorField* dCdEntries,
-    scalar* resolution,
-    const scalar dCdResolution
-) const
-{
-    const surfaceNeighbourhoods& rings = fit_.neighbourhoods();
-    const pointField& y = fit_.entryPositions();
-    const label e0 = rings.start(pointi);
-    const label e1 = rings.ringEnd(pointi, 1);
-    const label e2 = rings.ringEnd(pointi, 2);
-    const label n1 = e1 - e0 - 1;
-    const label n2 = e2 - e1;
-    if (n1 < 1 || n2 < 1)
-    {
-        return false;
-    }
-    // Not over a point with non-finite coordinates (flagged nonFinite):
-    // no arithmetic may meet a NaN, which traps where OpenFOAM traps
-    for (label e = e0; e < e2; ++e)
-    {
-        if
-        (
-            !std::isfinite(y[e].x()) || !std::isfinite(y[e].y())
-         || !std::isfinite(y[e].z())
-        )
-        {
-            return false;
-        }
-    }
-
-    // The ring centroids' offsets and the ring 2 radius
-    const point& x = y[e0];
-    vector a(Zero);
-    for (label e = e0 + 1; e < e1; ++e)
-    {
-        a += y[e] - x;
-    }
-    a /= n1;
-    vector b(Zero);
-    scalar s2 = 0;
-    for (label e = e1; e < e2; ++e)
-    {
-        b += y[e] - x;
-        s2 += magSqr(y[e] - x);
-    }
-    b /= n2;
-    s2 /= n2;
-    if (!(s2 > 0))
-    {
-        return false;
-    }
-
-    // The non-smooth asymmetry, the anisotropy
-    const vector d = b - lattice(n1, n2)*a;
-    const scalar dn = d & normal;
-    const vector dt = d - dn*normal;
-    const scalar I2 = magSqr(dt)/s2;
-    const scalar u = H*H - K;
-    const scalar v = H*H;
-    const scalar e = flatness/s2;
-    const scalar D = u*u + v*v + e*e;
-    const scalar rho = u*u/D;
-    const scalar g = I2*rho;
-
-    // The resolution: c = s^2 (k1^2 + k2^2)
-    const scalar c = s2*(4*H*H - 2*K);
-    const scalar Q = pow4(c) + resolutionFloor;
-    r = g/Q;
-    if (resolution)
-    {
-        *resolution = c;
-    }
-
-    if (dCdr == 0 && dCdResolution == 0)
-    {
-        return true;
-    }
-
-    // The reverse sweep
-    const scalar dCdg = dCdr/Q;
-    const scalar dCdc = -dCdr*g*4*pow3(c)/sqr(Q) + dCdResolution;
-    *dCdH += dCdc*8*H*s2;
-    *dCdK -= dCdc*2*s2;
-
-    const scalar dCdI2 = dCdg*rho;
-    const scalar dCdrho = dCdg*I2;
-    const scalar dCdu = dCdrho*2*u*(D - u*u)/sqr(D);
-    const scalar dCdv = -dCdrho*2*v*u*u/sqr(D);
-    const scalar dCde = -dCdrho*2*e*u*u/sqr(D);
-    *dCdH += (dCdu + dCdv)*2*H;
-    *dCdK -= dCdu;
-
-    const vector dCddt = dCdI2*2*dt/s2;
-    const scalar dCds2 =
-        -dCdI2*I2/s2 - dCde*e/s2 + dCdc*(4*H*H - 2*K);
-    const vector dCdd = dCddt - (dCddt & normal)*normal;
-    *dCdNormal -= (dCddt & normal)*d + dn*dCddt;
-
-    if (dCdEntries)
-    {
-        vectorField& dCdy = *dCdEntries;
-        vector dCdx(Zero);
-        const vector dCda = -lattice(n1, n2)*dCdd/n1;
-        for (label e = e0 + 1; e < e1; ++e)
-        {
-            dCdy[e] += dCda;
-            dCdx -= dCda;
-        }
-        for (label e = e1; e < e2; ++e)
-        {
-            const vector dCdye = dCdd/n2 + dCds2*2*(y[e] - x)/n2;
-            dCdy[e] += dCdye;
-            dCdx -= dCdye;
-        }
-        dCdy[e0] += dCdx;
-    }
-    return true;
 }
 
 
@@ -731,37 +593,34 @@ void Foam::curvatureEstimators::blendedCurvature::curvaturesAdjoint
         const scalar dCdw =
             dCdH[pointi]*(Hfit_[pointi] - Hcot_[pointi])
           + dCdK[pointi]*(Kfit_[pointi] - Kcot_[pointi]);
-        if (withIndicator && dwdr*(1 - wq)*(1 - ws)*dCdw != 0)
+        // w_r through r, the 3-ring part's share of w_s through the
+        // resolution c: to H_fit, K_fit, n_M and the entries (the
+        // counting copy of the point, as the fits)
+        const scalar dCdws = dCdw*(1 - wr)*(1 - wq);
+        const scalar dCdr =
+            withIndicator ? dCdw*(1 - wq)*(1 - ws)*dwdr : 0;
+        if (dCdr != 0 || dCdws*dwsdc != 0)
         {
-            indicator
+            const surfaceNeighbourhoods& rings = fit_.neighbourhoods();
+            const label e0 = rings.start(pointi);
+            SubList<vector> dCdRingEntries
             (
-                pointi, n, Hfit_[pointi], Kfit_[pointi], r,
-                dCdw*(1 - wq)*(1 - ws)*dwdr,
-                &dCdHfit[pointi], &dCdKfit[pointi], &dCdUnitNormal[pointi],
-                counted[pointi] ? &dCdEntries : nullptr
+                dCdEntries, rings.ringEnd(pointi, 2) - e0, e0
+            );
+            indicatorAt(pointi, n, Hfit_[pointi], Kfit_[pointi]).adjoint
+            (
+                dCdr, dCdws*dwsdc, dCdHfit[pointi], dCdKfit[pointi],
+                dCdUnitNormal[pointi],
+                counted[pointi] ? &dCdRingEntries : nullptr
             );
         }
         // w_s: through both estimates' H and K and the fits' spread
-        const scalar dCdws = dCdw*(1 - wr)*(1 - wq);
         dCdHfit[pointi] += dCdws*dwsdHfit;
         dCdKfit[pointi] += dCdws*dwsdKfit;
         dCdHcot[pointi] += dCdws*dwsdHcot;
         dCdKcot[pointi] += dCdws*dwsdKcot;
         dCdSpread[pointi][0] = dCdws*dwsdSpread[0];
         dCdSpread[pointi][1] = dCdws*dwsdSpread[1];
-        if (dCdws*dwsdc != 0)
-        {
-            // The resolution c of the 3-ring part's share, through the
-            // ring-2 radius and H_fit, K_fit
-            scalar r;
-            indicator
-            (
-                pointi, n, Hfit_[pointi], Kfit_[pointi], r, 0,
-                &dCdHfit[pointi], &dCdKfit[pointi], &dCdUnitNormal[pointi],
-                counted[pointi] ? &dCdEntries : nullptr, nullptr,
-                dCdws*dwsdc
-            );
-        }
         // q = A_cot/A, in w_q and (cut by a boundary) in w_r
         const scalar dCdq =
             dCdw*(1 - ws)*((1 - wr)*dwdq + (1 - wq)*dwrdq);

@@ -40,6 +40,7 @@ Description
         r   = I^2 rho/(c^4 + 1e-12)
         w   = S(log(r/lower)/log(upper/lower)),  S(t) = 3 t^2 - 2 t^3 on [0, 1]
     \endverbatim
+    (curvatureKernels::ringIndicator and the steps S: blendWeights.H).
     I, the ring's asymmetry that is not smooth: the ring centroids'
     offsets a and b grow with the square of the ring's radius on a
     smoothly graded lattice, b = alpha a to second order, with alpha the
@@ -186,6 +187,7 @@ SourceFiles
 
 #include "fitted.H"
 #include "cotangent.H"
+#include "blendWeights.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -204,12 +206,6 @@ class blendedCurvature
 {
     // Private Data
 
-
-        //- The anisotropy's curvature floor times s^2
-        static const scalar flatness;
-
-        //- Added to c^4 (the flat surface's)
-        static const scalar resolutionFloor;
 
         //- |q - 1| below which w_r = 0, above which w_r = 1, where the
         //  rings are cut by an open boundary
@@ -281,33 +277,16 @@ class blendedCurvature
         static dictionary fittedDict(const dictionary& coeffs);
         static dictionary cotangentDict(const dictionary& coeffs);
 
-        //- r at point i from the fit's entries and the fit's H, K and the
-        //  unit normal, and the resolution c (with resolution non-null);
-        //  with dCdr or dCdResolution nonzero their adjoint is added to
-        //  dCdH, dCdK, dCdNormal and (with dCdEntries non-null) to the
-        //  entries' adjoint.  False without ring 2.
-        bool indicator
+        //- The ring indicator of point i (r and the resolution c) from
+        //  the fit's entries of rings 0-2, the unit normal and the fit's
+        //  H and K
+        curvatureKernels::ringIndicator indicatorAt
         (
             const label pointi,
             const vector& normal,
             const scalar H,
-            const scalar K,
-            scalar& r,
-            const scalar dCdr = 0,
-            scalar* dCdH = nullptr,
-            scalar* dCdK = nullptr,
-            vector* dCdNormal = nullptr,
-            vectorField* dCdEntries = nullptr,
-            scalar* resolution = nullptr,
-            const scalar dCdResolution = 0
+            const scalar K
         ) const;
-
-        //- alpha: the ratio of the ring centroids' offsets on the lattice
-        //  whose rings 1 and 2 have n1 and n2 points
-        static scalar lattice(const label n1, const label n2);
-
-        //- The smooth step S(t) and dS/dt
-        static scalar step(const scalar t, scalar& dSdt);
 
         //- q at point i: the cotangent's A_M over the barycentric A_M
         scalar areaRatio(const label pointi) const;
