@@ -95,6 +95,27 @@ def test_every_method_once_in_well_formed_rows(quick_run):
             assert row["peak_rss_bytes"] > 0, row
 
 
+def test_first_evaluation_gives_the_repeated_value(quick_run):
+    """<e>-first builds a new surface for each run (its k-rings and
+    features included) and evaluates once: its constraint value is the
+    repeated evaluations' on the same points, to round-off (the same
+    sums in the same order: 1e-12 relative)."""
+    _, output, rows, _ = quick_run
+    assert rows is not None, output[-3000:]
+    values = {row["method"]: row.get("value") for row in rows
+              if row["seconds"] is not None}
+    compared = 0
+    for family in benchmark.FAMILIES:
+        if f"{family}-value" not in values:
+            continue
+        first, repeated = values[f"{family}-first"], values[f"{family}-value"]
+        assert first is not None and repeated > 0, (family, first, repeated)
+        assert abs(first - repeated) <= 1e-12 * abs(repeated), \
+            (family, first, repeated)
+        compared += 1
+    assert compared >= 1, values
+
+
 def test_fast_paths_equal_the_reference_path(quick_run):
     """The run's checks pass (exit code 0) and are all there: the driver's
     cotangent value equals surfaceCurvature's on the same mesh (H, K, total

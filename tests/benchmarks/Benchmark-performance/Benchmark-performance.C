@@ -25,6 +25,7 @@ Description
         topology            | building the surface (curvatureSurface)
         \<e\>-value         | curvatureConstraint::evaluate with estimator \<e\>: H, K, principal and total curvature, face values, constraint value
         \<e\>-gradient      | the same with dC/dx (the reverse sweep)
+        \<e\>-first         | a surface's first evaluation: building curvatureSurface, then \<e\>-value on it (the k-rings, features and fits are built there), as surfaceCurvature does it
         probe               | cotangentProbe: one fused pass over the points' rings (H, K, total curvature)
     \endtable
     where \<e\> is an estimator of the run-time table (cotangent, with the
@@ -229,7 +230,7 @@ int main(int argc, char *argv[])
     argList::noFunctionObjects();
     argList::addBoolOption("estimators", "Print the estimators and stop");
     argList::addOption("method", "name", "topology, <estimator>-value,"
-        " <estimator>-gradient or probe");
+        " <estimator>-gradient, <estimator>-first or probe");
     argList::addOption("torus", "tri|quad", "A structured torus");
     argList::addOption("nu", "label", "Quads around the torus's axis");
     argList::addOption("nv", "label", "Quads around its tube");
@@ -269,13 +270,14 @@ int main(int argc, char *argv[])
     policy.minSeconds =
         args.getOrDefault<scalar>("minSeconds", policy.minSeconds);
 
-    // <estimator>-value, <estimator>-gradient: the constraint is made
+    // <estimator>-value, -gradient, -first: the constraint is made
     // first, so that a missing estimator costs no surface
     const auto dash = method.rfind('-');
     const bool hasStep = (dash != std::string::npos);
     const word family(hasStep ? method.substr(0, dash) : std::string());
     const word step(hasStep ? method.substr(dash + 1) : std::string());
-    const bool estimatorMethod = (step == "value" || step == "gradient");
+    const bool estimatorMethod =
+        (step == "value" || step == "gradient" || step == "first");
     autoPtr<curvatureConstraint> constraint;
     std::string whyMissing;
     if (estimatorMethod)
@@ -306,7 +308,7 @@ int main(int argc, char *argv[])
     {
         FatalErrorInFunction
             << "Unknown method " << method << ": topology, probe, "
-            << "<estimator>-value or <estimator>-gradient with the estimators "
+            << "<estimator>-value, -gradient or -first with the estimators "
             << curvatureEstimator::names() << exit(FatalError);
     }
 
@@ -409,6 +411,25 @@ int main(int argc, char *argv[])
             [&]() { probe.evaluate(points, H, K, totalCurvature); },
             nRuns
         );
+    }
+    else if (step == "first")
+    {
+        // Each run: a new surface (whose k-rings are built by the first
+        // evaluation that needs them), evaluated once
+        autoPtr<curvatureSurface> surface;
+        seconds = benchmarkRuns::medianSeconds
+        (
+            policy,
+            [&]() { surface.clear(); },
+            [&]()
+            {
+                surface.reset(new curvatureSurface(faces, points.size()));
+                constraint->evaluate(*surface, points, true, false);
+            },
+            nRuns
+        );
+        value = constraint->value();
+        hasValue = true;
     }
     else
     {

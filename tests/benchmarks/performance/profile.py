@@ -41,8 +41,9 @@ sys.path.insert(0, HERE)
 
 import torus  # noqa: E402
 
-METHODS = ("cotangent-value", "cotangent-gradient", "fitted-value",
-           "fitted-gradient", "default-value", "default-gradient")
+METHODS = ("cotangent-value", "cotangent-gradient", "cotangent-first",
+           "fitted-value", "fitted-gradient", "fitted-first",
+           "default-value", "default-gradient", "default-first")
 
 #: The steps of curvatureConstraint::evaluate (curvatureConstraint.H's
 #: table) and of the reverse sweep, as callgrind names them
@@ -67,10 +68,25 @@ CONTAINER = re.compile(
     r"|CompactListList|face|labelList|ListOps|Detail::)\b)")
 
 
-def driver_args(method, kind, faces, repeat):
+#: The performance benchmark's meshes and cases (its --work)
+WORK = os.path.join(HERE, "..", "..", "output", "performance")
+
+
+def surface_of(kind, faces, work=WORK):
+    """(Benchmark-performance's surface options, the case's name): a
+    structured torus made in memory, or gmsh's unstructured one (the
+    performance benchmark's cached OBJ, made on the first call)."""
+    if kind == "unstructured":
+        path, n = torus.unstructured_obj(work, faces)
+        return ["-surface", path, "-kind", kind], f"torus-{kind}-{n}"
     nu, nv = torus.structured_size(kind, faces)
-    return ["Benchmark-performance", "-method", method, "-torus", kind,
-            "-nu", str(nu), "-nv", str(nv), "-repeat", str(repeat),
+    return (["-torus", kind, "-nu", str(nu), "-nv", str(nv)],
+            f"torus-{kind}-{torus.structured_faces(kind, nu, nv)}")
+
+
+def driver_args(method, kind, faces, repeat, work=WORK):
+    return ["Benchmark-performance", "-method", method,
+            *surface_of(kind, faces, work)[0], "-repeat", str(repeat),
             "-minSeconds", "0"]
 
 
@@ -118,9 +134,9 @@ def perf_samples(args, cwd=None):
     return samples, run.stdout
 
 
-def perf_profile(method, kind, faces, repeat, top):
+def perf_profile(method, kind, faces, repeat, top, work=WORK):
     """[(share %, function)] of the perf samples of the timed runs."""
-    samples, _ = perf_samples(driver_args(method, kind, faces, repeat))
+    samples, _ = perf_samples(driver_args(method, kind, faces, repeat, work))
     total = sum(samples.values())
     return merged([(100 * n / total, name)
                    for name, n in samples.items()])[:top]
@@ -308,7 +324,10 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--methods", nargs="+", choices=METHODS,
                         default=["cotangent-value", "cotangent-gradient"])
-    parser.add_argument("--kind", choices=("tri", "quad"), default="tri")
+    parser.add_argument("--kind", choices=("tri", "quad", "unstructured"),
+                        default="tri",
+                        help="the torus (unstructured: perf of --methods "
+                             "only)")
     parser.add_argument("--faces", type=lambda s: int(float(s)),
                         default=10 ** 6, help="perf's torus (1e6)")
     parser.add_argument("--callgrind-faces", type=lambda s: int(float(s)),
@@ -323,8 +342,7 @@ def main(argv=None):
                         help="the function object's phases against the "
                              "kernel's, on the performance benchmark's "
                              "extruded case of --faces triangles")
-    parser.add_argument("--work", default=os.path.join(
-        HERE, "..", "..", "output", "performance"),
+    parser.add_argument("--work", default=WORK,
         help="the performance benchmark's cases (run --methods "
              "functionObject first)")
     parser.add_argument("--memory", action="store_true",
@@ -335,14 +353,18 @@ def main(argv=None):
     args = parser.parse_args(argv)
 
     parts = []
+    if args.kind == "unstructured" and (
+            args.callgrind_methods or args.function_object or args.memory):
+        parser.error("--kind unstructured: perf of --methods only (give "
+                     "--callgrind-methods with no method)")
     for method in args.methods:
-        nu, nv = torus.structured_size(args.kind, args.faces)
-        faces = torus.structured_faces(args.kind, nu, nv)
-        parts.append(f"### {method}, torus-{args.kind}-{faces}: perf "
+        name = surface_of(args.kind, args.faces, args.work)[1]
+        parts.append(f"### {method}, {name}: perf "
                      f"cpu-clock samples of {args.repeat} timed runs, "
                      "each function itself")
         parts.append(table(perf_profile(method, args.kind, args.faces,
-                                        args.repeat, args.top), "function"))
+                                        args.repeat, args.top, args.work),
+                           "function"))
         if method not in args.callgrind_methods:
             continue
         nu, nv = torus.structured_size(args.kind, args.callgrind_faces)

@@ -10,6 +10,7 @@ that each process's peak memory is its method's:
 | method | program | what is timed |
 | --- | --- | --- |
 | cotangent-value, -gradient | Benchmark-performance | curvatureConstraint::evaluate, SGAC (and dC/dx) |
+| cotangent-first | Benchmark-performance | a surface's first evaluation: building curvatureSurface, then the value (the k-rings and features are built there) |
 | fitted-*, default-* | Benchmark-performance | the same with `estimator fitted;` / no estimator entry (the library's default) |
 | probe | Benchmark-performance | cotangentProbe, the fused pass: the cotangent limit |
 | topology | Benchmark-performance | building curvatureSurface |
@@ -55,8 +56,9 @@ import foamcase  # noqa: E402
 import torus  # noqa: E402
 
 #: Every method of results.json, in the order of the tables
-METHODS = ("cotangent-value", "cotangent-gradient", "fitted-value",
-           "fitted-gradient", "default-value", "default-gradient",
+METHODS = ("cotangent-value", "cotangent-gradient", "cotangent-first",
+           "fitted-value", "fitted-gradient", "fitted-first",
+           "default-value", "default-gradient", "default-first",
            "vtk-mean-gauss", "libigl-cot", "cgal-jet", "probe", "topology",
            "functionObject", "functionObject-np2", "concurrency")
 
@@ -71,7 +73,8 @@ DEFAULT_SIZES = (10 ** 4, 10 ** 5, 10 ** 6, 10 ** 7)
 TARGETS = {
     "value/probe": 1.5, "value/VTK": 0.35, "gradient/value": 2.5,
     "CGAL/estimator per point": 10.0, "functionObject/kernel": 1.2,
-    "topology/evaluation": 1.0, "10^7/10^6": 11.0, "np2 speed-up": 1.7,
+    "topology/evaluation": 1.0, "first/repeated": 2.0,
+    "10^7/10^6": 11.0, "np2 speed-up": 1.7,
     "bytes per face": 250.0,
 }
 
@@ -207,7 +210,7 @@ class Benchmark:
         obj_needed = case.nominal <= max(self.args.cgal_max_faces,
                                        self.args.fo_max_faces) or check
         for family in FAMILIES:
-            for step in ("value", "gradient"):
+            for step in ("value", "gradient", "first"):
                 method = f"{family}-{step}"
                 if method not in wanted:
                     continue
@@ -543,7 +546,13 @@ def target_rows(rows, cases):
     built = {f for f in FAMILIES
              if any(r["method"] == f"{f}-value" and r["seconds"] is not None
                     for r in rows)}
+    # Not in the build: a row says so; not asked for (--methods): no row
+    absent = {f for f in FAMILIES
+              if any(r["method"].startswith(f"{f}-") and r.get("missing")
+                     for r in rows)}
     for family in FAMILIES:
+        if family not in built and family not in absent:
+            continue
         if family not in built:
             add(f"{family} gradient / value", None, None,
                 TARGETS["gradient/value"],
@@ -556,6 +565,8 @@ def target_rows(rows, cases):
                     s(case, f"{family}-gradient") / s(case, f"{family}-value"),
                     TARGETS["gradient/value"])
     for family in ("fitted", "default"):
+        if family not in built and family not in absent:
+            continue
         if family not in built:
             add(f"CGAL per point / {family} per point", None, None,
                 TARGETS["CGAL/estimator per point"], at_most=False,
@@ -569,6 +580,15 @@ def target_rows(rows, cases):
                     / per_point(case, f"{family}-value"),
                     TARGETS["CGAL/estimator per point"], at_most=False,
                     note="CGAL: degree 4, 2 rings")
+    for family in sorted(built, key=FAMILIES.index):
+        for kind in kinds:
+            case = first(kind, [f"{family}-first", f"{family}-value"])
+            if case:
+                add(f"{family} first / repeated evaluation", case,
+                    s(case, f"{family}-first") / s(case, f"{family}-value"),
+                    TARGETS["first/repeated"],
+                    note="first: building the surface, its k-rings and "
+                         "features, then the value")
     for kind in kinds:
         case = first(kind, ["functionObject"])
         if case:
@@ -578,10 +598,10 @@ def target_rows(rows, cases):
                 TARGETS["functionObject/kernel"],
                 note="moving points; the kernel on the same patch in the "
                      "same process")
-            built = row.get("mesh_edges_built")
+            edges_built = row.get("mesh_edges_built")
             out.append(("whole-mesh edges or pointEdges built", case.name,
-                        "yes" if built else "no", "no",
-                        "no" if built else "yes",
+                        "yes" if edges_built else "no", "no",
+                        "no" if edges_built else "yes",
                         "after the function object and the kernel"))
     for kind in kinds:
         case = first(kind, ["topology", "cotangent-value"])
