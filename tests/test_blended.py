@@ -177,6 +177,11 @@ def test_coefficients(surface_curvature, tmp_path):
                        ("{spreadFar 1.5;}", "must be 0 < spreadFar <= 1"),
                        ("{resolutionLower 0.1; resolutionUpper 0.01;}",
                         "must be 0 < resolutionLower < resolutionUpper"),
+                       ("{boundaryLower 0.05; boundaryUpper 0.01;}",
+                        "must be 0 < boundaryLower < boundaryUpper"),
+                       ("{beta -1;}", "beta -1 must be > 0"),
+                       ("{degree 3; redundancy 4;}",
+                        "redundancy applies to degree auto only"),
                        ("{weight 1;}", "weight")):
         code, out, _ = surface_curvature(path, *BLENDED, "-estimatorCoeffs",
                                          bad, csv=False)

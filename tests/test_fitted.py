@@ -100,10 +100,42 @@ def test_coefficients(surface_curvature, tmp_path, degree):
     for bad, named in (("{rings 7;}", "rings 7 must be 1 to 4"),
                        ("{degree 5;}", "degree 5 must be one of"),
                        ("{degree best;}", "degree best must be one of"),
-                       ("{ring 2;}", "ring")):
+                       ("{ring 2;}", "ring"),
+                       ("{beta 0;}", "beta 0 must be > 0"),
+                       ("{threshold -1;}", "threshold -1 must be >= 0"),
+                       ("{redundancy 0;}", "redundancy 0 must be >= 1"),
+                       ("{degree 4; beta 3;}",
+                        "beta applies to degree auto only")):
         code, out, _ = surface_curvature(path, *FITTED, "-estimatorCoeffs",
                                          bad, csv=False)
         assert code != 0 and named in out, out
+
+
+def test_blend_coefficients_reach_the_blend(surface_curvature, tmp_path):
+    """beta, threshold and redundancy (degree auto) are the blend's: the
+    description says them, and each one changed moves H on an irregular
+    torus (the candidates' weights, which of them is a candidate) by more
+    than round-off, where the defaults written out change nothing."""
+    path = TORUS
+    runs = {}
+    for name, coeffs in (("default", None),
+                         ("written", "{beta 2; threshold 1; redundancy 3;}"),
+                         ("beta", "{beta 4;}"),
+                         ("threshold", "{threshold 0.25;}"),
+                         ("redundancy", "{redundancy 6;}")):
+        options = list(FITTED) + (["-estimatorCoeffs", coeffs]
+                                  if coeffs else [])
+        code, out, csv = surface_curvature(path, *options)
+        assert code == 0, out
+        runs[name] = (out, csv["H"])
+    assert "beta 2, threshold 1, redundancy 3" in runs["default"][0]
+    assert "beta 4, threshold 1, redundancy 3" in runs["beta"][0]
+    H = runs["default"][1]
+    scale = np.max(np.abs(H))
+    assert np.array_equal(runs["written"][1], H)
+    for name in ("beta", "threshold", "redundancy"):
+        moved = np.max(np.abs(runs[name][1] - H)) / scale
+        assert moved > 1e-8, (name, moved)
 
 
 @pytest.mark.parametrize("aggregate", ["faces", "points"])

@@ -26,12 +26,6 @@ namespace curvatureEstimators
 }
 }
 
-const Foam::scalar
-    Foam::curvatureEstimators::blendedCurvature::boundaryLower = 0.01;
-const Foam::scalar
-    Foam::curvatureEstimators::blendedCurvature::boundaryUpper = 0.05;
-
-
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -48,7 +42,8 @@ Foam::dictionary Foam::curvatureEstimators::blendedCurvature::checkedCoeffs
         (
             {"scheme", "rings", "degree", "lower", "upper", "areaLower",
              "areaUpper", "spreadLower", "spreadUpper", "spreadFar",
-             "resolutionLower", "resolutionUpper"}
+             "resolutionLower", "resolutionUpper", "boundaryLower",
+             "boundaryUpper", "beta", "threshold", "redundancy"}
         ),
         coeffs.name(),
         true
@@ -64,6 +59,27 @@ Foam::dictionary Foam::curvatureEstimators::blendedCurvature::checkedCoeffs
 }
 
 
+void Foam::curvatureEstimators::blendedCurvature::readBounds
+(
+    const dictionary& coeffs,
+    const word& lowerKey,
+    const word& upperKey,
+    scalar& lower,
+    scalar& upper
+)
+{
+    lower = coeffs.getOrDefault<scalar>(lowerKey, lower);
+    upper = coeffs.getOrDefault<scalar>(upperKey, upper);
+    if (!(lower > 0) || !(upper > lower) || !std::isfinite(upper))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << lowerKey << " " << lower << " and " << upperKey << " "
+            << upper << " must be 0 < " << lowerKey << " < " << upperKey
+            << exit(FatalIOError);
+    }
+}
+
+
 Foam::dictionary Foam::curvatureEstimators::blendedCurvature::fittedDict
 (
     const dictionary& coeffs
@@ -71,10 +87,15 @@ Foam::dictionary Foam::curvatureEstimators::blendedCurvature::fittedDict
 {
     dictionary fitCoeffs;
     fitCoeffs.add("rings", coeffs.getOrDefault<label>("rings", 3));
-    const entry* degree = coeffs.findEntry("degree", keyType::LITERAL);
-    if (degree)
+    wordList forwarded({"degree"});
+    forwarded.append(fitted::blendKeywords());
+    for (const word& key : forwarded)
     {
-        fitCoeffs.add(degree->clone(fitCoeffs).ptr());
+        const entry* e = coeffs.findEntry(key, keyType::LITERAL);
+        if (e)
+        {
+            fitCoeffs.add(e->clone(fitCoeffs).ptr());
+        }
     }
     dictionary dict;
     dict.add("estimator", fitted::typeName);
@@ -183,7 +204,7 @@ Foam::scalar Foam::curvatureEstimators::blendedCurvature::boundaryWeight
     scalar dSdx;
     const scalar w = curvatureKernels::linearStep
     (
-        mag(q - 1), boundaryLower, boundaryUpper, dSdx
+        mag(q - 1), boundaryLower_, boundaryUpper_, dSdx
     );
     dwdq = dSdx*sign(q - 1);
     return w;
@@ -353,50 +374,41 @@ Foam::curvatureEstimators::blendedCurvature::blendedCurvature
 :
     curvatureEstimator(dict),
     coeffs_(checkedCoeffs(dict)),
-    lower_(coeffs_.getOrDefault<scalar>("lower", 1e-2)),
-    upper_(coeffs_.getOrDefault<scalar>("upper", 1e-1)),
-    areaLower_(coeffs_.getOrDefault<scalar>("areaLower", 0.5)),
-    areaUpper_(coeffs_.getOrDefault<scalar>("areaUpper", 0.75)),
-    spreadLower_(coeffs_.getOrDefault<scalar>("spreadLower", 1)),
-    spreadUpper_(coeffs_.getOrDefault<scalar>("spreadUpper", 3)),
+    lower_(1e-2),
+    upper_(1e-1),
+    areaLower_(0.5),
+    areaUpper_(0.75),
+    spreadLower_(1),
+    spreadUpper_(3),
     spreadFar_(coeffs_.getOrDefault<scalar>("spreadFar", 0.25)),
-    resolutionLower_(coeffs_.getOrDefault<scalar>("resolutionLower", 0.0125)),
-    resolutionUpper_(coeffs_.getOrDefault<scalar>("resolutionUpper", 0.05)),
+    resolutionLower_(0.0125),
+    resolutionUpper_(0.05),
+    boundaryLower_(0.01),
+    boundaryUpper_(0.05),
     fit_(fittedDict(coeffs_)),
     cot_(cotangentDict(coeffs_)),
     surface_(nullptr)
 {
-    if (!(lower_ > 0) || !(upper_ > lower_))
-    {
-        FatalIOErrorInFunction(coeffs_)
-            << "lower " << lower_ << " and upper " << upper_
-            << " must be 0 < lower < upper" << exit(FatalIOError);
-    }
-    if (!(areaLower_ > 0) || !(areaUpper_ > areaLower_))
-    {
-        FatalIOErrorInFunction(coeffs_)
-            << "areaLower " << areaLower_ << " and areaUpper " << areaUpper_
-            << " must be 0 < areaLower < areaUpper" << exit(FatalIOError);
-    }
-    if (!(spreadLower_ > 0) || !(spreadUpper_ > spreadLower_))
-    {
-        FatalIOErrorInFunction(coeffs_)
-            << "spreadLower " << spreadLower_ << " and spreadUpper "
-            << spreadUpper_ << " must be 0 < spreadLower < spreadUpper"
-            << exit(FatalIOError);
-    }
+    readBounds(coeffs_, "lower", "upper", lower_, upper_);
+    readBounds(coeffs_, "areaLower", "areaUpper", areaLower_, areaUpper_);
+    readBounds
+    (
+        coeffs_, "spreadLower", "spreadUpper", spreadLower_, spreadUpper_
+    );
+    readBounds
+    (
+        coeffs_, "resolutionLower", "resolutionUpper",
+        resolutionLower_, resolutionUpper_
+    );
+    readBounds
+    (
+        coeffs_, "boundaryLower", "boundaryUpper",
+        boundaryLower_, boundaryUpper_
+    );
     if (!(spreadFar_ > 0) || spreadFar_ > 1)
     {
         FatalIOErrorInFunction(coeffs_)
             << "spreadFar " << spreadFar_ << " must be 0 < spreadFar <= 1"
-            << exit(FatalIOError);
-    }
-    if (!(resolutionLower_ > 0) || !(resolutionUpper_ > resolutionLower_))
-    {
-        FatalIOErrorInFunction(coeffs_)
-            << "resolutionLower " << resolutionLower_ << " and "
-            << "resolutionUpper " << resolutionUpper_
-            << " must be 0 < resolutionLower < resolutionUpper"
             << exit(FatalIOError);
     }
 }

@@ -95,7 +95,7 @@ Description
     estimate.  Where rings 0-2 reach an open boundary the ring is
     one-sided by construction and I does not measure the mesh: there
     \verbatim
-        w_r = S((|q - 1| - 0.01)/0.04)
+        w_r = S((|q - 1| - boundaryLower)/(boundaryUpper - boundaryLower))
     \endverbatim
     the fit where the Voronoi area departs from the lattice's (next to
     the rim of a structured open cylinder q = 1 and the cotangent is
@@ -158,6 +158,11 @@ Usage
         spreadFar   0.25;       // share of E_3^2 in E^2 where resolved
         resolutionLower 0.0125; // c below which E_3^2 counts spreadFar
         resolutionUpper 0.05;   // c above which E_3^2 counts whole
+        boundaryLower 0.01;     // w_r = 0 for |q - 1| <= this at a rim
+        boundaryUpper 0.05;     // w_r = 1 for |q - 1| >= this at a rim
+        beta        2;          // the fit's blend (fitted, degree auto)
+        threshold   1;
+        redundancy  3;
     }
     \endverbatim
 
@@ -175,7 +180,14 @@ Usage
         spreadFar | share of E_3^2 where resolved (0 < f <= 1)    | no       | 0.25
         resolutionLower | c below which E_3^2 counts spreadFar (> 0) | no | 0.0125
         resolutionUpper | c above which E_3^2 counts whole (> resolutionLower) | no | 0.05
+        boundaryLower | \|q - 1\| below which w_r = 0 where rings 0-2 reach an open boundary (> 0) | no | 0.01
+        boundaryUpper | \|q - 1\| above which w_r = 1 there (> boundaryLower) | no | 0.05
+        beta, threshold, redundancy | the fit's blend, as fitted's | no | 2, 1, 3
     \endtable
+
+    What each constant does to the accuracy (the others at their
+    defaults, each halved and doubled, on the accuracy benchmark's tuning
+    half): doc/sweep.md, written by tests/benchmarks/accuracy/sweep.py.
 
 SourceFiles
     blendedCurvature.C
@@ -206,13 +218,6 @@ class blendedCurvature
 {
     // Private Data
 
-
-        //- |q - 1| below which w_r = 0, above which w_r = 1, where the
-        //  rings are cut by an open boundary
-        static const scalar boundaryLower;
-        static const scalar boundaryUpper;
-
-
         //- The coefficients (blendedCoeffs), checked
         dictionary coeffs_;
 
@@ -235,6 +240,11 @@ class blendedCurvature
         scalar spreadFar_;
         scalar resolutionLower_;
         scalar resolutionUpper_;
+
+        //- |q - 1| below which w_r = 0, above which w_r = 1, where the
+        //  rings are cut by an open boundary
+        scalar boundaryLower_;
+        scalar boundaryUpper_;
 
         //- The two estimators, run on this one's sums and normals
         //  (their steps change their state in the const steps)
@@ -273,7 +283,20 @@ class blendedCurvature
         //- blendedCoeffs of dict, its keywords and rings checked
         static dictionary checkedCoeffs(const dictionary& dict);
 
-        //- The construction dictionaries of the members
+        //- Read lower and upper (their defaults on entry) from the
+        //  entries lowerKey and upperKey; FatalIOError unless 0 < lower
+        //  < upper
+        static void readBounds
+        (
+            const dictionary& coeffs,
+            const word& lowerKey,
+            const word& upperKey,
+            scalar& lower,
+            scalar& upper
+        );
+
+        //- The construction dictionaries of the members (the fit's
+        //  rings, degree and blend entries forwarded)
         static dictionary fittedDict(const dictionary& coeffs);
         static dictionary cotangentDict(const dictionary& coeffs);
 

@@ -31,13 +31,16 @@ Foam::curvatureEstimators::fitted::fitted(const dictionary& dict)
     curvatureEstimator(dict),
     nRings_(3),
     degree_(0),
+    exponent_(adaptiveJetFit::defaultExponent),
+    threshold_(adaptiveJetFit::defaultThreshold),
+    redundancy_(adaptiveJetFit::defaultRedundancy),
     surface_(nullptr),
     rings_(nullptr)
 {
     const dictionary& coeffs = dict.subOrEmptyDict(typeName + "Coeffs");
     curvatureEntries::check
     (
-        coeffs, wordList({"rings", "degree"}), coeffs.name(), true
+        coeffs, wordList(keywordsOfCoeffs()), coeffs.name(), true
     );
     nRings_ = coeffs.getOrDefault<label>("rings", nRings_);
     if (nRings_ < 1 || nRings_ > jetFit::maxRing)
@@ -69,6 +72,53 @@ Foam::curvatureEstimators::fitted::fitted(const dictionary& dict)
         }
         degree_ = degree.labelToken();
     }
+
+    // The blend's constants: an entry with a fixed degree would do nothing
+    for (const word& key : blendKeywords())
+    {
+        if (!isAuto && coeffs.found(key, keyType::LITERAL))
+        {
+            FatalIOErrorInFunction(coeffs)
+                << key << " applies to degree auto only (the blend), not to"
+                << " degree " << degree_ << exit(FatalIOError);
+        }
+    }
+    exponent_ = coeffs.getOrDefault<scalar>("beta", exponent_);
+    threshold_ = coeffs.getOrDefault<scalar>("threshold", threshold_);
+    redundancy_ = coeffs.getOrDefault<label>("redundancy", redundancy_);
+    if (!(exponent_ > 0) || !std::isfinite(exponent_))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "beta " << exponent_ << " must be > 0" << exit(FatalIOError);
+    }
+    if (!(threshold_ >= 0) || !std::isfinite(threshold_))
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "threshold " << threshold_ << " must be >= 0"
+            << exit(FatalIOError);
+    }
+    if (redundancy_ < 1)
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "redundancy " << redundancy_ << " must be >= 1 (the noise"
+            << " estimate RSS/(n - m) needs n > m)" << exit(FatalIOError);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * //
+
+Foam::wordList Foam::curvatureEstimators::fitted::blendKeywords()
+{
+    return wordList({"beta", "threshold", "redundancy"});
+}
+
+
+Foam::wordList Foam::curvatureEstimators::fitted::keywordsOfCoeffs()
+{
+    wordList keys({"rings", "degree"});
+    keys.append(blendKeywords());
+    return keys;
 }
 
 
@@ -194,7 +244,7 @@ bool Foam::curvatureEstimators::fitted::fitAt
 
     if (degree_ == 0)
     {
-        adaptiveJetFit blend;
+        adaptiveJetFit blend(exponent_, threshold_, redundancy_);
         adaptiveJetFitResult result;
         if (!blend.estimate(samples, levels, orientation, result))
         {
@@ -272,9 +322,17 @@ Foam::wordList Foam::curvatureEstimators::fitted::keywords() const
 
 Foam::string Foam::curvatureEstimators::fitted::description() const
 {
+    if (degree_)
+    {
+        return
+            "jet fits over " + Foam::name(nRings_) + " rings, degree "
+          + Foam::name(degree_);
+    }
     return
-        "jet fits over " + Foam::name(nRings_) + " rings, degree "
-      + (degree_ ? Foam::name(degree_) : word("auto (the blend of 2-4)"));
+        "jet fits over " + Foam::name(nRings_) + " rings, degree auto (the"
+        " blend of 2-4, beta " + Foam::name(exponent_) + ", threshold "
+      + Foam::name(threshold_) + ", redundancy " + Foam::name(redundancy_)
+      + ")";
 }
 
 

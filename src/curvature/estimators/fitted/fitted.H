@@ -24,9 +24,10 @@ Description
 
     With degree auto (the default) the fit is the blend of every degree
     (2-4) and ring set (1 to rings) that has enough samples, weighted by
-    each fit's estimated mean squared error (adaptiveJetFit): high order
-    where the surface is clean, many samples where it is noisy.  A fixed
-    degree fits that degree over the rings given.
+    each fit's estimated mean squared error (adaptiveJetFit, whose header
+    derives beta, threshold and redundancy): high order where the surface
+    is clean, many samples where it is noisy.  A fixed degree fits that
+    degree over the rings given.
 
     A_M and N_M (the node's area and the orientation of the fit's normal,
     and what the base class needs for the checks, sections and outputs)
@@ -43,6 +44,10 @@ Usage
     {
         rings       3;      // 1-4
         degree      auto;   // auto, 2, 3 or 4
+        beta        2;      // degree auto: w_c ~ mse_c^-beta
+        threshold   1;      // degree auto: bias counted beyond t variances
+        redundancy  3;      // degree auto: samples a fit needs beyond its
+                            // coefficients
     }
     \endverbatim
 
@@ -50,6 +55,9 @@ Usage
         Property   | Description                              | Required | Default
         rings      | the largest ring of a neighbourhood (1-4) | no      | 3
         degree     | auto (the blend) or a fixed degree 2-4    | no      | auto
+        beta       | the blend's exponent of the MSEs (> 0; degree auto) | no | 2
+        threshold  | t, the variances a distance to the reference may be before it counts as bias (>= 0; degree auto) | no | 1
+        redundancy | a candidate's samples beyond its coefficients (>= 1; degree auto) | no | 3
     \endtable
 
 SourceFiles
@@ -85,6 +93,11 @@ class fitted
 
         //- The fit's degree; 0 for the blend of every degree
         label degree_;
+
+        //- The blend's beta, t and redundancy (adaptiveJetFit)
+        scalar exponent_;
+        scalar threshold_;
+        label redundancy_;
 
 
     // The last estimate()
@@ -183,6 +196,16 @@ public:
 
     //- Runtime type information
     TypeName("fitted");
+
+
+    // Static Member Functions
+
+        //- The entries of fittedCoeffs that set the blend (degree auto):
+        //  beta, threshold, redundancy
+        static wordList blendKeywords();
+
+        //- Every entry of fittedCoeffs
+        static wordList keywordsOfCoeffs();
 
 
     // Constructors

@@ -77,6 +77,13 @@ struct curvatureDistance
 } // End anonymous namespace
 
 
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+constexpr Foam::scalar Foam::adaptiveJetFit::defaultExponent;
+constexpr Foam::scalar Foam::adaptiveJetFit::defaultThreshold;
+constexpr Foam::label Foam::adaptiveJetFit::defaultRedundancy;
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::adaptiveJetFit::adaptiveJetFit

@@ -214,14 +214,23 @@ private:
 
 public:
 
+    // Static Data Members
+
+        //- The defaults: beta = 2, t = 1, redundancy 3 (the estimators'
+        //  coefficients beta, threshold and redundancy)
+        static constexpr scalar defaultExponent = 2;
+        static constexpr scalar defaultThreshold = 1;
+        static constexpr label defaultRedundancy = 3;
+
+
     // Constructors
 
-        //- beta = 2, threshold t = 1, redundancy 3
+        //- From beta, t and the redundancy
         explicit adaptiveJetFit
         (
-            const scalar exponent = 2,
-            const scalar threshold = 1,
-            const label redundancy = 3
+            const scalar exponent = defaultExponent,
+            const scalar threshold = defaultThreshold,
+            const label redundancy = defaultRedundancy
         );
 
 
