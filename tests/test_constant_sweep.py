@@ -22,11 +22,12 @@ sweep = importlib.util.module_from_spec(_spec)
 _spec.loader.exec_module(sweep)
 
 
-def record(estimator, family, scale):
+def record(estimator, family, scale, half="tuning"):
     """One record of every measure at scale times 1e-3."""
     error = {"rmse": 1e-3 * scale, "max": 2e-3 * scale}
     return {"estimator": estimator, "family": family, "level": 1,
-            "row": "interior", "H": dict(error), "total": dict(error)}
+            "row": "interior", "half": half, "H": dict(error),
+            "total": dict(error)}
 
 
 @pytest.mark.unit
@@ -52,18 +53,20 @@ def test_ratios_of_known_records():
 @pytest.mark.unit
 def test_page_is_the_stored_sweep():
     """doc/sweep.md is what sweep.py --report writes from the stored
-    results/sweep.json (regenerated, not edited), and that has a record
-    of every moved value on every family of the default's."""
+    results/sweep.json (regenerated, not edited), and that has, in each
+    half, a record of every moved value and a ratio for each."""
     with open(sweep.RESULTS) as f:
         data = json.load(f)
     with open(sweep.PAGE) as f:
         assert f.read() == sweep.page(data)
-    names = {r["estimator"] for r in data["records"]}
-    for key, _, values in sweep.SWEEP:
-        for value in values:
-            assert sweep.set_name(key, value) in names, (key, value)
-    rows = sweep.summary(data["records"])
-    assert all(overall is not None for _, _, _, overall, _, _ in rows)
+    for half in sweep.HALVES:
+        records = sweep.of_half(data["records"], half)
+        names = {r["estimator"] for r in records}
+        for key, _, values in sweep.SWEEP:
+            for value in values:
+                assert sweep.set_name(key, value) in names, (half, key, value)
+        rows = sweep.summary(records)
+        assert all(overall is not None for _, _, _, overall, _, _ in rows)
 
 
 def test_sweep_moves_every_coefficient(surface_curvature, tmp_path):

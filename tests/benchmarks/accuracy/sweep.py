@@ -3,20 +3,24 @@
 """What each constant of the default estimator does to its accuracy: every
 numeric coefficient of blendedCoeffs (the blended estimator's and the ones
 it forwards to its fit's blend), moved down and up one at a time with the
-others at their defaults, on the accuracy benchmark's tuning half.
+others at their defaults, on each half of the accuracy benchmark.
 
     source etc/bashrc && python3 tests/benchmarks/accuracy/sweep.py
+    python3 tests/benchmarks/accuracy/sweep.py --halves heldout
     python3 tests/benchmarks/accuracy/sweep.py --report    # the page only
 
-One run of run.py (--split tuning, every level, the default and one
-libcurvature option set per moved value; about 15 minutes on 2 cores)
-writes results/sweep.json next to this script (each record's RMSE and
-maximum of H and of the total curvature) and doc/sweep.md from it;
---report rewrites doc/sweep.md from the stored sweep.json, running
-nothing.  Each cell of the page is a geometric mean over records of
-(error of the moved set + floor) / (error of the default + floor): the
-families, levels and rows of the tuning half, the four measures; floor
-FLOOR keeps the exact families' round-off (1e-13) from counting.
+One run of run.py per half (--split, every level, the default and one
+libcurvature option set per moved value; about 15 minutes each on 2
+cores) writes results/sweep.json next to this script (each record's RMSE
+and maximum of H and of the total curvature) and doc/sweep.md from it;
+--halves runs the halves given and keeps the stored records of the
+other; --report rewrites doc/sweep.md from the stored sweep.json,
+running nothing.  Each ratio of the page is a geometric mean over records
+of (error of the moved set + floor) / (error of the default + floor):
+the families, levels and rows of a half, the four measures; floor FLOOR
+keeps the exact families' round-off (1e-13) from counting.  The tuning
+half says what a constant does; the held-out half whether a move that
+helps there carries over to meshes the constants were not chosen on.
 """
 
 import argparse
@@ -82,7 +86,12 @@ def option_sets():
     return out
 
 
-def compact(data):
+#: The halves of the accuracy benchmark (run.py --split), in page order
+HALVES = ("tuning", "heldout")
+HALF_TITLES = {"tuning": "tuning", "heldout": "held-out"}
+
+
+def compact(data, half):
     """The records of run.py's results.json that the page needs."""
     keep = []
     for r in data["records"]:
@@ -91,10 +100,14 @@ def compact(data):
             continue
         keep.append({k: r.get(k) for k in ("family", "level", "row",
                                             "estimator")}
+                    | {"half": half}
                     | {q: {m: (r.get(q) or {}).get(m) for m in
                            ("rmse", "max")} for q in ("H", "total")})
-    return {"machine": data["machine"], "date": data["date"],
-            "command": data["command"], "records": keep}
+    return keep
+
+
+def of_half(records, half):
+    return [r for r in records if r["half"] == half]
 
 
 def ratios(records):
@@ -152,8 +165,10 @@ def largest_change(rows, key):
 
 
 def page(data):
-    rows = summary(data["records"])
-    families = sorted({r["family"] for r in data["records"]})
+    rows = {half: summary(of_half(data["records"], half)) for half in HALVES}
+    families = {half: sorted({r["family"] for r in
+                              of_half(data["records"], half)})
+                for half in HALVES}
     lines = [
         "# What each constant of the default estimator does",
         "",
@@ -164,43 +179,61 @@ def page(data):
         "Each numeric coefficient of `blendedCoeffs` (the blended "
         "estimator's, and `beta`, `threshold`, `redundancy` of its fit's "
         "blend, `fitted`'s) is moved down and up with the others at their "
-        "defaults, on the tuning half of the accuracy benchmark "
-        f"({len(families)} families: {', '.join(families)}; every level). "
-        "A ratio is the geometric mean over the records (family, level, "
-        "row) and the four measures (RMSE and maximum of H and of "
-        "k1^2 + k2^2) of the moved set's error over the default's, each "
-        f"plus {FLOOR:g}: below 1 the moved value is the more accurate. "
-        "The last column is the largest change of a family's ratio over "
-        f"both values; below {NEGLIGIBLE:.0%} the constant does not move "
-        "that half's errors.",
+        "defaults, on each half of the accuracy benchmark (every level): "
+        "the tuning half, where constants are chosen "
+        f"({', '.join(families['tuning'])}), and the held-out half, where "
+        "a move that helps on the tuning half is to be confirmed "
+        f"({', '.join(families['heldout'])}). A ratio is the geometric "
+        "mean over a half's records (family, level, row) and the four "
+        "measures (RMSE and maximum of H and of k1^2 + k2^2) of the moved "
+        f"set's error over the default's, each plus {FLOOR:g}: below 1 the "
+        "moved value is the more accurate. Beside it, the families with "
+        "the largest and the smallest ratio, and the largest change of a "
+        f"tuning family's ratio over both values: below {NEGLIGIBLE:.0%} "
+        "the constant does not move the tuning half's errors.",
         "",
         f"Machine: {data['machine']}; {data['date']}; command: "
         f"`{data['command']}`.",
         "",
-        "| coefficient | default | moved to | ratio, all | largest "
-        "(family) | smallest (family) | largest change of a family |",
-        "|---|---:|---:|---:|---|---|---:|",
+        "| coefficient | default | moved to | tuning | largest, smallest "
+        "(tuning) | held-out | largest, smallest (held-out) | largest "
+        "change of a tuning family |",
+        "|---|---:|---:|---:|---|---:|---|---:|",
     ]
-    for key, default, value, overall, hi, lo in rows:
-        change = largest_change(rows, key)
+
+    def cells(row):
+        _, _, _, overall, hi, lo = row
         if overall is None:
-            lines.append(f"| `{key}` | {default:g} | {value:g} | missing "
-                         "| - | - | - |")
-            continue
+            return ["missing", "-"]
+        return [f"{overall:.4f}",
+                f"{hi[1]:.3f} ({hi[0]}), {lo[1]:.3f} ({lo[0]})"]
+
+    for tuning, heldout in zip(rows["tuning"], rows["heldout"]):
+        key, default, value = tuning[:3]
+        change = largest_change(rows["tuning"], key)
         lines.append(
-            f"| `{key}` | {default:g} | {value:g} | {overall:.4f} | "
-            f"{hi[1]:.3f} ({hi[0]}) | {lo[1]:.3f} ({lo[0]}) | "
-            f"{change:.1%} |")
+            f"| `{key}` | {default:g} | {value:g} | "
+            + " | ".join(cells(tuning) + cells(heldout))
+            + f" | {'-' if change is None else f'{change:.1%}'} |")
     quiet = [k for k, _, _ in SWEEP
-             if (largest_change(rows, k) or 0) < NEGLIGIBLE]
+             if (largest_change(rows["tuning"], k) or 0) < NEGLIGIBLE]
+    better = sorted(((max(t[3], h[3]), t[0], t[2], t[3], h[3])
+                     for t, h in zip(rows["tuning"], rows["heldout"])
+                     if t[3] is not None and h[3] is not None
+                     and t[3] < 1 and h[3] < 1))
     lines += ["",
-              "Not moving this half's errors by 1 % in any family: "
+              "Moves below 1 on both halves, the surest first: "
+              + ("; ".join(f"`{key}` {value:g} ({t:.4f}, {h:.4f})"
+                           for _, key, value, t, h in better)
+                 if better else "none") + ".",
+              "",
+              "Not moving the tuning half's errors by 1 % in any family: "
               + (", ".join(f"`{k}`" for k in quiet) if quiet else "none")
               + ". `areaLower` and `areaUpper` act only where the "
               "cotangent's own area has lost most of the faces' (w_q: "
               "snapped creases), `boundaryLower` and `boundaryUpper` only "
-              "where rings 0-2 reach an open boundary: what this half has "
-              "of such points is all they can move here. The constants "
+              "where rings 0-2 reach an open boundary: what a half has of "
+              "such points is all they can move there. The constants "
               "that are not coefficients are guards of "
               "0/0 and of smoothness, not tuned (`flatness` and "
               "`resolutionFloor` of `curvatureKernels::ringIndicator`, the "
@@ -211,18 +244,32 @@ def page(data):
 
 
 def run_sweep(args):
+    """The records of the halves asked for, run now, and the stored ones
+    of the others."""
     work = args.workdir or tempfile.mkdtemp(prefix="sweep-")
-    out = os.path.join(work, "out")
-    command = [sys.executable, os.path.join(HERE, "run.py"), "--split",
-               "tuning", "--estimators",
-               f"{DEFAULT},libcurvature sweep *", *option_sets(),
-               "--out", out, "--workdir", os.path.join(work, "meshes"),
-               "--repeat", "1", "--no-plot"]
-    subprocess.run(command, check=True)
-    with open(os.path.join(out, "results.json")) as f:
-        data = json.load(f)
-    data["command"] = "tests/benchmarks/accuracy/sweep.py"
-    return compact(data)
+    records, data = [], None
+    for half in args.halves:
+        out = os.path.join(work, f"out-{half}")
+        command = [sys.executable, os.path.join(HERE, "run.py"), "--split",
+                   half, "--estimators",
+                   f"{DEFAULT},libcurvature sweep *", *option_sets(),
+                   "--out", out, "--workdir",
+                   os.path.join(work, f"meshes-{half}"), "--repeat", "1",
+                   "--no-plot"]
+        subprocess.run(command, check=True)
+        with open(os.path.join(out, "results.json")) as f:
+            data = json.load(f)
+        records += compact(data, half)
+    command = "tests/benchmarks/accuracy/sweep.py"
+    if set(args.halves) != set(HALVES):
+        with open(RESULTS) as f:
+            stored = json.load(f)
+        records += [r for r in stored["records"]
+                    if r["half"] not in args.halves]
+        command = (f"{stored['command']} ({stored['date']}), then "
+                   f"{command} --halves {' '.join(args.halves)}")
+    return {"machine": data["machine"], "date": data["date"],
+            "command": command, "records": records}
 
 
 def main(argv=None):
@@ -230,6 +277,10 @@ def main(argv=None):
     parser.add_argument("--report", action="store_true",
                         help="write doc/sweep.md from the stored "
                              "sweep.json, running nothing")
+    parser.add_argument("--halves", nargs="+", choices=HALVES,
+                        default=list(HALVES),
+                        help="the halves to run (the others' records are "
+                             "kept from the stored sweep.json)")
     parser.add_argument("--workdir", help="meshes and run.py's output "
                                           "(default a new temporary one)")
     args = parser.parse_args(argv)

@@ -186,8 +186,8 @@ Usage
     \endtable
 
     What each constant does to the accuracy (the others at their
-    defaults, each halved and doubled, on the accuracy benchmark's tuning
-    half): doc/sweep.md, written by tests/benchmarks/accuracy/sweep.py.
+    defaults, each halved and doubled, on both halves of the accuracy
+    benchmark): doc/sweep.md, written by tests/benchmarks/accuracy/sweep.py.
 
 SourceFiles
     blendedCurvature.C
