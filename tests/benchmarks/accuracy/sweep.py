@@ -272,6 +272,16 @@ def run_sweep(args):
             "command": command, "records": records}
 
 
+def write_results(data):
+    """sweep.json, one record a line (a rerun's diff is its records')."""
+    head = {k: v for k, v in data.items() if k != "records"}
+    with open(RESULTS, "w") as f:
+        f.write(json.dumps(head)[:-1] + ', "records": [\n')
+        f.write(",\n".join(json.dumps(r, separators=(",", ":"))
+                           for r in data["records"]))
+        f.write("\n]}\n")
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--report", action="store_true",
@@ -289,9 +299,7 @@ def main(argv=None):
             data = json.load(f)
     else:
         data = run_sweep(args)
-        with open(RESULTS, "w") as f:
-            json.dump(data, f, indent=0)
-            f.write("\n")
+        write_results(data)
     with open(PAGE, "w") as f:
         f.write(page(data))
     print(page(data))

@@ -40,7 +40,7 @@ Foam::curvatureEstimators::fitted::fitted(const dictionary& dict)
     const dictionary& coeffs = dict.subOrEmptyDict(typeName + "Coeffs");
     curvatureEntries::check
     (
-        coeffs, wordList(keywordsOfCoeffs()), coeffs.name(), true
+        coeffs, keywordsOfCoeffs(), coeffs.name(), true
     );
     nRings_ = coeffs.getOrDefault<label>("rings", nRings_);
     if (nRings_ < 1 || nRings_ > jetFit::maxRing)
