@@ -179,7 +179,9 @@ def test_coefficients(surface_curvature, tmp_path):
                         "must be 0 < resolutionLower < resolutionUpper"),
                        ("{boundaryLower 0.05; boundaryUpper 0.01;}",
                         "must be 0 < boundaryLower < boundaryUpper"),
+                       # The fit's own error, located in blendedCoeffs
                        ("{beta -1;}", "beta -1 must be > 0"),
+                       ("{beta -1;}", "blendedCoeffs.fittedCoeffs at line"),
                        ("{degree 3; redundancy 4;}",
                         "redundancy applies to degree auto only"),
                        ("{weight 1;}", "weight")):

@@ -85,9 +85,9 @@ Foam::dictionary Foam::curvatureEstimators::blendedCurvature::fittedDict
     const dictionary& coeffs
 )
 {
+    // rings: the fit's default is blended's (3)
     dictionary fitCoeffs;
-    fitCoeffs.add("rings", coeffs.getOrDefault<label>("rings", 3));
-    wordList forwarded({"degree"});
+    wordList forwarded({"rings", "degree"});
     forwarded.append(fitted::blendKeywords());
     for (const word& key : forwarded)
     {
@@ -97,7 +97,10 @@ Foam::dictionary Foam::curvatureEstimators::blendedCurvature::fittedDict
             fitCoeffs.add(e->clone(fitCoeffs).ptr());
         }
     }
+    // Named after blendedCoeffs, so that the fit's errors of the entries
+    // forwarded point to where the user wrote them
     dictionary dict;
+    dict.name() = coeffs.name();
     dict.add("estimator", fitted::typeName);
     dict.add(word(fitted::typeName + "Coeffs"), fitCoeffs);
     return dict;
