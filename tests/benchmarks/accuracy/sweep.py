@@ -88,7 +88,6 @@ def option_sets():
 
 #: The halves of the accuracy benchmark (run.py --split), in page order
 HALVES = ("tuning", "heldout")
-HALF_TITLES = {"tuning": "tuning", "heldout": "held-out"}
 
 
 def compact(data, half):
