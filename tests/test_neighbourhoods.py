@@ -198,8 +198,25 @@ def reference_rings(mesh, k):
     return result
 
 
+def shuffled_two_spheres():
+    """Two icospheres apart, their points numbered at random: a numbering
+    with no locality, so the rings are walked breadth-first over the edges
+    (each connected part from its lowest point) and stored back in the
+    points' order (surfaceNeighbourhoods::walkRings)."""
+    one = surfaces.icosphere(2)
+    n = len(one.points)
+    points = np.vstack([one.points, one.points + [3.0, 0.0, 0.0]])
+    faces = [list(f) for f in one.faces] + [[a + n for a in f]
+                                             for f in one.faces]
+    new = np.random.default_rng(7).permutation(2 * n)
+    shuffled = np.empty_like(points)
+    shuffled[new] = points
+    return surfaces.Mesh(shuffled, [[int(new[a]) for a in f] for f in faces])
+
+
 SURFACES = {
     "sphere": lambda: surfaces.icosphere(2),               # closed triangles
+    "twoSpheres": shuffled_two_spheres,                    # two parts
     "torusQuads": lambda: surfaces.torus_quads(12, 8),     # closed quads
     "polygonWall": flat_polygon_wall,                      # 5-, 6-gons, open
     "saddle": lambda: surfaces.saddle(6),                  # open triangles

@@ -845,6 +845,129 @@ public:
     const UList<label>& order() const { return order_; }
 };
 
+
+//- The local points in the order of a breadth-first walk over the
+//  surface's edges, each connected part from its lowest unvisited point,
+//  and the mean distance of an edge's two points in it
+static labelList breadthFirstOrder
+(
+    const edgeList& edges,
+    const label nPoints,
+    scalar& meanSpan
+)
+{
+    labelList offsets(nPoints + 1, Zero);
+    for (const edge& e : edges)
+    {
+        ++offsets[e[0] + 1];
+        ++offsets[e[1] + 1];
+    }
+    for (label pointi = 0; pointi < nPoints; ++pointi)
+    {
+        offsets[pointi + 1] += offsets[pointi];
+    }
+    labelList adjacent(offsets[nPoints]);
+    labelList next(SubList<label>(offsets, nPoints));
+    for (const edge& e : edges)
+    {
+        adjacent[next[e[0]]++] = e[1];
+        adjacent[next[e[1]]++] = e[0];
+    }
+
+    labelList order(nPoints);
+    boolList visited(nPoints, false);
+    label head = 0;
+    label tail = 0;
+    for (label seed = 0; seed < nPoints; ++seed)
+    {
+        if (visited[seed])
+        {
+            continue;
+        }
+        visited[seed] = true;
+        order[tail++] = seed;
+        while (head < tail)
+        {
+            const label pointi = order[head++];
+            for (label k = offsets[pointi]; k < offsets[pointi + 1]; ++k)
+            {
+                const label neighbour = adjacent[k];
+                if (!visited[neighbour])
+                {
+                    visited[neighbour] = true;
+                    order[tail++] = neighbour;
+                }
+            }
+        }
+    }
+
+    labelList& rank = next;
+    forAll(order, i)
+    {
+        rank[order[i]] = i;
+    }
+    meanSpan = 0;
+    for (const edge& e : edges)
+    {
+        meanSpan += mag(rank[e[0]] - rank[e[1]]);
+    }
+    meanSpan /= max(edges.size(), label(1));
+    return order;
+}
+
+
+//- The order to walk the local points in: their own, unless a
+//  breadth-first walk over the edges keeps neighbours closer together
+//  (the smaller mean distance of an edge's two points in the order, the
+//  band that bandCompression narrows).  Consecutive centres then share
+//  most of their rings, and the walk of one finds the nodes the previous
+//  one read still in the cache.  A mesh generator can number points with
+//  no locality (gmsh's unstructured tori), where a structured mesh's rows
+//  are local already, more so than a breadth-first order.  The rings of a
+//  centre do not depend on when it is walked; an empty list is the
+//  points' own order.
+static labelList walkOrder(const edgeList& edges, const label nPoints)
+{
+    scalar ownSpan = 0;
+    for (const edge& e : edges)
+    {
+        ownSpan += mag(e[0] - e[1]);
+    }
+    ownSpan /= max(edges.size(), label(1));
+
+    scalar breadthFirstSpan = 0;
+    labelList order(breadthFirstOrder(edges, nPoints, breadthFirstSpan));
+    if (breadthFirstSpan < ownSpan)
+    {
+        return order;
+    }
+    return labelList();
+}
+
+
+//- The blocks of a list, block i at starts[i] .. starts[i] + sizes[i] - 1,
+//  one after the other in the order of i
+template<class Type>
+static void gatherBlocks
+(
+    DynamicList<Type>& values,
+    const labelUList& starts,
+    const labelUList& sizes
+)
+{
+    List<Type> gathered(values.size());
+    label k = 0;
+    forAll(starts, i)
+    {
+        for (label j = starts[i]; j < starts[i] + sizes[i]; ++j)
+        {
+            gathered[k++] = values[j];
+        }
+    }
+    values.clearStorage();
+    values.transfer(gathered);
+}
+
 } // End namespace Foam
 
 
@@ -1126,9 +1249,15 @@ void Foam::surfaceNeighbourhoods::walkRings
     DynamicList<tensor> anchorTensors;
     anchorStarts.append(0);
 
+    // Walked in walkOrder, the entries stored in it, then gathered in the
+    // order of the points
+    const labelList order(walkOrder(topology.edges(), nPoints_));
+    labelList walkStarts(nPoints_);
     ringWalker walker(nodes, index, nRings_);
-    for (label pointi = 0; pointi < nPoints_; ++pointi)
+    for (label walked = 0; walked < nPoints_; ++walked)
     {
+        const label pointi = order.empty() ? walked : order[walked];
+        walkStarts[pointi] = sources.size();
         offsets_[pointi] = sources.size();
 
         ringEntry self;
@@ -1198,7 +1327,27 @@ void Foam::surfaceNeighbourhoods::walkRings
             anchorStarts.append(anchorSources.size());
         }
     }
-    offsets_[nPoints_] = sources.size();
+    labelList sizes(nPoints_);
+    label start = 0;
+    for (label pointi = 0; pointi < nPoints_; ++pointi)
+    {
+        sizes[pointi] =
+            ringEnds_[pointi*(nRings_ + 1) + nRings_] - walkStarts[pointi];
+        offsets_[pointi] = start;
+        for (label ring = 0; ring <= nRings_; ++ring)
+        {
+            ringEnds_[pointi*(nRings_ + 1) + ring] +=
+                start - walkStarts[pointi];
+        }
+        start += sizes[pointi];
+    }
+    offsets_[nPoints_] = start;
+    if (order.size())
+    {
+        gatherBlocks(sources, walkStarts, sizes);
+        gatherBlocks(maps, walkStarts, sizes);
+        gatherBlocks(boundaryEntries, walkStarts, sizes);
+    }
 
     sources_.transfer(sources);
     maps_.transfer(maps);

@@ -60,8 +60,15 @@ Description
     all their copies, in its own frame (surfacePointNumbering::
     gatherAtOwners); each processor fetches the neighbour lists of the
     points within k - 1 rings of its own from their owners, and walks the
-    rings of each point.  Only surface-sized lists and the coupled patch
-    are used: no whole-mesh addressing.
+    rings of each point.  Where the points' numbering has no locality (a
+    mesh generator's: the mean distance of an edge's two points in it
+    larger than in a breadth-first order over the edges) they are walked
+    in the breadth-first order, so that consecutive walks share most of
+    their nodes while these are in the cache (on the performance
+    benchmark's unstructured torus of 1e6 triangles the first evaluation
+    then takes 1.8 repeated ones, 2.25 in gmsh's order); the entries are
+    stored in the points' order either way.  Only surface-sized lists and the coupled patch are used: no
+    whole-mesh addressing.
 
     Per evaluation, positions() brings the halo points' positions from
     their owners in one exchange (OpenFOAM's mapDistributeBase over the
