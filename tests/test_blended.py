@@ -50,6 +50,9 @@ SMOOTH = BLENDED + ["-estimatorCoeffs",
                     "{lower 1e-12; upper 1e12; areaLower 0.5; areaUpper 1.5;"
                     " spreadLower 1e-12; spreadUpper 1e12;"
                     " resolutionLower 1e-12; resolutionUpper 1e12;}"]
+#: the transition with the fit's degree-5 candidates (maxDegree 5,
+#: forwarded to the fit): the spread's 3-ring fit is then of degree 5
+SMOOTH_DEGREE_FIVE = SMOOTH[:-1] + [SMOOTH[-1][:-1] + " maxDegree 5;}"]
 #: the blend without its spread term (w_s = 0 at every point)
 NO_SPREAD = BLENDED + ["-estimatorCoeffs",
                        "{spreadLower 1e100; spreadUpper 1e101;}"]
@@ -335,8 +338,8 @@ def test_rings_reaching_a_crease(surface_curvature, tmp_path):
                                rtol=1e-12, atol=1e-12)
 
 
-@pytest.mark.parametrize("options", [BLENDED, SMOOTH],
-                         ids=["default", "transition"])
+@pytest.mark.parametrize("options", [BLENDED, SMOOTH, SMOOTH_DEGREE_FIVE],
+                         ids=["default", "transition", "degree5"])
 @pytest.mark.parametrize("kind", sorted(MESHES))
 def test_gradient_matches_finite_differences(surface_curvature, tmp_path,
                                              kind, options):
@@ -345,8 +348,16 @@ def test_gradient_matches_finite_differences(surface_curvature, tmp_path,
     against central differences (1e-6 of max |dC/dx|, as every
     estimator), with the default weight and with a transition over every
     point, on jittered triangles, quads, polygons and an open saddle."""
+    # With degree 5 on the triangles (an icosphere of 162 points, whose 3
+    # rings span much of it) the weights turn over faster still: the
+    # differences' truncation error goes with the step squared (measured
+    # 1.8e-5 at 1e-6, 1.8e-7 at 1e-7, 2.3e-7 at 3e-8, where round-off
+    # takes over; the other meshes pass at 1e-6 and reach their round-off
+    # below it), so they take 1e-7
+    small = options is SMOOTH_DEGREE_FIVE and kind == "triangles"
+    step = {"step": 1e-7} if small else {}
     worst = check_gradient(surface_curvature, tmp_path, MESHES[kind](),
-                           options)
+                           options, **step)
     assert worst <= FD_RTOL, worst
 
 

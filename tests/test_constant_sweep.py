@@ -71,8 +71,8 @@ def test_page_is_the_stored_sweep():
 
 def test_sweep_moves_every_coefficient(surface_curvature, tmp_path):
     """The sweep's coefficients are every entry of blendedCoeffs that
-    surfaceCurvature lists as valid but the three that choose methods
-    (scheme, rings, degree); each default the sweep states is the
+    surfaceCurvature lists as valid but the four that choose methods
+    (scheme, rings, degree, maxDegree); each default the sweep states is the
     estimator's (written out, it changes nothing); each moved value is
     accepted."""
     path = str(tmp_path / "torus.obj")
@@ -85,7 +85,8 @@ def test_sweep_moves_every_coefficient(surface_curvature, tmp_path):
     assert listed, out
     valid = set(listed.group(1).split())
     swept = {key for key, _, _ in sweep.SWEEP}
-    assert swept == valid - {"scheme", "rings", "degree"}, (swept, valid)
+    assert swept == valid - {"scheme", "rings", "degree", "maxDegree"}, \
+        (swept, valid)
 
     _, _, reference = surface_curvature(path)
     written = " ".join(f"{key} {default:g};" for key, default, _

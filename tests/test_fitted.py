@@ -104,38 +104,83 @@ def test_coefficients(surface_curvature, tmp_path, degree):
                        ("{beta 0;}", "beta 0 must be > 0"),
                        ("{threshold -1;}", "threshold -1 must be >= 0"),
                        ("{redundancy 0;}", "redundancy 0 must be >= 1"),
+                       ("{maxDegree 6;}", "maxDegree 6 must be 2 to 5"),
+                       ("{maxDegree 1;}", "maxDegree 1 must be 2 to 5"),
                        ("{degree 4; beta 3;}",
-                        "beta applies to degree auto only")):
+                        "beta applies to degree auto only"),
+                       ("{degree 4; maxDegree 5;}",
+                        "maxDegree applies to degree auto only")):
         code, out, _ = surface_curvature(path, *FITTED, "-estimatorCoeffs",
                                          bad, csv=False)
         assert code != 0 and named in out, out
 
 
 def test_blend_coefficients_reach_the_blend(surface_curvature, tmp_path):
-    """beta, threshold and redundancy (degree auto) are the blend's: the
-    description says them, and each one changed moves H on an irregular
-    torus (the candidates' weights, which of them is a candidate) by more
-    than round-off, where the defaults written out change nothing."""
+    """beta, threshold, redundancy and maxDegree (degree auto) are the
+    blend's: the description says them, and each one changed moves H on an
+    irregular torus (the candidates' weights, which of them is a candidate)
+    by more than round-off, where the defaults written out change
+    nothing."""
     path = TORUS
     runs = {}
     for name, coeffs in (("default", None),
-                         ("written", "{beta 2; threshold 1; redundancy 3;}"),
+                         ("written", "{beta 2; threshold 1; redundancy 3;"
+                                     " maxDegree 4;}"),
                          ("beta", "{beta 4;}"),
                          ("threshold", "{threshold 0.25;}"),
-                         ("redundancy", "{redundancy 6;}")):
+                         ("redundancy", "{redundancy 6;}"),
+                         ("maxDegree", "{maxDegree 5;}")):
         options = list(FITTED) + (["-estimatorCoeffs", coeffs]
                                   if coeffs else [])
         code, out, csv = surface_curvature(path, *options)
         assert code == 0, out
         runs[name] = (out, csv["H"])
-    assert "beta 2, threshold 1, redundancy 3" in runs["default"][0]
+    assert "blend of 2-4, beta 2, threshold 1, redundancy 3" in \
+        runs["default"][0]
     assert "beta 4, threshold 1, redundancy 3" in runs["beta"][0]
+    assert "blend of 2-5," in runs["maxDegree"][0]
     H = runs["default"][1]
     scale = np.max(np.abs(H))
     assert np.array_equal(runs["written"][1], H)
-    for name in ("beta", "threshold", "redundancy"):
+    for name in ("beta", "threshold", "redundancy", "maxDegree"):
         moved = np.max(np.abs(runs[name][1] - H)) / scale
         assert moved > 1e-8, (name, moved)
+
+
+@pytest.mark.parametrize("mesh, h_ratio, total_ratio", [
+    # measured 0.39 / 0.42 (H RMSE 5.86e-3 against 1.51e-2)
+    (lambda: surfaces.torus_quads(36, 36), 0.6, 0.6),
+    # measured 0.73 / 0.82 (5.63e-3 against 7.76e-3)
+    (lambda: surfaces.torus_triangles(36, 36), 0.9, 0.95),
+], ids=["torusQuads36", "torusTriangles36"])
+def test_degree_five_candidates(surface_curvature, tmp_path, mesh, h_ratio,
+                                total_ratio):
+    """maxDegree 5 adds the degree-5 fits (3 rings and more) to the blend
+    and makes them the reference of the degree-4 ones: on the structured
+    tori, where the degree-4 fits' variance overstates their error most
+    (adaptiveJetFit), the blend is closer to the analytic curvature; the
+    ratios of the RMSEs against maxDegree 4 are the measured ones plus
+    about half of the distance to 1."""
+    path = str(tmp_path / "torus.obj")
+    mesh().write_obj(path, precision=17)
+    h4, total4, _ = errors(surface_curvature, path, surfaces.torus_curvature,
+                           FITTED)
+    h5, total5, out = errors(surface_curvature, path,
+                             surfaces.torus_curvature,
+                             FITTED + ["-estimatorCoeffs", "{maxDegree 5;}"])
+    assert "blend of 2-5" in out
+    assert h5 < h_ratio * h4 and total5 < total_ratio * total4, \
+        (h5 / h4, total5 / total4)
+
+
+@pytest.mark.parametrize("kind", ["triangles", "quads"])
+def test_gradient_degree_five(surface_curvature, tmp_path, kind):
+    """The reverse sweep through degree-5 candidates (21 coefficients)
+    against central differences, as test_gradient_matches_finite_differences
+    does for the default degrees."""
+    worst = check_gradient(surface_curvature, tmp_path, MESHES[kind](),
+                           FITTED + ["-estimatorCoeffs", "{maxDegree 5;}"])
+    assert worst <= FD_RTOL, worst
 
 
 @pytest.mark.parametrize("aggregate", ["faces", "points"])

@@ -43,7 +43,8 @@ Foam::dictionary Foam::curvatureEstimators::blendedCurvature::checkedCoeffs
             {"scheme", "rings", "degree", "lower", "upper", "areaLower",
              "areaUpper", "spreadLower", "spreadUpper", "spreadFar",
              "resolutionLower", "resolutionUpper", "boundaryLower",
-             "boundaryUpper", "beta", "threshold", "redundancy"}
+             "boundaryUpper", "beta", "threshold", "redundancy",
+             "maxDegree"}
         ),
         coeffs.name(),
         true

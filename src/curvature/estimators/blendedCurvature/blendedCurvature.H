@@ -163,6 +163,7 @@ Usage
         beta        2;          // the fit's blend (fitted, degree auto)
         threshold   1;
         redundancy  3;
+        maxDegree   4;
     }
     \endverbatim
 
@@ -182,7 +183,7 @@ Usage
         resolutionUpper | c above which E_3^2 counts whole (> resolutionLower) | no | 0.05
         boundaryLower | \|q - 1\| below which w_r = 0 where rings 0-2 reach an open boundary (> 0) | no | 0.01
         boundaryUpper | \|q - 1\| above which w_r = 1 there (> boundaryLower) | no | 0.05
-        beta, threshold, redundancy | the fit's blend, as fitted's | no | 2, 1, 3
+        beta, threshold, redundancy, maxDegree | the fit's blend, as fitted's | no | 2, 1, 3, 4
     \endtable
 
     What each constant does to the accuracy (the others at their

@@ -34,6 +34,7 @@ Foam::curvatureEstimators::fitted::fitted(const dictionary& dict)
     exponent_(adaptiveJetFit::defaultExponent),
     threshold_(adaptiveJetFit::defaultThreshold),
     redundancy_(adaptiveJetFit::defaultRedundancy),
+    maxDegree_(adaptiveJetFit::defaultMaxDegree),
     surface_(nullptr),
     rings_(nullptr)
 {
@@ -86,6 +87,7 @@ Foam::curvatureEstimators::fitted::fitted(const dictionary& dict)
     exponent_ = coeffs.getOrDefault<scalar>("beta", exponent_);
     threshold_ = coeffs.getOrDefault<scalar>("threshold", threshold_);
     redundancy_ = coeffs.getOrDefault<label>("redundancy", redundancy_);
+    maxDegree_ = coeffs.getOrDefault<label>("maxDegree", maxDegree_);
     if (!(exponent_ > 0) || !std::isfinite(exponent_))
     {
         FatalIOErrorInFunction(coeffs)
@@ -103,6 +105,12 @@ Foam::curvatureEstimators::fitted::fitted(const dictionary& dict)
             << "redundancy " << redundancy_ << " must be >= 1 (the noise"
             << " estimate RSS/(n - m) needs n > m)" << exit(FatalIOError);
     }
+    if (maxDegree_ < 2 || maxDegree_ > jetFit::maxDegree)
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "maxDegree " << maxDegree_ << " must be 2 to "
+            << jetFit::maxDegree << exit(FatalIOError);
+    }
 }
 
 
@@ -110,7 +118,7 @@ Foam::curvatureEstimators::fitted::fitted(const dictionary& dict)
 
 Foam::wordList Foam::curvatureEstimators::fitted::blendKeywords()
 {
-    return wordList({"beta", "threshold", "redundancy"});
+    return wordList({"beta", "threshold", "redundancy", "maxDegree"});
 }
 
 
@@ -244,7 +252,7 @@ bool Foam::curvatureEstimators::fitted::fitAt
 
     if (degree_ == 0)
     {
-        adaptiveJetFit blend(exponent_, threshold_, redundancy_);
+        adaptiveJetFit blend(exponent_, threshold_, redundancy_, maxDegree_);
         adaptiveJetFitResult result;
         if (!blend.estimate(samples, levels, orientation, result))
         {
@@ -330,7 +338,8 @@ Foam::string Foam::curvatureEstimators::fitted::description() const
     }
     return
         "jet fits over " + Foam::name(nRings_) + " rings, degree auto (the"
-        " blend of 2-4, beta " + Foam::name(exponent_) + ", threshold "
+        " blend of 2-" + Foam::name(maxDegree_) + ", beta "
+      + Foam::name(exponent_) + ", threshold "
       + Foam::name(threshold_) + ", redundancy " + Foam::name(redundancy_)
       + ")";
 }

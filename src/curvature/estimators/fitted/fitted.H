@@ -23,10 +23,11 @@ Description
     just another sample.
 
     With degree auto (the default) the fit is the blend of every degree
-    (2-4) and ring set (1 to rings) that has enough samples, weighted by
-    each fit's estimated mean squared error (adaptiveJetFit, whose header
-    derives beta, threshold and redundancy): high order where the surface
-    is clean, many samples where it is noisy.  A fixed degree fits that
+    (2 to maxDegree, 4 by default) and ring set (1 to rings) that has
+    enough samples, weighted by each fit's estimated mean squared error
+    (adaptiveJetFit, whose header derives beta, threshold and redundancy,
+    and what maxDegree 5 changes): high order where the surface is clean,
+    many samples where it is noisy.  A fixed degree fits that
     degree over the rings given.
 
     A_M and N_M (the node's area and the orientation of the fit's normal,
@@ -48,6 +49,7 @@ Usage
         threshold   1;      // degree auto: bias counted beyond t variances
         redundancy  3;      // degree auto: samples a fit needs beyond its
                             // coefficients
+        maxDegree   4;      // degree auto: the candidates' highest degree
     }
     \endverbatim
 
@@ -58,6 +60,7 @@ Usage
         beta       | the blend's exponent of the MSEs (> 0; degree auto) | no | 2
         threshold  | t, the variances a distance to the reference may be before it counts as bias (>= 0; degree auto) | no | 1
         redundancy | a candidate's samples beyond its coefficients (>= 1; degree auto) | no | 3
+        maxDegree  | the candidates' highest degree, which sets the reference of the others (2-5; degree auto) | no | 4
     \endtable
 
 SourceFiles
@@ -94,10 +97,12 @@ class fitted
         //- The fit's degree; 0 for the blend of every degree
         label degree_;
 
-        //- The blend's beta, t and redundancy (adaptiveJetFit)
+        //- The blend's beta, t, redundancy and highest degree
+        //  (adaptiveJetFit)
         scalar exponent_;
         scalar threshold_;
         label redundancy_;
+        label maxDegree_;
 
 
     // The last estimate()

@@ -82,6 +82,7 @@ struct curvatureDistance
 constexpr Foam::scalar Foam::adaptiveJetFit::defaultExponent;
 constexpr Foam::scalar Foam::adaptiveJetFit::defaultThreshold;
 constexpr Foam::label Foam::adaptiveJetFit::defaultRedundancy;
+constexpr Foam::label Foam::adaptiveJetFit::defaultMaxDegree;
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -90,12 +91,14 @@ Foam::adaptiveJetFit::adaptiveJetFit
 (
     const scalar exponent,
     const scalar threshold,
-    const label redundancy
+    const label redundancy,
+    const label maxDegree
 )
 :
     exponent_(exponent),
     threshold_(threshold),
     redundancy_(redundancy),
+    maxDegree_(min(max(maxDegree, label(2)), jetFit::maxDegree)),
     H_(0),
     K_(0),
     spread_(scalar(-1)),
@@ -162,7 +165,7 @@ bool Foam::adaptiveJetFit::estimate
             break;
         }
 
-        label degree = jetFit::maxDegree;
+        label degree = maxDegree_;
         while
         (
             degree >= 2

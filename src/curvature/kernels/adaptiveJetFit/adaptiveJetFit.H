@@ -13,10 +13,11 @@ Class
     Foam::adaptiveJetFit
 
 Description
-    The degree (2-4) and neighbourhood (1-4 rings) of a jet fit chosen per
-    point from the data: a blend of the fits (jetFit) of every degree and
-    ring set that has enough samples, each weighted by an estimate of its
-    mean squared error (MSE) of the second fundamental form,
+    The degree (2-4, or 2-5 with maxDegree 5) and neighbourhood (1-4
+    rings) of a jet fit chosen per point from the data: a blend of the
+    fits (jetFit) of every degree and ring set that has enough samples,
+    each weighted by an estimate of its mean squared error (MSE) of the
+    second fundamental form,
     \verbatim
         w_c = mse_c^-beta / sum_c' mse_c'^-beta              (beta = 2)
         H   = sum_c w_c H_c,   K = sum_c w_c K_c
@@ -43,8 +44,20 @@ Description
 
     A fit is a candidate where its samples exceed its coefficients by at
     least `redundancy` (default 3: the noise estimate needs a few degrees
-    of freedom): degree 2 needs 9 samples, 3 needs 13, 4 needs 18 (a
-    1-ring of valence 8, a 2-ring of valence 6 for degree 4).  This
+    of freedom): degree 2 needs 9 samples, 3 needs 13, 4 needs 18, 5
+    needs 24 (a 1-ring of valence 8, a 2-ring of valence 6 for degree 4,
+    3 rings for degree 5).
+
+    The highest degree (maxDegree, default 4) sets the reference.  With
+    5, the reference of the degree-4 fits is the degree-5 fits, whose bias
+    is of higher order: the variance of the top degree, from its residual
+    as if that were noise, overstates its error on clean surfaces by
+    orders of magnitude (on symmetric stencils the degree-5 truncation
+    does not alias into a_20, a_11, a_02), so that against a reference of
+    their own degree the 2- and 3-ring degree-4 fits are blended as if
+    equally good; against degree 5 the 3-ring fit's bias shows
+    (tests/test_fitted.py, and the benchmark numbers in the commit that
+    added it).  This
     depends on the rings' sizes (valence), not on positions.  Every ring
     set is fitted once at its highest candidate degree; the lower degrees
     come from the same factorisation.
@@ -181,6 +194,9 @@ private:
         //- Samples in excess of the coefficients a candidate needs
         label redundancy_;
 
+        //- The candidates' highest degree
+        label maxDegree_;
+
         //- The fits of rings 1-4
         FixedList<jetFit, jetFit::maxRing> fits_;
 
@@ -216,21 +232,25 @@ public:
 
     // Static Data Members
 
-        //- The defaults: beta = 2, t = 1, redundancy 3 (the estimators'
-        //  coefficients beta, threshold and redundancy)
+        //- The defaults: beta = 2, t = 1, redundancy 3, candidates up to
+        //  degree 4 (the estimators' coefficients beta, threshold,
+        //  redundancy and maxDegree)
         static constexpr scalar defaultExponent = 2;
         static constexpr scalar defaultThreshold = 1;
         static constexpr label defaultRedundancy = 3;
+        static constexpr label defaultMaxDegree = 4;
 
 
     // Constructors
 
-        //- From beta, t and the redundancy
+        //- From beta, t, the redundancy and the candidates' highest degree
+        //  (2 to jetFit::maxDegree)
         explicit adaptiveJetFit
         (
             const scalar exponent = defaultExponent,
             const scalar threshold = defaultThreshold,
-            const label redundancy = defaultRedundancy
+            const label redundancy = defaultRedundancy,
+            const label maxDegree = defaultMaxDegree
         );
 
 

@@ -170,7 +170,8 @@ struct jetFitResult
     scalar variance = 0;
 
     //- The coefficients in the scaled frame, by degree then power of v
-    FixedList<scalar, 15> coefficients;
+    //  (21: degree 5, jetFit::maxDegree)
+    FixedList<scalar, 21> coefficients;
 };
 
 
@@ -184,7 +185,7 @@ struct jetFitResult
 struct jetFitSeed
 {
     const jetFitResult* fit = nullptr;
-    FixedList<scalar, 15> dCda = FixedList<scalar, 15>(Zero);
+    FixedList<scalar, 21> dCda = FixedList<scalar, 21>(Zero);
     scalar dCdRss = 0;
     scalar dCdVariance = 0;
     scalar dCdFloor = 0;
@@ -200,7 +201,7 @@ class jetFit
 public:
 
     //- The highest degree
-    static constexpr label maxDegree = 4;
+    static constexpr label maxDegree = 5;
 
     //- The highest ring
     static constexpr label maxRing = 4;
