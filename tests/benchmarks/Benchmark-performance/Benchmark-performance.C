@@ -384,8 +384,12 @@ int main(int argc, char *argv[])
     scalarField H, K, totalCurvature;
 
 
-    if (method == "topology")
+    if (method == "topology" || step == "first")
     {
+        // Each run: a new surface; for <estimator>-first also evaluated
+        // once (its k-rings are built by the first evaluation that needs
+        // them)
+        const bool evaluate = (step == "first");
         autoPtr<curvatureSurface> surface;
         seconds = benchmarkRuns::medianSeconds
         (
@@ -394,9 +398,18 @@ int main(int argc, char *argv[])
             [&]()
             {
                 surface.reset(new curvatureSurface(faces, points.size()));
+                if (evaluate)
+                {
+                    constraint->evaluate(*surface, points, true, false);
+                }
             },
             nRuns
         );
+        if (evaluate)
+        {
+            value = constraint->value();
+            hasValue = true;
+        }
     }
     else if (method == "probe")
     {
@@ -411,25 +424,6 @@ int main(int argc, char *argv[])
             [&]() { probe.evaluate(points, H, K, totalCurvature); },
             nRuns
         );
-    }
-    else if (step == "first")
-    {
-        // Each run: a new surface (whose k-rings are built by the first
-        // evaluation that needs them), evaluated once
-        autoPtr<curvatureSurface> surface;
-        seconds = benchmarkRuns::medianSeconds
-        (
-            policy,
-            [&]() { surface.clear(); },
-            [&]()
-            {
-                surface.reset(new curvatureSurface(faces, points.size()));
-                constraint->evaluate(*surface, points, true, false);
-            },
-            nRuns
-        );
-        value = constraint->value();
-        hasValue = true;
     }
     else
     {

@@ -1258,7 +1258,6 @@ void Foam::surfaceNeighbourhoods::walkRings
     {
         const label pointi = order.empty() ? walked : order[walked];
         walkStarts[pointi] = sources.size();
-        offsets_[pointi] = sources.size();
 
         ringEntry self;
         self.index = index.of(globalIds[pointi]);
@@ -1275,7 +1274,7 @@ void Foam::surfaceNeighbourhoods::walkRings
         for (label ring = 0; ring <= nRings_; ++ring)
         {
             ringEnds_[pointi*(nRings_ + 1) + ring] =
-                offsets_[pointi] + walker.ringEnd(ring);
+                walkStarts[pointi] + walker.ringEnd(ring);
         }
 
         // Where each entry's position comes from
