@@ -14,6 +14,7 @@ cancel on a regular grid); that is measured by the benchmark, not here.
 """
 
 import os
+import sys
 
 import numpy as np
 import pytest
@@ -28,6 +29,10 @@ from test_sensitivities import (
     FD_RTOL, MESHES, check_case_gradient, check_gradient, jittered,
     point_vectors,
 )
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                "benchmarks", "accuracy"))
+import meshes  # noqa: E402  (the accuracy benchmark's families)
 
 FITTED = ["-estimator", "fitted"]
 TORUS = os.path.join(MESH_DIR, "torus_unstructured.obj")
@@ -148,15 +153,15 @@ def test_blend_coefficients_reach_the_blend(surface_curvature, tmp_path):
 
 
 @pytest.mark.parametrize("mesh, h_ratio, total_ratio", [
-    # measured 0.39 / 0.42 (H RMSE 5.86e-3 against 1.51e-2)
-    (lambda: surfaces.torus_quads(36, 36), 0.6, 0.6),
-    # measured 0.73 / 0.82 (5.63e-3 against 7.76e-3)
-    (lambda: surfaces.torus_triangles(36, 36), 0.9, 0.95),
+    # measured 0.75 / 0.76 (H RMSE 1.13e-2 against 1.51e-2)
+    (lambda: surfaces.torus_quads(36, 36), 0.87, 0.88),
+    # measured 0.66 / 0.73 (5.09e-3 against 7.76e-3)
+    (lambda: surfaces.torus_triangles(36, 36), 0.83, 0.87),
 ], ids=["torusQuads36", "torusTriangles36"])
 def test_degree_five_candidates(surface_curvature, tmp_path, mesh, h_ratio,
                                 total_ratio):
     """maxDegree 5 adds the degree-5 fits (3 rings and more) to the blend
-    and makes them the reference of the degree-4 ones: on the structured
+    and to the reference of the degree-4 ones: on the structured
     tori, where the degree-4 fits' variance overstates their error most
     (adaptiveJetFit), the blend is closer to the analytic curvature; the
     ratios of the RMSEs against maxDegree 4 are the measured ones plus
@@ -171,6 +176,45 @@ def test_degree_five_candidates(surface_curvature, tmp_path, mesh, h_ratio,
     assert "blend of 2-5" in out
     assert h5 < h_ratio * h4 and total5 < total_ratio * total4, \
         (h5 / h4, total5 / total4)
+
+
+def max_errors(surface_curvature, path, exact_of, options):
+    """RMSE and maximum of the total curvature's error relative to the
+    exact value, over the points without a flag (but the face shapes')."""
+    code, out, csv = surface_curvature(path, *options)
+    assert code == 0, out
+    exact = exact_of(np.column_stack([csv["x"], csv["y"], csv["z"]]))
+    kept = (csv["flags"].astype(int) & ~FACE_SHAPE_FLAGS) == 0
+    error = (csv["totalCurvature"][kept] - exact["total"][kept]) \
+        / exact["total"][kept]
+    return float(np.sqrt(np.mean(error ** 2))), float(np.max(np.abs(error)))
+
+
+@pytest.mark.parametrize("family, level, bound", [
+    # the 2-rings of quads (25 points) would admit degree 5 with 4 degrees
+    # of freedom: measured 1.00 / 1.00, and 1.02 / 1.69 with redundancy 3
+    # for degree 5 too
+    ("sphere-cube", 1, 1.2),
+    # fans and strips, where the 3-ring degree-5 fits' variance factor is
+    # 7-40 times the degree-4 fits': measured 1.01 / 1.45, and 8.9 / 15.5
+    # without the bound on it
+    ("ellipsoid-cad", 1, 1.6),
+], ids=["cubeSphere", "cadEllipsoid"])
+def test_degree_five_where_determined(surface_curvature, tmp_path, family,
+                                      level, bound):
+    """maxDegree 5 adds degree 5 only where its samples determine it
+    (adaptiveJetFit's two guards: 7 samples beyond its coefficients, a
+    variance factor at most 6 times degree 4's): on meshes of the accuracy
+    benchmark where they act, the RMSE and the maximum of the total
+    curvature's relative error stay within `bound` times maxDegree 4's."""
+    mesh = meshes.BY_KEY[family]
+    path = str(tmp_path / "surface.obj")
+    mesh.make(level, str(tmp_path)).mesh.write_obj(path, precision=17)
+    four = max_errors(surface_curvature, path, mesh.exact, FITTED)
+    five = max_errors(surface_curvature, path, mesh.exact,
+                      FITTED + ["-estimatorCoeffs", "{maxDegree 5;}"])
+    assert five[0] < bound * four[0] and five[1] < bound * four[1], \
+        (five, four)
 
 
 @pytest.mark.parametrize("kind", ["triangles", "quads"])

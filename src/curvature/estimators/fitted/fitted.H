@@ -60,7 +60,7 @@ Usage
         beta       | the blend's exponent of the MSEs (> 0; degree auto) | no | 2
         threshold  | t, the variances a distance to the reference may be before it counts as bias (>= 0; degree auto) | no | 1
         redundancy | a candidate's samples beyond its coefficients (>= 1; degree auto) | no | 3
-        maxDegree  | the candidates' highest degree, which sets the reference of the others (2-5; degree auto) | no | 4
+        maxDegree  | the candidates' highest degree (2-5; degree auto; 5 only where the samples determine it, adaptiveJetFit) | no | 4
     \endtable
 
 SourceFiles

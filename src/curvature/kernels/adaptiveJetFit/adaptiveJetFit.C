@@ -16,8 +16,28 @@ namespace
 using Foam::scalar;
 using Foam::label;
 
-//- The spread's fits: the top degree over rings 2 and 3
+//- The spread's fits: the highest degree up to spreadDegree over rings 2
+//  and 3
 constexpr label spreadRings[2] = {2, 3};
+constexpr label spreadDegree = 4;
+
+//- The reference: the ring sets' top fits of this degree and above
+constexpr label referenceDegree = 4;
+
+//- Samples in excess of its 21 coefficients a degree-5 fit needs at the
+//  least (with redundancy 3 it would come with the 2-rings of 24-30
+//  samples of quads and snapped polygons, where its noise estimate of 3-4
+//  degrees of freedom falls 10 times below the degree-4 fit's)
+constexpr label degreeFiveRedundancy = 7;
+
+//- A degree-5 fit is its ring set's top only where its variance factor
+//  (jetFit's variance at unit noise) is at most this multiple of the
+//  degree-4 fit's: beyond, its six further coefficients are not
+//  determined by the samples (the fans and strips of the accuracy
+//  benchmark's CAD exports: a median of 2-30, up to 40-1000, the fit's
+//  curvature off by several times the exact one; on regular rings 1-3 at
+//  the median and up to 6, up to 9 on stretched triangles)
+constexpr scalar degreeFiveInflation = 6;
 
 //- Scale of the smooth positive part, relative to the candidate's
 //  variance (at 0 it adds half of that)
@@ -169,7 +189,9 @@ bool Foam::adaptiveJetFit::estimate
         while
         (
             degree >= 2
-         && nSamples < jetFit::nCoefficients(degree) + redundancy_
+         && nSamples
+          < jetFit::nCoefficients(degree)
+          + (degree == 5 ? max(redundancy_, degreeFiveRedundancy) : redundancy_)
         )
         {
             --degree;
@@ -195,6 +217,19 @@ bool Foam::adaptiveJetFit::estimate
         if (degree < 2)
         {
             continue;
+        }
+        if (degree == 5)
+        {
+            jetFitResult four;
+            if
+            (
+                fit.solve(4, four)
+             && top.fit.variance > degreeFiveInflation*four.variance
+            )
+            {
+                top.fit = four;
+                degree = 4;
+            }
         }
         const scalar s2 = sqr(fit.scale());
         top.noise =
@@ -222,12 +257,16 @@ bool Foam::adaptiveJetFit::estimate
         return false;
     }
 
-    // The reference: the inverse-variance mean of the highest degree's
-    // fits (the least bias)
+    // The reference: the inverse-variance mean of the ring sets' top fits
+    // of degree 4 and above, or of the highest degree's below that (the
+    // least bias; a 2-ring degree-4 fit and a 3-ring degree-5 one are
+    // either the less biased, depending on the surface)
+    const label lowestReference = min(referenceDegree, highestDegree);
     scalar inverseSum = 0;
-    for (candidate& c : candidates_)
+    forAll(candidates_, ci)
     {
-        c.reference = c.fit.degree == highestDegree;
+        candidate& c = candidates_[ci];
+        c.reference = c.top == ci && c.fit.degree >= lowestReference;
         if (c.reference)
         {
             inverseSum += 1/c.variance;
@@ -302,14 +341,21 @@ bool Foam::adaptiveJetFit::estimate
     result.fit.k1 = H_ + root;
     result.fit.k2 = H_ - root;
 
-    // The spread E^2 of the top-degree fits over rings 2 and 3 and the
-    // blend
+    // The spread E^2 of the fits of the highest degree up to 4 over rings
+    // 2 and 3 and the blend (with maxDegree 5 too: blendedCurvature's
+    // constants were chosen on those)
     forAll(candidates_, ci)
     {
         const candidate& c = candidates_[ci];
         for (label i = 0; i < 2; ++i)
         {
-            if (c.ring == spreadRings[i] && c.top == ci)
+            const label best = spreadCandidates_[i];
+            if
+            (
+                c.ring == spreadRings[i]
+             && c.fit.degree <= spreadDegree
+             && (best < 0 || c.fit.degree > candidates_[best].fit.degree)
+            )
             {
                 spreadCandidates_[i] = ci;
             }

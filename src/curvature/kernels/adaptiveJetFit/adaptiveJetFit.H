@@ -48,18 +48,32 @@ Description
     needs 24 (a 1-ring of valence 8, a 2-ring of valence 6 for degree 4,
     3 rings for degree 5).
 
-    The highest degree (maxDegree, default 4) sets the reference.  With
-    5, the reference of the degree-4 fits is the degree-5 fits, whose bias
-    is of higher order: the variance of the top degree, from its residual
-    as if that were noise, overstates its error on clean surfaces by
-    orders of magnitude (on symmetric stencils the degree-5 truncation
-    does not alias into a_20, a_11, a_02), so that against a reference of
-    their own degree the 2- and 3-ring degree-4 fits are blended as if
-    equally good; against degree 5 the 3-ring fit's bias shows
-    (tests/test_fitted.py, and the benchmark numbers in the commit that
-    added it).  This
-    depends on the rings' sizes (valence), not on positions.  Every ring
-    set is fitted once at its highest candidate degree; the lower degrees
+    The reference is the inverse-variance mean of the ring sets' top
+    fits of degree 4 and above (of the highest degree where none reaches
+    4).  With maxDegree 4 (the default) these are the degree-4 fits.
+    With 5, they are the 3-ring degree-5 fit and the 2-ring degree-4
+    fit (2 rings seldom have the samples of degree 5): either is the less
+    biased, depending on the surface (on a sphere the 2-ring degree-4
+    fit is 4 times closer than the 3-ring degree-5 one, on the tori the
+    degree-5 fit shows the degree-4 fits' bias), so neither is left out.
+    The variance of the top degree, from its residual as if that were
+    noise, overstates its error on clean surfaces by orders of magnitude
+    (on symmetric stencils the degree-5 truncation does not alias into
+    a_20, a_11, a_02), so that against a reference of their own degree
+    the 2- and 3-ring degree-4 fits are blended as if equally good;
+    against degree 5 the 3-ring fit's bias shows (tests/test_fitted.py,
+    and the benchmark numbers in the commit that added it).  Degree 5
+    comes in only where the samples determine it: it needs 7 samples
+    beyond its 21 coefficients (with 3, the 2-rings of 24-30 points of
+    quads and snapped polygons admit it, and its noise estimate of 3-4
+    degrees of freedom falls 10 times below the degree-4 fit's), and its
+    variance factor (jetFit's variance at unit noise) may be at most 6
+    times the degree-4 fit's, else the degree-4 fit is the ring set's top
+    (on the fans and strips of a CAD export the ratio reaches 40-1000 and
+    the degree-5 curvature is several times off; on regular rings it is
+    1-3 at the median and up to 6, up to 9 on stretched triangles).  Which candidates there are depends on the
+    rings' sizes (valence) and, through that bound, on the positions.
+    Every ring set is fitted once at its highest candidate degree; the lower degrees
     come from the same factorisation.
 
     The blend is a smooth function of the points wherever each candidate
@@ -71,7 +85,8 @@ Description
     (jetFit), and the blend then depends on the orientation too
     (usesOrientation(); its adjoint adds dC/d(orientation)).  It is not
     differentiable where a candidate appears or disappears (a solve
-    turning rank-deficient) or a ring set's frame switches between the
+    turning rank-deficient, a degree-5 fit's variance factor crossing 6
+    times the degree-4 fit's) or a ring set's frame switches between the
     covariance's and the orientation's (covarianceFrame: no dominant
     plane, or a normal nearly perpendicular to the orientation).
     Where the fits are nearly exact the weights turn over displacements of
@@ -88,9 +103,9 @@ Description
     \endverbatim
     with X_2, X_3 the compared measures (curvatureKernels::
     comparedCurvatures: the total curvature k1^2 + k2^2 of eq. 5.7, the
-    root clamped where H^2 < K, and H^2) of the top-degree fits over
-    rings 2 and 3 (degree 4 where their samples allow it) and X the
-    blend's: where the surface is resolved the two fits differ by about
+    root clamped where H^2 < K, and H^2) of the fits of the highest
+    degree up to 4 over rings 2 and 3 (degree 4 where their samples
+    allow it, also with maxDegree 5) and X the blend's: where the surface is resolved the two fits differ by about
     the larger one's truncation error, so E is of the order of the
     fits' error or above it (and of the noise where that dominates); -1
     without both fits; the caller weighs the two (the 3-ring fit's error
@@ -141,7 +156,7 @@ struct adaptiveJetFitResult
     label ring = 0;
     label nCandidates = 0;
 
-    //- The spread's parts E_2^2, E_3^2 of the top-degree fits over rings
+    //- The spread's parts E_2^2, E_3^2 of the fits (degree up to 4) over rings
     //  2 and 3 and the blend (adaptiveJetFit); -1 without both fits
     FixedList<scalar, 2> spread = FixedList<scalar, 2>(scalar(-1));
 };
