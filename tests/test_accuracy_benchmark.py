@@ -380,6 +380,21 @@ def test_heldout_targets_divide_by_the_best_jet():
     data["records"][0]["H"]["max"] = 5.0    # the coarsest level: not counted
     assert benchmark.heldout_targets(data).splitlines()[2:] == rows
 
+    # --judge: another option set's records, the default's ignored
+    default = benchmark.DEFAULT
+    for r in data["records"]:
+        if r["estimator"] == default:
+            r.update(estimator="libcurvature d5", group="libcurvature d5")
+    assert "| - | - | - | - | not run |" in benchmark.heldout_targets(data)
+    try:
+        benchmark.judge("libcurvature d5")
+        assert benchmark.DEFAULT == "libcurvature d5" \
+            and "libcurvature d5" in benchmark.SUMMARY
+        judged = benchmark.heldout_targets(data).splitlines()[2:]
+    finally:
+        benchmark.judge(default)
+    assert judged == rows, judged
+
 
 @pytest.mark.unit
 def test_doc_heldout_table_is_the_stored_results():

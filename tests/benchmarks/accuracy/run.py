@@ -12,6 +12,10 @@
         --merge tests/benchmarks/accuracy/results/results.json
     tests/benchmarks/accuracy/run --split heldout \
         --merge tests/benchmarks/accuracy/results/results.json
+    tests/benchmarks/accuracy/run --split heldout --levels 3 \
+        --estimators 'libcurvature d5,CGAL*' \
+        --libcurvature "d5=-estimatorCoeffs '{maxDegree 5;}'" \
+        --judge 'libcurvature d5'                 # an option set's targets
 
 (`run` sources etc/bashrc and builds; `python3 run.py` does neither.)
 Every estimator (estimators.py) runs on the same meshes (meshes.py, four
@@ -451,12 +455,21 @@ def matrix(data, quantity):
     return "\n".join(lines) + "\n"
 
 
-#: The estimator the benchmark's targets judge
+#: The estimator the benchmark's targets judge (--judge)
 DEFAULT = "libcurvature default"
 CGAL_BEST = "CGAL jet fitting, best"
 #: The columns of the default's summary: the thesis's scheme, the
 #: default, the fit alone, CGAL at its best configuration
 SUMMARY = ("libcurvature SGAC", DEFAULT, "libcurvature fitted", CGAL_BEST)
+
+
+def judge(name):
+    """Make `name` (an option set of the run, e.g. one of --libcurvature)
+    the estimator that the tables of targets, the summary and the peers
+    ahead judge in place of the default."""
+    global DEFAULT, SUMMARY
+    SUMMARY = tuple(name if s == DEFAULT else s for s in SUMMARY)
+    DEFAULT = name
 
 
 def summary(data):
@@ -839,6 +852,10 @@ def parse(argv):
                         "results.json, keeping the rest (a rerun of some "
                         "estimators after a change); output next to it "
                         "unless --out")
+    parser.add_argument("--judge", metavar="NAME", default=DEFAULT,
+                        help="the estimator the tables of targets judge "
+                        "(default: %(default)s), e.g. an option set of "
+                        "--libcurvature, with --report too")
     parser.add_argument("--debug", action="store_true")
     args = parser.parse_args(argv)
     if args.levels is None:
@@ -862,6 +879,7 @@ def parse(argv):
 
 def main(argv=None):
     args = parse(sys.argv[1:] if argv is None else argv)
+    judge(args.judge)
     if args.report:
         with open(args.report) as f:
             data = json.load(f)
