@@ -218,18 +218,16 @@ bool Foam::adaptiveJetFit::estimate
         {
             continue;
         }
-        if (degree == 5)
+        jetFitResult four;
+        const bool solvedFour = degree == 5 && fit.solve(4, four);
+        if
+        (
+            solvedFour
+         && top.fit.variance > degreeFiveInflation*four.variance
+        )
         {
-            jetFitResult four;
-            if
-            (
-                fit.solve(4, four)
-             && top.fit.variance > degreeFiveInflation*four.variance
-            )
-            {
-                top.fit = four;
-                degree = 4;
-            }
+            top.fit = four;
+            degree = 4;
         }
         const scalar s2 = sqr(fit.scale());
         top.noise =
@@ -244,7 +242,13 @@ bool Foam::adaptiveJetFit::estimate
             c.ring = ring;
             c.top = top.top;
             c.noise = top.noise;
-            if (fit.solve(d, c.fit))
+            // (the degree-4 fit of a degree-5 top is solved above)
+            const bool reused = d == 4 && solvedFour;
+            if (reused)
+            {
+                c.fit = four;
+            }
+            if (reused || fit.solve(d, c.fit))
             {
                 c.variance = c.noise*c.fit.variance/s2 + fit.scoreFloor();
                 candidates_.append(c);
