@@ -44,9 +44,9 @@ Description
 
     A fit is a candidate where its samples exceed its coefficients by at
     least `redundancy` (default 3: the noise estimate needs a few degrees
-    of freedom): degree 2 needs 9 samples, 3 needs 13, 4 needs 18, 5
-    needs 24 (a 1-ring of valence 8, a 2-ring of valence 6 for degree 4,
-    3 rings for degree 5).
+    of freedom): degree 2 needs 9 samples, 3 needs 13, 4 needs 18 (a
+    1-ring of valence 8, a 2-ring of valence 6 for degree 4); degree 5
+    needs 28, below.
 
     The reference is the inverse-variance mean of the ring sets' top
     fits of degree 4 and above (of the highest degree where none reaches
@@ -71,10 +71,11 @@ Description
     times the degree-4 fit's, else the degree-4 fit is the ring set's top
     (on the fans and strips of a CAD export the ratio reaches 40-1000 and
     the degree-5 curvature is several times off; on regular rings it is
-    1-3 at the median and up to 6, up to 9 on stretched triangles).  Which candidates there are depends on the
-    rings' sizes (valence) and, through that bound, on the positions.
-    Every ring set is fitted once at its highest candidate degree; the lower degrees
-    come from the same factorisation.
+    1-3 at the median and up to 6, up to 9 on stretched triangles).
+    Which candidates there are depends on the rings' sizes (valence) and,
+    through that bound, on the positions.  Every ring set is fitted once
+    at its highest candidate degree; the lower degrees come from the same
+    factorisation.
 
     The blend is a smooth function of the points wherever each candidate
     is (jetFit: a simple smallest covariance eigenvalue), so its exact
