@@ -294,3 +294,33 @@ def test_valence_three(surface_curvature, tmp_dir, scheme):
     assert flags["lowValence"] == 4
     assert np.all(csv["H"] > 0) and np.all(csv["K"] > 0)
     assert np.ptp(csv["H"]) < 1e-12 * abs(csv["H"][0])
+
+
+@pytest.mark.parametrize("estimator", ["blended", "fitted", "cotangent"])
+@pytest.mark.parametrize("height", [1e-78, 1e-79, 1e-80, 1e-171])
+def test_flat_wall_with_round_off_heights(surface_curvature, tmp_dir,
+                                          estimator, height):
+    """A flat wall of jittered quads whose heights are round-off, as
+    snappyHexMesh leaves them (z of 1e-171 on the ground of the stock
+    windAroundBuildings tutorial): the default estimator's weight met
+    squares of such curvatures as denormals (heights of 1e-79: D^2 of
+    1e-316), and their quotient overflowed, which OpenFOAM traps (exit by
+    SIGFPE).  The run must finish, value and gradient, with curvatures
+    of the heights' order."""
+    rng = np.random.default_rng(1)
+    n = 5
+    u, v = np.meshgrid(np.arange(n + 1.0), np.arange(n + 1.0))
+    points = np.c_[u.ravel() + 0.3 * rng.random(u.size),
+                   v.ravel() + 0.3 * rng.random(u.size),
+                   height * rng.uniform(-1, 1, u.size)]
+    faces = [[j * (n + 1) + i, j * (n + 1) + i + 1,
+              (j + 1) * (n + 1) + i + 1, (j + 1) * (n + 1) + i]
+             for j in range(n) for i in range(n)]
+    path = write_obj(surfaces.Mesh(points, faces), tmp_dir / "flat.obj")
+    rc, out, csv = surface_curvature(path, "-estimator", estimator,
+                                     "-sensitivities")
+    assert rc == 0, out
+    for name in ("H", "K", "totalCurvature"):
+        assert np.all(np.isfinite(csv[name])), (name, out)
+    assert np.abs(csv["H"]).max() < 1e3 * height, out
+    assert 0 <= constraint_value(out) <= 1e6 * height**2, out

@@ -323,9 +323,18 @@ Foam::scalar Foam::curvatureEstimators::blendedCurvature::spreadWeight
     {
         D2 += sqr(Xfit[j] - Xcot[j]);
     }
-    if (!(D2 > 0))
+    // Outside the ramp w is 0 or 1 and flat, decided without dividing:
+    // on a flat wall D^2 and E^2 are squares of round-off curvatures,
+    // down to denormals (heights of 1e-79 give 1e-316), whose quotients
+    // and reciprocals overflow, which traps where OpenFOAM traps.  D^2
+    // below VSMALL is agreement of the two estimates.
+    if (!(D2 > VSMALL) || D2 <= sqr(spreadLower_)*E2)
     {
         return 0;
+    }
+    if (D2 >= sqr(spreadUpper_)*E2)
+    {
+        return 1;
     }
     // S of log(D/E) between log spreadLower and log spreadUpper
     const scalar ratio = sqrt(D2/E2);
@@ -343,7 +352,8 @@ Foam::scalar Foam::curvatureEstimators::blendedCurvature::spreadWeight
         dwdHcot -= dwdX*dXcotdH[j];
         dwdKcot -= dwdX*dXcotdK[j];
     }
-    const scalar dwdE2 = -dwdRatio*ratio/(2*E2);
+    // (E^2 = D^2/ratio^2: D^2 > VSMALL bounds it)
+    const scalar dwdE2 = -dwdRatio*pow3(ratio)/(2*D2);
     dwdSpread[0] = dwdE2;
     dwdSpread[1] = dwdE2*share;
     dwdResolution = dwdE2*parts[1]*dSharedc;
