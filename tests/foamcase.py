@@ -411,6 +411,25 @@ def snapped_motorbike(case, env, level=(3, 4), timeout=TIMEOUT):
     return case
 
 
+def snapped_wind_around_buildings(case, env, timeout=TIMEOUT):
+    """simpleFoam/windAroundBuildings of the OpenFOAM tutorials as it is
+    (snappyHexMesh, about 30 s; walls ground and buildings, the sides
+    frontAndBack a symmetry patch), written in ascii: surfaceFeatureExtract,
+    blockMesh, snappyHexMesh -overwrite, the initial fields copied to 0."""
+    tutorials = env.get("FOAM_TUTORIALS",
+                        os.path.join(env["WM_PROJECT_DIR"], "tutorials"))
+    shutil.copytree(os.path.join(tutorials, "incompressible", "simpleFoam",
+                                 "windAroundBuildings"), case, symlinks=False)
+    # ascii, for the tests' readers
+    _edit(os.path.join(case, "system", "controlDict"),
+          [("writeFormat     binary;", "writeFormat     ascii;")])
+    for args in (["surfaceFeatureExtract"], ["blockMesh"],
+                 ["snappyHexMesh", "-overwrite"]):
+        run(args, case, env, timeout=timeout)
+    shutil.copytree(os.path.join(case, "0.orig"), os.path.join(case, "0"))
+    return case
+
+
 def snapped_flange(case, env):
     """mesh/snappyHexMesh/flange of the OpenFOAM tutorials as it is (its
     surface level (2 2), about 6 s)."""

@@ -51,6 +51,7 @@ BOUNDARY = 1 << 0
 SYMMETRY = 1 << 8
 SECTION_2D = 1 << 9
 AXISYMMETRIC = 1 << 10
+FEATURE = 1 << 11
 
 
 # ----------------------------------------------------------------------------
@@ -869,3 +870,28 @@ def test_warning_when_a_patch_gives_nothing(tmp_path, env):
         annulus_blockMeshDict(0.5, 2.0, 8, 4, 0.1, "empty"), env)
     _, out = run(["patchCurvature", "-patches", "(cylinder)"], cylinder, env)
     assert "excluded" not in out
+
+
+# ----------------------------------------------------------------------------
+# A stock snappyHexMesh case with a symmetry patch
+# ----------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def wind_around_buildings(tmp_path_factory, env):
+    """simpleFoam/windAroundBuildings of the OpenFOAM tutorials, meshed as
+    it is (foamcase.snapped_wind_around_buildings)."""
+    from foamcase import snapped_wind_around_buildings
+    return snapped_wind_around_buildings(
+        str(tmp_path_factory.mktemp("wind") / "windAroundBuildings"), env)
+
+
+def test_windAroundBuildings_parallel(wind_around_buildings, env):
+    """The stock tutorial's walls (ground and buildings, cut by the
+    symmetry patch frontAndBack) with the default estimator: serial =
+    mpirun -np 2 cut along x.  Walking the 3-ring neighbourhoods across the
+    symmetry plane once appended an element of the anchor list to the list
+    itself; where the append reallocated, the element was read after it was
+    freed, and processor 1 of this decomposition died (segfault in
+    surfaceNeighbourhoods::walkRings)."""
+    assert_parallel_matches(wind_around_buildings, env, [], n=(2, 1, 1))
+

@@ -719,11 +719,12 @@ class ringWalker
                 child.anchorStart = anchors_.size();
                 for (label k = 0; k < parent.nAnchors; ++k)
                 {
-                    anchors_.append(anchors_[parent.anchorStart + k]);
-                    anchorTensors_.append
-                    (
-                        anchorTensors_[parent.anchorStart + k]
-                    );
+                    // Copied out first: append may reallocate the list
+                    // its argument would refer into
+                    const label anchor = anchors_[parent.anchorStart + k];
+                    const tensor B(anchorTensors_[parent.anchorStart + k]);
+                    anchors_.append(anchor);
+                    anchorTensors_.append(B);
                 }
                 child.nAnchors = parent.nAnchors;
                 if (m == 0)
