@@ -895,3 +895,46 @@ def test_windAroundBuildings_parallel(wind_around_buildings, env):
     surfaceNeighbourhoods::walkRings)."""
     assert_parallel_matches(wind_around_buildings, env, [], n=(2, 1, 1))
 
+
+def test_windAroundBuildings_ground(wind_around_buildings, env):
+    """The ground alone: snappyHexMesh leaves heights of round-off on it
+    (z of 1e-171), where the default's weight trapped (SIGFPE); it is flat,
+    H = K = 0 at its points away from the buildings' creases (those of the
+    angle test, which the blend leaves to the cotangent).  At one point
+    next to a dented quadrilateral the cotangent's K is 0.025 (its folded
+    diagonal), the fits' 0: the blend takes the fit where the fits agree
+    exactly (their spread E = 0), as where the cotangent departs from them
+    by more than their spread."""
+    case = wind_around_buildings
+    shutil.rmtree(os.path.join(case, "postProcessing"), ignore_errors=True)
+    run(["patchCurvature", "-patches", "(ground)"], case, env)
+    rows, _ = read_dat(dat_file(case))
+    assert np.isfinite(rows[0]["constraint"])
+    fields = point_fields(case)
+    ground, _ = patch_points(case, "ground")
+    creases = (fields["pointFlags"][ground].astype(int) & FEATURE) != 0
+    flat = ground[~creases]
+    assert len(flat) > 0.9 * len(ground)
+    assert np.abs(fields["pointH"][flat]).max() < 1e-10
+    assert np.abs(fields["pointK"][flat]).max() < 1e-10
+
+
+def test_windAroundBuildings_collinear_corners(wind_around_buildings, env):
+    """At the buildings' corners snappyHexMesh leaves quadrilaterals with
+    three points on a line: one of the thesis's two triangulations has a
+    zero-area triangle, and the cotangent flags their points degenerate
+    (23 here) and leaves them out.  The default takes the fit there (it
+    needs no triangle): no point is degenerate and all but the hanging
+    nodes are in the constraint."""
+    case = wind_around_buildings
+    counts = {}
+    for options in ([], ["-scheme", "voronoi"]):
+        shutil.rmtree(os.path.join(case, "postProcessing"),
+                      ignore_errors=True)
+        run(["patchCurvature", "-noWriteFields", *options], case, env)
+        rows, _ = read_dat(dat_file(case))
+        counts[bool(options)] = rows[0]
+    assert counts[True]["n(degenerate)"] > 0
+    assert counts[False]["n(degenerate)"] == 0
+    assert counts[False]["nIncludedPoints"] > counts[True]["nIncludedPoints"]
+    assert np.isfinite(counts[False]["constraint"])

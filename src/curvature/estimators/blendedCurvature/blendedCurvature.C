@@ -300,8 +300,11 @@ Foam::scalar Foam::curvatureEstimators::blendedCurvature::spreadWeight
         share = spreadFar_ + (1 - spreadFar_)*resolved;
         dSharedc = (1 - spreadFar_)*dSdc;
     }
+    // E = 0 where the fits agree exactly: a plane, which they represent,
+    // so that a cotangent departing from them is the one in error (w = 1
+    // below; a dented quadrilateral's folded diagonal on a flat wall)
     const scalar E2 = parts[0] + share*parts[1];
-    if (!(E2 > 0))
+    if (!(E2 >= 0))
     {
         return 0;
     }
@@ -467,12 +470,17 @@ void Foam::curvatureEstimators::blendedCurvature::accumulate
     accumulateOf(cot_, surface, geometry, points, ownSums);
     cotArea_ = areaOf(cot_);
     cotNormalSum_ = normalSumOf(cot_);
-    degenerate_ = degenerateOf(cot_);
-    ownSums.add(cotArea_).add(cotNormalSum_);
+    cotInvalid_ = degenerateOf(cot_);
+    ownSums.add(cotArea_).add(cotNormalSum_).add(cotInvalid_);
 
+    // Degenerate where the faces are (the fit's: a zero-area face); an
+    // invalid element of the cotangent only (a quadrilateral with three
+    // points on a line: one of its two triangulations has a zero-area
+    // triangle) leaves the point to the fit
     accumulateOf(fit_, surface, geometry, points, ownSums);
     area_ = areaOf(fit_);
     normalSum_ = normalSumOf(fit_);
+    degenerate_ = degenerateOf(fit_);
 }
 
 
@@ -494,7 +502,7 @@ void Foam::curvatureEstimators::blendedCurvature::curvatures
     {
         cotWanted_[pointi] =
             wanted[pointi] && cotArea_[pointi] > 0
-         && mag(cotNormalSum_[pointi]) > 0;
+         && mag(cotNormalSum_[pointi]) > 0 && !(cotInvalid_[pointi] > 0);
     }
     curvaturesOf(cot_, cotWanted_, cotArea_, cotNormalSum_, Hcot_, Kcot_);
     curvaturesOf(fit_, wanted, Hfit_, Kfit_);

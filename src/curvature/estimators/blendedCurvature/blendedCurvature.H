@@ -81,7 +81,10 @@ Description
     risks (the coarse quad torus, whose fit
     is behind the cotangent).  Where the cotangent departs from the fit
     by more than the fits' own scatter, the cotangent is the one in
-    error.  Where the
+    error; so too where E = 0, the fits agreeing exactly (a plane, which
+    they represent: on a flat wall a dented quadrilateral's folded
+    diagonal gives the cotangent a K that the fits do not have), and
+    D below VSMALL (1/m^4) is agreement, w_s = 0.  Where the
     cotangent is the better one (a sphere, a cylinder's quads) D is the
     fit's error, of the order of E, and w_s stays near 0.  The weight is
     \verbatim
@@ -113,8 +116,11 @@ Description
     degree or rings 2).  w_q still applies: where the cotangent's area is
     gone (a snapped crease's obtuse fans) the fit is the only estimate.
     A point without a fit (too few samples) has w = 0, one without ring
-    2 w_r = 0, one without a positive A_cot w = 1; one with neither a fit
-    nor A_cot no value (degenerate).
+    2 w_r = 0, one without a positive A_cot or with an invalid element of
+    the cotangent (a zero-area triangle of a quadrilateral with three
+    points on a line, which snappyHexMesh leaves at buildings' corners)
+    w = 1; one with neither a fit nor a cotangent no value (degenerate),
+    as one of a zero-area face.
 
     The node's A_M and N_M (the checks, the outputs, eq. 6.1) are the
     fit's barycentric ones, positive wherever the faces are; the
@@ -275,6 +281,10 @@ class blendedCurvature
         scalarField cotArea_;
         vectorField cotNormalSum_;
         mutable boolList cotWanted_;
+
+        //- The number of the cotangent's invalid elements at each point
+        //  (completed as the sums are): no cotangent there
+        scalarField cotInvalid_;
         mutable scalarField dCdCotArea_;
         mutable vectorField dCdCotNormalSum_;
 
