@@ -173,23 +173,27 @@ def test_processor_without_patch_faces(tmp_path, env):
     assert_rows_agree(serial_rows[0], rows[0], names)
 
 
-def test_postProcess_func_template(tmp_path, env):
+@pytest.mark.parametrize("argument, options", [
+    ("", []), (",scheme=SGAC", ["-scheme", "SGAC"])])
+def test_postProcess_func_template(tmp_path, env, argument, options):
     """postProcess -func 'patchCurvature(patches=(...))' finds the
     template of etc/caseDicts/postProcessing and gives the utility's
-    numbers."""
+    numbers; scheme=SGAC selects the thesis's cotangent, as a scheme entry
+    alone does (the template once named the default estimator, and the
+    entry was then refused as unknown)."""
     case = extruded_case(tmp_path, "sphere", surfaces.icosphere(2), env)
-    run(["patchCurvature", "-patches", "(originalPatch)"], case, env)
+    run(["patchCurvature", "-patches", "(originalPatch)", *options], case,
+        env)
     reference, _ = read_dat(dat_file(case))
     shutil.rmtree(os.path.join(case, "postProcessing"))
 
-    _, out = run(["postProcess", "-func",
-                  "patchCurvature(patches=(originalPatch))"], case, env)
+    function = f"patchCurvature(patches=(originalPatch){argument})"
+    _, out = run(["postProcess", "-func", function], case, env)
     assert "Cannot find functionObject file" not in out
-    rows, _ = read_dat(dat_file(case))
+    rows, _ = read_dat(dat_file(case, function))
     assert rows[0]["constraint"] == pytest.approx(
         reference[0]["constraint"], rel=1e-14)
-    assert os.path.isfile(os.path.join(
-        case, "0", "patchCurvature(patches=(originalPatch)):H"))
+    assert os.path.isfile(os.path.join(case, "0", f"{function}:H"))
 
 
 def test_controlDict_function_and_results(tmp_path, env):
@@ -232,6 +236,9 @@ BAD = [
     (["-patches", "(originalPatch)", "-p", "-1"], ["p"]),
     (["-patches", "(originalPatch)", "-aggregate", "edges"],
      ["edges", "faces", "points"]),
+    (["-patches", "(originalPatch)", "-estimator", "blended", "-scheme",
+      "SGAC"], ["scheme (SGAC)", "estimator is blended", "cotangent",
+                "blendedCoeffs"]),
 ]
 
 

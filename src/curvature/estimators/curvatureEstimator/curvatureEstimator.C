@@ -153,6 +153,27 @@ Foam::autoPtr<Foam::curvatureEstimator> Foam::curvatureEstimator::New
         ) << exit(FatalIOError);
     }
 
+    // A scheme beside another estimator: the cotangent was meant (a
+    // template's estimator entry overridden by scheme=SGAC) or the
+    // blend's partner (blendedCoeffs)
+    const word cotangentName("cotangent");
+    if
+    (
+        estimatorName != cotangentName
+     && dict.found("scheme", keyType::LITERAL)
+    )
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry scheme (" << dict.get<word>("scheme", keyType::LITERAL)
+            << ") is the area scheme of the cotangent estimator, which it"
+            << " selects where no estimator is given; here estimator is "
+            << estimatorName << nl
+            << "For the cotangent: estimator " << cotangentName
+            << " (or no estimator entry); for the cotangent partner of"
+            << " estimator blended: blendedCoeffs { scheme ...; }" << nl
+            << exit(FatalIOError);
+    }
+
     return cstrIter()(dict);
 }
 
