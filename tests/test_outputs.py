@@ -207,6 +207,11 @@ def test_regular_expression_in_postProcess(channel, tmp_path, env):
                        "Valid quantities", "pointNormal"]),
     ("fields (floor foo);", ["foo in the fields entry", "neither a patch",
                              "bump", "normalisedTotalCurvature"]),
+    # the misspelt word is named, not the quantity before it
+    ("fields (pointH pointHH);", ["pointHH in the fields entry",
+                                  "neither a patch", "Valid quantities"]),
+    ("fields (floor pointH);", ["names patches and the quantity pointH",
+                                "Valid patch names"]),
 ])
 def test_bad_entries(channel, tmp_path, env, entry, words):
     """Empty selections and unknown quantities stop at construction with a

@@ -289,23 +289,53 @@ Foam::labelList Foam::patchSurface::selectPatches
     const bool positional = fieldsArePatches(dict, quantities);
     if (positional)
     {
-        // A word that is neither: say so, with both lists
-        for (const wordRe& name : dict.get<wordRes>("fields"))
+        // A word that is neither (a misspelt quantity: fields (pointH
+        // pointHH)), else a quantity among patches: say which, with both
+        // lists
+        const wordRes names(dict.get<wordRes>("fields"));
+        label neither = -1;
+        label quantity = -1;
+        forAll(names, i)
         {
-            if (pbm.patchSet(wordRes(one(), name), false, true).empty())
+            if (!pbm.patchSet(wordRes(one(), names[i]), false, true).empty())
             {
-                FatalIOErrorInFunction(dict)
-                    << name << " in the fields entry of " << owner.c_str()
-                    << " is neither a patch nor an output quantity (without"
-                    << " a patches entry, fields names the patches, as"
-                    << " #includeFunc patchCurvature(floor) does, unless all"
-                    << " of its words are quantities)" << nl
-                    << "Valid patch names: " << flatOutput(pbm.names()) << nl
-                    << "Valid patch groups: "
-                    << flatOutput(pbm.groupPatchIDs().sortedToc()) << nl
-                    << "Valid quantities: " << flatOutput(quantities) << nl
-                    << exit(FatalIOError);
+                continue;
             }
+            if (names[i].isPattern() || !quantities.found(names[i]))
+            {
+                neither = i;
+                break;
+            }
+            if (quantity < 0)
+            {
+                quantity = i;
+            }
+        }
+        if (neither >= 0 || quantity >= 0)
+        {
+            FatalIOErrorInFunction(dict);
+            if (neither >= 0)
+            {
+                FatalIOError
+                    << names[neither] << " in the fields entry of "
+                    << owner.c_str()
+                    << " is neither a patch nor an output quantity";
+            }
+            else
+            {
+                FatalIOError
+                    << "The fields entry of " << owner.c_str()
+                    << " names patches and the quantity " << names[quantity];
+            }
+            FatalIOError
+                << " (without a patches entry, fields names the patches, as"
+                << " #includeFunc patchCurvature(floor) does, unless all"
+                << " of its words are quantities)" << nl
+                << "Valid patch names: " << flatOutput(pbm.names()) << nl
+                << "Valid patch groups: "
+                << flatOutput(pbm.groupPatchIDs().sortedToc()) << nl
+                << "Valid quantities: " << flatOutput(quantities) << nl
+                << exit(FatalIOError);
         }
     }
     return selectPatches(pbm, dict, positional ? "fields" : "patches", owner);
