@@ -276,6 +276,9 @@ def test_misspelt_entry(tmp_path, env):
     assert code != 0
     for word in ("sheme", "scheme", "patches", "writeFields", "p"):
         assert word in out, (word, out[-2000:])
+    # and no .dat left behind (the file was once made before the checks)
+    assert not os.path.exists(os.path.join(case, "postProcessing",
+                                           "curvature")), out[-2000:]
 
 
 def test_misspelt_scheme_coefficient(tmp_path, env):

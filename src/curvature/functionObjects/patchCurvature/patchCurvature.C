@@ -69,7 +69,9 @@ Foam::functionObjects::patchCurvature::patchCurvature
 )
 :
     fvMeshFunctionObject(name, runTime, dict),
-    writeFile(mesh_, name, typeName, dict),
+    // The .dat file once the entries have passed read()'s checks: a
+    // configuration error leaves no empty file behind
+    writeFile(mesh_, name, typeName),
     writeFields_(true),
     writeVtk_(false),
     warned_(false),
@@ -80,6 +82,7 @@ Foam::functionObjects::patchCurvature::patchCurvature
 
     if (writeToFile())
     {
+        resetFile(typeName);
         curvatureReport::writeDatHeader
         (
             *this, file(), *constraint_, mesh_.boundaryMesh(), patchIDs_
