@@ -147,28 +147,34 @@ def test_seams_as_open_edges_before(pipe, env, tmp_path):
     assert row["nIncludedPoints"] == 306
 
 
-@pytest.mark.parametrize("pieces", ["(2 1 1)", "(1 2 1)"],
-                         ids=["along the axis", "one side each"])
+@pytest.mark.parametrize("pieces", ["(2 1 1)", "(1 2 1)", "(3 1 1)"],
+                         ids=["along the axis", "one side each",
+                              "three along the axis"])
 def test_seams_in_parallel(pipe, env, tmp_path, pieces):
     """mpirun -np 2, cut along the pipe (each seam on both processors) or
     across (side1 on one processor, side2 on the other: every partner on
-    the other processor): the serial .dat row (1e-10 relative, 1e-12
-    absolute for the statistics that are round-off), within the collective
-    budget (the partners' values travel in the exchanges of their
-    bundles)."""
+    the other processor), and -np 3 along it (the middle processor has two
+    processor patches, the others one: the seams' counts by patch, summed
+    over processors, were once lists of each one's number of patches, and
+    the sum stopped with MPI_ERR_TRUNCATE): the serial .dat row (1e-10
+    relative, 1e-12 absolute for the statistics that are round-off),
+    within the collective budget (the partners' values travel in the
+    exchanges of their bundles)."""
     serial, names, _ = last_row(pipe, env)
     case = os.path.join(str(tmp_path), "decomposed")
     shutil.copytree(pipe, case)
-    decompose(case, 2, env)
+    n = int(np.prod([int(k) for k in pieces.strip("()").split()]))
+    decompose(case, n, env)
     path = os.path.join(case, "system", "decomposeParDict")
     with open(path) as f:
         text = f.read()
     with open(path, "w") as f:
-        f.write(re.sub(r"n \(2 1 1\)", f"n {pieces}", text))
+        f.write(re.sub(r"n \(\d 1 1\)", f"n {pieces}", text))
     run(["decomposePar", "-force"], case, env)
-    for proc in ("processor0", "processor1"):
-        os.makedirs(os.path.join(case, proc, "0"), exist_ok=True)
-    row, _, out = last_row(case, env, *DEBUG, parallel=2)
+    for proc in range(n):
+        os.makedirs(os.path.join(case, f"processor{proc}", "0"),
+                    exist_ok=True)
+    row, _, out = last_row(case, env, *DEBUG, parallel=n)
     assert UNMATCHED not in out
     assert_bounded(out)
     # K and k1 vanish on the cylinder: their statistics are round-off

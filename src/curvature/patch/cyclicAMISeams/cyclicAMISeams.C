@@ -257,9 +257,13 @@ Foam::cyclicAMISeams::cyclicAMISeams
         }
     }
 
-    labelList nUnmatched(pbm.size(), Zero);
+    // Counts by patch, summed over processors: of the patches every
+    // processor numbers alike (its processor patches come after them, as
+    // many as it has neighbours: lists of pbm.size() would differ in
+    // length, and the sum's messages be cut, MPI_ERR_TRUNCATE)
+    labelList nUnmatched(pbm.nNonProcessor(), Zero);
     match(mesh, pointPatch, points, shortest, counted, points_, nUnmatched);
-    labelList nUnmatchedEdges(pbm.size(), Zero);
+    labelList nUnmatchedEdges(pbm.nNonProcessor(), Zero);
     match
     (
         mesh, edgePatch, midpoints, lengths, countedEdges, edges_,
