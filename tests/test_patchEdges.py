@@ -681,6 +681,28 @@ def test_wedge_sphere(tmp_path, env):
         assert error <= 1e-9, (name, error)
 
 
+def test_wedge_axis_moved_with_the_mesh(tmp_path, env):
+    """The wedge sphere and, at time 1, the whole mesh translated (across
+    the axis too): patchCurvature -time 0,1 gives time 1 the exact values,
+    as time 1 alone does.  The surface was built once and kept while its
+    points moved, with the wedge axis of time 0, and time 1's revolution
+    curvature was about it (H off by up to tens of per cent); a moved axis
+    now builds the surface again."""
+    from test_sensitivities import write_points
+    R = 0.5
+    case = blockMesh_case(tmp_path, "wedge",
+                          wedge_sphere_blockMeshDict(R, 2.0, 16, 6), env)
+    write_points(case, "1", read_points(case) + [0.05, 0.07, 0.03])
+    _, out = run(["patchCurvature", "-patches", "(sphere)", "-time", "0,1"],
+                 case, env)
+    assert "wedge axis moved" in out
+    points, _ = patch_points(case, "sphere")
+    for time in ("0", "1"):
+        fields = point_fields(case, time)
+        error = np.max(np.abs(fields["pointH"][points] * R - 1))
+        assert error <= 1e-9, (time, error)
+
+
 def test_wedge_sphere_parallel(tmp_path, env):
     """Serial = mpirun -np 2, cut at the equator (z = 0)."""
     case = blockMesh_case(tmp_path, "wedge",

@@ -171,6 +171,21 @@ bool Foam::functionObjects::patchCurvature::read(const dictionary& dict)
 
 bool Foam::functionObjects::patchCurvature::execute()
 {
+    // A mesh moved as a whole across its wedge axis (saved times of two
+    // positions): the surface's completion is the old axis', so it is
+    // built again
+    if
+    (
+        surface_ && wallMoved(surface_->points()())
+     && surface_->completionMoved()
+    )
+    {
+        Log << type() << ' ' << name()
+            << ": the mesh's wedge axis moved, the surface is built again"
+            << endl;
+        surface_.clear();
+    }
+
     if (!surface_)
     {
         surface_.reset

@@ -457,6 +457,29 @@ Foam::edgeCompletion::edgeCompletion
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+bool Foam::edgeCompletion::axisMoved(const polyMesh& mesh) const
+{
+    const vector& axis = sections_.axis();
+    if (!hasSections_ || !(mag(axis) > 0))
+    {
+        return false;
+    }
+    vector now(Zero);
+    point nowPoint(Zero);
+    if (!findAxis(mesh.boundaryMesh(), now, nowPoint))
+    {
+        return true;
+    }
+    // Round-off of the mesh's extent: the same on every processor (the
+    // bounds and the axis are over all of them)
+    const scalar tolerance = 1e-10*mag(mesh.bounds().span());
+    const vector offset = nowPoint - sections_.axisPoint();
+    return
+        mag(now ^ axis) > 1e-10
+     || mag(offset - (offset & axis)*axis) > tolerance;
+}
+
+
 void Foam::edgeCompletion::mirror(scalarField& values) const
 {
     for (const label pointi : mirrorPoints_)

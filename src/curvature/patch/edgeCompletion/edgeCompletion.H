@@ -162,6 +162,11 @@ public:
         //  are then neither made nor exchanged
         bool hasSections() const { return hasSections_; }
 
+        //- Whether the mesh's wedge axis is no longer the one the surface
+        //  was built with (a mesh moved as a whole across it): its points'
+        //  revolution curvature would be about the old one (collective)
+        bool axisMoved(const polyMesh& mesh) const;
+
         //- Complete point sums by the mirror images of the rings
         void mirror(scalarField& values) const;
         void mirror(vectorField& values) const;

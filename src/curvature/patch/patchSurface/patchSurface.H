@@ -191,6 +191,14 @@ public:
         //- The current positions of the local points
         tmp<pointField> points() const;
 
+        //- Whether the mesh no longer has the planes the surface was
+        //  built with (its wedge axis moved): the surface is to be built
+        //  again (collective)
+        bool completionMoved() const
+        {
+            return completion_.axisMoved(mesh_);
+        }
+
         //- Whether points differ from those of the last evaluation,
         //  evaluated, or there was none (first): what spares a wall that
         //  does not move its recomputation (collective: the same answer

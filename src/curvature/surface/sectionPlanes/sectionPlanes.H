@@ -129,6 +129,10 @@ public:
             vector& dCdt
         ) const;
 
+        //- The wedge axis: unit direction (zero: none) and a point of it
+        const vector& axis() const { return axis_; }
+        const point& axisPoint() const { return axisPoint_; }
+
         //- Distance of p from the wedge axis, and the unit vector from the
         //  axis to p (zero on the axis)
         scalar radial(const point& p, vector& unitRadial) const;
