@@ -57,28 +57,97 @@ static vector planeNormal(const polyPatch& pp)
 }
 
 
+//- The faces of a patch that have none of the wall's points (every face
+//  where wall is null, or where no processor has such a face): a moved
+//  wall point moves the planes' averages only through the faces it is a
+//  point of
+static boolList facesOffTheWall(const polyPatch& pp, const labelHashSet* wall)
+{
+    // A size the compiler sees non-negative (no -Walloc-size-larger-than)
+    boolList kept(max(pp.size(), label(0)), true);
+    if (!wall)
+    {
+        return kept;
+    }
+    bool any = false;
+    forAll(pp, facei)
+    {
+        for (const label pointi : pp[facei])
+        {
+            if (wall->found(pointi))
+            {
+                kept[facei] = false;
+                break;
+            }
+        }
+        any = any || kept[facei];
+    }
+    if (!returnReduce(any, orOp<bool>()))
+    {
+        kept = true;
+    }
+    return kept;
+}
+
+
 //- The axis where two wedge planes of the mesh meet, its unit direction
-//  and a point; false (and both left as they are) where there is none
+//  and a point, from the planes' faces off the wall (every face without
+//  one); false (and both left as they are) where there is none
 //  (collective)
 static bool findAxis
 (
     const polyBoundaryMesh& pbm,
     vector& axis,
-    point& axisPoint
+    point& axisPoint,
+    const labelHashSet* wall = nullptr
 )
 {
-    // The first wedge plane and the one that makes the largest angle with it
+    // The first wedge plane and the one that makes the largest angle with
+    // it, each its faces' normal and mean offset
     label first = -1;
     label second = -1;
     scalar largest = 0;
     vectorField normals(pbm.size(), Zero);
+    scalarField offsets(pbm.size(), Zero);
     forAll(pbm, patchi)
     {
-        if (!isA<wedgePolyPatch>(pbm[patchi]))
+        const polyPatch& pp = pbm[patchi];
+        if (!isA<wedgePolyPatch>(pp))
         {
             continue;
         }
-        normals[patchi] = planeNormal(pbm[patchi]);
+        if (wall)
+        {
+            const boolList kept(facesOffTheWall(pp, wall));
+            vector n(Zero);
+            forAll(pp, facei)
+            {
+                if (kept[facei])
+                {
+                    n += pp.faceAreas()[facei];
+                }
+            }
+            reduce(n, sumOp<vector>());
+            normals[patchi] = mag(n) > VSMALL ? n/mag(n) : vector::zero;
+            scalar sum = 0;
+            label count = 0;
+            forAll(pp, facei)
+            {
+                if (kept[facei])
+                {
+                    sum += pp.faceCentres()[facei] & normals[patchi];
+                    ++count;
+                }
+            }
+            offsets[patchi] =
+                returnReduce(sum, sumOp<scalar>())
+               /max(returnReduce(count, sumOp<label>()), label(1));
+        }
+        else
+        {
+            normals[patchi] = planeNormal(pp);
+            offsets[patchi] = gAverage(pp.faceCentres() & normals[patchi]);
+        }
         if (first < 0)
         {
             first = patchi;
@@ -96,8 +165,8 @@ static bool findAxis
 
     const vector& n1 = normals[first];
     const vector& n2 = normals[second];
-    const scalar d1 = gAverage(pbm[first].faceCentres() & n1);
-    const scalar d2 = gAverage(pbm[second].faceCentres() & n2);
+    const scalar d1 = offsets[first];
+    const scalar d2 = offsets[second];
 
     // The line where the planes n1.x = d1 and n2.x = d2 meet
     axis = (n1 ^ n2)/largest;
@@ -112,7 +181,9 @@ static bool findAxis
 
 Foam::edgeCompletion::edgeCompletion()
 :
-    hasSections_(false)
+    hasSections_(false),
+    wallFreeAxis_(Zero),
+    wallFreeAxisPoint_(Zero)
 {}
 
 
@@ -137,7 +208,9 @@ Foam::edgeCompletion::edgeCompletion
     ),
     mirrorPoints_(mirrorPoints),
     mirrorNormals_(mirrorNormals),
-    hasSections_(false)
+    hasSections_(false),
+    wallFreeAxis_(Zero),
+    wallFreeAxisPoint_(Zero)
 {
     for (const label kind : kinds)
     {
@@ -165,6 +238,11 @@ Foam::edgeCompletion::edgeCompletion
     vector axis(Zero);
     point axisPoint(Zero);
     const bool hasAxis = findAxis(pbm, axis, axisPoint);
+    if (hasAxis)
+    {
+        const labelHashSet wall(meshPoints);
+        findAxis(pbm, wallFreeAxis_, wallFreeAxisPoint_, &wall);
+    }
 
     labelList roles(pbm.size(), Zero);
     vectorField normals(pbm.size(), Zero);
@@ -457,26 +535,33 @@ Foam::edgeCompletion::edgeCompletion
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-bool Foam::edgeCompletion::axisMoved(const polyMesh& mesh) const
+bool Foam::edgeCompletion::axisMoved
+(
+    const polyMesh& mesh,
+    const labelUList& wallPoints
+) const
 {
-    const vector& axis = sections_.axis();
-    if (!hasSections_ || !(mag(axis) > 0))
+    if (!(mag(wallFreeAxis_) > 0))
     {
         return false;
     }
+    // From the planes' faces off the wall, as when built: a moved wall
+    // point (a design step, a finite difference) is no moved axis, whose
+    // derivative the adjoint does not have
+    const labelHashSet wall(wallPoints);
     vector now(Zero);
     point nowPoint(Zero);
-    if (!findAxis(mesh.boundaryMesh(), now, nowPoint))
+    if (!findAxis(mesh.boundaryMesh(), now, nowPoint, &wall))
     {
         return true;
     }
     // Round-off of the mesh's extent: the same on every processor (the
     // bounds and the axis are over all of them)
     const scalar tolerance = 1e-10*mag(mesh.bounds().span());
-    const vector offset = nowPoint - sections_.axisPoint();
+    const vector offset = nowPoint - wallFreeAxisPoint_;
     return
-        mag(now ^ axis) > 1e-10
-     || mag(offset - (offset & axis)*axis) > tolerance;
+        mag(now ^ wallFreeAxis_) > 1e-10
+     || mag(offset - (offset & wallFreeAxis_)*wallFreeAxis_) > tolerance;
 }
 
 

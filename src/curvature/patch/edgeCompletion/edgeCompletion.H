@@ -101,6 +101,11 @@ class edgeCompletion
         //  bundle holds the same fields
         bool hasSections_;
 
+        //- The wedge axis from the planes' faces that have no point of the
+        //  wall (zero: none), which axisMoved compares with the mesh's
+        vector wallFreeAxis_;
+        point wallFreeAxisPoint_;
+
 
 public:
 
@@ -164,8 +169,14 @@ public:
 
         //- Whether the mesh's wedge axis is no longer the one the surface
         //  was built with (a mesh moved as a whole across it): its points'
-        //  revolution curvature would be about the old one (collective)
-        bool axisMoved(const polyMesh& mesh) const;
+        //  revolution curvature would be about the old one.  Both from the
+        //  wedge faces without a point of the wall (its mesh points), so
+        //  that the wall's own motion does not count (collective)
+        bool axisMoved
+        (
+            const polyMesh& mesh,
+            const labelUList& wallPoints
+        ) const;
 
         //- Complete point sums by the mirror images of the rings
         void mirror(scalarField& values) const;

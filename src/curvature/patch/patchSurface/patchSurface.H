@@ -196,7 +196,7 @@ public:
         //  again (collective)
         bool completionMoved() const
         {
-            return completion_.axisMoved(mesh_);
+            return completion_.axisMoved(mesh_, meshPoints());
         }
 
         //- Whether points differ from those of the last evaluation,
