@@ -244,12 +244,15 @@ void Foam::curvatureEstimator::estimate
     {
         featureCount_[pointi] = features[pointi];
     }
+    // A face with a collapsed edge is degenerate whatever the estimator
+    // (one of positive area too: the fit would take its points as
+    // samples, where the cotangent has a zero-area triangle)
     resetList(obtuseFaces_, nPoints);
     resetList(stretchedFaces_, nPoints);
     faceShape::countAtPoints
     (
         surface.topology().conformingFaces(), geometry.shapes(),
-        obtuseFaces_, stretchedFaces_
+        obtuseFaces_, stretchedFaces_, degenerate_
     );
     sums.add(area_).add(normalSum_).add(degenerate_)
         .add(featureCount_).add(obtuseFaces_).add(stretchedFaces_);

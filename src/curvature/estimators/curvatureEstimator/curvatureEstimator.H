@@ -125,7 +125,8 @@ protected:
         //- N_M, not normalised (eq. 2.13)
         vectorField normalSum_;
 
-        //- Number of invalid elements of the point (> 0: degenerate)
+        //- Number of invalid elements of the point (> 0: degenerate): the
+        //  estimator's, and the point's faces with a collapsed edge
         scalarField degenerate_;
 
         //- Number of copies (and mirror images) of the point that lie on

@@ -24,18 +24,6 @@ namespace curvatureEstimators
 }
 
 
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace
-{
-
-//- An edge at most this fraction of its face's perimeter is collapsed
-//  (two corners at one position to round-off)
-constexpr Foam::scalar collapsedEdge = 1e-12;
-
-} // End anonymous namespace
-
-
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::curvatureEstimators::fitted::fitted(const dictionary& dict)
@@ -373,42 +361,17 @@ void Foam::curvatureEstimators::fitted::accumulate
     resetList(normalSum_, nPoints);
     resetList(degenerate_, nPoints);
 
-    // The barycentric parts of each face.  A face of zero area, or with a
-    // collapsed edge (two corners at one position to round-off: a point
-    // moved onto its neighbour) is degenerate, as the cotangent has the
-    // points of its zero-area triangles; not a face of three points on a
-    // line, whose edges are all there (a sample is a sample)
+    // The barycentric parts of each face
     forAll(faces, facei)
     {
         const face& f = faces[facei];
         const scalar share = 1.0/f.size();
         const scalar A = geometry.areas()[facei];
-        // (no comparison with a non-finite length, which traps where
-        // OpenFOAM traps: such a face's points are flagged nonFinite)
-        scalar perimeter = 0;
-        scalar shortest = GREAT;
-        bool finite = true;
-        forAll(f, i)
-        {
-            const scalar edge = mag(points[f.nextLabel(i)] - points[f[i]]);
-            finite = finite && std::isfinite(edge);
-            if (finite)
-            {
-                perimeter += edge;
-                shortest = min(shortest, edge);
-            }
-        }
-        const bool collapsed =
-            finite && !(shortest > collapsedEdge*perimeter);
         for (const label pointi : f)
         {
-            if (collapsed)
-            {
-                degenerate_[pointi] += 1;
-            }
             if (!(A > 0))
             {
-                degenerate_[pointi] += collapsed ? 0 : 1;
+                degenerate_[pointi] += 1;
                 continue;
             }
             area_[pointi] += share*A;

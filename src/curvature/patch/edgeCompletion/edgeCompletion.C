@@ -116,38 +116,32 @@ static bool findAxis
         {
             continue;
         }
-        if (wall)
+        // (summed in the order of gSum and gAverage: every face kept is
+        // their sum to the bit)
+        const boolList kept(facesOffTheWall(pp, wall));
+        vector n(Zero);
+        forAll(pp, facei)
         {
-            const boolList kept(facesOffTheWall(pp, wall));
-            vector n(Zero);
-            forAll(pp, facei)
+            if (kept[facei])
             {
-                if (kept[facei])
-                {
-                    n += pp.faceAreas()[facei];
-                }
+                n += pp.faceAreas()[facei];
             }
-            reduce(n, sumOp<vector>());
-            normals[patchi] = mag(n) > VSMALL ? n/mag(n) : vector::zero;
-            scalar sum = 0;
-            label count = 0;
-            forAll(pp, facei)
-            {
-                if (kept[facei])
-                {
-                    sum += pp.faceCentres()[facei] & normals[patchi];
-                    ++count;
-                }
-            }
-            offsets[patchi] =
-                returnReduce(sum, sumOp<scalar>())
-               /max(returnReduce(count, sumOp<label>()), label(1));
         }
-        else
+        reduce(n, sumOp<vector>());
+        normals[patchi] = mag(n) > VSMALL ? n/mag(n) : vector::zero;
+        scalar sum = 0;
+        label count = 0;
+        forAll(pp, facei)
         {
-            normals[patchi] = planeNormal(pp);
-            offsets[patchi] = gAverage(pp.faceCentres() & normals[patchi]);
+            if (kept[facei])
+            {
+                sum += pp.faceCentres()[facei] & normals[patchi];
+                ++count;
+            }
         }
+        offsets[patchi] =
+            returnReduce(sum, sumOp<scalar>())
+           /max(returnReduce(count, sumOp<label>()), label(1));
         if (first < 0)
         {
             first = patchi;

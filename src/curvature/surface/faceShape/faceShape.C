@@ -76,9 +76,12 @@ unsigned char Foam::faceShape::of
         sqrIn = sqrOut;
     }
 
-    // A zero edge is the degenerate flag's, not a shape
+    // A zero edge is the degenerate flag's (collapsed), not a stretch
     const bool stretched = shortest > 0 && longest > sqrStretched*shortest;
-    return (obtuse ? obtuseFace : 0) | (stretched ? stretchedFace : 0);
+    const bool collapsed = !(shortest > sqr(collapsedRatio)*longest);
+    return
+        (obtuse ? obtuseFace : 0) | (stretched ? stretchedFace : 0)
+      | (collapsed ? collapsedFace : 0);
 }
 
 
@@ -87,7 +90,8 @@ void Foam::faceShape::countAtPoints
     const UList<face>& faces,
     const UList<unsigned char>& shapes,
     scalarField& obtuseFaces,
-    scalarField& stretchedFaces
+    scalarField& stretchedFaces,
+    scalarField& collapsedFaces
 )
 {
     forAll(faces, facei)
@@ -97,10 +101,12 @@ void Foam::faceShape::countAtPoints
         {
             const bool obtuse = shape & obtuseFace;
             const bool stretched = shape & stretchedFace;
+            const bool collapsed = shape & collapsedFace;
             for (const label pointi : faces[facei])
             {
                 obtuseFaces[pointi] += obtuse;
                 stretchedFaces[pointi] += stretched;
+                collapsedFaces[pointi] += collapsed;
             }
         }
     }

@@ -71,26 +71,35 @@ scalar obtuseAngle(const label nCorners);
 //  stretched
 constexpr scalar stretchedRatio = 4;
 
+//- A face edge at most this fraction of the face's longest is collapsed
+//  (two corners at one position to round-off: a point moved onto its
+//  neighbour)
+constexpr scalar collapsedRatio = 1e-12;
+
 //- The bits of of()
 enum faceShapeBit : unsigned char
 {
     obtuseFace = 1,
-    stretchedFace = 2
+    stretchedFace = 2,
+    collapsedFace = 4
 };
 
-//- The shape of a face: obtuseFace and stretchedFace bits (none where a
-//  point is not finite, or an edge has zero length for stretchedFace)
+//- The shape of a face: obtuseFace, stretchedFace and collapsedFace bits
+//  (none where a point is not finite; no stretchedFace where an edge has
+//  zero length)
 unsigned char of(const face& f, const pointField& points);
 
-//- Per point, this processor's number of its faces with an obtuse corner
-//  and of its stretched faces from the faces' shapes (surfaceGeometry::
-//  shapes), added to the counts (sized to the points)
+//- Per point, this processor's number of its faces with an obtuse corner,
+//  of its stretched faces and of its faces with a collapsed edge from the
+//  faces' shapes (surfaceGeometry::shapes), added to the counts (sized to
+//  the points)
 void countAtPoints
 (
     const UList<face>& faces,
     const UList<unsigned char>& shapes,
     scalarField& obtuseFaces,
-    scalarField& stretchedFaces
+    scalarField& stretchedFaces,
+    scalarField& collapsedFaces
 );
 
 } // End namespace faceShape

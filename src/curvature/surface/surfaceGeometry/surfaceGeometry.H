@@ -22,7 +22,7 @@ Description
                | triangulation, equal to 1/2 sum_k x_k x x_k+1)
         |S_f|  | face area, zero where it is not finite
         n_f    | S_f/|S_f| (unitVector), zero for a zero-area face
-        shape  | obtuse and stretched bits (faceShape::of)
+        shape  | obtuse, stretched and collapsed bits (faceShape::of)
     \endvartable
     Unit normals are not stored: they are one division from S_f.
 
@@ -63,7 +63,7 @@ class surfaceGeometry
         //- |S_f| of each face, zero where not finite
         scalarField areas_;
 
-        //- Obtuse and stretched bits of each face
+        //- Obtuse, stretched and collapsed bits of each face
         //  (faceShape::of)
         List<unsigned char> shapes_;
 
