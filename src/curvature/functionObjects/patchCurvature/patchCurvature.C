@@ -169,44 +169,46 @@ bool Foam::functionObjects::patchCurvature::read(const dictionary& dict)
 }
 
 
+void Foam::functionObjects::patchCurvature::buildSurface()
+{
+    surface_.reset
+    (
+        new patchSurface(mesh_, patchIDs_, constraint_->polygons())
+    );
+    fields_->surfaceChanged();
+    Log << type() << ' ' << name() << ": "
+        << returnReduce(surface_->faceLabels().size(), sumOp<label>())
+        << " faces on " << patchIDs_.size() << " patches "
+        << curvatureReport::shortList
+           (
+               patchSurface::compactNames(mesh_.boundaryMesh(), patchIDs_)
+           ).c_str()
+        << (selectsEveryWall(dict_) ? " (every wall: no patches entry)" : "")
+        << endl;
+}
+
+
 bool Foam::functionObjects::patchCurvature::execute()
 {
-    // A mesh moved as a whole across its wedge axis (saved times of two
-    // positions): the surface's completion is the old axis', so it is
-    // built again
-    if
-    (
-        surface_ && wallMoved(surface_->points()())
-     && surface_->completionMoved()
-    )
-    {
-        Log << type() << ' ' << name()
-            << ": the mesh's wedge axis moved, the surface is built again"
-            << endl;
-        surface_.clear();
-    }
-
     if (!surface_)
     {
-        surface_.reset
-        (
-            new patchSurface(mesh_, patchIDs_, constraint_->polygons())
-        );
-        fields_->surfaceChanged();
-        Log << type() << ' ' << name() << ": "
-            << returnReduce(surface_->faceLabels().size(), sumOp<label>())
-            << " faces on " << patchIDs_.size() << " patches "
-            << curvatureReport::shortList
-               (
-                   patchSurface::compactNames(mesh_.boundaryMesh(), patchIDs_)
-               ).c_str()
-            << (selectsEveryWall(dict_) ? " (every wall: no patches entry)" : "")
-            << endl;
+        buildSurface();
     }
 
     const curvatureConstraint& c = *constraint_;
     tmp<pointField> tpoints(surface_->points());
     const bool evaluate = wallMoved(tpoints());
+
+    // A mesh moved as a whole across its wedge axis (saved times of two
+    // positions): the surface's completion is the old axis', so it is
+    // built again (the same points, in the same order)
+    if (evaluate && nEvaluations_ && surface_->completionMoved())
+    {
+        Log << type() << ' ' << name()
+            << ": the mesh's wedge axis moved, the surface is built again"
+            << endl;
+        buildSurface();
+    }
     if (evaluate)
     {
         constraint_->evaluate

@@ -215,6 +215,10 @@ class patchCurvature
         //  patches in the positional form)
         static bool selectsEveryWall(const dictionary& dict);
 
+        //- The surface of the selected patches, made anew (and said so
+        //  in the log)
+        void buildSurface();
+
         //- Whether the surface's points differ from those of the last
         //  evaluation, or there was none since the last read or topology
         //  change (collective: the same answer on every processor)
