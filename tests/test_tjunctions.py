@@ -15,6 +15,7 @@ hanging node and about -0.66 at its two chord ends.
 """
 
 import os
+import re
 import sys
 
 import numpy as np
@@ -400,3 +401,35 @@ def test_hanging_nodes_named_in_the_warnings(tmp_path, env):
     assert f"(flagged points: hangingNode {nodes})" in out, out
     assert "processor boundary" not in out
     assert "do not merge into one convex polygon" in out
+
+
+#: Two planes meeting at a right angle, cells refined twice next to the
+#: crease (tests/meshes/README.md)
+REFINED_CREASE = os.path.join(TESTS_DIR, "meshes", "refined_crease.obj")
+
+
+@pytest.mark.parametrize("options", [["-scheme", "SGAC"],
+                                     ["-scheme", "voronoi"], []],
+                         ids=["SGAC", "voronoi", "default"])
+def test_hanging_nodes_excluded_with_their_chord_ends(surface_curvature,
+                                                      options):
+    """A hanging node's value is its chord ends': where an end is a
+    crease's point, left out by excludeFeatures, the node is left out too
+    (it carries the end's feature flag), and with it the crease's value.
+    Every point off the crease lies in a plane, so with the creases out
+    the constraint is 0 to round-off; before, nodes one chord from the crease
+    carried up to half its total curvature into their faces (597 at a
+    node; constraint 67.7 with SGAC, 69.2 with voronoi and the
+    default)."""
+    code, out, table = surface_curvature(REFINED_CREASE, *options,
+                                         "-excludeFeatures")
+    assert code == 0, out
+    # (the fits' round-off on the planes: 2e-74)
+    assert float(re.search(r"Constraint value[^:]*:\s*(\S+)", out)
+                 .group(1)) < 1e-20
+    flags = table["flags"].astype(int)
+    hanging = flags & (1 << 13) != 0
+    feature = flags & (1 << 11) != 0
+    curved = table["totalCurvature"] > 1e-9
+    assert np.any(hanging & curved)
+    assert np.all(feature[hanging & curved])

@@ -44,9 +44,11 @@ Description
     feature edge); surfaceCurvature -orient orients the faces.
     hangingNode marks a point on the straight edge of a coarse face
     (hangingNodes): no estimator sees it, its values are interpolated
-    along its chord, and it enters its faces' values but not the point
-    aggregates and statistics (it has no area of its own: counting it
-    would count its chord's points twice).  obtuse and stretched are the
+    along its chord (with the flags of its chord ends that may exclude
+    a point: boundary, feature and those always excluded), and it enters
+    its faces' values but not the point aggregates and statistics (it has
+    no area of its own: counting it would count its chord's points
+    twice).  obtuse and stretched are the
     face shapes behind the cotangent estimator's outliers (section 5.3 of
     the thesis; faceShape::countAtPoints), judged on the faces the
     estimators see (the conforming ones) at every evaluation, over every
@@ -105,6 +107,12 @@ constexpr label nFlags = 16;
 constexpr label alwaysExcluded =
     nonManifold | isolated | degenerate | nonFinite | nonPositiveArea
   | misoriented;
+
+//- The flags of a value that a point interpolated from flagged points
+//  (a hanging node) carries too: those that may keep it out of the
+//  constraint value
+constexpr label inheritedByInterpolation =
+    alwaysExcluded | boundary | feature;
 
 //- Points whose curvature is that of a section curve (edgeCompletion)
 constexpr label section = section2D | axisymmetric;

@@ -50,7 +50,12 @@ void Foam::curvatureKernels::interpolateHangingNodes
         const scalar nMag = mag(n);
         fields.normal[h] = nMag > 0 ? n/nMag : vector::zero;
 
+        // The value is the chord ends': so is whatever keeps it out of the
+        // constraint (a feature's, a boundary's, a non-finite one)
         label& flags = fields.flags[h];
+        flags |=
+            (fields.flags[a] | fields.flags[b])
+          & curvatureFlags::inheritedByInterpolation;
         flags &= ~curvatureFlags::umbilicClamped;
         if
         (

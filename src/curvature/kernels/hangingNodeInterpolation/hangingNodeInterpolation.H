@@ -21,7 +21,11 @@ Description
     interpolated one (only the scale of the umbilic round-off test, eq.
     5.5: a node is kept out of the point aggregates, curvatureInclusion).
     Nodes on one chord are taken in the reverse order they were found, so
-    that every end is final before it is read.
+    that every end is final before it is read.  A node takes the ends'
+    flags that may keep a value out of the constraint (curvatureFlags::
+    inheritedByInterpolation: feature, boundary, the always excluded):
+    interpolated from a crease's value, with excludeFeatures, it is out
+    with the crease, and so are its faces.
 
     The adjoint hands dC/dH_h and dC/dK_h to the ends with the weights
     1 - t and t (in the order the nodes were found), and adds the part of
@@ -50,8 +54,9 @@ namespace curvatureKernels
 //- The parameter t of h on the chord from a to b
 scalar chordParameter(const point& a, const point& h, const point& b);
 
-//- The nodes' values from their chords' ends (the nodes' flags kept, but
-//  umbilicClamped set again from the interpolated H and K)
+//- The nodes' values from their chords' ends (the nodes' flags kept, the
+//  ends' inheritedByInterpolation added, umbilicClamped set again from
+//  the interpolated H and K)
 void interpolateHangingNodes
 (
     const hangingNodes& nodes,
