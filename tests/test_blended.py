@@ -30,7 +30,7 @@ from test_fitted import (
     TORUS, check_serial_equals_parallel, errors,
 )
 from test_sensitivities import (
-    FD_RTOL, MESHES, check_case_gradient, check_gradient,
+    FD_RTOL, MESHES, check_case_gradient, check_gradient, constraint,
 )
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
@@ -380,3 +380,98 @@ def test_serial_equals_parallel(tmp_path, env):
     point): mpirun -np 2 gives the serial constraint and dC/dx to
     PARALLEL_RTOL."""
     check_serial_equals_parallel(tmp_path, env, SMOOTH)
+
+
+def bent_refined_crease():
+    """tests/meshes/refined_crease.obj (the planes z = 0 and y = 0 meeting
+    along the x axis, cells refined twice next to the crease) bent by
+    y, z += f(x), f = 0.16 cos(2.5 (x - 0.6)): two cylinders over the
+    curve (x, f(x)) (not a polynomial, which the fits would represent
+    exactly), K = 0 and k1^2 + k2^2 = kappa^2, kappa = f''/(1 + f'^2)^1.5,
+    meeting at a crease of about 90 degrees; and the curvature."""
+    mesh = surfaces.read_obj(os.path.join(MESH_DIR, "refined_crease.obj"))
+    points = np.array(mesh.points, dtype=float)
+    phase = 2.5 * (points[:, 0] - 0.6)
+    points[:, 1] += 0.16 * np.cos(phase)
+    points[:, 2] += 0.16 * np.cos(phase)
+    return mesh, surfaces.Mesh(points, mesh.faces)
+
+
+def bent_refined_crease_curvature(x):
+    """kappa of bent_refined_crease at x."""
+    phase = 2.5 * (x - 0.6)
+    return -np.cos(phase) / (1 + (0.4 * np.sin(phase))**2)**1.5
+
+
+def test_fit_of_one_side_next_to_a_crease(surface_curvature, tmp_path):
+    """Where the cotangent's area has shrunk (q < areaUpper) or gone
+    (obtuse fans of cells refined next to a crease, as dynamicRefineFvMesh
+    leaves them) and the fit's rings reach the crease, the fit is of the
+    rings up to the first on the crease: of one side.  On the planes every
+    point off the crease has H = K = 0 to round-off (across the crease the fit
+    gave total curvature 48.7 at (0.59375, 0, 0.0625) and the constraint
+    without creases 2.17).  Bent into cylinders the points off the
+    crease, its hanging nodes and the cut edges are within 0.75 of
+    kappa^2 (about 1: the cotangent's error at the obtuse fans that keep
+    it, 0.707 measured; the point above within 5e-3, 0.99797 against
+    0.99964, where the fit across the crease gave 55.2) and their RMSE
+    below 0.2 (0.136; before 2.84)."""
+    planar, bent = bent_refined_crease()
+    planar_path = os.path.join(MESH_DIR, "refined_crease.obj")
+    code, out, table = surface_curvature(planar_path, *BLENDED,
+                                         "-excludeFeatures")
+    assert code == 0, out
+    flags = table["flags"].astype(int)
+    off_crease = flags & ((1 << 11) | (1 << 13)) == 0
+    # Round-off: of the fits at the cut edges' points (H 5e-37), of K's
+    # angle defect there (2e-13 to 9e-12)
+    assert np.abs(table["H"][off_crease]).max() < 1e-12
+    assert np.abs(table["K"][off_crease]).max() < 1e-10
+
+    path = str(tmp_path / "bent.obj")
+    bent.write_obj(path, precision=17)
+    code, out, table = surface_curvature(path, *BLENDED)
+    assert code == 0, out
+    flags = table["flags"].astype(int)
+    interior = flags & ((1 << 0) | (1 << 11) | (1 << 13)) == 0
+    kappa = bent_refined_crease_curvature(table["x"])
+    error = np.abs(table["totalCurvature"] - kappa**2)[interior]
+    assert error.max() < 0.75, error.max()
+    assert np.sqrt(np.mean(error**2)) < 0.2
+    point = np.flatnonzero(np.all(np.isclose(
+        np.array(planar.points), [0.59375, 0, 0.0625]), axis=1))
+    assert abs(table["totalCurvature"][point[0]]
+               - kappa[point[0]]**2) < 5e-3
+
+
+def test_gradient_of_a_fit_of_one_side(surface_curvature, tmp_path):
+    """The reverse sweep of a fit of one side (fitted::ringLimits) against
+    central differences (step 1e-7, within 1e-5 of the derivative), at
+    the points next to the crease of the bent refined walls where the
+    blend takes it: (0.59375, 0, 0.0625), whose cotangent area is
+    negative, along z, and (0.59375, 0.0625, 0), whose area ratio is
+    below areaUpper, along y.  Along x (the chords of the hanging nodes)
+    the file's topology changes within 1e-7 (surfaceCurvature finds the
+    hanging nodes again in each perturbed file; a run keeps its
+    surface's), and at x itself the value has a kink (measured: the
+    forward difference is the adjoint's 14.6307, the backward one
+    14.570)."""
+    planar, bent = bent_refined_crease()
+    path = str(tmp_path / "bent.obj")
+    bent.write_obj(path, precision=17)
+    _, table = constraint(surface_curvature, path,
+                          BLENDED + ["-sensitivities"], csv=True)
+    step = 1e-7
+    for position, c in (([0.59375, 0, 0.0625], 2), ([0.59375, 0.0625, 0], 1)):
+        k = np.flatnonzero(np.all(np.isclose(np.array(planar.points),
+                                             position), axis=1))[0]
+        values = []
+        for sign in (1, -1):
+            points = np.array(bent.points, dtype=float)
+            points[k, c] += sign * step
+            surfaces.Mesh(points, bent.faces).write_obj(path, precision=17)
+            values.append(constraint(surface_curvature, path, BLENDED)[0])
+        difference = (values[0] - values[1]) / (2 * step)
+        adjoint = table["dCd" + "xyz"[c]][k]
+        assert abs(difference - adjoint) <= 1e-5 * abs(adjoint), \
+            (position, difference, adjoint)

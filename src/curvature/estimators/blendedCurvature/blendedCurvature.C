@@ -196,6 +196,39 @@ bool Foam::curvatureEstimators::blendedCurvature::cutByFeature
 }
 
 
+Foam::label Foam::curvatureEstimators::blendedCurvature::firstRingOnFeature
+(
+    const label pointi
+) const
+{
+    // On the crease no side; where the rings also reach an open boundary
+    // (a wedge between the crease and the wall's edge) too few of the
+    // side's samples (a boundary point of motorBike's fairing so fitted
+    // gave H = -150, -1.5 across the crease)
+    const surfaceNeighbourhoods& rings = fit_.neighbourhoods();
+    if (entryFeatures_[rings.start(pointi)] > 0 || cutByBoundary(pointi))
+    {
+        return rings.nRings();
+    }
+    for (label ring = 1; ring <= rings.nRings(); ++ring)
+    {
+        for
+        (
+            label e = rings.ringEnd(pointi, ring - 1);
+            e < rings.ringEnd(pointi, ring);
+            ++e
+        )
+        {
+            if (entryFeatures_[e] > 0)
+            {
+                return ring;
+            }
+        }
+    }
+    return rings.nRings();
+}
+
+
 Foam::scalar Foam::curvatureEstimators::blendedCurvature::boundaryWeight
 (
     const label pointi,
@@ -497,24 +530,47 @@ void Foam::curvatureEstimators::blendedCurvature::curvatures
     resetList(Hfit_, nPoints);
     resetList(Kfit_, nPoints);
     resetList(w_, nPoints);
+    fit_.neighbourhoods().entryValues(featureCounts(), entryFeatures_);
+
+    // The cotangent where its elements are valid and its A_M positive.
+    // Where the fit may enter for the area ratio (w_q > 0) or for want of
+    // the cotangent, and its rings reach a crease (obtuse fans of cells
+    // refined next to it, whose signed Voronoi parts cancel), it is the
+    // fit of the rings up to the first that reaches the crease: of one
+    // side, whose points are the nearer (the other side's lie a ring
+    // beyond the crease's)
     cotWanted_.setSize(nPoints);
+    labelList& ringLimits = fit_.ringLimits();
+    ringLimits.setSize(nPoints);
+    ringLimits = fit_.neighbourhoods().nRings();
     forAll(wanted, pointi)
     {
         cotWanted_[pointi] =
             wanted[pointi] && cotArea_[pointi] > 0
          && mag(cotNormalSum_[pointi]) > 0 && !(cotInvalid_[pointi] > 0);
+        if
+        (
+            wanted[pointi]
+         && (
+                !cotWanted_[pointi]
+             || (area_[pointi] > 0 && areaRatio(pointi) < areaUpper_)
+            )
+        )
+        {
+            ringLimits[pointi] = firstRingOnFeature(pointi);
+        }
     }
     curvaturesOf(cot_, cotWanted_, cotArea_, cotNormalSum_, Hcot_, Kcot_);
     curvaturesOf(fit_, wanted, Hfit_, Kfit_);
-    fit_.neighbourhoods().entryValues(featureCounts(), entryFeatures_);
 
     // The weights, from the fit's curvature (the cotangent's is the one
     // in doubt): w = 1 - (1 - w_r)(1 - w_q)(1 - w_s), the fit where the
     // ring (the indicator r, or |q - 1| where a boundary cuts it), the
     // area ratio q or the estimates' difference against the fits' spread
-    // asks for it; w_r = w_s = 0 where the fit's rings reach a feature,
-    // w_r = 0 without ring 2, w_s = 0 without the spread, w = 0 without
-    // a fit, w = 1 without the cotangent's A_M
+    // asks for it; w_r = w_s = 0 where the fit's rings reach a feature
+    // (where w_q > 0 the fit is then of one side), w_r = 0 without ring
+    // 2, w_s = 0 without the spread, w = 0 without a fit, w = 1 without
+    // the cotangent's A_M
     const scalar notANumber = std::numeric_limits<scalar>::quiet_NaN();
     const nodalCurvature& estimate = partialResult();
     withFit_.setSize(nPoints);

@@ -113,13 +113,20 @@ Description
     (the fits see the sheets' mean: at touching spheres' common point a
     plane, every fit alike).  w_s = 0 without both fits of the
     spread (fewer samples than a degree-2 fit over ring 2 needs, a fixed
-    degree or rings 2).  w_q still applies: where the cotangent's area is
-    gone (a snapped crease's obtuse fans) the fit is the only estimate.
+    degree or rings 2).  w_q still applies, with a fit of one side: where
+    the fit may enter by it (q < areaUpper) or for want of the cotangent
+    (below) and its rings reach a crease, the fit is of the rings up to
+    the first that reaches the crease (fitted::ringLimits()), whose
+    other side lies a ring beyond it, if that is ring 2 or 3 (ring 1
+    has too few samples for a fit) (cells refined next to a crease
+    leave obtuse fans of small or negative A_cot: across the crease the
+    fit gave H = -1.5 on planar walls, total curvatures up to 39 on
+    damBreakWithObstacle's, tests/test_blended.py).
     A point without a fit (too few samples) has w = 0, one without ring
     2 w_r = 0, one without a positive A_cot or with an invalid element of
     the cotangent (a zero-area triangle of a quadrilateral with three
     points on a line, which snappyHexMesh leaves at buildings' corners)
-    w = 1; one with neither a fit nor a cotangent no value (degenerate),
+    w = 1 (next to a crease a fit of one side, above); one with neither a fit nor a cotangent no value (degenerate),
     as one of a zero-area face.
 
     The node's A_M and N_M (the checks, the outputs, eq. 6.1) are the
@@ -356,6 +363,12 @@ class blendedCurvature
 
         //- Whether the fit's rings of point i reach a feature
         bool cutByFeature(const label pointi) const;
+
+        //- The first ring of point i with a feature's entry (the rings
+        //  of a fit of one side); the fit's largest where none has one,
+        //  where ring 1 has (too few samples) or the point is on a
+        //  feature itself
+        label firstRingOnFeature(const label pointi) const;
 
         //- w_r at a point cut by a boundary, from |q - 1|, and dw_r/dq
         scalar boundaryWeight(const label pointi, scalar& dwdq) const;

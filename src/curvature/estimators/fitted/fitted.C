@@ -192,33 +192,40 @@ bool Foam::curvatureEstimators::fitted::fitAt
 
     // A point with non-finite coordinates (flagged nonFinite) is no
     // sample: the fit is over the others (none of its arithmetic may
-    // meet a NaN, which traps where OpenFOAM traps floating-point errors)
+    // meet a NaN, which traps where OpenFOAM traps floating-point
+    // errors); nor is one beyond the point's ring limit
+    const label ringLimit =
+        ringLimits_.size() ? ringLimits_[pointi] : nRings_;
     const SubList<point> entries(entryPositions_, n, first);
-    label nFinite = 0;
-    for (const point& y : entries)
+    const auto isSample = [&](const label e)
     {
-        nFinite += isFinite(y);
+        return levels[e] <= ringLimit && isFinite(entries[e]);
+    };
+    label nKept = 0;
+    for (label e = 0; e < n; ++e)
+    {
+        nKept += isSample(e);
     }
-    labelList finite;
-    if (nFinite < n)
+    labelList kept;
+    if (nKept < n)
     {
         if (!isFinite(entries[0]))
         {
             return false;
         }
-        finite.setSize(nFinite);
+        kept.setSize(nKept);
         for (label e = 0, i = 0; e < n; ++e)
         {
-            if (isFinite(entries[e]))
+            if (isSample(e))
             {
-                finite[i++] = e;
+                kept[i++] = e;
             }
         }
-        levels = labelList(UIndirectList<label>(levels, finite));
+        levels = labelList(UIndirectList<label>(levels, kept));
     }
-    const pointField finiteSamples(UIndirectList<point>(entries, finite));
+    const pointField keptSamples(UIndirectList<point>(entries, kept));
     const UList<point>& samples =
-        finite.size() ? finiteSamples : static_cast<const UList<point>&>(entries);
+        kept.size() ? keptSamples : static_cast<const UList<point>&>(entries);
 
     const bool reverse =
         dCdH != 0 || dCdK != 0 || dCdSpread[0] != 0 || dCdSpread[1] != 0;
@@ -233,20 +240,20 @@ bool Foam::curvatureEstimators::fitted::fitAt
         dCdUncountedEntries_ = Zero;
         dCdSamples.shallowCopy(dCdUncountedEntries_);
     }
-    vectorField dCdFiniteSamples;
-    if (reverse && finite.size())
+    vectorField dCdKeptSamples;
+    if (reverse && kept.size())
     {
-        dCdFiniteSamples.setSize(finite.size(), Zero);
+        dCdKeptSamples.setSize(kept.size(), Zero);
     }
     UList<vector>& dCdFitSamples =
-        finite.size() ? dCdFiniteSamples : dCdSamples;
+        kept.size() ? dCdKeptSamples : dCdSamples;
 
     // The compact samples' adjoint back to the entries, on leaving
     const auto scatter = [&]()
     {
-        forAll(dCdFiniteSamples, i)
+        forAll(dCdKeptSamples, i)
         {
-            dCdSamples[finite[i]] += dCdFiniteSamples[i];
+            dCdSamples[kept[i]] += dCdKeptSamples[i];
         }
     };
 

@@ -132,6 +132,10 @@ class fitted
         mutable List<FixedList<scalar, 2>> spread_;
         mutable List<FixedList<scalar, 2>> dCdSpread_;
 
+        //- The largest ring of each point's fit (empty: nRings_), which
+        //  an owner sets (ringLimits())
+        mutable labelList ringLimits_;
+
 
     // Private Member Functions
 
@@ -262,6 +266,12 @@ public:
         {
             return dCdSpread_;
         }
+
+        //- The largest ring of each point's fit, for the next
+        //  curvatures() and its adjoint: set below rings by an owner that
+        //  wants a fit of one side of a crease (blendedCurvature); empty
+        //  for rings at every point
+        labelList& ringLimits() const { return ringLimits_; }
 };
 
 
