@@ -18,6 +18,7 @@ points' at the same x to round-off (1e-12 relative), and each seam point
 is counted once.
 """
 
+import math
 import os
 import re
 import shutil
@@ -309,3 +310,145 @@ def test_seams_that_do_not_coincide(tmp_path, env):
     assert np.all(np.isfinite(H))
     assert np.all((H[seam] < -0.5) & (H[seam] > -1.1))
     assert row["n(boundary)"] == 108
+
+
+def rotor_pipe_block_mesh(radius=0.5, n=8, n_radial=6, n_axial=10):
+    """blockMeshDict of a pipe (axis z, radius 0.5) in two sections, z in
+    [0, 1] and [1, 2], joined by the cyclicAMI pair AMI1, AMI2 at z = 1
+    whose points coincide (4 n of them around), walls wall1 and wall2: an
+    O-grid of a square core (half-diagonal 0.2 sqrt(2)) and four blocks."""
+    core = 0.2
+    levels = [0.0, 1.0, 1.0, 2.0]
+    vertices = []
+    for z in levels:
+        for k in range(4):
+            angle = math.radians(45 + 90 * k)
+            vertices.append((core * math.sqrt(2) * math.cos(angle),
+                             core * math.sqrt(2) * math.sin(angle), z))
+        for k in range(4):
+            angle = math.radians(45 + 90 * k)
+            vertices.append((radius * math.cos(angle),
+                             radius * math.sin(angle), z))
+    base = [8 * i for i in range(4)]
+    blocks, arcs = [], []
+    for lo, hi in ((base[0], base[1]), (base[2], base[3])):
+        blocks.append("hex (%d %d %d %d %d %d %d %d) (%d %d %d) "
+                      "simpleGrading (1 1 1)"
+                      % (lo + 2, lo + 3, lo, lo + 1, hi + 2, hi + 3, hi,
+                         hi + 1, n, n, n_axial))
+        for k in range(4):
+            i0, i1 = k, (k + 1) % 4
+            blocks.append("hex (%d %d %d %d %d %d %d %d) (%d %d %d) "
+                          "simpleGrading (1 1 1)"
+                          % (lo + i0, lo + 4 + i0, lo + 4 + i1, lo + i1,
+                             hi + i0, hi + 4 + i0, hi + 4 + i1, hi + i1,
+                             n_radial, n, n_axial))
+    for b, z in zip(base, levels):
+        for k in range(4):
+            angle = math.radians(90 + 90 * k)
+            arcs.append("arc %d %d (%.15g %.15g %.15g)"
+                        % (b + 4 + k, b + 4 + (k + 1) % 4,
+                           radius * math.cos(angle),
+                           radius * math.sin(angle), z))
+
+    def cap(b, up):
+        quads = [(b, b + 1, b + 2, b + 3)]
+        for k in range(4):
+            i0, i1 = k, (k + 1) % 4
+            quads.append((b + i0, b + 4 + i0, b + 4 + i1, b + i1))
+        return [q if up == (j == 0) else q[::-1]
+                for j, q in enumerate(quads)]
+
+    def wall(lo, hi):
+        return [(lo + 4 + k, lo + 4 + (k + 1) % 4, hi + 4 + (k + 1) % 4,
+                 hi + 4 + k) for k in range(4)]
+
+    def patch(name, kind, quads, extra=""):
+        return ("    %s { type %s; %s faces (%s); }"
+                % (name, kind, extra,
+                   " ".join("(%d %d %d %d)" % q for q in quads)))
+
+    ami = "transform noOrdering; neighbourPatch"
+    return "\n".join([
+        "FoamFile { version 2.0; format ascii; class dictionary;"
+        " object blockMeshDict; }",
+        "scale 1;",
+        "vertices (", *("    (%.15g %.15g %.15g)" % v for v in vertices),
+        ");",
+        "blocks (", *("    " + b for b in blocks), ");",
+        "edges (", *("    " + a for a in arcs), ");",
+        "boundary (",
+        patch("wall1", "wall", wall(base[0], base[1])),
+        patch("wall2", "wall", wall(base[2], base[3])),
+        patch("inlet", "patch", cap(base[0], False)),
+        patch("outlet", "patch", cap(base[3], True)),
+        patch("AMI1", "cyclicAMI", cap(base[1], True), ami + " AMI2;"),
+        patch("AMI2", "cyclicAMI", cap(base[2], False), ami + " AMI1;"),
+        ");", ""])
+
+
+def test_seams_of_a_rotating_zone(tmp_path, env):
+    """A rotor: the pipe's second section turns about the axis (solidBody
+    rotatingMotion, as mixerVesselAMI2D's rotor) by one cell, 11.25
+    degrees, per step of moveDynamicMesh, the function object on both
+    walls at every step.  The seam's points coincide at every step, each
+    with the next partner: the matches are made again when they no
+    longer hold, and every point has the cylinder's H = -1/(2R) = -1 and
+    total curvature 4 (1e-12).  Before, the matches of the first
+    execution stayed: max(H) went from -0.9958 to -0.63 and the seam's
+    total curvature fell to 1.6 (flagged feature), with no warning."""
+    case = str(tmp_path / "rotor")
+    os.makedirs(os.path.join(case, "system"))
+    os.makedirs(os.path.join(case, "constant"))
+    os.makedirs(os.path.join(case, "0"))
+    mixer = os.path.join(env["FOAM_TUTORIALS"], "incompressible",
+                         "pimpleFoam", "laminar", "mixerVesselAMI2D", "system")
+    for name in ("fvSchemes", "fvSolution"):
+        shutil.copy(os.path.join(mixer, name),
+                    os.path.join(case, "system", name))
+    header = ("FoamFile { version 2.0; format ascii; class dictionary;"
+              " object %s; }\n")
+    files = {
+        "system/blockMeshDict": rotor_pipe_block_mesh(),
+        "system/controlDict": header % "controlDict" + """
+application moveDynamicMesh; startFrom startTime; startTime 0;
+stopAt endTime; endTime 0.5; deltaT 0.1; writeControl timeStep;
+writeInterval 5; writeFormat ascii; writePrecision 16;
+functions
+{
+    walls { type patchCurvature; libs (curvature); patches (wall1 wall2);
+            writeControl writeTime; }
+}
+""",
+        "system/topoSetDict": header % "topoSetDict" + """
+actions
+(
+    { name rotor; type cellSet; action new; source boxToCell;
+      box (-1 -1 1) (1 1 3); }
+    { name rotor; type cellZoneSet; action new; source setToCellZone;
+      set rotor; }
+);
+""",
+        "constant/dynamicMeshDict": header % "dynamicMeshDict" + """
+dynamicFvMesh dynamicMotionSolverFvMesh; motionSolver solidBody;
+cellZone rotor; solidBodyMotionFunction rotatingMotion;
+origin (0 0 0); axis (0 0 1); omega %.17g;
+""" % (math.radians(11.25) / 0.1),
+    }
+    for name, text in files.items():
+        with open(os.path.join(case, name), "w") as f:
+            f.write(text)
+    for args in (["blockMesh"], ["topoSet"]):
+        run(args, case, env)
+    _, out = run(["moveDynamicMesh"], case, env)
+    assert UNMATCHED not in out
+    rows, _ = read_dat(os.path.join(case, "postProcessing", "walls", "0",
+                                    "patchCurvature.dat"))
+    assert len(rows) == 5
+    for row in rows:
+        assert abs(row["min(H)"] + 1) < 1e-12, row
+        assert abs(row["max(H)"] + 1) < 1e-12, row
+        assert abs(row["min(totalCurvature)"] - 4) < 1e-12, row
+        assert row["n(feature)"] == 0, row
+    assert out.count("cyclicAMI seams moved, the surface is built again") \
+        == 4

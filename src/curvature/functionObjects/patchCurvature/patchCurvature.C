@@ -200,14 +200,20 @@ bool Foam::functionObjects::patchCurvature::execute()
     const bool evaluate = wallMoved(tpoints());
 
     // A mesh moved as a whole across its wedge axis (saved times of two
-    // positions): the surface's completion is the old axis', so it is
-    // built again (the same points, in the same order)
-    if (evaluate && nEvaluations_ && surface_->completionMoved())
+    // positions), or a zone turned at a cyclicAMI seam (a rotor): the
+    // surface's completion is the old axis' or matches, so it is built
+    // again (the same points, in the same order)
+    if (evaluate && nEvaluations_)
     {
-        Log << type() << ' ' << name()
-            << ": the mesh's wedge axis moved, the surface is built again"
-            << endl;
-        buildSurface();
+        const bool axis = surface_->axisMoved();
+        const bool seams = surface_->seamsMoved();
+        if (axis || seams)
+        {
+            Log << type() << ' ' << name() << ": the mesh's "
+                << (axis ? "wedge axis" : "cyclicAMI seams")
+                << " moved, the surface is built again" << endl;
+            buildSurface();
+        }
     }
     if (evaluate)
     {

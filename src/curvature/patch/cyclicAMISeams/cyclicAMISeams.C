@@ -101,6 +101,7 @@ void Foam::cyclicAMISeams::match
     labelList partnerGlobal(seam.size(), -1);
     items.rotation.setSize(seam.size(), tensor::I);
     items.translation.setSize(seam.size(), Zero);
+    items.tolerance.setSize(seam.size(), Zero);
     forAll(pbm, patchi)
     {
         if (!isA<cyclicAMIPolyPatch>(pbm[patchi]))
@@ -121,6 +122,7 @@ void Foam::cyclicAMISeams::match
         }
 
         labelList from0To1(mine.size(), -1);
+        scalarField mineTolerances(mine.size());
         if (uniformTransform(pp) && mine.size())
         {
             DynamicList<label> theirs;
@@ -135,7 +137,6 @@ void Foam::cyclicAMISeams::match
             pp.transformPosition(nbrPositions);
 
             pointField minePositions(mine.size());
-            scalarField mineTolerances(mine.size());
             forAll(mine, k)
             {
                 minePositions[k] = positions[seam[mine[k]]];
@@ -175,6 +176,7 @@ void Foam::cyclicAMISeams::match
                 partnerGlobal[i] = candidateItem[from0To1[k]];
                 items.rotation[i] = R;
                 items.translation[i] = origin[0];
+                items.tolerance[i] = mineTolerances[k];
             }
             else if (counted[seam[i]])
             {
@@ -194,6 +196,7 @@ void Foam::cyclicAMISeams::match
         items.local.clear();
         items.rotation.clear();
         items.translation.clear();
+        items.tolerance.clear();
         return;
     }
     DynamicList<label> elements;
@@ -299,5 +302,43 @@ Foam::cyclicAMISeams::cyclicAMISeams
             << patches.str().c_str() << endl;
     }
 }
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::cyclicAMISeams::moved
+(
+    const polyMesh& mesh,
+    const labelList& meshPoints
+) const
+{
+    if (!points_.map)
+    {
+        return false;
+    }
+    // Every item's position where its partners need it, carried to
+    // their side as at the match
+    const pointField positions
+    (
+        mesh.points(), labelList(UIndirectList<label>(meshPoints, points_.local))
+    );
+    pointField partners(positions);
+    points_.map->distribute(partners);
+    bool apart = false;
+    forAll(points_.local, i)
+    {
+        const label partner = points_.partner[i];
+        if (partner >= 0)
+        {
+            const point there
+            (
+                (points_.rotation[i] & partners[partner])
+              + points_.translation[i]
+            );
+            apart = apart || mag(there - positions[i]) > points_.tolerance[i];
+        }
+    }
+    return returnReduce(apart, orOp<bool>());
+}
+
 
 // ************************************************************************* //

@@ -40,7 +40,11 @@ Description
     their open edges and one-sided estimates: one warning, when the seams
     are built, names each such patch and how many of its points.  A
     transform that varies over the patch's faces is not followed (its
-    points count as unmatched).
+    points count as unmatched).  Where the two sides move against each
+    other (a rotating zone's AMI), moved() tells that a matched point no
+    longer lies within its tolerance of its partner, and the owner
+    (patchCurvature) builds the surface again, so its seams match the
+    points that coincide then.
 
 SourceFiles
     cyclicAMISeams.C
@@ -91,6 +95,10 @@ public:
             //  carries its partner's position to this side
             //  (cyclicAMIPolyPatch::transformPosition x -> R x + t)
             vectorField translation;
+
+            //- Of each matched item, the distance within which it matched
+            //  its partner
+            scalarField tolerance;
 
             //- The distribution of the items' values to the items that
             //  are their partners
@@ -174,6 +182,12 @@ public:
         {
             return !items(edges).map;
         }
+
+        //- Whether a matched point no longer coincides with its partner
+        //  at the mesh's current positions (a zone of the mesh turned
+        //  against the other, as a rotor's AMI): the matches are to be
+        //  made again (collective)
+        bool moved(const polyMesh& mesh, const labelList& meshPoints) const;
 
         //- Combine the value of each item (itemValues, one per item of
         //  items(edges)) with its partner's, that transformed by top

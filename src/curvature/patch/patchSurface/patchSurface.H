@@ -194,9 +194,17 @@ public:
         //- Whether the mesh no longer has the planes the surface was
         //  built with (its wedge axis moved): the surface is to be built
         //  again (collective)
-        bool completionMoved() const
+        bool axisMoved() const
         {
             return completion_.axisMoved(mesh_, meshPoints());
+        }
+
+        //- Whether points matched across a cyclicAMI seam no longer
+        //  coincide (a rotating zone): the surface is to be built again
+        //  (collective)
+        bool seamsMoved() const
+        {
+            return patchSynchroniser().seams().moved(mesh_, meshPoints());
         }
 
         //- Whether points differ from those of the last evaluation,
