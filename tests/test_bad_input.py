@@ -324,3 +324,58 @@ def test_flat_wall_with_round_off_heights(surface_curvature, tmp_dir,
         assert np.all(np.isfinite(csv[name])), (name, out)
     assert np.abs(csv["H"]).max() < 1e3 * height, out
     assert 0 <= constraint_value(out) <= 1e6 * height**2, out
+
+
+def zero_thickness_blade(angle, n=8):
+    """A plate of zero thickness, as a baffle or a blade's edge meshed on
+    both sides: the unit square z = 0 as an upper sheet (normal +z) and a
+    lower one (normal -z), n x n quads each, sharing the n + 1 points of
+    the edge y = 1 where the wall folds back on itself; turned by angle
+    [deg] about the axis (1, 2, 3)."""
+    index = {}
+    points = []
+
+    def point(side, i, j):
+        key = ("edge" if j == n else side, i, j)
+        if key not in index:
+            index[key] = len(points)
+            points.append((i / n, j / n, 0.0))
+        return index[key]
+
+    faces = []
+    for i in range(n):
+        for j in range(n):
+            upper = [point("upper", i, j), point("upper", i + 1, j),
+                     point("upper", i + 1, j + 1), point("upper", i, j + 1)]
+            lower = [point("lower", i, j), point("lower", i + 1, j),
+                     point("lower", i + 1, j + 1), point("lower", i, j + 1)]
+            faces += [upper, lower[::-1]]
+    axis = np.array([1.0, 2.0, 3.0]) / np.sqrt(14.0)
+    cross = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]],
+                      [-axis[1], axis[0], 0]])
+    t = np.radians(angle)
+    rotation = np.eye(3) + np.sin(t) * cross + (1 - np.cos(t)) * cross @ cross
+    return surfaces.Mesh(np.array(points) @ rotation.T, faces)
+
+
+@pytest.mark.parametrize("options", [[], ["-scheme", "SGAC"]],
+                         ids=["default", "SGAC"])
+def test_folded_wall_is_flagged(surface_curvature, tmp_dir, options):
+    """Where the wall folds back on itself (a zero-thickness blade's edge)
+    the faces' area vectors cancel: their sum is round-off, whose direction
+    is no normal.  The edge's 9 points are flagged folded and left out, so
+    the constraint of the (planar) blade is 0 to round-off at every
+    orientation; before, it was 0, 0.131, 7.10 and 20.2 at 0, 10, 23 and
+    45 degrees (SGAC: 0, 23.1, 5.57, 7.95), the edge's points taking H of
+    either sign from the round-off, or flagged nonPositiveArea where the
+    sum was exactly zero (mixerVesselAMI2D's blade tips as its rotor
+    turned)."""
+    for angle in (0, 10, 23, 45):
+        path = write_obj(zero_thickness_blade(angle),
+                         tmp_dir / f"blade{angle}.obj")
+        code, out, _ = surface_curvature(path, *options, csv=False)
+        assert code == 0, out
+        assert constraint_value(out) < 1e-20, (angle, out)
+        counts = flagged_counts(out)
+        assert counts["folded"] == 9, (angle, counts)
+        assert counts["nonPositiveArea"] == 0, (angle, counts)

@@ -37,6 +37,8 @@ from foamcase import (  # noqa: E402
     read_internal_field, read_points, run, write_dict)
 
 NON_MANIFOLD = 1 << 1
+#: curvatureFlags folded
+FOLDED = 1 << 16
 WARNING = re.compile(r"the first \(in x, y, z\) is at \(([^)]*)\)")
 
 
@@ -69,9 +71,9 @@ THESIS_AGGREGATE = ("-aggregate", "faces")
 
 
 def test_touching_spheres(surface_curvature, tmp_path):
-    """The common vertex (valence 6) is flagged nonManifold, its K and
-    total curvature stay what they are (-39.9, 79.8, as the issue
-    measured) but it is out: the constraint is that of the spheres apart
+    """The common vertex (valence 6) is flagged nonManifold, and folded
+    (the spheres' normals cancel: its K and total curvature, -39.9 and
+    79.8 of a round-off normal as the issue measured, are 0); it is out: the constraint is that of the spheres apart
     to 1e-5 relative (the faces at the vertex take the mean of their two
     other points) instead of 0.102; the warning names the point and its
     position (1e-6)."""
@@ -85,8 +87,11 @@ def test_touching_spheres(surface_curvature, tmp_path):
     assert code == 0, out
     assert csv["flags"][vertex].astype(int) & NON_MANIFOLD
     assert flagged_counts(out)["nonManifold"] == 1
-    assert csv["K"][vertex] == pytest.approx(-39.91, abs=0.01)
-    assert csv["totalCurvature"][vertex] == pytest.approx(79.82, abs=0.01)
+    # The two spheres' normals cancel there: no normal, no curvature (K
+    # and the total curvature were -39.9 and 79.8 of a round-off normal)
+    assert csv["flags"][vertex].astype(int) & FOLDED
+    assert csv["K"][vertex] == 0
+    assert csv["totalCurvature"][vertex] == 0
     others = np.delete(csv["flags"].astype(int), vertex)
     assert not np.any(others & NON_MANIFOLD)
 

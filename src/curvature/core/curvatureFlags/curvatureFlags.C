@@ -28,7 +28,8 @@ const Foam::wordList& Foam::curvatureFlags::names()
         "misoriented",
         "hangingNode",
         "obtuse",
-        "stretched"
+        "stretched",
+        "folded"
     });
     return flagNames;
 }

@@ -34,6 +34,7 @@ Description
         hangingNode     | a collinear hanging node (T-junction): interpolated along its chord | from points
         obtuse          | a face of it has a corner 40 degrees wider than a regular polygon's (100 in a triangle, 130 in a quad) | no
         stretched       | a face of it has edges of lengths in a ratio above 4 | no
+        folded          | its faces' area vectors cancel: \|N_M\| <= 1e-8 A_M (a wall folded back on itself, as at the edge of a zero-thickness blade) | yes
     \endtable
 
     symmetry, section2D and axisymmetric say how a point on the edge of a
@@ -41,7 +42,11 @@ Description
     point.  misoriented marks the points of an edge where the orientation
     of the surface flips (surfaceTopology): the normals there are
     meaningless, so is the curvature (such an edge is not taken for a
-    feature edge); surfaceCurvature -orient orients the faces.
+    feature edge); surfaceCurvature -orient orients the faces.  folded
+    marks a point where the wall turns back on itself (the two sides of
+    a zero-thickness blade meeting at its edge): the sum of its faces'
+    area vectors is round-off, its direction arbitrary (H of either sign
+    and any size, changing as the wall turns), so the point is left out.
     hangingNode marks a point on the straight edge of a coarse face
     (hangingNodes): no estimator sees it, its values are interpolated
     along its chord (with the flags of its chord ends that may exclude
@@ -70,6 +75,7 @@ SourceFiles
 #define curvatureFlags_H
 
 #include "label.H"
+#include "scalar.H"
 #include "labelList.H"
 #include "wordList.H"
 
@@ -97,16 +103,17 @@ enum flag : label
     misoriented     = 1 << 12,
     hangingNode     = 1 << 13,
     obtuse          = 1 << 14,
-    stretched       = 1 << 15
+    stretched       = 1 << 15,
+    folded          = 1 << 16
 };
 
 //- Number of distinct flags
-constexpr label nFlags = 16;
+constexpr label nFlags = 17;
 
 //- Points with these flags never enter the constraint value
 constexpr label alwaysExcluded =
     nonManifold | isolated | degenerate | nonFinite | nonPositiveArea
-  | misoriented;
+  | misoriented | folded;
 
 //- The flags of a value that a point interpolated from flagged points
 //  (a hanging node) carries too: those that may keep it out of the
@@ -118,7 +125,14 @@ constexpr label inheritedByInterpolation =
 constexpr label section = section2D | axisymmetric;
 
 //- Points with these flags have no curvature (reported as zero)
-constexpr label noCurvature = isolated | nonFinite | nonPositiveArea;
+constexpr label noCurvature =
+    isolated | nonFinite | nonPositiveArea | folded;
+
+//- |N_M|/A_M at or below which a point's faces are folded back on each
+//  other (flag folded): their normals cancel to round-off, whose
+//  direction is no normal (on a smooth wall the ratio is about 1; a cone
+//  of half-angle a has sin a)
+constexpr scalar foldTolerance = 1e-8;
 
 //- The bit number of a flag: the position of its name and count
 constexpr label bit(const label f, const label from = 0)

@@ -315,9 +315,14 @@ void Foam::curvatureEstimator::estimate
         }
         const scalar A = area_[pointi];
         const scalar normalMag = mag(normalSum_[pointi]);
-        if (!(A > 0) || !(normalMag > 0))
+        if (!(A > 0))
         {
             flags[pointi] |= curvatureFlags::nonPositiveArea;
+            continue;
+        }
+        if (!(normalMag > curvatureFlags::foldTolerance*A))
+        {
+            flags[pointi] |= curvatureFlags::folded;
             continue;
         }
         result_.area[pointi] = A;
