@@ -49,8 +49,10 @@ Description
     results constraint, min(H), max(H), mean(H), ..., nIncludedPoints,
     nIncludedFaces; and the selected quantities (entry fields, the table of
     Foam::curvatureQuantity) as fields \<result\>:\<quantity\> in the mesh's
-    registry (registeredCurvatureFields), written at write times with the
-    configuration that made them as their header's note; before replacing
+    registry (registeredCurvatureFields), written with the configuration
+    that made them as their header's note (at write times with
+    writeControl writeTime, as below and in the template; without it
+    OpenFOAM's default, every time step); before replacing
     files of the same names that another configuration wrote (the
     patchCurvature utility run after a run with other patches), one
     warning says which, and what.  With
