@@ -6,7 +6,6 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "jetFit.H"
-#include <Eigen/Core>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -118,6 +117,14 @@ void monomials
         dv[20] = 5*phi[14];
     }
 }
+
+
+//- The exponents (p, q) of coefficient k's monomial u^p v^q, in
+//  monomials()' order
+constexpr label powerOfU[21] =
+    {0, 1, 0, 2, 1, 0, 3, 2, 1, 0, 4, 3, 2, 1, 0, 5, 4, 3, 2, 1, 0};
+constexpr label powerOfV[21] =
+    {0, 0, 1, 0, 1, 2, 0, 1, 2, 3, 0, 1, 2, 3, 4, 0, 1, 2, 3, 4, 5};
 
 
 //- Sum of c_j phi_j over m terms
@@ -253,10 +260,19 @@ bool Foam::jetFit::assemble(const UList<point>& points, const label degree)
         return false;
     }
 
-    // Scaled by 1/s, and the weighted monomials B (column-major, n x M)
+    // Scaled by 1/s, the weighted monomials B (column-major, n x M), and
+    // the samples' weighted moments: a product of two monomials is a
+    // monomial, so N = B^T B has only the distinct entries
+    // mu_pq = sum_i w_i u_i^p v_i^q, p + q <= 2d (45 at degree 4, where N
+    // has 120), and g = B^T y those of w_i z_i, p + q <= d
     const scalar inverseScale = 1/scale_;
+    const label momentDegree = 2*degree;
+    scalar moments[2*maxDegree + 1][2*maxDegree + 1] = {};
+    scalar heightMoments[maxDegree + 1][maxDegree + 1] = {};
     scalar* B = monomials_.data();
     scalar phi[nCoefficients(maxDegree)];
+    scalar weightedPowersU[2*maxDegree + 1];
+    scalar powersV[2*maxDegree + 1];
     for (label i = 0; i < n; ++i)
     {
         const scalar u = (u_[i] *= inverseScale);
@@ -269,70 +285,116 @@ bool Foam::jetFit::assemble(const UList<point>& points, const label degree)
             B[k*n + i] = root*phi[k];
         }
         heights_[i] = root*z;
+
+        weightedPowersU[0] = weights_[i];
+        powersV[0] = 1;
+        for (label p = 1; p <= momentDegree; ++p)
+        {
+            weightedPowersU[p] = weightedPowersU[p - 1]*u;
+            powersV[p] = powersV[p - 1]*v;
+        }
+        for (label p = 0; p <= momentDegree; ++p)
+        {
+            const scalar wu = weightedPowersU[p];
+            scalar* row = moments[p];
+            for (label q = 0; q <= momentDegree - p; ++q)
+            {
+                row[q] += wu*powersV[q];
+            }
+        }
+        for (label p = 0; p <= degree; ++p)
+        {
+            const scalar wzu = z*weightedPowersU[p];
+            scalar* row = heightMoments[p];
+            for (label q = 0; q <= degree - p; ++q)
+            {
+                row[q] += wzu*powersV[q];
+            }
+        }
     }
 
-    // The normal equations N a = g: N = B^T B (upper triangle), g = B^T y
-    // (weighted heights y), by columns
-    typedef Eigen::Map<const Eigen::VectorXd> column;
-    const column y(heights_.cdata(), n);
+    // The normal equations N a = g (N's upper triangle, by columns)
     scalar* N = upper_.data();
     for (label k = 0; k < M; ++k)
     {
-        const column bk(B + k*n, n);
         for (label j = 0; j <= k; ++j)
         {
-            N[k*M + j] = column(B + j*n, n).dot(bk);
+            N[k*M + j] =
+                moments[powerOfU[j] + powerOfU[k]][powerOfV[j] + powerOfV[k]];
         }
-        rhs_[k] = bk.dot(y);
+        rhs_[k] = heightMoments[powerOfU[k]][powerOfV[k]];
     }
 
     // Cholesky N = R^T R in place (R upper, column-major); a column
-    // whose pivot is round-off of the previous ones ends the rank.  The
-    // diagonal's reciprocals replace divisions in the inner loops.
+    // whose pivot is round-off of the previous ones ends the rank.  By
+    // rows, each row of R updating the trailing columns at once: the
+    // same products subtracted in the same order as column by column,
+    // but independent of each other (no chain of dependent additions).
+    // The diagonal's reciprocals replace divisions in the inner loops.
     scalar inverseDiagonal[nCoefficients(maxDegree)];
+    scalar rowOfR[nCoefficients(maxDegree)];
     scalar largest = 0;
     for (label j = 0; j < M; ++j)
     {
-        scalar* cj = N + j*M;
-        for (label i = 0; i < j; ++i)
-        {
-            const scalar* ci = N + i*M;
-            scalar s = cj[i];
-            for (label k = 0; k < i; ++k)
-            {
-                s -= ci[k]*cj[k];
-            }
-            cj[i] = s*inverseDiagonal[i];
-        }
-        scalar pivot = cj[j];
-        for (label k = 0; k < j; ++k)
-        {
-            pivot -= sqr(cj[k]);
-        }
+        const scalar pivot = N[j*M + j];
         const scalar diagonal = pivot > 0 ? ::sqrt(pivot) : 0;
         largest = max(largest, diagonal);
         if (!(diagonal > rankTolerance*largest) || !std::isfinite(diagonal))
         {
             break;
         }
-        cj[j] = diagonal;
+        N[j*M + j] = diagonal;
         inverseDiagonal[j] = 1/diagonal;
         rank_ = j + 1;
+
+        for (label k = j + 1; k < M; ++k)
+        {
+            rowOfR[k] = (N[k*M + j] *= inverseDiagonal[j]);
+        }
+        for (label k = j + 1; k < M; ++k)
+        {
+            const scalar Rjk = rowOfR[k];
+            scalar* column = N + k*M;
+            for (label i = j + 1; i <= k; ++i)
+            {
+                column[i] -= rowOfR[i]*Rjk;
+            }
+        }
     }
 
-    // R^-1 of the leading rank_ columns, by back substitution
-    for (label j = 0; j < rank_; ++j)
+    // R^-1 of the leading rank_ columns, by back substitution, a row at a
+    // time from the last (X(i, j) = -sum_{i < k <= j} R(i, k) X(k, j)/R(i, i),
+    // each sum in increasing k, over every column j of the row at once)
+    const label r = rank_;
+    scalar X[nCoefficients(maxDegree)][nCoefficients(maxDegree)];
+    for (label i = r - 1; i >= 0; --i)
+    {
+        scalar* row = X[i];
+        for (label j = i + 1; j < r; ++j)
+        {
+            row[j] = 0;
+        }
+        for (label k = i + 1; k < r; ++k)
+        {
+            const scalar Rik = N[k*M + i];
+            const scalar* rowK = X[k];
+            for (label j = k; j < r; ++j)
+            {
+                row[j] += Rik*rowK[j];
+            }
+        }
+        for (label j = i + 1; j < r; ++j)
+        {
+            row[j] *= -inverseDiagonal[i];
+        }
+        row[i] = inverseDiagonal[i];
+    }
+    for (label j = 0; j < r; ++j)
     {
         scalar* inverse = inverseR_.data() + j*M;
-        inverse[j] = inverseDiagonal[j];
-        for (label i = j - 1; i >= 0; --i)
+        for (label i = 0; i <= j; ++i)
         {
-            scalar s = 0;
-            for (label k = i + 1; k <= j; ++k)
-            {
-                s += N[k*M + i]*inverse[k];
-            }
-            inverse[i] = -s*inverseDiagonal[i];
+            inverse[i] = X[i][j];
         }
     }
 
