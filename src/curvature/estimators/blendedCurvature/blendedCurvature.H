@@ -126,8 +126,9 @@ Description
     2 w_r = 0, one without a positive A_cot or with an invalid element of
     the cotangent (a zero-area triangle of a quadrilateral with three
     points on a line, which snappyHexMesh leaves at buildings' corners)
-    w = 1 (next to a crease a fit of one side, above); one with neither a fit nor a cotangent no value (degenerate),
-    as one of a zero-area face.
+    w = 1 (next to a crease a fit of one side, above); one with neither
+    a fit nor a cotangent no value (degenerate), as one of a zero-area
+    face.
 
     The node's A_M and N_M (the checks, the outputs, eq. 6.1) are the
     fit's barycentric ones, positive wherever the faces are; the

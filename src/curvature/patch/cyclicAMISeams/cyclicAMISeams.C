@@ -303,6 +303,7 @@ Foam::cyclicAMISeams::cyclicAMISeams
     }
 }
 
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 bool Foam::cyclicAMISeams::moved
@@ -319,7 +320,8 @@ bool Foam::cyclicAMISeams::moved
     // their side as at the match
     const pointField positions
     (
-        mesh.points(), labelList(UIndirectList<label>(meshPoints, points_.local))
+        mesh.points(),
+        labelList(UIndirectList<label>(meshPoints, points_.local))
     );
     pointField partners(positions);
     points_.map->distribute(partners);
