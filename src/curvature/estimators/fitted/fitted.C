@@ -111,6 +111,7 @@ Foam::curvatureEstimators::fitted::fitted(const dictionary& dict)
             << "maxDegree " << maxDegree_ << " must be 2 to "
             << jetFit::maxDegree << exit(FatalIOError);
     }
+    blend_ = adaptiveJetFit(exponent_, threshold_, redundancy_, maxDegree_);
 }
 
 
@@ -181,7 +182,8 @@ bool Foam::curvatureEstimators::fitted::fitAt
     const surfaceNeighbourhoods& rings = *rings_;
     const label first = rings.start(pointi);
     const label n = rings.start(pointi + 1) - first;
-    labelList levels(n);
+    DynamicList<label>& levels = levels_;
+    levels.setSize(n);
     for (label l = 0, e = 0; l <= nRings_; ++l)
     {
         for (; e < rings.ringEnd(pointi, l) - first; ++e)
@@ -206,24 +208,27 @@ bool Foam::curvatureEstimators::fitted::fitAt
     {
         nKept += isSample(e);
     }
-    labelList kept;
+    DynamicList<label>& kept = kept_;
+    kept.clear();
+    DynamicList<point>& keptSamples = keptSamples_;
+    keptSamples.clear();
     if (nKept < n)
     {
         if (!isFinite(entries[0]))
         {
             return false;
         }
-        kept.setSize(nKept);
-        for (label e = 0, i = 0; e < n; ++e)
+        for (label e = 0; e < n; ++e)
         {
             if (isSample(e))
             {
-                kept[i++] = e;
+                levels[kept.size()] = levels[e];
+                kept.append(e);
+                keptSamples.append(entries[e]);
             }
         }
-        levels = labelList(UIndirectList<label>(levels, kept));
+        levels.setSize(nKept);
     }
-    const pointField keptSamples(UIndirectList<point>(entries, kept));
     const UList<point>& samples =
         kept.size() ? keptSamples : static_cast<const UList<point>&>(entries);
 
@@ -240,7 +245,8 @@ bool Foam::curvatureEstimators::fitted::fitAt
         dCdUncountedEntries_ = Zero;
         dCdSamples.shallowCopy(dCdUncountedEntries_);
     }
-    vectorField dCdKeptSamples;
+    DynamicList<vector>& dCdKeptSamples = dCdKeptSamples_;
+    dCdKeptSamples.clear();
     if (reverse && kept.size())
     {
         dCdKeptSamples.setSize(kept.size(), Zero);
@@ -259,7 +265,7 @@ bool Foam::curvatureEstimators::fitted::fitAt
 
     if (degree_ == 0)
     {
-        adaptiveJetFit blend(exponent_, threshold_, redundancy_, maxDegree_);
+        adaptiveJetFit& blend = blend_;
         adaptiveJetFitResult result;
         if (!blend.estimate(samples, levels, orientation, result))
         {
@@ -289,7 +295,7 @@ bool Foam::curvatureEstimators::fitted::fitAt
         return true;
     }
 
-    jetFit fit;
+    jetFit& fit = fit_;
     jetFitResult result;
     if
     (

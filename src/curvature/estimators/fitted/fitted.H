@@ -73,6 +73,7 @@ SourceFiles
 
 #include "curvatureEstimator.H"
 #include "surfaceNeighbourhoods.H"
+#include "adaptiveJetFit.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -135,6 +136,17 @@ class fitted
         //- The largest ring of each point's fit (empty: nRings_), which
         //  an owner sets (ringLimits())
         mutable labelList ringLimits_;
+
+
+    // Work space of fitAt, kept from point to point (their lists made
+    // anew at every point were the value's heap traffic)
+
+        mutable adaptiveJetFit blend_;
+        mutable jetFit fit_;
+        mutable DynamicList<label> levels_;
+        mutable DynamicList<label> kept_;
+        mutable DynamicList<point> keptSamples_;
+        mutable DynamicList<vector> dCdKeptSamples_;
 
 
     // Private Member Functions

@@ -394,9 +394,14 @@ void Foam::adaptiveJetFit::adjoint
     const label nCandidates = candidates_.size();
 
     // dC/d(each candidate's H, K and variance V)
-    scalarList candidateH(nCandidates, Zero);
-    scalarList candidateK(nCandidates, Zero);
-    scalarList dCdVariance(nCandidates, Zero);
+    DynamicList<scalar>& candidateH = sweep_.candidateH;
+    DynamicList<scalar>& candidateK = sweep_.candidateK;
+    DynamicList<scalar>& dCdVariance = sweep_.dCdVariance;
+    for (DynamicList<scalar>* list : {&candidateH, &candidateK, &dCdVariance})
+    {
+        list->setSize(nCandidates);
+        *list = Zero;
+    }
 
     // The spread: through the two fits' and the blend's compared measures
     scalar dCdBlendH = dCdH;
@@ -489,7 +494,9 @@ void Foam::adaptiveJetFit::adjoint
 
     // V_c = noise variance_c/s^2 + floor, noise = rss_top/(n - m_top);
     // the seeds of each solve
-    List<jetFitSeed> seeds(nCandidates);
+    DynamicList<jetFitSeed>& seeds = sweep_.seeds;
+    seeds.setSize(nCandidates);
+    seeds = jetFitSeed();
     forAll(candidates_, ci)
     {
         const candidate& c = candidates_[ci];
@@ -517,7 +524,8 @@ void Foam::adaptiveJetFit::adjoint
     // Each ring set's sweep once, with the seeds of its degrees
     for (label ring = 1; ring <= jetFit::maxRing; ++ring)
     {
-        DynamicList<jetFitSeed> ringSeeds;
+        DynamicList<jetFitSeed>& ringSeeds = sweep_.ringSeeds;
+        ringSeeds.clear();
         forAll(candidates_, ci)
         {
             if (candidates_[ci].ring == ring)

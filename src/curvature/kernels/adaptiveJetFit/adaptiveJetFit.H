@@ -231,6 +231,18 @@ private:
         scalar referenceK_;
         scalar referenceVariance_;
 
+        //- Work space of adjoint(), kept from call to call (a blend
+        //  reused from point to point allocates nothing)
+        struct sweepSpace
+        {
+            DynamicList<scalar> candidateH;
+            DynamicList<scalar> candidateK;
+            DynamicList<scalar> dCdVariance;
+            DynamicList<jetFitSeed> seeds;
+            DynamicList<jetFitSeed> ringSeeds;
+        };
+        mutable sweepSpace sweep_;
+
 
     // Private Member Functions
 

@@ -7,6 +7,8 @@ License
 
 #include "jetFit.H"
 
+#include <algorithm>
+
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
 namespace
@@ -15,18 +17,15 @@ namespace
 using Foam::label;
 using Foam::scalar;
 
-//- The monomials u^(g-q) v^q (degree g = 0..d, q = 0..g) at (u, v) and,
-//  if du and dv are given, their derivatives.  Written out degree by
-//  degree: it is called for every sample of every fit, and a loop over the
-//  degrees made the default's value 8-10 % slower
+//- The monomials u^(g-q) v^q (degree g = 0..d, q = 0..g) at (u, v).
+//  Written out degree by degree: it is called for every sample of every
+//  fit, and a loop over the degrees made the default's value 8-10 % slower
 void monomials
 (
     const label degree,
     const scalar u,
     const scalar v,
-    scalar* phi,
-    scalar* du = nullptr,
-    scalar* dv = nullptr
+    scalar* phi
 )
 {
     phi[0] = 1;
@@ -59,63 +58,6 @@ void monomials
         phi[19] = phi[13]*v;
         phi[20] = phi[14]*v;
     }
-    if (!du)
-    {
-        return;
-    }
-
-    // d/du u^p v^q = p u^(p-1) v^q, d/dv = q u^p v^(q-1)
-    du[0] = 0;
-    du[1] = 1;
-    du[2] = 0;
-    du[3] = 2*u;
-    du[4] = v;
-    du[5] = 0;
-    dv[0] = 0;
-    dv[1] = 0;
-    dv[2] = 1;
-    dv[3] = 0;
-    dv[4] = u;
-    dv[5] = 2*v;
-    if (degree >= 3)
-    {
-        du[6] = 3*phi[3];
-        du[7] = 2*phi[4];
-        du[8] = phi[5];
-        du[9] = 0;
-        dv[6] = 0;
-        dv[7] = phi[3];
-        dv[8] = 2*phi[4];
-        dv[9] = 3*phi[5];
-    }
-    if (degree >= 4)
-    {
-        du[10] = 4*phi[6];
-        du[11] = 3*phi[7];
-        du[12] = 2*phi[8];
-        du[13] = phi[9];
-        du[14] = 0;
-        dv[10] = 0;
-        dv[11] = phi[6];
-        dv[12] = 2*phi[7];
-        dv[13] = 3*phi[8];
-        dv[14] = 4*phi[9];
-    }
-    if (degree >= 5)
-    {
-        du[15] = 5*phi[10];
-        du[16] = 4*phi[11];
-        du[17] = 3*phi[12];
-        du[18] = 2*phi[13];
-        du[19] = phi[14];
-        du[20] = 0;
-        dv[15] = 0;
-        dv[16] = phi[10];
-        dv[17] = 2*phi[11];
-        dv[18] = 3*phi[12];
-        dv[19] = 4*phi[13];
-        dv[20] = 5*phi[14];
-    }
 }
 
 
@@ -127,16 +69,103 @@ constexpr label powerOfV[21] =
     {0, 0, 1, 0, 1, 2, 0, 1, 2, 3, 0, 1, 2, 3, 4, 0, 1, 2, 3, 4, 5};
 
 
-//- Sum of c_j phi_j over m terms
-inline scalar combine(const label m, const scalar* c, const scalar* phi)
+//- The polynomials of one seed's reverse sweep (the fit's coefficients
+//  a, lambda and the three mu_c), as a table evaluated at a sample's
+//  monomials a row at a time, every polynomial at once: independent
+//  accumulations where a dot product per polynomial and derivative was a
+//  chain of dependent additions (that sweep took as long as assembling
+//  the fits).  The u- and v-derivatives are polynomials of one degree
+//  less, their coefficients p c_pq and q c_pq moved to u^(p-1) v^q and
+//  u^p v^(q-1)
+constexpr label nSweepValues = 5;
+constexpr label maxSweepTables = 4;
+constexpr label maxCoefficients =
+    Foam::jetFit::nCoefficients(Foam::jetFit::maxDegree);
+constexpr label maxDerivativeCoefficients =
+    Foam::jetFit::nCoefficients(Foam::jetFit::maxDegree - 1);
+
+struct sweepTable
 {
-    scalar s = 0;
-    for (label j = 0; j < m; ++j)
+    label m = 0;
+    label mDerivative = 0;
+    scalar rssFactor = 0;
+    scalar varianceFactor = 0;
+
+    //- values[j][k]: coefficient j of polynomial k
+    scalar values[maxCoefficients][nSweepValues];
+
+    //- derivatives[j][2k], [j][2k + 1]: of d/du and d/dv of polynomial k
+    scalar derivatives[maxDerivativeCoefficients][2*nSweepValues];
+
+    void set
+    (
+        const label degree,
+        const scalar polynomials[nSweepValues][maxCoefficients]
+    )
     {
-        s += c[j]*phi[j];
+        m = (degree + 1)*(degree + 2)/2;
+        mDerivative = degree*(degree + 1)/2;
+        for (label j = 0; j < m; ++j)
+        {
+            for (label k = 0; k < nSweepValues; ++k)
+            {
+                values[j][k] = polynomials[k][j];
+            }
+        }
+        for (label j = 0; j < mDerivative; ++j)
+        {
+            for (label k = 0; k < 2*nSweepValues; ++k)
+            {
+                derivatives[j][k] = 0;
+            }
+        }
+        for (label j = 1; j < m; ++j)
+        {
+            const label p = powerOfU[j];
+            const label q = powerOfV[j];
+            const label lower = (p + q - 1)*(p + q)/2;
+            for (label k = 0; k < nSweepValues; ++k)
+            {
+                if (p)
+                {
+                    derivatives[lower + q][2*k] = p*polynomials[k][j];
+                }
+                if (q)
+                {
+                    derivatives[lower + q - 1][2*k + 1] = q*polynomials[k][j];
+                }
+            }
+        }
     }
-    return s;
-}
+
+    //- P[k] and D[2k], D[2k + 1]: polynomial k and its u- and
+    //  v-derivatives at the monomials phi
+    void evaluate(const scalar* phi, scalar* P, scalar* D) const
+    {
+        for (label k = 0; k < nSweepValues; ++k)
+        {
+            P[k] = 0;
+        }
+        for (label j = 0; j < m; ++j)
+        {
+            for (label k = 0; k < nSweepValues; ++k)
+            {
+                P[k] += phi[j]*values[j][k];
+            }
+        }
+        for (label k = 0; k < 2*nSweepValues; ++k)
+        {
+            D[k] = 0;
+        }
+        for (label j = 0; j < mDerivative; ++j)
+        {
+            for (label k = 0; k < 2*nSweepValues; ++k)
+            {
+                D[k] += phi[j]*derivatives[j][k];
+            }
+        }
+    }
+};
 
 
 //- The jet's first and second derivatives from the coefficients
@@ -506,16 +535,24 @@ bool Foam::jetFit::solve(const label degree, jetFitResult& result) const
     // a = R^-1 R^-T g, and the residuals
     scalar* a = result.coefficients.data();
     normalSolve(m, rhs_.cdata(), a);
-    scalar rss = 0;
+    // B a a column at a time (contiguous, the samples independent)
+    fittedHeights_.setSize(n);
+    fittedHeights_ = 0;
+    scalar* fitted = fittedHeights_.data();
     const scalar* B = monomials_.cdata();
+    for (label j = 0; j < m; ++j)
+    {
+        const scalar* column = B + j*n;
+        const scalar aj = a[j];
+        for (label i = 0; i < n; ++i)
+        {
+            fitted[i] += column[i]*aj;
+        }
+    }
+    scalar rss = 0;
     for (label i = 0; i < n; ++i)
     {
-        scalar fitted = 0;
-        for (label j = 0; j < m; ++j)
-        {
-            fitted += B[j*n + i]*a[j];
-        }
-        rss += sqr(heights_[i] - fitted);
+        rss += sqr(heights_[i] - fitted[i]);
     }
     result.rss = rss;
 
@@ -665,70 +702,83 @@ void Foam::jetFit::adjoint
     dq_ = Zero;
     scalar dCdFloor = 0;
 
-    scalar phi[nCoefficients(maxDegree)];
-    scalar du[nCoefficients(maxDegree)];
-    scalar dv[nCoefficients(maxDegree)];
-
-    for (const jetFitSeed& seed : seeds)
+    // The seeds a few at a time: each a table of its polynomials, swept
+    // over the samples with the monomials shared
+    sweepTable tables[maxSweepTables];
+    for (label first = 0; first < seeds.size(); first += maxSweepTables)
     {
-        if (!seed.fit || !seed.fit->valid)
+        label nTables = 0;
+        label topDegree = 0;
+        for
+        (
+            label si = first;
+            si < min(first + maxSweepTables, seeds.size());
+            ++si
+        )
         {
-            continue;
-        }
-        const jetFitResult& result = *seed.fit;
-        const label degree = result.degree;
-        const label m = nCoefficients(degree);
-        const scalar* a = result.coefficients.cdata();
-        dCdFloor += seed.dCdFloor;
-
-        // lambda = (B^T B)^-1 dC/da
-        scalar lambda[nCoefficients(maxDegree)];
-        normalSolve(m, seed.dCda.cdata(), lambda);
-
-        // mu_c = (B^T B)^-1 g_c for the variance sum
-        const bool varied = seed.dCdVariance != 0;
-        scalar mu[3][nCoefficients(maxDegree)];
-        if (varied)
-        {
-            for (label c = 0; c < 3; ++c)
+            const jetFitSeed& seed = seeds[si];
+            if (!seed.fit || !seed.fit->valid)
             {
-                scalar g[nCoefficients(maxDegree)] = {};
-                g[scoreIndex[c]] = scoreWeight[c];
-                normalSolve(m, g, mu[c]);
+                continue;
             }
-        }
+            const jetFitResult& result = *seed.fit;
+            const label m = nCoefficients(result.degree);
+            dCdFloor += seed.dCdFloor;
 
-        for (label i = 0; i < n; ++i)
-        {
-            const scalar w = weights_[i];
-            monomials(degree, u_[i], v_[i], phi, du, dv);
-
-            const scalar Pa = combine(m, a, phi);
-            const scalar PaU = combine(m, a, du);
-            const scalar PaV = combine(m, a, dv);
-            const scalar Pl = combine(m, lambda, phi);
-            const scalar PlU = combine(m, lambda, du);
-            const scalar PlV = combine(m, lambda, dv);
-            const scalar residual = z_[i] - Pa;
-
-            // dC/dB = r lambda^T - B lambda a^T, dC/dy = B lambda, with
-            // B_ij = sqrt(w_i) phi_j(u_i, v_i), y_i = sqrt(w_i) z_i;
-            // dRSS = 2 r^T dy - 2 r^T dB a (a is optimal)
-            const scalar rssFactor = 2*seed.dCdRss;
-            vector& d = dq_[i];
-            d.x() += w*(residual*(PlU - rssFactor*PaU) - Pl*PaU);
-            d.y() += w*(residual*(PlV - rssFactor*PaV) - Pl*PaV);
-            d.z() += w*(Pl + rssFactor*residual);
-
-            // dt = -2 sum_c (B mu_c)^T dB mu_c
-            if (varied)
+            // lambda = (B^T B)^-1 dC/da; mu_c = (B^T B)^-1 g_c for the
+            // variance sum
+            scalar polynomials[nSweepValues][nCoefficients(maxDegree)] = {};
+            std::copy_n(result.coefficients.cdata(), m, polynomials[0]);
+            normalSolve(m, seed.dCda.cdata(), polynomials[1]);
+            if (seed.dCdVariance != 0)
             {
                 for (label c = 0; c < 3; ++c)
                 {
-                    const scalar Pm = combine(m, mu[c], phi);
-                    const scalar f = 2*seed.dCdVariance*w*Pm;
-                    d.x() -= f*combine(m, mu[c], du);
-                    d.y() -= f*combine(m, mu[c], dv);
+                    scalar g[nCoefficients(maxDegree)] = {};
+                    g[scoreIndex[c]] = scoreWeight[c];
+                    normalSolve(m, g, polynomials[2 + c]);
+                }
+            }
+
+            sweepTable& table = tables[nTables++];
+            table.set(result.degree, polynomials);
+            table.rssFactor = 2*seed.dCdRss;
+            table.varianceFactor = 2*seed.dCdVariance;
+            topDegree = max(topDegree, result.degree);
+        }
+
+        if (!nTables)
+        {
+            continue;
+        }
+        scalar phi[nCoefficients(maxDegree)];
+        for (label i = 0; i < n; ++i)
+        {
+            monomials(topDegree, u_[i], v_[i], phi);
+            const scalar w = weights_[i];
+            vector& d = dq_[i];
+            for (label t = 0; t < nTables; ++t)
+            {
+                const sweepTable& table = tables[t];
+                scalar P[nSweepValues];
+                scalar D[2*nSweepValues];
+                table.evaluate(phi, P, D);
+
+                // dC/dB = r lambda^T - B lambda a^T, dC/dy = B lambda, with
+                // B_ij = sqrt(w_i) phi_j(u_i, v_i), y_i = sqrt(w_i) z_i;
+                // dRSS = 2 r^T dy - 2 r^T dB a (a is optimal)
+                const scalar residual = z_[i] - P[0];
+                const scalar rssFactor = table.rssFactor;
+                d.x() += w*(residual*(D[2] - rssFactor*D[0]) - P[1]*D[0]);
+                d.y() += w*(residual*(D[3] - rssFactor*D[1]) - P[1]*D[1]);
+                d.z() += w*(P[1] + rssFactor*residual);
+
+                // dt = -2 sum_c (B mu_c)^T dB mu_c
+                const scalar f = table.varianceFactor*w;
+                for (label c = 0; c < 3; ++c)
+                {
+                    d.x() -= f*P[2 + c]*D[4 + 2*c];
+                    d.y() -= f*P[2 + c]*D[5 + 2*c];
                 }
             }
         }

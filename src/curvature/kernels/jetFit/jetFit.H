@@ -262,6 +262,9 @@ private:
         //- R^-1 (nColumns x nColumns, column-major, upper triangular)
         DynamicList<scalar> inverseR_;
 
+        //- Work space of solve(): the fitted heights
+        mutable DynamicList<scalar> fittedHeights_;
+
         //- Work space of the reverse sweep: dC/d(local coordinates)
         mutable DynamicList<vector> dq_;
 
