@@ -315,6 +315,24 @@ def test_surfaceCurvature_csv_takes_short_names(tmp_path, surface_curvature):
     assert "normalisedTotalCurvature" in out and "pointTotalCurvature" in out
 
 
+def test_surfaceCurvature_csv_with_sensitivities(tmp_path, surface_curvature):
+    """-sensitivities adds the faces' normalSensitivity to every selection;
+    with -csv and -fields it stands for the points' dC/dx (it was an error
+    that no face quantity has point values): the columns are the chosen
+    ones and dCdx, dCdy, dCdz, the same values as without -fields."""
+    path = os.path.join(str(tmp_path), "sphere.obj")
+    surfaces.icosphere(2).write_obj(path)
+    code, out, chosen = surface_curvature(
+        path, "-sensitivities", "-fields", "(pointH)")
+    assert code == 0, out
+    assert list(chosen) == ["x", "y", "z", "H", "dCdx", "dCdy", "dCdz"]
+    code, out, default = surface_curvature(path, "-sensitivities")
+    assert code == 0, out
+    for name in ("H", "dCdx", "dCdy", "dCdz"):
+        np.testing.assert_array_equal(chosen[name], default[name])
+    assert np.abs(default["dCdx"]).max() > 0
+
+
 @pytest.mark.parametrize("level, flagged", [(0, 12), (1, 0), (3, 0)])
 def test_umbilic_flag(tmp_path, surface_curvature, level, flagged):
     """On points exactly on a sphere H^2 < K everywhere by discretisation

@@ -359,7 +359,15 @@ Foam::curvatureQuantity::selection Foam::curvatureQuantity::pointValuesOf
             const bool samePoints = &candidate == &q;
             const bool facesShortName =
                 !q.onPoints() && candidate.shortName == q.shortName;
-            if (candidate.onPoints() && (samePoints || facesShortName))
+            // The faces' normal sensitivity is the points' dC/dx, which
+            // -sensitivities adds to every selection as well
+            const bool facesSensitivity =
+                !q.onPoints() && q.needsGradient && candidate.needsGradient;
+            if
+            (
+                candidate.onPoints()
+             && (samePoints || facesShortName || facesSensitivity)
+            )
             {
                 wanted[i] = 1;
                 found = true;

@@ -184,8 +184,9 @@ public:
 
         //- The point quantities of a selection for a table of points (the
         //  csv of surfaceCurvature): a face quantity stands for the point
-        //  quantity of its short name (H for pointH); one without a point
-        //  counterpart is a FatalError naming the point quantities
+        //  quantity of its short name (H for pointH), normalSensitivity
+        //  for pointSensitivity; one without a point counterpart is a
+        //  FatalError naming the point quantities
         static selection pointValuesOf(const selection& quantities);
 
         //- The csv column names of this quantity
