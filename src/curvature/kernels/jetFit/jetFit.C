@@ -69,6 +69,64 @@ constexpr label powerOfV[21] =
     {0, 0, 1, 0, 1, 2, 0, 1, 2, 3, 0, 1, 2, 3, 4, 0, 1, 2, 3, 4, 5};
 
 
+//- The samples' weighted moments mu_pq = sum_i w_i u_i^p v_i^q
+//  (p + q <= 2d) and height moments sum_i w_i z_i u_i^p v_i^q (p + q <= d)
+//  added to moments and heightMoments.  The degree is a template argument
+//  and the loops unrolled (GCC does not unroll the triangular ones by
+//  itself) so that the powers stay in registers: with bounds known at run
+//  time they were stored and read back as pairs before the stores had
+//  landed, a tenth of the fit's assembly.
+template<label Degree>
+void addMoments
+(
+    const label n,
+    const scalar* weights,
+    const scalar* u,
+    const scalar* v,
+    const scalar* z,
+    scalar moments[][2*Foam::jetFit::maxDegree + 1],
+    scalar heightMoments[][Foam::jetFit::maxDegree + 1]
+)
+{
+    constexpr label momentDegree = 2*Degree;
+    for (label i = 0; i < n; ++i)
+    {
+        scalar weightedPowersU[momentDegree + 1];
+        scalar powersV[momentDegree + 1];
+        weightedPowersU[0] = weights[i];
+        powersV[0] = 1;
+        #pragma GCC unroll 10
+        for (label p = 1; p <= momentDegree; ++p)
+        {
+            weightedPowersU[p] = weightedPowersU[p - 1]*u[i];
+            powersV[p] = powersV[p - 1]*v[i];
+        }
+        #pragma GCC unroll 11
+        for (label p = 0; p <= momentDegree; ++p)
+        {
+            const scalar wu = weightedPowersU[p];
+            scalar* row = moments[p];
+            #pragma GCC unroll 11
+            for (label q = 0; q <= momentDegree - p; ++q)
+            {
+                row[q] += wu*powersV[q];
+            }
+        }
+        #pragma GCC unroll 6
+        for (label p = 0; p <= Degree; ++p)
+        {
+            const scalar wzu = z[i]*weightedPowersU[p];
+            scalar* row = heightMoments[p];
+            #pragma GCC unroll 6
+            for (label q = 0; q <= Degree - p; ++q)
+            {
+                row[q] += wzu*powersV[q];
+            }
+        }
+    }
+}
+
+
 //- The polynomials of one seed's reverse sweep (the fit's coefficients
 //  a, lambda and the three mu_c), as a table evaluated at a sample's
 //  monomials a row at a time, every polynomial at once: independent
@@ -295,13 +353,8 @@ bool Foam::jetFit::assemble(const UList<point>& points, const label degree)
     // mu_pq = sum_i w_i u_i^p v_i^q, p + q <= 2d (45 at degree 4, where N
     // has 120), and g = B^T y those of w_i z_i, p + q <= d
     const scalar inverseScale = 1/scale_;
-    const label momentDegree = 2*degree;
-    scalar moments[2*maxDegree + 1][2*maxDegree + 1] = {};
-    scalar heightMoments[maxDegree + 1][maxDegree + 1] = {};
     scalar* B = monomials_.data();
     scalar phi[nCoefficients(maxDegree)];
-    scalar weightedPowersU[2*maxDegree + 1];
-    scalar powersV[2*maxDegree + 1];
     for (label i = 0; i < n; ++i)
     {
         const scalar u = (u_[i] *= inverseScale);
@@ -314,33 +367,20 @@ bool Foam::jetFit::assemble(const UList<point>& points, const label degree)
             B[k*n + i] = root*phi[k];
         }
         heights_[i] = root*z;
-
-        weightedPowersU[0] = weights_[i];
-        powersV[0] = 1;
-        for (label p = 1; p <= momentDegree; ++p)
-        {
-            weightedPowersU[p] = weightedPowersU[p - 1]*u;
-            powersV[p] = powersV[p - 1]*v;
-        }
-        for (label p = 0; p <= momentDegree; ++p)
-        {
-            const scalar wu = weightedPowersU[p];
-            scalar* row = moments[p];
-            for (label q = 0; q <= momentDegree - p; ++q)
-            {
-                row[q] += wu*powersV[q];
-            }
-        }
-        for (label p = 0; p <= degree; ++p)
-        {
-            const scalar wzu = z*weightedPowersU[p];
-            scalar* row = heightMoments[p];
-            for (label q = 0; q <= degree - p; ++q)
-            {
-                row[q] += wzu*powersV[q];
-            }
-        }
     }
+    scalar moments[2*maxDegree + 1][2*maxDegree + 1] = {};
+    scalar heightMoments[maxDegree + 1][maxDegree + 1] = {};
+    const auto addMomentsOfDegree =
+        degree <= 2 ? &addMoments<2>
+      : degree == 3 ? &addMoments<3>
+      : degree == 4 ? &addMoments<4>
+      : &addMoments<5>;
+    static_assert(maxDegree == 5, "addMoments instantiated for 2 to 5");
+    addMomentsOfDegree
+    (
+        n, weights_.cdata(), u_.cdata(), v_.cdata(), z_.cdata(),
+        moments, heightMoments
+    );
 
     // The normal equations N a = g (N's upper triangle, by columns)
     scalar* N = upper_.data();
