@@ -22,6 +22,8 @@ Description
         exactness        polynomial surfaces of the fit's degree
         invariance       rigid motions of the input
         sign             the orientation convention on a sphere
+        describe         a fit solved without its principal frame and
+                         condition number, then described: the same fit
 
     Prints one line per measurement; the Python test reads them and states
     the tolerances.
@@ -540,6 +542,28 @@ static void printInvariance
 }
 
 
+//- An irregular neighbourhood of the surface's point (lattice pattern
+//  seed, noise 0.1 % of h = 0.1 in pattern noiseSeed) and its exact normal
+static pointField irregularNeighbourhood
+(
+    const analyticSurface& surface,
+    const label seed,
+    const label noiseSeed,
+    labelList& rings,
+    vector& normal
+)
+{
+    List<vector2D> offsets;
+    latticePattern(seed, 0.3, offsets, rings);
+    scalar H0, K0;
+    exactCurvature
+    (
+        surface.derivatives(surface.a0, surface.b0), H0, K0, normal
+    );
+    return sampleNeighbourhood(surface, offsets, 0.1, 0.001, noiseSeed);
+}
+
+
 //- The same neighbourhood turned and moved by random rigid motions: H, K,
 //  k1, k2, the residual and the score unchanged, the normal and the
 //  principal directions turned with it, for every degree and for the
@@ -549,16 +573,16 @@ static void checkInvariance()
     label pattern = 0;
     for (const analyticSurface& surface : testSurfaces())
     {
-        List<vector2D> offsets;
         labelList rings;
-        latticePattern(900 + pattern++, 0.3, offsets, rings);
+        vector n;
         const pointField points
         (
-            sampleNeighbourhood(surface, offsets, 0.1, 0.001, pattern)
+            irregularNeighbourhood
+            (
+                surface, 900 + pattern, pattern + 1, rings, n
+            )
         );
-        scalar H0, K0;
-        vector n;
-        exactCurvature(surface.derivatives(surface.a0, surface.b0), H0, K0, n);
+        ++pattern;
 
         for (label motion = 0; motion < 3; ++motion)
         {
@@ -603,6 +627,54 @@ static void checkInvariance()
             a.estimate(points, rings, n, ra);
             b.estimate(moved, rings, Q & n, rb);
             printInvariance(surface.name + " adaptive", ra.fit, rb.fit, Q);
+        }
+    }
+}
+
+
+//- solve() without describe, then describe(), against solve() with it:
+//  the same fit to the last bit, and the deferred parts not set before
+static void checkDescribe()
+{
+    label pattern = 0;
+    for (const analyticSurface& surface : testSurfaces())
+    {
+        labelList rings;
+        vector n;
+        const pointField points
+        (
+            irregularNeighbourhood
+            (
+                surface, 950 + pattern, pattern + 1, rings, n
+            )
+        );
+        ++pattern;
+
+        jetFit fit;
+        fit.build(points, rings, n, 3, 4);
+        for (label degree = 2; degree <= 4; ++degree)
+        {
+            jetFitResult full, split;
+            fit.solve(degree, full);
+            fit.solve(degree, split, false);
+            const bool deferred =
+                split.k1 == 0 && split.k2 == 0 && split.conditionNumber == 0
+             && split.normal == vector::zero
+             && split.direction1 == vector::zero;
+            fit.describe(split);
+            Info<< "DESCRIBE " << surface.name.c_str() << " degree " << degree
+                << " deferred " << label(deferred)
+                << " H " << mag(full.H - split.H)
+                << " K " << mag(full.K - split.K)
+                << " k1 " << mag(full.k1 - split.k1)
+                << " k2 " << mag(full.k2 - split.k2)
+                << " normal " << mag(full.normal - split.normal)
+                << " direction1 " << mag(full.direction1 - split.direction1)
+                << " direction2 " << mag(full.direction2 - split.direction2)
+                << " condition "
+                << mag(full.conditionNumber - split.conditionNumber)
+                << " score " << mag(full.score - split.score)
+                << nl;
         }
     }
 }
@@ -667,12 +739,16 @@ int main(int argc, char *argv[])
     {
         checkSign();
     }
+    else if (check == "describe")
+    {
+        checkDescribe();
+    }
     else
     {
         FatalErrorInFunction
             << "Unknown check " << check << nl
             << "Valid checks: (adjoint convergence noise adaptiveAdjoint"
-            << " exactness invariance sign)" << exit(FatalError);
+            << " exactness invariance sign describe)" << exit(FatalError);
     }
     return 0;
 }

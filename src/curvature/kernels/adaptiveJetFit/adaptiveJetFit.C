@@ -210,7 +210,7 @@ bool Foam::adaptiveJetFit::estimate
         candidate top;
         top.ring = ring;
         top.top = candidates_.size();
-        while (degree >= 2 && !fit.solve(degree, top.fit))
+        while (degree >= 2 && !fit.solve(degree, top.fit, false))
         {
             --degree;
         }
@@ -219,7 +219,7 @@ bool Foam::adaptiveJetFit::estimate
             continue;
         }
         jetFitResult four;
-        const bool solvedFour = degree == 5 && fit.solve(4, four);
+        const bool solvedFour = degree == 5 && fit.solve(4, four, false);
         if
         (
             solvedFour
@@ -248,7 +248,7 @@ bool Foam::adaptiveJetFit::estimate
             {
                 c.fit = four;
             }
-            if (reused || fit.solve(d, c.fit))
+            if (reused || fit.solve(d, c.fit, false))
             {
                 c.variance = c.noise*c.fit.variance/s2 + fit.scoreFloor();
                 candidates_.append(c);
@@ -335,7 +335,11 @@ bool Foam::adaptiveJetFit::estimate
         }
     }
 
+    // The candidates were solved without their principal frames and
+    // condition numbers, which only the reported fit needs; its ring
+    // set's fit is still built
     result.fit = candidates_[dominant].fit;
+    fits_[candidates_[dominant].ring - 1].describe(result.fit);
     result.fit.score = candidates_[dominant].mse;
     result.ring = candidates_[dominant].ring;
     result.nCandidates = candidates_.size();

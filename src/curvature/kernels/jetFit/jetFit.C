@@ -17,10 +17,71 @@ namespace
 using Foam::label;
 using Foam::scalar;
 
-//- The monomials u^(g-q) v^q (degree g = 0..d, q = 0..g) at (u, v).
-//  Written out degree by degree: it is called for every sample of every
-//  fit, and a loop over the degrees made the default's value 8-10 % slower
-void monomials
+//- The monomials u^(g-q) v^q (degree g = 0..d, q = 0..g) at (u, v),
+//  each passed to store(k, value) in turn.  Written out degree by degree
+//  and the values kept in registers: it runs for every sample of every
+//  fit; a loop over the degrees made the default's value 8-10 % slower,
+//  and monomials stored to an array and read back as pairs for the fit's
+//  matrix (before the stores had landed) cost a tenth of its assembly.
+template<class Store>
+inline void forEachMonomial
+(
+    const label degree,
+    const scalar u,
+    const scalar v,
+    const Store& store
+)
+{
+    const scalar uu = u*u;
+    const scalar uv = u*v;
+    const scalar vv = v*v;
+    store(0, scalar(1));
+    store(1, u);
+    store(2, v);
+    store(3, uu);
+    store(4, uv);
+    store(5, vv);
+    if (degree < 3)
+    {
+        return;
+    }
+    const scalar uuu = uu*u;
+    const scalar uuv = uu*v;
+    const scalar uvv = uv*v;
+    const scalar vvv = vv*v;
+    store(6, uuu);
+    store(7, uuv);
+    store(8, uvv);
+    store(9, vvv);
+    if (degree < 4)
+    {
+        return;
+    }
+    const scalar u4 = uuu*u;
+    const scalar u3v = uuu*v;
+    const scalar u2v2 = uuv*v;
+    const scalar uv3 = uvv*v;
+    const scalar v4 = vvv*v;
+    store(10, u4);
+    store(11, u3v);
+    store(12, u2v2);
+    store(13, uv3);
+    store(14, v4);
+    if (degree < 5)
+    {
+        return;
+    }
+    store(15, u4*u);
+    store(16, u4*v);
+    store(17, u3v*v);
+    store(18, u2v2*v);
+    store(19, uv3*v);
+    store(20, v4*v);
+}
+
+
+//- The monomials at (u, v) into phi
+inline void monomials
 (
     const label degree,
     const scalar u,
@@ -28,36 +89,13 @@ void monomials
     scalar* phi
 )
 {
-    phi[0] = 1;
-    phi[1] = u;
-    phi[2] = v;
-    phi[3] = u*u;
-    phi[4] = u*v;
-    phi[5] = v*v;
-    if (degree >= 3)
-    {
-        phi[6] = phi[3]*u;
-        phi[7] = phi[3]*v;
-        phi[8] = phi[4]*v;
-        phi[9] = phi[5]*v;
-    }
-    if (degree >= 4)
-    {
-        phi[10] = phi[6]*u;
-        phi[11] = phi[6]*v;
-        phi[12] = phi[7]*v;
-        phi[13] = phi[8]*v;
-        phi[14] = phi[9]*v;
-    }
-    if (degree >= 5)
-    {
-        phi[15] = phi[10]*u;
-        phi[16] = phi[10]*v;
-        phi[17] = phi[11]*v;
-        phi[18] = phi[12]*v;
-        phi[19] = phi[13]*v;
-        phi[20] = phi[14]*v;
-    }
+    forEachMonomial
+    (
+        degree, u, v, [phi](const label k, const scalar value)
+        {
+            phi[k] = value;
+        }
+    );
 }
 
 
@@ -67,6 +105,34 @@ constexpr label powerOfU[21] =
     {0, 1, 0, 2, 1, 0, 3, 2, 1, 0, 4, 3, 2, 1, 0, 5, 4, 3, 2, 1, 0};
 constexpr label powerOfV[21] =
     {0, 0, 1, 0, 1, 2, 0, 1, 2, 3, 0, 1, 2, 3, 4, 0, 1, 2, 3, 4, 5};
+
+
+//- Where entry (j, k) of the normal equations is among the moments
+//  mu[p][q] (flat, rows of 2 maxDegree + 1): the moment of
+//  u^(p_j + p_k) v^(q_j + q_k), looked up rather than computed from the
+//  powers for each of the 120 entries of every fit
+struct normalMomentOffsets
+{
+    static constexpr label size =
+        Foam::jetFit::nCoefficients(Foam::jetFit::maxDegree);
+
+    label offset[size][size];
+
+    normalMomentOffsets()
+    {
+        for (label k = 0; k < size; ++k)
+        {
+            for (label j = 0; j < size; ++j)
+            {
+                offset[k][j] =
+                    (powerOfU[j] + powerOfU[k])*(2*Foam::jetFit::maxDegree + 1)
+                  + powerOfV[j] + powerOfV[k];
+            }
+        }
+    }
+};
+
+const normalMomentOffsets normalMoments;
 
 
 //- The samples' weighted moments mu_pq = sum_i w_i u_i^p v_i^q
@@ -253,6 +319,109 @@ constexpr scalar floorCoefficient = 1e-20;
 //  sqrt(machine epsilon) of its largest entry)
 constexpr scalar rankTolerance = 1e-7;
 
+
+//- The inverse X = R^-1 of the leading r columns of the Cholesky factor
+//  R (upper, column-major, M rows; its diagonal's reciprocals given), by
+//  back substitution a row at a time from the last:
+//  X(i, j) = -sum_{i < k <= j} R(i, k) X(k, j)/R(i, i), each sum in
+//  increasing k and in a register.  (Updating the whole row for each k in
+//  turn, the same sums, read each pair of the row across two stores still
+//  in flight: a fifth of the fit's assembly.)  Two sums at a time: each
+//  is a chain of dependent additions, and two side by side keep the adder
+//  busy.
+inline void upperInverse
+(
+    const label M,
+    const label r,
+    const scalar* R,
+    const scalar* inverseDiagonal,
+    scalar X[][Foam::jetFit::nCoefficients(Foam::jetFit::maxDegree)]
+)
+{
+    for (label i = r - 1; i >= 0; --i)
+    {
+        scalar* row = X[i];
+        const scalar* columnI = R + i;
+        const scalar factor = -inverseDiagonal[i];
+        label j = i + 1;
+        for (; j + 1 < r; j += 2)
+        {
+            scalar sum = 0;
+            scalar sumNext = 0;
+            for (label k = i + 1; k <= j; ++k)
+            {
+                const scalar Rik = columnI[k*M];
+                sum += Rik*X[k][j];
+                sumNext += Rik*X[k][j + 1];
+            }
+            sumNext += columnI[(j + 1)*M]*X[j + 1][j + 1];
+            row[j] = sum*factor;
+            row[j + 1] = sumNext*factor;
+        }
+        if (j < r)
+        {
+            scalar sum = 0;
+            for (label k = i + 1; k <= j; ++k)
+            {
+                sum += columnI[k*M]*X[k][j];
+            }
+            row[j] = sum*factor;
+        }
+        row[i] = inverseDiagonal[i];
+    }
+}
+
+
+//- The Cholesky factor N = R^T R of the M x M normal equations in place
+//  (R upper, column-major) and X = R^-1; returns the rank: a column whose
+//  pivot is round-off of the previous ones ends it.  By rows, each row of
+//  R updating the trailing columns at once: the same products subtracted
+//  in the same order as column by column, but independent of each other
+//  (no chain of dependent additions).  The diagonal's reciprocals replace
+//  divisions in the inner loops.
+label choleskyInverse
+(
+    const label M,
+    scalar* N,
+    scalar* inverseDiagonal,
+    scalar X[][Foam::jetFit::nCoefficients(Foam::jetFit::maxDegree)]
+)
+{
+    scalar rowOfR[Foam::jetFit::nCoefficients(Foam::jetFit::maxDegree)];
+    scalar largest = 0;
+    label rank = 0;
+    for (label j = 0; j < M; ++j)
+    {
+        const scalar pivot = N[j*M + j];
+        const scalar diagonal = pivot > 0 ? ::sqrt(pivot) : 0;
+        largest = Foam::max(largest, diagonal);
+        if (!(diagonal > rankTolerance*largest) || !std::isfinite(diagonal))
+        {
+            break;
+        }
+        N[j*M + j] = diagonal;
+        inverseDiagonal[j] = 1/diagonal;
+        rank = j + 1;
+
+        for (label k = j + 1; k < M; ++k)
+        {
+            rowOfR[k] = (N[k*M + j] *= inverseDiagonal[j]);
+        }
+        for (label k = j + 1; k < M; ++k)
+        {
+            const scalar Rjk = rowOfR[k];
+            scalar* column = N + k*M;
+            for (label i = j + 1; i <= k; ++i)
+            {
+                column[i] -= rowOfR[i]*Rjk;
+            }
+        }
+    }
+
+    upperInverse(M, rank, N, inverseDiagonal, X);
+    return rank;
+}
+
 } // End anonymous namespace
 
 
@@ -330,7 +499,8 @@ bool Foam::jetFit::assemble(const UList<point>& points, const label degree)
     // Local coordinates R (p - p_0), and the preconditioning scale s: the
     // weighted RMS distance from the centre (a rotation keeps distances)
     const tensor& R = frame_.axes();
-    weightSum_ = 0;
+    // (the sums in locals: a member is stored back at every sample)
+    scalar weightSum = 0;
     scalar sumSqr = 0;
     for (label i = 0; i < n; ++i)
     {
@@ -338,9 +508,10 @@ bool Foam::jetFit::assemble(const UList<point>& points, const label degree)
         u_[i] = q.x();
         v_[i] = q.y();
         z_[i] = q.z();
-        weightSum_ += weights_[i];
+        weightSum += weights_[i];
         sumSqr += weights_[i]*magSqr(q);
     }
+    weightSum_ = weightSum;
     scale_ = ::sqrt(sumSqr/weightSum_);
     if (!(scale_ > 0) || !std::isfinite(scale_))
     {
@@ -354,18 +525,20 @@ bool Foam::jetFit::assemble(const UList<point>& points, const label degree)
     // has 120), and g = B^T y those of w_i z_i, p + q <= d
     const scalar inverseScale = 1/scale_;
     scalar* B = monomials_.data();
-    scalar phi[nCoefficients(maxDegree)];
     for (label i = 0; i < n; ++i)
     {
         const scalar u = (u_[i] *= inverseScale);
         const scalar v = (v_[i] *= inverseScale);
         const scalar z = (z_[i] *= inverseScale);
-        monomials(degree, u, v, phi);
         const scalar root = weightRoots_[i];
-        for (label k = 0; k < M; ++k)
-        {
-            B[k*n + i] = root*phi[k];
-        }
+        scalar* Bi = B + i;
+        forEachMonomial
+        (
+            degree, u, v, [Bi, n, root](const label k, const scalar value)
+            {
+                Bi[k*n] = root*value;
+            }
+        );
         heights_[i] = root*z;
     }
     scalar moments[2*maxDegree + 1][2*maxDegree + 1] = {};
@@ -384,75 +557,22 @@ bool Foam::jetFit::assemble(const UList<point>& points, const label degree)
 
     // The normal equations N a = g (N's upper triangle, by columns)
     scalar* N = upper_.data();
+    const scalar* flatMoments = moments[0];
     for (label k = 0; k < M; ++k)
     {
+        const label* offsets = normalMoments.offset[k];
+        scalar* column = N + k*M;
         for (label j = 0; j <= k; ++j)
         {
-            N[k*M + j] =
-                moments[powerOfU[j] + powerOfU[k]][powerOfV[j] + powerOfV[k]];
+            column[j] = flatMoments[offsets[j]];
         }
         rhs_[k] = heightMoments[powerOfU[k]][powerOfV[k]];
     }
 
-    // Cholesky N = R^T R in place (R upper, column-major); a column
-    // whose pivot is round-off of the previous ones ends the rank.  By
-    // rows, each row of R updating the trailing columns at once: the
-    // same products subtracted in the same order as column by column,
-    // but independent of each other (no chain of dependent additions).
-    // The diagonal's reciprocals replace divisions in the inner loops.
     scalar inverseDiagonal[nCoefficients(maxDegree)];
-    scalar rowOfR[nCoefficients(maxDegree)];
-    scalar largest = 0;
-    for (label j = 0; j < M; ++j)
-    {
-        const scalar pivot = N[j*M + j];
-        const scalar diagonal = pivot > 0 ? ::sqrt(pivot) : 0;
-        largest = max(largest, diagonal);
-        if (!(diagonal > rankTolerance*largest) || !std::isfinite(diagonal))
-        {
-            break;
-        }
-        N[j*M + j] = diagonal;
-        inverseDiagonal[j] = 1/diagonal;
-        rank_ = j + 1;
-
-        for (label k = j + 1; k < M; ++k)
-        {
-            rowOfR[k] = (N[k*M + j] *= inverseDiagonal[j]);
-        }
-        for (label k = j + 1; k < M; ++k)
-        {
-            const scalar Rjk = rowOfR[k];
-            scalar* column = N + k*M;
-            for (label i = j + 1; i <= k; ++i)
-            {
-                column[i] -= rowOfR[i]*Rjk;
-            }
-        }
-    }
-
-    // R^-1 of the leading rank_ columns, by back substitution, a row at a
-    // time from the last: X(i, j) = -sum_{i < k <= j} R(i, k) X(k, j)/R(i, i),
-    // each sum in increasing k and in a register.  (Updating the whole row
-    // for each k in turn, the same sums, read each pair of the row across
-    // two stores still in flight: a fifth of the fit's assembly.)
-    const label r = rank_;
     scalar X[nCoefficients(maxDegree)][nCoefficients(maxDegree)];
-    for (label i = r - 1; i >= 0; --i)
-    {
-        scalar* row = X[i];
-        const scalar* columnI = N + i;
-        for (label j = i + 1; j < r; ++j)
-        {
-            scalar sum = 0;
-            for (label k = i + 1; k <= j; ++k)
-            {
-                sum += columnI[k*M]*X[k][j];
-            }
-            row[j] = sum*-inverseDiagonal[i];
-        }
-        row[i] = inverseDiagonal[i];
-    }
+    rank_ = choleskyInverse(M, N, inverseDiagonal, X);
+    const label r = rank_;
     for (label j = 0; j < r; ++j)
     {
         scalar* inverse = inverseR_.data() + j*M;
@@ -552,7 +672,12 @@ bool Foam::jetFit::buildInFrame
 }
 
 
-bool Foam::jetFit::solve(const label degree, jetFitResult& result) const
+bool Foam::jetFit::solve
+(
+    const label degree,
+    jetFitResult& result,
+    const bool describe
+) const
 {
     result = jetFitResult();
     result.degree = degree;
@@ -570,12 +695,35 @@ bool Foam::jetFit::solve(const label degree, jetFitResult& result) const
     // a = R^-1 R^-T g, and the residuals
     scalar* a = result.coefficients.data();
     normalSolve(m, rhs_.cdata(), a);
-    // B a a column at a time (contiguous, the samples independent)
+    // B a by columns (contiguous, the samples independent), four at a
+    // time: each sample's sum read and stored once for the four, its
+    // products still added a column at a time, in order
     fittedHeights_.setSize(n);
     fittedHeights_ = 0;
     scalar* fitted = fittedHeights_.data();
     const scalar* B = monomials_.cdata();
-    for (label j = 0; j < m; ++j)
+    label j = 0;
+    for (; j + 3 < m; j += 4)
+    {
+        const scalar* c0 = B + j*n;
+        const scalar* c1 = c0 + n;
+        const scalar* c2 = c1 + n;
+        const scalar* c3 = c2 + n;
+        const scalar a0 = a[j];
+        const scalar a1 = a[j + 1];
+        const scalar a2 = a[j + 2];
+        const scalar a3 = a[j + 3];
+        for (label i = 0; i < n; ++i)
+        {
+            scalar f = fitted[i];
+            f += c0[i]*a0;
+            f += c1[i]*a1;
+            f += c2[i]*a2;
+            f += c3[i]*a3;
+            fitted[i] = f;
+        }
+    }
+    for (; j < m; ++j)
     {
         const scalar* column = B + j*n;
         const scalar aj = a[j];
@@ -595,38 +743,10 @@ bool Foam::jetFit::solve(const label degree, jetFitResult& result) const
     scalar H = 0;
     scalar K = 0;
     curvatureKernels::graphCurvature(jet, H, K);
-    scalar k1 = 0;
-    scalar k2 = 0;
-    vector normal, d1, d2;
-    curvatureKernels::graphPrincipalFrame(jet, H, K, k1, k2, normal, d1, d2);
-
-    const tensor& R = frame_.axes();
     const scalar s = scale_;
     result.H = H/s;
     result.K = K/sqr(s);
-    result.k1 = k1/s;
-    result.k2 = k2/s;
-    result.normal = R.T() & normal;
-    result.direction1 = R.T() & d1;
-    result.direction2 = R.T() & d2;
     result.residual = s*::sqrt(rss/weightSum_);
-
-    // ||R||_1 ||R^-1||_1 over the leading m columns
-    scalar normR = 0;
-    scalar normInverse = 0;
-    for (label j = 0; j < m; ++j)
-    {
-        scalar columnR = 0;
-        scalar columnInverse = 0;
-        for (label i = 0; i <= j; ++i)
-        {
-            columnR += mag(upper_[j*M + i]);
-            columnInverse += mag(inverseR_[j*M + i]);
-        }
-        normR = max(normR, columnR);
-        normInverse = max(normInverse, columnInverse);
-    }
-    result.conditionNumber = normR*normInverse;
 
     // Score: RSS/(n - m) sum_k g_k^T (B^T B)^-1 g_k / s^2, and the floor;
     // g_k^T (B^T B)^-1 g_k = |R^-T g_k|^2 = w_k^2 |row k of R^-1|^2
@@ -654,7 +774,51 @@ bool Foam::jetFit::solve(const label degree, jetFitResult& result) const
     result.valid =
         std::isfinite(result.H) && std::isfinite(result.K)
      && std::isfinite(result.score);
+    if (describe)
+    {
+        this->describe(result);
+    }
     return result.valid;
+}
+
+
+void Foam::jetFit::describe(jetFitResult& result) const
+{
+    const label m = nCoefficients(result.degree);
+    const label M = nColumns_;
+    const curvatureKernels::graphJet jet(jetOf(result.coefficients.cdata()));
+    scalar H = 0;
+    scalar K = 0;
+    curvatureKernels::graphCurvature(jet, H, K);
+    scalar k1 = 0;
+    scalar k2 = 0;
+    vector normal, d1, d2;
+    curvatureKernels::graphPrincipalFrame(jet, H, K, k1, k2, normal, d1, d2);
+
+    const tensor& R = frame_.axes();
+    const scalar s = scale_;
+    result.k1 = k1/s;
+    result.k2 = k2/s;
+    result.normal = R.T() & normal;
+    result.direction1 = R.T() & d1;
+    result.direction2 = R.T() & d2;
+
+    // ||R||_1 ||R^-1||_1 over the leading m columns
+    scalar normR = 0;
+    scalar normInverse = 0;
+    for (label j = 0; j < m; ++j)
+    {
+        scalar columnR = 0;
+        scalar columnInverse = 0;
+        for (label i = 0; i <= j; ++i)
+        {
+            columnR += mag(upper_[j*M + i]);
+            columnInverse += mag(inverseR_[j*M + i]);
+        }
+        normR = max(normR, columnR);
+        normInverse = max(normInverse, columnInverse);
+    }
+    result.conditionNumber = normR*normInverse;
 }
 
 

@@ -328,8 +328,20 @@ public:
         );
 
         //- The fit of this degree (at most the built one); false if
-        //  rejected
-        bool solve(const label degree, jetFitResult& result) const;
+        //  rejected.  Without describe, only its H, K, residual, rss,
+        //  variance and score (what a blend of fits weighs them by): the
+        //  rest is describe()'s
+        bool solve
+        (
+            const label degree,
+            jetFitResult& result,
+            const bool describe = true
+        ) const;
+
+        //- The rest of a fit solve() gave without describe, from its
+        //  coefficients (of this build): k1, k2, the normal, the principal
+        //  directions and the condition number
+        void describe(jetFitResult& result) const;
 
         //- The seed of a solve's result from dC/dH, dC/dK and dC/dscore
         //  (the scale s is not differentiated but in the floor: the rest
