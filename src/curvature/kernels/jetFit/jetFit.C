@@ -7,6 +7,8 @@ License
 
 #include "jetFit.H"
 
+#include <Eigen/Core>
+
 #include <algorithm>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -137,11 +139,13 @@ const normalMomentOffsets normalMoments;
 
 //- The samples' weighted moments mu_pq = sum_i w_i u_i^p v_i^q
 //  (p + q <= 2d) and height moments sum_i w_i z_i u_i^p v_i^q (p + q <= d)
-//  added to moments and heightMoments.  The degree is a template argument
-//  and the loops unrolled (GCC does not unroll the triangular ones by
-//  itself) so that the powers stay in registers: with bounds known at run
-//  time they were stored and read back as pairs before the stores had
-//  landed, a tenth of the fit's assembly.
+//  added to moments and heightMoments.  Two samples at a time, one in each
+//  lane of a pair (Eigen::Array2d: packed arithmetic wherever Eigen
+//  vectorises), the even and the odd samples' sums added at the end: a
+//  sample at a time, each of the 60 sums was read and stored back per
+//  sample.  The degree is a template argument and the loops unrolled
+//  (GCC does not unroll the triangular ones by itself) so that the powers
+//  stay in registers.
 template<label Degree>
 void addMoments
 (
@@ -154,40 +158,79 @@ void addMoments
     scalar heightMoments[][Foam::jetFit::maxDegree + 1]
 )
 {
+    typedef Eigen::Array2d pair;
     constexpr label momentDegree = 2*Degree;
-    for (label i = 0; i < n; ++i)
+    pair sums[momentDegree + 1][momentDegree + 1];
+    pair heightSums[Degree + 1][Degree + 1];
+    for (label p = 0; p <= momentDegree; ++p)
     {
-        scalar weightedPowersU[momentDegree + 1];
-        scalar powersV[momentDegree + 1];
-        weightedPowersU[0] = weights[i];
-        powersV[0] = 1;
+        for (label q = 0; q <= momentDegree - p; ++q)
+        {
+            sums[p][q].setZero();
+        }
+    }
+    for (label p = 0; p <= Degree; ++p)
+    {
+        for (label q = 0; q <= Degree - p; ++q)
+        {
+            heightSums[p][q].setZero();
+        }
+    }
+
+    for (label i = 0; i < n; i += 2)
+    {
+        // An odd last sample pairs with one of weight 0
+        const label j = i + 1 < n ? i + 1 : i;
+        const scalar secondWeight = i + 1 < n ? weights[j] : 0;
+        pair weightedPowersU[momentDegree + 1];
+        pair powersV[momentDegree + 1];
+        const pair ui(u[i], u[j]);
+        const pair vi(v[i], v[j]);
+        weightedPowersU[0] = pair(weights[i], secondWeight);
+        powersV[0].setOnes();
         #pragma GCC unroll 10
         for (label p = 1; p <= momentDegree; ++p)
         {
-            weightedPowersU[p] = weightedPowersU[p - 1]*u[i];
-            powersV[p] = powersV[p - 1]*v[i];
+            weightedPowersU[p] = weightedPowersU[p - 1]*ui;
+            powersV[p] = powersV[p - 1]*vi;
         }
         #pragma GCC unroll 11
         for (label p = 0; p <= momentDegree; ++p)
         {
-            const scalar wu = weightedPowersU[p];
-            scalar* row = moments[p];
+            const pair wu = weightedPowersU[p];
+            pair* row = sums[p];
             #pragma GCC unroll 11
             for (label q = 0; q <= momentDegree - p; ++q)
             {
                 row[q] += wu*powersV[q];
             }
         }
+        const pair zi(z[i], z[j]);
         #pragma GCC unroll 6
         for (label p = 0; p <= Degree; ++p)
         {
-            const scalar wzu = z[i]*weightedPowersU[p];
-            scalar* row = heightMoments[p];
+            const pair wzu = zi*weightedPowersU[p];
+            pair* row = heightSums[p];
             #pragma GCC unroll 6
             for (label q = 0; q <= Degree - p; ++q)
             {
                 row[q] += wzu*powersV[q];
             }
+        }
+    }
+
+    for (label p = 0; p <= momentDegree; ++p)
+    {
+        for (label q = 0; q <= momentDegree - p; ++q)
+        {
+            moments[p][q] += sums[p][q].sum();
+        }
+    }
+    for (label p = 0; p <= Degree; ++p)
+    {
+        for (label q = 0; q <= Degree - p; ++q)
+        {
+            heightMoments[p][q] += heightSums[p][q].sum();
         }
     }
 }
