@@ -364,8 +364,9 @@ constexpr scalar rankTolerance = 1e-7;
 
 
 //- The inverse X = R^-1 of the leading r columns of the Cholesky factor
-//  R (upper, column-major, M rows; its diagonal's reciprocals given), by
-//  back substitution a row at a time from the last:
+//  R (upper, column-major, M rows; its diagonal's reciprocals given), in
+//  X's upper triangle (column-major, M rows), by back substitution a row
+//  at a time from the last:
 //  X(i, j) = -sum_{i < k <= j} R(i, k) X(k, j)/R(i, i), each sum in
 //  increasing k and in a register.  (Updating the whole row for each k in
 //  turn, the same sums, read each pair of the row across two stores still
@@ -378,45 +379,47 @@ inline void upperInverse
     const label r,
     const scalar* R,
     const scalar* inverseDiagonal,
-    scalar X[][Foam::jetFit::nCoefficients(Foam::jetFit::maxDegree)]
+    scalar* X
 )
 {
     for (label i = r - 1; i >= 0; --i)
     {
-        scalar* row = X[i];
-        const scalar* columnI = R + i;
+        const scalar* rowI = R + i;
         const scalar factor = -inverseDiagonal[i];
         label j = i + 1;
         for (; j + 1 < r; j += 2)
         {
+            const scalar* columnJ = X + j*M;
+            const scalar* columnNext = columnJ + M;
             scalar sum = 0;
             scalar sumNext = 0;
             for (label k = i + 1; k <= j; ++k)
             {
-                const scalar Rik = columnI[k*M];
-                sum += Rik*X[k][j];
-                sumNext += Rik*X[k][j + 1];
+                const scalar Rik = rowI[k*M];
+                sum += Rik*columnJ[k];
+                sumNext += Rik*columnNext[k];
             }
-            sumNext += columnI[(j + 1)*M]*X[j + 1][j + 1];
-            row[j] = sum*factor;
-            row[j + 1] = sumNext*factor;
+            sumNext += rowI[(j + 1)*M]*columnNext[j + 1];
+            X[j*M + i] = sum*factor;
+            X[(j + 1)*M + i] = sumNext*factor;
         }
         if (j < r)
         {
+            const scalar* columnJ = X + j*M;
             scalar sum = 0;
             for (label k = i + 1; k <= j; ++k)
             {
-                sum += columnI[k*M]*X[k][j];
+                sum += rowI[k*M]*columnJ[k];
             }
-            row[j] = sum*factor;
+            X[j*M + i] = sum*factor;
         }
-        row[i] = inverseDiagonal[i];
+        X[i*M + i] = inverseDiagonal[i];
     }
 }
 
 
 //- The Cholesky factor N = R^T R of the M x M normal equations in place
-//  (R upper, column-major) and X = R^-1; returns the rank: a column whose
+//  (R upper, column-major) and X = R^-1 (upperInverse); returns the rank: a column whose
 //  pivot is round-off of the previous ones ends it.  By rows, each row of
 //  R updating the trailing columns at once: the same products subtracted
 //  in the same order as column by column, but independent of each other
@@ -427,7 +430,7 @@ label choleskyInverse
     const label M,
     scalar* N,
     scalar* inverseDiagonal,
-    scalar X[][Foam::jetFit::nCoefficients(Foam::jetFit::maxDegree)]
+    scalar* X
 )
 {
     scalar rowOfR[Foam::jetFit::nCoefficients(Foam::jetFit::maxDegree)];
@@ -537,7 +540,6 @@ bool Foam::jetFit::assemble(const UList<point>& points, const label degree)
     upper_.setSize(M*M);
     rhs_.setSize(M);
     inverseR_.setSize(M*M);
-    inverseR_ = 0;
 
     // Local coordinates R (p - p_0), and the preconditioning scale s: the
     // weighted RMS distance from the centre (a rotation keeps distances)
@@ -613,17 +615,7 @@ bool Foam::jetFit::assemble(const UList<point>& points, const label degree)
     }
 
     scalar inverseDiagonal[nCoefficients(maxDegree)];
-    scalar X[nCoefficients(maxDegree)][nCoefficients(maxDegree)];
-    rank_ = choleskyInverse(M, N, inverseDiagonal, X);
-    const label r = rank_;
-    for (label j = 0; j < r; ++j)
-    {
-        scalar* inverse = inverseR_.data() + j*M;
-        for (label i = 0; i <= j; ++i)
-        {
-            inverse[i] = X[i][j];
-        }
-    }
+    rank_ = choleskyInverse(M, N, inverseDiagonal, inverseR_.data());
 
     return rank_ >= nCoefficients(2);
 }

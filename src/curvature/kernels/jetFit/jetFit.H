@@ -259,7 +259,8 @@ private:
         //- B^T y = sum w phi z
         DynamicList<scalar> rhs_;
 
-        //- R^-1 (nColumns x nColumns, column-major, upper triangular)
+        //- R^-1 (nColumns x nColumns, column-major): the upper triangle of
+        //  its leading rank columns (the rest is not set)
         DynamicList<scalar> inverseR_;
 
         //- Work space of solve(): the fitted heights
