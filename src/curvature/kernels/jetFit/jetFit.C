@@ -419,12 +419,12 @@ inline void upperInverse
 
 
 //- The Cholesky factor N = R^T R of the M x M normal equations in place
-//  (R upper, column-major) and X = R^-1 (upperInverse); returns the rank: a column whose
-//  pivot is round-off of the previous ones ends it.  By rows, each row of
-//  R updating the trailing columns at once: the same products subtracted
-//  in the same order as column by column, but independent of each other
-//  (no chain of dependent additions).  The diagonal's reciprocals replace
-//  divisions in the inner loops.
+//  (R upper, column-major) and X = R^-1 (upperInverse); returns the rank:
+//  a column whose pivot is round-off of the previous ones ends it.  By
+//  rows, each row of R updating the trailing columns at once: the same
+//  products subtracted in the same order as column by column, but
+//  independent of each other (no chain of dependent additions).  The
+//  diagonal's reciprocals replace divisions in the inner loops.
 label choleskyInverse
 (
     const label M,
