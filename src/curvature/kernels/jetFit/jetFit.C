@@ -236,103 +236,189 @@ void addMoments
 }
 
 
-//- The polynomials of one seed's reverse sweep (the fit's coefficients
-//  a, lambda and the three mu_c), as a table evaluated at a sample's
-//  monomials a row at a time, every polynomial at once: independent
-//  accumulations where a dot product per polynomial and derivative was a
-//  chain of dependent additions (that sweep took as long as assembling
-//  the fits).  The u- and v-derivatives are polynomials of one degree
-//  less, their coefficients p c_pq and q c_pq moved to u^(p-1) v^q and
-//  u^p v^(q-1)
-constexpr label nSweepValues = 5;
+//- Seeds of one fit swept together (a fit of each degree 2 to 5)
 constexpr label maxSweepTables = 4;
+
 constexpr label maxCoefficients =
     Foam::jetFit::nCoefficients(Foam::jetFit::maxDegree);
-constexpr label maxDerivativeCoefficients =
-    Foam::jetFit::nCoefficients(Foam::jetFit::maxDegree - 1);
 
-struct sweepTable
+//- Index of the monomial u^p v^q in monomials()' order (by degree, then
+//  power of v)
+constexpr label monomialIndex(const label p, const label q)
 {
-    label m = 0;
-    label mDerivative = 0;
-    scalar rssFactor = 0;
-    scalar varianceFactor = 0;
+    return (p + q)*(p + q + 1)/2 + q;
+}
 
-    //- values[j][k]: coefficient j of polynomial k
-    scalar values[maxCoefficients][nSweepValues];
+//- Where the product of monomials j and k is: the index of
+//  u^(p_j + p_k) v^(q_j + q_k)
+struct monomialProducts
+{
+    label index[maxCoefficients][maxCoefficients];
 
-    //- derivatives[j][2k], [j][2k + 1]: of d/du and d/dv of polynomial k
-    scalar derivatives[maxDerivativeCoefficients][2*nSweepValues];
-
-    void set
-    (
-        const label degree,
-        const scalar polynomials[nSweepValues][maxCoefficients]
-    )
+    monomialProducts()
     {
-        m = (degree + 1)*(degree + 2)/2;
-        mDerivative = degree*(degree + 1)/2;
-        for (label j = 0; j < m; ++j)
+        for (label j = 0; j < maxCoefficients; ++j)
         {
-            for (label k = 0; k < nSweepValues; ++k)
+            for (label k = 0; k < maxCoefficients; ++k)
             {
-                values[j][k] = polynomials[k][j];
-            }
-        }
-        for (label j = 0; j < mDerivative; ++j)
-        {
-            for (label k = 0; k < 2*nSweepValues; ++k)
-            {
-                derivatives[j][k] = 0;
-            }
-        }
-        for (label j = 1; j < m; ++j)
-        {
-            const label p = powerOfU[j];
-            const label q = powerOfV[j];
-            const label lower = (p + q - 1)*(p + q)/2;
-            for (label k = 0; k < nSweepValues; ++k)
-            {
-                if (p)
-                {
-                    derivatives[lower + q][2*k] = p*polynomials[k][j];
-                }
-                if (q)
-                {
-                    derivatives[lower + q - 1][2*k + 1] = q*polynomials[k][j];
-                }
-            }
-        }
-    }
-
-    //- P[k] and D[2k], D[2k + 1]: polynomial k and its u- and
-    //  v-derivatives at the monomials phi
-    void evaluate(const scalar* phi, scalar* P, scalar* D) const
-    {
-        for (label k = 0; k < nSweepValues; ++k)
-        {
-            P[k] = 0;
-        }
-        for (label j = 0; j < m; ++j)
-        {
-            for (label k = 0; k < nSweepValues; ++k)
-            {
-                P[k] += phi[j]*values[j][k];
-            }
-        }
-        for (label k = 0; k < 2*nSweepValues; ++k)
-        {
-            D[k] = 0;
-        }
-        for (label j = 0; j < mDerivative; ++j)
-        {
-            for (label k = 0; k < 2*nSweepValues; ++k)
-            {
-                D[k] += phi[j]*derivatives[j][k];
+                index[j][k] = monomialIndex
+                (
+                    powerOfU[j] + powerOfU[k], powerOfV[j] + powerOfV[k]
+                );
             }
         }
     }
 };
+
+const monomialProducts monomialProduct;
+
+
+//- The reverse sweep's polynomials: the least-squares problem's
+//  Lagrangian.  By the envelope theorem, dC/d(u_i, v_i, z_i) of sample i
+//  (scaled local coordinates) is w_i times the gradient at (u_i, v_i, z_i)
+//  of
+//      L = S(u, v) + z Lambda(u, v) + 1/2 sum_t rho_t (z - a_t(u, v))^2,
+//      S = -sum_t (a_t lambda_t + f_t/2 sum_c mu_tc^2),
+//  summed over the seeds t of a fit: a_t the fit's polynomial, lambda_t
+//  = (B^T B)^-1 dC/da_t, Lambda their sum, mu_tc = (B^T B)^-1 g_c (the
+//  variance sum), f_t = 2 dC/d(variance_t), rho_t = 2 dC/dRSS_t (from
+//  dC/dB = r lambda^T - B lambda a^T, dC/dy = B lambda, dRSS = 2 r^T dy
+//  - 2 r^T dB a and d(variance) = -2 sum_c (B mu_c)^T dB mu_c).  S is one
+//  polynomial, of degree 2d: its gradient is evaluated once per sample,
+//  where each seed's five polynomials and ten derivatives were.  The
+//  residuals z - a_t (only the seeds of an RSS have them) are computed
+//  from the heights, not expanded into polynomials: they are round-off of
+//  them.
+struct sweepPolynomials
+{
+    typedef Eigen::Array2d pair;
+
+    static constexpr label maxGradient =
+        Foam::jetFit::nCoefficients(2*Foam::jetFit::maxDegree - 1);
+    static constexpr label maxLambdaGradient =
+        Foam::jetFit::nCoefficients(Foam::jetFit::maxDegree - 1);
+
+    //- (dS/du, dS/dv) by monomial (degree <= 2d - 1)
+    pair gradientS[maxGradient];
+
+    //- Lambda, and (dLambda/du, dLambda/dv) (degree <= d - 1)
+    scalar lambda[maxCoefficients];
+    pair gradientLambda[maxLambdaGradient];
+
+    //- The seeds with rho_t: their a_t, (da_t/du, da_t/dv) and rho_t
+    label nResiduals = 0;
+    label residualM[maxSweepTables];
+    label residualMGradient[maxSweepTables];
+    scalar residualA[maxSweepTables][maxCoefficients];
+    pair residualGradient[maxSweepTables][maxLambdaGradient];
+    scalar rho[maxSweepTables];
+
+    //- (dp/du, dp/dv) of the polynomial c of this degree, by monomial
+    static void gradient(const label degree, const scalar* c, pair* result)
+    {
+        for (label k = 0; k < Foam::jetFit::nCoefficients(degree - 1); ++k)
+        {
+            result[k].setZero();
+        }
+        for (label g = 1, k = 1; g <= degree; ++g)
+        {
+            for (label q = 0; q <= g; ++q, ++k)
+            {
+                const label p = g - q;
+                if (p)
+                {
+                    result[monomialIndex(p - 1, q)][0] += p*c[k];
+                }
+                if (q)
+                {
+                    result[monomialIndex(p, q - 1)][1] += q*c[k];
+                }
+            }
+        }
+    }
+};
+
+
+//- dq_i += w_i grad L (sweepPolynomials) at every sample; the degree a
+//  template argument so that the monomials and sums are unrolled
+template<label Degree>
+void sweepSamples
+(
+    const sweepPolynomials& L,
+    const label n,
+    const scalar* u,
+    const scalar* v,
+    const scalar* z,
+    const scalar* weights,
+    Foam::vector* dq
+)
+{
+    typedef sweepPolynomials::pair pair;
+    constexpr label productDegree = 2*Degree - 1;
+    constexpr label nProducts = Foam::jetFit::nCoefficients(productDegree);
+    constexpr label M = Foam::jetFit::nCoefficients(Degree);
+    constexpr label MGradient = Foam::jetFit::nCoefficients(Degree - 1);
+
+    for (label i = 0; i < n; ++i)
+    {
+        // The monomials of degree <= 2d - 1, each degree's from the last's
+        scalar phi[nProducts];
+        phi[0] = 1;
+        #pragma GCC unroll 10
+        for (label g = 1; g <= productDegree; ++g)
+        {
+            const label k = g*(g + 1)/2;
+            const label previous = k - g;
+            #pragma GCC unroll 10
+            for (label q = 0; q < g; ++q)
+            {
+                phi[k + q] = phi[previous + q]*u[i];
+            }
+            phi[k + g] = phi[previous + g - 1]*v[i];
+        }
+
+        // grad S, in two sums (each a chain of dependent additions)
+        pair gradient[2] = {pair::Zero(), pair::Zero()};
+        #pragma GCC unroll 64
+        for (label k = 0; k < nProducts; ++k)
+        {
+            gradient[k % 2] += L.gradientS[k]*phi[k];
+        }
+        pair heightGradient = pair::Zero();
+        #pragma GCC unroll 16
+        for (label k = 0; k < MGradient; ++k)
+        {
+            heightGradient += L.gradientLambda[k]*phi[k];
+        }
+        scalar dz = 0;
+        #pragma GCC unroll 32
+        for (label k = 0; k < M; ++k)
+        {
+            dz += L.lambda[k]*phi[k];
+        }
+        pair dudv = gradient[0] + gradient[1] + z[i]*heightGradient;
+
+        for (label t = 0; t < L.nResiduals; ++t)
+        {
+            scalar fitted = 0;
+            for (label k = 0; k < L.residualM[t]; ++k)
+            {
+                fitted += L.residualA[t][k]*phi[k];
+            }
+            pair fittedGradient = pair::Zero();
+            for (label k = 0; k < L.residualMGradient[t]; ++k)
+            {
+                fittedGradient += L.residualGradient[t][k]*phi[k];
+            }
+            const scalar rhoResidual = L.rho[t]*(z[i] - fitted);
+            dudv -= rhoResidual*fittedGradient;
+            dz += rhoResidual;
+        }
+
+        const scalar w = weights[i];
+        dq[i] += Foam::vector(w*dudv[0], w*dudv[1], w*dz);
+    }
+}
 
 
 //- The jet's first and second derivatives from the coefficients
@@ -625,16 +711,21 @@ void Foam::jetFit::normalSolve
 (
     const label m,
     const scalar* b,
-    scalar* x
+    scalar* x,
+    const label firstNonzero,
+    const label lastNonzero
 ) const
 {
     const label M = nColumns_;
-    // w = R^-T b: w_i = sum_{k <= i} Rinv(k, i) b_k
+    const label last = min(lastNonzero, m - 1);
+    // w = R^-T b: w_i = sum_{k <= i} Rinv(k, i) b_k (zero for i below
+    // b's first nonzero entry, the terms of its zeros skipped: the same
+    // sums)
     scalar w[nCoefficients(maxDegree)];
-    for (label i = 0; i < m; ++i)
+    for (label i = firstNonzero; i < m; ++i)
     {
         scalar s = 0;
-        for (label k = 0; k <= i; ++k)
+        for (label k = firstNonzero; k <= min(i, last); ++k)
         {
             s += inverseR_[i*M + k]*b[k];
         }
@@ -644,7 +735,7 @@ void Foam::jetFit::normalSolve
     for (label i = 0; i < m; ++i)
     {
         scalar s = 0;
-        for (label k = i; k < m; ++k)
+        for (label k = max(i, firstNonzero); k < m; ++k)
         {
             s += inverseR_[k*M + i]*w[k];
         }
@@ -936,19 +1027,38 @@ void Foam::jetFit::adjoint
     dq_ = Zero;
     scalar dCdFloor = 0;
 
-    // The seeds a few at a time: each a table of its polynomials, swept
-    // over the samples with the monomials shared
-    sweepTable tables[maxSweepTables];
+    // The seeds a few at a time, each few's polynomials of L
+    // (sweepPolynomials) on the stack
+    sweepPolynomials L;
     for (label first = 0; first < seeds.size(); first += maxSweepTables)
     {
-        label nTables = 0;
+        const label last = min(first + maxSweepTables, seeds.size());
         label topDegree = 0;
-        for
-        (
-            label si = first;
-            si < min(first + maxSweepTables, seeds.size());
-            ++si
-        )
+        for (label si = first; si < last; ++si)
+        {
+            const jetFitSeed& seed = seeds[si];
+            if (seed.fit && seed.fit->valid)
+            {
+                topDegree = max(topDegree, seed.fit->degree);
+            }
+        }
+        if (!topDegree)
+        {
+            continue;
+        }
+
+        // S's terms a_j lambda_k + a_k lambda_j + f sum_c mu_cj mu_ck
+        // (k >= j, by rows) summed over the seeds, then moved to their
+        // monomials; and Lambda
+        const label M = nCoefficients(topDegree);
+        scalar products[maxCoefficients*maxCoefficients];
+        for (label j = 0; j < M; ++j)
+        {
+            std::fill_n(products + j*M + j, M - j, scalar(0));
+        }
+        std::fill_n(L.lambda, M, scalar(0));
+        L.nResiduals = 0;
+        for (label si = first; si < last; ++si)
         {
             const jetFitSeed& seed = seeds[si];
             if (!seed.fit || !seed.fit->valid)
@@ -957,65 +1067,102 @@ void Foam::jetFit::adjoint
             }
             const jetFitResult& result = *seed.fit;
             const label m = nCoefficients(result.degree);
+            const scalar* a = result.coefficients.cdata();
             dCdFloor += seed.dCdFloor;
 
-            // lambda = (B^T B)^-1 dC/da; mu_c = (B^T B)^-1 g_c for the
-            // variance sum
-            scalar polynomials[nSweepValues][nCoefficients(maxDegree)] = {};
-            std::copy_n(result.coefficients.cdata(), m, polynomials[0]);
-            normalSolve(m, seed.dCda.cdata(), polynomials[1]);
-            if (seed.dCdVariance != 0)
+            // lambda = (B^T B)^-1 dC/da (dC/da is zero but for a few
+            // coefficients: those of the curvature)
+            label firstNonzero = 0;
+            label lastNonzero = -1;
+            for (label j = m - 1; j >= 0; --j)
+            {
+                if (seed.dCda[j] != 0)
+                {
+                    firstNonzero = j;
+                    lastNonzero = max(lastNonzero, j);
+                }
+            }
+            scalar lambda[maxCoefficients] = {};
+            if (lastNonzero >= 0)
+            {
+                normalSolve
+                (
+                    m, seed.dCda.cdata(), lambda, firstNonzero, lastNonzero
+                );
+            }
+
+            // mu_c of the variance sum
+            scalar mu[3][maxCoefficients] = {};
+            const scalar f = 2*seed.dCdVariance;
+            if (f != 0)
             {
                 for (label c = 0; c < 3; ++c)
                 {
-                    scalar g[nCoefficients(maxDegree)] = {};
-                    g[scoreIndex[c]] = scoreWeight[c];
-                    normalSolve(m, g, polynomials[2 + c]);
+                    scalar g[maxCoefficients];
+                    const label k = scoreIndex[c];
+                    g[k] = scoreWeight[c];
+                    normalSolve(m, g, mu[c], k, k);
                 }
             }
 
-            sweepTable& table = tables[nTables++];
-            table.set(result.degree, polynomials);
-            table.rssFactor = 2*seed.dCdRss;
-            table.varianceFactor = 2*seed.dCdVariance;
-            topDegree = max(topDegree, result.degree);
-        }
-
-        if (!nTables)
-        {
-            continue;
-        }
-        scalar phi[nCoefficients(maxDegree)];
-        for (label i = 0; i < n; ++i)
-        {
-            monomials(topDegree, u_[i], v_[i], phi);
-            const scalar w = weights_[i];
-            vector& d = dq_[i];
-            for (label t = 0; t < nTables; ++t)
+            for (label j = 0; j < m; ++j)
             {
-                const sweepTable& table = tables[t];
-                scalar P[nSweepValues];
-                scalar D[2*nSweepValues];
-                table.evaluate(phi, P, D);
-
-                // dC/dB = r lambda^T - B lambda a^T, dC/dy = B lambda, with
-                // B_ij = sqrt(w_i) phi_j(u_i, v_i), y_i = sqrt(w_i) z_i;
-                // dRSS = 2 r^T dy - 2 r^T dB a (a is optimal)
-                const scalar residual = z_[i] - P[0];
-                const scalar rssFactor = table.rssFactor;
-                d.x() += w*(residual*(D[2] - rssFactor*D[0]) - P[1]*D[0]);
-                d.y() += w*(residual*(D[3] - rssFactor*D[1]) - P[1]*D[1]);
-                d.z() += w*(P[1] + rssFactor*residual);
-
-                // dt = -2 sum_c (B mu_c)^T dB mu_c
-                const scalar f = table.varianceFactor*w;
-                for (label c = 0; c < 3; ++c)
+                L.lambda[j] += lambda[j];
+                scalar* row = products + j*M;
+                const scalar aj = a[j];
+                const scalar lambdaj = lambda[j];
+                const scalar fMu0 = f*mu[0][j];
+                const scalar fMu1 = f*mu[1][j];
+                const scalar fMu2 = f*mu[2][j];
+                for (label k = j; k < m; ++k)
                 {
-                    d.x() -= f*P[2 + c]*D[4 + 2*c];
-                    d.y() -= f*P[2 + c]*D[5 + 2*c];
+                    row[k] +=
+                        aj*lambda[k] + lambdaj*a[k]
+                      + fMu0*mu[0][k] + fMu1*mu[1][k] + fMu2*mu[2][k];
                 }
             }
+
+            if (seed.dCdRss != 0)
+            {
+                const label t = L.nResiduals++;
+                L.residualM[t] = m;
+                L.residualMGradient[t] = nCoefficients(result.degree - 1);
+                std::copy_n(a, m, L.residualA[t]);
+                sweepPolynomials::gradient
+                (
+                    result.degree, a, L.residualGradient[t]
+                );
+                L.rho[t] = 2*seed.dCdRss;
+            }
         }
+
+        // S = -sum_jk (terms)_jk phi_j phi_k/2 (each pair j < k once)
+        scalar S[nCoefficients(2*maxDegree)];
+        std::fill_n(S, nCoefficients(2*topDegree), scalar(0));
+        for (label j = 0; j < M; ++j)
+        {
+            const scalar* row = products + j*M;
+            const label* index = monomialProduct.index[j];
+            S[index[j]] -= 0.5*row[j];
+            for (label k = j + 1; k < M; ++k)
+            {
+                S[index[k]] -= row[k];
+            }
+        }
+        sweepPolynomials::gradient(2*topDegree, S, L.gradientS);
+        sweepPolynomials::gradient(topDegree, L.lambda, L.gradientLambda);
+
+        const auto sweep =
+            topDegree == 2 ? &sweepSamples<2>
+          : topDegree == 3 ? &sweepSamples<3>
+          : topDegree == 4 ? &sweepSamples<4>
+          : &sweepSamples<5>;
+        static_assert(maxDegree == 5, "sweepSamples instantiated for 2 to 5");
+        sweep
+        (
+            L, n, u_.cdata(), v_.cdata(), z_.cdata(), weights_.cdata(),
+            dq_.data()
+        );
     }
 
     // To the points: q_i = R (p_i - p_0)/s; a rotation omega of the frame

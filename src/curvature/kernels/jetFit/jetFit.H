@@ -88,6 +88,9 @@ Description
     frame's normal (a rotation by omega moves the local coordinates q_i by
     q_i x omega, so dC/domega = -sum q_i x dC/dq_i, and a rotation about
     the normal has no effect) and through covarianceFrame to the points.
+    All the seeds of one build are swept together: dC/dq_i is w_i times
+    the gradient at q_i of one polynomial, the least-squares problem's
+    Lagrangian in the local coordinates (jetFit.C, sweepPolynomials).
     The scale s (but in the score's floor) and the tangents' choice are
     not differentiated: the results do not depend on them.  It is the
     derivative of the smooth function the fit is while the covariance's
@@ -284,12 +287,15 @@ private:
         //- Local coordinates, monomials, normal equations, Cholesky, R^-1
         bool assemble(const UList<point>& points, const label degree);
 
-        //- x = R^-1 R^-T b over the leading m coefficients
+        //- x = R^-1 R^-T b over the leading m coefficients; b's entries
+        //  outside firstNonzero to lastNonzero are zero (and not read)
         void normalSolve
         (
             const label m,
             const scalar* b,
-            scalar* x
+            scalar* x,
+            const label firstNonzero = 0,
+            const label lastNonzero = labelMax
         ) const;
 
 
