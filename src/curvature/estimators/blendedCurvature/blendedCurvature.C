@@ -640,7 +640,7 @@ void Foam::curvatureEstimators::blendedCurvature::curvaturesAdjoint
     // q to the two A_M (every copy)
     const nodalCurvature& estimate = result();
     const boolList& counted = surface_->synchroniser().counted();
-    vectorField dCdEntries(fit_.entryPositions().size(), Zero);
+    vectorField& dCdEntries = fit_.startEntryAdjoint();
     resetList(dCdCotArea_, nPoints);
     List<FixedList<scalar, 2>>& dCdSpread = fit_.spreadAdjoint();
     dCdSpread.setSize(nPoints);
@@ -719,13 +719,11 @@ void Foam::curvatureEstimators::blendedCurvature::curvaturesAdjoint
         dCdArea[pointi] -= dCdq*areaRatio(pointi)/A;
     }
 
-    // The fits (their entries' adjoint reset and filled), then the
-    // weights' part of it
+    // The fits, added to the weights' part of their entries' adjoint
     curvaturesAdjointOf
     (
         fit_, withFit_, dCdHfit, dCdKfit, dCdUnitNormal, dCdArea, dCdOwnSums
     );
-    fit_.entryAdjoint() += dCdEntries;
 
     // The cotangent on its own A_M and N_M
     vectorField dCdCotUnitNormal(nPoints, Zero);

@@ -36,7 +36,8 @@ Foam::curvatureEstimators::fitted::fitted(const dictionary& dict)
     redundancy_(adaptiveJetFit::defaultRedundancy),
     maxDegree_(adaptiveJetFit::defaultMaxDegree),
     surface_(nullptr),
-    rings_(nullptr)
+    rings_(nullptr),
+    entryAdjointStarted_(false)
 {
     const dictionary& coeffs = dict.subOrEmptyDict(typeName + "Coeffs");
     curvatureEntries::check
@@ -439,7 +440,11 @@ void Foam::curvatureEstimators::fitted::curvaturesAdjoint
     // side, and is the frame of the fits whose covariance frame is
     // rejected: there every copy adds its total dC/dn_M, as the base
     // expects (the copies' fits are the same).
-    resetList(dCdEntries_, entryPositions_.size());
+    if (!entryAdjointStarted_)
+    {
+        resetList(dCdEntries_, entryPositions_.size());
+    }
+    entryAdjointStarted_ = false;
     const boolList& counted = surface_->synchroniser().counted();
     const nodalCurvature& estimate = result();
     const bool withSpread = dCdSpread_.size() == wanted.size();
@@ -468,6 +473,15 @@ void Foam::curvatureEstimators::fitted::curvaturesAdjoint
             );
         }
     }
+}
+
+
+Foam::vectorField&
+Foam::curvatureEstimators::fitted::startEntryAdjoint() const
+{
+    resetList(dCdEntries_, entryPositions_.size());
+    entryAdjointStarted_ = true;
+    return dCdEntries_;
 }
 
 

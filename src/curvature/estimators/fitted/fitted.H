@@ -115,8 +115,10 @@ class fitted
         //- The positions of every point's neighbourhood entries
         pointField entryPositions_;
 
-        //- dC/d(entry position) of the last gradient()
+        //- dC/d(entry position) of the last gradient(), and whether an
+        //  owner has started it for the next (startEntryAdjoint())
         mutable vectorField dCdEntries_;
+        mutable bool entryAdjointStarted_;
 
         //- The points whose fit is (in part) in the frame of n_M, their
         //  covariance frame rejected (jetFit: stretched rings)
@@ -261,10 +263,12 @@ public:
         }
         const pointField& entryPositions() const { return entryPositions_; }
 
-        //- dC/d(entry position) of the last curvaturesAdjoint(), which
-        //  accumulateAdjoint() takes to the points: where the owner adds
-        //  the adjoint of what it computed from the entries
-        vectorField& entryAdjoint() const { return dCdEntries_; }
+        //- dC/d(entry position), zeroed, for the next curvaturesAdjoint()
+        //  to add to rather than start (accumulateAdjoint() takes it to the
+        //  points): where an owner adds the adjoint of what it computed
+        //  from the entries (an entries' list of its own, made and added
+        //  at every gradient, was a tenth of the default's)
+        vectorField& startEntryAdjoint() const;
 
         //- The spread's parts E_2^2, E_3^2 of each point's fits in the
         //  last estimate (adaptiveJetFit: the top-degree fits over rings 2
