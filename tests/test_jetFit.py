@@ -174,18 +174,20 @@ def test_invariant_to_rigid_motions(invariance_lines, surface):
 
 
 def test_describe_completes_a_fit_to_the_last_bit():
-    """A fit solved without its principal frame and condition number (as
-    adaptiveJetFit solves its candidates) leaves k1, k2, the normal, the
-    directions and the condition number unset, and describe() then gives
-    the very values a full solve gives (the same arithmetic: tolerance 0),
-    for degrees 2-4 over 3 rings on every test surface."""
+    """A fit solved for its curvature only (as adaptiveJetFit solves the
+    candidates below each ring set's top degree) leaves the residuals
+    (rss, residual, score), k1, k2, the normal, the directions and the
+    condition number unset, and describe() then gives the very values a
+    full solve gives (the same arithmetic: tolerance 0), for degrees 2-4
+    over 3 rings on every test surface."""
     lines = [w for w in run_check("describe") if w[0] == "DESCRIBE"]
     assert len(lines) == len(SURFACES) * len(DEGREES), lines
     for w in lines:
         f = fields(w, 4)
         assert f["deferred"] == "1", w
         for key in ("H", "K", "k1", "k2", "normal", "direction1",
-                    "direction2", "condition", "score"):
+                    "direction2", "condition", "score", "rss", "residual",
+                    "variance"):
             assert float(f[key]) == 0, w
 
 

@@ -632,7 +632,7 @@ static void checkInvariance()
 }
 
 
-//- solve() without describe, then describe(), against solve() with it:
+//- solve() of the curvature only, then describe(), against a full solve():
 //  the same fit to the last bit, and the deferred parts not set before
 static void checkDescribe()
 {
@@ -656,11 +656,13 @@ static void checkDescribe()
         {
             jetFitResult full, split;
             fit.solve(degree, full);
-            fit.solve(degree, split, false);
+            fit.solve(degree, split, jetFit::solution::curvature);
             const bool deferred =
                 split.k1 == 0 && split.k2 == 0 && split.conditionNumber == 0
              && split.normal == vector::zero
-             && split.direction1 == vector::zero;
+             && split.direction1 == vector::zero
+             && !split.withResiduals && split.rss == 0
+             && split.residual == 0 && split.score == 0;
             fit.describe(split);
             Info<< "DESCRIBE " << surface.name.c_str() << " degree " << degree
                 << " deferred " << label(deferred)
@@ -674,6 +676,9 @@ static void checkDescribe()
                 << " condition "
                 << mag(full.conditionNumber - split.conditionNumber)
                 << " score " << mag(full.score - split.score)
+                << " rss " << mag(full.rss - split.rss)
+                << " residual " << mag(full.residual - split.residual)
+                << " variance " << mag(full.variance - split.variance)
                 << nl;
         }
     }

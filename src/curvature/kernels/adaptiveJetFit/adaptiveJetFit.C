@@ -210,7 +210,11 @@ bool Foam::adaptiveJetFit::estimate
         candidate top;
         top.ring = ring;
         top.top = candidates_.size();
-        while (degree >= 2 && !fit.solve(degree, top.fit, false))
+        while
+        (
+            degree >= 2
+         && !fit.solve(degree, top.fit, jetFit::solution::residuals)
+        )
         {
             --degree;
         }
@@ -219,7 +223,8 @@ bool Foam::adaptiveJetFit::estimate
             continue;
         }
         jetFitResult four;
-        const bool solvedFour = degree == 5 && fit.solve(4, four, false);
+        const bool solvedFour =
+            degree == 5 && fit.solve(4, four, jetFit::solution::residuals);
         if
         (
             solvedFour
@@ -248,7 +253,7 @@ bool Foam::adaptiveJetFit::estimate
             {
                 c.fit = four;
             }
-            if (reused || fit.solve(d, c.fit, false))
+            if (reused || fit.solve(d, c.fit, jetFit::solution::curvature))
             {
                 c.variance = c.noise*c.fit.variance/s2 + fit.scoreFloor();
                 candidates_.append(c);

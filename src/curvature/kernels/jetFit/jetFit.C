@@ -798,29 +798,12 @@ bool Foam::jetFit::buildInFrame
 }
 
 
-bool Foam::jetFit::solve
-(
-    const label degree,
-    jetFitResult& result,
-    const bool describe
-) const
+void Foam::jetFit::solveResiduals(jetFitResult& result) const
 {
-    result = jetFitResult();
-    result.degree = degree;
-    result.nSamples = samples_.size();
-    result.coefficients = scalar(0);
-
     const label n = samples_.size();
-    const label m = nCoefficients(degree);
-    const label M = nColumns_;
-    if (degree < 2 || degree > degree_ || m > rank_)
-    {
-        return false;
-    }
+    const label m = nCoefficients(result.degree);
+    const scalar* a = result.coefficients.cdata();
 
-    // a = R^-1 R^-T g, and the residuals
-    scalar* a = result.coefficients.data();
-    normalSolve(m, rhs_.cdata(), a);
     // B a by columns (contiguous, the samples independent), four at a
     // time: each sample's sum read and stored once for the four, its
     // products still added a column at a time, in order
@@ -864,6 +847,39 @@ bool Foam::jetFit::solve
         rss += sqr(heights_[i] - fitted[i]);
     }
     result.rss = rss;
+    result.withResiduals = true;
+
+    const scalar s = scale_;
+    result.residual = s*::sqrt(rss/weightSum_);
+    result.score =
+        n > m ? rss/(n - m)*result.variance/sqr(s) + scoreFloor() : VGREAT;
+    result.valid = result.valid && std::isfinite(result.score);
+}
+
+
+bool Foam::jetFit::solve
+(
+    const label degree,
+    jetFitResult& result,
+    const solution parts
+) const
+{
+    result = jetFitResult();
+    result.degree = degree;
+    result.nSamples = samples_.size();
+    result.coefficients = scalar(0);
+
+    const label n = samples_.size();
+    const label m = nCoefficients(degree);
+    const label M = nColumns_;
+    if (degree < 2 || degree > degree_ || m > rank_)
+    {
+        return false;
+    }
+
+    // a = R^-1 R^-T g
+    scalar* a = result.coefficients.data();
+    normalSolve(m, rhs_.cdata(), a);
 
     const curvatureKernels::graphJet jet(jetOf(a));
     scalar H = 0;
@@ -872,10 +888,9 @@ bool Foam::jetFit::solve
     const scalar s = scale_;
     result.H = H/s;
     result.K = K/sqr(s);
-    result.residual = s*::sqrt(rss/weightSum_);
 
-    // Score: RSS/(n - m) sum_k g_k^T (B^T B)^-1 g_k / s^2, and the floor;
-    // g_k^T (B^T B)^-1 g_k = |R^-T g_k|^2 = w_k^2 |row k of R^-1|^2
+    // The variance sum_k g_k^T (B^T B)^-1 g_k (of the score, times RSS/(n -
+    // m)/s^2): g_k^T (B^T B)^-1 g_k = |R^-T g_k|^2 = w_k^2 |row k of R^-1|^2
     if (n > m)
     {
         scalar variance = 0;
@@ -890,19 +905,18 @@ bool Foam::jetFit::solve
             variance += sqr(scoreWeight[c])*rowSqr;
         }
         result.variance = variance;
-        result.score = rss/(n - m)*variance/sqr(s) + scoreFloor();
-    }
-    else
-    {
-        result.score = VGREAT;
     }
 
     result.valid =
         std::isfinite(result.H) && std::isfinite(result.K)
-     && std::isfinite(result.score);
-    if (describe)
+     && std::isfinite(result.variance);
+    if (parts != solution::curvature)
     {
-        this->describe(result);
+        solveResiduals(result);
+    }
+    if (parts == solution::full)
+    {
+        describe(result);
     }
     return result.valid;
 }
@@ -910,6 +924,10 @@ bool Foam::jetFit::solve
 
 void Foam::jetFit::describe(jetFitResult& result) const
 {
+    if (!result.withResiduals)
+    {
+        solveResiduals(result);
+    }
     const label m = nCoefficients(result.degree);
     const label M = nColumns_;
     const curvatureKernels::graphJet jet(jetOf(result.coefficients.cdata()));

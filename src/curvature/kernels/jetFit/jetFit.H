@@ -168,6 +168,9 @@ struct jetFitResult
     //- Residual sum of squares in the scaled coordinates
     scalar rss = 0;
 
+    //- Whether rss, residual and score are set (jetFit::solution)
+    bool withResiduals = false;
+
     //- 4 V(a_20) + 2 V(a_11) + 4 V(a_02), V the diagonal of (B^T B)^-1,
     //  in the scaled coordinates
     scalar variance = 0;
@@ -202,6 +205,19 @@ struct jetFitSeed
 class jetFit
 {
 public:
+
+    //- What solve() gives
+    enum class solution
+    {
+        //- H, K, the coefficients and the variance (the candidates of a
+        //  blend that takes the noise from another fit)
+        curvature,
+        //- and the residuals: rss, residual and score
+        residuals,
+        //- and k1, k2, the normal, the principal directions and the
+        //  condition number
+        full
+    };
 
     //- The highest degree
     static constexpr label maxDegree = 5;
@@ -287,6 +303,10 @@ private:
         //- Local coordinates, monomials, normal equations, Cholesky, R^-1
         bool assemble(const UList<point>& points, const label degree);
 
+        //- The residuals of the fit of these coefficients: rss, residual,
+        //  score, and whether valid
+        void solveResiduals(jetFitResult& result) const;
+
         //- x = R^-1 R^-T b over the leading m coefficients; b's entries
         //  outside firstNonzero to lastNonzero are zero (and not read)
         void normalSolve
@@ -335,19 +355,17 @@ public:
         );
 
         //- The fit of this degree (at most the built one); false if
-        //  rejected.  Without describe, only its H, K, residual, rss,
-        //  variance and score (what a blend of fits weighs them by): the
-        //  rest is describe()'s
+        //  rejected.  In part, only what a blend of fits weighs them by
+        //  (the rest is describe()'s)
         bool solve
         (
             const label degree,
             jetFitResult& result,
-            const bool describe = true
+            const solution parts = solution::full
         ) const;
 
-        //- The rest of a fit solve() gave without describe, from its
-        //  coefficients (of this build): k1, k2, the normal, the principal
-        //  directions and the condition number
+        //- The rest of a fit solve() gave in part, from its coefficients
+        //  (of this build)
         void describe(jetFitResult& result) const;
 
         //- The seed of a solve's result from dC/dH, dC/dK and dC/dscore
