@@ -554,6 +554,46 @@ label choleskyInverse
     return rank;
 }
 
+//- x = X X^T b over the leading m coefficients, X = R^-1 (upper,
+//  column-major, M rows): w = X^T b, w_i = sum_{k <= i} X(k, i) b_k, then
+//  x = X w, x_i = sum_{k >= i} X(i, k) w_k.  Sparse: b is zero outside
+//  first to last, whose terms are skipped (the same sums: w is zero below
+//  first); a template argument so that the dense solve of every fit keeps
+//  its plain loops.
+template<bool Sparse>
+inline void solveNormalEquations
+(
+    const scalar* X,
+    const label M,
+    const label m,
+    const scalar* b,
+    scalar* x,
+    const label first,
+    const label last
+)
+{
+    scalar w[Foam::jetFit::nCoefficients(Foam::jetFit::maxDegree)];
+    for (label i = Sparse ? first : 0; i < m; ++i)
+    {
+        const label kLast = Sparse ? Foam::min(i, last) : i;
+        scalar s = 0;
+        for (label k = Sparse ? first : 0; k <= kLast; ++k)
+        {
+            s += X[i*M + k]*b[k];
+        }
+        w[i] = s;
+    }
+    for (label i = 0; i < m; ++i)
+    {
+        scalar s = 0;
+        for (label k = Sparse ? Foam::max(i, first) : i; k < m; ++k)
+        {
+            s += X[k*M + i]*w[k];
+        }
+        x[i] = s;
+    }
+}
+
 } // End anonymous namespace
 
 
@@ -716,30 +756,20 @@ void Foam::jetFit::normalSolve
     const label lastNonzero
 ) const
 {
-    const label M = nColumns_;
-    const label last = min(lastNonzero, m - 1);
-    // w = R^-T b: w_i = sum_{k <= i} Rinv(k, i) b_k (zero for i below
-    // b's first nonzero entry, the terms of its zeros skipped: the same
-    // sums)
-    scalar w[nCoefficients(maxDegree)];
-    for (label i = firstNonzero; i < m; ++i)
+    if (firstNonzero == 0 && lastNonzero >= m - 1)
     {
-        scalar s = 0;
-        for (label k = firstNonzero; k <= min(i, last); ++k)
-        {
-            s += inverseR_[i*M + k]*b[k];
-        }
-        w[i] = s;
+        solveNormalEquations<false>
+        (
+            inverseR_.cdata(), nColumns_, m, b, x, 0, m - 1
+        );
     }
-    // x = R^-1 w: x_i = sum_{k >= i} Rinv(i, k) w_k
-    for (label i = 0; i < m; ++i)
+    else
     {
-        scalar s = 0;
-        for (label k = max(i, firstNonzero); k < m; ++k)
-        {
-            s += inverseR_[k*M + i]*w[k];
-        }
-        x[i] = s;
+        solveNormalEquations<true>
+        (
+            inverseR_.cdata(), nColumns_, m, b, x, firstNonzero,
+            min(lastNonzero, m - 1)
+        );
     }
 }
 
