@@ -266,8 +266,9 @@ public:
         //- dC/d(entry position), zeroed, for the next curvaturesAdjoint()
         //  to add to rather than start (accumulateAdjoint() takes it to the
         //  points): where an owner adds the adjoint of what it computed
-        //  from the entries (an entries' list of its own, made and added
-        //  at every gradient, was a tenth of the default's)
+        //  from the entries (a list of its own as long as the entries,
+        //  made and added at every gradient, cost the default's gradient
+        //  about a tenth of its time)
         vectorField& startEntryAdjoint() const;
 
         //- The spread's parts E_2^2, E_3^2 of each point's fits in the
