@@ -82,27 +82,8 @@ inline void forEachMonomial
 }
 
 
-//- The monomials at (u, v) into phi
-inline void monomials
-(
-    const label degree,
-    const scalar u,
-    const scalar v,
-    scalar* phi
-)
-{
-    forEachMonomial
-    (
-        degree, u, v, [phi](const label k, const scalar value)
-        {
-            phi[k] = value;
-        }
-    );
-}
-
-
 //- The exponents (p, q) of coefficient k's monomial u^p v^q, in
-//  monomials()' order
+//  forEachMonomial's order
 constexpr label powerOfU[21] =
     {0, 1, 0, 2, 1, 0, 3, 2, 1, 0, 4, 3, 2, 1, 0, 5, 4, 3, 2, 1, 0};
 constexpr label powerOfV[21] =
@@ -242,8 +223,8 @@ constexpr label maxSweepTables = 4;
 constexpr label maxCoefficients =
     Foam::jetFit::nCoefficients(Foam::jetFit::maxDegree);
 
-//- Index of the monomial u^p v^q in monomials()' order (by degree, then
-//  power of v)
+//- Index of the monomial u^p v^q in forEachMonomial's order (by
+//  degree, then power of v)
 constexpr label monomialIndex(const label p, const label q)
 {
     return (p + q)*(p + q + 1)/2 + q;
