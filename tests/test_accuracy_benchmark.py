@@ -314,6 +314,36 @@ NEW_FAMILIES = ("snapped-ellipsoid", "snapped-torus", "snapped-torus-noise0.1",
                 "snapped-torus-noise1", "torus-cad", "ellipsoid-cad")
 
 
+def test_workdir_is_reusable(tmp_path, env):
+    """A second run into the same --workdir makes its meshes again: the
+    case-made ones (blockMesh's cube-sphere copies the stock tutorial into
+    the level's directory) failed there with "File exists"."""
+    work = str(tmp_path / "work")
+    for run in ("first", "second"):
+        data = benchmark.main(["--short", "--meshes", "sphere-cube",
+                               "--estimators", "libcurvature default",
+                               "--no-plot", "--workdir", work,
+                               "--out", str(tmp_path / run)])
+        assert not data["failures"], (run, data["failures"])
+        assert records(data, family="sphere-cube",
+                       estimator=benchmark.DEFAULT), run
+
+
+def test_failed_mesh_keeps_the_run(tmp_path, env, monkeypatch):
+    """A family whose every mesh fails is a failure of the run's results,
+    and the report of the others is still written (the summary took the
+    largest of no levels)."""
+    def fails(level, workdir):
+        raise RuntimeError("mesher failed")
+    monkeypatch.setattr(meshes.BY_KEY["sphere-cube"], "make", fails)
+    data = benchmark.main(["--short", "--meshes", "sphere-cube,sphere-ico",
+                           "--estimators", "libcurvature default",
+                           "--no-plot", "--out", str(tmp_path)])
+    assert {f["family"] for f in data["failures"]} == {"sphere-cube"}
+    assert records(data, family="sphere-ico", estimator=benchmark.DEFAULT)
+    assert (tmp_path / "table.md").exists()
+
+
 @pytest.mark.unit
 def test_split_is_a_partition():
     """Every family is in exactly one half, each half names only

@@ -44,6 +44,7 @@ import json
 import os
 import platform
 import shlex
+import shutil
 import sys
 import tempfile
 import traceback
@@ -210,8 +211,11 @@ def run_benchmark(args):
         for family in families:
             mesh_info[family.key] = {"title": family.title, "levels": []}
             for n in args.levels:
+                # A kept --workdir's level is made again: the case-made
+                # meshes copy their dictionaries into a new directory
                 level_dir = os.path.join(work, f"{family.key}-{n}")
-                os.makedirs(level_dir, exist_ok=True)
+                shutil.rmtree(level_dir, ignore_errors=True)
+                os.makedirs(level_dir)
                 try:
                     level = family.make(n, level_dir)
                 except Exception as err:  # a mesher failed: say so, go on
@@ -481,6 +485,8 @@ def summary(data):
     lines = ["| Mesh (finest level) | SGAC | default | fitted | CGAL, best "
              "| default / CGAL |", "|---|---:|---:|---:|---:|---:|"]
     for family, info in data["meshes"].items():
+        if not info["levels"]:      # every level's mesh failed (failures)
+            continue
         finest = max(level["level"] for level in info["levels"])
         values = [index.get((family, name, finest), {}).get("total", {})
                   .get("rmse") for name in SUMMARY]
