@@ -196,6 +196,31 @@ def test_postProcess_func_template(tmp_path, env, argument, options):
     assert os.path.isfile(os.path.join(case, "0", f"{function}:H"))
 
 
+def test_postProcess_constant_writes_each_time(tmp_path, env):
+    """postProcess -constant: the fields of each time go to that time's
+    directory (they were made at the constant time and then all written
+    to constant/, each time over the last), and those of a time whose
+    mesh moved are that mesh's (the sphere scaled by 2: H halved)."""
+    case = extruded_case(tmp_path, "sphere", surfaces.icosphere(2), env)
+    points = read_points(case)
+    moved = os.path.join(case, "1", "polyMesh")
+    os.makedirs(moved)
+    with open(os.path.join(moved, "points"), "w") as f:
+        f.write("FoamFile\n{\n    version 2.0;\n    format ascii;\n"
+                "    class vectorField;\n    location \"1/polyMesh\";\n"
+                "    object points;\n}\n\n" + f"{len(points)}\n(\n"
+                + "".join("({:.17g} {:.17g} {:.17g})\n".format(*p)
+                          for p in 2 * points)
+                + ")\n")
+    function = "patchCurvature(patches=(originalPatch))"
+    run(["postProcess", "-constant", "-func", function], case, env)
+    H = {time: read_patch_field(os.path.join(case, time, f"{function}:H"))
+         for time in ("constant", "0", "1")}
+    assert np.array_equal(H["0"], H["constant"])
+    assert np.abs(H["0"]).min() > 0.9
+    assert H["1"] == pytest.approx(0.5 * H["0"], rel=1e-12)
+
+
 def test_controlDict_function_and_results(tmp_path, env):
     """A functions entry of controlDict (the issue's dictionary) run by
     postProcess; the constraint value is a function object result."""

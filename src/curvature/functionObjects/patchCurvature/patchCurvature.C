@@ -345,6 +345,7 @@ bool Foam::functionObjects::patchCurvature::write()
     if (writeFields_)
     {
         Log << type() << ' ' << name() << " write:" << nl;
+        fields_->toCurrentTime();
         for (const curvatureQuantity& q : fields_->quantities())
         {
             writeObject(fields_->name(q));

@@ -302,6 +302,19 @@ Foam::string Foam::registeredCurvatureFields::replacedConfiguration
 }
 
 
+void Foam::registeredCurvatureFields::toCurrentTime() const
+{
+    for (const curvatureQuantity& q : quantities_)
+    {
+        regIOobject* fieldPtr = mesh_.getObjectPtr<regIOobject>(name(q));
+        if (fieldPtr)
+        {
+            fieldPtr->instance() = mesh_.time().timeName();
+        }
+    }
+}
+
+
 void Foam::registeredCurvatureFields::clear() const
 {
     for (const curvatureQuantity& q : curvatureQuantity::table())

@@ -180,6 +180,13 @@ public:
         //  field's name; empty if there is none (collective)
         string replacedConfiguration(word& fieldName) const;
 
+        //- The selection's fields are to be written into the current
+        //  time's directory: one made at the constant time (postProcess
+        //  -constant) would otherwise be written into constant/ at every
+        //  later time, each time over the last (regIOobject keeps an
+        //  instance that is constant)
+        void toCurrentTime() const;
+
         //- Remove every field of every quantity under result: from the
         //  registry (the selection's and any other)
         void clear() const;
