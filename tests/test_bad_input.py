@@ -94,6 +94,17 @@ def test_p_not_a_number(surface_curvature, tmp_dir):
     assert_clean_failure(rc, out, "three", "read")
 
 
+@pytest.mark.parametrize("option, value", [
+    ("-p", "nan"), ("-p", "inf"), ("-p", "-inf"), ("-featureAngle", "nan"),
+    ("-minRadius", "inf")])
+def test_option_not_finite(surface_curvature, tmp_dir, option, value):
+    """A number option that spells nan or inf: a clear error, not the
+    floating-point exception OpenFOAM v1912's readDouble stops on."""
+    rc, out, _ = surface_curvature(star(tmp_dir), option, value)
+    assert_clean_failure(rc, out, "not a finite number")
+    assert "Constraint value" not in out
+
+
 def test_bad_aggregate(surface_curvature, tmp_dir):
     rc, out, _ = surface_curvature(star(tmp_dir), "-aggregate", "edges")
     assert_clean_failure(rc, out, "edges")

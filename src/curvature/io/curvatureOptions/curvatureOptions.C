@@ -16,6 +16,9 @@ License
 #include "stringOps.H"
 #include "fileNameList.H"
 
+#include <cmath>
+#include <cstdlib>
+
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
 namespace Foam
@@ -30,6 +33,24 @@ static string spaced(const UList<word>& words)
         result += (result.empty() ? "" : " ") + w;
     }
     return result;
+}
+
+
+//- A number option's value, as argList reads it, but an error for a text
+//  that spells a value that is not finite (nan, inf): v1912's readDouble
+//  stops on it with a floating-point exception where OpenFOAM traps them
+static scalar finiteOption(const argList& args, const word& option)
+{
+    const string& text = args[option];
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    if (end != text.c_str() && !std::isfinite(value))
+    {
+        FatalErrorInFunction
+            << "-" << option << " " << text << ": not a finite number"
+            << exit(FatalError);
+    }
+    return args.get<scalar>(option);
 }
 
 } // End namespace Foam
@@ -188,7 +209,7 @@ void Foam::curvatureOptions::addEntries
     {
         if (args.found(option))
         {
-            dict.add(option, args.get<scalar>(option));
+            dict.add(option, finiteOption(args, option));
         }
     }
     if (args.found("estimatorCoeffs"))
