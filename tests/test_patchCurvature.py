@@ -143,6 +143,50 @@ def test_parallel_matches_serial(tmp_path, env, surface, n):
 
 
 
+def patch_points(case, patch="originalPatch"):
+    """The mesh point labels of a patch (of a case or a processor
+    directory)."""
+    nFaces, start = read_boundary(case)[patch]
+    with open(os.path.join(case, "constant", "polyMesh", "faces")) as f:
+        text = f.read()
+    body = text[text.index("}", text.index("FoamFile")) + 1:]
+    faces = re.findall(r"\d+\(([^()]*)\)", body)[start:start + nFaces]
+    return sorted({int(i) for face in faces for i in face.split()})
+
+
+def test_parallel_point_marks_on_every_copy(tmp_path, env):
+    """pointIncluded and pointAboveLimit are 1 on every processor's copy
+    of a point (they were 0 on the copies another processor counts, a
+    seam of zeros along the processor boundary after reconstructPar),
+    and the counts in the .dat file count each point once."""
+    case = extruded_case(tmp_path, "torusQuads", SURFACES["torusQuads"](),
+                         env)
+    # Every point of the torus is included and above a tiny limit
+    options = ["-patches", "(originalPatch)", "-maxTotalCurvature", "1e-6",
+               "-fields", "(pointIncluded pointAboveLimit pointH)"]
+    run(["patchCurvature", *options], case, env)
+    serial_rows, names = read_dat(dat_file(case))
+    shutil.rmtree(os.path.join(case, "postProcessing"))
+    decompose(case, 2, env)
+    run(mpirun(2) + ["patchCurvature", *options, "-parallel"], case, env)
+    parallel_rows, _ = read_dat(dat_file(case))
+    assert_rows_agree(serial_rows[0], parallel_rows[0], names)
+
+    points = []
+    for proc in range(2):
+        directory = os.path.join(case, f"processor{proc}")
+        wall = patch_points(directory)
+        points.append({tuple(np.round(p, 9))
+                       for p in read_points(directory)[wall]})
+        n = len(read_points(directory))
+        for q in ("pointIncluded", "pointAboveLimit"):
+            values = read_internal_field(
+                os.path.join(directory, "0", f"patchCurvature:{q}"), n)
+            assert np.all(values[wall] == 1), (proc, q, values[wall])
+    shared = len(points[0] & points[1])
+    assert shared > 0       # else the test is weak
+
+
 def test_processor_without_patch_faces(tmp_path, env):
     """A processor that holds no face of the selected patches is fine, and
     so is a selected patch with no face anywhere."""

@@ -200,7 +200,7 @@ void Foam::curvatureConstraint::aggregate
         excluded,
         surface.faceGroupStarts()
     );
-    const boolList& pointIncluded = inclusion_.pointIncluded();
+    const boolList& pointIncludedOnce = inclusion_.pointIncludedOnce();
 
     // Sums: the counts, the total area, the slots' sums (their maxima wait
     // for the maxima's reduction)
@@ -237,7 +237,8 @@ void Foam::curvatureConstraint::aggregate
     };
     const curvatureAggregate::samples pointSamples
     {
-        pointFields().totalCurvature, pointFields().area, pointIncluded, 0
+        pointFields().totalCurvature, pointFields().area, pointIncludedOnce,
+        0
     };
 
     // Maxima: the aggregate's, the largest value it stands for, the
@@ -262,10 +263,12 @@ void Foam::curvatureConstraint::aggregate
     if (bound_.physical())
     {
         // The faces and points above the limit, counted in the same sum
+        // (a point marked on each processor's copy, counted once)
         const scalar limit = bound_.limit();
         const auto markAbove = [limit]
         (
             const boolUList& included,
+            const boolUList& includedOnce,
             const scalarUList& totalCurvature,
             scalarField& marks
         )
@@ -277,7 +280,7 @@ void Foam::curvatureConstraint::aggregate
                 if (included[i] && totalCurvature[i] > limit)
                 {
                     marks[i] = 1;
-                    n += 1;
+                    n += includedOnce[i];
                 }
             }
             return n;
@@ -286,14 +289,16 @@ void Foam::curvatureConstraint::aggregate
         (
             markAbove
             (
-                inclusion_.faceIncluded(), faceTotalCurvature_, faceAboveLimit_
+                inclusion_.faceIncluded(), inclusion_.faceIncluded(),
+                faceTotalCurvature_, faceAboveLimit_
             )
         );
         aggregateSums.append
         (
             markAbove
             (
-                pointIncluded, pointFields().totalCurvature, pointAboveLimit_
+                inclusion_.pointIncluded(), pointIncludedOnce,
+                pointFields().totalCurvature, pointAboveLimit_
             )
         );
     }
@@ -353,7 +358,7 @@ void Foam::curvatureConstraint::computeGradient
         },
         {
             pointFields().totalCurvature, pointFields().area,
-            inclusion_.pointIncluded(), 0
+            inclusion_.pointIncludedOnce(), 0
         },
         aggregateMaxima_,
         aggregateSums_,

@@ -34,6 +34,7 @@ Foam::curvatureInclusion::curvatureInclusion
     excludedMask_(excludedMask),
     pointUsable_(pointFlags.size()),
     pointIncluded_(pointFlags.size()),
+    pointIncludedOnce_(pointFlags.size()),
     faceIncluded_(),
     faceFlags_(faces.size()),
     groupStarts_(groupStarts),
@@ -50,8 +51,9 @@ Foam::curvatureInclusion::curvatureInclusion
         // A hanging node enters its faces' values, not the point
         // aggregates: it is not a vertex of the wall's shape
         pointIncluded_[pointi] =
-            counted[pointi] && pointUsable_[pointi]
+            pointUsable_[pointi]
         && !(pointFlags[pointi] & curvatureFlags::hangingNode);
+        pointIncludedOnce_[pointi] = counted[pointi] && pointIncluded_[pointi];
         if (counted[pointi])
         {
             ++nPoints_;

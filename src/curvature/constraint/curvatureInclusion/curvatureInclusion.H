@@ -21,7 +21,8 @@ Description
         Item           | Meaning
         excludedMask   | flags that keep a point out (curvatureFlags::alwaysExcluded, boundary with includeBoundary no, feature with excludeFeatures yes)
         pointUsable    | no excluded flag: its values enter its faces'
-        pointIncluded  | usable, counted here (each point once) and no hangingNode (interpolated: it enters its faces only)
+        pointIncluded  | usable and no hangingNode (interpolated: it enters its faces only), on every processor's copy of the point
+        pointIncludedOnce | included and counted here: each point once over the processors (the sums: point aggregates, statistics, counts)
         faceIncluded   | at least one usable point
         faceFlags      | bitwise or of the face's points' flags
         counts         | over all processors: points (each once), included points and faces, points with each flag, and faces and included faces of each face group (patch)
@@ -59,6 +60,7 @@ class curvatureInclusion
 
         boolList pointUsable_;
         boolList pointIncluded_;
+        boolList pointIncludedOnce_;
         boolList faceIncluded_;
         labelList faceFlags_;
 
@@ -103,6 +105,10 @@ public:
 
         const boolList& pointUsable() const { return pointUsable_; }
         const boolList& pointIncluded() const { return pointIncluded_; }
+        const boolList& pointIncludedOnce() const
+        {
+            return pointIncludedOnce_;
+        }
         const boolList& faceIncluded() const { return faceIncluded_; }
         const labelList& faceFlags() const { return faceFlags_; }
 

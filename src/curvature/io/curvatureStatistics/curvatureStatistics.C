@@ -26,7 +26,8 @@ void Foam::curvatureStatistics::addLocalParts
     scalarList& maxima
 ) const
 {
-    const boolList& pointIncluded = constraint.inclusion().pointIncluded();
+    const boolList& pointIncluded =
+        constraint.inclusion().pointIncludedOnce();
     for (const curvatureQuantity& q : quantities_)
     {
         const tmp<scalarField> tvalues(q.scalarValues(constraint));
