@@ -187,6 +187,26 @@ def test_parallel_point_marks_on_every_copy(tmp_path, env):
     assert shared > 0       # else the test is weak
 
 
+@pytest.mark.parametrize("patches", ["(processor)", "(procBoundary0to1)",
+                                     "(originalPatc)"])
+def test_parallel_patch_errors_list_no_processor_patch(tmp_path, env,
+                                                       patches):
+    """In parallel a selection of processor patches is "No patch
+    matches", as in serial (it was "... have no face"), and the valid
+    choices an error lists are those of the serial case: no processor
+    patch or group."""
+    case = extruded_case(tmp_path, "torusQuads", SURFACES["torusQuads"](),
+                         env)
+    decompose(case, 2, env)
+    code, out = run(mpirun(2) + ["patchCurvature", "-patches", patches,
+                                 "-parallel"], case, env, check=False)
+    assert code != 0
+    assert "No patch matches " + patches[1:-1] in out, out
+    valid = [line for line in out.splitlines() if line.startswith("Valid")]
+    assert valid and not any("proc" in line for line in valid), valid
+    assert any("originalPatch" in line for line in valid), valid
+
+
 def test_processor_without_patch_faces(tmp_path, env):
     """A processor that holds no face of the selected patches is fine, and
     so is a selected patch with no face anywhere."""

@@ -8,6 +8,7 @@ License
 #include "patchSurface.H"
 #include "wallPolyPatch.H"
 #include "processorPolyPatch.H"
+#include "OStringStream.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -15,6 +16,42 @@ namespace Foam
 {
     defineTypeNameAndDebug(patchSurface, 0);
 }
+
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+//- The choices an error lists: the patches and groups but the processor
+//  patches (which a selection never takes, and which differ between
+//  processors) and the groups of processor patches only
+static string validPatches(const polyBoundaryMesh& pbm)
+{
+    wordList names(pbm.nNonProcessor());
+    forAll(names, patchi)
+    {
+        names[patchi] = pbm[patchi].name();
+    }
+    wordList groups;
+    for (const word& group : pbm.groupPatchIDs().sortedToc())
+    {
+        for (const label patchi : pbm.groupPatchIDs()[group])
+        {
+            if (!isA<processorPolyPatch>(pbm[patchi]))
+            {
+                groups.append(group);
+                break;
+            }
+        }
+    }
+    OStringStream os;
+    os  << "Valid patch names: " << flatOutput(names) << nl
+        << "Valid patch groups: " << flatOutput(groups) << nl;
+    return os.str();
+}
+
+} // End namespace Foam
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -164,18 +201,22 @@ Foam::labelList Foam::patchSurface::selectPatches
         {
             FatalIOErrorInFunction(dict)
                 << "The " << keyword << " entry of " << owner.c_str()
-                << " selects no patch" << nl
-                << "Valid patch names: " << flatOutput(pbm.names()) << nl
-                << "Valid patch groups: "
-                << flatOutput(pbm.groupPatchIDs().sortedToc()) << nl
+                << " selects no patch" << nl << validPatches(pbm).c_str()
                 << exit(FatalIOError);
         }
         for (const wordRe& patchName : patchNames)
         {
-            const labelHashSet matched
+            labelHashSet matched
             (
                 pbm.patchSet(wordRes(one(), patchName), false, true)
             );
+            for (const label patchi : matched.toc())
+            {
+                if (isA<processorPolyPatch>(pbm[patchi]))
+                {
+                    matched.erase(patchi);
+                }
+            }
             if (matched.empty())
             {
                 FatalIOErrorInFunction(dict)
@@ -186,11 +227,7 @@ Foam::labelList Foam::patchSurface::selectPatches
                     FatalIOError << ' ' << note.c_str();
                 }
                 FatalIOError
-                    << nl << "Valid patch names: "
-                    << flatOutput(pbm.names()) << nl
-                    << "Valid patch groups: "
-                    << flatOutput(pbm.groupPatchIDs().sortedToc()) << nl
-                    << exit(FatalIOError);
+                    << nl << validPatches(pbm).c_str() << exit(FatalIOError);
             }
             selected |= matched;
         }
@@ -208,8 +245,7 @@ Foam::labelList Foam::patchSurface::selectPatches
         {
             FatalIOErrorInFunction(dict)
                 << "There is no wall patch; select the patches with a"
-                << " patches entry" << nl << "Valid patch names: "
-                << flatOutput(pbm.names()) << nl
+                << " patches entry" << nl << validPatches(pbm).c_str()
                 << exit(FatalIOError);
         }
     }
@@ -331,9 +367,7 @@ Foam::labelList Foam::patchSurface::selectPatches
                 << " (without a patches entry, fields names the patches, as"
                 << " #includeFunc patchCurvature(floor) does, unless all"
                 << " of its words are quantities)" << nl
-                << "Valid patch names: " << flatOutput(pbm.names()) << nl
-                << "Valid patch groups: "
-                << flatOutput(pbm.groupPatchIDs().sortedToc()) << nl
+                << validPatches(pbm).c_str()
                 << "Valid quantities: " << flatOutput(quantities) << nl
                 << exit(FatalIOError);
         }
