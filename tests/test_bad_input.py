@@ -105,6 +105,16 @@ def test_option_not_finite(surface_curvature, tmp_dir, option, value):
     assert "Constraint value" not in out
 
 
+@pytest.mark.parametrize("coeffs", ["{foo 3;}", "{rings 2;}"])
+def test_cotangent_takes_no_coefficients(surface_curvature, tmp_dir, coeffs):
+    """-estimatorCoeffs with the cotangent: an error naming the scheme
+    entry (the entries went into a cotangentCoeffs nobody reads)."""
+    rc, out, _ = surface_curvature(star(tmp_dir), "-estimator", "cotangent",
+                                   "-estimatorCoeffs", coeffs)
+    assert_clean_failure(rc, out, "no coefficients")
+    assert "scheme" in out and "Constraint value" not in out
+
+
 def test_bad_aggregate(surface_curvature, tmp_dir):
     rc, out, _ = surface_curvature(star(tmp_dir), "-aggregate", "edges")
     assert_clean_failure(rc, out, "edges")

@@ -33,7 +33,20 @@ Foam::curvatureEstimators::cotangent::cotangent(const dictionary& dict)
     curvatureEstimator(dict),
     schemeName_(dict.getOrDefault<word>("scheme", defaultScheme)),
     scheme_(areaScheme::New(schemeName_, dict))
-{}
+{
+    // The utilities' -estimatorCoeffs gives every estimator its
+    // <estimator>Coeffs: the cotangent has none, and nobody would read it
+    const word coeffsName(typeName + "Coeffs");
+    if (dict.found(coeffsName))
+    {
+        FatalIOErrorInFunction(dict)
+            << "The cotangent estimator has no coefficients (" << coeffsName
+            << ", -estimatorCoeffs): its area scheme is the scheme entry"
+            << " (-scheme), the scheme's coefficients " << schemeName_
+            << "Coeffs" << nl << "Valid entries: "
+            << flatOutput(keywords()) << exit(FatalIOError);
+    }
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
