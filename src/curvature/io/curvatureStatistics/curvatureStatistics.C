@@ -26,8 +26,8 @@ void Foam::curvatureStatistics::addLocalParts
     scalarList& maxima
 ) const
 {
-    const boolList& pointIncluded =
-        constraint.inclusion().pointIncludedOnce();
+    // Each point once over the processors: the sums and the mean
+    const boolList& includedOnce = constraint.inclusion().pointIncludedOnce();
     for (const curvatureQuantity& q : quantities_)
     {
         const tmp<scalarField> tvalues(q.scalarValues(constraint));
@@ -35,9 +35,9 @@ void Foam::curvatureStatistics::addLocalParts
         scalar localMin = GREAT;
         scalar localMax = -GREAT;
         scalar localSum = 0;
-        forAll(pointIncluded, pointi)
+        forAll(includedOnce, pointi)
         {
-            if (pointIncluded[pointi])
+            if (includedOnce[pointi])
             {
                 const scalar v = values[pointi];
                 localMin = min(localMin, v);
