@@ -281,19 +281,20 @@ def test_serial_equals_parallel(serial_case, env, method, n, request):
     copy) the serial rings; the cuts go through the rings (halo
     entries).
 
-    Known limitation (T-junctions): the polygon wall has
-    collinear hanging nodes, which the rings skip (they are built on the
-    conforming faces); the cuts of simple (3 1 1) and hierarchical (1 3 1)
-    run through the faces of one of them, which is then left a regular
+    The polygon wall has collinear hanging nodes, which the rings skip
+    (they are built on the conforming faces); the cut of simple (3 1 1)
+    runs along the chord of one of them (its fine faces on one processor:
+    treated there as in serial).  Known limitation: the cut of
+    hierarchical (1 3 1) runs between the fine faces of one, whose
+    conforming face would then span two processors; it is left a regular
     point in parallel (warned of), so the rings near it differ from the
-    serial ones.  Strict xfail: it fails as soon as T-junctions across
-    processors are treated, and the mark must go."""
+    serial ones.  Strict xfail: it fails as soon as such nodes are
+    treated, and the mark must go."""
     if (request.node.callspec.id.startswith("polygonWall")
-            and (method, n) in (("simple", (3, 1, 1)),
-                                ("hierarchical", (1, 3, 1)))):
+            and (method, n) == ("hierarchical", (1, 3, 1))):
         request.applymarker(pytest.mark.xfail(
-            strict=True, reason="T-junction on the processor boundary: a "
-            "regular point in parallel, skipped in serial"))
+            strict=True, reason="T-junction whose fine faces are on two "
+            "processors: a regular point in parallel, skipped in serial"))
     case, serial = serial_case
     decompose_with(case, env, method, n)
     _, parallel = run_rings(case, env, patch="originalPatch",

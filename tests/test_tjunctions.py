@@ -321,20 +321,74 @@ def test_partial_refinement_is_not_merged(surface_curvature, tmp_path,
     assert np.abs(t["K"][inner]).max() < 1e-12
 
 
+def _top_row(mesh, fine_faces="both"):
+    """The cells of the pipe's top row (the extruded case has one cell per
+    face, in the faces' order): the two fine faces and the quads beside
+    them, or with fine_faces="one" the row but the fine face at the
+    pentagon's first chord end."""
+    n_points = len(mesh.points)
+    hanging, top = n_points - 2, n_points - 1
+    row = []
+    z_top = mesh.points[:, 2].max()
+    for i, f in enumerate(mesh.faces):
+        if np.isclose(mesh.points[f, 2].max(), z_top):
+            row.append(i)
+    if fine_faces == "one":
+        fine = [i for i in row if hanging in mesh.faces[i]]
+        row.remove(fine[0])
+    return row
+
+
+def _decomposed_run(case, env, decomposition, mesh, patch_options):
+    """decomposePar as named, then patchCurvature -parallel on 2
+    processors; its output."""
+    import foamcase as pc
+    from test_patchEdges import decompose_simple
+    if decomposition == "simple":
+        decompose_simple(case, env, (2, 1, 1))
+    else:
+        processor = np.zeros(len(mesh.faces), dtype=int)
+        processor[_top_row(mesh, "one" if decomposition == "split fine"
+                           else "both")] = 1
+        pc.decompose_by_hand(case, processor, env)
+    for proc in (0, 1):
+        sizes = pc.read_boundary(os.path.join(case, f"processor{proc}"))
+        assert sizes["originalPatch"][0] > 0, sizes
+        # The fields into time 0 (without it, the utility writes constant)
+        os.makedirs(os.path.join(case, f"processor{proc}", "0"),
+                    exist_ok=True)
+    _, out = pc.run(pc.mpirun(2) + ["patchCurvature", *patch_options,
+                                    "-parallel"], case, env)
+    return out
+
+
+def _hanging_on(case, proc):
+    """The number of points flagged hangingNode on a processor's part."""
+    import foamcase as pc
+    flags = pc.read_internal_field(os.path.join(
+        case, f"processor{proc}", "0", "patchCurvature:pointFlags"))
+    return int(np.sum(flags.astype(int) & (1 << 13) != 0))
+
+
+@pytest.mark.parametrize("decomposition", ["simple", "chord on the cut"])
 @pytest.mark.parametrize("options", [[], ["-estimator", "fitted"]],
                          ids=["default", "fitted"])
-def test_parallel_equals_serial(tmp_path, env, options):
+def test_parallel_equals_serial(tmp_path, env, options, decomposition):
     """patchCurvature on a one-layer case extruded from the collinear pipe
-    (level 1), serial and mpirun -np 2 (simple along x: the cut runs
-    through x = 0, the T-junction's faces at x = 1 are all on one
-    processor, so both nodes are treated there as in serial): the .dat
-    row and the point fields (pointFlags included: hangingNode on the same
-    points) agree to PARALLEL_RTOL (1e-10), relative to the curvature
-    scale 1/R = 1 at least (K is 0 on the pipe: its values are round-off
-    of 1e-15, which no relative comparison can hold)."""
+    (level 1), serial and mpirun -np 2, decomposed two ways: simple along
+    x (the cut runs through x = 0, the T-junction's faces at x = 1 are all
+    on one processor), and by hand with the top row on processor 1, so
+    that the cut runs along the hanging node's chord: the pentagon on one
+    processor, the two fine faces on the other, the node on both (before,
+    it was left a regular point there, with a warning, and the values
+    near it were not serial's).  The .dat row and the point fields
+    (pointFlags included: hangingNode on the same points) agree to
+    PARALLEL_RTOL (1e-10), relative to the curvature scale 1/R = 1 at
+    least (K is 0 on the pipe: its values are round-off of 1e-15, which
+    no relative comparison can hold)."""
     import shutil
     import foamcase as pc
-    from test_patchEdges import POINT_FIELDS, decompose_simple, point_fields
+    from test_patchEdges import POINT_FIELDS, point_fields
     mesh = meshes.t_junction_pipe(1, False)
     case = pc.extruded_case(tmp_path, "tjunction", mesh, env)
     patch_options = ["-patches", "(originalPatch)", *options]
@@ -353,12 +407,11 @@ def test_parallel_equals_serial(tmp_path, env, options):
     shutil.rmtree(os.path.join(case, "postProcessing"))
     for f in POINT_FIELDS:
         os.remove(os.path.join(case, "0", "patchCurvature:" + f))
-    decompose_simple(case, env, (2, 1, 1))
-    for proc in (0, 1):
-        sizes = pc.read_boundary(os.path.join(case, f"processor{proc}"))
-        assert sizes["originalPatch"][0] > 0, sizes
-    pc.run(pc.mpirun(2) + ["patchCurvature", *patch_options, "-parallel"],
-           case, env)
+    out = _decomposed_run(case, env, decomposition, mesh, patch_options)
+    assert "collinear hanging node" not in out, out
+    if decomposition == "chord on the cut":
+        # The node on both processors, 'top' on the fine faces' one
+        assert [_hanging_on(case, proc) for proc in (0, 1)] == [1, 2]
     rows, parallel_names = pc.read_dat(pc.dat_file(case))
     assert parallel_names == names
     for column in names[1:]:
@@ -369,6 +422,27 @@ def test_parallel_equals_serial(tmp_path, env, options):
         agree(serial[f], parallel[f], f)
     flags = serial["pointFlags"].astype(int)
     assert np.sum(flags & (1 << 13) != 0) == 2
+
+
+def test_parallel_fine_faces_on_two_processors(tmp_path, env):
+    """The pipe decomposed so that the cut runs between the two fine
+    faces (one of them with the pentagon): their union, the conforming
+    face, would span two processors, so the node is left a regular point
+    on both (flagged on neither, counted once in the warning, which names
+    the cause), and 'top', which only that union makes collinear, is not
+    found; the run goes on to a finite constraint value."""
+    import foamcase as pc
+    mesh = meshes.t_junction_pipe(1, False)
+    case = pc.extruded_case(tmp_path, "tjunction", mesh, env)
+    out = _decomposed_run(case, env, "split fine", mesh,
+                          ["-patches", "(originalPatch)"])
+    assert ("1 collinear hanging node(s) left regular points of their"
+            " faces: their fine faces lie on more than one processor") \
+        in out, out
+    assert [_hanging_on(case, proc) for proc in (0, 1)] == [0, 0]
+    rows, names = pc.read_dat(pc.dat_file(case))
+    assert np.isfinite(rows[-1]["constraint"]), rows
+    assert rows[-1]["n(hangingNode)"] == 0, rows
 
 
 def test_hanging_nodes_named_in_the_warnings(tmp_path, env):

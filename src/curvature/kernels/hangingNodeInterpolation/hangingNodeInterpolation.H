@@ -30,8 +30,11 @@ Description
     The adjoint hands dC/dH_h and dC/dK_h to the ends with the weights
     1 - t and t (in the order the nodes were found), and adds the part of
     t, dC/dt = dC/dH_h (H_b - H_a) + dC/dK_h (K_b - K_a), to dC/dx of the
-    node and the ends.  Everything is local: a node and its faces are on
-    one processor (hangingNodes leaves shared points alone).
+    node and the ends.  Everything is local: every processor that has a
+    copy of a node has its chord ends (they are points of its faces there)
+    and interpolates it from their values, the same on every copy; in the
+    adjoint each copy hands on its own part of dC/dH_h and dC/dK_h, which
+    the estimator's reverse sweep sums over the copies of the ends.
 
 SourceFiles
     hangingNodeInterpolation.C

@@ -63,22 +63,154 @@ bool Foam::curvatureSurface::hasBoundary() const
 void Foam::curvatureSurface::findHangingNodes(const pointField& points)
 {
     const surfacePointNumbering& numbering = *numbering_;
-    boolList allowed(points.size());
-    forAll(allowed, pointi)
+    const pointSynchroniser& synchroniser = *synchroniser_;
+    const faceList& faces = topology_->faces();
+    const label nPoints = points.size();
+
+    bool decomposed = false;
+    for (label pointi = 0; pointi < nPoints && !decomposed; ++pointi)
     {
-        allowed[pointi] = !numbering.shared(pointi);
+        decomposed = numbering.shared(pointi);
     }
-    const hangingNodes nodes(topology_->faces(), points, allowed);
+    reduce(decomposed, orOp<bool>());
+
+    hangingNodes::otherParts elsewhere;
+    boolList fineEverywhere;
+    if (decomposed)
+    {
+        // The faces of each point here, those it is on no chord of, and
+        // whether it is on a chord here
+        scalarField nFaces(nPoints, Zero);
+        scalarField nFine(nPoints, Zero);
+        labelList onChord(nPoints, Zero);
+        for (const face& f : faces)
+        {
+            forAll(f, i)
+            {
+                const label h = f[i];
+                nFaces[h] += 1;
+                if
+                (
+                    hangingNodes::collinear
+                    (
+                        points[f.prevLabel(i)], points[h],
+                        points[f.nextLabel(i)]
+                    )
+                )
+                {
+                    onChord[h] = 1;
+                }
+                else
+                {
+                    nFine[h] += 1;
+                }
+            }
+        }
+        scalarField allFaces(nFaces);
+        scalarField allFine(nFine);
+        synchroniser.sumCopies(allFaces);
+        synchroniser.sumCopies(allFine);
+        synchroniser.combineFlags(onChord);
+
+        elsewhere.faces.setSize(nPoints);
+        elsewhere.fineFaces.setSize(nPoints);
+        elsewhere.nodes.setSize(nPoints);
+        fineEverywhere.setSize(nPoints);
+        forAll(points, pointi)
+        {
+            elsewhere.faces[pointi] =
+                label(round(allFaces[pointi] - nFaces[pointi]));
+            elsewhere.fineFaces[pointi] =
+                label(round(allFine[pointi] - nFine[pointi]));
+            // A point on a chord anywhere is a node wherever it has faces
+            // (the processors with only its fine faces cannot see it)
+            elsewhere.nodes[pointi] =
+                numbering.shared(pointi) && onChord[pointi];
+            fineEverywhere[pointi] =
+                nFine[pointi] > 0 && elsewhere.fineFaces[pointi] > 0;
+        }
+    }
+
+    // Every processor decides from its own faces; the decisions are then
+    // agreed at each shared point, and the search is made again until they
+    // are: a point that failed on one is left alone on all, a point taken
+    // on one and kept on another is taken on that one too (a node it did
+    // not know of) or, where it was already known, left alone
+    const label taken = 1;
+    const label failedHere = 2;
+    const label kept = 4;
+    boolList allowed(nPoints, true);
+    autoPtr<hangingNodes> nodesPtr;
+    while (true)
+    {
+        nodesPtr.reset(new hangingNodes(faces, points, allowed, elsewhere));
+        if (!decomposed)
+        {
+            break;
+        }
+        const hangingNodes& nodes = *nodesPtr;
+
+        labelList state(nPoints, Zero);
+        for (const face& f : nodes.empty() ? faces : nodes.conformingFaces())
+        {
+            for (const label pointi : f)
+            {
+                state[pointi] = kept;
+            }
+        }
+        for (const label pointi : nodes.nodes())
+        {
+            state[pointi] = taken;
+        }
+        for (const label pointi : nodes.failed())
+        {
+            state[pointi] |= failedHere;
+        }
+        synchroniser.combineFlags(state);
+
+        bool changed = false;
+        forAll(state, pointi)
+        {
+            if (!numbering.shared(pointi) || !allowed[pointi])
+            {
+                continue;
+            }
+            const bool disagree =
+                (state[pointi] & taken) && (state[pointi] & kept);
+            if (state[pointi] & failedHere)
+            {
+                allowed[pointi] = false;
+                changed = true;
+            }
+            else if (disagree && !elsewhere.nodes[pointi])
+            {
+                elsewhere.nodes[pointi] = true;
+                changed = true;
+            }
+            else if (disagree)
+            {
+                allowed[pointi] = false;
+                changed = true;
+            }
+        }
+        if (!returnReduce(changed, orOp<bool>()))
+        {
+            break;
+        }
+    }
+    const hangingNodes& nodes = *nodesPtr;
 
     // The nodes left alone, each counted once over its copies, by cause:
-    // a point shared with another processor is never treated (its faces
-    // are not all here); the others are where the faces do not merge
-    const label onProcessorBoundary = 1;
+    // fine faces on more than one processor (their union would span
+    // them), or faces that do not merge
+    const label acrossProcessors = 1;
     const label notMergeable = 2;
-    labelList rejected(points.size(), Zero);
+    labelList rejected(nPoints, Zero);
     for (const label pointi : nodes.rejected())
     {
-        rejected[pointi] = allowed[pointi] ? notMergeable : onProcessorBoundary;
+        rejected[pointi] =
+            fineEverywhere.size() && fineEverywhere[pointi]
+          ? acrossProcessors : notMergeable;
     }
     synchroniser_->combineFlags(rejected);
     const boolList& counted = synchroniser_->counted();
@@ -87,7 +219,7 @@ void Foam::curvatureSurface::findHangingNodes(const pointField& points)
     {
         if (counted[pointi] && rejected[pointi])
         {
-            ++nRejected[(rejected[pointi] & notMergeable) ? 1 : 0];
+            ++nRejected[(rejected[pointi] & acrossProcessors) ? 0 : 1];
         }
     }
     reduce(nRejected[0], sumOp<label>());
@@ -95,11 +227,11 @@ void Foam::curvatureSurface::findHangingNodes(const pointField& points)
     if (nRejected[0])
     {
         WarningInFunction
-            << nRejected[0] << " collinear hanging node(s) on a processor"
-            << " boundary left regular points of their faces (their values"
-            << " are not those of the conforming mesh; a decomposition that"
-            << " keeps each refined face on one processor treats them)"
-            << endl;
+            << nRejected[0] << " collinear hanging node(s) left regular"
+            << " points of their faces: their fine faces lie on more than"
+            << " one processor (their values are not those of the"
+            << " conforming mesh; a decomposition that keeps the faces of"
+            << " each refined face on one processor treats them)" << endl;
     }
     if (nRejected[1])
     {
@@ -110,9 +242,23 @@ void Foam::curvatureSurface::findHangingNodes(const pointField& points)
             << " conforming mesh)" << endl;
     }
 
-    if (!nodes.empty())
+    // Collective where any processor has nodes: each copy of a point
+    // adds every processor's diagonals to its valence
+    if (returnReduce(!nodes.empty(), orOp<bool>()))
     {
-        topology_->setHangingNodes(nodes);
+        const labelList change(topology_->setHangingNodes(nodes));
+        scalarField total(nPoints);
+        forAll(total, pointi)
+        {
+            total[pointi] = change[pointi];
+        }
+        synchroniser.sumCopies(total);
+        labelList totalChange(nPoints);
+        forAll(total, pointi)
+        {
+            totalChange[pointi] = label(round(total[pointi]));
+        }
+        topology_->addValence(totalChange);
     }
 }
 

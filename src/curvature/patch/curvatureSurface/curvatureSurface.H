@@ -44,10 +44,17 @@ Description
     from the points the surface is built with, and kept while the points
     move, as the topology: the estimators then sum over the conforming
     faces (surfaceTopology::conformingFaces) and the constraint
-    interpolates the nodes.  A node on a processor boundary (its faces not
-    all on one processor) is left a regular point in every decomposition
-    (so serial and parallel runs differ there, and only there); the
-    number of such nodes is warned of once, when the surface is built.
+    interpolates the nodes.  A node on a processor boundary is decided
+    by every processor from its own faces (hangingNodes::otherParts: what
+    the others hold at the point), and the decisions agreed over the
+    copies until they are one: the processor with all its fine faces
+    merges them, each drops the node and interpolates it from its own
+    copies of the chord ends, as serial does.  Where its fine faces lie
+    on more than one processor (their union would span them), or where
+    one processor's faces do not merge, the node is left a regular point
+    on all of them (so serial and parallel runs differ near a node of the
+    first kind, and only there); the number of such nodes is warned of
+    once, when the surface is built.
     The k-ring neighbourhoods (surfaceNeighbourhoods) are built on the
     first request for k rings (collective: every processor asks) and kept
     with the topology.

@@ -167,12 +167,19 @@ bool Foam::hangingNodes::search
     const UList<face>& faces,
     const pointField& points,
     const boolUList& excluded,
+    const otherParts& elsewhere,
     label& failed
 )
 {
     // Sizes the compiler sees non-negative (no -Walloc-size-larger-than)
     const label nFaces = max(faces.size(), label(0));
     const label nPoints = max(points.size(), label(0));
+
+    const bool decomposed = elsewhere.nodes.size() > 0;
+    const auto nodeElsewhere = [&](const label pointi)
+    {
+        return decomposed && elsewhere.nodes[pointi];
+    };
 
     List<DynamicList<label>> polys(nFaces);
     forAll(faces, facei)
@@ -192,6 +199,23 @@ bool Foam::hangingNodes::search
             pointPolys[pointi].append(facei);
         }
     }
+
+    // The neighbours of h in a polygon it lies straight in (false: none)
+    const auto chordIn = [&](const label p, const label h, labelPair& ends)
+    {
+        label count = 0;
+        const label at = findCorner(polys[p], h, count);
+        const label m = polys[p].size();
+        if (at < 0)
+        {
+            return false;
+        }
+        ends = labelPair(polys[p][(at + m - 1) % m], polys[p][(at + 1) % m]);
+        return collinear
+        (
+            points[ends.first()], points[h], points[ends.second()]
+        );
+    };
 
     boolList dropped(nPoints, false);
     DynamicList<label> nodes;
@@ -215,13 +239,16 @@ bool Foam::hangingNodes::search
             for (label i = 0; i < n && alive[q]; ++i)
             {
                 const label h = poly[i];
-                const label a = poly[(i + n - 1) % n];
-                const label b = poly[(i + 1) % n];
-                if
+                labelPair chord(poly[(i + n - 1) % n], poly[(i + 1) % n]);
+                if (excluded[h] || dropped[h])
+                {
+                    continue;
+                }
+                const bool onChord = collinear
                 (
-                    excluded[h] || dropped[h]
-                 || !collinear(points[a], points[h], points[b])
-                )
+                    points[chord.first()], points[h], points[chord.second()]
+                );
+                if (!onChord && !nodeElsewhere(h))
                 {
                     continue;
                 }
@@ -230,9 +257,9 @@ bool Foam::hangingNodes::search
                 // (a node on an open end between two fine faces): a
                 // point that a merge leaves straight but that has faces of
                 // its own (the centre of a quad refined 2 x 2) is a vertex
-                if (mergedPoly[q])
+                if (mergedPoly[q] && !nodeElsewhere(h))
                 {
-                    bool alone = true;
+                    bool alone = !decomposed || elsewhere.faces[h] == 0;
                     for (const label p : pointPolys[h])
                     {
                         label count = 0;
@@ -266,12 +293,16 @@ bool Foam::hangingNodes::search
                         failed = h;
                         return false;
                     }
-                    const bool onChord = collinear
-                    (
-                        points[pp[(at + m - 1) % m]], points[h],
-                        points[pp[(at + 1) % m]]
-                    );
-                    (onChord ? straight : others).append(p);
+                    labelPair inP;
+                    (chordIn(p, h, inP) ? straight : others).append(p);
+                }
+
+                // Fine faces here and on another processor: their union
+                // would span the two
+                if (others.size() && decomposed && elsewhere.fineFaces[h])
+                {
+                    failed = h;
+                    return false;
                 }
 
                 if (others.size() > 1)
@@ -303,6 +334,22 @@ bool Foam::hangingNodes::search
                     straight.append(others[0]);
                 }
 
+                // A node from another part, met in a fine face: its chord
+                // is here once the fine faces are one
+                if (!onChord)
+                {
+                    bool found = false;
+                    for (const label p : straight)
+                    {
+                        found = found || chordIn(p, h, chord);
+                    }
+                    if (!found)
+                    {
+                        failed = h;
+                        return false;
+                    }
+                }
+
                 for (const label p : straight)
                 {
                     label count = 0;
@@ -317,7 +364,7 @@ bool Foam::hangingNodes::search
 
                 dropped[h] = true;
                 nodes.append(h);
-                ends.append(labelPair(a, b));
+                ends.append(chord);
                 changed = true;
                 break;
             }
@@ -374,7 +421,8 @@ Foam::hangingNodes::hangingNodes
 (
     const UList<face>& faces,
     const pointField& points,
-    const boolUList& allowed
+    const boolUList& allowed,
+    const otherParts& elsewhere
 )
 {
     boolList excluded(max(points.size(), label(0)));
@@ -385,11 +433,14 @@ Foam::hangingNodes::hangingNodes
 
     // A node whose faces do not merge is left alone and the search made
     // again without it (each round excludes one more point: it ends)
-    label failed = -1;
-    while (!search(faces, points, excluded, failed))
+    DynamicList<label> failed;
+    label failedPoint = -1;
+    while (!search(faces, points, excluded, elsewhere, failedPoint))
     {
-        excluded[failed] = true;
+        excluded[failedPoint] = true;
+        failed.append(failedPoint);
     }
+    failed_.transfer(failed);
 }
 
 

@@ -48,11 +48,23 @@ Description
     corner, sine of its turn below -reflexTolerance: three of the four
     fine faces of such a quad, an L, which is no face of any conforming
     mesh and which the centroid treatment folds, its point average on the
-    reflex corner), where a face would keep fewer than
-    3 points, or where the caller does not allow the point (on a
-    processor boundary, where its faces are not all here), the point is
-    not treated (rejected()): it stays a regular point of its faces, as
-    before (validFans handles it as a polygon's point).
+    reflex corner), where a face would keep fewer than 3 points, or where
+    the caller does not allow the point, the point is not treated
+    (rejected(); failed() those whose faces did not merge): it stays a
+    regular point of its faces, as before (validFans handles it as a
+    polygon's point).
+
+    On a processor's part of a decomposed surface the faces of a point on
+    a processor boundary are not all here; what the other parts hold at
+    each point comes in as otherParts (their faces, their fine faces, and
+    whether the point is a node there).  Every processor drops the node
+    from the faces it has, and the one that has every fine face merges
+    them; a node whose fine faces lie on more than one processor fails
+    (its merged face would span them).  A node known from another part is
+    taken where it is met, in a fine face too; its chord ends are then its
+    neighbours in the face it lies straight in once its fine faces are
+    merged.  curvatureSurface::findHangingNodes agrees the decision over
+    the processors.
 
     Decided once, from the points the surface is built with, and kept while
     the points move, as the topology is: the sensitivities stay those of
@@ -83,6 +95,27 @@ namespace Foam
 
 class hangingNodes
 {
+public:
+
+    // Public Data Types
+
+        //- What the other processors' parts of a decomposed surface hold
+        //  at each point of this one (empty lists: a whole surface)
+        struct otherParts
+        {
+            //- The number of faces of the point there
+            labelList faces;
+
+            //- Of those, the faces the point is not on a chord of
+            labelList fineFaces;
+
+            //- True where the point is a node there
+            boolList nodes;
+        };
+
+
+private:
+
     // Private Data
 
         //- The nodes in the order they were found
@@ -98,6 +131,9 @@ class hangingNodes
         //- Collinear points not treated (not allowed, or not mergeable)
         labelList rejected_;
 
+        //- The points whose faces did not merge, in the order found
+        labelList failed_;
+
 
     // Private Member Functions
 
@@ -109,6 +145,7 @@ class hangingNodes
             const UList<face>& faces,
             const pointField& points,
             const boolUList& excluded,
+            const otherParts& elsewhere,
             label& failed
         );
 
@@ -135,7 +172,8 @@ public:
         (
             const UList<face>& faces,
             const pointField& points,
-            const boolUList& allowed
+            const boolUList& allowed,
+            const otherParts& elsewhere = otherParts()
         );
 
 
@@ -152,6 +190,7 @@ public:
         const List<labelPair>& chordEnds() const { return chordEnds_; }
         const faceList& conformingFaces() const { return conformingFaces_; }
         const labelList& rejected() const { return rejected_; }
+        const labelList& failed() const { return failed_; }
 };
 
 

@@ -416,19 +416,36 @@ Foam::label Foam::surfaceTopology::nFans(const UList<labelPair>& link)
 }
 
 
-void Foam::surfaceTopology::setHangingNodes(const hangingNodes& nodes)
+Foam::labelList Foam::surfaceTopology::setHangingNodes
+(
+    const hangingNodes& nodes
+)
 {
     const labelList extraBefore(extraNeighbours());
-    hangingNodes_ = nodes;
-    triangulate();
+    if (!nodes.empty() || !hangingNodes_.empty())
+    {
+        hangingNodes_ = nodes;
+        triangulate();
+    }
 
     // The valences change only by the diagonals of the conforming faces
     // (extraNeighbours); the edge counts, totals over processors where
     // they were set so, are those of the faces as given (a hanging node
     // stays a neighbour along its edges in the count of lowValence)
+    labelList change(extraNeighbours());
+    forAll(change, pointi)
+    {
+        change[pointi] -= extraBefore[pointi];
+    }
+    return change;
+}
+
+
+void Foam::surfaceTopology::addValence(const labelUList& change)
+{
     forAll(valence_, pointi)
     {
-        valence_[pointi] += extraNeighbours()[pointi] - extraBefore[pointi];
+        valence_[pointi] += change[pointi];
     }
     deriveFlags();
 }

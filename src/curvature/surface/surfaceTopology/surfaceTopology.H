@@ -361,10 +361,16 @@ public:
         );
 
         //- Treat these collinear hanging nodes: the triangles (and
-        //  weights, centres, fans) are made again of the conforming faces,
-        //  the nodes flagged hangingNode instead of isolated.  The faces,
-        //  edges and edge counts stay those of the faces as given.
-        void setHangingNodes(const hangingNodes& nodes);
+        //  weights, centres, fans) are made again of the conforming faces.
+        //  The faces, edges and edge counts stay those of the faces as
+        //  given; the valences change by the conforming faces' diagonals,
+        //  returned (this processor's part) for addValence, which flags
+        //  the nodes hangingNode
+        labelList setHangingNodes(const hangingNodes& nodes);
+
+        //- Add to the valences (the change of setHangingNodes, summed
+        //  over the copies of each point) and derive the flags again
+        void addValence(const labelUList& change);
 
         //- Mark the points whose faces form more than one fan (decided
         //  over all processors by the caller): they are flagged
