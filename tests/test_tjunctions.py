@@ -445,6 +445,52 @@ def test_parallel_fine_faces_on_two_processors(tmp_path, env):
     assert rows[-1]["n(hangingNode)"] == 0, rows
 
 
+#: Part of windAroundBuildings' walls at a roof corner (tests/meshes/
+#: README.md): 3 collinear hanging nodes treated, 5 that do not merge
+ROOF_CORNER = os.path.join(TESTS_DIR, "meshes", "roof_corner_tjunctions.obj")
+
+#: Its faces (from 0) on processor 1: the fine faces of two treated nodes
+ROOF_CORNER_FINE_FACES = [1, 2, 3, 14]
+
+
+def test_parallel_refusal_does_not_spoil_a_node(tmp_path, env):
+    """The roof corner decomposed with the fine faces of two nodes on
+    processor 1 and their coarse faces on processor 0.  Point 42 of the
+    file lies on the chord of one of those fine faces, and its own fine
+    faces, on processor 0, do not merge: processor 1, which cannot see
+    that, drops it from the fine face in the same round as processor 0
+    refuses it, and the fine face, left a triangle, then failed the node
+    of point 16 too (left a regular point, 2 nodes against serial's 3).
+    The points whose fine faces do not merge are now left alone first,
+    the search made again, and the parallel run has serial's 3 nodes,
+    its 5 nodes left alone (in the two warnings), and its constraint
+    value to PARALLEL_RTOL."""
+    import foamcase as pc
+    mesh = surfaces.read_obj(ROOF_CORNER)
+    case = pc.extruded_case(tmp_path, "roofCorner", mesh, env)
+    options = ["-patches", "(originalPatch)"]
+
+    def counts(out):
+        value = float(re.search(r"constraint value = (\S+)", out).group(1))
+        nodes = re.search(r"out: hangingNode (\d+)\)", out)
+        left = sum(int(n) for n in re.findall(
+            r"(\d+) collinear hanging node\(s\) left regular", out))
+        return value, int(nodes.group(1)) if nodes else 0, left
+
+    _, out = pc.run(["patchCurvature", *options], case, env)
+    serial = counts(out)
+    assert serial[1:] == (3, 5), out
+    processor = np.zeros(len(mesh.faces), dtype=int)
+    processor[ROOF_CORNER_FINE_FACES] = 1
+    pc.decompose_by_hand(case, processor, env)
+    _, out = pc.run(pc.mpirun(2) + ["patchCurvature", *options,
+                                    "-parallel"], case, env)
+    parallel = counts(out)
+    assert parallel[1:] == serial[1:], out
+    assert abs(parallel[0] - serial[0]) <= pc.PARALLEL_RTOL * serial[0], \
+        (serial, parallel)
+
+
 def test_hanging_nodes_named_in_the_warnings(tmp_path, env):
     """A flat 8 x 8 wall of coarse cells with every other one refined 2 x
     2 (a checkerboard: hanging nodes on most coarse edges), extruded, by

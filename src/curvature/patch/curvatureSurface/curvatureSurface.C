@@ -133,12 +133,18 @@ void Foam::curvatureSurface::findHangingNodes(const pointField& points)
 
     // Every processor decides from its own faces; the decisions are then
     // agreed at each shared point, and the search is made again until they
-    // are: a point that failed on one is left alone on all, a point taken
-    // on one and kept on another is taken on that one too (a node it did
-    // not know of) or, where it was already known, left alone
+    // are.  A point refused on one processor is left alone on all; but a
+    // refusal may follow from another point's treatment that another
+    // processor refused in the same round (a face that lost a node it
+    // should have kept), so the points whose fine faces do not merge, which
+    // fail whatever was done before, go first, the others only in a round
+    // with none of those.  Then a point taken on one processor and kept on
+    // another is taken on that one too (a node it could not see) or, where
+    // it was already known, left alone.
     const label taken = 1;
-    const label failedHere = 2;
+    const label refused = 2;
     const label kept = 4;
+    const label unmerged = 8;
     boolList allowed(nPoints, true);
     autoPtr<hangingNodes> nodesPtr;
     while (true)
@@ -164,38 +170,62 @@ void Foam::curvatureSurface::findHangingNodes(const pointField& points)
         }
         for (const label pointi : nodes.failed())
         {
-            state[pointi] |= failedHere;
+            state[pointi] |= refused;
+        }
+        for (const label pointi : nodes.unmerged())
+        {
+            state[pointi] |= unmerged;
         }
         synchroniser.combineFlags(state);
 
-        bool changed = false;
+        // The strongest kind of change any processor has
+        label kind = 0;
+        forAll(state, pointi)
+        {
+            if (numbering.shared(pointi) && allowed[pointi])
+            {
+                const label s = state[pointi];
+                kind = max
+                (
+                    kind,
+                    (s & unmerged) ? 3
+                  : (s & refused) ? 2
+                  : ((s & taken) && (s & kept)) ? 1
+                  : 0
+                );
+            }
+        }
+        reduce(kind, maxOp<label>());
+        if (!kind)
+        {
+            break;
+        }
         forAll(state, pointi)
         {
             if (!numbering.shared(pointi) || !allowed[pointi])
             {
                 continue;
             }
-            const bool disagree =
-                (state[pointi] & taken) && (state[pointi] & kept);
-            if (state[pointi] & failedHere)
+            const label s = state[pointi];
+            if (kind == 3 && (s & unmerged))
             {
                 allowed[pointi] = false;
-                changed = true;
             }
-            else if (disagree && !elsewhere.nodes[pointi])
-            {
-                elsewhere.nodes[pointi] = true;
-                changed = true;
-            }
-            else if (disagree)
+            else if (kind == 2 && (s & refused))
             {
                 allowed[pointi] = false;
-                changed = true;
             }
-        }
-        if (!returnReduce(changed, orOp<bool>()))
-        {
-            break;
+            else if (kind == 1 && (s & taken) && (s & kept))
+            {
+                if (elsewhere.nodes[pointi])
+                {
+                    allowed[pointi] = false;
+                }
+                else
+                {
+                    elsewhere.nodes[pointi] = true;
+                }
+            }
         }
     }
     const hangingNodes& nodes = *nodesPtr;

@@ -168,12 +168,14 @@ bool Foam::hangingNodes::search
     const pointField& points,
     const boolUList& excluded,
     const otherParts& elsewhere,
-    label& failed
+    label& failed,
+    bool& unmergeable
 )
 {
     // Sizes the compiler sees non-negative (no -Walloc-size-larger-than)
     const label nFaces = max(faces.size(), label(0));
     const label nPoints = max(points.size(), label(0));
+    unmergeable = false;
 
     const bool decomposed = elsewhere.nodes.size() > 0;
     const auto nodeElsewhere = [&](const label pointi)
@@ -314,6 +316,7 @@ bool Foam::hangingNodes::search
                     )
                     {
                         failed = h;
+                        unmergeable = true;
                         return false;
                     }
                     polys[others[0]] = merged;
@@ -434,13 +437,23 @@ Foam::hangingNodes::hangingNodes
     // A node whose faces do not merge is left alone and the search made
     // again without it (each round excludes one more point: it ends)
     DynamicList<label> failed;
+    DynamicList<label> unmerged;
     label failedPoint = -1;
-    while (!search(faces, points, excluded, elsewhere, failedPoint))
+    bool unmergeable = false;
+    while
+    (
+        !search(faces, points, excluded, elsewhere, failedPoint, unmergeable)
+    )
     {
         excluded[failedPoint] = true;
         failed.append(failedPoint);
+        if (unmergeable)
+        {
+            unmerged.append(failedPoint);
+        }
     }
     failed_.transfer(failed);
+    unmerged_.transfer(unmerged);
 }
 
 

@@ -50,9 +50,9 @@ Description
     mesh and which the centroid treatment folds, its point average on the
     reflex corner), where a face would keep fewer than 3 points, or where
     the caller does not allow the point, the point is not treated
-    (rejected(); failed() those whose faces did not merge): it stays a
-    regular point of its faces, as before (validFans handles it as a
-    polygon's point).
+    (rejected(); failed() those the search refused, unmerged() those of
+    them whose fine faces did not merge): it stays a regular point of its
+    faces, as before (validFans handles it as a polygon's point).
 
     On a processor's part of a decomposed surface the faces of a point on
     a processor boundary are not all here; what the other parts hold at
@@ -131,22 +131,28 @@ private:
         //- Collinear points not treated (not allowed, or not mergeable)
         labelList rejected_;
 
-        //- The points whose faces did not merge, in the order found
+        //- The points the search refused, in the order found
         labelList failed_;
+
+        //- Of those, the points whose fine faces' union is not one simple
+        //  convex polygon
+        labelList unmerged_;
 
 
     // Private Member Functions
 
         //- One search over the faces with the points of excluded left
         //  alone; false (and the point to exclude in failed) where a
-        //  node's faces do not merge
+        //  node's faces do not merge (unmergeable: where its fine faces'
+        //  union is not one simple convex polygon)
         bool search
         (
             const UList<face>& faces,
             const pointField& points,
             const boolUList& excluded,
             const otherParts& elsewhere,
-            label& failed
+            label& failed,
+            bool& unmergeable
         );
 
 
@@ -191,6 +197,7 @@ public:
         const faceList& conformingFaces() const { return conformingFaces_; }
         const labelList& rejected() const { return rejected_; }
         const labelList& failed() const { return failed_; }
+        const labelList& unmerged() const { return unmerged_; }
 };
 
 
