@@ -78,11 +78,9 @@ void Foam::curvatureSurface::findHangingNodes(const pointField& points)
     boolList fineEverywhere;
     if (decomposed)
     {
-        // The faces of each point here, those it is on no chord of, and
-        // whether it is on a chord here
+        // The faces of each point here, and those it is on no chord of
         scalarField nFaces(nPoints, Zero);
         scalarField nFine(nPoints, Zero);
-        labelList onChord(nPoints, Zero);
         for (const face& f : faces)
         {
             forAll(f, i)
@@ -91,16 +89,12 @@ void Foam::curvatureSurface::findHangingNodes(const pointField& points)
                 nFaces[h] += 1;
                 if
                 (
-                    hangingNodes::collinear
+                    !hangingNodes::collinear
                     (
                         points[f.prevLabel(i)], points[h],
                         points[f.nextLabel(i)]
                     )
                 )
-                {
-                    onChord[h] = 1;
-                }
-                else
                 {
                     nFine[h] += 1;
                 }
@@ -110,11 +104,10 @@ void Foam::curvatureSurface::findHangingNodes(const pointField& points)
         scalarField allFine(nFine);
         synchroniser.sumCopies(allFaces);
         synchroniser.sumCopies(allFine);
-        synchroniser.combineFlags(onChord);
 
         elsewhere.faces.setSize(nPoints);
         elsewhere.fineFaces.setSize(nPoints);
-        elsewhere.nodes.setSize(nPoints);
+        elsewhere.nodes.setSize(nPoints, false);
         fineEverywhere.setSize(nPoints);
         forAll(points, pointi)
         {
@@ -122,10 +115,6 @@ void Foam::curvatureSurface::findHangingNodes(const pointField& points)
                 label(round(allFaces[pointi] - nFaces[pointi]));
             elsewhere.fineFaces[pointi] =
                 label(round(allFine[pointi] - nFine[pointi]));
-            // A point on a chord anywhere is a node wherever it has faces
-            // (the processors with only its fine faces cannot see it)
-            elsewhere.nodes[pointi] =
-                numbering.shared(pointi) && onChord[pointi];
             fineEverywhere[pointi] =
                 nFine[pointi] > 0 && elsewhere.fineFaces[pointi] > 0;
         }

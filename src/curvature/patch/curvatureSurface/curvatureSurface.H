@@ -46,8 +46,9 @@ Description
     faces (surfaceTopology::conformingFaces) and the constraint
     interpolates the nodes.  A node on a processor boundary is decided
     by every processor from its own faces (hangingNodes::otherParts: what
-    the others hold at the point), and the decisions agreed over the
-    copies until they are one: the processor with all its fine faces
+    the others hold at the point; the candidates in the order of their
+    positions, as in serial), and the decisions agreed over the copies
+    until they are one: the processor with all its fine faces
     merges them, each drops the node and interpolates it from its own
     copies of the chord ends, as serial does.  Where its fine faces lie
     on more than one processor (their union would span them), or where

@@ -10,6 +10,8 @@ License
 #include "HashTable.H"
 #include "Hash.H"
 #include <cmath>
+#include <queue>
+#include <vector>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -226,151 +228,217 @@ bool Foam::hangingNodes::search
     DynamicList<label> others;
     DynamicList<label> merged;
 
-    bool changed = true;
-    while (changed)
+    // A point of no other face than a merged one, or whose faces elsewhere
+    // make it no vertex of one (the centre of a quad refined 2 x 2)
+    const auto alone = [&](const label h, const label q)
     {
-        changed = false;
-        forAll(polys, q)
+        if (decomposed && elsewhere.faces[h])
         {
-            if (!alive[q])
+            return false;
+        }
+        for (const label p : pointPolys[h])
+        {
+            label count = 0;
+            if (p != q && alive[p] && findCorner(polys[p], h, count) >= 0)
+            {
+                return false;
+            }
+        }
+        return true;
+    };
+
+    // The candidates are taken in the order of their positions (x, then
+    // y, then z), not of the faces: where two compete for a fine face the
+    // same one wins whatever the numbering, on every processor that has
+    // them as in serial
+    const auto after = [&](const label a, const label b)
+    {
+        const point& pa = points[a];
+        const point& pb = points[b];
+        for (direction d = 0; d < vector::nComponents; ++d)
+        {
+            if (pa[d] != pb[d])
+            {
+                return pa[d] > pb[d];
+            }
+        }
+        return a > b;
+    };
+    std::priority_queue<label, std::vector<label>, decltype(after)>
+        queue(after);
+    boolList queued(nPoints, false);
+    const auto offer = [&](const label q)
+    {
+        const DynamicList<label>& poly = polys[q];
+        const label n = poly.size();
+        forAll(poly, i)
+        {
+            const label h = poly[i];
+            if
+            (
+                !queued[h] && !excluded[h] && !dropped[h]
+             && (
+                    nodeElsewhere(h)
+                 || collinear
+                    (
+                        points[poly[(i + n - 1) % n]], points[h],
+                        points[poly[(i + 1) % n]]
+                    )
+                )
+            )
+            {
+                queued[h] = true;
+                queue.push(h);
+            }
+        }
+    };
+    forAll(polys, q)
+    {
+        offer(q);
+    }
+
+    while (!queue.empty())
+    {
+        const label h = queue.top();
+        queue.pop();
+        queued[h] = false;
+        if (excluded[h] || dropped[h])
+        {
+            continue;
+        }
+
+        // The face it is taken in: one it lies straight in (in a merged
+        // face only a point of no other face: a node on an open end
+        // between two fine faces); a node from another part in any face
+        // (its chord is then found once its fine faces are merged)
+        label q = -1;
+        labelPair chord;
+        bool onChord = false;
+        for (const label p : pointPolys[h])
+        {
+            if
+            (
+                alive[p] && chordIn(p, h, chord)
+             && (!mergedPoly[p] || nodeElsewhere(h) || alone(h, p))
+            )
+            {
+                q = p;
+                onChord = true;
+                break;
+            }
+        }
+        for (const label p : pointPolys[h])
+        {
+            label count = 0;
+            if
+            (
+                q < 0 && nodeElsewhere(h) && alive[p]
+             && findCorner(polys[p], h, count) >= 0
+            )
+            {
+                q = p;
+            }
+        }
+        if (q < 0)
+        {
+            continue;
+        }
+
+        // The faces of h: those it is straight in, the others
+        straight.clear();
+        others.clear();
+        for (const label p : pointPolys[h])
+        {
+            label count = 0;
+            const label at = findCorner(polys[p], h, count);
+            if (!alive[p] || at < 0 || straight.found(p) || others.found(p))
             {
                 continue;
             }
-            const DynamicList<label>& poly = polys[q];
-            const label n = poly.size();
-            for (label i = 0; i < n && alive[q]; ++i)
+            const DynamicList<label>& pp = polys[p];
+            const label m = pp.size();
+            if (count > 1 || m < 4)
             {
-                const label h = poly[i];
-                labelPair chord(poly[(i + n - 1) % n], poly[(i + 1) % n]);
-                if (excluded[h] || dropped[h])
-                {
-                    continue;
-                }
-                const bool onChord = collinear
-                (
-                    points[chord.first()], points[h], points[chord.second()]
-                );
-                if (!onChord && !nodeElsewhere(h))
-                {
-                    continue;
-                }
-
-                // In a merged face only a point of no other face is taken
-                // (a node on an open end between two fine faces): a
-                // point that a merge leaves straight but that has faces of
-                // its own (the centre of a quad refined 2 x 2) is a vertex
-                if (mergedPoly[q] && !nodeElsewhere(h))
-                {
-                    bool alone = !decomposed || elsewhere.faces[h] == 0;
-                    for (const label p : pointPolys[h])
-                    {
-                        label count = 0;
-                        if (p != q && alive[p] && findCorner(polys[p], h, count) >= 0)
-                        {
-                            alone = false;
-                        }
-                    }
-                    if (!alone)
-                    {
-                        continue;
-                    }
-                }
-
-                // The faces of h: those it is straight in, the others
-                straight.clear();
-                others.clear();
-                for (const label p : pointPolys[h])
-                {
-                    label count = 0;
-                    const label at = findCorner(polys[p], h, count);
-                    if (!alive[p] || at < 0 || straight.found(p) || others.found(p))
-                    {
-                        continue;
-                    }
-                    const DynamicList<label>& pp = polys[p];
-                    const label m = pp.size();
-                    if (count > 1 || m < 4)
-                    {
-                        // h twice in a face, or a face left with 2 points
-                        failed = h;
-                        return false;
-                    }
-                    labelPair inP;
-                    (chordIn(p, h, inP) ? straight : others).append(p);
-                }
-
-                // Fine faces here and on another processor: their union
-                // would span the two
-                if (others.size() && decomposed && elsewhere.fineFaces[h])
-                {
-                    failed = h;
-                    return false;
-                }
-
-                if (others.size() > 1)
-                {
-                    if
-                    (
-                        !mergePolygons(polys, others, h, merged)
-                     || !convexPolygon(merged, points, reflexTolerance)
-                    )
-                    {
-                        failed = h;
-                        unmergeable = true;
-                        return false;
-                    }
-                    polys[others[0]] = merged;
-                    mergedPoly[others[0]] = true;
-                    for (label k = 1; k < others.size(); ++k)
-                    {
-                        alive[others[k]] = false;
-                        polys[others[k]].clear();
-                    }
-                    for (const label pointi : merged)
-                    {
-                        pointPolys[pointi].append(others[0]);
-                    }
-                    straight.append(others[0]);
-                }
-                else if (others.size() == 1)
-                {
-                    straight.append(others[0]);
-                }
-
-                // A node from another part, met in a fine face: its chord
-                // is here once the fine faces are one
-                if (!onChord)
-                {
-                    bool found = false;
-                    for (const label p : straight)
-                    {
-                        found = found || chordIn(p, h, chord);
-                    }
-                    if (!found)
-                    {
-                        failed = h;
-                        return false;
-                    }
-                }
-
-                for (const label p : straight)
-                {
-                    label count = 0;
-                    const label at = findCorner(polys[p], h, count);
-                    if (polys[p].size() < 4)
-                    {
-                        failed = h;
-                        return false;
-                    }
-                    polys[p].remove(at);
-                }
-
-                dropped[h] = true;
-                nodes.append(h);
-                ends.append(chord);
-                changed = true;
-                break;
+                // h twice in a face, or a face left with 2 points
+                failed = h;
+                return false;
             }
+            labelPair inP;
+            (chordIn(p, h, inP) ? straight : others).append(p);
+        }
+
+        // Fine faces here and on another processor: their union
+        // would span the two
+        if (others.size() && decomposed && elsewhere.fineFaces[h])
+        {
+            failed = h;
+            return false;
+        }
+
+        if (others.size() > 1)
+        {
+            if
+            (
+                !mergePolygons(polys, others, h, merged)
+             || !convexPolygon(merged, points, reflexTolerance)
+            )
+            {
+                failed = h;
+                unmergeable = true;
+                return false;
+            }
+            polys[others[0]] = merged;
+            mergedPoly[others[0]] = true;
+            for (label k = 1; k < others.size(); ++k)
+            {
+                alive[others[k]] = false;
+                polys[others[k]].clear();
+            }
+            for (const label pointi : merged)
+            {
+                pointPolys[pointi].append(others[0]);
+            }
+            straight.append(others[0]);
+        }
+        else if (others.size() == 1)
+        {
+            straight.append(others[0]);
+        }
+
+        // A node from another part, met in a fine face: its chord
+        // is here once the fine faces are one
+        if (!onChord)
+        {
+            bool found = false;
+            for (const label p : straight)
+            {
+                found = found || chordIn(p, h, chord);
+            }
+            if (!found)
+            {
+                failed = h;
+                return false;
+            }
+        }
+
+        for (const label p : straight)
+        {
+            label count = 0;
+            const label at = findCorner(polys[p], h, count);
+            if (polys[p].size() < 4)
+            {
+                failed = h;
+                return false;
+            }
+            polys[p].remove(at);
+        }
+
+        dropped[h] = true;
+        nodes.append(h);
+        ends.append(chord);
+        for (const label p : straight)
+        {
+            offer(p);
         }
     }
 

@@ -54,17 +54,23 @@ Description
     them whose fine faces did not merge): it stays a regular point of its
     faces, as before (validFans handles it as a polygon's point).
 
+    The candidates (points on a chord of a face) are taken in the order of
+    their positions, x, then y, then z, not in that of the faces: where two
+    compete for a fine face (the one taken first merges it, the other then
+    no longer lies on a chord, or fails), the same one wins whatever the
+    order of the faces and on every processor.
+
     On a processor's part of a decomposed surface the faces of a point on
     a processor boundary are not all here; what the other parts hold at
     each point comes in as otherParts (their faces, their fine faces, and
     whether the point is a node there).  Every processor drops the node
     from the faces it has, and the one that has every fine face merges
     them; a node whose fine faces lie on more than one processor fails
-    (its merged face would span them).  A node known from another part is
-    taken where it is met, in a fine face too; its chord ends are then its
-    neighbours in the face it lies straight in once its fine faces are
-    merged.  curvatureSurface::findHangingNodes agrees the decision over
-    the processors.
+    (its merged face would span them).  A node taken by another part (one
+    with its chord) is taken here too, in its turn, from a fine face; its
+    chord ends are then its neighbours in the face it lies straight in
+    once its fine faces are merged.  curvatureSurface::findHangingNodes
+    agrees the decisions over the processors.
 
     Decided once, from the points the surface is built with, and kept while
     the points move, as the topology is: the sensitivities stay those of
