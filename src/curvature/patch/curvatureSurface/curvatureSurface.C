@@ -9,6 +9,36 @@ License
 #include "curvatureFlags.H"
 #include "SubList.H"
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+//- A count at each point summed over its copies (the synchroniser sums
+//  scalars, which hold counts exactly)
+static labelList totalOverCopies
+(
+    const pointSynchroniser& copies,
+    const labelUList& local
+)
+{
+    scalarField total(local.size());
+    forAll(total, pointi)
+    {
+        total[pointi] = local[pointi];
+    }
+    copies.sumCopies(total);
+    labelList result(local.size());
+    forAll(result, pointi)
+    {
+        result[pointi] = label(round(total[pointi]));
+    }
+    return result;
+}
+
+} // End namespace Foam
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::curvatureSurface::curvatureSurface
@@ -79,8 +109,8 @@ void Foam::curvatureSurface::findHangingNodes(const pointField& points)
     if (decomposed)
     {
         // The faces of each point here, and those it is on no chord of
-        scalarField nFaces(nPoints, Zero);
-        scalarField nFine(nPoints, Zero);
+        labelList nFaces(nPoints, Zero);
+        labelList nFine(nPoints, Zero);
         for (const face& f : faces)
         {
             forAll(f, i)
@@ -100,21 +130,12 @@ void Foam::curvatureSurface::findHangingNodes(const pointField& points)
                 }
             }
         }
-        scalarField allFaces(nFaces);
-        scalarField allFine(nFine);
-        synchroniser.sumCopies(allFaces);
-        synchroniser.sumCopies(allFine);
-
-        elsewhere.faces.setSize(nPoints);
-        elsewhere.fineFaces.setSize(nPoints);
+        elsewhere.faces = totalOverCopies(synchroniser, nFaces) - nFaces;
+        elsewhere.fineFaces = totalOverCopies(synchroniser, nFine) - nFine;
         elsewhere.nodes.setSize(nPoints, false);
         fineEverywhere.setSize(nPoints);
         forAll(points, pointi)
         {
-            elsewhere.faces[pointi] =
-                label(round(allFaces[pointi] - nFaces[pointi]));
-            elsewhere.fineFaces[pointi] =
-                label(round(allFine[pointi] - nFine[pointi]));
             fineEverywhere[pointi] =
                 nFine[pointi] > 0 && elsewhere.fineFaces[pointi] > 0;
         }
@@ -266,18 +287,7 @@ void Foam::curvatureSurface::findHangingNodes(const pointField& points)
     if (returnReduce(!nodes.empty(), orOp<bool>()))
     {
         const labelList change(topology_->setHangingNodes(nodes));
-        scalarField total(nPoints);
-        forAll(total, pointi)
-        {
-            total[pointi] = change[pointi];
-        }
-        synchroniser.sumCopies(total);
-        labelList totalChange(nPoints);
-        forAll(total, pointi)
-        {
-            totalChange[pointi] = label(round(total[pointi]));
-        }
-        topology_->addValence(totalChange);
+        topology_->addValence(totalOverCopies(synchroniser, change));
     }
 }
 
