@@ -117,14 +117,7 @@ void Foam::curvatureSurface::findHangingNodes(const pointField& points)
             {
                 const label h = f[i];
                 nFaces[h] += 1;
-                if
-                (
-                    !hangingNodes::collinear
-                    (
-                        points[f.prevLabel(i)], points[h],
-                        points[f.nextLabel(i)]
-                    )
-                )
+                if (!hangingNodes::onChord(f, i, points))
                 {
                     nFine[h] += 1;
                 }

@@ -215,10 +215,7 @@ bool Foam::hangingNodes::search
             return false;
         }
         ends = labelPair(polys[p][(at + m - 1) % m], polys[p][(at + 1) % m]);
-        return collinear
-        (
-            points[ends.first()], points[h], points[ends.second()]
-        );
+        return onChord(polys[p], at, points);
     };
 
     boolList dropped(nPoints, false);
@@ -270,21 +267,13 @@ bool Foam::hangingNodes::search
     const auto offer = [&](const label q)
     {
         const DynamicList<label>& poly = polys[q];
-        const label n = poly.size();
         forAll(poly, i)
         {
             const label h = poly[i];
             if
             (
                 !queued[h] && !excluded[h] && !dropped[h]
-             && (
-                    nodeElsewhere(h)
-                 || collinear
-                    (
-                        points[poly[(i + n - 1) % n]], points[h],
-                        points[poly[(i + 1) % n]]
-                    )
-                )
+             && (nodeElsewhere(h) || onChord(poly, i, points))
             )
             {
                 queued[h] = true;
@@ -463,18 +452,13 @@ bool Foam::hangingNodes::search
     forAll(polys, q)
     {
         const DynamicList<label>& poly = polys[q];
-        const label n = poly.size();
         forAll(poly, i)
         {
             const label h = poly[i];
             if
             (
                 excluded[h] && !rejected.found(h)
-             && collinear
-                (
-                    points[poly[(i + n - 1) % n]], points[h],
-                    points[poly[(i + 1) % n]]
-                )
+             && onChord(poly, i, points)
             )
             {
                 rejected.append(h);
@@ -550,5 +534,21 @@ bool Foam::hangingNodes::collinear
         t > collinearTolerance && t < 1 - collinearTolerance
      && magSqr(off) < sqr(collinearTolerance)*length2;
 }
+
+bool Foam::hangingNodes::onChord
+(
+    const UList<label>& poly,
+    const label i,
+    const pointField& points
+)
+{
+    const label n = poly.size();
+    return collinear
+    (
+        points[poly[(i + n - 1) % n]], points[poly[i]],
+        points[poly[(i + 1) % n]]
+    );
+}
+
 
 // ************************************************************************* //

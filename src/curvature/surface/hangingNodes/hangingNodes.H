@@ -194,6 +194,15 @@ public:
         //- True where h lies on the segment from a to b (tolerances above)
         static bool collinear(const point& a, const point& h, const point& b);
 
+        //- True where the point at position i of a polygon lies on the
+        //  chord between its two neighbours there
+        static bool onChord
+        (
+            const UList<label>& poly,
+            const label i,
+            const pointField& points
+        );
+
 
     // Member Functions
 
