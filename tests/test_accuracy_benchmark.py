@@ -311,7 +311,8 @@ def test_peers_ahead_of_the_default():
 
 #: The families added with the split
 NEW_FAMILIES = ("snapped-ellipsoid", "snapped-torus", "snapped-torus-noise0.1",
-                "snapped-torus-noise1", "torus-cad", "ellipsoid-cad")
+                "snapped-torus-noise1", "torus-cad", "ellipsoid-cad",
+                "snapped-torus-faceted")
 
 
 def test_workdir_is_reusable(tmp_path, env):
@@ -552,3 +553,16 @@ def test_new_families_build(new_run):
         assert distance.max() < 1e-3 * h, (kind, distance.max(), h)
         # Snapped: polygons of hanging nodes beside the quads
         assert max(len(f) for f in mesh.faces) > 4
+    # The faceted torus: its points on the coarse STL's facets, off the
+    # torus by up to their sag r (1 - cos(pi/36)) (+1 % for the outer
+    # facets' sag around the axis), and well off it somewhere (points on
+    # the torus itself would not be a faceted wall)
+    mesh = meshes.snapped_stl(0, None, "facetedTorus")
+    R, r = meshes.SNAPPED_TORUS
+    distance = np.linalg.norm(meshes.torus_closest(mesh.points, R, r)
+                              - mesh.points, axis=1)
+    n_tube, n_axis = meshes.FACETED_GRID
+    sag = r * (1 - np.cos(np.pi / n_tube)) + (R + r) * (
+        1 - np.cos(np.pi / n_axis))
+    assert distance.max() < 1.01 * sag, (distance.max(), sag)
+    assert distance.max() > 0.5 * sag, (distance.max(), sag)

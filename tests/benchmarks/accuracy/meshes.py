@@ -260,6 +260,15 @@ SNAPPED_TORUS = (1.0, 0.4)
 #: snappyHexMesh leaves 104 points of the ellipsoid's level 3 up to 1.1e-4
 #: off, 192 of the torus's level 1 up to 3.6e-4, 0.6 % of the edge)
 STL_GRID = {"ellipsoid": (600, 1200), "torus": (560, 1400)}
+#: The coarse STL of the faceted torus (facetedTorus): 36 facets around the
+#: tube and 90 around the axis, 10 and 4 degrees (edges 0.070 around the
+#: tube, 0.042-0.098 around the axis), its sag up to 1.5e-3: 0.85, 1.2, 1.6
+#: and 2.3 cells of the snapped levels 0-3 (median edges 0.082 to 0.030),
+#: as the flange tutorial's STL meets its mesh (facets of 8-12 degrees,
+#: 1.7-2.5 cells).  The mesh resolves the facets more as it refines, so no
+#: estimator converges to the torus the STL stands for: what is measured
+#: is how each estimator reads a faceted wall at each level
+FACETED_GRID = (36, 90)
 
 
 def ellipsoid_points(theta, phi, axes=ELLIPSOID_AXES):
@@ -323,8 +332,8 @@ def snapped_torus_curvature(points):
 def stl_surface(kind):
     """(points, triangles) of the STL of the ellipsoid or the torus: a grid
     of STL_GRID, its points on the surface, the triangles outward."""
-    n_a, n_b = STL_GRID[kind]
-    if kind == "torus":
+    n_a, n_b = FACETED_GRID if kind == "facetedTorus" else STL_GRID[kind]
+    if kind in ("torus", "facetedTorus"):
         R, r = SNAPPED_TORUS
         mesh = surfaces.torus_triangles(n_b, n_a, R, r)
         return mesh.points, np.array(mesh.faces)
@@ -678,6 +687,11 @@ FAMILIES = [
     Family("snapped-torus-noise1", "torus (1, 0.4), snapped from an STL, "
            "noise 1 % h", _snapped_noisy("torus", 0.01),
            snapped_torus_curvature, zero=TORUS_ZERO),
+    Family("snapped-torus-faceted", "torus (1, 0.4), snappyHexMesh level "
+           "2-3 from a coarse STL (10-degree facets, 0.85-2.3 cells)",
+           _surface_in(lambda level, w: snapped_stl(level, w,
+                                                    "facetedTorus")),
+           snapped_torus_curvature, zero=TORUS_ZERO),
     Family("torus-cad", "torus, CAD-like strips and fans (aspect 6-36)",
            _surface(lambda level: cad_torus(CAD_TORUS_RINGS[level])), torus,
            zero=TORUS_ZERO),
@@ -709,7 +723,8 @@ BY_KEY = {f.key: f for f in FAMILIES}
 #                                              snapped-torus-noise1
 # snapped        snapped-sphere (umbilic)      snapped-cylinder (open),
 #                                              snapped-ellipsoid,
-#                                              snapped-torus (from STLs)
+#                                              snapped-torus (from STLs),
+#                                              snapped-torus-faceted
 # open           saddle, tjunction-collinear   catenoid, tjunction-snapped,
 #                                              snapped-cylinder
 # CAD-like       ellipsoid-cad                 torus-cad
@@ -719,7 +734,8 @@ BY_KEY = {f.key: f for f in FAMILIES}
 # this split, those of HELD_OUT included: for it, only the families added
 # with the split (the snapped ellipsoid and tori, the CAD-like tessellations)
 # are unseen meshes.  They go to HELD_OUT but for ellipsoid-cad, which
-# gives TUNING a CAD-like tessellation of its own.
+# gives TUNING a CAD-like tessellation of its own.  snapped-torus-faceted
+# came later (the snapped flange tutorial's coarse STL): held out too.
 
 TUNING = ("sphere-ico", "sphere-gmsh", "torus-quad", "torus-stretched",
           "torus-frontal", "torus-noise0.1", "saddle", "snapped-sphere",
@@ -727,6 +743,7 @@ TUNING = ("sphere-ico", "sphere-gmsh", "torus-quad", "torus-stretched",
 HELD_OUT = ("sphere-cube", "torus-tri", "torus-delaunay", "torus-noise1",
             "catenoid", "snapped-cylinder", "tjunction-snapped",
             "section-wedge", "snapped-ellipsoid", "snapped-torus",
-            "snapped-torus-noise0.1", "snapped-torus-noise1", "torus-cad")
+            "snapped-torus-noise0.1", "snapped-torus-noise1",
+            "snapped-torus-faceted", "torus-cad")
 #: The halves by the name run.py's --split takes
 SPLIT = {"tuning": TUNING, "heldout": HELD_OUT}
