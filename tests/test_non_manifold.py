@@ -16,6 +16,13 @@ serial = parallel.
 - A patch of two cubes touching at a corner (two cells cut out of a
   blockMesh block by subsetMesh): the corner is flagged, serial and
   mpirun -np 2 with the two cubes on different processors.
+- A wall baffle (createBaffles) whose two sides lie on different
+  processors: its points are one point of the undecomposed mesh, joined
+  by no processor face but at its free edge.  Each processor's copies
+  made a surface of their own (a 2D channel with a baffle, simple (2 1 1):
+  constraint 174.7 against 0 in serial, 98 included points against 82,
+  the baffle's junction with the floor included as a crease); now the
+  copies are one point (decomposePar's pointProcAddressing), as in serial.
 """
 
 import os
@@ -260,3 +267,120 @@ def test_touching_cubes_post_process(cubes, env):
                  env)
     assert WARNING.search(out).group(1).split() == ["3", "3", "3"], out
     assert "nonManifold 1" in out
+
+
+# ----------------------------------------------------------------------------
+# A wall baffle whose sides lie on different processors
+# ----------------------------------------------------------------------------
+
+def baffle_case(root, env):
+    """A unit box of 8^3 cells, all walls, with a wall baffle (createBaffles)
+    in the plane x = 0.5 from the floor to y = 0.5 across the box: in
+    serial its edges are of four faces (nonManifold) and its free edge of
+    two opposite ones (folded)."""
+    case = os.path.join(str(root), "baffle")
+    os.makedirs(os.path.join(case, "constant"))
+    os.makedirs(os.path.join(case, "0"))
+    write_dict(os.path.join(case, "system", "controlDict"), "controlDict", """
+application     simpleFoam;
+startFrom       startTime;
+startTime       0;
+stopAt          endTime;
+endTime         1;
+deltaT          1;
+writeControl    timeStep;
+writeInterval   1;
+writeFormat     ascii;
+writePrecision  17;
+""")
+    write_dict(os.path.join(case, "system", "fvSchemes"), "fvSchemes", """
+ddtSchemes {} gradSchemes {} divSchemes {} laplacianSchemes {}
+interpolationSchemes {} snGradSchemes {}
+""")
+    write_dict(os.path.join(case, "system", "fvSolution"), "fvSolution", "")
+    write_dict(os.path.join(case, "system", "blockMeshDict"), "blockMeshDict",
+               """
+scale 1;
+vertices ((0 0 0) (1 0 0) (1 1 0) (0 1 0) (0 0 1) (1 0 1) (1 1 1) (0 1 1));
+blocks (hex (0 1 2 3 4 5 6 7) (8 8 8) simpleGrading (1 1 1));
+boundary
+(
+    walls { type wall; faces ((0 3 2 1) (4 5 6 7) (0 4 7 3) (1 2 6 5)
+                              (0 1 5 4) (3 7 6 2)); }
+);
+""")
+    write_dict(os.path.join(case, "system", "createBafflesDict"),
+               "createBafflesDict", """
+internalFacesOnly true;
+baffles
+{
+    plate
+    {
+        type        searchableSurface;
+        surface     searchablePlate;
+        origin      (0.5 0 -0.5);
+        span        (0 0.5 2);
+        patchPairs  { type wall; }
+    }
+}
+""")
+    run(["blockMesh"], case, env)
+    run(["createBaffles", "-overwrite"], case, env)
+    return case
+
+
+@pytest.fixture(scope="module")
+def baffle(tmp_path_factory, env):
+    return baffle_case(tmp_path_factory.mktemp("baffle"), env)
+
+
+def run_on_baffle(case, env, pieces):
+    """The patchCurvature utility on every wall, serial (pieces None) or
+    mpirun on a simple decomposition into pieces (nx ny nz) then
+    reconstructPar: the last .dat row and its columns, the point flags
+    and H."""
+    shutil.rmtree(os.path.join(case, "postProcessing"), ignore_errors=True)
+    for name in os.listdir(os.path.join(case, "0")):
+        if name.startswith("patchCurvature:"):
+            os.remove(os.path.join(case, "0", name))
+    if pieces is None:
+        run(["patchCurvature"], case, env)
+    else:
+        n = int(np.prod(pieces))
+        write_dict(os.path.join(case, "system", "decomposeParDict"),
+                   "decomposeParDict", f"""
+numberOfSubdomains {n};
+method          simple;
+simpleCoeffs {{ n ({" ".join(map(str, pieces))}); delta 0.001; }}
+""")
+        run(["decomposePar", "-force"], case, env)
+        # The case has no field: decomposePar makes no time directory
+        for proci in range(n):
+            os.makedirs(os.path.join(case, f"processor{proci}", "0"),
+                        exist_ok=True)
+        run(mpirun(n) + ["patchCurvature", "-parallel"], case, env)
+        run(["reconstructPar", "-withZero"], case, env)
+    rows, names = read_dat(dat_file(case))
+    n_points = len(read_points(case))
+    fields = {q: read_internal_field(
+        os.path.join(case, "0", f"patchCurvature:{q}"), n_points)
+        for q in ("pointFlags", "pointH")}
+    return rows[-1], names, fields
+
+
+@pytest.mark.parametrize("pieces", [(2, 1, 1), (2, 2, 1)])
+def test_baffle_sides_on_two_processors(baffle, env, pieces):
+    """A cut along the baffle (2 1 1; 2 2 1 cuts its free edge's row too):
+    the .dat row is the serial one (PARALLEL_RTOL), every point has the
+    serial flags, H to round-off of its largest; the baffle is out
+    (nonManifold, folded) as in serial."""
+    serial, names, serial_fields = run_on_baffle(baffle, env, None)
+    assert serial["n(nonManifold)"] > 0 and serial["n(folded)"] > 0
+    parallel, _, fields = run_on_baffle(baffle, env, pieces)
+    assert_rows_agree(serial, parallel, names)
+    flags = fields["pointFlags"].astype(int)
+    assert (flags == serial_fields["pointFlags"].astype(int)).all(), (
+        np.count_nonzero(flags != serial_fields["pointFlags"]))
+    H, H0 = fields["pointH"], serial_fields["pointH"]
+    assert np.abs(H - H0).max() <= 1e-10 * np.abs(H0).max(), (
+        np.abs(H - H0).max())

@@ -11,6 +11,7 @@ License
 #include "matchPoints.H"
 #include "ListOps.H"
 #include "OStringStream.H"
+#include "decomposedCopies.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -35,6 +36,7 @@ void Foam::cyclicAMISeams::match
 (
     const polyMesh& mesh,
     const labelUList& itemPatch,
+    const List<labelPair>& copies,
     const pointField& positions,
     const scalarField& tolerances,
     const boolList& counted,
@@ -44,11 +46,12 @@ void Foam::cyclicAMISeams::match
 {
     const polyBoundaryMesh& pbm = mesh.boundaryMesh();
 
-    // The items here, numbered over processors
+    // The items here, numbered over processors: on a cyclicAMI patch, or
+    // with a decomposed copy
     DynamicList<label> local;
     forAll(itemPatch, i)
     {
-        if (itemPatch[i] >= 0)
+        if (itemPatch[i] >= 0 || copies[i].first() >= 0)
         {
             local.append(i);
         }
@@ -67,7 +70,7 @@ void Foam::cyclicAMISeams::match
         DynamicList<label> ids;
         forAll(seam, i)
         {
-            if (counted[seam[i]])
+            if (counted[seam[i]] && itemPatch[seam[i]] >= 0)
             {
                 p.append(positions[seam[i]]);
                 patches.append(itemPatch[seam[i]]);
@@ -185,6 +188,54 @@ void Foam::cyclicAMISeams::match
         }
     }
 
+    // Decomposed copies: the partner's item, asked of its processor (an
+    // identity, so no transform and no tolerance: never moved apart)
+    {
+        labelList itemOf(itemPatch.size(), -1);
+        forAll(seam, i)
+        {
+            itemOf[seam[i]] = i;
+        }
+        typedef FixedList<label, 2> request;
+        List<DynamicList<request>> asked(Pstream::nProcs());
+        forAll(seam, i)
+        {
+            const labelPair& copy = copies[seam[i]];
+            if (itemPatch[seam[i]] < 0 && copy.first() >= 0)
+            {
+                asked[copy.first()].append(request({copy.second(), i}));
+                items.tolerance[i] = GREAT;
+            }
+        }
+        const List<List<request>> questions
+        (
+            decomposedCopies::exchanged(asked)
+        );
+        List<DynamicList<request>> answers(Pstream::nProcs());
+        forAll(questions, proci)
+        {
+            for (const request& q : questions[proci])
+            {
+                const label item = itemOf[q[0]];
+                answers[proci].append
+                (
+                    request({item < 0 ? -1 : globalItems.toGlobal(item), q[1]})
+                );
+            }
+        }
+        const List<List<request>> replies
+        (
+            decomposedCopies::exchanged(answers)
+        );
+        for (const List<request>& fromOne : replies)
+        {
+            for (const request& r : fromOne)
+            {
+                partnerGlobal[r[1]] = r[0];
+            }
+        }
+    }
+
     // The distribution of the partners' values, where any is matched
     bool anyMatched = false;
     for (const label partner : partnerGlobal)
@@ -231,7 +282,9 @@ Foam::cyclicAMISeams::cyclicAMISeams
     const edgeList& edges,
     const labelList& pointPatch,
     const boolList& counted,
-    const boolList& countedEdges
+    const boolList& countedEdges,
+    const List<labelPair>& pointCopies,
+    const List<labelPair>& edgeCopies
 )
 {
     const polyBoundaryMesh& pbm = mesh.boundaryMesh();
@@ -265,12 +318,16 @@ Foam::cyclicAMISeams::cyclicAMISeams
     // many as it has neighbours: lists of pbm.size() would differ in
     // length, and the sum's messages be cut, MPI_ERR_TRUNCATE)
     labelList nUnmatched(pbm.nNonProcessor(), Zero);
-    match(mesh, pointPatch, points, shortest, counted, points_, nUnmatched);
+    match
+    (
+        mesh, pointPatch, pointCopies, points, shortest, counted, points_,
+        nUnmatched
+    );
     labelList nUnmatchedEdges(pbm.nNonProcessor(), Zero);
     match
     (
-        mesh, edgePatch, midpoints, lengths, countedEdges, edges_,
-        nUnmatchedEdges
+        mesh, edgePatch, edgeCopies, midpoints, lengths, countedEdges,
+        edges_, nUnmatchedEdges
     );
 
     Pstream::listCombineGather(nUnmatched, plusEqOp<label>());

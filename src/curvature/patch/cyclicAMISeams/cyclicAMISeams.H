@@ -36,6 +36,12 @@ Description
     distribution (a mapDistribute built once), inside the exchange of the
     bundle they belong to.
 
+    The same coupling joins the decomposed copies of a point or an edge
+    (decomposedCopies: the two sides of a baffle on different processors,
+    one point of the undecomposed mesh that no processor face joins), with
+    no transform: the copies are one point, and stay matched however the
+    points move.
+
     Points that find no partner (the two sides meshed differently) keep
     their open edges and one-sided estimates: one warning, when the seams
     are built, names each such patch and how many of its points.  A
@@ -61,6 +67,7 @@ SourceFiles
 #include "tensorField.H"
 #include "vectorField.H"
 #include "vectorTensorTransform.H"
+#include "labelPair.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -118,12 +125,16 @@ private:
     // Private Member Functions
 
         //- Match the items (surface points or edges) of each cyclicAMI
-        //  patch with those of its neighbour patch (collective); their
-        //  unmatched counted items, per patch, are added to nUnmatched
+        //  patch with those of its neighbour patch, and pair each item
+        //  with a decomposed copy (copies: its processor and index;
+        //  decomposedCopies) with it (collective); the unmatched counted
+        //  items of the cyclicAMI patches, per patch, are added to
+        //  nUnmatched
         static void match
         (
             const polyMesh& mesh,
             const labelUList& itemPatch,
+            const List<labelPair>& copies,
             const pointField& positions,
             const scalarField& tolerances,
             const boolList& counted,
@@ -156,8 +167,10 @@ public:
         //  whose edges (over local points) are edges: pointPatch is the
         //  cyclicAMI patch of each point (-1: none; the same on every
         //  copy), counted and countedEdges the copies that count them
-        //  over processors.  Warns once about points without a partner
-        //  (collective).
+        //  over processors, pointCopies and edgeCopies the partners of
+        //  the items with a decomposed copy (decomposedCopies::partners;
+        //  (-1, -1): none).  Warns once about points of cyclicAMI patches
+        //  without a partner (collective).
         cyclicAMISeams
         (
             const polyMesh& mesh,
@@ -165,7 +178,9 @@ public:
             const edgeList& edges,
             const labelList& pointPatch,
             const boolList& counted,
-            const boolList& countedEdges
+            const boolList& countedEdges,
+            const List<labelPair>& pointCopies,
+            const List<labelPair>& edgeCopies
         );
 
 

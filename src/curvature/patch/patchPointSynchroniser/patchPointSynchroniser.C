@@ -12,6 +12,7 @@ License
 #include "FixedList.H"
 #include "vectorTensorTransform.H"
 #include "cyclicAMIPolyPatch.H"
+#include "decomposedCopies.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -371,6 +372,114 @@ Foam::boolList Foam::patchPointSynchroniser::electCopies
 }
 
 
+bool Foam::patchPointSynchroniser::findDecomposedCopies
+(
+    const edgeList& edges,
+    const labelList& pointPatch,
+    List<labelPair>& pointCopies,
+    List<labelPair>& edgeCopies
+) const
+{
+    pointCopies.setSize(meshPoints_.size(), labelPair(-1, -1));
+    edgeCopies.setSize(edges.size(), labelPair(-1, -1));
+    const labelList undecomposed(decomposedCopies::undecomposedPoints(mesh_));
+    if (undecomposed.empty())
+    {
+        return false;
+    }
+
+    // The copies the mesh couples are a group: the smallest global index
+    // of its items
+    const auto groupsOf = [this](const bool edges, const label n)
+    {
+        const globalIndex global(edges ? n : mesh_.nPoints());
+        labelList groups(n);
+        forAll(groups, i)
+        {
+            groups[i] = global.toGlobal(edges ? i : meshPoints_[i]);
+        }
+        combineCopies(groups, minEqOp<label>(), labelMax, edges);
+        return groups;
+    };
+    const auto warnOfConflicts = [](const label nConflicts, const char* of)
+    {
+        if (nConflicts)
+        {
+            WarningInFunction
+                << nConflicts << ' ' << of << " of the undecomposed mesh"
+                << " have copies in more than two groups of processors"
+                << " that no processor face joins (three or more sides of"
+                << " baffles meet there, each on processors of its own):"
+                << " their sides stay apart, and their values are not those"
+                << " of the serial run (keep each baffle's sides on one"
+                << " processor: the preserveBaffles constraint of"
+                << " decomposeParDict)" << endl;
+        }
+    };
+
+    // A point of a cyclicAMI seam has its partner there: a copy's
+    // partner too would leave the sums of some copies short of others'
+    List<labelPair> keys(meshPoints_.size(), labelPair(-1, -1));
+    forAll(keys, pointi)
+    {
+        if (pointPatch[pointi] < 0)
+        {
+            keys[pointi] = labelPair(undecomposed[meshPoints_[pointi]], -1);
+        }
+    }
+    label nConflicts = 0;
+    pointCopies = decomposedCopies::partners
+    (
+        keys, groupsOf(false, meshPoints_.size()), counted(), nConflicts
+    );
+    warnOfConflicts(nConflicts, "points");
+
+    // An edge not coupled by the mesh whose points both have copies
+    // elsewhere: its key, the pair of its points' undecomposed indices
+    boolList elsewhere(meshPoints_.size(), false);
+    for (const label pointi : coupledPoints_)
+    {
+        elsewhere[pointi] = true;
+    }
+    bool any = false;
+    forAll(pointCopies, pointi)
+    {
+        if (pointCopies[pointi].first() >= 0)
+        {
+            elsewhere[pointi] = true;
+            any = true;
+        }
+    }
+    boolList coupledEdge(edges.size(), false);
+    for (const label edgei : coupledEdges_)
+    {
+        coupledEdge[edgei] = true;
+    }
+    keys.setSize(edges.size());
+    forAll(edges, edgei)
+    {
+        const edge& e = edges[edgei];
+        keys[edgei] = labelPair(-1, -1);
+        if
+        (
+            !coupledEdge[edgei]
+         && elsewhere[e.first()] && elsewhere[e.second()]
+        )
+        {
+            const label a = undecomposed[meshPoints_[e.first()]];
+            const label b = undecomposed[meshPoints_[e.second()]];
+            keys[edgei] = labelPair(min(a, b), max(a, b));
+        }
+    }
+    edgeCopies = decomposedCopies::partners
+    (
+        keys, groupsOf(true, edges.size()), countedEdges_, nConflicts
+    );
+    warnOfConflicts(nConflicts, "edges");
+    return returnReduce(any, orOp<bool>());
+}
+
+
 void Foam::patchPointSynchroniser::setSeams(const edgeList& edges)
 {
     // The cyclicAMI patch of each point, the same on every copy
@@ -398,15 +507,20 @@ void Foam::patchPointSynchroniser::setSeams(const edgeList& edges)
             }
         }
     }
-    if (!returnReduce(any, orOp<bool>()))
+    combineCopies(pointPatch, maxEqOp<label>(), label(-1));
+    List<labelPair> pointCopies;
+    List<labelPair> edgeCopies;
+    const bool anyCopy =
+        findDecomposedCopies(edges, pointPatch, pointCopies, edgeCopies);
+    if (!returnReduce(any, orOp<bool>()) && !anyCopy)
     {
         return;
     }
-    combineCopies(pointPatch, maxEqOp<label>(), label(-1));
 
     seams_ = cyclicAMISeams
     (
-        mesh_, meshPoints_, edges, pointPatch, counted(), countedEdges_
+        mesh_, meshPoints_, edges, pointPatch, counted(), countedEdges_,
+        pointCopies, edgeCopies
     );
 
     // The two sides of a seam are copies of one point (edge)

@@ -55,6 +55,7 @@ SourceFiles
 #include "polyMesh.H"
 #include "edgeList.H"
 #include "mapDistribute.H"
+#include "labelPair.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -136,6 +137,18 @@ class patchPointSynchroniser
         //  edges, and their rows
         void setExchangedEdges();
 
+        //- The partners of the points and edges with decomposed copies
+        //  (decomposedCopies; after setEdges), but of the points on a
+        //  cyclicAMI patch (pointPatch >= 0), and whether any processor
+        //  has one (collective)
+        bool findDecomposedCopies
+        (
+            const edgeList& edges,
+            const labelList& pointPatch,
+            List<labelPair>& pointCopies,
+            List<labelPair>& edgeCopies
+        ) const;
+
 
 public:
 
@@ -173,9 +186,10 @@ public:
         void setEdges(const edgeList& edges);
 
         //- Couple the points and edges of the surface on cyclicAMI
-        //  patches with their partners on the neighbour patches
-        //  (cyclicAMISeams; after setEdges, collective), and elect the
-        //  counting copies again
+        //  patches with their partners on the neighbour patches, and the
+        //  decomposed copies of a point or an edge (decomposedCopies)
+        //  with each other (cyclicAMISeams; after setEdges, collective),
+        //  and elect the counting copies again
         void setSeams(const edgeList& edges);
 
         //- True for the copy of each edge that counts it (after setEdges)
