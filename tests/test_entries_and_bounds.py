@@ -8,7 +8,8 @@ what users monitor.
   intervals, timeStart, timeEnd, writePrecision, region, ...) is a
   FatalIOError naming it and listing the valid ones; a bound's value is
   checked.  Before, ``fooBar 1;`` and ``minRadius -0.5;`` were accepted
-  without a word and changed nothing.
+  without a word and changed nothing; ``region foo;`` was a warning, and
+  the run went on without the function object.
 - With a bound the log line and the .dat row carry the bound and the
   margin C - b; with a physical bound (minRadius, maxTotalCurvature) the
   faces and points above the limit are counted and marked by the fields
@@ -58,6 +59,10 @@ def post_process(case, env, entries, check=True):
     ("relativeBound=-1", ["relativeBound -1 must be > 0"]),
     ("biasCorrection=none", ["biasCorrection applies to the physical"]),
     ("minRadius=0.5,bound=1", ["takes one bound", "bound", "minRadius"]),
+    # v1912's base class fails with a FatalError, which its
+    # functionObjectList turned into a warning and a run without it
+    ("region=foo", ["region foo is not a mesh of this case",
+                    "valid regions", "region0"]),
 ])
 def test_bad_entries_stop(torus, env, entry, words):
     """Each stops at construction with a FatalIOError that says what is

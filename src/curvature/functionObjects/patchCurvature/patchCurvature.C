@@ -50,6 +50,28 @@ bool Foam::functionObjects::patchCurvature::selectsEveryWall
 }
 
 
+const Foam::dictionary& Foam::functionObjects::patchCurvature::checkedRegion
+(
+    const Time& runTime,
+    const dictionary& dict
+)
+{
+    word region;
+    if
+    (
+        dict.readIfPresent("region", region)
+     && !runTime.foundObject<fvMesh>(region)
+    )
+    {
+        FatalIOErrorInFunction(dict)
+            << "region " << region << " is not a mesh of this case: valid"
+            << " regions " << flatOutput(runTime.sortedNames<fvMesh>())
+            << exit(FatalIOError);
+    }
+    return dict;
+}
+
+
 bool Foam::functionObjects::patchCurvature::wallMoved
 (
     const pointField& points
@@ -68,7 +90,7 @@ Foam::functionObjects::patchCurvature::patchCurvature
     const dictionary& dict
 )
 :
-    fvMeshFunctionObject(name, runTime, dict),
+    fvMeshFunctionObject(name, runTime, checkedRegion(runTime, dict)),
     // The .dat file once the entries have passed read()'s checks: a
     // configuration error leaves no empty file behind
     writeFile(mesh_, name, typeName),

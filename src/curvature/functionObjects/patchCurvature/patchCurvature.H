@@ -217,6 +217,16 @@ class patchCurvature
         //  patches in the positional form)
         static bool selectsEveryWall(const dictionary& dict);
 
+        //- dict, once its region entry (if any) names a mesh of runTime:
+        //  otherwise a FatalIOError listing the meshes (fvMeshFunctionObject
+        //  would fail with a FatalError, which v1912's functionObjectList
+        //  turns into a warning and a run without the function object)
+        static const dictionary& checkedRegion
+        (
+            const Time& runTime,
+            const dictionary& dict
+        );
+
         //- The surface of the selected patches, made anew (and said so
         //  in the log)
         void buildSurface();
