@@ -32,22 +32,35 @@ Foam::labelList Foam::decomposedCopies::undecomposedPoints
     const polyMesh& mesh
 )
 {
+    // Read once, kept by the mesh: a surface is built again whenever a
+    // rotor's cyclicAMI seam has turned
     labelList addressing;
     if (Pstream::parRun())
     {
-        IOobject io
-        (
-            "pointProcAddressing",
-            mesh.facesInstance(),
-            polyMesh::meshSubDir,
-            mesh,
-            IOobject::READ_IF_PRESENT,
-            IOobject::NO_WRITE,
-            false
-        );
-        if (io.typeHeaderOk<labelIOList>(true))
+        const word name("pointProcAddressing");
+        const labelIOList* kept = mesh.cfindObject<labelIOList>(name);
+        if (!kept)
         {
-            addressing = labelIOList(io);
+            IOobject io
+            (
+                name,
+                mesh.facesInstance(),
+                polyMesh::meshSubDir,
+                mesh,
+                IOobject::READ_IF_PRESENT,
+                IOobject::NO_WRITE,
+                true
+            );
+            if (io.typeHeaderOk<labelIOList>(true))
+            {
+                labelIOList* read = new labelIOList(io);
+                read->store();
+                kept = read;
+            }
+        }
+        if (kept)
+        {
+            addressing = *kept;
         }
     }
     if

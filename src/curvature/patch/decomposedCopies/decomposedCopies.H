@@ -69,9 +69,9 @@ public:
     template<class Type>
     static List<List<Type>> exchanged(const UList<DynamicList<Type>>& toEach);
 
-    //- The undecomposed mesh point of each mesh point (pointProcAddressing);
-    //  empty on every processor unless each has it, of its points' size
-    //  (collective)
+    //- The undecomposed mesh point of each mesh point (pointProcAddressing,
+    //  read once and kept by the mesh); empty on every processor unless
+    //  each has it, of its points' size (collective)
     static labelList undecomposedPoints(const polyMesh& mesh);
 
     //- Of each item (keyed by its undecomposed identity; a negative first
