@@ -368,7 +368,7 @@ simpleCoeffs {{ n ({" ".join(map(str, pieces))}); delta 0.001; }}
     return rows[-1], names, fields
 
 
-@pytest.mark.parametrize("pieces", [(2, 1, 1), (2, 2, 1)])
+@pytest.mark.parametrize("pieces", [(2, 1, 1), (2, 2, 1), (2, 1, 2)])
 def test_baffle_sides_on_two_processors(baffle, env, pieces):
     """A cut along the baffle (2 1 1; 2 2 1 cuts its free edge's row too):
     the .dat row is the serial one (PARALLEL_RTOL), every point has the

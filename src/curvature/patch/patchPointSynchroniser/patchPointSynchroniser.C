@@ -434,8 +434,10 @@ bool Foam::patchPointSynchroniser::findDecomposedCopies
     );
     warnOfConflicts(nConflicts, "points");
 
-    // An edge not coupled by the mesh whose points both have copies
-    // elsewhere: its key, the pair of its points' undecomposed indices
+    // An edge whose points both have copies elsewhere: its key, the pair
+    // of its points' undecomposed indices (also where the mesh couples
+    // it: a baffle's side cut by a processor face along the edge is one
+    // group of its copies, the other side another)
     boolList elsewhere(meshPoints_.size(), false);
     for (const label pointi : coupledPoints_)
     {
@@ -450,21 +452,12 @@ bool Foam::patchPointSynchroniser::findDecomposedCopies
             any = true;
         }
     }
-    boolList coupledEdge(edges.size(), false);
-    for (const label edgei : coupledEdges_)
-    {
-        coupledEdge[edgei] = true;
-    }
     keys.setSize(edges.size());
     forAll(edges, edgei)
     {
         const edge& e = edges[edgei];
         keys[edgei] = labelPair(-1, -1);
-        if
-        (
-            !coupledEdge[edgei]
-         && elsewhere[e.first()] && elsewhere[e.second()]
-        )
+        if (elsewhere[e.first()] && elsewhere[e.second()])
         {
             const label a = undecomposed[meshPoints_[e.first()]];
             const label b = undecomposed[meshPoints_[e.second()]];
