@@ -273,12 +273,26 @@ def test_touching_cubes_post_process(cubes, env):
 # A wall baffle whose sides lie on different processors
 # ----------------------------------------------------------------------------
 
-def baffle_case(root, env):
+#: A second baffle in the plane z = 0.5 (x from 0.25 to 0.75, y to 0.5),
+#: crossing the first along x = 0.5, z = 0.5: four sides meet there
+CROSSING_PLATE = """
+    crossing
+    {
+        type        searchableSurface;
+        surface     searchablePlate;
+        origin      (0.25 0 0.5);
+        span        (0.5 0.5 0);
+        patchPairs  { type wall; }
+    }
+"""
+
+
+def baffle_case(root, env, crossing=False):
     """A unit box of 8^3 cells, all walls, with a wall baffle (createBaffles)
-    in the plane x = 0.5 from the floor to y = 0.5 across the box: in
-    serial its edges are of four faces (nonManifold) and its free edge of
-    two opposite ones (folded)."""
-    case = os.path.join(str(root), "baffle")
+    in the plane x = 0.5 from the floor to y = 0.5 across the box (and,
+    crossing, CROSSING_PLATE): in serial its edges are of four faces
+    (nonManifold) and its free edge of two opposite ones (folded)."""
+    case = os.path.join(str(root), "crossing" if crossing else "baffle")
     os.makedirs(os.path.join(case, "constant"))
     os.makedirs(os.path.join(case, "0"))
     write_dict(os.path.join(case, "system", "controlDict"), "controlDict", """
@@ -322,6 +336,7 @@ baffles
         span        (0 0.5 2);
         patchPairs  { type wall; }
     }
+""" + (CROSSING_PLATE if crossing else "") + """
 }
 """)
     run(["blockMesh"], case, env)
@@ -332,6 +347,11 @@ baffles
 @pytest.fixture(scope="module")
 def baffle(tmp_path_factory, env):
     return baffle_case(tmp_path_factory.mktemp("baffle"), env)
+
+
+@pytest.fixture(scope="module")
+def crossing(tmp_path_factory, env):
+    return baffle_case(tmp_path_factory.mktemp("crossing"), env, True)
 
 
 def run_on_baffle(case, env, pieces):
@@ -368,15 +388,13 @@ simpleCoeffs {{ n ({" ".join(map(str, pieces))}); delta 0.001; }}
     return rows[-1], names, fields
 
 
-@pytest.mark.parametrize("pieces", [(2, 1, 1), (2, 2, 1), (2, 1, 2)])
-def test_baffle_sides_on_two_processors(baffle, env, pieces):
-    """A cut along the baffle (2 1 1; 2 2 1 cuts its free edge's row too):
-    the .dat row is the serial one (PARALLEL_RTOL), every point has the
+def assert_baffle_is_serial(case, env, pieces):
+    """The .dat row is the serial one (PARALLEL_RTOL), every point has the
     serial flags, H to round-off of its largest; the baffle is out
     (nonManifold, folded) as in serial."""
-    serial, names, serial_fields = run_on_baffle(baffle, env, None)
+    serial, names, serial_fields = run_on_baffle(case, env, None)
     assert serial["n(nonManifold)"] > 0 and serial["n(folded)"] > 0
-    parallel, _, fields = run_on_baffle(baffle, env, pieces)
+    parallel, _, fields = run_on_baffle(case, env, pieces)
     assert_rows_agree(serial, parallel, names)
     flags = fields["pointFlags"].astype(int)
     assert (flags == serial_fields["pointFlags"].astype(int)).all(), (
@@ -384,3 +402,20 @@ def test_baffle_sides_on_two_processors(baffle, env, pieces):
     H, H0 = fields["pointH"], serial_fields["pointH"]
     assert np.abs(H - H0).max() <= 1e-10 * np.abs(H0).max(), (
         np.abs(H - H0).max())
+
+
+@pytest.mark.parametrize("pieces", [(2, 1, 1), (2, 2, 1), (2, 1, 2)])
+def test_baffle_sides_on_two_processors(baffle, env, pieces):
+    """A cut along the baffle (2 1 1; 2 2 1 cuts its free edge's row too,
+    2 1 2 its side along an edge: a group of two copies the mesh
+    couples, against the other side's)."""
+    assert_baffle_is_serial(baffle, env, pieces)
+
+
+@pytest.mark.parametrize("pieces", [(2, 1, 2), (2, 2, 2)])
+def test_crossing_baffles_on_four_processors(crossing, env, pieces):
+    """Two baffles crossing, cut along both: four groups of copies meet
+    on the crossing line, each summed with the three others in one order
+    (before, two groups only: a warning, 136.8 against 106.7 in serial
+    on a 12^3 box)."""
+    assert_baffle_is_serial(crossing, env, pieces)

@@ -36,7 +36,7 @@ void Foam::cyclicAMISeams::match
 (
     const polyMesh& mesh,
     const labelUList& itemPatch,
-    const List<labelPair>& copies,
+    const decomposedCopies::itemCopies& copies,
     const pointField& positions,
     const scalarField& tolerances,
     const boolList& counted,
@@ -51,7 +51,7 @@ void Foam::cyclicAMISeams::match
     DynamicList<label> local;
     forAll(itemPatch, i)
     {
-        if (itemPatch[i] >= 0 || copies[i].first() >= 0)
+        if (itemPatch[i] >= 0 || copies.partners[i].size())
         {
             local.append(i);
         }
@@ -101,7 +101,8 @@ void Foam::cyclicAMISeams::match
     );
 
     // Each patch's items against its neighbour's candidates, on its side
-    labelList partnerGlobal(seam.size(), -1);
+    labelListList partnerGlobal(seam.size());
+    items.ownRank.setSize(seam.size(), 0);
     items.rotation.setSize(seam.size(), tensor::I);
     items.translation.setSize(seam.size(), Zero);
     items.tolerance.setSize(seam.size(), Zero);
@@ -176,7 +177,7 @@ void Foam::cyclicAMISeams::match
             const label i = mine[k];
             if (from0To1[k] >= 0)
             {
-                partnerGlobal[i] = candidateItem[from0To1[k]];
+                partnerGlobal[i] = labelList(1, candidateItem[from0To1[k]]);
                 items.rotation[i] = R;
                 items.translation[i] = origin[0];
                 items.tolerance[i] = mineTolerances[k];
@@ -196,14 +197,22 @@ void Foam::cyclicAMISeams::match
         {
             itemOf[seam[i]] = i;
         }
-        typedef FixedList<label, 2> request;
+        typedef FixedList<label, 3> request;   // item there, here, rank
         List<DynamicList<request>> asked(Pstream::nProcs());
         forAll(seam, i)
         {
-            const labelPair& copy = copies[seam[i]];
-            if (itemPatch[seam[i]] < 0 && copy.first() >= 0)
+            const labelPairList& partners = copies.partners[seam[i]];
+            if (itemPatch[seam[i]] < 0 && partners.size())
             {
-                asked[copy.first()].append(request({copy.second(), i}));
+                forAll(partners, k)
+                {
+                    asked[partners[k].first()].append
+                    (
+                        request({partners[k].second(), i, k})
+                    );
+                }
+                partnerGlobal[i].setSize(partners.size(), -1);
+                items.ownRank[i] = copies.ownRank[seam[i]];
                 items.tolerance[i] = GREAT;
             }
         }
@@ -219,7 +228,10 @@ void Foam::cyclicAMISeams::match
                 const label item = itemOf[q[0]];
                 answers[proci].append
                 (
-                    request({item < 0 ? -1 : globalItems.toGlobal(item), q[1]})
+                    request
+                    ({
+                        item < 0 ? -1 : globalItems.toGlobal(item), q[1], q[2]
+                    })
                 );
             }
         }
@@ -231,44 +243,47 @@ void Foam::cyclicAMISeams::match
         {
             for (const request& r : fromOne)
             {
-                partnerGlobal[r[1]] = r[0];
+                partnerGlobal[r[1]][r[2]] = r[0];
+            }
+        }
+        // A partner that is not an item there (none should be): the
+        // item's copies are left apart rather than summed unequally
+        for (labelList& partners : partnerGlobal)
+        {
+            if (partners.found(-1))
+            {
+                partners.clear();
             }
         }
     }
 
     // The distribution of the partners' values, where any is matched
     bool anyMatched = false;
-    for (const label partner : partnerGlobal)
+    for (const labelList& partners : partnerGlobal)
     {
-        anyMatched = anyMatched || partner >= 0;
+        anyMatched = anyMatched || partners.size();
     }
     if (!returnReduce(anyMatched, orOp<bool>()))
     {
         items.local.clear();
+        items.ownRank.clear();
         items.rotation.clear();
         items.translation.clear();
         items.tolerance.clear();
         return;
     }
-    DynamicList<label> elements;
-    forAll(partnerGlobal, i)
-    {
-        if (partnerGlobal[i] >= 0)
-        {
-            elements.append(partnerGlobal[i]);
-        }
-    }
-    labelList compact(elements);
+    labelList compact(ListListOps::combine<labelList>
+    (
+        partnerGlobal, accessOp<labelList>()
+    ));
     List<Map<label>> compactMap;
     items.map.reset(new mapDistribute(globalItems, compact, compactMap));
-    items.partner.setSize(seam.size(), -1);
+    items.partners.setSize(seam.size());
     label k = 0;
     forAll(partnerGlobal, i)
     {
-        if (partnerGlobal[i] >= 0)
-        {
-            items.partner[i] = compact[k++];
-        }
+        items.partners[i] = SubList<label>(compact, partnerGlobal[i].size(), k);
+        k += partnerGlobal[i].size();
     }
 }
 
@@ -283,8 +298,8 @@ Foam::cyclicAMISeams::cyclicAMISeams
     const labelList& pointPatch,
     const boolList& counted,
     const boolList& countedEdges,
-    const List<labelPair>& pointCopies,
-    const List<labelPair>& edgeCopies
+    const decomposedCopies::itemCopies& pointCopies,
+    const decomposedCopies::itemCopies& edgeCopies
 )
 {
     const polyBoundaryMesh& pbm = mesh.boundaryMesh();
@@ -385,8 +400,7 @@ bool Foam::cyclicAMISeams::moved
     bool apart = false;
     forAll(points_.local, i)
     {
-        const label partner = points_.partner[i];
-        if (partner >= 0)
+        for (const label partner : points_.partners[i])
         {
             const point there
             (

@@ -38,9 +38,11 @@ Description
 
     The same coupling joins the decomposed copies of a point or an edge
     (decomposedCopies: the two sides of a baffle on different processors,
-    one point of the undecomposed mesh that no processor face joins), with
-    no transform: the copies are one point, and stay matched however the
-    points move.
+    one point of the undecomposed mesh that no processor face joins; three
+    or more groups where crossing baffles meet), with no transform: the
+    copies are one point, and stay matched however the points move.  An
+    item's value is combined with its partners' in one order on every
+    copy (the groups'), so the totals agree to the bit.
 
     Points that find no partner (the two sides meshed differently) keep
     their open edges and one-sided estimates: one warning, when the seams
@@ -67,7 +69,7 @@ SourceFiles
 #include "tensorField.H"
 #include "vectorField.H"
 #include "vectorTensorTransform.H"
-#include "labelPair.H"
+#include "decomposedCopies.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -90,9 +92,14 @@ public:
             //- The surface's point (edge) of each item
             labelList local;
 
-            //- Of each item, where its partner's value is after the
-            //  distribution (-1: none)
-            labelList partner;
+            //- Of each item, where its partners' values are after the
+            //  distribution (one across a cyclicAMI seam, one per other
+            //  group of decomposed copies; none: empty), in the order they
+            //  are combined in
+            labelListList partners;
+
+            //- Of each item, where its own value comes in that order
+            labelList ownRank;
 
             //- Of each item, the rotation of its partner's vectors to
             //  this side
@@ -125,16 +132,15 @@ private:
     // Private Member Functions
 
         //- Match the items (surface points or edges) of each cyclicAMI
-        //  patch with those of its neighbour patch, and pair each item
-        //  with a decomposed copy (copies: its processor and index;
-        //  decomposedCopies) with it (collective); the unmatched counted
-        //  items of the cyclicAMI patches, per patch, are added to
-        //  nUnmatched
+        //  patch with those of its neighbour patch, and each item with
+        //  decomposed copies (copies) with them (collective); the
+        //  unmatched counted items of the cyclicAMI patches, per patch,
+        //  are added to nUnmatched
         static void match
         (
             const polyMesh& mesh,
             const labelUList& itemPatch,
-            const List<labelPair>& copies,
+            const decomposedCopies::itemCopies& copies,
             const pointField& positions,
             const scalarField& tolerances,
             const boolList& counted,
@@ -167,9 +173,9 @@ public:
         //  whose edges (over local points) are edges: pointPatch is the
         //  cyclicAMI patch of each point (-1: none; the same on every
         //  copy), counted and countedEdges the copies that count them
-        //  over processors, pointCopies and edgeCopies the partners of
-        //  the items with a decomposed copy (decomposedCopies::partners;
-        //  (-1, -1): none).  Warns once about points of cyclicAMI patches
+        //  over processors, pointCopies and edgeCopies the decomposed
+        //  copies of the items (decomposedCopies::partners).  Warns once
+        //  about points of cyclicAMI patches
         //  without a partner (collective).
         cyclicAMISeams
         (
@@ -179,8 +185,8 @@ public:
             const labelList& pointPatch,
             const boolList& counted,
             const boolList& countedEdges,
-            const List<labelPair>& pointCopies,
-            const List<labelPair>& edgeCopies
+            const decomposedCopies::itemCopies& pointCopies,
+            const decomposedCopies::itemCopies& edgeCopies
         );
 
 

@@ -27,13 +27,30 @@ void Foam::cyclicAMISeams::combineWithPartners
     List<Type> distributed(itemValues);
     s.map->distribute(distributed);
 
+    // In the order of the item's partners and its own value, the same on
+    // every copy: the totals agree to the bit
     forAll(s.local, i)
     {
-        if (s.partner[i] >= 0)
+        const labelList& partners = s.partners[i];
+        const label own = s.ownRank[i];
+        const auto valueOf = [&](const label k)
         {
-            Type value(distributed[s.partner[i]]);
+            if (k == own)
+            {
+                return itemValues[i];
+            }
+            Type value(distributed[partners[k < own ? k : k - 1]]);
             transformOfItem(i, value);
-            cop(itemValues[i], value);
+            return value;
+        };
+        if (partners.size())
+        {
+            Type total(valueOf(0));
+            for (label k = 1; k <= partners.size(); ++k)
+            {
+                cop(total, valueOf(k));
+            }
+            itemValues[i] = total;
         }
     }
 }

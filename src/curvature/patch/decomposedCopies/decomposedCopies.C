@@ -78,19 +78,18 @@ Foam::labelList Foam::decomposedCopies::undecomposedPoints
 }
 
 
-Foam::List<Foam::labelPair> Foam::decomposedCopies::partners
+Foam::decomposedCopies::itemCopies Foam::decomposedCopies::partners
 (
     const List<labelPair>& keys,
     const labelUList& groups,
-    const boolList& counted,
-    label& nConflicts
+    const boolList& counted
 )
 {
     typedef FixedList<label, 5> copyRecord;   // key, group, counted, item
-    typedef FixedList<label, 3> partnerRecord;   // item, processor, item
 
-    List<labelPair> result(keys.size(), labelPair(-1, -1));
-    nConflicts = 0;
+    itemCopies result;
+    result.partners.setSize(keys.size());
+    result.ownRank.setSize(keys.size(), 0);
 
     // Every copy to the processor its key meets on
     const label nProcs = Pstream::nProcs();
@@ -112,10 +111,10 @@ Foam::List<Foam::labelPair> Foam::decomposedCopies::partners
     }
     const List<List<copyRecord>> met(exchanged(toMeet));
 
-    // The copies of each key together: its groups and their counting copies
+    // The copies of each key together, by group
     DynamicList<copyRecord> copies;
     DynamicList<label> copyProcessor;
-    for (label proci = 0; proci < nProcs; ++proci)
+    forAll(met, proci)
     {
         for (const copyRecord& r : met[proci])
         {
@@ -123,14 +122,18 @@ Foam::List<Foam::labelPair> Foam::decomposedCopies::partners
             copyProcessor.append(proci);
         }
     }
-    List<FixedList<label, 3>> order(copies.size());
+    List<FixedList<label, 4>> order(copies.size());
     forAll(copies, i)
     {
-        order[i] = FixedList<label, 3>({copies[i][0], copies[i][1], i});
+        order[i] =
+            FixedList<label, 4>({copies[i][0], copies[i][1], copies[i][2], i});
     }
     Foam::sort(order);
 
-    List<DynamicList<partnerRecord>> toReturn(nProcs);
+    // To each copy: its group's rank, the other groups' counting copies
+    // (processor, item) in the groups' order, as a run of labels
+    List<DynamicList<label>> toReturn(nProcs);
+    DynamicList<label> countingCopies;
     for (label first = 0; first < order.size();)
     {
         label last = first + 1;
@@ -144,65 +147,70 @@ Foam::List<Foam::labelPair> Foam::decomposedCopies::partners
             ++last;
         }
 
-        // The groups' counting copies, at most two groups
-        label nGroups = 0;
-        FixedList<label, 2> group({-1, -1});
-        FixedList<label, 2> countingCopy({-1, -1});
-        for (label k = first; k < last; ++k)
+        countingCopies.clear();
+        bool everyGroupCounted = true;
+        for (label k = first; k < last;)
         {
-            const copyRecord& r = copies[order[k][2]];
-            label g = 0;
-            while (g < nGroups && group[g] != r[2])
+            label next = k + 1;
+            while (next < last && order[next][2] == order[k][2])
             {
-                ++g;
+                ++next;
             }
-            if (g == nGroups)
+            label counting = -1;
+            for (label c = k; c < next; ++c)
             {
-                if (nGroups == 2)
+                if (copies[order[c][3]][3])
                 {
-                    nGroups = 3;
-                    break;
+                    counting = order[c][3];
                 }
-                group[nGroups++] = r[2];
             }
-            if (r[3])
-            {
-                countingCopy[g] = order[k][2];
-            }
+            everyGroupCounted = everyGroupCounted && counting >= 0;
+            countingCopies.append(counting);
+            k = next;
         }
-        if (nGroups == 3)
+
+        if (countingCopies.size() > 1 && everyGroupCounted)
         {
-            ++nConflicts;
-        }
-        else if
-        (
-            nGroups == 2 && countingCopy[0] >= 0 && countingCopy[1] >= 0
-        )
-        {
-            for (label k = first; k < last; ++k)
+            for (label k = first, rank = 0; k < last; ++k)
             {
-                const label c = order[k][2];
-                const label other =
-                    countingCopy[copies[c][2] == group[0] ? 1 : 0];
-                toReturn[copyProcessor[c]].append
-                (
-                    partnerRecord({copies[c][4], copyProcessor[other],
-                                   copies[other][4]})
-                );
+                if (k > first && order[k][2] != order[k - 1][2])
+                {
+                    ++rank;
+                }
+                const label c = order[k][3];
+                DynamicList<label>& to = toReturn[copyProcessor[c]];
+                to.append(copies[c][4]);
+                to.append(rank);
+                to.append(countingCopies.size() - 1);
+                forAll(countingCopies, g)
+                {
+                    if (g != rank)
+                    {
+                        to.append(copyProcessor[countingCopies[g]]);
+                        to.append(copies[countingCopies[g]][4]);
+                    }
+                }
             }
         }
         first = last;
     }
 
     // Back to each copy's processor
-    for (const List<partnerRecord>& records : exchanged(toReturn))
+    for (const labelList& runs : exchanged(toReturn))
     {
-        for (const partnerRecord& r : records)
+        for (label i = 0; i < runs.size();)
         {
-            result[r[0]] = labelPair(r[1], r[2]);
+            const label itemi = runs[i++];
+            result.ownRank[itemi] = runs[i++];
+            labelPairList& partners = result.partners[itemi];
+            partners.setSize(runs[i++]);
+            for (labelPair& partner : partners)
+            {
+                partner = labelPair(runs[i], runs[i + 1]);
+                i += 2;
+            }
         }
     }
-    reduce(nConflicts, sumOp<label>());
     return result;
 }
 

@@ -31,13 +31,13 @@ Description
     parallel), no copy is found, and such a baffle stays two surfaces.
 
     The copies of a key (a point's undecomposed index, or an edge's pair
-    of them) fall into groups, each the copies the mesh couples; each copy
-    of one group is given the counting copy of the other group as its
-    partner (cyclicAMISeams combines the two groups' sums).  A key whose
-    copies fall into more than two groups (a point where three or more
-    sides meet, each on processors of its own) is not matched and counted.
-    The copies meet on the processor the key hashes to: one exchange
-    there and one back, whatever the decomposition.
+    of them) fall into groups, each the copies the mesh couples (two for
+    a baffle, more where crossing baffles meet); each copy is given the
+    counting copies of the other groups as its partners, in the groups'
+    order, and the rank of its own group in it: cyclicAMISeams combines
+    the groups' sums in that order, so every copy holds the same total to
+    the bit.  The copies meet on the processor the key hashes to: one
+    exchange there and one back, whatever the decomposition.
 
 SourceFiles
     decomposedCopies.C
@@ -64,6 +64,18 @@ class decomposedCopies
 {
 public:
 
+    //- The copies of each item elsewhere
+    struct itemCopies
+    {
+        //- Of each item, the processor and index there of the counting
+        //  copy of each other group of copies of its key, in the groups'
+        //  order (empty: none)
+        List<labelPairList> partners;
+
+        //- Of each item, the rank of its own group in that order
+        labelList ownRank;
+    };
+
     //- What every processor sent this one, from toEach (the list for each
     //  processor, this one's too) (collective)
     template<class Type>
@@ -74,19 +86,16 @@ public:
     //  each has it, of its points' size (collective)
     static labelList undecomposedPoints(const polyMesh& mesh);
 
-    //- Of each item (keyed by its undecomposed identity; a negative first
-    //  component: no key), the processor and the index there of the
-    //  counting copy of the other group of copies of its key ((-1, -1):
-    //  none).  group: the same on the copies the mesh couples, and unique
-    //  to them; counted: the copy that counts its group.  nConflicts is
-    //  set to the number of keys, over processors, whose copies fall into
-    //  more than two groups (collective)
-    static List<labelPair> partners
+    //- The copies of each item (keyed by its undecomposed identity; a
+    //  negative first component: no key) in other groups: group is the
+    //  same on the copies the mesh couples, and unique to them (the
+    //  groups' order is that of these numbers); counted, the copy that
+    //  counts its group (collective)
+    static itemCopies partners
     (
         const List<labelPair>& keys,
         const labelUList& groups,
-        const boolList& counted,
-        label& nConflicts
+        const boolList& counted
     );
 };
 

@@ -376,12 +376,14 @@ bool Foam::patchPointSynchroniser::findDecomposedCopies
 (
     const edgeList& edges,
     const labelList& pointPatch,
-    List<labelPair>& pointCopies,
-    List<labelPair>& edgeCopies
+    decomposedCopies::itemCopies& pointCopies,
+    decomposedCopies::itemCopies& edgeCopies
 ) const
 {
-    pointCopies.setSize(meshPoints_.size(), labelPair(-1, -1));
-    edgeCopies.setSize(edges.size(), labelPair(-1, -1));
+    pointCopies.partners.setSize(meshPoints_.size());
+    pointCopies.ownRank.setSize(meshPoints_.size(), 0);
+    edgeCopies.partners.setSize(edges.size());
+    edgeCopies.ownRank.setSize(edges.size(), 0);
     const labelList undecomposed(decomposedCopies::undecomposedPoints(mesh_));
     if (undecomposed.empty())
     {
@@ -401,24 +403,9 @@ bool Foam::patchPointSynchroniser::findDecomposedCopies
         combineCopies(groups, minEqOp<label>(), labelMax, edges);
         return groups;
     };
-    const auto warnOfConflicts = [](const label nConflicts, const char* of)
-    {
-        if (nConflicts)
-        {
-            WarningInFunction
-                << nConflicts << ' ' << of << " of the undecomposed mesh"
-                << " have copies in more than two groups of processors"
-                << " that no processor face joins (three or more sides of"
-                << " baffles meet there, each on processors of its own):"
-                << " their sides stay apart, and their values are not those"
-                << " of the serial run (keep each baffle's sides on one"
-                << " processor: the preserveBaffles constraint of"
-                << " decomposeParDict)" << endl;
-        }
-    };
 
-    // A point of a cyclicAMI seam has its partner there: a copy's
-    // partner too would leave the sums of some copies short of others'
+    // A point of a cyclicAMI seam has its partner there: copies' partners
+    // too would leave the sums of some copies short of others'
     List<labelPair> keys(meshPoints_.size(), labelPair(-1, -1));
     forAll(keys, pointi)
     {
@@ -427,12 +414,10 @@ bool Foam::patchPointSynchroniser::findDecomposedCopies
             keys[pointi] = labelPair(undecomposed[meshPoints_[pointi]], -1);
         }
     }
-    label nConflicts = 0;
     pointCopies = decomposedCopies::partners
     (
-        keys, groupsOf(false, meshPoints_.size()), counted(), nConflicts
+        keys, groupsOf(false, meshPoints_.size()), counted()
     );
-    warnOfConflicts(nConflicts, "points");
 
     // An edge whose points both have copies elsewhere: its key, the pair
     // of its points' undecomposed indices (also where the mesh couples
@@ -444,9 +429,9 @@ bool Foam::patchPointSynchroniser::findDecomposedCopies
         elsewhere[pointi] = true;
     }
     bool any = false;
-    forAll(pointCopies, pointi)
+    forAll(pointCopies.partners, pointi)
     {
-        if (pointCopies[pointi].first() >= 0)
+        if (pointCopies.partners[pointi].size())
         {
             elsewhere[pointi] = true;
             any = true;
@@ -466,9 +451,8 @@ bool Foam::patchPointSynchroniser::findDecomposedCopies
     }
     edgeCopies = decomposedCopies::partners
     (
-        keys, groupsOf(true, edges.size()), countedEdges_, nConflicts
+        keys, groupsOf(true, edges.size()), countedEdges_
     );
-    warnOfConflicts(nConflicts, "edges");
     return returnReduce(any, orOp<bool>());
 }
 
@@ -501,8 +485,8 @@ void Foam::patchPointSynchroniser::setSeams(const edgeList& edges)
         }
     }
     combineCopies(pointPatch, maxEqOp<label>(), label(-1));
-    List<labelPair> pointCopies;
-    List<labelPair> edgeCopies;
+    decomposedCopies::itemCopies pointCopies;
+    decomposedCopies::itemCopies edgeCopies;
     const bool anyCopy =
         findDecomposedCopies(edges, pointPatch, pointCopies, edgeCopies);
     if (!returnReduce(any, orOp<bool>()) && !anyCopy)

@@ -52,6 +52,7 @@ SourceFiles
 
 #include "pointSynchroniser.H"
 #include "cyclicAMISeams.H"
+#include "decomposedCopies.H"
 #include "polyMesh.H"
 #include "edgeList.H"
 #include "mapDistribute.H"
@@ -145,8 +146,8 @@ class patchPointSynchroniser
         (
             const edgeList& edges,
             const labelList& pointPatch,
-            List<labelPair>& pointCopies,
-            List<labelPair>& edgeCopies
+            decomposedCopies::itemCopies& pointCopies,
+            decomposedCopies::itemCopies& edgeCopies
         ) const;
 
 
