@@ -380,10 +380,15 @@ bool Foam::patchPointSynchroniser::findDecomposedCopies
     decomposedCopies::itemCopies& edgeCopies
 ) const
 {
-    pointCopies.partners.setSize(meshPoints_.size());
-    pointCopies.ownRank.setSize(meshPoints_.size(), 0);
+    const label nPoints = meshPoints_.size();
+    pointCopies.partners.setSize(nPoints);
+    pointCopies.ownRank.setSize(nPoints, 0);
     edgeCopies.partners.setSize(edges.size());
     edgeCopies.ownRank.setSize(edges.size(), 0);
+    // Sized as a copy of a list: from nPoints GCC's -O3 inlining warns
+    // (-Walloc-size-larger-than, a size it cannot bound)
+    boolList elsewhere(counted());
+    elsewhere = false;
     const labelList undecomposed(decomposedCopies::undecomposedPoints(mesh_));
     if (undecomposed.empty())
     {
@@ -423,7 +428,6 @@ bool Foam::patchPointSynchroniser::findDecomposedCopies
     // of its points' undecomposed indices (also where the mesh couples
     // it: a baffle's side cut by a processor face along the edge is one
     // group of its copies, the other side another)
-    boolList elsewhere(meshPoints_.size(), false);
     for (const label pointi : coupledPoints_)
     {
         elsewhere[pointi] = true;
