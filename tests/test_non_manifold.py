@@ -287,12 +287,18 @@ CROSSING_PLATE = """
 """
 
 
-def baffle_case(root, env, crossing=False):
+def baffle_case(root, env, crossing=False, section=False):
     """A unit box of 8^3 cells, all walls, with a wall baffle (createBaffles)
     in the plane x = 0.5 from the floor to y = 0.5 across the box (and,
-    crossing, CROSSING_PLATE): in serial its edges are of four faces
-    (nonManifold) and its free edge of two opposite ones (folded)."""
-    case = os.path.join(str(root), "crossing" if crossing else "baffle")
+    crossing, CROSSING_PLATE; or, section, a 2D case of 8 x 8 x 1 cells
+    between empty patches at z = 0 and 1): in serial its edges are of four
+    faces (nonManifold) and its free edge of two opposite ones (folded)."""
+    case = os.path.join(str(root), "crossing" if crossing else
+                        "section" if section else "baffle")
+    walls = ("(0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2)" if section else
+             "(0 3 2 1) (4 5 6 7) (0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2)")
+    empty = ("frontAndBack { type empty; faces ((0 3 2 1) (4 5 6 7)); }"
+             if section else "")
     os.makedirs(os.path.join(case, "constant"))
     os.makedirs(os.path.join(case, "0"))
     write_dict(os.path.join(case, "system", "controlDict"), "controlDict", """
@@ -313,14 +319,15 @@ interpolationSchemes {} snGradSchemes {}
 """)
     write_dict(os.path.join(case, "system", "fvSolution"), "fvSolution", "")
     write_dict(os.path.join(case, "system", "blockMeshDict"), "blockMeshDict",
-               """
+               f"""
 scale 1;
 vertices ((0 0 0) (1 0 0) (1 1 0) (0 1 0) (0 0 1) (1 0 1) (1 1 1) (0 1 1));
-blocks (hex (0 1 2 3 4 5 6 7) (8 8 8) simpleGrading (1 1 1));
+blocks (hex (0 1 2 3 4 5 6 7) (8 8 {1 if section else 8})
+        simpleGrading (1 1 1));
 boundary
 (
-    walls { type wall; faces ((0 3 2 1) (4 5 6 7) (0 4 7 3) (1 2 6 5)
-                              (0 1 5 4) (3 7 6 2)); }
+    walls {{ type wall; faces ({walls}); }}
+    {empty}
 );
 """)
     write_dict(os.path.join(case, "system", "createBafflesDict"),
@@ -352,6 +359,12 @@ def baffle(tmp_path_factory, env):
 @pytest.fixture(scope="module")
 def crossing(tmp_path_factory, env):
     return baffle_case(tmp_path_factory.mktemp("crossing"), env, True)
+
+
+@pytest.fixture(scope="module")
+def section_baffle(tmp_path_factory, env):
+    return baffle_case(tmp_path_factory.mktemp("section"), env,
+                       section=True)
 
 
 def run_on_baffle(case, env, pieces):
@@ -419,3 +432,11 @@ def test_crossing_baffles_on_four_processors(crossing, env, pieces):
     (before, two groups only: a warning, 136.8 against 106.7 in serial
     on a 12^3 box)."""
     assert_baffle_is_serial(crossing, env, pieces)
+
+
+def test_baffle_in_a_2d_case(section_baffle, env):
+    """A 2D case (empty sides) cut along its baffle, simple (2 1 1): the
+    baffle's foot on the floor, a section point, took the baffle's section
+    edge once from each side's processor (H -6.0 against -3.58 in serial
+    on a 12 x 12 x 1 channel; out, nonManifold, either way)."""
+    assert_baffle_is_serial(section_baffle, env, (2, 1, 1))

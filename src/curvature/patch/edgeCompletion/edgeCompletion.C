@@ -378,7 +378,14 @@ Foam::edgeCompletion::edgeCompletion
         {
             continue;
         }
-        if (roles[patchi] != curvatureFlags::symmetry)
+        // A section edge once over its copies: a baffle's, on the faces
+        // of both its sides, has one on each side's processor where the
+        // sides are decomposed apart
+        if
+        (
+            roles[patchi] != curvatureFlags::symmetry
+         && synchroniser.countsEdge(edgei)
+        )
         {
             sectionEdgeIndex.insert(edges[edgei], sectionEdgeIndex.size());
         }
