@@ -80,13 +80,9 @@ def write_dict(path, name, body):
         f.write(FOAM_HEADER.format(name) + body + "\n")
 
 
-def make_case(root, name, mesh, functions="", layers=1):
-    """A one-layer case extruded from the mesh; its patch originalPatch is
-    the surface.  The OBJ is kept in the case directory as surface.obj."""
-    case = os.path.join(str(root), name)
-    os.makedirs(os.path.join(case, "constant"))
-    os.makedirs(os.path.join(case, "0"))
-    mesh.write_obj(os.path.join(case, "surface.obj"))
+def write_system(case, functions=""):
+    """The system dictionaries a utility's run needs: controlDict (one
+    step at time 0, 17 digits, these functions), fvSchemes, fvSolution."""
     write_dict(os.path.join(case, "system", "controlDict"), "controlDict", f"""
 application     icoFoam;
 startFrom       startTime;
@@ -114,6 +110,16 @@ interpolationSchemes { default linear; }
 snGradSchemes { default corrected; }
 """)
     write_dict(os.path.join(case, "system", "fvSolution"), "fvSolution", "")
+
+
+def make_case(root, name, mesh, functions="", layers=1):
+    """A one-layer case extruded from the mesh; its patch originalPatch is
+    the surface.  The OBJ is kept in the case directory as surface.obj."""
+    case = os.path.join(str(root), name)
+    os.makedirs(os.path.join(case, "constant"))
+    os.makedirs(os.path.join(case, "0"))
+    mesh.write_obj(os.path.join(case, "surface.obj"))
+    write_system(case, functions)
     write_dict(os.path.join(case, "system", "extrudeMeshDict"),
                "extrudeMeshDict", f"""
 constructFrom   surface;

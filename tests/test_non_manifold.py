@@ -41,7 +41,7 @@ import surfaces  # noqa: E402
 from conftest import constraint_value, flagged_counts, write_obj  # noqa: E402
 from foamcase import (  # noqa: E402
     assert_rows_agree, dat_file, make_case, mpirun, read_dat,
-    read_internal_field, read_points, run, write_dict)
+    read_internal_field, read_points, run, write_dict, write_system)
 
 NON_MANIFOLD = 1 << 1
 #: curvatureFlags folded
@@ -301,23 +301,7 @@ def baffle_case(root, env, crossing=False, section=False):
              if section else "")
     os.makedirs(os.path.join(case, "constant"))
     os.makedirs(os.path.join(case, "0"))
-    write_dict(os.path.join(case, "system", "controlDict"), "controlDict", """
-application     simpleFoam;
-startFrom       startTime;
-startTime       0;
-stopAt          endTime;
-endTime         1;
-deltaT          1;
-writeControl    timeStep;
-writeInterval   1;
-writeFormat     ascii;
-writePrecision  17;
-""")
-    write_dict(os.path.join(case, "system", "fvSchemes"), "fvSchemes", """
-ddtSchemes {} gradSchemes {} divSchemes {} laplacianSchemes {}
-interpolationSchemes {} snGradSchemes {}
-""")
-    write_dict(os.path.join(case, "system", "fvSolution"), "fvSolution", "")
+    write_system(case)
     write_dict(os.path.join(case, "system", "blockMeshDict"), "blockMeshDict",
                f"""
 scale 1;

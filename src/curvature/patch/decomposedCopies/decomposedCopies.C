@@ -7,7 +7,6 @@ License
 
 #include "decomposedCopies.H"
 #include "labelIOList.H"
-#include "SortableList.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
