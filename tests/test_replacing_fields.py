@@ -21,7 +21,7 @@ import shutil
 import numpy as np
 import pytest
 
-from foamcase import dat_file, read_dat, read_patch_field, run
+from foamcase import dat_file, decompose, read_dat, read_patch_field, run
 
 TIME = "3"
 REPLACING = "replacing the fields"
@@ -139,8 +139,11 @@ def test_replacing_another_configuration_warns_once(pitzDaily, env,
 
 
 def test_file_without_a_note(pitzDaily, env, tmp_path):
-    """A field file without a note (an older libcurvature, or written by
-    hand) is another configuration: 'none'."""
+    """A field file without a note (decomposePar, reconstructPar,
+    mapFields and refineHexMesh write fields again without their notes;
+    or an older libcurvature, or written by hand) warns once, and says
+    that it has no note rather than that another configuration wrote
+    it."""
     case = str(tmp_path / "noNote")
     shutil.copytree(pitzDaily, case)
     path = field(case, "patchCurvature:H")
@@ -151,4 +154,32 @@ def test_file_without_a_note(pitzDaily, env, tmp_path):
     assert note(path) is None
     _, out = run(["patchCurvature", "-latestTime"], case, env)
     assert out.count(REPLACING) == 1
-    assert "has the note: none" in " ".join(out.split())
+    warning = " ".join(out.split())
+    assert "whose files carry no configuration (patchCurvature:H has no" \
+        " note: a utility that rewrites fields" in warning
+    assert "reconstructPar" in warning
+    assert "another configuration wrote" not in warning
+
+
+def test_fields_reconstructPar_wrote(pitzDaily, env, tmp_path):
+    """decomposePar and reconstructPar write the run's fields again
+    without their notes: the utility with the run's own configuration
+    then warns that the files carry none, not that another configuration
+    wrote them, and writes the values the files had."""
+    case = str(tmp_path / "reconstructed")
+    shutil.copytree(pitzDaily, case)
+    path = field(case, "patchCurvature:H")
+    before = read_patch_field(path, "lowerWall")
+    decompose(case, 2, env)      # the dictionary, and time 0
+    run(["decomposePar", "-force", "-time", TIME], case, env)
+    shutil.rmtree(os.path.join(case, TIME))
+    run(["reconstructPar", "-time", TIME], case, env)
+    assert note(path) is None
+    _, out = run(["patchCurvature", "-time", TIME], case, env)
+    assert out.count(REPLACING) == 1, out[-3000:]
+    warning = " ".join(out.split())
+    assert "whose files carry no configuration" in warning
+    assert "another configuration wrote" not in warning
+    assert note(path).startswith("patches 2(upperWall lowerWall)")
+    np.testing.assert_allclose(read_patch_field(path, "lowerWall"), before,
+                               rtol=1e-12, atol=0)

@@ -344,13 +344,24 @@ bool Foam::functionObjects::patchCurvature::write()
         if (!other.empty())
         {
             warnedReplacing_ = true;
+            // decomposePar, reconstructPar, mapFields and refineHexMesh
+            // write a field's file again without its note
+            const string writer
+            (
+                other == "none"
+              ? "whose files carry no configuration (" + fieldName
+              + " has no note: a utility that rewrites fields, as"
+                " decomposePar, reconstructPar, mapFields and refineHexMesh"
+                " do, wrote it, or it is not libcurvature's)"
+              : "which another configuration wrote (" + fieldName
+              + " has the note: " + other + ')'
+            );
             WarningInFunction
                 << type() << ' ' << name() << " at time "
                 << time_.timeName() << ": replacing the fields "
                 << fields_->name(fields_->quantities().first()) << ", ... in "
-                << time_.timeName() << ", which another configuration wrote"
-                << " (" << fieldName << " has the note: " << other.c_str()
-                << "); these are of: "
+                << time_.timeName() << ", " << writer.c_str()
+                << "; these are of: "
                 << curvatureReport::configuration
                    (
                        *constraint_,

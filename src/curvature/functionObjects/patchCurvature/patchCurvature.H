@@ -54,8 +54,10 @@ Description
     writeControl writeTime, as below and in the template; without it
     OpenFOAM's default, every time step); before replacing
     files of the same names that another configuration wrote (the
-    patchCurvature utility run after a run with other patches), one
-    warning says which, and what.  With
+    patchCurvature utility run after a run with other patches) or that
+    carry no configuration (decomposePar, reconstructPar, mapFields and
+    refineHexMesh write fields again without their notes), one warning
+    says which, and what.  With
     writeVtk the surface with the quantities is written as
     postProcessing/\<name\>/\<time\>/patchCurvature.vtp, one file merged
     over the processors of a parallel run.
