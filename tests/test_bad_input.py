@@ -8,7 +8,9 @@ a finite constraint value and the expected flag counts.
 """
 
 import os
+import re
 import shutil
+import subprocess
 
 import numpy as np
 import pytest
@@ -283,6 +285,87 @@ def test_duplicate_point_used(surface_curvature, tmp_dir):
     flags, _, _ = check_valid_run(surface_curvature,
                                   write_obj(dup, tmp_dir / "d2.obj"))
     assert flags["boundary"] == int(dup.boundary_points().sum()) == 4
+
+
+UNMERGED = "lie on another point of the surface's edge"
+
+
+def unjoined(mesh, faces_apart):
+    """The mesh with each face of faces_apart given its own copies of its
+    vertices (the points they had stay, used by the other faces or by
+    none)."""
+    points, faces = [np.asarray(mesh.points)], []
+    n = len(mesh.points)
+    for i, f in enumerate(mesh.faces):
+        if i in faces_apart:
+            points.append(np.asarray(mesh.points)[list(f)])
+            faces.append(list(range(n, n + len(f))))
+            n += len(f)
+        else:
+            faces.append(list(f))
+    return surfaces.Mesh(np.vstack(points), faces)
+
+
+def test_triangle_soup_warns_and_merges(surface_curvature, tmp_dir, env):
+    """A unit icosphere whose every triangle has its own three vertices:
+    each face is a surface of its own and the constraint is 0 where the
+    sphere's is 2 (k1^2 + k2^2 = 2/R^2).  One warning counts the copies
+    (every used point) and gives the surfacePointMerge command; run as
+    printed, it joins them and the merged file gives the sphere's value
+    (to the 1e-6 of the merge's written digits)."""
+    mesh = surfaces.icosphere(3)
+    corners = np.asarray(mesh.faces).reshape(-1)
+    soup = surfaces.Mesh(np.asarray(mesh.points)[corners],
+                         np.arange(len(corners)).reshape(-1, 3).tolist())
+    path = write_obj(soup, tmp_dir / "soup.obj")
+    rc, out, _ = surface_curvature(path, csv=False)
+    assert rc == 0, out
+    assert out.count(UNMERGED) == 1, out
+    text = " ".join(out.split())
+    n = 3 * len(mesh.faces)
+    assert f"{n} of {n} points" in text, text
+    command = re.search(r'e\.g\. (surfacePointMerge "[^"]+" \S+ \S+)',
+                        text).group(1).replace('"', "").split()
+    assert abs(constraint_value(out)) < 1e-6
+    subprocess.run(command, cwd=tmp_dir, env=env, check=True,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
+    rc, merged_out, _ = surface_curvature(tmp_dir / command[-1], csv=False)
+    _, sphere_out, _ = surface_curvature(
+        write_obj(mesh, tmp_dir / "sphere.obj"), csv=False)
+    assert rc == 0 and UNMERGED not in merged_out and UNMERGED not in \
+        sphere_out
+    assert constraint_value(merged_out) == pytest.approx(
+        constraint_value(sphere_out), rel=1e-6)
+    assert constraint_value(sphere_out) == pytest.approx(2, rel=1e-3)
+
+
+def test_parts_exported_apart_warn_at_their_seam(surface_curvature,
+                                                 tmp_dir):
+    """The icosphere's upper faces with vertices of their own: the copies
+    are the two of each equator point (a point of an upper and a lower
+    face), as Python counts them."""
+    mesh = surfaces.icosphere(2)
+    points = np.asarray(mesh.points)
+    upper = {i for i, f in enumerate(mesh.faces)
+             if points[list(f)].mean(axis=0)[2] > 0}
+    seam = {p for i, f in enumerate(mesh.faces) if i in upper for p in f} \
+        & {p for i, f in enumerate(mesh.faces) if i not in upper for p in f}
+    # the upper part as one piece (its own vertices shared among its faces)
+    apart = unjoined(mesh, upper)
+    copy = {}
+    faces = []
+    for i, f in enumerate(apart.faces):
+        if i in upper:
+            f = [copy.setdefault(tuple(apart.points[p]), p) for p in f]
+        faces.append(f)
+    rc, out, _ = surface_curvature(
+        write_obj(surfaces.Mesh(apart.points, faces), tmp_dir / "apart.obj"),
+        csv=False)
+    assert rc == 0 and out.count(UNMERGED) == 1, out
+    assert f"{2 * len(seam)} of " in " ".join(out.split())
+    _, joined, _ = surface_curvature(write_obj(mesh, tmp_dir / "s.obj"),
+                                     csv=False)
+    assert UNMERGED not in joined
 
 
 @pytest.mark.parametrize("include", [False, True])

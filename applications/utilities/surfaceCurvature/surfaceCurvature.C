@@ -25,6 +25,11 @@ Description
     external flow: a sphere then has H = +1/R.  -flipNormals takes the
     normals as pointing out of the fluid, as an OpenFOAM patch's do.
 
+    A file whose faces are not joined at their vertices (copies of a vertex
+    on the surface's edge, as in a triangle soup; unmergedPoints.H) gets a
+    warning with their number and the surfacePointMerge command that joins
+    them.
+
 Usage
     \b surfaceCurvature [OPTION] \<surface file\>
 
@@ -65,6 +70,7 @@ Usage
 #include "curvatureStatistics.H"
 #include "curvatureFlags.H"
 #include "curvatureSurface.H"
+#include "unmergedPoints.H"
 #include "surfaceOrientation.H"
 
 using namespace Foam;
@@ -185,6 +191,28 @@ int main(int argc, char *argv[])
             << "The surface " << surfaceFile << " has " << nNonFinite
             << " points with non-finite coordinates (the first is point "
             << first << ')' << exit(FatalError);
+    }
+
+    // (after the check above: the edges of a NaN point have no length)
+    scalar mergeDistance = 0;
+    const labelList copies
+    (
+        unmergedPoints::find(faces, points, mergeDistance)
+    );
+    if (copies.size())
+    {
+        WarningInFunction
+            << copies.size() << " of " << points.size() << " points of "
+            << surfaceFile << " lie on another point of the surface's edge"
+            << " (within " << mergeDistance << ", the first is point "
+            << copies.first() << "): the faces are not joined at those"
+            << " vertices.  Along a seam the estimates are one-sided; where"
+            << " the whole file is so (a triangle soup, each face a surface"
+            << " of its own) the curvature is none of the surface's.  Merge"
+            << " the points first, e.g. surfacePointMerge " << surfaceFile
+            << ' ' << mergeDistance << ' '
+            << surfaceFile.nameLessExt() << "_merged." << surfaceFile.ext()
+            << nl << endl;
     }
 
     curvatureReport::printSummary(Info, curvedSurface, constraint, statistics);
