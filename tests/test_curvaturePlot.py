@@ -329,6 +329,18 @@ def test_bad_input(moving_run, tmp_path):
     assert code != 0 and "choose one with --name (a b)" in out, out
     assert curvature_plot("history", case, "--name", "b", "-o", png)[0] == 0
 
+    # Rows of two column counts in one file, as libcurvature wrote them
+    # before it began a new file at an edit of the entries during a run
+    ragged = tmp_path / "ragged.dat"
+    with open(os.path.join(base, "0", "patchCurvature.dat")) as f:
+        lines = f.read().splitlines()
+    lines[-1] += " 1 2"
+    ragged.write_text("\n".join(lines) + "\n")
+    png = tmp_path / "ragged.png"
+    code, out = curvature_plot("history", ragged, "-o", png)
+    assert code != 0 and f"ragged.dat, line {len(lines)}:" in out, out
+    assert "Traceback" not in out and not png.exists(), out
+
 
 def test_help():
     """--help says what each command reads and writes."""

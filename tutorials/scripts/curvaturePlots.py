@@ -231,13 +231,28 @@ def _time_folders(folder):
     return [entry for _, entry in sorted(timed)]
 
 
-def _header_patches(case, name):
-    """The patches the .dat header of the function object name lists."""
+def _header_patches(case, name, time):
+    """The patches the .dat header of the function object name lists, of
+    the file whose rows reach time (the last that starts at or before it:
+    a restart's, or one that an edit of the entries during the run began;
+    the first where none does)."""
     try:
         files = dat_files(os.path.join(case, "postProcessing", name))
     except PlotError:
         return None
-    return header_patches(read_dat_header(files[0]))
+    covering = [f for f in files
+                if float(os.path.basename(os.path.dirname(f))) <= float(time)]
+    return header_patches(read_dat_header((covering or files)[-1]))
+
+
+def _note_patches(path):
+    """The patches of a field file's note (the configuration that wrote
+    it: 'patches 2(floor bump), ...'); None without a note, or where it
+    abbreviates a long list."""
+    with open(path, errors="replace") as f:
+        header = f.read(4000)
+    match = re.search(r'note\s+"patches \d+\(([^)"]*)\)', header)
+    return match.group(1).split() if match else None
 
 
 def header_patches(header):
@@ -302,7 +317,8 @@ def wall_from(source, quantity="totalCurvature", at="faces", name=None,
                         f"{t}: choose one with --name ({' '.join(fields)})")
     field = fields[0] + suffix
     if not patches:
-        patches = _header_patches(source, fields[0])
+        patches = _note_patches(os.path.join(source, t, field)) \
+            or _header_patches(source, fields[0], t)
     if not patches:
         # The selected patches: those the field has values on
         _, topoDir = polyMesh_dir(source, t)
@@ -391,11 +407,18 @@ def plot_field(case, time, patch, field, output):
 def read_dat(path):
     names, rows = None, []
     with open(path) as f:
-        for line in f:
+        for number, line in enumerate(f, 1):
             if line.startswith("# Time"):
                 names = [c.strip() for c in line[1:].split("\t") if c.strip()]
             elif line.strip() and not line.startswith("#"):
                 rows.append([float(v) for v in line.split()])
+                if len(rows[-1]) != len(rows[0]):
+                    raise PlotError(
+                        f"{path}, line {number}: {len(rows[-1])} values, "
+                        f"the rows before it {len(rows[0])} (rows of "
+                        "another configuration: an edit of the entries "
+                        "during the run before libcurvature began a new "
+                        "file for them)")
     return names, np.array(rows)
 
 

@@ -10,6 +10,7 @@ License
 #include "curvatureEntries.H"
 #include "curvatureOutput.H"
 #include "curvatureReport.H"
+#include "curvatureBound.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -100,7 +101,7 @@ Foam::functionObjects::patchCurvature::patchCurvature
     warnedReplacing_(false),
     nEvaluations_(0)
 {
-    read(dict);
+    configure(dict);
 
     if (writeToFile())
     {
@@ -115,7 +116,52 @@ Foam::functionObjects::patchCurvature::patchCurvature
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-bool Foam::functionObjects::patchCurvature::read(const dictionary& dict)
+Foam::string Foam::functionObjects::patchCurvature::datHeader() const
+{
+    OStringStream os;
+    curvatureReport::writeDatHeader
+    (
+        *this, os, *constraint_, mesh_.boundaryMesh(), patchIDs_
+    );
+    return os.str();
+}
+
+
+Foam::string Foam::functionObjects::patchCurvature::configuration() const
+{
+    return curvatureReport::configuration
+    (
+        *constraint_,
+        patchSurface::patchNames(mesh_.boundaryMesh(), patchIDs_)
+    );
+}
+
+
+void Foam::functionObjects::patchCurvature::keepInitialValue()
+{
+    curvatureBound& bound = constraint_->bound();
+    if (bound.type() != curvatureBound::kind::relative)
+    {
+        return;
+    }
+    string of;
+    scalar initialValue = -1;
+    if
+    (
+        getProperty("initialValueOf", of)
+     && of == configuration()
+     && getProperty("initialValue", initialValue)
+    )
+    {
+        bound.setInitialValue(initialValue);
+        Log << type() << ' ' << name() << ": relativeBound of the initial"
+            << " value " << curvatureReport::fullPrecision(initialValue).c_str()
+            << " (of the same configuration, before this read)" << endl;
+    }
+}
+
+
+void Foam::functionObjects::patchCurvature::configure(const dictionary& dict)
 {
     fvMeshFunctionObject::read(dict);
     writeFile::read(dict);
@@ -187,6 +233,62 @@ bool Foam::functionObjects::patchCurvature::read(const dictionary& dict)
     writeFields_ = curvatureEntries::getSwitch(dict, "writeFields", true);
     writeVtk_ = curvatureEntries::getSwitch(dict, "writeVtk", false);
 
+    keepInitialValue();
+}
+
+
+bool Foam::functionObjects::patchCurvature::read(const dictionary& dict)
+{
+    if (!constraint_)
+    {
+        // At construction: a bad entry stops the run before it starts
+        configure(dict);
+        return true;
+    }
+
+    // A live edit (runTimeModifiable): a bad entry would stop the solver
+    // where it stands, so the running configuration stays instead
+    const dictionary previous(dict_);
+    const string header(datHeader());
+    const bool throwingIO = FatalIOError.throwExceptions();
+    const bool throwing = FatalError.throwExceptions();
+    string failure;
+    try
+    {
+        configure(dict);
+    }
+    catch (const Foam::error& err)
+    {
+        failure = err.message();
+    }
+    FatalIOError.throwExceptions(throwingIO);
+    FatalError.throwExceptions(throwing);
+
+    if (!failure.empty())
+    {
+        WarningInFunction
+            << type() << ' ' << name() << " at time " << time_.timeName()
+            << ": the edited entries are not valid, the previous ones"
+            << " stay:" << nl << "    " << failure.c_str() << endl;
+        configure(previous);
+    }
+    else if
+    (
+        writeToFile() && (!filePtr_.valid() || datHeader() != header)
+    )
+    {
+        // Rows of other columns or of another configuration go to a
+        // file of their own, as a restart's do (writeToFile turned on:
+        // the first)
+        filePtr_ = createFile(typeName, time_.value());
+        curvatureReport::writeDatHeader
+        (
+            *this, file(), *constraint_, mesh_.boundaryMesh(), patchIDs_
+        );
+        Log << type() << ' ' << name() << ": the entries changed at time "
+            << time_.timeName() << ", their rows go to "
+            << (Pstream::master() ? file().name() : fileName()) << endl;
+    }
     return true;
 }
 
@@ -248,6 +350,14 @@ bool Foam::functionObjects::patchCurvature::execute()
         ++nEvaluations_;
         surface_->reportMeshAddressing();
         fields_->store(*surface_, c);
+
+        // C_0 of relativeBound for a restart (the state written at write
+        // times, read from the start time's) and for live edits
+        if (c.bound().type() == curvatureBound::kind::relative)
+        {
+            setProperty("initialValue", c.bound().initialValue());
+            setProperty("initialValueOf", configuration());
+        }
     }
 
     const string warning

@@ -62,6 +62,15 @@ Description
     postProcessing/\<name\>/\<time\>/patchCurvature.vtp, one file merged
     over the processors of a parallel run.
 
+    An edit of the entries during a run (runTimeModifiable) is read at the
+    end of the step: a bad entry is a warning and the running entries stay
+    (at construction it is a FatalIOError); where the .dat header changes,
+    the rows go to a new file in postProcessing/\<name\>/\<time\>/, as a
+    restart's do.  relativeBound's C_0 is kept in the function object's
+    state (\<time\>/uniform/functionObjects/functionObjectProperties, with
+    the configuration it is of): a restart or an edit that keeps the
+    configuration keeps the bound.
+
 Usage
     \verbatim
     curvature
@@ -229,6 +238,20 @@ class patchCurvature
             const dictionary& dict
         );
 
+        //- Read the entries; a bad one is a FatalIOError
+        void configure(const dictionary& dict);
+
+        //- The .dat file's header of this configuration
+        string datHeader() const;
+
+        //- What the fields' notes say (curvatureReport::configuration)
+        string configuration() const;
+
+        //- C_0 of relativeBound from the state of an earlier execution
+        //  (a restart's start time, or before a live edit) of the same
+        //  configuration
+        void keepInitialValue();
+
         //- The surface of the selected patches, made anew (and said so
         //  in the log)
         void buildSurface();
@@ -268,7 +291,10 @@ public:
 
     // Member Functions
 
-        //- Read the settings; bad entries are a FatalIOError
+        //- Read the settings again (an edit of a running case's
+        //  controlDict): a bad entry is a warning, and the previous
+        //  settings stay; where the .dat header changes, the rows go to
+        //  a new file in postProcessing/\<name\>/\<time\>/
         virtual bool read(const dictionary& dict);
 
         //- Evaluate the curvature and the constraint value
