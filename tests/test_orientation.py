@@ -56,6 +56,8 @@ def test_flipped_triangle_is_misoriented(surface_curvature, tmp_dir, sphere):
     assert flags["feature"] == 0
     assert sum(flags.values()) == 3
     assert "misoriented 3" in out and "excluded" in out
+    assert "a flipped face) have no one normal; a surface file's faces " \
+        "are oriented by surfaceCurvature -orient" in " ".join(out.split())
     bits = csv["flags"].astype(int)
     assert set(np.flatnonzero(bits & MISORIENTED)) == set(
         sphere.faces[FLIPPED])

@@ -94,7 +94,21 @@ Foam::string Foam::curvatureReport::exclusionWarning
             << " is not symmetry, empty, wedge, cyclic or a cyclicAMI whose"
             << " sides' points coincide) enter with includeBoundary yes.";
     }
-    if (inclusion.flagCounts()[curvatureFlags::bit(curvatureFlags::nonManifold)])
+    const labelList& counts = inclusion.flagCounts();
+    if (counts[curvatureFlags::bit(curvatureFlags::misoriented)])
+    {
+        os  << "  Misoriented points (an edge whose two faces run along it"
+            << " the same way: a flipped face) have no one normal; a"
+            << " surface file's faces are oriented by surfaceCurvature"
+            << " -orient.";
+    }
+    if (counts[curvatureFlags::bit(curvatureFlags::degenerate)])
+    {
+        os  << "  Degenerate points touch a face of zero area or with a"
+            << " point repeated (which also gives its edges one face more:"
+            << " non-manifold).";
+    }
+    if (counts[curvatureFlags::bit(curvatureFlags::nonManifold)])
     {
         const point& p = constraint.firstNonManifold();
         os  << "  Non-manifold points (an edge of more than two faces, or"
