@@ -228,6 +228,22 @@ def test_title_names_groups_or_a_count():
     assert plots.short_patch_list({"Patches": "1(bump)"}) == "patch bump"
 
 
+def test_title_of_a_run(moving_run):
+    """The history's title from a run's .dat header: the patch and the
+    aggregate as the header describes it, with its p (the header has no
+    entry of its own for p: the title read one and showed 'p nan')."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location(
+        "curvaturePlots", os.path.join(REPO_DIR, "tutorials", "scripts",
+                                       "curvaturePlots.py"))
+    plots = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(plots)
+    header = plots.read_dat_header(os.path.join(
+        moving_run, "postProcessing", "curvature", "0", "patchCurvature.dat"))
+    assert plots.history_title(header) == \
+        "patch walls, p-norm, p = 3, over faces"
+
+
 def test_wall_from_vtp_and_fields(moving_run, tmp_path, env):
     """At time 0.25 the case's field curvature:totalCurvature, plotted, is
     the field's values read by foamcase (exactly), and so are the .vtp's

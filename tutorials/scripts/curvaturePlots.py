@@ -542,6 +542,13 @@ def read_history(files):
                    [s for s, _, _ in pieces])
 
 
+def history_title(header):
+    """The history's title: its patches and its aggregate as the .dat
+    header describes it (e.g. 'p-norm, p = 3, over faces')."""
+    aggregate = header.get("aggregate", "aggregate unknown").strip('"')
+    return f"{short_patch_list(header)}, {aggregate}"
+
+
 def plot_run(history, output, size=(1000, 800), title=None, log=False):
     """The constraint value over time, and below it the count of points
     of every flag that occurs, with the included points; dashed lines at
@@ -572,10 +579,7 @@ def plot_run(history, output, size=(1000, 800), title=None, log=False):
         axes.grid(True)
         for start in history.starts[1:]:
             axes.axvline(start, color="0.5", ls="--", lw=0.8)
-    header = history.header
-    top.set_title(title or "{}, p {:g}, {} aggregate".format(
-        short_patch_list(header), float(header.get("p", "nan")),
-        header.get("aggregate", "?")))
+    top.set_title(title or history_title(history.header))
     fig.tight_layout()
     fig.savefig(output, dpi=dpi)
     plt.close(fig)
