@@ -28,7 +28,7 @@ import numpy as np
 import pytest
 
 from foamcase import (REPO_DIR, dat_file, read_boundary, read_dat,
-                      read_internal_field, read_points, run)
+                      read_internal_field, read_points, run, write_dict)
 
 FEATURE = 1 << 11
 #: the thesis's estimator, where a test counts points
@@ -205,6 +205,55 @@ def test_features_from_the_eMesh(motorbike, env):
                         *THESIS, "-excludeFeatures")
     assert excluded["nIncludedPoints"] == points - geometry["n(feature)"]
     assert excluded["constraint"] != mesh["constraint"]
+
+
+def write_roof(folder, n=20):
+    """roof.obj, z = 0.3 |x| on [-1, 1] x [0, 1] in n x n squares of two
+    triangles (a crease along x = 0, n + 1 points on it), and its crease
+    as constant/triSurface/crease.eMesh."""
+    with open(os.path.join(folder, "roof.obj"), "w") as f:
+        for j in range(n + 1):
+            for i in range(n + 1):
+                x = -1 + 2 * i / n
+                f.write(f"v {x!r} {j / n!r} {0.3 * abs(x)!r}\n")
+        for j in range(n):
+            for i in range(n):
+                a = j * (n + 1) + i + 1
+                f.write(f"f {a} {a + 1} {a + n + 2}\n"
+                        f"f {a} {a + n + 2} {a + n + 1}\n")
+    write_dict(os.path.join(folder, "constant", "triSurface", "crease.eMesh"),
+               "crease", "2\n(\n(0 0 0)\n(0 1 0)\n)\n1\n(\n(0 1)\n)")
+
+
+def surface_features(cwd, env, *args):
+    _, out = run(["surfaceCurvature", *args], cwd, env)
+    flagged = out.split("Flagged points:")[1].split()
+    return int(flagged[flagged.index("feature") + 1])
+
+
+def test_surfaceCurvature_finds_features_as_the_case_does(tmp_path, env):
+    """surfaceCurvature -features: a relative name is in constant/triSurface
+    of the case (the working directory, or -case), as for the function
+    object (it looked in the working directory only), else from the
+    working directory (constant/triSurface/crease.eMesh); each finds the
+    21 points of the crease.  A missing file names both places and the
+    edge files there."""
+    case = tmp_path / "roof"
+    case.mkdir()
+    write_roof(str(case))
+    forms = [(case, ["roof.obj", "-features", "(crease.eMesh)"]),
+             (case, ["roof.obj", "-features",
+                     "(constant/triSurface/crease.eMesh)"]),
+             (tmp_path, ["-case", str(case), str(case / "roof.obj"),
+                         "-features", "(crease.eMesh)"])]
+    for cwd, args in forms:
+        assert surface_features(str(cwd), env, *args) == 21, args
+    code, out = run(["surfaceCurvature", "roof.obj", "-features",
+                     "(ridge.eMesh)"], str(case), env, check=False)
+    assert code != 0
+    assert "No feature edge file" in out and "ridge.eMesh" in out, out
+    assert "in the working directory" in out, out
+    assert "crease.eMesh" in out.split("Edge files in")[1], out
 
 
 #: A radius of curvature below half the wall's cell (0.0625 at level 4):

@@ -25,6 +25,9 @@ Description
     external flow: a sphere then has H = +1/R.  -flipNormals takes the
     normals as pointing out of the fluid, as an OpenFOAM patch's do.
 
+    Relative names of -features are in constant/triSurface of the case
+    (-case, else the working directory), else in the working directory.
+
     A file whose faces are not joined at their vertices (copies of a vertex
     on the surface's edge, as in a triangle soup; unmergedPoints.H) gets a
     warning with their number and the surfacePointMerge command that joins
@@ -118,7 +121,11 @@ int main(int argc, char *argv[])
     options.name() = "surfaceCurvature-options";
     curvatureOptions::addEntries(args, options);
 
-    curvatureConstraint constraint(options);
+    // Relative names of -features in constant/triSurface, as in a case
+    curvatureConstraint constraint
+    (
+        options, args.path()/"constant"/"triSurface"
+    );
     const curvatureQuantity::selection quantities
     (
         curvatureQuantity::select(options, "fields")

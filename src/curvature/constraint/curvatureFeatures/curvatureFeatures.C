@@ -58,8 +58,12 @@ void Foam::curvatureFeatures::readFeatures
     {
         fileName file(featureFiles_[i]);
         file.expand();
+        // A relative name: in directory, else as given (from the working
+        // directory, as constant/triSurface/<name>.eMesh in a case)
+        const bool relative = !file.isAbsolute() && !directory.empty();
         paths[i] =
-            (file.isAbsolute() || directory.empty()) ? file : directory/file;
+            relative && (isFile(directory/file) || !isFile(file))
+          ? directory/file : file;
         if (!isFile(paths[i]))
         {
             const fileName where(paths[i].path());
@@ -72,7 +76,13 @@ void Foam::curvatureFeatures::readFeatures
                 }
             }
             FatalIOErrorInFunction(dict)
-                << "No feature edge file " << paths[i] << " (entry features)"
+                << "No feature edge file " << paths[i] << " (entry features)";
+            if (relative)
+            {
+                FatalIOError
+                    << ", nor " << file << " in the working directory";
+            }
+            FatalIOError
                 << nl << "Edge files in " << where << ": "
                 << flatOutput(found) << nl
                 << "(surfaceFeatureExtract writes <surface>.eMesh to"

@@ -113,7 +113,8 @@ public:
 
         //- From the entries featureAngle, features and featureDistance of
         //  dict; a bad entry is a FatalIOError on dict.  Relative names of
-        //  features are in featureDirectory.
+        //  features are in featureDirectory, else from the working
+        //  directory (constant/triSurface/<name>.eMesh in a case).
         curvatureFeatures
         (
             const dictionary& dict,

@@ -137,7 +137,7 @@ void Foam::curvatureOptions::addOptions()
         "list",
         "Feature points from the geometry's edges instead of -featureAngle:"
         " .eMesh files, e.g. '(motorBike.eMesh)' (relative names in"
-        " constant/triSurface of a case)"
+        " constant/triSurface of the case, else in the working directory)"
     );
     argList::addOption
     (
