@@ -14,13 +14,14 @@ cancel on a regular grid); that is measured by the benchmark, not here.
 """
 
 import os
+import re
 import sys
 
 import numpy as np
 import pytest
 
 import surfaces
-from conftest import FACE_SHAPE_FLAGS, MESH_DIR, flagged_counts
+from conftest import FACE_SHAPE_FLAGS, MESH_DIR, flagged_counts, write_obj
 from foamcase import (
     PARALLEL_RTOL, dat_file, decompose, extruded_case, mpirun, read_dat,
     read_points, rel_diff, run,
@@ -53,6 +54,30 @@ def errors(surface_curvature, path, exact_of, options):
     assert kept.sum() > 0.7 * len(kept)
     return (rmse(csv["H"][kept], exact["H"][kept]),
             rmse(csv["totalCurvature"][kept], exact["total"][kept]), out)
+
+
+def test_too_few_samples_are_explained(surface_curvature, tmp_path):
+    """An open saddle of valid triangles with a fit of degree 4 over 1
+    ring (7 samples, 15 coefficients): no point gets a fit, each is
+    flagged degenerate, and the warning says that with fitted that means
+    too few samples (it explained degenerate as a zero-area face only);
+    over 3 rings only points near the edge are left out.  The cotangent
+    on the same file flags none."""
+    path = write_obj(surfaces.saddle(8), tmp_path / "saddle.obj")
+    code, out, _ = surface_curvature(
+        path, *FITTED, "-estimatorCoeffs", "{rings 1; degree 4;}")
+    assert code == 0, out
+    text = " ".join(out.split())
+    nPoints = int(re.search(r"Surface: (\d+) points", text).group(1))
+    assert flagged_counts(out)["degenerate"] == nPoints
+    assert "1 rings hold too few samples (or too few rows of them) for a" \
+        " fit of degree 4" in text, text
+    code, out, _ = surface_curvature(
+        path, *FITTED, "-estimatorCoeffs", "{rings 3; degree 4;}")
+    assert 0 < flagged_counts(out)["degenerate"] < nPoints / 2
+    code, out, _ = surface_curvature(path, "-scheme", "SGAC")
+    assert flagged_counts(out)["degenerate"] == 0
+    assert "With the estimator fitted" not in out
 
 
 def test_unstructured_torus_ahead_of_cotangent(surface_curvature):

@@ -431,6 +431,11 @@ public:
         //- One line saying what estimates, for logs
         virtual string description() const = 0;
 
+        //- Why a point of valid faces may get no value from this estimator
+        //  (flagged degenerate), for the exclusion warning; empty where
+        //  it always gives one
+        virtual string noEstimateReason() const { return string::null; }
+
         //- Nodal curvature of the points: H, K, k1, k2, total curvature,
         //  unit normals, areas, flags (result()).  features marks the
         //  local points that this processor's edges put on a feature

@@ -359,6 +359,21 @@ Foam::string Foam::curvatureEstimators::fitted::description() const
 }
 
 
+Foam::string Foam::curvatureEstimators::fitted::noEstimateReason() const
+{
+    // Where the rings end (a boundary, a feature) they hold fewer points
+    return
+        "With the estimator fitted, a point is also degenerate where its "
+      + Foam::name(nRings_) + " rings hold too few samples (or too few"
+        " rows of them) for a fit of "
+      + (degree_ ? "degree " + Foam::name(degree_) : word("degree 2"))
+      + " (more rings"
+      + (degree_ ? ", a lower degree, degree auto" : "")
+      + " or the default estimator blended, which takes the cotangent"
+        " there).";
+}
+
+
 void Foam::curvatureEstimators::fitted::accumulate
 (
     const curvatureSurface& surface,

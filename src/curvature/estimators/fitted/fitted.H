@@ -242,6 +242,9 @@ public:
 
         virtual string description() const;
 
+        //- Too few samples in the rings for a fit
+        virtual string noEstimateReason() const;
+
         label nRings() const { return nRings_; }
 
         //- The fits' diagnostics (share 1) at the fitted points of the

@@ -107,6 +107,11 @@ Foam::string Foam::curvatureReport::exclusionWarning
         os  << "  Degenerate points touch a face of zero area or with a"
             << " point repeated (which also gives its edges one face more:"
             << " non-manifold).";
+        const string reason(constraint.estimator().noEstimateReason());
+        if (!reason.empty())
+        {
+            os  << "  " << reason.c_str();
+        }
     }
     if (counts[curvatureFlags::bit(curvatureFlags::nonManifold)])
     {
