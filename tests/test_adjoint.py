@@ -348,7 +348,7 @@ def test_activeSetSQP_in_adjointOptimisationFoam(bounds):
 
 @pytest.mark.parametrize("entries,message", [
     ("minRadius 0.1; bound 1;", "takes one bound"),
-    ("minRadius -1;", "minRadius -1 must be > 0"),
+    ("minRadius -1;", "minRadius -1 must be a finite number > 0"),
     ("maxTotalCurvature 10; aggregate integral; biasCorrection none;",
      "is not a curvature"),
     ("minRadius 0.1; biasCorrection max;", "Unknown biasCorrection"),

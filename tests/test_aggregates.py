@@ -37,6 +37,7 @@ cancel in the means.
 
 import math
 import os
+import re
 
 import numpy as np
 import pytest
@@ -178,12 +179,17 @@ def test_default_is_the_mean(surface_curvature, tmp_path):
 @pytest.mark.parametrize("options,message", [
     (["-aggregate", "maximum"], "Unknown aggregate"),
     (["-aggregate", "KS"], "The KS aggregate needs rho"),
+    (["-aggregate", "KS"], "no rho given"),
+    (["-aggregate", "KS", "-rho", "-2"], "rho = -2"),
     (["-aggregate", "mean", "-p", "0"], "must be a finite number > 0"),
+    (["-rho", "2"], "rho is the sharpness of the aggregate KS, not of mean"),
+    (["-aggregate", "faces", "-rho", "2"], "not of faces"),
 ])
 def test_bad_aggregate_entries(surface_curvature, tmp_path, options,
                                message):
-    """An unknown aggregate lists the valid ones; KS without rho and p <= 0
-    are FatalIOErrors."""
+    """An unknown aggregate lists the valid ones; KS without rho (which
+    read as rho = 0), p <= 0 and rho with another aggregate (ignored
+    before) are FatalIOErrors."""
     path = os.path.join(str(tmp_path), "surface.obj")
     surfaces.icosphere(1).write_obj(path)
     code, out, _ = surface_curvature(path, *options, csv=False)
@@ -192,3 +198,24 @@ def test_bad_aggregate_entries(surface_curvature, tmp_path, options,
         for name in ("mean", "pointMean", "integral", "KS", "faces",
                      "points"):
             assert name in out
+
+
+def test_summary_of_a_tiny_sphere(surface_curvature, tmp_path):
+    """A sphere of radius 2e-9 m (K = 2.5e17): the summary's min and max
+    of each quantity are the csv's (to the 6 digits it prints; the min
+    started from OpenFOAM's GREAT, 1e15, and printed that), and the
+    constraint value the total curvature's 2/R^2."""
+    R = 2e-9
+    path = os.path.join(str(tmp_path), "tiny.obj")
+    surfaces.icosphere(3, R).write_obj(path, precision=17)
+    code, out, csv = surface_curvature(path)
+    assert code == 0, out
+    for name in ("H", "K", "k1", "k2", "totalCurvature"):
+        row = re.search(rf"^\s*{name}\s+(\S+)\s+(\S+)\s+(\S+)\s*$", out,
+                        re.MULTILINE)
+        assert row, (name, out)
+        assert float(row.group(1)) == pytest.approx(csv[name].min(),
+                                                    rel=1e-5), name
+        assert float(row.group(2)) == pytest.approx(csv[name].max(),
+                                                    rel=1e-5), name
+    assert constraint_value(out) == pytest.approx(2 / R**2, rel=1e-2)

@@ -53,10 +53,12 @@ def post_process(case, env, entries, check=True):
 @pytest.mark.parametrize("entry, words", [
     ("fooBar=1", ["Unknown entry fooBar", "minRadius", "executeControl",
                   "writeInterval", "timeStart"]),
-    ("minRadius=-0.5", ["minRadius -0.5 must be > 0"]),
-    ("minRadius=0", ["minRadius 0 must be > 0"]),
-    ("maxTotalCurvature=-1", ["maxTotalCurvature -1 must be > 0"]),
-    ("relativeBound=-1", ["relativeBound -1 must be > 0"]),
+    ("minRadius=-0.5", ["minRadius -0.5 must be a finite number > 0"]),
+    ("minRadius=0", ["minRadius 0 must be a finite number > 0"]),
+    ("maxTotalCurvature=-1", ["maxTotalCurvature -1 must be a finite number > 0"]),
+    ("relativeBound=-1", ["relativeBound -1 must be a finite number > 0"]),
+    ("bound=-1", ["bound -1 must be a finite number >= 0",
+                  "every aggregate is >= 0"]),
     ("biasCorrection=none", ["biasCorrection applies to the physical"]),
     ("minRadius=0.5,bound=1", ["takes one bound", "bound", "minRadius"]),
     # v1912's base class fails with a FatalError, which its

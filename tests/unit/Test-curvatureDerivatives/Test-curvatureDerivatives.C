@@ -1165,7 +1165,10 @@ int main(int argc, char *argv[])
             dictionary dict;
             dict.add("aggregate", name);
             dict.add("p", 3.5);
-            dict.add("rho", 2.0);
+            if (name == "KS")
+            {
+                dict.add("rho", 2.0);
+            }
             autoPtr<curvatureAggregate> aggregate
             (
                 curvatureAggregate::New(dict)

@@ -76,10 +76,18 @@ Foam::curvatureBound::curvatureBound
         keyword_ == "bound" ? kind::fixed
       : keyword_ == "relativeBound" ? kind::relative
       : kind::physical;
-    if (kind_ != kind::fixed && !(entry_ > 0))
+    // Every aggregate is >= 0: no wall meets a negative bound (bound 0 is
+    // the objective J = C - b of adjointOptimisationFoam without a bound)
+    if (kind_ == kind::fixed && (!(entry_ >= 0) || !std::isfinite(entry_)))
     {
         FatalIOErrorInFunction(dict)
-            << keyword_ << ' ' << entry_ << " must be > 0"
+            << keyword_ << ' ' << entry_ << " must be a finite number >= 0"
+            << " (every aggregate is >= 0)" << exit(FatalIOError);
+    }
+    if (kind_ != kind::fixed && (!(entry_ > 0) || !std::isfinite(entry_)))
+    {
+        FatalIOErrorInFunction(dict)
+            << keyword_ << ' ' << entry_ << " must be a finite number > 0"
             << exit(FatalIOError);
     }
     if (kind_ == kind::physical)

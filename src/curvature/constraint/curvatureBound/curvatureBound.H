@@ -53,7 +53,7 @@ Usage
 
     \table
         Property          | Description                          | Required | Default
-        bound             | b, in the aggregate's units          | no  |
+        bound             | b, in the aggregate's units, >= 0    | no  |
         relativeBound     | b = relativeBound C_0, > 0           | no  |
         maxTotalCurvature | kappa_max [1/m^2], > 0               | no  |
         minRadius         | r [m]: kappa_max = 1/r^2, > 0        | no  |

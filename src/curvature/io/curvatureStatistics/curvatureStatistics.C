@@ -32,8 +32,8 @@ void Foam::curvatureStatistics::addLocalParts
     {
         const tmp<scalarField> tvalues(q.scalarValues(constraint));
         const scalarField& values = tvalues();
-        scalar localMin = GREAT;
-        scalar localMax = -GREAT;
+        scalar localMin = VGREAT;
+        scalar localMax = -VGREAT;
         scalar localSum = 0;
         forAll(includedOnce, pointi)
         {

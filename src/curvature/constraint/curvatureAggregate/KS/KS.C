@@ -27,12 +27,21 @@ Foam::curvatureAggregates::KS::KS(const dictionary& dict)
     curvatureAggregate(dict),
     rho_(0)
 {
-    if (!dict.readIfPresent("rho", rho_) || !(rho_ > 0) || !std::isfinite(rho_))
+    const bool given = dict.readIfPresent("rho", rho_);
+    if (!given || !(rho_ > 0) || !std::isfinite(rho_))
     {
         FatalIOErrorInFunction(dict)
             << "The KS aggregate needs rho, a finite number > 0 in units of"
-            << " 1/kappa (for example 20/kappa_max); rho = " << rho_
-            << exit(FatalIOError);
+            << " 1/kappa (for example 20/kappa_max); ";
+        if (given)
+        {
+            FatalIOError << "rho = " << rho_;
+        }
+        else
+        {
+            FatalIOError << "no rho given";
+        }
+        FatalIOError << exit(FatalIOError);
     }
 }
 

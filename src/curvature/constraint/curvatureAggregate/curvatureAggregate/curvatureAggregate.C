@@ -97,6 +97,14 @@ Foam::autoPtr<Foam::curvatureAggregate> Foam::curvatureAggregate::New
         ) << exit(FatalIOError);
     }
 
+    // The KS aggregate's sharpness; another aggregate would ignore it
+    if (name != "KS" && dict.found("rho", keyType::LITERAL))
+    {
+        FatalIOErrorInFunction(dict)
+            << "rho is the sharpness of the aggregate KS, not of " << name
+            << ": give aggregate KS, or no rho" << exit(FatalIOError);
+    }
+
     return cstrIter()(dict);
 }
 
