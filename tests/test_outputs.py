@@ -367,13 +367,20 @@ def test_flags_serial_equals_parallel(tmp_path, env):
 
 
 def test_documented_forms_are_tested():
-    """Every #includeFunc and -func form that the template and the README
-    show is one that test_case_dictionary_forms runs."""
+    """Every #includeFunc and -func form that the template, the README
+    and the tutorials' files show is one that test_case_dictionary_forms
+    runs (a comment in bumpChannel's controlDict showed a form with a
+    blank, which v1912 cannot read)."""
     tested = {form for form, _, _ in FORMS}
     shown = []
-    for path in (os.path.join(REPO_DIR, "etc", "caseDicts", "postProcessing",
+    tutorials = [os.path.join(folder, name)
+                 for folder, _, names in os.walk(
+                     os.path.join(REPO_DIR, "tutorials"))
+                 for name in names if name in ("controlDict", "Allrun")]
+    assert tutorials
+    for path in [os.path.join(REPO_DIR, "etc", "caseDicts", "postProcessing",
                               "curvature", "patchCurvature"),
-                 os.path.join(REPO_DIR, "README.md")):
+                 os.path.join(REPO_DIR, "README.md")] + tutorials:
         with open(path) as f:
             text = f.read()
         shown += re.findall(r"#includeFunc\s+([^\s`]+)", text)

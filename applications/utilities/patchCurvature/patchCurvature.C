@@ -95,7 +95,8 @@ int main(int argc, char *argv[])
         "result",
         "name",
         "The instance's name: fields <name>:H, ..., rows in"
-        " postProcessing/<name> (default patchCurvature)"
+        " postProcessing/<name> (with -region: postProcessing/<region>/<name>;"
+        " default patchCurvature)"
     );
     argList::addBoolOption("noWriteFields", "Do not write the fields");
     argList::addBoolOption
