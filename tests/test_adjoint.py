@@ -353,20 +353,49 @@ def test_activeSetSQP_in_adjointOptimisationFoam(bounds):
      "is not a curvature"),
     ("minRadius 0.1; biasCorrection max;", "Unknown biasCorrection"),
     ("relativeBound 0.9; biasCorrection none;", "biasCorrection applies"),
+    # unknown entries that are no misspelling of one were accepted
+    ("minimumRadius 0.05;", "Unknown entry minimumRadius"),
+    ("bound 0.032; excludeCreases yes;", "Unknown entry excludeCreases"),
+    ("bound 0.032; writeVtk yes;", "Unknown entry writeVtk"),
 ])
 def test_bad_bounds(tmp_path, env, entries, message):
-    """Contradictory or invalid bounds stop at construction."""
+    """Contradictory or invalid bounds, and entries no class reads, stop
+    at construction."""
+    code, out = run_edited(tmp_path, env, lambda text: text.replace(
+        "bound           0.032;", entries))
+    assert code != 0 and message in out, out[-2000:]
+
+
+def run_edited(tmp_path, env, edit):
+    """adjointOptimisationFoam on the tutorial with optimisationDict
+    edited by edit(text)."""
     case = os.path.join(str(tmp_path), "sbend")
     shutil.copytree(TUTORIAL, case)
     run(["./Allrun.pre", "1", "1"], case, env)
     path = os.path.join(case, "system", "optimisationDict")
     with open(path) as f:
         text = f.read()
-    text = text.replace("bound           0.032;", entries)
     with open(path, "w") as f:
-        f.write(text)
-    code, out = run(["adjointOptimisationFoam"], case, env, check=False)
-    assert code != 0 and message in out, out[-2000:]
+        f.write(edit(text))
+    return run(["adjointOptimisationFoam"], case, env, check=False)
+
+
+def test_curvature_objective_in_a_flow_solver(tmp_path, env):
+    """A curvature objective among the losses of the flow's adjointSimple
+    solver was accepted: its J counted and its dJ/db stayed zero (a
+    helper's run: the control points' derivatives equal those of the
+    losses alone).  It stops, naming the solver it needs."""
+    def edit(text):
+        losses = text.index("                        losses")
+        return text[:losses] + \
+            "                        curv { type curvature; weight 1;" \
+            " patches (lower upper); }\n" + text[losses:]
+    code, out = run_edited(tmp_path, env, edit)
+    text = " ".join(out.split())
+    assert code != 0, out[-2000:]
+    assert "curvature objective curv is in an adjoint solver of type" \
+        " adjointSimple" in text, out[-2000:]
+    assert "solver adjointCurvature;" in text
 
 
 def bounds_report(path):

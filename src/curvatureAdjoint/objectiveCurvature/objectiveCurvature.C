@@ -6,6 +6,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "objectiveCurvature.H"
+#include "adjointCurvature.H"
 #include "curvatureReport.H"
 #include "cpuTime.H"
 #include "ListOps.H"
@@ -36,13 +37,45 @@ void Foam::objectives::objectiveCurvature::checkEntries
     const dictionary& dict
 ) const
 {
-    // The rest of the entries are the adjoint framework's
+    // With the adjoint framework's entries: any other is an error, where
+    // the release's base entries are known
     wordList own({"patches"});
     own.append(constraint_.keywords());
+    const wordList& base = curvatureEntries::objectiveKeywords();
+    own.append(base);
     curvatureEntries::check
     (
-        dict, own, type() + " objective " + objectiveName(), false
+        dict, own, type() + " objective " + objectiveName(), base.size()
     );
+
+    // Only adjointCurvature gives this objective its dJ/dx: under a flow's
+    // adjoint solver its J would count and its sensitivities stay zero.
+    // The solver is named in the adjointSolvers entry that holds
+    // objectives { objectiveNames { <this> } }
+    for
+    (
+        const dictionary* solverDict = &dict.parent();
+        solverDict != &dictionary::null;
+        solverDict = &solverDict->parent()
+    )
+    {
+        const entry* solver = solverDict->findEntry("solver", keyType::LITERAL);
+        if (solver)
+        {
+            const word name(solver->stream());
+            if (name != adjointCurvature::typeName)
+            {
+                FatalIOErrorInFunction(dict)
+                    << type() << " objective " << objectiveName()
+                    << " is in an adjoint solver of type " << name
+                    << ", which does not differentiate it (its dJ/dx would"
+                    << " stay zero): put it in a solver of its own,"
+                    << " solver " << adjointCurvature::typeName << ';'
+                    << exit(FatalIOError);
+            }
+            break;
+        }
+    }
 }
 
 

@@ -41,7 +41,9 @@ Description
     objectives (they stay zero): the adjoint solver adjointCurvature takes
     the exact point gradient dJ/dx of this objective and turns it into the
     control points' derivatives.  So this objective belongs in an
-    adjointCurvature solver, which refuses other objective types.
+    adjointCurvature solver, which refuses other objective types, and it
+    refuses a solver of another type (a flow's adjointSimple would count
+    its J and leave its dJ/db zero).
 
     The framework asks for the value after each primal iteration and
     before the sensitivities; it is recomputed only where the mesh points
@@ -106,9 +108,9 @@ Usage
         featureDistance | with features: tolerance, a fraction of the point's mean edge length | no | 0.75
         excludeFeatures | feature points stay out of the constraint | no | no
     \endtable
-    The other entries of an objective (integrationStartTime, ...) are the
-    adjoint framework's; a misspelt entry is a FatalIOError
-    (curvatureEntries).
+    The other entries of an objective (type, weight, integrationStartTime,
+    integrationEndTime) are the adjoint framework's; any other entry is a
+    FatalIOError (curvatureEntries::objectiveKeywords).
 
 See also
     Foam::adjointCurvature

@@ -134,6 +134,22 @@ const Foam::wordList& Foam::curvatureEntries::functionObjectKeywords()
 }
 
 
+const Foam::wordList& Foam::curvatureEntries::objectiveKeywords()
+{
+    #if OPENFOAM == 1912
+    // objective (the integration window of unsteady runs),
+    // objectiveIncompressible (type, weight)
+    static const wordList keywords
+    ({
+        "type", "weight", "integrationStartTime", "integrationEndTime"
+    });
+    #else
+    static const wordList keywords;
+    #endif
+    return keywords;
+}
+
+
 bool Foam::curvatureEntries::getSwitch
 (
     const dictionary& dict,

@@ -32,7 +32,8 @@ Description
     classes read (functionObject, timeControl, writeFile,
     regionFunctionObject, functionObjectList) in the release built
     against; empty where that release's list is not known here, which
-    check()'s caller takes for "not strict".
+    check()'s caller takes for "not strict".  objectiveKeywords(): the
+    same for an adjoint objective (objective, objectiveIncompressible).
 
     getSwitch(): a yes/no entry takes only OpenFOAM's switch words; a
     number (includeBoundary 3;) is an error rather than a silent 'true'.
@@ -79,6 +80,12 @@ void check
 //  writeControl, their intervals, timeStart, timeEnd, ...), in the
 //  OpenFOAM release built against; empty where it is not known
 const wordList& functionObjectKeywords();
+
+//- The entries of an adjoint objective's dictionary that OpenFOAM's base
+//  classes read (objective, objectiveIncompressible: type, weight, the
+//  integration window), in the release built against; empty where it is
+//  not known
+const wordList& objectiveKeywords();
 
 //- A yes/no entry (the default without it); anything but a switch word
 //  is a FatalIOError
