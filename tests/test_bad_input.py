@@ -238,6 +238,7 @@ def test_zero_area_face(surface_curvature, tmp_dir, scheme):
     assert flags["nonPositiveArea"] == 1
     assert "Degenerate points touch a face of zero area" in \
         " ".join(out.split())
+    assert "which collapseEdges removes" in " ".join(out.split())
     assert csv["H"][-1] == 0 and csv["K"][-1] == 0
     _, _, ref_out = check_valid_run(
         surface_curvature, write_obj(mesh, tmp_dir / "ref.obj"), scheme,

@@ -106,7 +106,8 @@ Foam::string Foam::curvatureReport::exclusionWarning
     {
         os  << "  Degenerate points touch a face of zero area or with a"
             << " point repeated (which also gives its edges one face more:"
-            << " non-manifold).";
+            << " non-manifold); extrudeMesh leaves such faces on a wedge's"
+            << " axis, which collapseEdges removes.";
         const string reason(constraint.estimator().noEstimateReason());
         if (!reason.empty())
         {

@@ -145,8 +145,13 @@ void Foam::activeSetSQP::updateHessian()
         else
         {
             WarningInFunction
-                << "y^T s = " << ys << " <= 0: the first Hessian is not"
-                << " scaled" << endl;
+                << "y^T s = " << ys << " <= 0: the Lagrangian's gradient"
+                << " did not grow along the first step (no curvature to"
+                << " scale the Hessian by), so B stays as it started"
+                << " (I, or I/eta with etaHessian) and the damped update"
+                << " below keeps it positive.  Nothing to do unless the"
+                << " steps stay too small or too large: then set etaHessian"
+                << endl;
         }
     }
 
@@ -412,7 +417,10 @@ void Foam::activeSetSQP::solveSubproblem()
         const scalar predicted = cValues_[i] + globalSum(a[i]*step);
         Info<< "    constraint " << i << ": c = " << cValues_[i]
             << ", linearised after the step " << predicted
-            << (lamdas_[i] > 0 ? ", active" : ", inactive")
+            << (lamdas_[i] > 0
+                ? ", active (multiplier > 0)"
+                : ", inactive (multiplier 0: the step needs no push from it)")
+            << (cValues_[i] > 0 ? ", violated" : "")
             << (elasticMode_ ? " (elastic: the linearised constraints"
                 " contradict each other)" : "")
             << nl;
